@@ -6,7 +6,7 @@
 //! rule, so that the pose of the crane base, of the slewing part and of every
 //! body comes with exact first and second time derivatives.
 
-use nalgebra::{Matrix4, Vector3, Vector4};
+use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 
 /// A coordinate axis of a frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,6 +65,18 @@ fn plane(axis: Axis) -> (usize, usize) {
         Axis::Y => (2, 0),
         Axis::Z => (0, 1),
     }
+}
+
+/// The 3×3 rotation about `axis` by `angle` (rad).
+pub fn rotation3(axis: Axis, angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    let (i, j) = plane(axis);
+    let mut r = Matrix3::identity();
+    r[(i, i)] = c;
+    r[(i, j)] = -s;
+    r[(j, i)] = s;
+    r[(j, j)] = c;
+    r
 }
 
 /// Rotation about `axis` by `angle` (rad).

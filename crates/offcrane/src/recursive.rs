@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::bodies::{JointKind, Tree, Variable};
 use crate::drives::DriveState;
-use crate::kinematics::Motion4;
+use crate::kinematics::{rotation3, Motion4};
 
 /// A spatial motion vector (ω, v), body coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -180,10 +180,115 @@ fn axis_component(kind: &JointKind) -> Option<(usize, f64)> {
     }
 }
 
+/// The joint transform P·M(s) as rotation (child → parent) and child origin
+/// in parent coordinates, from the placement split into rotation `pr`
+/// (`None`: identity) and translation `pp`. Equals [`crate::bodies::Joint::pose`]
+/// without the 4×4 products.
+fn joint_transform(
+    pr: Option<&Matrix3<f64>>,
+    pp: &Vector3<f64>,
+    kind: &JointKind,
+    s: f64,
+) -> (Matrix3<f64>, Vector3<f64>) {
+    let rotate = |m: Matrix3<f64>| pr.map_or(m, |p| p * m);
+    match *kind {
+        JointKind::Fixed => (pr.copied().unwrap_or_else(Matrix3::identity), *pp),
+        JointKind::Revolute { axis, sign } => (rotate(rotation3(axis, sign * s)), *pp),
+        JointKind::Prismatic { axis, sign } => {
+            let mut d = Vector3::zeros();
+            d[axis.index()] = sign * s;
+            (pr.copied().unwrap_or_else(Matrix3::identity), pp + rotate(Matrix3::identity()) * d)
+        }
+    }
+}
+
+/// What the articulated-body algorithm does at a body.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Step {
+    /// One joint of one degree of freedom: the recursion of RBDA §7.3.
+    Single,
+    /// The last body of a spherical group: three revolute coordinates about
+    /// one point (the Rx·Ry·Rz of a spring-damping element), joined through
+    /// the massless frames `first` and `mid`, handled as one joint with
+    /// three degrees of freedom.
+    Spherical {
+        /// The group's first joint's body (its parent is the group's parent).
+        first: usize,
+        /// The middle body.
+        mid: usize,
+    },
+    /// A massless frame inside a spherical group: no step of its own.
+    Inner,
+}
+
+/// Per-group terms of the spherical step, from the backward sweep for the
+/// forward sweep (all in the coordinates of the group's last body).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct SphericalTerms {
+    /// The inverse of the rotational block A of the articulated inertia.
+    a_inv: Matrix3<f64>,
+    /// The coupling block B (moment per linear acceleration).
+    b: Matrix3<f64>,
+    /// μ − pᴬₙ: the joint moment less the moment part of the bias force.
+    w0: Vector3<f64>,
+    /// The inverse of S = [s₀ s₁ s₂], the three joint axes.
+    s_inv: Matrix3<f64>,
+}
+
+/// The articulated-body algorithm's step at each body. A body ends a
+/// spherical group when it and its two ancestors are revolute joints on
+/// coordinates with three different axes, about one point (no translation
+/// in the last two placements), and the two ancestors are massless frames
+/// with one child each.
+fn plan_steps(tree: &Tree) -> Vec<Step> {
+    let bodies = tree.bodies();
+    let mut children = vec![0usize; bodies.len()];
+    for b in bodies {
+        if let Some(p) = b.parent {
+            children[p] += 1;
+        }
+    }
+    let revolute_axis = |b: usize| match (bodies[b].joint.kind, bodies[b].joint.variable) {
+        (JointKind::Revolute { axis, .. }, Variable::Coordinate(_)) => Some(axis),
+        _ => None,
+    };
+    let at_origin = |b: usize| bodies[b].joint.placement.fixed_view::<3, 1>(0, 3) == Vector3::zeros();
+    let massless = |b: usize| bodies[b].inertia.h == Matrix4::zeros();
+    let mut steps = vec![Step::Single; bodies.len()];
+    for b in 0..bodies.len() {
+        let Some(mid) = bodies[b].parent else { continue };
+        let Some(first) = bodies[mid].parent else { continue };
+        let (Some(x0), Some(x1), Some(x2)) = (revolute_axis(first), revolute_axis(mid), revolute_axis(b)) else {
+            continue;
+        };
+        let grouped = x0 != x1
+            && x1 != x2
+            && x0 != x2
+            && at_origin(mid)
+            && at_origin(b)
+            && massless(first)
+            && massless(mid)
+            && children[first] == 1
+            && children[mid] == 1
+            && steps[first] == Step::Single
+            && steps[mid] == Step::Single
+            && bodies[b].inertia.mass() > 0.0;
+        if grouped {
+            steps[first] = Step::Inner;
+            steps[mid] = Step::Inner;
+            steps[b] = Step::Spherical { first, mid };
+        }
+    }
+    steps
+}
+
 /// Per-body quantities of the recursive algorithms, reused between calls.
 #[derive(Debug, Clone)]
 pub struct RecursiveCache {
     inertia: Vec<Inertia>,
+    /// The same as 6×6 spatial inertias, and whether each body has no mass.
+    spatial_inertia: Vec<Matrix6<f64>>,
+    massless: Vec<bool>,
     /// Joint rotation (child → parent) and child origin in parent coordinates.
     joint_rot: Vec<Matrix3<f64>>,
     joint_pos: Vec<Vector3<f64>>,
@@ -212,6 +317,14 @@ pub struct RecursiveCache {
     art_u: Vec<Vector6<f64>>,
     art_d: Vec<f64>,
     art_tau: Vec<f64>,
+    /// What the articulated-body algorithm does at each body, and the terms
+    /// of the spherical groups (kept at the group's last body).
+    steps: Vec<Step>,
+    spherical: Vec<SphericalTerms>,
+    /// Each joint's constant placement split into its rotation (`None`:
+    /// the identity) and translation, for [`joint_transform`].
+    placement_rot: Vec<Option<Matrix3<f64>>>,
+    placement_pos: Vec<Vector3<f64>>,
     base_rot: Matrix3<f64>,
     base_pos: Vector3<f64>,
     base_vel: Motion,
@@ -229,6 +342,8 @@ impl RecursiveCache {
         let nb = tree.bodies().len();
         RecursiveCache {
             inertia: tree.bodies().iter().map(|b| Inertia::from_pseudo(&b.inertia.h)).collect(),
+            spatial_inertia: tree.bodies().iter().map(|b| Inertia::from_pseudo(&b.inertia.h).matrix()).collect(),
+            massless: tree.bodies().iter().map(|b| b.inertia.h == Matrix4::zeros()).collect(),
             joint_rot: vec![Matrix3::identity(); nb],
             joint_pos: vec![Vector3::zeros(); nb],
             axis: vec![Motion::default(); nb],
@@ -247,6 +362,17 @@ impl RecursiveCache {
             art_u: vec![Vector6::zeros(); nb],
             art_d: vec![0.0; nb],
             art_tau: vec![0.0; nb],
+            steps: plan_steps(tree),
+            spherical: vec![SphericalTerms::default(); nb],
+            placement_rot: tree
+                .bodies()
+                .iter()
+                .map(|b| {
+                    let r = b.joint.placement.fixed_view::<3, 3>(0, 0).into_owned();
+                    (r != Matrix3::identity()).then_some(r)
+                })
+                .collect(),
+            placement_pos: tree.bodies().iter().map(|b| b.joint.placement.fixed_view::<3, 1>(0, 3).into_owned()).collect(),
             base_rot: Matrix3::identity(),
             base_pos: Vector3::zeros(),
             base_vel: Motion::default(),
@@ -329,9 +455,7 @@ pub fn forward(
             Variable::Coordinate(k) => (q[k], qd[k], 0.0),
             Variable::Input(i) => (inputs[i].position, inputs[i].speed, inputs[i].acceleration),
         };
-        let t = body.joint.pose(s);
-        let jr = t.fixed_view::<3, 3>(0, 0).into_owned();
-        let jp = t.fixed_view::<3, 1>(0, 3).into_owned();
+        let (jr, jp) = joint_transform(c.placement_rot[b].as_ref(), &c.placement_pos[b], &body.joint.kind, s);
         let axis = match body.joint.kind {
             JointKind::Fixed => Motion::default(),
             JointKind::Revolute { axis, sign } => {
@@ -457,71 +581,182 @@ pub fn mass_matrix(tree: &Tree, c: &mut RecursiveCache, a: &mut DMatrix<f64>) {
 /// Articulated-body algorithm (Featherstone, RBDA §7.3): the accelerations
 /// q̈ of the tree's coordinates under the joint forces `tau` (springs,
 /// dampers, the shock absorber), the external forces, gravity and the base
-/// motion, in time linear in the number of bodies. `armature` adds to each
-/// coordinate's diagonal (a term d·q̈ₖ on the left side); with zero
-/// velocities, gravity and base motion this solves (A + diag d) x = τ.
-pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], armature: Option<&[f64]>, qdd: &mut [f64]) {
+/// motion, in time linear in the number of bodies. With zero velocities,
+/// gravity and base motion this solves A x = τ.
+///
+/// Each spring-damping element's three rotations about one point are one
+/// spherical step (RBDA §7.3 with a joint of three degrees of freedom,
+/// motion subspace S = [s₀ s₁ s₂; 0]): with the articulated inertia
+/// Iᴬ = [[A, B], [Bᵀ, C]] and bias pᴬ = (pₙ, p_f) at the joint point, and the
+/// joint moment μ = S⁻ᵀτ (Sᵀμ = τ), the parent receives
+/// Iᵃ = [[0, 0], [0, C − BᵀA⁻¹B]] and pᵃ = (μ, p_f + BᵀA⁻¹(μ − pₙ) + Iᵃc),
+/// and the forward sweep gives the body's angular acceleration
+/// A⁻¹(μ − pₙ − B a′ᵥ) and S q̈ = that − a′_ω, with a′ the acceleration
+/// before the joint. Its massless middle frames need no step of their own.
+pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &mut [f64]) {
     let bodies = tree.bodies();
-    for (b, _) in bodies.iter().enumerate() {
-        let inertia = &c.inertia[b];
-        c.art_inertia[b] =
-            if inertia.m == 0.0 && inertia.i == Matrix3::zeros() { Matrix6::zeros() } else { inertia.matrix() };
-        let v = c.vel[b];
-        let bias = v.cross_force(&inertia.apply(&v)).sub(&c.external[b]);
+    for b in 0..bodies.len() {
+        if c.steps[b] == Step::Inner {
+            continue;
+        }
+        c.art_inertia[b] = c.spatial_inertia[b];
+        let bias = match c.massless[b] {
+            true => Force::default().sub(&c.external[b]),
+            false => {
+                let v = c.vel[b];
+                v.cross_force(&c.inertia[b].apply(&v)).sub(&c.external[b])
+            }
+        };
         c.art_bias[b] = six_f(&bias);
     }
     for (b, body) in bodies.iter().enumerate().rev() {
-        // Velocity-product (and prescribed) acceleration of the joint.
-        let mut cb = six(&c.vp[b]);
-        if let Variable::Input(_) = body.joint.variable {
-            cb += six(&c.axis[b]) * c.input_acc[b];
-        }
-        let ia = c.art_inertia[b];
-        let pa = c.art_bias[b];
-        let (i_pass, p_pass) = if let Variable::Coordinate(k) = body.joint.variable {
-            // Axis-aligned S: U = Iᴬ S is a column, D = Sᵀ Iᴬ S a diagonal entry.
-            let (u, d, uu) = match axis_component(&body.joint.kind).filter(|(_, sg)| sg.abs() == 1.0) {
-                Some((j, sign)) => (ia.column(j) * sign, ia[(j, j)], tau[k] - sign * pa[j]),
-                None => {
-                    let s = six(&c.axis[b]);
-                    let u = ia * s;
-                    (u, s.dot(&u), tau[k] - s.dot(&pa))
-                }
-            };
-            let d = d + armature.map_or(0.0, |a| a[k]);
-            c.art_u[b] = u;
-            c.art_d[b] = d;
-            c.art_tau[b] = uu;
-            let i_pass = ia - u * u.transpose() / d;
-            (i_pass, pa + i_pass * cb + u * (uu / d))
-        } else {
-            (ia, pa + ia * cb)
-        };
-        if let Some(pb) = body.parent {
-            let (r, p) = (&c.joint_rot[b], &c.joint_pos[b]);
-            c.art_inertia[pb] += inertia_to_parent(r, p, &i_pass);
-            let up = force_to_parent(r, p, &force_of(&p_pass));
-            c.art_bias[pb] += six_f(&up);
+        match c.steps[b] {
+            Step::Inner => {}
+            Step::Single => single_backward(body, b, c, tau),
+            Step::Spherical { first, mid } => spherical_backward(tree, [first, mid, b], c, tau),
         }
     }
     for (b, body) in bodies.iter().enumerate() {
-        let pacc = match body.parent {
-            Some(pb) => c.acc[pb],
-            None => c.base_acc,
-        };
-        let mut a = motion_to_child(&c.joint_rot[b], &c.joint_pos[b], &pacc).add(&c.vp[b]);
-        match body.joint.variable {
-            Variable::Coordinate(k) => {
-                let a6 = six(&a);
-                let acc = (c.art_tau[b] - c.art_u[b].dot(&a6)) / c.art_d[b];
-                qdd[k] = acc;
-                a = a.add(&c.axis[b].scale(acc));
+        match c.steps[b] {
+            Step::Inner => {}
+            Step::Single => {
+                let pacc = body.parent.map_or(c.base_acc, |pb| c.acc[pb]);
+                let mut a = motion_to_child(&c.joint_rot[b], &c.joint_pos[b], &pacc).add(&c.vp[b]);
+                match body.joint.variable {
+                    Variable::Coordinate(k) => {
+                        let acc = (c.art_tau[b] - c.art_u[b].dot(&six(&a))) / c.art_d[b];
+                        qdd[k] = acc;
+                        a = a.add(&c.axis[b].scale(acc));
+                    }
+                    Variable::Input(_) => a = a.add(&c.axis[b].scale(c.input_acc[b])),
+                    Variable::None => {}
+                }
+                c.acc[b] = a;
             }
-            Variable::Input(_) => a = a.add(&c.axis[b].scale(c.input_acc[b])),
-            Variable::None => {}
+            Step::Spherical { first, mid } => spherical_forward(tree, [first, mid, b], c, qdd),
         }
-        c.acc[b] = a;
     }
+}
+
+/// The backward step of a one-degree-of-freedom (or rigid) joint: project
+/// the articulated inertia and bias across the joint and add them to the
+/// parent's.
+fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache, tau: &[f64]) {
+    // Velocity-product (and prescribed) acceleration of the joint.
+    let mut cb = six(&c.vp[b]);
+    if let Variable::Input(_) = body.joint.variable {
+        cb += six(&c.axis[b]) * c.input_acc[b];
+    }
+    let ia = c.art_inertia[b];
+    let pa = c.art_bias[b];
+    let (i_pass, p_pass) = if let Variable::Coordinate(k) = body.joint.variable {
+        // Axis-aligned S: U = Iᴬ S is a column, D = Sᵀ Iᴬ S a diagonal entry.
+        let (u, d, uu) = match axis_component(&body.joint.kind).filter(|(_, sg)| sg.abs() == 1.0) {
+            Some((j, sign)) => (ia.column(j) * sign, ia[(j, j)], tau[k] - sign * pa[j]),
+            None => {
+                let s = six(&c.axis[b]);
+                let u = ia * s;
+                (u, s.dot(&u), tau[k] - s.dot(&pa))
+            }
+        };
+        c.art_u[b] = u;
+        c.art_d[b] = d;
+        c.art_tau[b] = uu;
+        let i_pass = ia - u * u.transpose() / d;
+        (i_pass, pa + i_pass * cb + u * (uu / d))
+    } else {
+        (ia, pa + ia * cb)
+    };
+    if let Some(pb) = body.parent {
+        let (r, p) = (&c.joint_rot[b], &c.joint_pos[b]);
+        c.art_inertia[pb] += inertia_to_parent(r, p, &i_pass);
+        let up = force_to_parent(r, p, &force_of(&p_pass));
+        c.art_bias[pb] += six_f(&up);
+    }
+}
+
+/// The coordinates of the joints of a spherical group.
+fn group_coordinates(tree: &Tree, group: [usize; 3]) -> [usize; 3] {
+    group.map(|b| match tree.bodies()[b].joint.variable {
+        Variable::Coordinate(k) => k,
+        _ => unreachable!("a spherical group has coordinates only (plan_steps)"),
+    })
+}
+
+/// The backward step of a spherical group `[first, mid, last]`.
+fn spherical_backward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, tau: &[f64]) {
+    let [first, mid, last] = group;
+    let k = group_coordinates(tree, group);
+    let (r1, r2) = (c.joint_rot[mid], c.joint_rot[last]);
+    // The joint axes in the last body's coordinates (no translations inside
+    // the group, so motions only rotate).
+    let s2 = c.axis[last].w;
+    let s1 = r2.tr_mul(&c.axis[mid].w);
+    let s0 = r2.tr_mul(&r1.tr_mul(&c.axis[first].w));
+    let s_inv = Matrix3::from_columns(&[s0, s1, s2]).try_inverse().unwrap_or(Matrix3::from_element(f64::NAN));
+    let mu = s_inv.tr_mul(&Vector3::new(tau[k[0]], tau[k[1]], tau[k[2]]));
+    let ia = &c.art_inertia[last];
+    let a = ia.fixed_view::<3, 3>(0, 0).into_owned();
+    let bm = ia.fixed_view::<3, 3>(0, 3).into_owned();
+    let cm = ia.fixed_view::<3, 3>(3, 3).into_owned();
+    let a_inv = a.try_inverse().unwrap_or(Matrix3::from_element(f64::NAN));
+    let pa = &c.art_bias[last];
+    let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
+    let bt_ainv = bm.tr_mul(&a_inv);
+    let c_pass = cm - bt_ainv * bm;
+    // The group's velocity-product acceleration, linear part, in the last body.
+    let cv = r2.tr_mul(&(r1.tr_mul(&c.vp[first].v) + c.vp[mid].v)) + c.vp[last].v;
+    let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * cv;
+    c.spherical[last] = SphericalTerms { a_inv, b: bm, w0, s_inv };
+    if let Some(pb) = tree.bodies()[first].parent {
+        let r = c.joint_rot[first] * r1 * r2;
+        let p = c.joint_pos[first];
+        add_force_inertia_to_parent(&r, &p, &c_pass, &mut c.art_inertia[pb]);
+        let up = force_to_parent(&r, &p, &Force { n: mu, f: f_pass });
+        c.art_bias[pb] += six_f(&up);
+    }
+}
+
+/// The forward step of a spherical group: its three accelerations q̈ and
+/// the spatial accelerations of its bodies.
+fn spherical_forward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
+    let [first, mid, last] = group;
+    let k = group_coordinates(tree, group);
+    let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
+    let zero = Vector3::zeros();
+    let a0 = motion_to_child(&c.joint_rot[first], &c.joint_pos[first], &pacc).add(&c.vp[first]);
+    let a1 = motion_to_child(&c.joint_rot[mid], &zero, &a0).add(&c.vp[mid]);
+    let a2 = motion_to_child(&c.joint_rot[last], &zero, &a1).add(&c.vp[last]);
+    let g = &c.spherical[last];
+    let w = g.a_inv * (g.w0 - g.b * a2.v);
+    let q3 = g.s_inv * (w - a2.w);
+    for j in 0..3 {
+        qdd[k[j]] = q3[j];
+    }
+    let acc0 = a0.add(&c.axis[first].scale(q3[0]));
+    let acc1 = motion_to_child(&c.joint_rot[mid], &zero, &acc0).add(&c.axis[mid].scale(q3[1])).add(&c.vp[mid]);
+    c.acc[first] = acc0;
+    c.acc[mid] = acc1;
+    c.acc[last] = Motion { w, v: a2.v };
+}
+
+/// Adds Xᵀ [[0, 0], [0, C]] X — an articulated inertia that passes forces
+/// only, at the child's origin — to the parent's articulated inertia `out`
+/// (the special case A = B = 0 of [`inertia_to_parent`]).
+fn add_force_inertia_to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, c_child: &Matrix3<f64>, out: &mut Matrix6<f64>) {
+    let c = r * c_child * r.transpose();
+    if *p != Vector3::zeros() {
+        let pc = skew(p) * c;
+        let a = -pc * skew(p);
+        let mut aa = out.fixed_view_mut::<3, 3>(0, 0);
+        aa += a;
+        let mut ab = out.fixed_view_mut::<3, 3>(0, 3);
+        ab += pc;
+        let mut ba = out.fixed_view_mut::<3, 3>(3, 0);
+        ba += pc.transpose();
+    }
+    let mut cc = out.fixed_view_mut::<3, 3>(3, 3);
+    cc += c;
 }
 
 #[cfg(test)]

@@ -727,7 +727,7 @@ impl CraneModel {
             Formulation::Recursive => {
                 // O(n): the articulated-body algorithm under the joint forces
                 // (springs, shock absorber) and the ropes' point forces.
-                recursive::articulated_body(&self.tree, &mut self.rcache, &self.ws.q_force[..nt], None, &mut qdd[..nt]);
+                recursive::articulated_body(&self.tree, &mut self.rcache, &self.ws.q_force[..nt], &mut qdd[..nt]);
             }
         }
         let l = lay.load;
