@@ -8,10 +8,10 @@ use std::path::Path;
 use criterion::{criterion_group, criterion_main, Criterion};
 use offcrane::description::{Discretization, Formulation, IntegratorChoice, Scenario};
 use offcrane::drives::DriveState;
-use offcrane::kinematics::Motion4;
-use offcrane::recursive::{self, RecursiveCache};
 use offcrane::integrators::OdeSystem;
+use offcrane::kinematics::Motion4;
 use offcrane::model::CraneModel;
+use offcrane::recursive::{self, RecursiveCache};
 use offcrane::scenario::load_scenario;
 use offcrane::simulate;
 
@@ -75,6 +75,7 @@ fn recursive_parts(c: &mut Criterion) {
     g.bench_function("forward", |b| {
         b.iter(|| recursive::forward(tree, &base, 9.81, black_box(&q), black_box(&qd), &inputs, &mut cache))
     });
+    recursive::forward(tree, &base, 9.81, &q, &qd, &inputs, &mut cache);
     g.bench_function("articulated-body", |b| {
         b.iter(|| recursive::articulated_body(tree, &mut cache, black_box(&tau), &mut qdd))
     });

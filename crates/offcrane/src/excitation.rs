@@ -45,11 +45,14 @@ impl RigidMotion {
             v[i] = self.velocity[i] + yd;
             a[i] = ydd;
         }
-        let rot = |i: usize, axis| {
-            let (y, yd, ydd) = series(&self.series[i], t);
-            Motion4::rotation(axis, y, yd, ydd)
-        };
-        Motion4::translation(&p, &v, &a).then(&rot(5, Axis::Z)).then(&rot(4, Axis::Y)).then(&rot(3, Axis::X))
+        // Rotations without terms are the identity and are skipped.
+        [(5, Axis::Z), (4, Axis::Y), (3, Axis::X)].into_iter().filter(|&(i, _)| !self.series[i].is_empty()).fold(
+            Motion4::translation(&p, &v, &a),
+            |m, (i, axis)| {
+                let (y, yd, ydd) = series(&self.series[i], t);
+                m.then(&Motion4::rotation(axis, y, yd, ydd))
+            },
+        )
     }
 }
 

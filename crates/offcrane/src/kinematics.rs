@@ -70,13 +70,13 @@ fn plane(axis: Axis) -> (usize, usize) {
 /// The 3×3 rotation about `axis` by `angle` (rad).
 pub fn rotation3(axis: Axis, angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
-    let (i, j) = plane(axis);
-    let mut r = Matrix3::identity();
-    r[(i, i)] = c;
-    r[(i, j)] = -s;
-    r[(j, i)] = s;
-    r[(j, j)] = c;
-    r
+    // Written out per axis: stores to run-time indices would stall the
+    // vector loads that follow.
+    match axis {
+        Axis::X => Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+        Axis::Y => Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
+        Axis::Z => Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+    }
 }
 
 /// Rotation about `axis` by `angle` (rad).

@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::bodies::{JointKind, Tree, Variable};
 use crate::drives::DriveState;
-use crate::kinematics::{rotation3, Motion4};
+use crate::kinematics::{rotation3, Axis, Motion4};
 
 /// A spatial motion vector (ω, v), body coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -73,11 +73,13 @@ impl Force {
 
 /// Motion from parent to child coordinates for a joint with rotation `r`
 /// (child → parent) and child origin `p` in parent coordinates.
+#[inline(always)]
 fn motion_to_child(r: &Matrix3<f64>, p: &Vector3<f64>, m: &Motion) -> Motion {
     Motion { w: r.tr_mul(&m.w), v: r.tr_mul(&(m.v - p.cross(&m.w))) }
 }
 
 /// Force from child to parent coordinates.
+#[inline(always)]
 fn force_to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, f: &Force) -> Force {
     let ff = r * f.f;
     Force { n: r * f.n + p.cross(&ff), f: ff }
@@ -148,20 +150,56 @@ fn motion_matrix(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix6<f64> {
     x
 }
 
+/// p̃ M (p̃ x = p × x), column by column.
+#[inline(always)]
+fn skew_mul(p: &Vector3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::from_columns(&[p.cross(&m.column(0)), p.cross(&m.column(1)), p.cross(&m.column(2))])
+}
+
+/// M p̃, row by row: a row mᵀ gives mᵀp̃ = −(p × m)ᵀ.
+#[inline(always)]
+fn mul_skew(m: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix3<f64> {
+    let row = |k: usize| -p.cross(&m.row(k).transpose());
+    Matrix3::from_rows(&[row(0).transpose(), row(1).transpose(), row(2).transpose()])
+}
+
+/// A joint rotation for the inertia transforms: a [`Turn`] where it is one.
+#[derive(Debug, Clone, Copy)]
+enum Rotation<'a> {
+    Turn(Turn),
+    Matrix(&'a Matrix3<f64>),
+}
+
+impl<'a> Rotation<'a> {
+    /// The rotation of body `b`'s joint in `c`.
+    fn of(c: &'a RecursiveCache, b: usize) -> Self {
+        c.joint_turn[b].map_or(Rotation::Matrix(&c.joint_rot[b]), Rotation::Turn)
+    }
+}
+
+/// R M Rᵀ, skipped when R is the identity.
+#[inline(always)]
+fn rotate_block(r: Rotation, m: &Matrix3<f64>) -> Matrix3<f64> {
+    match r {
+        Rotation::Turn(t) => t.similar(m),
+        Rotation::Matrix(r) if *r == Matrix3::identity() => *m,
+        Rotation::Matrix(r) => r * m * r.transpose(),
+    }
+}
+
 /// Xᵀ I X for the motion transform X parent → child of a joint with
 /// rotation `r` (child → parent) and translation `p`, by 3×3 blocks: with
 /// I = [[A, B], [Bᵀ, C]] rotated to A' = RARᵀ, B' = RBRᵀ, C' = RCRᵀ,
 /// the shift by p gives [[A' − B'p̃ − (B'p̃)ᵀ − p̃C'p̃, B' + p̃C'], [·ᵀ, C']].
-fn inertia_to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, i: &Matrix6<f64>) -> Matrix6<f64> {
-    let a = r * i.fixed_view::<3, 3>(0, 0) * r.transpose();
-    let b = r * i.fixed_view::<3, 3>(0, 3) * r.transpose();
-    let c = r * i.fixed_view::<3, 3>(3, 3) * r.transpose();
+fn inertia_to_parent(r: Rotation, p: &Vector3<f64>, i: &Matrix6<f64>) -> Matrix6<f64> {
+    let a = rotate_block(r, &i.fixed_view::<3, 3>(0, 0).into_owned());
+    let b = rotate_block(r, &i.fixed_view::<3, 3>(0, 3).into_owned());
+    let c = rotate_block(r, &i.fixed_view::<3, 3>(3, 3).into_owned());
     let (a, b) = if *p == Vector3::zeros() {
         (a, b)
     } else {
-        let px = skew(p);
-        let bp = b * px;
-        (a - bp - bp.transpose() - px * c * px, b + px * c)
+        let bp = mul_skew(&b, p);
+        (a - bp - bp.transpose() - skew_mul(p, &mul_skew(&c, p)), b + skew_mul(p, &c))
     };
     let mut out = Matrix6::zeros();
     out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
@@ -200,6 +238,99 @@ fn joint_transform(
             (pr.copied().unwrap_or_else(Matrix3::identity), pp + rotate(Matrix3::identity()) * d)
         }
     }
+}
+
+/// The motion subspace S of a joint along a body axis (zero when rigid).
+fn joint_axis(kind: &JointKind) -> Motion {
+    let unit = |axis: Axis, sign: f64| {
+        let mut e = Vector3::zeros();
+        e[axis.index()] = sign;
+        e
+    };
+    match *kind {
+        JointKind::Fixed => Motion::default(),
+        JointKind::Revolute { axis, sign } => Motion { w: unit(axis, sign), v: Vector3::zeros() },
+        JointKind::Prismatic { axis, sign } => Motion { w: Vector3::zeros(), v: unit(axis, sign) },
+    }
+}
+
+/// A rotation about a coordinate axis, kept as the axis and the angle's
+/// cosine and sine. Products with it mix two rows or columns instead of
+/// all three; each axis is written out, since stores to run-time indices
+/// would stall the vector loads that follow.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Turn {
+    axis: Axis,
+    c: f64,
+    s: f64,
+}
+
+impl Turn {
+    fn new(axis: Axis, angle: f64) -> Self {
+        let (s, c) = angle.sin_cos();
+        Turn { axis, c, s }
+    }
+    fn matrix(&self) -> Matrix3<f64> {
+        let (c, s) = (self.c, self.s);
+        match self.axis {
+            Axis::X => Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+            Axis::Y => Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
+            Axis::Z => Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+        }
+    }
+    /// M R: with R = [[c, −s], [s, c]] in the plane (i, j), column i
+    /// becomes c·mᵢ + s·mⱼ and column j becomes c·mⱼ − s·mᵢ.
+    #[inline(always)]
+    fn right_of(&self, m: &Matrix3<f64>) -> Matrix3<f64> {
+        let (c, s) = (self.c, self.s);
+        let (m0, m1, m2) = (m.column(0).into_owned(), m.column(1).into_owned(), m.column(2).into_owned());
+        let cols = match self.axis {
+            Axis::X => [m0, m1 * c + m2 * s, m2 * c - m1 * s],
+            Axis::Y => [m0 * c - m2 * s, m1, m2 * c + m0 * s],
+            Axis::Z => [m0 * c + m1 * s, m1 * c - m0 * s, m2],
+        };
+        Matrix3::from_columns(&cols)
+    }
+    /// R M Rᵀ.
+    #[inline(always)]
+    fn similar(&self, m: &Matrix3<f64>) -> Matrix3<f64> {
+        match self.axis {
+            Axis::X => similar_in_plane::<1, 2, 0>(self.c, self.s, m),
+            Axis::Y => similar_in_plane::<2, 0, 1>(self.c, self.s, m),
+            Axis::Z => similar_in_plane::<0, 1, 2>(self.c, self.s, m),
+        }
+    }
+    /// Rᵀ x.
+    #[inline(always)]
+    fn tr_apply(&self, x: &Vector3<f64>) -> Vector3<f64> {
+        let (c, s) = (self.c, self.s);
+        match self.axis {
+            Axis::X => Vector3::new(x.x, c * x.y + s * x.z, c * x.z - s * x.y),
+            Axis::Y => Vector3::new(c * x.x - s * x.z, x.y, c * x.z + s * x.x),
+            Axis::Z => Vector3::new(c * x.x + s * x.y, c * x.y - s * x.x, x.z),
+        }
+    }
+}
+
+/// R M Rᵀ for the rotation R by (c, s) in the plane (I, J) about axis K:
+/// row and column K keep their K entry and turn their I, J entries, the
+/// (I, J) block becomes R₂ M₂ R₂ᵀ. 24 products instead of 54.
+#[inline(always)]
+fn similar_in_plane<const I: usize, const J: usize, const K: usize>(c: f64, s: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
+    let mut out = [[0.0; 3]; 3];
+    out[K][K] = m[(K, K)];
+    out[I][K] = c * m[(I, K)] - s * m[(J, K)];
+    out[J][K] = s * m[(I, K)] + c * m[(J, K)];
+    out[K][I] = c * m[(K, I)] - s * m[(K, J)];
+    out[K][J] = s * m[(K, I)] + c * m[(K, J)];
+    // R₂ M₂ first, then times R₂ᵀ.
+    let (ii, ij) = (c * m[(I, I)] - s * m[(J, I)], c * m[(I, J)] - s * m[(J, J)]);
+    let (ji, jj) = (s * m[(I, I)] + c * m[(J, I)], s * m[(I, J)] + c * m[(J, J)]);
+    out[I][I] = c * ii - s * ij;
+    out[I][J] = s * ii + c * ij;
+    out[J][I] = c * ji - s * jj;
+    out[J][J] = s * ji + c * jj;
+    Matrix3::new(out[0][0], out[0][1], out[0][2], out[1][0], out[1][1], out[1][2], out[2][0], out[2][1], out[2][2])
 }
 
 /// What the articulated-body algorithm does at a body.
@@ -294,6 +425,9 @@ pub struct RecursiveCache {
     joint_pos: Vec<Vector3<f64>>,
     /// Joint motion subspace S (body coordinates); zero for rigid joints.
     axis: Vec<Motion>,
+    /// The joint rotation as a [`Turn`] where it is one (a revolute joint
+    /// whose placement does not rotate).
+    joint_turn: Vec<Option<Turn>>,
     /// Joint rate ṡ, and the prescribed joint acceleration s̈ of inputs.
     rate: Vec<f64>,
     input_acc: Vec<f64>,
@@ -346,7 +480,8 @@ impl RecursiveCache {
             massless: tree.bodies().iter().map(|b| b.inertia.h == Matrix4::zeros()).collect(),
             joint_rot: vec![Matrix3::identity(); nb],
             joint_pos: vec![Vector3::zeros(); nb],
-            axis: vec![Motion::default(); nb],
+            axis: tree.bodies().iter().map(|b| joint_axis(&b.joint.kind)).collect(),
+            joint_turn: vec![None; nb],
             rate: vec![0.0; nb],
             input_acc: vec![0.0; nb],
             world_rot: vec![Matrix3::identity(); nb],
@@ -372,7 +507,11 @@ impl RecursiveCache {
                     (r != Matrix3::identity()).then_some(r)
                 })
                 .collect(),
-            placement_pos: tree.bodies().iter().map(|b| b.joint.placement.fixed_view::<3, 1>(0, 3).into_owned()).collect(),
+            placement_pos: tree
+                .bodies()
+                .iter()
+                .map(|b| b.joint.placement.fixed_view::<3, 1>(0, 3).into_owned())
+                .collect(),
             base_rot: Matrix3::identity(),
             base_pos: Vector3::zeros(),
             base_vel: Motion::default(),
@@ -455,33 +594,35 @@ pub fn forward(
             Variable::Coordinate(k) => (q[k], qd[k], 0.0),
             Variable::Input(i) => (inputs[i].position, inputs[i].speed, inputs[i].acceleration),
         };
-        let (jr, jp) = joint_transform(c.placement_rot[b].as_ref(), &c.placement_pos[b], &body.joint.kind, s);
-        let axis = match body.joint.kind {
-            JointKind::Fixed => Motion::default(),
-            JointKind::Revolute { axis, sign } => {
-                let mut e = Vector3::zeros();
-                e[axis.index()] = sign;
-                Motion { w: e, v: Vector3::zeros() }
-            }
-            JointKind::Prismatic { axis, sign } => {
-                let mut e = Vector3::zeros();
-                e[axis.index()] = sign;
-                Motion { w: Vector3::zeros(), v: e }
-            }
-        };
         let (prot, ppos, pvel) = match body.parent {
             Some(pb) => (c.world_rot[pb], c.world_pos[pb], c.vel[pb]),
             None => (c.base_rot, c.base_pos, c.base_vel),
         };
-        c.world_rot[b] = prot * jr;
+        let (jr, jp, v) = match (c.placement_rot[b].is_some(), body.joint.kind) {
+            // A rotation about a body axis: only two columns mix.
+            (false, JointKind::Revolute { axis, sign }) => {
+                let turn = Turn::new(axis, sign * s);
+                let jp = c.placement_pos[b];
+                c.joint_turn[b] = Some(turn);
+                c.world_rot[b] = turn.right_of(&prot);
+                let v = Motion { w: turn.tr_apply(&pvel.w), v: turn.tr_apply(&(pvel.v - jp.cross(&pvel.w))) };
+                (turn.matrix(), jp, v)
+            }
+            _ => {
+                let (jr, jp) = joint_transform(c.placement_rot[b].as_ref(), &c.placement_pos[b], &body.joint.kind, s);
+                c.joint_turn[b] = None;
+                c.world_rot[b] = prot * jr;
+                (jr, jp, motion_to_child(&jr, &jp, &pvel))
+            }
+        };
         c.world_pos[b] = ppos + prot * jp;
+        let axis = c.axis[b];
         let joint_vel = axis.scale(sd);
-        let v = motion_to_child(&jr, &jp, &pvel).add(&joint_vel);
+        let v = v.add(&joint_vel);
         c.vp[b] = v.cross(&joint_vel);
         c.vel[b] = v;
         c.joint_rot[b] = jr;
         c.joint_pos[b] = jp;
-        c.axis[b] = axis;
         c.rate[b] = sd;
         c.input_acc[b] = sdd;
         c.external[b] = Force::default();
@@ -642,6 +783,9 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
 /// the articulated inertia and bias across the joint and add them to the
 /// parent's.
 fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache, tau: &[f64]) {
+    if body.parent.is_none() && body.joint.variable == Variable::None {
+        return; // a root welded to the base passes nothing on
+    }
     // Velocity-product (and prescribed) acceleration of the joint.
     let mut cb = six(&c.vp[b]);
     if let Variable::Input(_) = body.joint.variable {
@@ -662,15 +806,16 @@ fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache,
         c.art_u[b] = u;
         c.art_d[b] = d;
         c.art_tau[b] = uu;
-        let i_pass = ia - u * u.transpose() / d;
-        (i_pass, pa + i_pass * cb + u * (uu / d))
+        let u_d = u / d;
+        let i_pass = ia - u_d * u.transpose();
+        (i_pass, pa + i_pass * cb + u_d * uu)
     } else {
         (ia, pa + ia * cb)
     };
     if let Some(pb) = body.parent {
-        let (r, p) = (&c.joint_rot[b], &c.joint_pos[b]);
-        c.art_inertia[pb] += inertia_to_parent(r, p, &i_pass);
-        let up = force_to_parent(r, p, &force_of(&p_pass));
+        let moved = inertia_to_parent(Rotation::of(c, b), &c.joint_pos[b], &i_pass);
+        c.art_inertia[pb] += moved;
+        let up = force_to_parent(&c.joint_rot[b], &c.joint_pos[b], &force_of(&p_pass));
         c.art_bias[pb] += six_f(&up);
     }
 }
@@ -691,8 +836,8 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, ta
     // The joint axes in the last body's coordinates (no translations inside
     // the group, so motions only rotate).
     let s2 = c.axis[last].w;
-    let s1 = r2.tr_mul(&c.axis[mid].w);
-    let s0 = r2.tr_mul(&r1.tr_mul(&c.axis[first].w));
+    let s1 = rotate_to_child(c, last, &c.axis[mid]).w;
+    let s0 = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.axis[first])).w;
     let s_inv = Matrix3::from_columns(&[s0, s1, s2]).try_inverse().unwrap_or(Matrix3::from_element(f64::NAN));
     let mu = s_inv.tr_mul(&Vector3::new(tau[k[0]], tau[k[1]], tau[k[2]]));
     let ia = &c.art_inertia[last];
@@ -705,13 +850,16 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, ta
     let bt_ainv = bm.tr_mul(&a_inv);
     let c_pass = cm - bt_ainv * bm;
     // The group's velocity-product acceleration, linear part, in the last body.
-    let cv = r2.tr_mul(&(r1.tr_mul(&c.vp[first].v) + c.vp[mid].v)) + c.vp[last].v;
+    let cv = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.vp[first]).add(&c.vp[mid])).v + c.vp[last].v;
     let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * cv;
     c.spherical[last] = SphericalTerms { a_inv, b: bm, w0, s_inv };
     if let Some(pb) = tree.bodies()[first].parent {
-        let r = c.joint_rot[first] * r1 * r2;
+        let r = match (c.joint_turn[mid], c.joint_turn[last]) {
+            (Some(t1), Some(t2)) => t2.right_of(&t1.right_of(&c.joint_rot[first])),
+            _ => c.joint_rot[first] * r1 * r2,
+        };
         let p = c.joint_pos[first];
-        add_force_inertia_to_parent(&r, &p, &c_pass, &mut c.art_inertia[pb]);
+        add_force_inertia_to_parent(Rotation::Matrix(&r), &p, &c_pass, &mut c.art_inertia[pb]);
         let up = force_to_parent(&r, &p, &Force { n: mu, f: f_pass });
         c.art_bias[pb] += six_f(&up);
     }
@@ -723,31 +871,39 @@ fn spherical_forward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, qdd
     let [first, mid, last] = group;
     let k = group_coordinates(tree, group);
     let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
-    let zero = Vector3::zeros();
+    // a′: the last body's acceleration before the joint accelerations.
     let a0 = motion_to_child(&c.joint_rot[first], &c.joint_pos[first], &pacc).add(&c.vp[first]);
-    let a1 = motion_to_child(&c.joint_rot[mid], &zero, &a0).add(&c.vp[mid]);
-    let a2 = motion_to_child(&c.joint_rot[last], &zero, &a1).add(&c.vp[last]);
+    let a1 = rotate_to_child(c, mid, &a0).add(&c.vp[mid]);
+    let a2 = rotate_to_child(c, last, &a1).add(&c.vp[last]);
     let g = &c.spherical[last];
     let w = g.a_inv * (g.w0 - g.b * a2.v);
     let q3 = g.s_inv * (w - a2.w);
     for j in 0..3 {
         qdd[k[j]] = q3[j];
     }
-    let acc0 = a0.add(&c.axis[first].scale(q3[0]));
-    let acc1 = motion_to_child(&c.joint_rot[mid], &zero, &acc0).add(&c.axis[mid].scale(q3[1])).add(&c.vp[mid]);
-    c.acc[first] = acc0;
-    c.acc[mid] = acc1;
+    // The middle frames' accelerations are left unset: nothing reads them
+    // (inverse_dynamics computes its own).
     c.acc[last] = Motion { w, v: a2.v };
+}
+
+/// A motion from the parent's to body `b`'s coordinates across a joint
+/// without translation (inside a spherical group).
+#[inline(always)]
+fn rotate_to_child(c: &RecursiveCache, b: usize, m: &Motion) -> Motion {
+    match c.joint_turn[b] {
+        Some(t) => Motion { w: t.tr_apply(&m.w), v: t.tr_apply(&m.v) },
+        None => Motion { w: c.joint_rot[b].tr_mul(&m.w), v: c.joint_rot[b].tr_mul(&m.v) },
+    }
 }
 
 /// Adds Xᵀ [[0, 0], [0, C]] X — an articulated inertia that passes forces
 /// only, at the child's origin — to the parent's articulated inertia `out`
 /// (the special case A = B = 0 of [`inertia_to_parent`]).
-fn add_force_inertia_to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, c_child: &Matrix3<f64>, out: &mut Matrix6<f64>) {
-    let c = r * c_child * r.transpose();
+fn add_force_inertia_to_parent(r: Rotation, p: &Vector3<f64>, c_child: &Matrix3<f64>, out: &mut Matrix6<f64>) {
+    let c = rotate_block(r, c_child);
     if *p != Vector3::zeros() {
-        let pc = skew(p) * c;
-        let a = -pc * skew(p);
+        let pc = skew_mul(p, &c);
+        let a = -mul_skew(&pc, p);
         let mut aa = out.fixed_view_mut::<3, 3>(0, 0);
         aa += a;
         let mut ab = out.fixed_view_mut::<3, 3>(0, 3);
@@ -764,7 +920,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn block_inertia_transform_matches_the_full_product() {
+    fn block_inertia_transforms_match_the_full_product() {
         let mut seed = 3u64;
         let mut rnd = || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -776,10 +932,21 @@ mod tests {
             let r = crate::kinematics::rotation(crate::kinematics::Axis::Z, rnd())
                 * crate::kinematics::rotation(crate::kinematics::Axis::X, rnd());
             let r = r.fixed_view::<3, 3>(0, 0).into_owned();
+            let turns = [Axis::X, Axis::Y, Axis::Z].map(|axis| Turn::new(axis, 3.0 * rnd()));
             for p in [Vector3::new(rnd(), rnd(), rnd()), Vector3::zeros()] {
                 let x = motion_matrix(&r, &p);
                 let full = x.transpose() * i * x;
-                assert!((inertia_to_parent(&r, &p, &i) - full).abs().max() < 1e-12);
+                assert!((inertia_to_parent(Rotation::Matrix(&r), &p, &i) - full).abs().max() < 1e-12);
+                for t in turns {
+                    let x = motion_matrix(&t.matrix(), &p);
+                    let full = x.transpose() * i * x;
+                    assert!((inertia_to_parent(Rotation::Turn(t), &p, &i) - full).abs().max() < 1e-12);
+                    // The turn's own products against the matrix it stands for.
+                    let m = Matrix3::from_fn(|_, _| rnd());
+                    let v = Vector3::new(rnd(), rnd(), rnd());
+                    assert!((t.right_of(&m) - m * t.matrix()).abs().max() < 1e-15);
+                    assert!((t.tr_apply(&v) - t.matrix().tr_mul(&v)).abs().max() < 1e-15);
+                }
             }
         }
     }
