@@ -67,9 +67,30 @@ fn plane(axis: Axis) -> (usize, usize) {
     }
 }
 
+/// (sin x, cos x). For |x| ≤ 0.1 rad — the relative rotations of the
+/// spring-damping elements — by their Taylor series, inlined: the first
+/// omitted terms, x¹³/13! and x¹⁴/14!, are below 2·10⁻²³, far under the
+/// rounding of the result. Larger angles go to the library's `sin_cos`.
+/// The flexible crane's right-hand side takes 38 of these per evaluation,
+/// and the library call was a quarter of its forward pass.
+#[inline(always)]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() > 0.1 {
+        return x.sin_cos();
+    }
+    let x2 = x * x;
+    // Horner in x² with the coefficients ±1/n! (multiplications: a
+    // division by a constant is not turned into one).
+    const S: [f64; 6] = [1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0, -1.0 / 39_916_800.0];
+    const C: [f64; 7] = [1.0, -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0, 1.0 / 479_001_600.0];
+    let s = x * S.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
+    let c = C.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
+    (s, c)
+}
+
 /// The 3×3 rotation about `axis` by `angle` (rad).
 pub fn rotation3(axis: Axis, angle: f64) -> Matrix3<f64> {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = sin_cos(angle);
     // Written out per axis: stores to run-time indices would stall the
     // vector loads that follow.
     match axis {

@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::bodies::{JointKind, Tree, Variable};
 use crate::drives::DriveState;
-use crate::kinematics::{rotation3, Axis, Motion4};
+use crate::kinematics::{rotation3, sin_cos, Axis, Motion4};
 
 /// A spatial motion vector (ω, v), body coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -267,7 +267,7 @@ struct Turn {
 
 impl Turn {
     fn new(axis: Axis, angle: f64) -> Self {
-        let (s, c) = angle.sin_cos();
+        let (s, c) = sin_cos(angle);
         Turn { axis, c, s }
     }
     fn matrix(&self) -> Matrix3<f64> {
@@ -347,6 +347,8 @@ enum Step {
         first: usize,
         /// The middle body.
         mid: usize,
+        /// The coordinates of the three joints, first to last.
+        coordinates: [usize; 3],
     },
     /// A massless frame inside a spherical group: no step of its own.
     Inner,
@@ -380,7 +382,7 @@ fn plan_steps(tree: &Tree) -> Vec<Step> {
         }
     }
     let revolute_axis = |b: usize| match (bodies[b].joint.kind, bodies[b].joint.variable) {
-        (JointKind::Revolute { axis, .. }, Variable::Coordinate(_)) => Some(axis),
+        (JointKind::Revolute { axis, .. }, Variable::Coordinate(k)) => Some((axis, k)),
         _ => None,
     };
     let at_origin = |b: usize| bodies[b].joint.placement.fixed_view::<3, 1>(0, 3) == Vector3::zeros();
@@ -389,7 +391,9 @@ fn plan_steps(tree: &Tree) -> Vec<Step> {
     for b in 0..bodies.len() {
         let Some(mid) = bodies[b].parent else { continue };
         let Some(first) = bodies[mid].parent else { continue };
-        let (Some(x0), Some(x1), Some(x2)) = (revolute_axis(first), revolute_axis(mid), revolute_axis(b)) else {
+        let (Some((x0, k0)), Some((x1, k1)), Some((x2, k2))) =
+            (revolute_axis(first), revolute_axis(mid), revolute_axis(b))
+        else {
             continue;
         };
         let grouped = x0 != x1
@@ -407,7 +411,7 @@ fn plan_steps(tree: &Tree) -> Vec<Step> {
         if grouped {
             steps[first] = Step::Inner;
             steps[mid] = Step::Inner;
-            steps[b] = Step::Spherical { first, mid };
+            steps[b] = Step::Spherical { first, mid, coordinates: [k0, k1, k2] };
         }
     }
     steps
@@ -754,7 +758,9 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
         match c.steps[b] {
             Step::Inner => {}
             Step::Single => single_backward(body, b, c, tau),
-            Step::Spherical { first, mid } => spherical_backward(tree, [first, mid, b], c, tau),
+            Step::Spherical { first, mid, coordinates } => {
+                spherical_backward(tree, [first, mid, b], coordinates, c, tau)
+            }
         }
     }
     for (b, body) in bodies.iter().enumerate() {
@@ -774,7 +780,9 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
                 }
                 c.acc[b] = a;
             }
-            Step::Spherical { first, mid } => spherical_forward(tree, [first, mid, b], c, qdd),
+            Step::Spherical { first, mid, coordinates } => {
+                spherical_forward(tree, [first, mid, b], coordinates, c, qdd)
+            }
         }
     }
 }
@@ -791,7 +799,7 @@ fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache,
     if let Variable::Input(_) = body.joint.variable {
         cb += six(&c.axis[b]) * c.input_acc[b];
     }
-    let ia = c.art_inertia[b];
+    let ia = &c.art_inertia[b];
     let pa = c.art_bias[b];
     let (i_pass, p_pass) = if let Variable::Coordinate(k) = body.joint.variable {
         // Axis-aligned S: U = Iᴬ S is a column, D = Sᵀ Iᴬ S a diagonal entry.
@@ -803,14 +811,16 @@ fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache,
                 (u, s.dot(&u), tau[k] - s.dot(&pa))
             }
         };
+        let u_d = u / d;
+        let i_pass = ia - u_d * u.transpose();
         c.art_u[b] = u;
         c.art_d[b] = d;
         c.art_tau[b] = uu;
-        let u_d = u / d;
-        let i_pass = ia - u_d * u.transpose();
         (i_pass, pa + i_pass * cb + u_d * uu)
+    } else if body.joint.kind == JointKind::Fixed {
+        (*ia, pa) // no joint motion: no velocity-product term
     } else {
-        (ia, pa + ia * cb)
+        (*ia, pa + ia * cb)
     };
     if let Some(pb) = body.parent {
         let moved = inertia_to_parent(Rotation::of(c, b), &c.joint_pos[b], &i_pass);
@@ -820,31 +830,23 @@ fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache,
     }
 }
 
-/// The coordinates of the joints of a spherical group.
-fn group_coordinates(tree: &Tree, group: [usize; 3]) -> [usize; 3] {
-    group.map(|b| match tree.bodies()[b].joint.variable {
-        Variable::Coordinate(k) => k,
-        _ => unreachable!("a spherical group has coordinates only (plan_steps)"),
-    })
-}
-
-/// The backward step of a spherical group `[first, mid, last]`.
-fn spherical_backward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, tau: &[f64]) {
+/// The backward step of a spherical group `[first, mid, last]` with the
+/// coordinates `k` of its joints.
+fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut RecursiveCache, tau: &[f64]) {
     let [first, mid, last] = group;
-    let k = group_coordinates(tree, group);
     let (r1, r2) = (c.joint_rot[mid], c.joint_rot[last]);
     // The joint axes in the last body's coordinates (no translations inside
     // the group, so motions only rotate).
     let s2 = c.axis[last].w;
     let s1 = rotate_to_child(c, last, &c.axis[mid]).w;
     let s0 = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.axis[first])).w;
-    let s_inv = Matrix3::from_columns(&[s0, s1, s2]).try_inverse().unwrap_or(Matrix3::from_element(f64::NAN));
+    let s_inv = inverse3(&Matrix3::from_columns(&[s0, s1, s2]));
     let mu = s_inv.tr_mul(&Vector3::new(tau[k[0]], tau[k[1]], tau[k[2]]));
     let ia = &c.art_inertia[last];
     let a = ia.fixed_view::<3, 3>(0, 0).into_owned();
     let bm = ia.fixed_view::<3, 3>(0, 3).into_owned();
     let cm = ia.fixed_view::<3, 3>(3, 3).into_owned();
-    let a_inv = a.try_inverse().unwrap_or(Matrix3::from_element(f64::NAN));
+    let a_inv = inverse3(&a);
     let pa = &c.art_bias[last];
     let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
     let bt_ainv = bm.tr_mul(&a_inv);
@@ -867,9 +869,8 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, ta
 
 /// The forward step of a spherical group: its three accelerations q̈ and
 /// the spatial accelerations of its bodies.
-fn spherical_forward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
+fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
     let [first, mid, last] = group;
-    let k = group_coordinates(tree, group);
     let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
     // a′: the last body's acceleration before the joint accelerations.
     let a0 = motion_to_child(&c.joint_rot[first], &c.joint_pos[first], &pacc).add(&c.vp[first]);
@@ -884,6 +885,21 @@ fn spherical_forward(tree: &Tree, group: [usize; 3], c: &mut RecursiveCache, qdd
     // The middle frames' accelerations are left unset: nothing reads them
     // (inverse_dynamics computes its own).
     c.acc[last] = Motion { w, v: a2.v };
+}
+
+/// The inverse of a 3×3 matrix as its adjugate over its determinant, with
+/// one division (nalgebra's `try_inverse` divides each entry); NaN entries
+/// when it is singular, which the integrators report as a blow-up.
+#[inline(always)]
+fn inverse3(m: &Matrix3<f64>) -> Matrix3<f64> {
+    let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
+    // The rows of the adjugate are the cross products of the columns.
+    let (r0, r1, r2) = (c1.cross(&c2), c2.cross(&c0), c0.cross(&c1));
+    let det = c0.dot(&r0);
+    if det == 0.0 {
+        return Matrix3::from_element(f64::NAN);
+    }
+    Matrix3::from_rows(&[r0.transpose(), r1.transpose(), r2.transpose()]) * (1.0 / det)
 }
 
 /// A motion from the parent's to body `b`'s coordinates across a joint
@@ -918,6 +934,14 @@ fn add_force_inertia_to_parent(r: Rotation, p: &Vector3<f64>, c_child: &Matrix3<
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn inverse3_inverts_and_reports_singular_matrices() {
+        let m = Matrix3::new(4.0, 1.0, -2.0, 0.5, 3.0, 1.0, -1.0, 2.0, 5.0);
+        assert!((inverse3(&m) * m - Matrix3::identity()).abs().max() < 1e-15);
+        let singular = Matrix3::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0);
+        assert!(inverse3(&singular).iter().all(|v| v.is_nan()));
+    }
 
     #[test]
     fn block_inertia_transforms_match_the_full_product() {
