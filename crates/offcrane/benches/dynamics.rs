@@ -71,7 +71,16 @@ fn recursive_parts(c: &mut Criterion) {
     let base = Motion4::identity();
     let mut cache = RecursiveCache::new(tree);
     let mut qdd = vec![0.0; n];
+    let mut whole = CraneModel::new(&sc).unwrap();
+    let y = whole.initial_state().unwrap().y;
     let mut g = c.benchmark_group("rhs-parts/n4=7");
+    // The model's evaluation without the accelerations: forward pass,
+    // ropes, springs, shock absorber, load and deck.
+    g.bench_function("evaluate", |b| {
+        b.iter(|| {
+            whole.observe(black_box(1.0), black_box(&y));
+        })
+    });
     g.bench_function("forward", |b| {
         b.iter(|| recursive::forward(tree, &base, 9.81, black_box(&q), black_box(&qd), &inputs, &mut cache))
     });

@@ -67,24 +67,22 @@ fn plane(axis: Axis) -> (usize, usize) {
     }
 }
 
-/// (sin x, cos x). For |x| ≤ 0.1 rad — the relative rotations of the
-/// spring-damping elements — by their Taylor series, inlined: the first
-/// omitted terms, x¹³/13! and x¹⁴/14!, are below 2·10⁻²³, far under the
-/// rounding of the result. Larger angles go to the library's `sin_cos`.
-/// The flexible crane's right-hand side takes 38 of these per evaluation,
-/// and the library call was a quarter of its forward pass.
+/// (sin x, cos x). For |x| ≤ 0.025 rad — the relative rotations of the
+/// spring-damping elements, about 10⁻³ rad — by their Taylor series,
+/// inlined: the first omitted terms, x⁹/9! and x¹⁰/10!, are below 1.1·10⁻²⁰,
+/// under a thousandth of the last bit of the result. Larger angles go to
+/// the library's `sin_cos`. The flexible crane's right-hand side takes 38
+/// of these per evaluation; the library call was a quarter of its forward
+/// pass.
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if x.abs() > 0.1 {
+    if x.abs() > 0.025 {
         return x.sin_cos();
     }
     let x2 = x * x;
-    // Horner in x² with the coefficients ±1/n! (multiplications: a
-    // division by a constant is not turned into one).
-    const S: [f64; 6] = [1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0, -1.0 / 39_916_800.0];
-    const C: [f64; 7] = [1.0, -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0, 1.0 / 479_001_600.0];
-    let s = x * S.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
-    let c = C.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
+    // Horner in x² with the coefficients ±1/n! as multiplications.
+    let s = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
+    let c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40_320.0))));
     (s, c)
 }
 
@@ -201,6 +199,18 @@ impl Motion4 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sin_cos_matches_the_library_to_the_last_bit_or_so() {
+        // Across the series' range and either side of its edge.
+        for i in -2000..=2000 {
+            let x = 0.03 * f64::from(i) / 2000.0;
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = x.sin_cos();
+            assert!((s - s0).abs() <= 2.0 * f64::EPSILON * s0.abs(), "sin {x}: {s} against {s0}");
+            assert!((c - c0).abs() <= 2.0 * f64::EPSILON, "cos {x}: {c} against {c0}");
+        }
+    }
 
     /// Deterministic pseudo-random numbers in [−1, 1) for property tests.
     pub(crate) struct Lcg(pub u64);

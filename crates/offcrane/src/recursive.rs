@@ -768,7 +768,7 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
             Step::Inner => {}
             Step::Single => {
                 let pacc = body.parent.map_or(c.base_acc, |pb| c.acc[pb]);
-                let mut a = motion_to_child(&c.joint_rot[b], &c.joint_pos[b], &pacc).add(&c.vp[b]);
+                let mut a = to_child(c, b, &pacc).add(&c.vp[b]);
                 match body.joint.variable {
                     Variable::Coordinate(k) => {
                         let acc = (c.art_tau[b] - c.art_u[b].dot(&six(&a))) / c.art_d[b];
@@ -846,11 +846,16 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     let a = ia.fixed_view::<3, 3>(0, 0).into_owned();
     let bm = ia.fixed_view::<3, 3>(0, 3).into_owned();
     let cm = ia.fixed_view::<3, 3>(3, 3).into_owned();
-    let a_inv = inverse3(&a);
+    // A⁻¹ = adj(A)/det(A), with the division kept off the chain of
+    // products that leads to the parent's inertia: BᵀA⁻¹B = (Bᵀ adj(A) B)/det.
+    let (adj, det) = adjugate3(&a);
+    let bt_adj = bm.tr_mul(&adj);
+    let inv_det = if det == 0.0 { f64::NAN } else { 1.0 / det };
+    let c_pass = cm - (bt_adj * bm) * inv_det;
+    let bt_ainv = bt_adj * inv_det;
+    let a_inv = adj * inv_det;
     let pa = &c.art_bias[last];
     let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
-    let bt_ainv = bm.tr_mul(&a_inv);
-    let c_pass = cm - bt_ainv * bm;
     // The group's velocity-product acceleration, linear part, in the last body.
     let cv = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.vp[first]).add(&c.vp[mid])).v + c.vp[last].v;
     let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * cv;
@@ -873,7 +878,7 @@ fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Recu
     let [first, mid, last] = group;
     let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
     // a′: the last body's acceleration before the joint accelerations.
-    let a0 = motion_to_child(&c.joint_rot[first], &c.joint_pos[first], &pacc).add(&c.vp[first]);
+    let a0 = to_child(c, first, &pacc).add(&c.vp[first]);
     let a1 = rotate_to_child(c, mid, &a0).add(&c.vp[mid]);
     let a2 = rotate_to_child(c, last, &a1).add(&c.vp[last]);
     let g = &c.spherical[last];
@@ -892,14 +897,30 @@ fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Recu
 /// when it is singular, which the integrators report as a blow-up.
 #[inline(always)]
 fn inverse3(m: &Matrix3<f64>) -> Matrix3<f64> {
-    let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
-    // The rows of the adjugate are the cross products of the columns.
-    let (r0, r1, r2) = (c1.cross(&c2), c2.cross(&c0), c0.cross(&c1));
-    let det = c0.dot(&r0);
+    let (adj, det) = adjugate3(m);
     if det == 0.0 {
         return Matrix3::from_element(f64::NAN);
     }
-    Matrix3::from_rows(&[r0.transpose(), r1.transpose(), r2.transpose()]) * (1.0 / det)
+    adj * (1.0 / det)
+}
+
+/// The adjugate and the determinant of a 3×3 matrix: adj(M)·M = det(M)·1.
+#[inline(always)]
+fn adjugate3(m: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
+    let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
+    // The rows of the adjugate are the cross products of the columns.
+    let (r0, r1, r2) = (c1.cross(&c2), c2.cross(&c0), c0.cross(&c1));
+    (Matrix3::from_rows(&[r0.transpose(), r1.transpose(), r2.transpose()]), c0.dot(&r0))
+}
+
+/// A motion from the parent's to body `b`'s coordinates across its joint.
+#[inline(always)]
+fn to_child(c: &RecursiveCache, b: usize, m: &Motion) -> Motion {
+    let p = &c.joint_pos[b];
+    match c.joint_turn[b] {
+        Some(t) => Motion { w: t.tr_apply(&m.w), v: t.tr_apply(&(m.v - p.cross(&m.w))) },
+        None => motion_to_child(&c.joint_rot[b], p, m),
+    }
 }
 
 /// A motion from the parent's to body `b`'s coordinates across a joint

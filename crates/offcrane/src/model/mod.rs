@@ -569,17 +569,31 @@ impl CraneModel {
         let lay = self.layout;
         let n = lay.n;
         let (q, qd) = y.split_at(n);
-        let base = self.frame_motion(&self.base, self.fixed_base, t);
-        let deck = self.frame_motion(&self.vessel, self.fixed_vessel, t);
+        // Fixed frames by reference: a Motion4 is 384 bytes to copy.
+        let (base_now, deck_now);
+        let base = match &self.fixed_base {
+            Some(f) => f,
+            None => {
+                base_now = self.frame_motion(&self.base, None, t);
+                &base_now
+            }
+        };
+        let deck = match &self.fixed_vessel {
+            Some(f) => f,
+            None => {
+                deck_now = self.frame_motion(&self.vessel, None, t);
+                &deck_now
+            }
+        };
         self.ws.inputs[0] = self.drive_state(&self.slew, t);
         match self.formulation {
             Formulation::Trace => {
-                lagrange::forward_kinematics(&self.tree, &base, q, qd, &self.ws.inputs, &mut self.cache);
+                lagrange::forward_kinematics(&self.tree, base, q, qd, &self.ws.inputs, &mut self.cache);
                 self.ws.hoist.update_trace(&self.hoist_rope, &self.tree, &self.cache, lay, q, qd);
                 self.ws.luffing.update_trace(&self.luffing_rope, &self.tree, &self.cache, lay, q, qd);
             }
             Formulation::Recursive => {
-                recursive::forward(&self.tree, &base, self.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
+                recursive::forward(&self.tree, base, self.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
                 self.ws.hoist.update_recursive(&self.hoist_rope, &self.rcache, lay, q, qd);
                 self.ws.luffing.update_recursive(&self.luffing_rope, &self.rcache, lay, q, qd);
             }
@@ -654,7 +668,7 @@ impl CraneModel {
         // Load and deck.
         let load_position = Vector3::new(q[lay.load], q[lay.load + 1], q[lay.load + 2]);
         let load_velocity = Vector3::new(qd[lay.load], qd[lay.load + 1], qd[lay.load + 2]);
-        let normal = deck_normal(&deck);
+        let normal = deck_normal(deck);
         let deck_point = match self.mode {
             LoadMode::Resting(at) | LoadMode::Fixed(at) => deck.point(&at),
             LoadMode::Air => {
@@ -684,7 +698,7 @@ impl CraneModel {
             support_force: support,
             deck_normal: normal,
             deck_point,
-            height_above_deck: height_above_deck(&deck, &load_position, self.resting_point.z),
+            height_above_deck: height_above_deck(deck, &load_position, self.resting_point.z),
             tip,
             drum_speed,
             motor_torque,
