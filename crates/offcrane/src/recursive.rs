@@ -366,6 +366,10 @@ struct SphericalTerms {
     w0: Vector3<f64>,
     /// The inverse of S = [s₀ s₁ s₂], the three joint axes.
     s_inv: Matrix3<f64>,
+    /// The group's rotation (last body → the group's parent).
+    rot: Matrix3<f64>,
+    /// The group's velocity-product acceleration Σ Xᵢ vᵢ × Sᵢṡᵢ.
+    vp: Motion,
 }
 
 /// The articulated-body algorithm's step at each body. A body ends a
@@ -856,15 +860,15 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     let a_inv = adj * inv_det;
     let pa = &c.art_bias[last];
     let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
-    // The group's velocity-product acceleration, linear part, in the last body.
-    let cv = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.vp[first]).add(&c.vp[mid])).v + c.vp[last].v;
-    let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * cv;
-    c.spherical[last] = SphericalTerms { a_inv, b: bm, w0, s_inv };
+    // The group's velocity-product acceleration in the last body.
+    let vp = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.vp[first]).add(&c.vp[mid])).add(&c.vp[last]);
+    let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * vp.v;
+    let r = match (c.joint_turn[mid], c.joint_turn[last]) {
+        (Some(t1), Some(t2)) => t2.right_of(&t1.right_of(&c.joint_rot[first])),
+        _ => c.joint_rot[first] * r1 * r2,
+    };
+    c.spherical[last] = SphericalTerms { a_inv, b: bm, w0, s_inv, rot: r, vp };
     if let Some(pb) = tree.bodies()[first].parent {
-        let r = match (c.joint_turn[mid], c.joint_turn[last]) {
-            (Some(t1), Some(t2)) => t2.right_of(&t1.right_of(&c.joint_rot[first])),
-            _ => c.joint_rot[first] * r1 * r2,
-        };
         let p = c.joint_pos[first];
         add_force_inertia_to_parent(Rotation::Matrix(&r), &p, &c_pass, &mut c.art_inertia[pb]);
         let up = force_to_parent(&r, &p, &Force { n: mu, f: f_pass });
@@ -875,13 +879,12 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
 /// The forward step of a spherical group: its three accelerations q̈ and
 /// the spatial accelerations of its bodies.
 fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
-    let [first, mid, last] = group;
+    let [first, _, last] = group;
     let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
-    // a′: the last body's acceleration before the joint accelerations.
-    let a0 = to_child(c, first, &pacc).add(&c.vp[first]);
-    let a1 = rotate_to_child(c, mid, &a0).add(&c.vp[mid]);
-    let a2 = rotate_to_child(c, last, &a1).add(&c.vp[last]);
+    // a′: the last body's acceleration before the joint accelerations,
+    // across the whole group at once.
     let g = &c.spherical[last];
+    let a2 = motion_to_child(&g.rot, &c.joint_pos[first], &pacc).add(&g.vp);
     let w = g.a_inv * (g.w0 - g.b * a2.v);
     let q3 = g.s_inv * (w - a2.w);
     for j in 0..3 {
