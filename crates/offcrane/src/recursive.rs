@@ -442,7 +442,8 @@ pub struct RecursiveCache {
     /// Body rotation (body → {0}) and origin in {0}.
     world_rot: Vec<Matrix3<f64>>,
     world_pos: Vec<Vector3<f64>>,
-    /// Spatial velocity and the velocity-product acceleration v × Sṡ.
+    /// Spatial velocity, and the velocity-product acceleration v × Sṡ of the
+    /// single steps (groups and the Newton–Euler pass form their own).
     vel: Vec<Motion>,
     vp: Vec<Motion>,
     acc: Vec<Motion>,
@@ -627,7 +628,11 @@ pub fn forward(
         let axis = c.axis[b];
         let joint_vel = axis.scale(sd);
         let v = v.add(&joint_vel);
-        c.vp[b] = v.cross(&joint_vel);
+        if c.steps[b] == Step::Single {
+            // Groups form theirs in the articulated-body step, and the
+            // Newton–Euler pass computes its own.
+            c.vp[b] = v.cross(&joint_vel);
+        }
         c.vel[b] = v;
         c.joint_rot[b] = jr;
         c.joint_pos[b] = jp;
@@ -654,7 +659,8 @@ pub fn inverse_dynamics(tree: &Tree, c: &mut RecursiveCache, qdd: Option<&[f64]>
             Some(pb) => c.acc[pb],
             None => c.base_acc,
         };
-        let a = motion_to_child(&c.joint_rot[b], &c.joint_pos[b], &pacc).add(&c.axis[b].scale(sdd)).add(&c.vp[b]);
+        let vp = c.vel[b].cross(&c.axis[b].scale(c.rate[b]));
+        let a = motion_to_child(&c.joint_rot[b], &c.joint_pos[b], &pacc).add(&c.axis[b].scale(sdd)).add(&vp);
         c.acc[b] = a;
         let inertia = &c.inertia[b];
         let v = c.vel[b];
@@ -861,7 +867,13 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     let pa = &c.art_bias[last];
     let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
     // The group's velocity-product acceleration in the last body.
-    let vp = rotate_to_child(c, last, &rotate_to_child(c, mid, &c.vp[first]).add(&c.vp[mid])).add(&c.vp[last]);
+    // With σᵢ = sᵢṡᵢ and Σ = σ₀ + σ₁ + σ₂ (the three bodies share an
+    // origin, so their linear velocities agree), Σᵢ vᵢ × σᵢ is
+    // (ω × Σ + σ₀ × σ₁ + (σ₀ + σ₁) × σ₂, v × Σ) with (ω, v) the last body's.
+    let (g0, g1, g2) = (s0 * c.rate[first], s1 * c.rate[mid], s2 * c.rate[last]);
+    let sum = g0 + g1 + g2;
+    let vl = &c.vel[last];
+    let vp = Motion { w: vl.w.cross(&sum) + g0.cross(&g1) + (g0 + g1).cross(&g2), v: vl.v.cross(&sum) };
     let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * vp.v;
     let r = match (c.joint_turn[mid], c.joint_turn[last]) {
         (Some(t1), Some(t2)) => t2.right_of(&t1.right_of(&c.joint_rot[first])),
