@@ -971,6 +971,115 @@ fn add_force_inertia_to_parent(r: Rotation, p: &Vector3<f64>, c_child: &Matrix3<
 mod tests {
     use super::*;
 
+    use crate::bodies::{Body, Joint, PseudoInertia};
+    use crate::kinematics::{rotation, translation};
+
+    /// A tree with every kind of step: a prescribed slew, spherical groups
+    /// in two axis orders (one whose first placement also rotates, so its
+    /// joint is no [`Turn`]), a pair of rotations that is no group, a
+    /// prismatic joint and a welded body. Returns the tree and the bodies
+    /// that carry mass.
+    fn mixed_tree() -> (Tree, Vec<usize>) {
+        let mut t = Tree::new();
+        let mut next = 0;
+        let mut add = |t: &mut Tree, parent, placement, kind, variable, mass: f64| {
+            let inertia = if mass > 0.0 {
+                PseudoInertia::from_central(
+                    mass,
+                    &Vector3::new(0.3, -0.2, 0.5),
+                    &Matrix3::from_diagonal(&Vector3::new(2.0, 3.0, 4.0)),
+                )
+            } else {
+                PseudoInertia::massless()
+            };
+            t.add(Body {
+                name: format!("b{}", t.bodies().len()),
+                parent,
+                joint: Joint { placement, kind, variable },
+                inertia,
+            })
+            .unwrap()
+        };
+        let mut coordinate = || {
+            next += 1;
+            Variable::Coordinate(next - 1)
+        };
+        let rev = |axis| JointKind::Revolute { axis, sign: 1.0 };
+        let id = Matrix4::identity();
+        let slew = add(&mut t, None, id, JointKind::Revolute { axis: Axis::Z, sign: -1.0 }, Variable::Input(0), 5.0);
+        // Group 1: X, Y, Z from a translated placement.
+        let g1a = add(&mut t, Some(slew), translation(&Vector3::new(1.0, 0.0, 2.0)), rev(Axis::X), coordinate(), 0.0);
+        let g1b = add(&mut t, Some(g1a), id, rev(Axis::Y), coordinate(), 0.0);
+        let g1 = add(&mut t, Some(g1b), id, rev(Axis::Z), coordinate(), 7.0);
+        // Group 2: Z, X, Y; the first placement rotates as well.
+        let tilted = translation(&Vector3::new(0.0, 1.5, 0.0)) * rotation(Axis::X, 0.4);
+        let g2a = add(&mut t, Some(g1), tilted, rev(Axis::Z), coordinate(), 0.0);
+        let g2b = add(&mut t, Some(g2a), id, rev(Axis::X), coordinate(), 0.0);
+        let g2 = add(&mut t, Some(g2b), id, rev(Axis::Y), coordinate(), 4.0);
+        // Two rotations only: single steps through a massless frame.
+        let p1 = add(&mut t, Some(g1), translation(&Vector3::new(0.5, 0.5, 0.0)), rev(Axis::Y), coordinate(), 0.0);
+        let p2 = add(&mut t, Some(p1), id, JointKind::Revolute { axis: Axis::X, sign: -1.0 }, coordinate(), 3.0);
+        let slide = add(
+            &mut t,
+            Some(g2),
+            translation(&Vector3::new(0.2, 0.0, 0.7)),
+            JointKind::Prismatic { axis: Axis::Z, sign: 1.0 },
+            coordinate(),
+            2.0,
+        );
+        let welded =
+            add(&mut t, Some(slide), translation(&Vector3::new(0.0, 0.3, 0.0)), JointKind::Fixed, Variable::None, 1.5);
+        (t, vec![slew, g1, g2, p2, slide, welded])
+    }
+
+    #[test]
+    fn spherical_steps_agree_with_the_mass_matrix_and_newton_euler() {
+        let (tree, massive) = mixed_tree();
+        let steps = plan_steps(&tree);
+        let groups: Vec<usize> =
+            steps.iter().enumerate().filter(|(_, s)| matches!(s, Step::Spherical { .. })).map(|(b, _)| b).collect();
+        assert_eq!(groups, vec![3, 6], "the two triples are groups, the pair is not");
+        let n = tree.coordinate_count();
+        let mut seed = 11u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        let base = Motion4::translation(
+            &Vector3::new(0.1, -0.2, 0.3),
+            &Vector3::new(0.4, 0.1, -0.3),
+            &Vector3::new(-0.5, 0.8, 1.1),
+        )
+        .then(&Motion4::rotation(Axis::X, 0.05, 0.2, -0.3))
+        .then(&Motion4::rotation(Axis::Y, -0.03, 0.1, 0.4));
+        let inputs = [DriveState { position: 0.7, speed: 0.3, acceleration: -0.2 }];
+        let mut c = RecursiveCache::new(&tree);
+        for _ in 0..10 {
+            // Angles beyond the series range of sin_cos too.
+            let q: Vec<f64> = (0..n).map(|_| 0.6 * rnd()).collect();
+            let qd: Vec<f64> = (0..n).map(|_| 2.0 * rnd()).collect();
+            let tau: Vec<f64> = (0..n).map(|_| 50.0 * rnd()).collect();
+            forward(&tree, &base, 9.81, &q, &qd, &inputs, &mut c);
+            for &b in &massive {
+                let f = Vector3::new(30.0 * rnd(), 30.0 * rnd(), 30.0 * rnd());
+                c.add_point_force(b, &Vector3::new(rnd(), rnd(), rnd()), &f);
+            }
+            let mut qdd = vec![0.0; n];
+            articulated_body(&tree, &mut c, &tau, &mut qdd);
+            // Independently: A q̈ = τ − (e − Q_ext), joint by joint.
+            let mut bias = vec![0.0; n];
+            inverse_dynamics(&tree, &mut c, None, &mut bias);
+            let mut a = DMatrix::zeros(n, n);
+            mass_matrix(&tree, &mut c, &mut a);
+            let rhs = nalgebra::DVector::from_iterator(n, tau.iter().zip(&bias).map(|(t, e)| t - e));
+            let expected = a.cholesky().expect("positive definite").solve(&rhs);
+            for k in 0..n {
+                let scale = 1.0 + expected[k].abs();
+                assert!((qdd[k] - expected[k]).abs() < 1e-10 * scale, "q̈{k}: {} against {}", qdd[k], expected[k]);
+            }
+        }
+    }
+
     #[test]
     fn inverse3_inverts_and_reports_singular_matrices() {
         let m = Matrix3::new(4.0, 1.0, -2.0, 0.5, 3.0, 1.0, -1.0, 2.0, 5.0);
