@@ -982,7 +982,7 @@ mod tests {
     fn mixed_tree() -> (Tree, Vec<usize>) {
         let mut t = Tree::new();
         let mut next = 0;
-        let mut add = |t: &mut Tree, parent, placement, kind, variable, mass: f64| {
+        let add = |t: &mut Tree, parent, placement, kind, variable, mass: f64| {
             let inertia = if mass > 0.0 {
                 PseudoInertia::from_central(
                     mass,
