@@ -35,6 +35,7 @@ impl RigidMotion {
 
     /// The pose of the frame in {0} at time `t` (s) with its exact first and
     /// second time derivatives.
+    #[inline]
     pub fn motion(&self, t: f64) -> Motion4 {
         let mut p = Vector3::zeros();
         let mut v = Vector3::zeros();

@@ -551,6 +551,7 @@ impl CraneModel {
         d
     }
 
+    #[inline(always)]
     fn frame_motion(&self, m: &crate::description::RigidMotion, fixed: Option<Motion4>, t: f64) -> Motion4 {
         if let Some(f) = fixed {
             return f;
