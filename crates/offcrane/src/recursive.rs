@@ -2,9 +2,13 @@
 //! *Rigid Body Dynamics Algorithms*, 2008): the composite-rigid-body
 //! algorithm for the mass matrix A and the recursive Newton–Euler algorithm
 //! for the bias e (velocity terms, base motion, gravity) and for the
-//! generalized forces of external point forces (the ropes).
+//! generalized forces of external point forces (the ropes), and the
+//! articulated-body algorithm for q̈ itself, the right-hand side, in time
+//! linear in the number of bodies. The articulated-body algorithm takes
+//! each spring-damping element's three rotations as one spherical step
+//! ([`articulated_body`]).
 //!
-//! Both give the same A q̈ = Q − e as the trace formulation of
+//! All give the same A q̈ = Q − e as the trace formulation of
 //! [`crate::lagrange`] (3.38) — the same kinetic energy, the same
 //! coordinates — at a cost linear in the number of bodies for e and
 //! proportional to bodies × depth for A, instead of bodies × coordinates².

@@ -849,7 +849,7 @@ impl OdeSystem for CraneModel {
         }
     }
 
-    /// The structured W-solve of [`stiff`].
+    /// The structured W-solve (`model/stiff.rs`).
     fn prepare_w(&mut self, t: f64, y: &[f64], gamma_h: f64) -> Option<bool> {
         self.structured_prepare_w(t, y, gamma_h)
     }
