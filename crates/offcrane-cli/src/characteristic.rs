@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use offcrane::forces::shock_absorber::Characteristic;
-use offcrane::scenario::load_crane;
+use offcrane::scenario::{file_kind, load_crane, FileKind};
 use offcrane_plot::{Figure, Panel, Series};
 
 use crate::Failure;
@@ -46,12 +46,9 @@ fn characteristic(a: &CharacteristicArgs) -> Result<(Characteristic, Option<f64>
             return Err(Failure::input("give either a scenario file or the flags --s1 --s2 --d1 --d2 --a, not both"));
         }
         // A case file names its crane; a crane file is one.
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Failure::input(format!("{}: cannot read file: {e}", path.display())))?;
-        let crane = if text.lines().any(|l| l.trim_start().starts_with("crane")) {
-            offcrane::scenario::load_scenario(path).map_err(offcrane::Error::from)?.scenario.crane
-        } else {
-            load_crane(path).map_err(offcrane::Error::from)?
+        let crane = match file_kind(path).map_err(offcrane::Error::from)? {
+            FileKind::Case => offcrane::scenario::load_scenario(path).map_err(offcrane::Error::from)?.scenario.crane,
+            FileKind::Crane => load_crane(path).map_err(offcrane::Error::from)?,
         };
         let sa = crane.shock_absorber;
         return Ok((sa.characteristic, Some(sa.max_stroke)));

@@ -94,6 +94,23 @@ pub fn load_scenario(case_path: &Path) -> Result<Loaded, ScenarioError> {
     convert_case(raw, &ctx, crane)
 }
 
+/// What a scenario file holds, by its top-level keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// A load case: it names its crane file with the top-level key `crane`.
+    Case,
+    /// A crane description (no `crane` key).
+    Crane,
+}
+
+/// Whether the file at `path` is a case file or a crane file, from its
+/// top-level keys (it is parsed as TOML, not yet validated).
+pub fn file_kind(path: &Path) -> Result<FileKind, ScenarioError> {
+    let text = read_text(path, "scenario file")?;
+    let (table, _) = deserialize::<toml::Table>(&text, path)?;
+    Ok(if table.contains_key("crane") { FileKind::Case } else { FileKind::Crane })
+}
+
 /// Reads and validates a crane file.
 pub fn load_crane(path: &Path) -> Result<CraneDescription, ScenarioError> {
     let text = read_text(path, "crane file")?;

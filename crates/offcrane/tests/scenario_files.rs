@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use offcrane::description::{HoistDrive, IntegratorChoice, LoadStart, SpeedProfile};
-use offcrane::scenario::{load_crane, load_scenario, parse_case, parse_crane, Loaded, ScenarioError};
+use offcrane::scenario::{
+    file_kind, load_crane, load_scenario, parse_case, parse_crane, FileKind, Loaded, ScenarioError,
+};
 
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
 
@@ -543,4 +545,31 @@ fn the_docs_are_right() {
         edit(&example_text("lc2.toml"), "heave", "heave = [{ amplitude_m = 0.75, period_s = 6.0, phase_deg = 0.0 }]");
     let e = parse_case(&text, Path::new("examples/lc2.toml"), crane).unwrap_err();
     assert!(doc.contains(&e.to_string()), "{e}");
+}
+
+#[test]
+fn file_kind_reads_the_top_level_keys() {
+    assert_eq!(file_kind(&example("lc2.toml")).unwrap(), FileKind::Case);
+    assert_eq!(file_kind(&example("lc2-flexible.toml")).unwrap(), FileKind::Case);
+    assert_eq!(file_kind(&example("reference-crane.toml")).unwrap(), FileKind::Crane);
+    // A crane whose multi-line name has a line starting with "crane" is
+    // still a crane file (a line-by-line look would call it a case).
+    let crane = edit(
+        &example_text("reference-crane.toml"),
+        "name =",
+        "name = \"\"\"Reference crane,\ncrane of the examples\"\"\"",
+    );
+    assert!(load_crane_text(&crane).is_ok());
+    let (_, crane_path) = write_pair(&crane, "");
+    assert_eq!(file_kind(&crane_path).unwrap(), FileKind::Crane);
+    // Not TOML at all: the syntax error names the file and the line.
+    let dir = temp_dir();
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "crane = \n").unwrap();
+    let e = file_kind(&bad).unwrap_err();
+    assert_eq!((e.file.as_path(), e.line), (bad.as_path(), Some(1)));
+}
+
+fn load_crane_text(text: &str) -> Result<offcrane::description::CraneDescription, ScenarioError> {
+    parse_crane(text, Path::new("crane.toml"))
 }
