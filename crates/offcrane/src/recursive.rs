@@ -472,6 +472,9 @@ pub struct RecursiveCache {
     /// the identity) and translation, for [`joint_transform`].
     placement_rot: Vec<Option<Matrix3<f64>>>,
     placement_pos: Vec<Vector3<f64>>,
+    /// Whether a joint keeps the origin where it is: a rotation or a rigid
+    /// joint whose placement does not translate (inside the groups).
+    at_origin: Vec<bool>,
     base_rot: Matrix3<f64>,
     base_pos: Vector3<f64>,
     base_vel: Motion,
@@ -518,6 +521,14 @@ impl RecursiveCache {
                 .map(|b| {
                     let r = b.joint.placement.fixed_view::<3, 3>(0, 0).into_owned();
                     (r != Matrix3::identity()).then_some(r)
+                })
+                .collect(),
+            at_origin: tree
+                .bodies()
+                .iter()
+                .map(|b| {
+                    !matches!(b.joint.kind, JointKind::Prismatic { .. })
+                        && b.joint.placement.fixed_view::<3, 1>(0, 3) == Vector3::zeros()
                 })
                 .collect(),
             placement_pos: tree
@@ -618,7 +629,8 @@ pub fn forward(
                 let jp = c.placement_pos[b];
                 c.joint_turn[b] = Some(turn);
                 c.world_rot[b] = turn.right_of(&prot);
-                let v = Motion { w: turn.tr_apply(&pvel.w), v: turn.tr_apply(&(pvel.v - jp.cross(&pvel.w))) };
+                let shifted = if c.at_origin[b] { pvel.v } else { pvel.v - jp.cross(&pvel.w) };
+                let v = Motion { w: turn.tr_apply(&pvel.w), v: turn.tr_apply(&shifted) };
                 (turn.matrix(), jp, v)
             }
             _ => {
@@ -628,7 +640,7 @@ pub fn forward(
                 (jr, jp, motion_to_child(&jr, &jp, &pvel))
             }
         };
-        c.world_pos[b] = ppos + prot * jp;
+        c.world_pos[b] = if c.at_origin[b] { ppos } else { ppos + prot * jp };
         let axis = c.axis[b];
         let joint_vel = axis.scale(sd);
         let v = v.add(&joint_vel);
