@@ -1097,6 +1097,34 @@ mod tests {
     }
 
     #[test]
+    fn joint_transform_equals_the_joint_pose() {
+        let placements = [
+            translation(&Vector3::new(0.3, -1.0, 2.0)),
+            translation(&Vector3::new(0.3, -1.0, 2.0)) * rotation(Axis::Y, 0.7) * rotation(Axis::X, -0.2),
+        ];
+        for placement in placements {
+            for axis in [Axis::X, Axis::Y, Axis::Z] {
+                for kind in [
+                    JointKind::Fixed,
+                    JointKind::Revolute { axis, sign: -1.0 },
+                    JointKind::Prismatic { axis, sign: 1.0 },
+                ] {
+                    let joint = Joint { placement, kind, variable: Variable::None };
+                    let r = placement.fixed_view::<3, 3>(0, 0).into_owned();
+                    let pr = (r != Matrix3::identity()).then_some(r);
+                    let pp = placement.fixed_view::<3, 1>(0, 3).into_owned();
+                    for s in [0.01, 1.3] {
+                        let (jr, jp) = joint_transform(pr.as_ref(), &pp, &kind, s);
+                        let pose = joint.pose(s);
+                        assert!((jr - pose.fixed_view::<3, 3>(0, 0)).abs().max() < 1e-15);
+                        assert!((jp - pose.fixed_view::<3, 1>(0, 3)).abs().max() < 1e-15);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn inverse3_inverts_and_reports_singular_matrices() {
         let m = Matrix3::new(4.0, 1.0, -2.0, 0.5, 3.0, 1.0, -1.0, 2.0, 5.0);
         assert!((inverse3(&m) * m - Matrix3::identity()).abs().max() < 1e-15);
