@@ -905,7 +905,7 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
 }
 
 /// The forward step of a spherical group: its three accelerations q̈ and
-/// the spatial accelerations of its bodies.
+/// the spatial acceleration of its last body.
 fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
     let [first, _, last] = group;
     let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
