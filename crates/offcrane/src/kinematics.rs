@@ -89,6 +89,12 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// The 3×3 rotation about `axis` by `angle` (rad).
 pub fn rotation3(axis: Axis, angle: f64) -> Matrix3<f64> {
     let (s, c) = sin_cos(angle);
+    rotation3_cs(axis, c, s)
+}
+
+/// The 3×3 rotation about `axis` by the angle with cosine `c` and sine `s`.
+#[inline(always)]
+pub fn rotation3_cs(axis: Axis, c: f64, s: f64) -> Matrix3<f64> {
     // Written out per axis: stores to run-time indices would stall the
     // vector loads that follow.
     match axis {

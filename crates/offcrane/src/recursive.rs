@@ -26,7 +26,7 @@ use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::bodies::{JointKind, Tree, Variable};
 use crate::drives::DriveState;
-use crate::kinematics::{rotation3, sin_cos, Axis, Motion4};
+use crate::kinematics::{rotation3, rotation3_cs, sin_cos, Axis, Motion4};
 
 /// A spatial motion vector (ω, v), body coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -275,12 +275,7 @@ impl Turn {
         Turn { axis, c, s }
     }
     fn matrix(&self) -> Matrix3<f64> {
-        let (c, s) = (self.c, self.s);
-        match self.axis {
-            Axis::X => Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
-            Axis::Y => Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
-            Axis::Z => Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
-        }
+        rotation3_cs(self.axis, self.c, self.s)
     }
     /// M R: with R = [[c, −s], [s, c]] in the plane (i, j), column i
     /// becomes c·mᵢ + s·mⱼ and column j becomes c·mⱼ − s·mᵢ.
