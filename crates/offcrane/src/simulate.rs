@@ -1,7 +1,9 @@
 //! A whole run: scenario → model → initial equilibrium → integration →
 //! time series and summary.
 
+use std::ops::ControlFlow;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use crate::description::{IntegratorChoice, Scenario};
@@ -24,10 +26,11 @@ pub struct RunOutput {
     pub stats: Stats,
 }
 
-/// Collects samples and reports progress.
+/// Collects samples, reports progress and watches the cancel flag.
 struct Collector<'a> {
     samples: Vec<Sample>,
     progress: &'a mut dyn FnMut(f64),
+    cancel: &'a AtomicBool,
 }
 
 /// The row of the time series for the model's state at (t, y).
@@ -64,8 +67,13 @@ impl Observer<CraneModel> for Collector<'_> {
     fn sample(&mut self, sys: &mut CraneModel, t: f64, y: &[f64]) {
         self.samples.push(sample(sys, t, y));
     }
-    fn progress(&mut self, t: f64) {
+    fn progress(&mut self, t: f64) -> ControlFlow<()> {
         (self.progress)(t);
+        if self.cancel.load(Ordering::Relaxed) {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
     }
 }
 
@@ -79,11 +87,22 @@ pub fn prepare(scenario: &Scenario) -> Result<(CraneModel, InitialState), Error>
 /// Runs `scenario`; `progress` is called with the simulated time after
 /// every step.
 pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<RunOutput, Error> {
+    run_cancellable(scenario, progress, &AtomicBool::new(false))
+}
+
+/// As [`run`], but the run stops within one step of `cancel` being set
+/// (from another thread, or a Ctrl-C handler) with
+/// [`IntegrationError::Cancelled`](crate::integrators::IntegrationError::Cancelled).
+pub fn run_cancellable(
+    scenario: &Scenario,
+    progress: &mut dyn FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<RunOutput, Error> {
     let (mut model, init) = prepare(scenario)?;
     let run = &scenario.case.run;
     let settings = Settings::new(0.0, run.t_end, run.output_interval);
     let capacity = (run.t_end / run.output_interval).ceil() as usize + 2;
-    let mut collector = Collector { samples: Vec::with_capacity(capacity), progress };
+    let mut collector = Collector { samples: Vec::with_capacity(capacity), progress, cancel };
     let started = Instant::now();
     let (stats, name) = match run.integrator {
         IntegratorChoice::Rk4 { step } => {

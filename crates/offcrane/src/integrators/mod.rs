@@ -20,6 +20,8 @@ pub use dopri5::Dopri5;
 pub use rk4::Rk4;
 pub use rosenbrock::Rosenbrock;
 
+use std::ops::ControlFlow;
+
 /// Direction of an event function's sign change.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Direction {
@@ -145,8 +147,12 @@ pub trait Observer<S> {
     /// An event was located at `t`; `y` is the state after the system
     /// reacted to it.
     fn event(&mut self, _sys: &mut S, _index: usize, _direction: Direction, _t: f64, _y: &[f64]) {}
-    /// Called after every accepted step with the time reached.
-    fn progress(&mut self, _t: f64) {}
+    /// Called after every accepted step with the time reached;
+    /// [`ControlFlow::Break`] stops the run there with
+    /// [`IntegrationError::Cancelled`].
+    fn progress(&mut self, _t: f64) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
 }
 
 /// Why a run stopped early.
@@ -171,6 +177,12 @@ pub enum IntegrationError {
         h: f64,
         /// The state, by component name.
         state: Vec<(String, f64)>,
+    },
+    /// The observer asked to stop (a cancelled run).
+    #[error("cancelled at t = {t:.6} s")]
+    Cancelled {
+        /// Time reached, s.
+        t: f64,
     },
     /// Events kept firing without time advancing (chattering).
     #[error("event {index} chatters at t = {t:.9} s: {count} events within {window:.1e} s")]
@@ -342,7 +354,9 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                 }
             }
         }
-        observer.progress(t);
+        if observer.progress(t).is_break() {
+            return Err(IntegrationError::Cancelled { t });
+        }
     }
     if next_sample != u64::MAX {
         // The last sample at the end time itself.
