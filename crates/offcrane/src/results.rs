@@ -54,6 +54,33 @@ motor_torque_N_m,load_state,slew_Fx_N,slew_Fy_N,slew_Fz_N,slew_Mx_N_m,slew_My_N_
 pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
 
 impl Sample {
+    /// Name of the first column whose value is NaN or infinite, if any.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        let head = [
+            self.t,
+            self.hoist_tension,
+            self.luffing_tension,
+            self.load[0],
+            self.load[1],
+            self.load[2],
+            self.sa_stroke,
+            self.boom_angle_deg,
+            self.hook_load,
+            self.load_vz,
+            self.sa_force,
+            self.deck_support,
+            self.height_above_deck,
+            self.drum_speed,
+            self.motor_torque,
+            f64::from(self.load_state),
+        ];
+        let values = head.iter().chain(&self.slew_bearing).chain(&self.foot_pin);
+        let index = values.clone().position(|v| !v.is_finite())?;
+        CSV_HEADER.split(',').nth(index)
+    }
+}
+
+impl Sample {
     fn csv_row(&self, out: &mut impl Write) -> std::io::Result<()> {
         write!(
             out,

@@ -9,7 +9,7 @@ use std::time::Instant;
 use crate::description::{IntegratorChoice, Scenario};
 use crate::error::Error;
 use crate::forces::contact::LoadMode;
-use crate::integrators::{self, Dopri5, Observer, Rk4, Rosenbrock, Settings, Stats};
+use crate::integrators::{self, named_state, Dopri5, IntegrationError, Observer, Rk4, Rosenbrock, Settings, Stats};
 use crate::model::{CraneModel, EventLog, InitialState};
 use crate::results::{self, peak, ConnectionPeaks, Sample, Summary};
 
@@ -26,11 +26,35 @@ pub struct RunOutput {
     pub stats: Stats,
 }
 
-/// Collects samples, reports progress and watches the cancel flag.
+/// Collects samples, checks them, reports progress and watches the cancel
+/// flag.
 struct Collector<'a> {
     samples: Vec<Sample>,
     progress: &'a mut dyn FnMut(f64),
     cancel: &'a AtomicBool,
+    /// The load's weight m·g, N, the scale of the support force check.
+    weight: f64,
+    /// The first sample that broke an invariant.
+    fault: Option<IntegrationError>,
+}
+
+/// Why a sample cannot be a result: a value that is not finite, or a load
+/// resting on the deck that the deck pulls down (a missed lift-off: the
+/// support force of a resting load is kept positive by the lift-off event).
+fn sample_fault(s: &Sample, weight: f64) -> Option<String> {
+    if let Some(column) = s.first_non_finite() {
+        return Some(format!("{column} is not finite (the equations overflowed)"));
+    }
+    // Rounding of the rope force and the deck acceleration only.
+    let tolerance = 1e-6 * (weight + s.hook_load);
+    if s.load_state == 1 && s.deck_support < -tolerance {
+        return Some(format!(
+            "the load rests on the deck with a negative support force of {:.6e} N (hook load {:.6e} N): \
+             a lift-off was missed",
+            s.deck_support, s.hook_load
+        ));
+    }
+    None
 }
 
 /// The row of the time series for the model's state at (t, y).
@@ -65,11 +89,17 @@ pub fn sample(model: &mut CraneModel, t: f64, y: &[f64]) -> Sample {
 
 impl Observer<CraneModel> for Collector<'_> {
     fn sample(&mut self, sys: &mut CraneModel, t: f64, y: &[f64]) {
-        self.samples.push(sample(sys, t, y));
+        let s = sample(sys, t, y);
+        if self.fault.is_none() {
+            if let Some(reason) = sample_fault(&s, self.weight) {
+                self.fault = Some(IntegrationError::Invariant { t, reason, state: named_state(sys, y) });
+            }
+        }
+        self.samples.push(s);
     }
     fn progress(&mut self, t: f64) -> ControlFlow<()> {
         (self.progress)(t);
-        if self.cancel.load(Ordering::Relaxed) {
+        if self.fault.is_some() || self.cancel.load(Ordering::Relaxed) {
             ControlFlow::Break(())
         } else {
             ControlFlow::Continue(())
@@ -102,22 +132,33 @@ pub fn run_cancellable(
     let run = &scenario.case.run;
     let settings = Settings::new(0.0, run.t_end, run.output_interval);
     let capacity = (run.t_end / run.output_interval).ceil() as usize + 2;
-    let mut collector = Collector { samples: Vec::with_capacity(capacity), progress, cancel };
+    let mut collector = Collector {
+        samples: Vec::with_capacity(capacity),
+        progress,
+        cancel,
+        weight: scenario.case.load.mass * scenario.crane.gravity,
+        fault: None,
+    };
     let started = Instant::now();
-    let (stats, name) = match run.integrator {
+    let result = match run.integrator {
         IntegratorChoice::Rk4 { step } => {
             let mut s = Rk4::new(step);
-            (integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector)?, "rk4")
+            integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector).map(|st| (st, "rk4"))
         }
         IntegratorChoice::Adaptive { rtol, atol } => {
             let mut s = Dopri5::new(rtol, atol);
-            (integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector)?, "dopri5")
+            integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector).map(|st| (st, "dopri5"))
         }
         IntegratorChoice::Stiff { rtol, atol } => {
             let mut s = Rosenbrock::new(rtol, atol);
-            (integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector)?, "ros34pw2")
+            integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector).map(|st| (st, "ros34pw2"))
         }
     };
+    // A broken invariant stops the run (the driver sees a request to stop).
+    if let Some(fault) = collector.fault.take() {
+        return Err(fault.into());
+    }
+    let (stats, name) = result?;
     let solver_wall = started.elapsed().as_secs_f64();
     let samples = collector.samples;
     let log = model.log().clone();

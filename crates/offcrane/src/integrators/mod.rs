@@ -55,6 +55,11 @@ pub trait OdeSystem {
     fn state_names(&self) -> Vec<String> {
         (0..self.dim()).map(|i| format!("y[{i}]")).collect()
     }
+    /// The state by component name for messages: all of it by default; a
+    /// large system may summarise (e.g. the largest rotation of a member).
+    fn describe_state(&self, y: &[f64]) -> Vec<(String, f64)> {
+        self.state_names().into_iter().zip(y.iter().copied()).collect()
+    }
     /// A physical sanity check of the state (e.g. a boom angle out of any
     /// possible range); `Err` explains what is wrong.
     fn check(&self, _t: f64, _y: &[f64]) -> Result<(), String> {
@@ -178,6 +183,17 @@ pub enum IntegrationError {
         /// The state, by component name.
         state: Vec<(String, f64)>,
     },
+    /// A physical invariant of the results failed (e.g. a resting load
+    /// pulled into the deck, a non-finite output value).
+    #[error("invalid result at t = {t:.6} s: {reason}; state: {}", format_state(.state))]
+    Invariant {
+        /// Time, s.
+        t: f64,
+        /// What is wrong.
+        reason: String,
+        /// The state, by component name.
+        state: Vec<(String, f64)>,
+    },
     /// The observer asked to stop (a cancelled run).
     #[error("cancelled at t = {t:.6} s")]
     Cancelled {
@@ -202,8 +218,9 @@ fn format_state(state: &[(String, f64)]) -> String {
     state.iter().map(|(n, v)| format!("{n} = {v:.6e}")).collect::<Vec<_>>().join(", ")
 }
 
-fn named_state<S: OdeSystem>(sys: &S, y: &[f64]) -> Vec<(String, f64)> {
-    sys.state_names().into_iter().zip(y.iter().copied()).collect()
+/// The state as the system describes it for messages.
+pub fn named_state<S: OdeSystem>(sys: &S, y: &[f64]) -> Vec<(String, f64)> {
+    sys.describe_state(y)
 }
 
 /// Runs `stepper` on `sys` from `y0` at `settings.t0` to `settings.t_end`,
@@ -234,6 +251,7 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
     let scale = t_end.abs().max(1.0);
 
     let mut positive = vec![false; ne];
+    let mut was = vec![false; ne];
     start_at(sys, t, &y, &mut f, &mut g0, &mut positive, &mut stats)?;
 
     observer.sample(sys, t, &y);
@@ -301,8 +319,10 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
             Some((_, theta)) => t + theta * (t1 - t),
             None => t1,
         };
-        // Samples up to the point reached.
-        while sample_time(next_sample) <= t_reached && t < t_end {
+        // Samples up to the point reached; one at an event's instant itself is
+        // taken after the system has reacted to it (in its new mode).
+        let due = |ts: f64| if first.is_some() { ts < t_reached } else { ts <= t_reached };
+        while due(sample_time(next_sample)) && t < t_end {
             let ts = sample_time(next_sample);
             let theta = if t1 > t { (ts - t) / (t1 - t) } else { 1.0 };
             stepper.interpolate(theta.clamp(0.0, 1.0), &mut ytmp);
@@ -318,20 +338,41 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
             Some((index, theta)) => {
                 let te = t + theta * (t1 - t);
                 stepper.interpolate(theta, &mut y);
-                let direction = if positive[index] { Direction::Falling } else { Direction::Rising };
-                sys.on_event(index, direction, te, &mut y);
-                stats.events += 1;
-                recent.retain(|&(_, tr)| te - tr < chatter_window);
-                recent.push((index, te));
-                let same = recent.iter().filter(|&&(i, _)| i == index).count();
-                if same > chatter_count {
-                    return Err(IntegrationError::Chattering { t: te, index, count: same, window: chatter_window });
-                }
                 t = te;
-                start_at(sys, t, &y, &mut f, &mut g0, &mut positive, &mut stats)?;
-                // The located function is on its new side by construction.
-                positive[index] = direction == Direction::Rising;
-                observer.event(sys, index, direction, t, &y);
+                // The classes just before the event: those of the step's start,
+                // as `index` is the earliest sign change in the step.
+                was.copy_from_slice(&positive);
+                let direction = if positive[index] { Direction::Falling } else { Direction::Rising };
+                let mut pending = Some((index, direction));
+                let mut cascade = 0;
+                while let Some((i, direction)) = pending {
+                    sys.on_event(i, direction, te, &mut y);
+                    stats.events += 1;
+                    recent.retain(|&(_, tr)| te - tr < chatter_window);
+                    recent.push((i, te));
+                    let same = recent.iter().filter(|&&(j, _)| j == i).count();
+                    if same > chatter_count || cascade > 4 * ne {
+                        return Err(IntegrationError::Chattering {
+                            t: te,
+                            index: i,
+                            count: same.max(cascade),
+                            window: chatter_window,
+                        });
+                    }
+                    cascade += 1;
+                    start_at(sys, t, &y, &mut f, &mut g0, &mut positive, &mut stats)?;
+                    // The function that fired is on its new side (its meaning
+                    // may have changed with the system's mode: take it as it is).
+                    was[i] = positive[i];
+                    observer.event(sys, i, direction, t, &y);
+                    // A function that jumped across zero at the event (a rope
+                    // going taut with a damping force that at once exceeds
+                    // the load's weight) has fired too, at the same instant.
+                    pending = (0..ne).find(|&j| positive[j] != was[j]).map(|j| {
+                        was[j] = positive[j];
+                        (j, if positive[j] { Direction::Rising } else { Direction::Falling })
+                    });
+                }
                 // Restart small: the state may turn back at once (a bounce,
                 // a rope snapping slack again), and a long first step could
                 // hide a second sign change.

@@ -901,6 +901,36 @@ impl OdeSystem for CraneModel {
         q.into_iter().chain(rates).collect()
     }
 
+    /// The whole state when it is short; for a flexible crane the rigid-body
+    /// coordinates and rates in full, and of each member's sde rotations
+    /// (and rates) only the largest in magnitude.
+    fn describe_state(&self, y: &[f64]) -> Vec<(String, f64)> {
+        let names = self.state_names();
+        if y.len() <= 24 {
+            return names.into_iter().zip(y.iter().copied()).collect();
+        }
+        let n = self.layout.n;
+        let mut structural = vec![false; n];
+        for s in &self.springs {
+            structural[s.coordinate] = true;
+        }
+        let mut out: Vec<(String, f64)> =
+            (0..2 * n).filter(|&i| !structural[i % n]).map(|i| (names[i].clone(), y[i])).collect();
+        for (member, label) in self.members.iter().zip(["pedestal", "a_frame", "boom"]) {
+            for offset in [0, n] {
+                let largest = member
+                    .springs
+                    .iter()
+                    .map(|s| s.coordinate + offset)
+                    .max_by(|&a, &b| y[a].abs().total_cmp(&y[b].abs()));
+                if let Some(i) = largest {
+                    out.push((format!("{} (largest of the {label})", names[i]), y[i]));
+                }
+            }
+        }
+        out
+    }
+
     fn check(&self, _t: f64, y: &[f64]) -> Result<(), String> {
         let psi = y[self.layout.psi];
         if !(-std::f64::consts::FRAC_PI_2..=std::f64::consts::PI).contains(&psi) {
