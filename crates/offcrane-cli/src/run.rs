@@ -195,6 +195,13 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
             if s.sa_bottoming_t_s.is_empty() { "" } else { " — BOTTOMED OUT" }
         );
     }
+    if let Some(tb) = &s.two_block {
+        let what = if tb.action == "end_run" { "run ended" } else { "hoist stopped" };
+        println!(
+            "  ANTI-TWO-BLOCK                 tripped at t = {:.3} s, hook {:.3} m from the tip sheave: {what}",
+            tb.t_s, tb.distance_m
+        );
+    }
     println!("  load z at end                  {:.3} m", s.load_z_end_m);
     println!(
         "  slew bearing                   axial max {:.1} kN, radial max {:.1} kN, tilting moment max {:.0} kN·m",

@@ -144,6 +144,9 @@ pub struct HoistRope {
     pub tip_sheave: Vector3<f64>,
     /// Number of falls between the tip and the hook.
     pub falls: u32,
+    /// Anti-two-block limit: the distance between the hook (the load point)
+    /// and the tip sheave at which the limit switch trips, m.
+    pub two_block_distance: f64,
 }
 
 /// The luffing rope: drum → A-frame apex sheave → `falls` falls to the
@@ -237,6 +240,19 @@ pub enum HoistDrive {
     /// Force-driven: drum inertia and the motor characteristic of
     /// [`WinchMotor`]; brake released at t = 0.
     Force,
+}
+
+/// What the anti-two-block limit does when the hook comes within
+/// [`HoistRope::two_block_distance`] of the tip sheave.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TwoBlockAction {
+    /// Stop the hoist: a kinematic hoist decelerates to rest over its ramp
+    /// time (at once if it has none); a force-driven hoist's brake holds the
+    /// drum at once and the motor torque is cut. The run goes on.
+    #[default]
+    StopHoist,
+    /// End the run at the trip.
+    EndRun,
 }
 
 /// Where the load starts (§3.7).
@@ -365,6 +381,8 @@ pub struct LoadCase {
     pub load: Load,
     /// Hoist drive.
     pub hoist: HoistDrive,
+    /// What the anti-two-block limit does.
+    pub two_block: TwoBlockAction,
     /// Slew angle rate profile, rad/s (kinematic slew).
     pub slew: SpeedProfile,
     /// Luffing winch rope speed profile, m/s (positive hauls rope in and

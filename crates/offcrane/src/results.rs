@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::model::Landing;
+use crate::model::{Landing, TwoBlockTrip};
 
 /// One row of the time series.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -234,7 +234,8 @@ pub struct Summary {
     pub shock_absorber: bool,
     /// Integrator used ("rk4" or "dopri5").
     pub integrator: String,
-    /// End time, s.
+    /// End time reached, s: the case's end time, or the time of an
+    /// anti-two-block trip that ended the run.
     pub t_end_s: f64,
     /// Peak tension of one hoist rope line, N.
     pub hoist_tension_max_N: f64,
@@ -267,6 +268,9 @@ pub struct Summary {
     pub sa_stroke_margin_m: Option<f64>,
     /// Times the shock absorber bottomed out on its stop, s.
     pub sa_bottoming_t_s: Vec<f64>,
+    /// The anti-two-block trip (the hook came within
+    /// `hoist_rope.two_block_distance_m` of the tip sheave), if any.
+    pub two_block: Option<TwoBlockTrip>,
     /// Load z in {0} at the end, m.
     pub load_z_end_m: f64,
     /// Slew bearing loads (pedestal on the slewing part, in {2}).

@@ -28,7 +28,7 @@ use toml::de::{DeTable, DeValue};
 use crate::description::{
     AFrame, Boom, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope, IntegratorChoice,
     KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RigidMotion, RunSettings, Scenario, ShockAbsorber,
-    SpeedProfile, WinchMotor,
+    SpeedProfile, TwoBlockAction, WinchMotor,
 };
 use crate::forces::shock_absorber::Characteristic;
 
@@ -460,6 +460,7 @@ struct RawHoistRope {
     guide_sheave_m: [f64; 3],
     tip_sheave_m: [f64; 3],
     falls: u32,
+    two_block_distance_m: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -485,6 +486,8 @@ struct RawWinch {
 }
 
 const DEFAULT_GRAVITY: f64 = 9.81;
+/// The anti-two-block switch trips with the hook 2 m below the tip sheave.
+const DEFAULT_TWO_BLOCK_DISTANCE: f64 = 2.0;
 const DEFAULT_SAFE_STROKE: f64 = 0.05;
 
 fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
@@ -545,6 +548,14 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
         guide_sheave: ctx.vec3("hoist_rope.guide_sheave_m", h.guide_sheave_m)?,
         tip_sheave: ctx.vec3("hoist_rope.tip_sheave_m", h.tip_sheave_m)?,
         falls: ctx.falls("hoist_rope.falls", h.falls)?,
+        two_block_distance: {
+            let key = "hoist_rope.two_block_distance_m";
+            let d = ctx.finite(key, h.two_block_distance_m.unwrap_or(DEFAULT_TWO_BLOCK_DISTANCE))?;
+            if !(0.1..=100.0).contains(&d) {
+                return Err(ctx.err(key, format!("must lie between 0.1 and 100 m, got {d} m")));
+            }
+            d
+        },
     };
 
     let l = &raw.luffing_rope;
@@ -772,6 +783,14 @@ struct RawHoist {
     ramp_s: Option<f64>,
     start_s: Option<f64>,
     stop_s: Option<f64>,
+    two_block: Option<TwoBlockKind>,
+}
+
+#[derive(Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+enum TwoBlockKind {
+    StopHoist,
+    EndRun,
 }
 
 #[derive(Deserialize)]
@@ -811,6 +830,10 @@ fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loa
     let vessel = convert_motion(&raw.vessel, "vessel", true, ctx)?;
     let load = convert_load(&raw.load, ctx)?;
     let hoist = convert_hoist(&raw.hoist, ctx)?;
+    let two_block = match raw.hoist.two_block.unwrap_or(TwoBlockKind::StopHoist) {
+        TwoBlockKind::StopHoist => TwoBlockAction::StopHoist,
+        TwoBlockKind::EndRun => TwoBlockAction::EndRun,
+    };
     let slew = match &raw.slew {
         Some(s) => {
             profile(ctx, "slew", "rate_deg_s", s.rate_deg_s.to_radians(), s.rate_deg_s, s.ramp_s, s.start_s, s.stop_s)?
@@ -839,6 +862,7 @@ fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loa
         vessel,
         load,
         hoist,
+        two_block,
         slew,
         luffing,
         shock_absorber,

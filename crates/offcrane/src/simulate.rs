@@ -130,7 +130,11 @@ pub fn run_cancellable(
 ) -> Result<RunOutput, Error> {
     let (mut model, init) = prepare(scenario)?;
     let run = &scenario.case.run;
-    let settings = Settings::new(0.0, run.t_end, run.output_interval);
+    let mut settings = Settings::new(0.0, run.t_end, run.output_interval);
+    if let IntegratorChoice::Rk4 { step } = run.integrator {
+        // A fixed step takes 1/h steps per second, and a few more at events.
+        settings.max_steps_per_second = settings.max_steps_per_second.max(2.0 / step);
+    }
     let capacity = (run.t_end / run.output_interval).ceil() as usize + 2;
     let mut collector = Collector {
         samples: Vec::with_capacity(capacity),
@@ -186,7 +190,7 @@ fn summarize(
         crane: scenario.crane.name.clone(),
         shock_absorber: sa_on,
         integrator: integrator.to_string(),
-        t_end_s: scenario.case.run.t_end,
+        t_end_s: samples.last().map_or(scenario.case.run.t_end, |s| s.t),
         hoist_tension_max_N: hoist.value,
         hoist_tension_max_t_s: hoist.t,
         luffing_tension_max_N: luffing.value,
@@ -202,6 +206,7 @@ fn summarize(
         sa_stroke_max_t_s: stroke.map(|p| p.t),
         sa_stroke_margin_m: stroke.map(|p| sa.margin(p.value)),
         sa_bottoming_t_s: log.bottoming.clone(),
+        two_block: log.two_block,
         load_z_end_m: samples.last().map_or(f64::NAN, |s| s.load[2]),
         slew_bearing: ConnectionPeaks::of(samples, |s| s.slew_bearing),
         foot_pin: ConnectionPeaks::of(samples, |s| s.foot_pin),

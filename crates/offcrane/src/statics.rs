@@ -55,6 +55,20 @@ pub enum StaticsError {
         /// The last iterate.
         x: Vec<f64>,
     },
+    /// The residual is NaN or infinite: the equations overflow.
+    #[error(
+        "the equilibrium equations are not finite (largest residual {residual:.3e}) at {}: some value of the \
+         scenario is out of any sound range",
+        format_named(.names, .x)
+    )]
+    NotFinite {
+        /// Largest |rᵢ| (NaN or inf).
+        residual: f64,
+        /// Names of the unknowns.
+        names: Vec<String>,
+        /// The iterate.
+        x: Vec<f64>,
+    },
     /// The Jacobian is singular: the free coordinates are not held.
     #[error("the equilibrium equations are singular at {}: some coordinate is not held by any force", format_named(.names, .x))]
     Singular {
@@ -69,8 +83,9 @@ fn format_named(names: &[String], x: &[f64]) -> String {
     names.iter().zip(x).map(|(n, v)| format!("{n} = {v:.6}")).collect::<Vec<_>>().join(", ")
 }
 
+/// Largest |vᵢ|; NaN if any vᵢ is NaN (`f64::max` would hide it).
 fn max_abs(v: &[f64]) -> f64 {
-    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+    v.iter().fold(0.0, |m: f64, x| if x.is_nan() || m.is_nan() { f64::NAN } else { m.max(x.abs()) })
 }
 
 /// Solves r(x) = 0 from `x0`. `residual(x, r)` writes r(x); `scale` gives
@@ -90,10 +105,16 @@ pub fn newton(
     let mut rm = vec![0.0; n];
     let mut trial = vec![0.0; n];
     residual(&x, &mut r);
+    let not_finite =
+        |r: &[f64], x: &[f64]| StaticsError::NotFinite { residual: max_abs(r), names: names.to_vec(), x: x.to_vec() };
+    if !max_abs(&r).is_finite() || x.iter().any(|v| !v.is_finite()) {
+        return Err(not_finite(&r, &x));
+    }
     let mut jac = DMatrix::zeros(n, n);
+    let mut difference_step = options.difference_step;
     for it in 1..=options.max_iterations {
         for j in 0..n {
-            let h = options.difference_step * scale[j];
+            let h = difference_step * scale[j];
             let xj = x[j];
             x[j] = xj + h;
             residual(&x, &mut rp);
@@ -122,6 +143,15 @@ pub fn newton(
         }
         x.copy_from_slice(&trial);
         r.copy_from_slice(&rp);
+        if !max_abs(&r).is_finite() || x.iter().any(|v| !v.is_finite()) {
+            return Err(not_finite(&r, &x));
+        }
+        // Slow convergence: the differences straddle a kink (a very stiff
+        // rope whose static stretch is shorter than the difference step goes
+        // slack on one side). Narrow them.
+        if max_abs(&r) > 0.5 * r_norm {
+            difference_step = (0.1 * difference_step).max(1e-11);
+        }
         let small = (0..n).all(|i| (lambda * dx[i]).abs() <= options.step_tolerance * scale[i]);
         if small {
             return Ok(NewtonReport { x, iterations: it, residual: max_abs(&r) });
@@ -150,6 +180,24 @@ mod tests {
         let rep = newton(f, &[2.0, 0.3], &[1.0, 1.0], &NewtonOptions::default(), &names).unwrap();
         assert!(rep.iterations < 10);
         assert!((rep.x[0] * rep.x[1] - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_nan_residual_is_reported_as_nan() {
+        let f = |x: &[f64], r: &mut [f64]| r[0] = if x[0] > 0.7 { f64::NAN } else { x[0] - 1.0 };
+        let err = newton(f, &[0.5], &[1.0], &NewtonOptions::default(), &["psi_rad".to_string()]).unwrap_err();
+        let text = err.to_string();
+        assert!(matches!(err, StaticsError::NotFinite { .. }), "{text}");
+        assert!(text.contains("NaN") && !text.contains("0.000e0"), "{text}");
+    }
+
+    #[test]
+    fn converges_across_a_kink_narrower_than_the_difference_step() {
+        // A very stiff one-sided spring: r = k·max(0, x − 1) − w, root at
+        // x = 1 + w/k = 1 + 1e-9, well inside the first difference step.
+        let f = |x: &[f64], r: &mut [f64]| r[0] = 1e12 * (x[0] - 1.0).max(0.0) - 1e3;
+        let rep = newton(f, &[1.0], &[1.0], &NewtonOptions::default(), &["x".to_string()]).unwrap();
+        assert!((rep.x[0] - (1.0 + 1e-9)).abs() < 1e-15, "{}", rep.x[0]);
     }
 
     #[test]

@@ -78,6 +78,11 @@ impl Stepper for Dopri5 {
     fn name(&self) -> &'static str {
         "dopri5"
     }
+    fn remedy(&self) -> &'static str {
+        "the equations are too stiff for the explicit adaptive integrator: try integrator = \"stiff\" \
+         (--integrator stiff), or look for extreme values (rope EA, damping times, a light sheave or load); \
+         a tolerance far below 1e-10 also makes the steps tiny"
+    }
 
     fn init(&mut self, dim: usize) {
         for v in self.k.iter_mut().chain(self.cont.iter_mut()) {

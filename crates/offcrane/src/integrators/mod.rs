@@ -51,6 +51,10 @@ pub trait OdeSystem {
     fn breakpoints(&self) -> Vec<f64> {
         Vec::new()
     }
+    /// Whether the run is over before its end time (checked after events).
+    fn finished(&self) -> bool {
+        false
+    }
     /// Names of the state components, for messages.
     fn state_names(&self) -> Vec<String> {
         (0..self.dim()).map(|i| format!("y[{i}]")).collect()
@@ -104,6 +108,11 @@ pub trait Stepper {
     fn end(&self) -> (&[f64], &[f64]);
     /// State at fraction θ ∈ [0, 1] of the last accepted step.
     fn interpolate(&self, theta: f64, out: &mut [f64]);
+    /// What a user can do when this method's steps become too small or too
+    /// many, for messages.
+    fn remedy(&self) -> &'static str {
+        "the equations may be too stiff for this integrator, or blow up"
+    }
 }
 
 /// Settings of the driver.
@@ -121,12 +130,38 @@ pub struct Settings {
     pub min_step: f64,
     /// Width of the time bracket to which events are located, s.
     pub event_tolerance: f64,
+    /// Most step attempts (accepted and rejected) per simulated second; with
+    /// [`Settings::step_allowance`] a bound on the work of a run, so that a
+    /// run that crawls stops with a message instead of running for ever.
+    pub max_steps_per_second: f64,
+    /// Step attempts allowed on top of the rate (for the start and for
+    /// events), whatever the time reached.
+    pub step_allowance: f64,
 }
 
 impl Settings {
-    /// Defaults: max step 0.1 s, min step 1e-12 s, events to 1e-10 s.
+    /// Defaults: max step 0.1 s, min step 1e-12 s (and never below 8 ulp of
+    /// t, where t + h would no longer move), events to 1e-10 s, at most
+    /// 10⁶ step attempts per simulated second plus 10⁵. The rigid reference
+    /// crane takes about 60 steps per simulated second, the flexible one
+    /// (n₄ = 7) 80 with the stiff integrator and 3 500 with Dormand–Prince.
     pub fn new(t0: f64, t_end: f64, output_interval: f64) -> Self {
-        Settings { t0, t_end, output_interval, max_step: 0.1, min_step: 1e-12, event_tolerance: 1e-10 }
+        Settings {
+            t0,
+            t_end,
+            output_interval,
+            max_step: 0.1,
+            min_step: 1e-12,
+            event_tolerance: 1e-10,
+            max_steps_per_second: 1e6,
+            step_allowance: 1e5,
+        }
+    }
+
+    /// The smallest step that still moves the time at `t`, or the minimum
+    /// step if larger, s.
+    pub fn step_floor(&self, t: f64) -> f64 {
+        self.min_step.max(8.0 * f64::EPSILON * t.abs())
     }
 }
 
@@ -174,12 +209,35 @@ pub enum IntegrationError {
         state: Vec<(String, f64)>,
     },
     /// The adaptive step fell below the minimum.
-    #[error("step size fell to {h:.3e} s at t = {t:.6} s (the equations are too stiff or blow up); state: {}", format_state(.state))]
+    #[error("step size fell to {h:.3e} s at t = {t:.6} s ({remedy}); state: {}", format_state(.state))]
     StepTooSmall {
         /// Time reached, s.
         t: f64,
         /// The step size, s.
         h: f64,
+        /// What may be wrong and what to try.
+        remedy: String,
+        /// The state, by component name.
+        state: Vec<(String, f64)>,
+    },
+    /// The run needs far more steps per simulated second than any sound
+    /// crane model does.
+    #[error(
+        "{attempts} steps by t = {t:.6} s, more than the limit of {limit:.0} ({per_second:.0e} per simulated second); \
+         {remedy}; state: {}",
+        format_state(.state)
+    )]
+    TooManySteps {
+        /// Time reached, s.
+        t: f64,
+        /// Step attempts so far.
+        attempts: usize,
+        /// The limit at `t`.
+        limit: f64,
+        /// The rate of the limit, steps per simulated second.
+        per_second: f64,
+        /// What may be wrong and what to try.
+        remedy: String,
         /// The state, by component name.
         state: Vec<(String, f64)>,
     },
@@ -274,13 +332,40 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
         if t + step >= bound - 1e-12 * scale {
             step = bound - t;
         }
+        let attempts = stats.steps + stats.rejected;
+        let limit = settings.step_allowance + settings.max_steps_per_second * (t - t0);
+        if attempts as f64 > limit {
+            return Err(IntegrationError::TooManySteps {
+                t,
+                attempts,
+                limit,
+                per_second: settings.max_steps_per_second,
+                remedy: stepper.remedy().to_string(),
+                state: named_state(sys, &y),
+            });
+        }
+        // A step cut to reach the next bound may be as small as it likes.
+        let too_small = |h: f64| !(h >= settings.step_floor(t)) && h < bound - t;
+        if too_small(step) && step != bound - t {
+            return Err(IntegrationError::StepTooSmall {
+                t,
+                h: step,
+                remedy: stepper.remedy().to_string(),
+                state: named_state(sys, &y),
+            });
+        }
         let attempt = stepper.attempt(sys, t, &y, &f, step);
         stats.rhs_evaluations += attempt.evaluations;
         if !attempt.accepted {
             stats.rejected += 1;
             h = attempt.next_step;
-            if h < settings.min_step || !h.is_finite() {
-                return Err(IntegrationError::StepTooSmall { t, h, state: named_state(sys, &y) });
+            if too_small(h) {
+                return Err(IntegrationError::StepTooSmall {
+                    t,
+                    h,
+                    remedy: stepper.remedy().to_string(),
+                    state: named_state(sys, &y),
+                });
             }
             continue;
         }
@@ -372,6 +457,10 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                         was[j] = positive[j];
                         (j, if positive[j] { Direction::Rising } else { Direction::Falling })
                     });
+                }
+                if sys.finished() {
+                    observer.sample(sys, t, &y);
+                    return Ok(stats);
                 }
                 // Restart small: the state may turn back at once (a bounce,
                 // a rope snapping slack again), and a long first step could

@@ -38,6 +38,9 @@ impl Stepper for Rk4 {
     fn name(&self) -> &'static str {
         "rk4"
     }
+    fn remedy(&self) -> &'static str {
+        "the fixed step is too small to advance the time: give a larger step_s (--step)"
+    }
 
     fn init(&mut self, dim: usize) {
         for v in [&mut self.y0, &mut self.f0, &mut self.y1, &mut self.f1, &mut self.tmp] {

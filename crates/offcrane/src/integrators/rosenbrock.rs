@@ -409,6 +409,10 @@ impl Stepper for Rosenbrock {
     fn name(&self) -> &'static str {
         "ros34pw2"
     }
+    fn remedy(&self) -> &'static str {
+        "the tolerance may be too tight (rtol, atol), or the equations blow up (look for extreme values: rope EA, \
+         damping times, a light sheave or load)"
+    }
 
     fn init(&mut self, dim: usize) {
         for v in self.u.iter_mut() {

@@ -23,7 +23,9 @@
 use nalgebra::{DMatrix, DVector, Vector3};
 
 use crate::bodies::{Body, Joint, JointKind, PseudoInertia, Tree, TreeError, Variable};
-use crate::description::{Formulation, HoistDrive, LoadStart, Scenario, ShockAbsorber, SpeedProfile, WinchMotor};
+use crate::description::{
+    Formulation, HoistDrive, LoadStart, Scenario, ShockAbsorber, SpeedProfile, TwoBlockAction, WinchMotor,
+};
 use crate::drives::DriveState;
 use crate::forces::contact::{deck_normal, height_above_deck, support_force, LoadMode};
 use crate::forces::rope::{Anchor, PathPoint, Rope, RopeState};
@@ -73,8 +75,12 @@ pub mod event {
     pub const CONTACT: usize = 3;
     /// Rated speed − drum speed: the motor characteristic's corner.
     pub const MOTOR: usize = 4;
+    /// Hook-to-tip-sheave distance − the anti-two-block distance.
+    pub const TWO_BLOCK: usize = 5;
+    /// End of the kinematic hoist's deceleration after a two-block trip.
+    pub const HOIST_STOPPED: usize = 6;
     /// Number of event functions.
-    pub const COUNT: usize = 5;
+    pub const COUNT: usize = 7;
 }
 
 /// Everything the model computes at one instant besides q̈.
@@ -111,6 +117,8 @@ pub struct Evaluation {
     pub height_above_deck: f64,
     /// Boom tip sheave position in {0}, m.
     pub tip: Vector3<f64>,
+    /// Distance from the hook (load point) to the tip sheave, m.
+    pub hook_to_tip: f64,
     /// Drum speed, rad/s (force-driven hoist), else the kinematic drum speed.
     pub drum_speed: f64,
     /// Motor torque at the drum, N·m (force-driven hoist).
@@ -126,6 +134,42 @@ pub struct Landing {
     pub relative_speed_m_s: f64,
 }
 
+/// A trip of the anti-two-block limit.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TwoBlockTrip {
+    /// Time, s.
+    pub t_s: f64,
+    /// Hook-to-tip-sheave distance at the trip, m.
+    pub distance_m: f64,
+    /// "stop_hoist" or "end_run".
+    pub action: &'static str,
+}
+
+/// The kinematic hoist braking to rest after a two-block trip: its speed
+/// falls linearly from `speed` at `t` to 0 over `duration`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Braking {
+    t: f64,
+    position: f64,
+    speed: f64,
+    duration: f64,
+}
+
+impl Braking {
+    fn state(&self, t: f64) -> DriveState {
+        let s = (t - self.t).clamp(0.0, self.duration);
+        if self.duration <= 0.0 {
+            return DriveState { position: self.position, speed: 0.0, acceleration: 0.0 };
+        }
+        let decelerating = t - self.t < self.duration;
+        DriveState {
+            position: self.position + self.speed * (s - 0.5 * s * s / self.duration),
+            speed: self.speed * (1.0 - s / self.duration),
+            acceleration: if decelerating { -self.speed / self.duration } else { 0.0 },
+        }
+    }
+}
+
 /// What happened during a run, as the model saw it.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct EventLog {
@@ -139,6 +183,8 @@ pub struct EventLog {
     pub landings: Vec<Landing>,
     /// Times at which the shock absorber bottomed out, s.
     pub bottoming: Vec<f64>,
+    /// The anti-two-block trip, if the hook came that close to the tip.
+    pub two_block: Option<TwoBlockTrip>,
 }
 
 /// Energy of the system, J.
@@ -216,6 +262,14 @@ pub struct CraneModel {
     luffing_drive: SpeedProfile,
     hoist_drive: HoistDrive,
     motor: WinchMotor,
+    two_block_distance: f64,
+    two_block_action: TwoBlockAction,
+    /// After a two-block trip: the kinematic hoist's deceleration.
+    braking: Option<Braking>,
+    /// After a two-block trip: the force-driven hoist's drum is held.
+    drum_held: bool,
+    /// The run is over (a two-block trip that ends it).
+    finished: bool,
     drum_radius: f64,
     hoist_falls: f64,
     hoist_rope: Rope,
@@ -453,6 +507,11 @@ impl CraneModel {
             luffing_drive: case.luffing,
             hoist_drive: case.hoist,
             motor: crane.hoist_winch.clone(),
+            two_block_distance: hr.two_block_distance,
+            two_block_action: case.two_block,
+            braking: None,
+            drum_held: false,
+            finished: false,
             drum_radius: hr.drum_radius,
             hoist_falls: f64::from(hr.falls),
             hoist_rope,
@@ -605,7 +664,10 @@ impl CraneModel {
         let (paid_in, paid_in_rate, drum_speed) = match (self.hoist_drive, lay.drum) {
             (HoistDrive::Force, Some(d)) => (self.drum_radius * q[d], self.drum_radius * qd[d], qd[d]),
             (HoistDrive::Kinematic(p), _) => {
-                let s = self.drive_state(&p, t);
+                let s = match &self.braking {
+                    Some(b) => b.state(t),
+                    None => self.drive_state(&p, t),
+                };
                 let f = self.hoist_falls;
                 (f * s.position, f * s.speed, f * s.speed / self.drum_radius)
             }
@@ -662,8 +724,11 @@ impl CraneModel {
         };
         let mut motor_torque = 0.0;
         if let Some(d) = lay.drum {
-            motor_torque = self.motor.torque(qd[d]);
-            qf[d] += motor_torque - hoist.tension * self.drum_radius;
+            // A held drum: the brake takes the rope's pull, the motor is cut.
+            if !self.drum_held {
+                motor_torque = self.motor.torque(qd[d]);
+                qf[d] += motor_torque - hoist.tension * self.drum_radius;
+            }
         }
 
         // Load and deck.
@@ -701,6 +766,7 @@ impl CraneModel {
             deck_point,
             height_above_deck: height_above_deck(deck, &load_position, self.resting_point.z),
             tip,
+            hook_to_tip: (tip - load_position).norm(),
             drum_speed,
             motor_torque,
         };
@@ -758,7 +824,7 @@ impl CraneModel {
             }
         }
         if let Some(d) = lay.drum {
-            qdd[d] = if self.frozen { 0.0 } else { self.ws.q_force[d] / self.motor.drum_inertia };
+            qdd[d] = if self.frozen || self.drum_held { 0.0 } else { self.ws.q_force[d] / self.motor.drum_inertia };
         }
     }
 }
@@ -794,8 +860,16 @@ impl OdeSystem for CraneModel {
             LoadMode::Fixed(_) => 1.0,
         };
         g[event::MOTOR] = match self.layout.drum {
-            Some(d) => self.motor.rated_speed - y[self.layout.n + d],
-            None => 1.0,
+            Some(d) if !self.drum_held => self.motor.rated_speed - y[self.layout.n + d],
+            _ => 1.0,
+        };
+        g[event::TWO_BLOCK] = match self.log.two_block {
+            None => e.hook_to_tip - self.two_block_distance,
+            Some(_) => 1.0,
+        };
+        g[event::HOIST_STOPPED] = match &self.braking {
+            Some(b) if b.duration > 0.0 => b.t + b.duration - t,
+            _ => 1.0,
         };
     }
 
@@ -809,6 +883,29 @@ impl OdeSystem for CraneModel {
             }
             (event::HOIST_ROPE, Direction::Falling) => self.log.slack.push(t),
             (event::BOTTOMING, Direction::Falling) => self.log.bottoming.push(t),
+            (event::TWO_BLOCK, Direction::Falling) if self.log.two_block.is_none() => {
+                self.evaluate(t, y);
+                let action = match self.two_block_action {
+                    TwoBlockAction::StopHoist => "stop_hoist",
+                    TwoBlockAction::EndRun => "end_run",
+                };
+                self.log.two_block = Some(TwoBlockTrip { t_s: t, distance_m: self.last.hook_to_tip, action });
+                match (self.two_block_action, self.hoist_drive, lay.drum) {
+                    (TwoBlockAction::EndRun, _, _) => self.finished = true,
+                    (TwoBlockAction::StopHoist, HoistDrive::Kinematic(p), _) => {
+                        let now = self.drive_state(&p, t);
+                        // Decelerate as the profile's ramp does from its cruise speed.
+                        let duration = if p.speed != 0.0 { p.ramp * (now.speed / p.speed).abs() } else { 0.0 };
+                        self.braking = Some(Braking { t, position: now.position, speed: now.speed, duration });
+                    }
+                    (TwoBlockAction::StopHoist, HoistDrive::Force, Some(d)) => {
+                        self.drum_held = true;
+                        y[n + d] = 0.0;
+                    }
+                    (TwoBlockAction::StopHoist, HoistDrive::Force, None) => {}
+                }
+                self.last_valid = false;
+            }
             (event::CONTACT, Direction::Falling) => match self.mode {
                 LoadMode::Resting(at) => {
                     // Lift-off: the load leaves the deck with the deck's motion.
@@ -847,6 +944,10 @@ impl OdeSystem for CraneModel {
             },
             _ => {}
         }
+    }
+
+    fn finished(&self) -> bool {
+        self.finished
     }
 
     /// The structured W-solve (`model/stiff.rs`).

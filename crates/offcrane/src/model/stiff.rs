@@ -44,7 +44,7 @@ impl CraneModel {
             ws.w_stiffness[(u, u)] = sa.characteristic.stiffness(y[u]) + over;
             ws.w_damping[(u, u)] = sa.damping;
         }
-        if let Some(d) = lay.drum {
+        if let Some(d) = lay.drum.filter(|_| !self.drum_held) {
             // −∂M/∂ω: the torque falls with speed above the rated speed.
             let (m, w) = (&self.motor, y[lay.n + d]);
             if w > m.rated_speed {
@@ -71,7 +71,8 @@ impl CraneModel {
                     g[nt + j] = -on_load[j];
                 }
             }
-            if let (Some(d), true) = (lay.drum, std::ptr::eq(rope, &self.hoist_rope)) {
+            // A held drum takes no part (its row of J is zero).
+            if let (Some(d), true) = (lay.drum.filter(|_| !self.drum_held), std::ptr::eq(rope, &self.hoist_rope)) {
                 g[d] = self.drum_radius;
             }
             let c = rope.stiffness(state.unstretched);
