@@ -135,7 +135,9 @@ pub fn run_cancellable(
         // A fixed step takes 1/h steps per second, and a few more at events.
         settings.max_steps_per_second = settings.max_steps_per_second.max(2.0 / step);
     }
-    let capacity = (run.t_end / run.output_interval).ceil() as usize + 2;
+    // Reserve for the expected rows, but never in proportion to an input
+    // without a bound (the vector grows as needed beyond).
+    let capacity = ((run.t_end / run.output_interval).ceil() as usize).saturating_add(2).min(1 << 16);
     let mut collector = Collector {
         samples: Vec::with_capacity(capacity),
         progress,
