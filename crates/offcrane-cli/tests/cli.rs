@@ -247,7 +247,10 @@ fn numerical_blow_up_is_reported_not_written() {
     ]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("numerical blow-up at t = ") && err.contains("psi_rad = "), "{err}");
+    // Either the state blows up, or a sample inside an unstable step breaks
+    // an invariant first; both stop the run with the time and the state.
+    let stopped = err.contains("numerical blow-up at t = ") || err.contains("invalid result at t = ");
+    assert!(stopped && err.contains("psi_rad = "), "{err}");
     assert!(!out.join("timeseries.csv").exists(), "no NaN columns written");
 }
 

@@ -50,7 +50,7 @@ fn sample_fault(s: &Sample, weight: f64) -> Option<String> {
     if s.load_state == 1 && s.deck_support < -tolerance {
         return Some(format!(
             "the load rests on the deck with a negative support force of {:.6e} N (hook load {:.6e} N): \
-             a lift-off was missed",
+             a lift-off was missed inside one step, which is too long for the motion (reduce step_s or rtol)",
             s.deck_support, s.hook_load
         ));
     }

@@ -222,3 +222,25 @@ fn light_load_lifts_off_the_flexible_crane_with_the_stiff_integrator() {
     let s = summary(&sc);
     assert!(s.lift_off_t_s.is_some_and(|l| (l - s.first_taut_t_s.unwrap()).abs() < 1e-9), "{:?}", s.lift_off_t_s);
 }
+
+#[test]
+fn lift_off_does_not_depend_on_the_integrator_or_its_tolerance() {
+    for &m in &[1.0, 1000.0, 18_000.0] {
+        let reference = summary(&with_mass("lc2.toml", m, 4.0)).lift_off_t_s.unwrap();
+        let choices = [
+            IntegratorChoice::Adaptive { rtol: 1e-3, atol: 1e-6 },
+            IntegratorChoice::Adaptive { rtol: 0.05, atol: 1e-3 },
+            IntegratorChoice::Stiff { rtol: 1e-4, atol: 1e-9 },
+            IntegratorChoice::Stiff { rtol: 0.05, atol: 1e-3 },
+            IntegratorChoice::Rk4 { step: 1e-3 },
+        ];
+        for integrator in choices {
+            let mut sc = with_mass("lc2.toml", m, 4.0);
+            sc.case.run.integrator = integrator;
+            let lift = summary(&sc).lift_off_t_s.unwrap_or_else(|| panic!("{m} kg, {integrator:?}: no lift-off"));
+            // Loose tolerances move the state by up to ~rtol of the rope
+            // stretch (millimetres), i.e. the lift-off by a few milliseconds.
+            assert!((lift - reference).abs() < 5e-3, "{m} kg, {integrator:?}: {lift} s, reference {reference} s");
+        }
+    }
+}

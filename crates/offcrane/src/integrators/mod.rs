@@ -51,6 +51,13 @@ pub trait OdeSystem {
     fn breakpoints(&self) -> Vec<f64> {
         Vec::new()
     }
+    /// Whether the event functions must also be checked inside each step
+    /// (at three points of the dense output), not only at its ends: for a
+    /// mode whose end must not be missed even if the function dips across
+    /// zero and back within one step.
+    fn watch_inside_steps(&self) -> bool {
+        false
+    }
     /// Whether the run is over before its end time (checked after events).
     fn finished(&self) -> bool {
         false
@@ -302,6 +309,7 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
     let mut g0 = vec![0.0; ne];
     let mut g1 = vec![0.0; ne];
     let mut gtmp = vec![0.0; ne];
+    let mut gprobe = vec![0.0; ne];
     let mut breakpoints: Vec<f64> = sys.breakpoints().into_iter().filter(|&b| b > t0 && b < t_end).collect();
     breakpoints.sort_by(f64::total_cmp);
     breakpoints.dedup();
@@ -386,8 +394,8 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                     sys,
                     stepper,
                     i,
-                    t,
-                    t1 - t,
+                    (t, t1 - t),
+                    1.0,
                     positive[i],
                     settings.event_tolerance,
                     &mut ytmp,
@@ -396,6 +404,39 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                 );
                 if first.is_none_or(|(_, th)| theta < th) {
                     first = Some((i, theta));
+                }
+            }
+        }
+        // A function that leaves its side and comes back within one step is
+        // invisible at the step's ends; where the system asks for it (a load
+        // resting on the deck, whose lift-off must not be missed), probe the
+        // dense output inside the step too.
+        if first.is_none() && ne > 0 && sys.watch_inside_steps() {
+            for probe in [0.25, 0.5, 0.75] {
+                stepper.interpolate(probe, &mut ytmp);
+                sys.events(t + probe * (t1 - t), &ytmp, &mut gprobe);
+                stats.event_evaluations += 1;
+                for i in 0..ne {
+                    if (gprobe[i] > 0.0) != positive[i] {
+                        let theta = locate(
+                            sys,
+                            stepper,
+                            i,
+                            (t, t1 - t),
+                            probe,
+                            positive[i],
+                            settings.event_tolerance,
+                            &mut ytmp,
+                            &mut gtmp,
+                            &mut stats,
+                        );
+                        if first.is_none_or(|(_, th)| theta < th) {
+                            first = Some((i, theta));
+                        }
+                    }
+                }
+                if first.is_some() {
+                    break;
                 }
             }
         }
@@ -543,16 +584,16 @@ fn not_finite(y: &[f64], f: &[f64]) -> Option<String> {
     None
 }
 
-/// Locates the sign change of event `index` within the last accepted step
-/// [t, t + h] by the Illinois variant of regula falsi; returns θ of the
-/// bracket end on the new side.
+/// Locates the sign change of event `index` within the fraction
+/// [0, `upper`] of the last accepted step (t, h) by the Illinois variant of
+/// regula falsi; returns θ of the bracket end on the new side.
 #[allow(clippy::too_many_arguments)]
 fn locate<S: OdeSystem, I: Stepper>(
     sys: &mut S,
     stepper: &I,
     index: usize,
-    t: f64,
-    h: f64,
+    (t, h): (f64, f64),
+    upper: f64,
     old_positive: bool,
     tolerance: f64,
     y: &mut [f64],
@@ -565,16 +606,16 @@ fn locate<S: OdeSystem, I: Stepper>(
         stats.event_evaluations += 1;
         g[index]
     };
-    let (mut a, mut b) = (0.0, 1.0);
+    let (mut a, mut b) = (0.0, upper);
     let mut ga = eval(0.0, stats);
-    let mut gb = eval(1.0, stats);
+    let mut gb = eval(upper, stats);
     // The dense output at θ = 0 may sit on the boundary; keep the bracket
     // consistent with the sign classes.
     if (ga > 0.0) != old_positive {
         return 0.0;
     }
     if (gb > 0.0) == old_positive {
-        return 1.0;
+        return upper;
     }
     let mut side = 0i8;
     for _ in 0..200 {

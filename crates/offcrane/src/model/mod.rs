@@ -950,6 +950,11 @@ impl OdeSystem for CraneModel {
         self.finished
     }
 
+    /// While the load rests on the deck: its lift-off must not be missed.
+    fn watch_inside_steps(&self) -> bool {
+        matches!(self.mode, LoadMode::Resting(_))
+    }
+
     /// The structured W-solve (`model/stiff.rs`).
     fn prepare_w(&mut self, t: f64, y: &[f64], gamma_h: f64) -> Option<bool> {
         self.structured_prepare_w(t, y, gamma_h)
