@@ -42,6 +42,10 @@ pub trait OdeSystem {
     fn event_count(&self) -> usize {
         0
     }
+    /// A short name of event function `index`, for messages.
+    fn event_name(&self, index: usize) -> String {
+        format!("event {index}")
+    }
     /// Writes the event functions g(t, y) into `g`.
     fn events(&mut self, _t: f64, _y: &[f64], _g: &mut [f64]) {}
     /// Called when event `index` changes sign at (t, y); may change the
@@ -266,12 +270,14 @@ pub enum IntegrationError {
         t: f64,
     },
     /// Events kept firing without time advancing (chattering).
-    #[error("event {index} chatters at t = {t:.9} s: {count} events within {window:.1e} s")]
+    #[error("event {index} ({name}) chatters at t = {t:.9} s: {count} events within {window:.1e} s")]
     Chattering {
         /// Time, s.
         t: f64,
         /// Which event function.
         index: usize,
+        /// Its name.
+        name: String,
         /// How many events.
         count: usize,
         /// Within this time window, s.
@@ -481,6 +487,7 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                         return Err(IntegrationError::Chattering {
                             t: te,
                             index: i,
+                            name: sys.event_name(i),
                             count: same.max(cascade),
                             window: chatter_window,
                         });

@@ -845,6 +845,20 @@ impl OdeSystem for CraneModel {
         event::COUNT
     }
 
+    fn event_name(&self, index: usize) -> String {
+        match index {
+            event::HOIST_ROPE => "hoist rope taut/slack",
+            event::LUFFING_ROPE => "luffing rope taut/slack",
+            event::BOTTOMING => "shock absorber bottoming",
+            event::CONTACT => "load lift-off/landing",
+            event::MOTOR => "hoist motor rated speed",
+            event::TWO_BLOCK => "anti-two-block",
+            event::HOIST_STOPPED => "hoist stopped",
+            _ => "unknown event",
+        }
+        .to_string()
+    }
+
     fn events(&mut self, t: f64, y: &[f64], g: &mut [f64]) {
         self.ensure_evaluated(t, y);
         let e = &self.last;
