@@ -137,13 +137,65 @@ pub fn parse_case(text: &str, file: &Path, crane: CraneDescription) -> Result<Lo
 // Reading and deserializing
 // ---------------------------------------------------------------------------
 
+/// Largest scenario file read, in bytes: 4 MiB (scenario files are a few
+/// kB). A larger file is refused without being read further.
+pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
+
+/// What a file that is not a regular file is, for a message.
+fn file_type_name(meta: &std::fs::Metadata) -> &'static str {
+    let t = meta.file_type();
+    if t.is_dir() {
+        return "a folder";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt as _;
+        if t.is_fifo() {
+            return "a named pipe (FIFO)";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "a device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    "not a file"
+}
+
+/// Reads a scenario file: a regular file (a symbolic link to one is
+/// followed) of at most [`MAX_FILE_BYTES`], in UTF-8. A device, pipe,
+/// socket or folder is refused before it is opened, so that neither
+/// `/dev/zero` nor a FIFO is read from.
 fn read_text(path: &Path, what: &str) -> Result<String, ScenarioError> {
-    std::fs::read_to_string(path).map_err(|e| ScenarioError {
+    use std::io::Read as _;
+    let err = |reason: String| ScenarioError {
         file: path.to_path_buf(),
         field: None,
         line: None,
-        message: format!("cannot read {what} {}: {e}", path.display()),
-    })
+        message: format!("cannot read {what} {}: {reason}", path.display()),
+    };
+    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(err(format!("it is {}, not a regular file", file_type_name(&meta))));
+    }
+    let too_large = || {
+        err(format!(
+            "larger than the limit of {} MiB ({MAX_FILE_BYTES} bytes) for a scenario file",
+            MAX_FILE_BYTES / (1024 * 1024)
+        ))
+    };
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(|e| err(e.to_string()))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| err(format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to())))
 }
 
 /// One key or array element of a parsed document: its dotted path, the span
