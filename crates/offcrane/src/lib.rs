@@ -24,6 +24,7 @@ pub mod forces;
 pub mod integrators;
 pub mod kinematics;
 pub mod lagrange;
+pub mod message;
 pub mod model;
 pub mod modes;
 pub mod mrfem;

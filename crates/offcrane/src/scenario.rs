@@ -31,6 +31,7 @@ use crate::description::{
     SpeedProfile, WinchMotor,
 };
 use crate::forces::shock_absorber::Characteristic;
+use crate::message;
 
 /// A scenario read from its files, with the warnings found on the way.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,16 +63,31 @@ pub struct ScenarioError {
     pub message: String,
 }
 
+/// Longest displayed [`ScenarioError`], in characters.
+const MAX_MESSAGE: usize = 400;
+/// Longest displayed file path of a [`ScenarioError`], in characters.
+const MAX_PATH: usize = 160;
+/// Longest displayed key path of a [`ScenarioError`], in characters.
+const MAX_FIELD: usize = 120;
+
 impl fmt::Display for ScenarioError {
+    /// One line, whatever the file holds: whitespace is collapsed, a long
+    /// path keeps its head and tail, long quoted values and keys are cut to
+    /// a prefix and `… (N more characters)` ([`crate::message`]), and the
+    /// whole line to 400 characters.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: ", self.file.display())?;
+        let file = self.file.display().to_string();
+        let mut text = message::one_line(&message::cut_middle(&file, MAX_PATH));
+        text.push_str(": ");
         if let Some(line) = self.line {
-            write!(f, "line {line}: ")?;
+            text.push_str(&format!("line {line}: "));
         }
         if let Some(field) = &self.field {
-            write!(f, "{field}: ")?;
+            text.push_str(&message::one_line(&message::cut(field, MAX_FIELD, 80)));
+            text.push_str(": ");
         }
-        f.write_str(&self.message)
+        text.push_str(&message::one_line(&self.message));
+        f.write_str(&message::cap(&text, MAX_MESSAGE))
     }
 }
 
@@ -691,7 +707,9 @@ fn crane_warnings(crane: &CraneDescription) -> Vec<String> {
             "crane \"{}\": shock_absorber.delta2_m = {delta2} m is longer than max_stroke_m − safe_stroke_m = {} m \
              − {} m = {admissible} m; the paper (§2) keeps the working stroke Δ2 below Δmax − Δsafe so that the \
              piston does not reach the bottom in normal operation",
-            crane.name, sa.max_stroke, sa.safe_stroke
+            message::one_line(&message::cut(&crane.name, message::MAX_QUOTED, 40)),
+            sa.max_stroke,
+            sa.safe_stroke
         ));
     }
     out
