@@ -39,6 +39,9 @@ use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use image::ImageEncoder as _;
+use offcrane::output::Staged;
+
 mod text;
 
 use text::{Label, TextMode};
@@ -215,6 +218,9 @@ pub enum PlotError {
         /// The underlying error.
         message: String,
     },
+    /// An image file could not be written ([`offcrane::output`]).
+    #[error(transparent)]
+    Output(#[from] offcrane::output::OutputError),
     /// The plotting backend (or the embedded font) failed.
     #[error("plotting backend error: {0}")]
     Backend(String),
@@ -856,7 +862,13 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
 /// gives [`PlotError::NoPanels`], a panel without points
 /// [`PlotError::NoData`], a NaN or infinite sample [`PlotError::NonFinite`],
 /// and x/y vectors of different lengths [`PlotError::LengthMismatch`].
-/// Filesystem failures are reported as [`PlotError::Io`] naming the path.
+/// A folder that cannot be created is reported as [`PlotError::Io`], a file
+/// that cannot be written as [`PlotError::Output`], both naming the path.
+///
+/// Both files are drawn in memory first and each is written whole, through
+/// a temporary file in the same folder and a rename ([`offcrane::output`]):
+/// a symbolic link at `<stem>.png` or `<stem>.svg` is replaced, never
+/// followed, and on any error neither file is left half written.
 pub fn write_figure(fig: &Figure, stem: &Path) -> Result<(PathBuf, PathBuf), PlotError> {
     let extents = validate(fig)?;
     if fig.width < MIN_PANEL.0 || fig.height < TITLE_BAND + MIN_PANEL.1 {
@@ -882,25 +894,34 @@ pub fn write_figure(fig: &Figure, stem: &Path) -> Result<(PathBuf, PathBuf), Plo
     }
     let size = (fig.width, fig.height);
 
-    // SVG first, into memory, then written by us so IO errors name the file.
+    // Both images are drawn into memory, then written whole through a
+    // temporary file and a rename each (offcrane::output): a reader never
+    // sees half an image, and a symbolic link at either name is replaced
+    // itself, never followed.
     let mut svg_text = String::new();
     guarded(|| {
         let root = SVGBackend::with_string(&mut svg_text, size).into_drawing_area();
         draw_figure(&root, fig, &extents, TextMode::Native)?;
         root.present().map_err(backend_err)
     })?;
-    std::fs::write(&svg, svg_text.as_bytes()).map_err(|e| io_err(&svg, e))?;
 
-    // Fail early with a clear IO error if the PNG cannot be created; the
-    // bitmap backend then overwrites the file when it encodes the image.
-    std::fs::File::create(&png).map_err(|e| io_err(&png, e))?;
+    let mut pixels = vec![0u8; fig.width as usize * fig.height as usize * 3];
     guarded(|| {
-        let root = BitMapBackend::new(&png, size).into_drawing_area();
+        let root = BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area();
         let mode = if text::per_glyph_available() { TextMode::PerGlyph } else { TextMode::Native };
         draw_figure(&root, fig, &extents, mode)?;
-        // `present` is where the PNG is encoded and written to disk.
-        root.present().map_err(|e| io_err(&png, e))
+        root.present().map_err(backend_err)
     })?;
+    let mut png_bytes = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut png_bytes)
+        .write_image(&pixels, fig.width, fig.height, image::ColorType::Rgb8)
+        .map_err(|e| PlotError::Backend(format!("PNG encoding failed: {e}")))?;
+    drop(pixels);
+
+    let staged_svg = Staged::bytes(&svg, svg_text.as_bytes())?;
+    let staged_png = Staged::bytes(&png, &png_bytes)?;
+    staged_svg.commit()?;
+    staged_png.commit()?;
     Ok((png, svg))
 }
 

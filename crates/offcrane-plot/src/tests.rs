@@ -247,3 +247,27 @@ fn awkward_sizes_and_labels_never_panic() {
     assert!(matches!(write_figure(&fig, &dir.join("huge")), Err(PlotError::InvalidSize { .. })));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[cfg(unix)]
+#[test]
+fn symlinks_at_the_image_names_are_replaced_not_followed() {
+    let dir = scratch("links");
+    let outside = scratch("links-outside");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&outside).unwrap();
+    for ext in ["png", "svg"] {
+        std::fs::write(outside.join(format!("target.{ext}")), b"precious").unwrap();
+        std::os::unix::fs::symlink(outside.join(format!("target.{ext}")), dir.join(format!("fig.{ext}"))).unwrap();
+    }
+    let (png, svg) = write_figure(&three_panel_figure(50), &dir.join("fig")).unwrap();
+    for (path, ext) in [(&png, "png"), (&svg, "svg")] {
+        assert_eq!(std::fs::read(outside.join(format!("target.{ext}"))).unwrap(), b"precious");
+        let m = std::fs::symlink_metadata(path).unwrap();
+        assert!(m.is_file() && !m.file_type().is_symlink(), "{}", path.display());
+    }
+    assert_eq!(png_size(&std::fs::read(&png).unwrap()), (three_panel_figure(50).width, three_panel_figure(50).height));
+    // Only the two images: no temporary file is left.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&outside);
+}

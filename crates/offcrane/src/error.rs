@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use crate::integrators::IntegrationError;
 use crate::model::ModelError;
+use crate::output::OutputError;
 use crate::scenario::ScenarioError;
 
 /// Anything that can stop a run.
@@ -18,6 +19,10 @@ pub enum Error {
     /// The integration failed (blow-up, step too small, chattering).
     #[error(transparent)]
     Integration(#[from] IntegrationError),
+    /// A result file or the output folder could not be prepared or
+    /// written ([`crate::output`]).
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A result file could not be written.
     #[error("{}: cannot write: {source}", path.display())]
     Write {

@@ -10,7 +10,8 @@
 //!
 //! Data flows one way: scenario file ([`scenario`]) → validated description
 //! ([`description`]) → model ([`model`]) → solver ([`integrators`],
-//! [`statics`]) → results ([`results`]).
+//! [`statics`]) → results ([`results`]), written whole through a temporary
+//! name and a rename ([`output`]).
 #![warn(missing_docs)]
 // Numerical kernels index several arrays in step; index loops read clearer.
 #![allow(clippy::needless_range_loop)]
@@ -28,6 +29,7 @@ pub mod message;
 pub mod model;
 pub mod modes;
 pub mod mrfem;
+pub mod output;
 pub mod recursive;
 pub mod results;
 pub mod scenario;

@@ -7,6 +7,7 @@ use std::path::Path;
 use serde::Serialize;
 
 use crate::model::Landing;
+use crate::output::{self, OutputError};
 
 /// One row of the time series.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -262,10 +263,9 @@ pub struct Summary {
     pub solver_wall_s: f64,
 }
 
-/// Writes the time series as CSV with [`CSV_HEADER`].
-pub fn write_csv(path: &Path, samples: &[Sample]) -> std::io::Result<()> {
-    let file = std::fs::File::create(path)?;
-    let mut out = std::io::BufWriter::new(file);
+/// Writes the time series as CSV with [`CSV_HEADER`] to `out`.
+pub fn csv_to(out: &mut dyn Write, samples: &[Sample]) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::new(out);
     writeln!(out, "{CSV_HEADER}")?;
     for s in samples {
         s.csv_row(&mut out)?;
@@ -273,10 +273,21 @@ pub fn write_csv(path: &Path, samples: &[Sample]) -> std::io::Result<()> {
     out.flush()
 }
 
-/// Writes the summary as pretty JSON.
-pub fn write_summary(path: &Path, summary: &Summary) -> std::io::Result<()> {
+/// The summary as pretty JSON, with a final newline.
+pub fn summary_json(summary: &Summary) -> std::io::Result<String> {
     let text = serde_json::to_string_pretty(summary).map_err(std::io::Error::other)?;
-    std::fs::write(path, text + "\n")
+    Ok(text + "\n")
+}
+
+/// Writes the time series as CSV with [`CSV_HEADER`] to `path`, whole
+/// ([`crate::output`]: a temporary file, then a rename).
+pub fn write_csv(path: &Path, samples: &[Sample]) -> Result<(), OutputError> {
+    output::write_with(path, |w| csv_to(w, samples))
+}
+
+/// Writes the summary as pretty JSON to `path`, whole.
+pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> {
+    output::write_with(path, |w| w.write_all(summary_json(summary)?.as_bytes()))
 }
 
 #[cfg(test)]

@@ -174,17 +174,18 @@ fn summarize(
     }
 }
 
-/// Writes `timeseries.csv` and `summary.json` into `dir` (created if
-/// missing).
+/// Writes `timeseries.csv` and then `summary.json` ([`RUN_FILES`](crate::output::RUN_FILES))
+/// into `dir` (created if missing), each whole through a temporary file and
+/// a rename ([`crate::output`]). `summary.json` is written last: its
+/// presence marks a complete set. Earlier results are not removed here;
+/// call [`prepare_folder`](crate::output::prepare_folder) before the run for that.
 pub fn write_outputs(dir: &Path, output: &RunOutput) -> Result<(), Error> {
-    let err = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| Error::Write { path, source }
-    };
-    std::fs::create_dir_all(dir).map_err(err(dir))?;
-    let csv = dir.join("timeseries.csv");
-    results::write_csv(&csv, &output.samples).map_err(err(&csv))?;
-    let json = dir.join("summary.json");
-    results::write_summary(&json, &output.summary).map_err(err(&json))?;
+    std::fs::create_dir_all(dir).map_err(|e| crate::output::OutputError {
+        path: dir.to_path_buf(),
+        reason: format!("cannot create folder: {e}"),
+    })?;
+    let [csv, json] = crate::output::RUN_FILES;
+    results::write_csv(&dir.join(csv), &output.samples)?;
+    results::write_summary(&dir.join(json), &output.summary)?;
     Ok(())
 }
