@@ -8,8 +8,9 @@
 //!
 //! * a quoted part (between backquotes or double quotes) of more than
 //!   [`MAX_QUOTED`] characters;
-//! * a run of more than [`MAX_RUN`] characters without a space (a path, one
-//!   with a `/` or `\`, keeps its head and its tail instead).
+//! * a run of more than [`MAX_RUN`] characters without a space; a path (a
+//!   run with a `/` or `\`) is cut only beyond [`MAX_PATH_RUN`] characters,
+//!   and keeps its head and its tail.
 //!
 //! [`cap`] cuts a whole line to a maximum length.
 
@@ -19,10 +20,12 @@ use std::borrow::Cow;
 pub const MAX_QUOTED: usize = 60;
 /// Longest run of characters without a space kept whole.
 pub const MAX_RUN: usize = 100;
+/// Longest path (a run with a `/` or `\`) kept whole.
+pub const MAX_PATH_RUN: usize = 200;
 /// Characters kept at the start of a cut value.
 const KEEP: usize = 40;
 /// Characters kept at each end of a cut path.
-const KEEP_PATH: usize = 45;
+const KEEP_PATH: usize = 60;
 
 /// `s` cut to its first `keep` characters followed by `… (N more
 /// characters)` when it has more than `max` characters; else `s`.
@@ -56,7 +59,7 @@ pub fn one_line(s: &str) -> String {
     let quoted = cut_quoted(&collapsed);
     quoted
         .split(' ')
-        .map(|w| if w.contains(['/', '\\']) { cut_middle(w, MAX_RUN) } else { cut(w, MAX_RUN, 2 * KEEP) })
+        .map(|w| if w.contains(['/', '\\']) { cut_middle(w, MAX_PATH_RUN) } else { cut(w, MAX_RUN, 2 * KEEP) })
         .collect::<Vec<_>>()
         .join(" ")
 }
@@ -144,7 +147,9 @@ mod tests {
         assert!(m.len() < 150 && m.ends_with("(420 more characters) is bad"), "{m}");
         let p = format!("/tmp/{}/reference-crane.toml", "d".repeat(300));
         let m = one_line(&format!("in {p})"));
-        assert!(m.len() < 150 && m.ends_with("reference-crane.toml)") && m.starts_with("in /tmp/ddd"), "{m}");
+        assert!(m.len() < 180 && m.ends_with("reference-crane.toml)") && m.starts_with("in /tmp/ddd"), "{m}");
+        let kept = format!("/tmp/{}/lc1.toml", "d".repeat(150));
+        assert_eq!(one_line(&kept), kept);
     }
 
     #[test]

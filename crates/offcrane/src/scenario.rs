@@ -66,7 +66,7 @@ pub struct ScenarioError {
 /// Longest displayed [`ScenarioError`], in characters.
 const MAX_MESSAGE: usize = 400;
 /// Longest displayed file path of a [`ScenarioError`], in characters.
-const MAX_PATH: usize = 160;
+const MAX_PATH: usize = 200;
 /// Longest displayed key path of a [`ScenarioError`], in characters.
 const MAX_FIELD: usize = 120;
 
