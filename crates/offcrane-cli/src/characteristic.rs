@@ -17,19 +17,19 @@ pub struct CharacteristicArgs {
     /// (default: the flags, or the reference crane's values).
     pub scenario: Option<PathBuf>,
     /// S1, force at which the working range starts, N.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub s1: Option<f64>,
     /// S2, force at which the working range ends, N.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub s2: Option<f64>,
     /// Δ1, stroke at S1, m.
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub d1: Option<f64>,
     /// Δ2, stroke at S2, m.
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub d2: Option<f64>,
     /// a > 1, where the rounded corners turn straight (in units of Δ).
-    #[arg(long, value_name = "A")]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
     pub a: Option<f64>,
     /// CSV file to write (stroke_m, force_N); the plot goes beside it.
     #[arg(long, default_value = "out/characteristic.csv")]

@@ -21,17 +21,24 @@ struct Cli {
     command: Command,
 }
 
+// `allow_negative_numbers`: `--t-end -1` is the value -1, refused by the
+// flag's rule, not an unknown flag `-1`; the numeric flags also take
+// `allow_hyphen_values`, for `-1e-3`, which clap does not take for a number.
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Simulate one load case: writes timeseries.csv, summary.json and plots.
+    #[command(allow_negative_numbers = true)]
     Run(run::RunArgs),
     /// The paper's load cases LC-1 and LC-2, with and without the shock
     /// absorber: Figs. 8 and 9 and a table of peaks.
+    #[command(allow_negative_numbers = true)]
     Paper(paper::PaperArgs),
     /// The shock absorber's force against stroke (Fig. 6b) as CSV and plot.
+    #[command(allow_negative_numbers = true)]
     Characteristic(characteristic::CharacteristicArgs),
     /// Natural frequencies, damping ratios and mode shapes at the static
     /// equilibrium with the load hanging.
+    #[command(allow_negative_numbers = true)]
     Modes(modes::ModesArgs),
 }
 
@@ -67,8 +74,62 @@ impl From<offcrane_plot::PlotError> for Failure {
     }
 }
 
+/// A command-line error from clap as one line (its first, with the flag
+/// first for a bad value), or `None` for `--help` and `--version`, which
+/// clap prints itself.
+fn usage_error(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            return None
+        }
+        _ => {}
+    }
+    let context = |k| match e.get(k) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        Some(ContextValue::Strings(v)) => Some(v.join(", ")),
+        _ => None,
+    };
+    // The flag's name without its value placeholder: `--t-end <T>` → `--t-end`.
+    let flag = context(ContextKind::InvalidArg).map(|a| a.split(' ').next().unwrap_or_default().to_string());
+    let value = context(ContextKind::InvalidValue);
+    let shaped = match (e.kind(), flag, value) {
+        (ErrorKind::ValueValidation, Some(flag), Some(value)) => {
+            let why = std::error::Error::source(e).map(|s| format!(": {s}")).unwrap_or_default();
+            Some(format!("{flag}: invalid value '{value}'{why}"))
+        }
+        (ErrorKind::InvalidValue, Some(flag), Some(value)) => {
+            let valid = context(ContextKind::ValidValue).map(|v| format!(", expected one of {v}")).unwrap_or_default();
+            Some(format!("{flag}: invalid value '{value}'{valid}"))
+        }
+        _ => None,
+    };
+    let message = shaped.unwrap_or_else(|| {
+        // The first paragraph, without clap's usage and tips.
+        let text = e.render().to_string();
+        let first: Vec<&str> = text.trim_start().lines().map(str::trim).take_while(|l| !l.is_empty()).collect();
+        let first = first.join(" ");
+        first.strip_prefix("error: ").unwrap_or(&first).to_string()
+    });
+    Some(format!("{message} (see --help)"))
+}
+
+/// Prints `error: <message>` on one line, long values cut.
+fn print_error(message: &str) {
+    eprintln!("error: {}", offcrane::message::one_line(message));
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => match usage_error(&e) {
+            Some(message) => {
+                print_error(&message);
+                return ExitCode::from(2);
+            }
+            None => e.exit(),
+        },
+    };
     let result = match cli.command {
         Command::Run(a) => run::execute(a),
         Command::Paper(a) => paper::execute(a),
@@ -78,7 +139,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
-            eprintln!("error: {}", f.message);
+            print_error(&f.message);
             ExitCode::from(f.code)
         }
     }

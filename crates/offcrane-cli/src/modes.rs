@@ -20,11 +20,11 @@ pub struct ModesArgs {
     /// Load case file (TOML): its crane, structure and shock absorber setting.
     pub scenario: PathBuf,
     /// Number of modes to list and plot (the plot shows at most 6).
-    #[arg(long, default_value_t = 10, value_name = "N")]
+    #[arg(long, default_value_t = 10, value_name = "N", allow_hyphen_values = true)]
     pub count: usize,
     /// Hook distance below the boom tip, m (default: hanging at the deck's
     /// resting height, i.e. just lifted off).
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub below_tip: Option<f64>,
     /// Output directory for modes.csv and the mode shape plots.
     #[arg(long, default_value = "out/modes")]

@@ -37,13 +37,13 @@ pub struct RunArgs {
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
     /// RK4 step size, s (default 1e-4 s, or the file's step_s).
-    #[arg(long, value_name = "H")]
+    #[arg(long, value_name = "H", allow_hyphen_values = true)]
     pub step: Option<f64>,
     /// Relative tolerance of the adaptive or stiff integrator (default 1e-7 adaptive, 1e-4 stiff).
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub rtol: Option<f64>,
     /// End time of the run, s (overrides the file's t_end_s).
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
     pub t_end: Option<f64>,
     /// Do not write plots.
     #[arg(long)]
