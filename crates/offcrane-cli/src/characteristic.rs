@@ -1,10 +1,11 @@
 //! `offcrane characteristic`: the shock absorber's force–stroke curve.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use offcrane::forces::shock_absorber::Characteristic;
+use offcrane::output;
 use offcrane::scenario::{file_kind, load_crane, FileKind};
 use offcrane_plot::{Figure, Panel, Series};
 
@@ -85,10 +86,21 @@ pub fn execute(a: CharacteristicArgs) -> Result<(), Failure> {
     for (u, f) in strokes.iter().zip(&forces) {
         let _ = writeln!(csv, "{u},{f}");
     }
-    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| Failure::input(format!("{}: cannot create: {e}", dir.display())))?;
+    // The CSV and the plot beside it: `c.csv`, `c.png`, `c.svg`.
+    let stem = a.out.with_extension("");
+    let name = |p: &Path| p.file_name().and_then(|n| n.to_str()).map(str::to_string);
+    let (Some(csv_name), Some(stem_name)) = (name(&a.out), name(&stem)) else {
+        return Err(Failure::input(format!("--out: must name a file (UTF-8), got {}", a.out.display())));
+    };
+    let dir = a.out.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let (png_name, svg_name) = (format!("{stem_name}.png"), format!("{stem_name}.svg"));
+    if csv_name == png_name || csv_name == svg_name {
+        return Err(Failure::input(format!(
+            "--out: names the CSV file, and the plots go beside it as .png and .svg: choose another name than {}",
+            a.out.display()
+        )));
     }
-    std::fs::write(&a.out, csv).map_err(|e| Failure::input(format!("{}: cannot write: {e}", a.out.display())))?;
+    output::prepare_folder(dir, &[&csv_name, &png_name, &svg_name]).map_err(Failure::output_folder)?;
     // Fig. 6b's three straight pieces for comparison.
     let k = c.stiff_slope();
     let poly = |u: f64| {
@@ -127,8 +139,9 @@ pub fn execute(a: CharacteristicArgs) -> Result<(), Failure> {
         include: vec![],
     }];
     fig.height = 600;
-    let stem = a.out.with_extension("");
     let (png, svg) = offcrane_plot::write_figure(&fig, &stem)?;
+    // The table last.
+    output::write_file(&a.out, csv.as_bytes()).map_err(offcrane::Error::from)?;
     if !a.quiet {
         println!(
             "c = {:.4e} N/m, k = {:.4e} N/m, alpha = {:.4e} N/m², beta = {:.4} 1/m",

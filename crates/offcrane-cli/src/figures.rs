@@ -11,6 +11,12 @@ fn series(label: &str, out: &RunOutput, f: impl Fn(&offcrane::results::Sample) -
     }
 }
 
+/// A case or crane name for the terminal or a figure title: on one line,
+/// cut after 80 characters.
+pub fn short_name(name: &str) -> String {
+    offcrane::message::one_line(&offcrane::message::cut(name, 80, 60))
+}
+
 /// Three panels as in the paper's Figs. 8 and 9: (a) hoist rope tension,
 /// (b) luffing rope tension, (c) load z, one series per variant.
 pub fn run_figure(title: &str, variants: &[(String, &RunOutput)]) -> Figure {
@@ -21,7 +27,7 @@ pub fn run_figure(title: &str, variants: &[(String, &RunOutput)]) -> Figure {
         series: variants.iter().map(|(l, o)| series(l, o, f)).collect(),
         include: vec![],
     };
-    let mut fig = Figure::new(title);
+    let mut fig = Figure::new(short_name(title));
     fig.panels = vec![
         panel("(a) hoist rope force, one line", "tension [kN]", &|s| s.hoist_tension / 1e3),
         panel("(b) luffing rope force, one line", "tension [kN]", &|s| s.luffing_tension / 1e3),

@@ -4,6 +4,7 @@
 
 mod characteristic;
 mod figures;
+mod interrupt;
 mod modes;
 mod paper;
 mod progress;
@@ -47,7 +48,9 @@ enum Command {
 pub struct Failure {
     /// The message (without "error: ").
     pub message: String,
-    /// 2 for bad input, 1 for a failed computation.
+    /// 2 for bad input (a file, a flag, an unusable output folder), 1 for a
+    /// failed computation or a result that could not be written, 130 for a
+    /// run interrupted by Ctrl-C.
     pub code: u8,
 }
 
@@ -55,6 +58,27 @@ impl Failure {
     /// Bad input (file, flag): exit code 2.
     pub fn input(message: impl Into<String>) -> Self {
         Failure { message: message.into(), code: 2 }
+    }
+
+    /// An output folder that cannot be prepared before the run: exit code 2.
+    pub fn output_folder(e: offcrane::output::OutputError) -> Self {
+        Failure::input(e.to_string())
+    }
+
+    /// An error of the model or of the integration of the case in `case`,
+    /// named by that file; a run stopped by Ctrl-C gets exit code 130.
+    pub fn of_case(case: &std::path::Path, e: offcrane::Error) -> Self {
+        use offcrane::integrators::IntegrationError;
+        match e {
+            offcrane::Error::Integration(IntegrationError::Cancelled { t }) => Failure {
+                message: format!("{}: interrupted at t = {t:.3} s; no result files written", case.display()),
+                code: 130,
+            },
+            offcrane::Error::Model(_) | offcrane::Error::Integration(_) => {
+                Failure { message: format!("{}: {e}", case.display()), code: 1 }
+            }
+            other => other.into(),
+        }
     }
 }
 

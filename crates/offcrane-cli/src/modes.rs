@@ -2,16 +2,18 @@
 //! equilibrium with the load hanging.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use nalgebra::Vector3;
 use offcrane::description::{LoadStart, Scenario};
 use offcrane::model::CraneModel;
 use offcrane::modes::natural_modes;
+use offcrane::output;
 use offcrane::scenario::load_scenario;
 use offcrane_plot::{Figure, Panel, Series};
 
+use crate::figures::short_name;
 use crate::Failure;
 
 /// Arguments of `offcrane modes`.
@@ -34,16 +36,22 @@ pub struct ModesArgs {
     pub quiet: bool,
 }
 
-fn model_error(e: impl std::fmt::Display) -> Failure {
-    Failure { message: e.to_string(), code: 1 }
+/// The files `offcrane modes` writes into `--out`, removed before it starts.
+const MODES_OUTPUTS: [&str; 3] = ["modes.csv", "mode-shapes.png", "mode-shapes.svg"];
+
+/// A failure of the model or of the eigenvalue problem for the case file
+/// `case`, named by it.
+fn model_error(case: &Path) -> impl Fn(&dyn std::fmt::Display) -> Failure + '_ {
+    move |e| Failure { message: format!("{}: {e}", case.display()), code: 1 }
 }
 
 /// The hook distance below the tip when the load rests on the deck.
-fn just_lifted(sc: &Scenario) -> Result<f64, Failure> {
+fn just_lifted(sc: &Scenario, case: &Path) -> Result<f64, Failure> {
+    let model_error = model_error(case);
     let mut probe = sc.clone();
     probe.case.load.start = LoadStart::OnDeck { slack: 0.0 };
-    let mut m = CraneModel::new(&probe).map_err(model_error)?;
-    let y = m.initial_state().map_err(model_error)?.y;
+    let mut m = CraneModel::new(&probe).map_err(|e| model_error(&e))?;
+    let y = m.initial_state().map_err(|e| model_error(&e))?.y;
     let e = *m.observe(0.0, &y);
     Ok(e.tip.z - e.load_position.z)
 }
@@ -54,17 +62,22 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
     if a.count == 0 {
         return Err(Failure::input("--count: must be at least 1"));
     }
+    if let Some(b) = a.below_tip.filter(|b| !(b.is_finite() && *b > 0.0)) {
+        return Err(Failure::input(format!("--below-tip: must be a positive number of metres, got {b}")));
+    }
+    // Before the computation, so that a failure leaves no earlier results.
+    output::prepare_folder(&a.out, &MODES_OUTPUTS).map_err(Failure::output_folder)?;
+    let model_error = model_error(&a.scenario);
     let below = match a.below_tip {
-        Some(b) if b.is_finite() && b > 0.0 => b,
-        Some(b) => return Err(Failure::input(format!("--below-tip: must be a positive number of metres, got {b}"))),
-        None => just_lifted(&sc)?,
+        Some(b) => b,
+        None => just_lifted(&sc, &a.scenario)?,
     };
     sc.case.load.start = LoadStart::InAir { below_tip: below, offset: Vector3::zeros() };
     sc.case.base = offcrane::description::RigidMotion::at_rest(sc.case.base.rest_position);
-    let mut model = CraneModel::new(&sc).map_err(model_error)?;
-    let y = model.initial_state().map_err(model_error)?.y;
+    let mut model = CraneModel::new(&sc).map_err(|e| model_error(&e))?;
+    let y = model.initial_state().map_err(|e| model_error(&e))?.y;
     let lin = model.linearize(&y);
-    let modes = natural_modes(&lin.m, &lin.c, &lin.k).map_err(model_error)?;
+    let modes = natural_modes(&lin.m, &lin.c, &lin.k).map_err(|e| model_error(&e))?;
     let count = a.count.min(modes.len());
     let nd = sc.case.structure;
     let state = format!(
@@ -77,14 +90,11 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
         nd.boom,
         lin.coordinates.len()
     );
-    std::fs::create_dir_all(&a.out).map_err(|e| Failure::input(format!("{}: cannot create: {e}", a.out.display())))?;
     let mut csv = String::from("mode,frequency_Hz,damping_ratio\n");
     for (i, m) in modes.iter().take(count).enumerate() {
         let _ = writeln!(csv, "{},{},{}", i + 1, m.frequency_hz, m.damping_ratio);
     }
-    let path = a.out.join("modes.csv");
-    std::fs::write(&path, csv)
-        .map_err(|e| Failure { message: format!("{}: cannot write: {e}", path.display()), code: 1 })?;
+    let path = a.out.join(MODES_OUTPUTS[0]);
 
     // Mode shapes: the crane's outline, undeformed and displaced, seen from
     // the side (x–z) and from above (x–y).
@@ -92,7 +102,7 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
     let size = base_pts.iter().map(|p| p.norm()).fold(0.0, f64::max);
     let n = y.len() / 2;
     let shown = count.min(6);
-    let mut fig = Figure::new(format!("Mode shapes of {} ({})", sc.crane.name, sc.case.name));
+    let mut fig = Figure::new(format!("Mode shapes of {} ({})", short_name(&sc.crane.name), short_name(&sc.case.name)));
     fig.columns = 2;
     for (i, m) in modes.iter().take(shown).enumerate() {
         // Scale so that the largest displacement is 8 % of the crane's size.
@@ -127,6 +137,8 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
     }
     fig.height = Figure::default_height(fig.rows());
     offcrane_plot::write_figure(&fig, &a.out.join("mode-shapes"))?;
+    // The table last.
+    output::write_file(&path, csv.as_bytes()).map_err(offcrane::Error::from)?;
     if !a.quiet {
         println!("Linearised about the {state}.");
         println!("{:>5}  {:>12}  {:>13}", "mode", "frequency Hz", "damping ratio");

@@ -5,11 +5,13 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use offcrane::description::Scenario;
+use offcrane::output;
 use offcrane::scenario::{parse_case, parse_crane};
 use offcrane::simulate::{self, RunOutput};
 use rayon::prelude::*;
 
 use crate::figures::run_figure;
+use crate::interrupt;
 use crate::run::run_with_progress;
 use crate::Failure;
 
@@ -44,8 +46,17 @@ struct Variant {
     output: RunOutput,
 }
 
+/// The figures of `offcrane paper`, each written as `.png` and `.svg`.
+const FIGURES: [&str; 3] = ["fig8-lc1", "fig9-lc2", "fig10-lc2-flexible"];
+
+/// The folder of one run inside `--out`, e.g. `lc2-flexible-no-sa`.
+fn run_folder(case: &str, flexible: bool, sa: bool) -> String {
+    format!("{case}{}-{}", if flexible { "-flexible" } else { "" }, if sa { "sa" } else { "no-sa" })
+}
+
 /// `offcrane paper`.
 pub fn execute(a: PaperArgs) -> Result<(), Failure> {
+    let cancel = interrupt::flag();
     let jobs: Vec<(&'static str, (&str, &str), bool, bool)> = vec![
         ("lc1", LC1, true, false),
         ("lc1", LC1, false, false),
@@ -54,21 +65,34 @@ pub fn execute(a: PaperArgs) -> Result<(), Failure> {
         ("lc2", LC2F, true, true),
         ("lc2", LC2F, false, true),
     ];
+    // Before the runs: remove every file an earlier `paper` wrote here
+    // (peaks.md, the figures, each run's files), so that a failed or
+    // interrupted run leaves none of them to be taken for its own. A run's
+    // folder that is a symbolic link is refused, not followed.
+    let mut top: Vec<String> = FIGURES.iter().flat_map(|f| [format!("{f}.png"), format!("{f}.svg")]).collect();
+    top.push("peaks.md".to_string());
+    let top: Vec<&str> = top.iter().map(String::as_str).collect();
+    output::prepare_folder(&a.out, &top).map_err(Failure::output_folder)?;
+    let mut folders = Vec::new();
+    for &(case, _, sa, flexible) in &jobs {
+        let dir = output::prepare_subfolder(&a.out, &run_folder(case, flexible, sa), &output::RUN_FILES)
+            .map_err(Failure::output_folder)?;
+        folders.push(dir);
+    }
     let variants: Vec<Variant> = jobs
         .par_iter()
         .map(|&(case, file, sa, flexible)| {
             let mut sc = shipped(file)?;
             sc.case.shock_absorber = sa;
-            let output = run_with_progress(&sc, true)?;
-            let dir = a.out.join(format!(
-                "{case}{}-{}",
-                if flexible { "-flexible" } else { "" },
-                if sa { "sa" } else { "no-sa" }
-            ));
-            simulate::write_outputs(&dir, &output)?;
+            let output = run_with_progress(&sc, true, cancel).map_err(|e| Failure::of_case(Path::new(file.0), e))?;
             Ok(Variant { case, shock_absorber: sa, flexible, output })
         })
         .collect::<Result<_, Failure>>()?;
+    // Every run succeeded: write their files, the figures, and peaks.md
+    // last, whose presence marks a complete set.
+    for (v, dir) in variants.iter().zip(&folders) {
+        simulate::write_outputs(dir, &v.output)?;
+    }
 
     let label = |sa: bool| if sa { "with shock absorber" } else { "without shock absorber" }.to_string();
     for (case, stem, title) in [
@@ -96,9 +120,7 @@ pub fn execute(a: PaperArgs) -> Result<(), Failure> {
     fig10.height = offcrane_plot::Figure::default_height(fig10.rows());
     offcrane_plot::write_figure(&fig10, &a.out.join("fig10-lc2-flexible"))?;
     let table = peaks_table(&variants);
-    let path = a.out.join("peaks.md");
-    std::fs::write(&path, &table)
-        .map_err(|e| Failure { message: format!("{}: cannot write: {e}", path.display()), code: 1 })?;
+    output::write_file(&a.out.join("peaks.md"), table.as_bytes()).map_err(offcrane::Error::from)?;
     if !a.quiet {
         print!("{table}");
         println!(

@@ -22,7 +22,7 @@ impl Progress {
                     .unwrap_or_else(|_| ProgressStyle::default_bar())
                     .progress_chars("=> "),
             );
-            b.set_prefix(label.to_string());
+            b.set_prefix(crate::figures::short_name(label));
             b
         });
         Progress { bar, started: Instant::now(), shown: false, t_end }

@@ -1,13 +1,18 @@
 //! `offcrane run`.
 
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Args, ValueEnum};
 use offcrane::description::{IntegratorChoice, Scenario};
+use offcrane::integrators::IntegrationError;
+use offcrane::message::one_line;
+use offcrane::output;
 use offcrane::scenario::load_scenario;
 use offcrane::simulate::{self, RunOutput};
 
 use crate::figures;
+use crate::interrupt;
 use crate::progress::Progress;
 use crate::Failure;
 
@@ -121,30 +126,45 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Runs a scenario with a progress bar.
-pub fn run_with_progress(sc: &Scenario, quiet: bool) -> Result<RunOutput, Failure> {
+/// Runs a scenario with a progress bar; it stops within one step once
+/// `cancel` is set (by Ctrl-C), and a run that completes after `cancel` was
+/// set counts as interrupted too.
+pub fn run_with_progress(sc: &Scenario, quiet: bool, cancel: &AtomicBool) -> Result<RunOutput, offcrane::Error> {
     let mut progress = Progress::new(&sc.case.name, sc.case.run.t_end, quiet);
-    let out = simulate::run(sc, &mut |t| progress.update(t));
+    let out = simulate::run_cancellable(sc, &mut |t| progress.update(t), cancel);
     progress.finish();
-    Ok(out?)
+    if out.is_ok() && cancel.load(Ordering::SeqCst) {
+        return Err(IntegrationError::Cancelled { t: sc.case.run.t_end }.into());
+    }
+    out
 }
+
+/// The files `offcrane run` writes into `--out`; all of them are removed
+/// before a run, so that `--no-plots` leaves no earlier plots and a failed
+/// or interrupted run no earlier results.
+pub const RUN_OUTPUTS: [&str; 4] = ["timeseries.csv", "summary.json", "plots.png", "plots.svg"];
 
 /// `offcrane run`.
 pub fn execute(a: RunArgs) -> Result<(), Failure> {
+    let cancel = interrupt::flag();
     let loaded = load_scenario(&a.scenario).map_err(offcrane::Error::from)?;
     let mut sc = loaded.scenario;
     if !a.quiet {
         for w in &loaded.warnings {
-            eprintln!("warning: {w}");
+            eprintln!("warning: {}", one_line(w));
         }
     }
     apply_overrides(&mut sc, &a)?;
-    let out = run_with_progress(&sc, a.quiet)?;
-    simulate::write_outputs(&a.out, &out)?;
+    // Before the run, so that a failed or interrupted run leaves none of
+    // the earlier run's files to be taken for its own.
+    output::prepare_folder(&a.out, &RUN_OUTPUTS).map_err(Failure::output_folder)?;
+    let out = run_with_progress(&sc, a.quiet, cancel).map_err(|e| Failure::of_case(&a.scenario, e))?;
+    // Plots first, summary.json last: its presence marks a complete set.
     if !a.no_plots {
         let fig = figures::run_figure(&sc.case.name, &[(variant_label(&sc), &out)]);
         offcrane_plot::write_figure(&fig, &a.out.join("plots"))?;
     }
+    simulate::write_outputs(&a.out, &out)?;
     if !a.quiet {
         print_summary(&a.out, &out);
     }
@@ -161,8 +181,8 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
     let opt = |v: Option<f64>, unit: &str| v.map_or("none".to_string(), |x| format!("{x:.3} {unit}"));
     println!(
         "{} on {} ({}, {})",
-        s.case,
-        s.crane,
+        figures::short_name(&s.case),
+        figures::short_name(&s.crane),
         if s.shock_absorber { "shock absorber working" } else { "shock absorber locked" },
         s.integrator
     );

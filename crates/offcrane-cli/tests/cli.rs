@@ -311,3 +311,287 @@ fn flexible_run_reports_bearing_and_pin_loads() {
     assert!(s["slew_bearing"]["tilting_moment_max_N_m"].as_f64().unwrap() > 0.0);
     assert!(s["foot_pin"]["force_max_N"].as_f64().unwrap() > 0.0);
 }
+
+// ---------------------------------------------------------------------------
+// Robustness: bounded reads, flags, message length, safe output, Ctrl-C
+// ---------------------------------------------------------------------------
+
+/// Exactly one line on stderr, starting with "error: ", and no panic.
+fn one_error_line(o: &Output) -> String {
+    let err = stderr(o);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    assert!(err.starts_with("error: "), "{err}");
+    err
+}
+
+/// Waits for `child` at most `limit`; kills it and fails if it is still running.
+fn wait_at_most(mut child: std::process::Child, limit: std::time::Duration) -> Output {
+    let started = std::time::Instant::now();
+    while child.try_wait().expect("try_wait").is_none() {
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("still running after {limit:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().expect("output")
+}
+
+fn spawn(args: &[&str]) -> std::process::Child {
+    bin()
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawns")
+}
+
+#[cfg(unix)]
+#[test]
+fn a_device_as_crane_file_is_refused_at_once() {
+    let case = broken("dev-zero", None, Some(("crane = \"reference-crane.toml\"", "crane = \"/dev/zero\"")));
+    let out = case.parent().unwrap().join("out");
+    let child = spawn(&["run", case.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"]);
+    let o = wait_at_most(child, std::time::Duration::from_secs(10));
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("/dev/zero") && err.contains("not a regular file"), "{err}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_fifo_as_case_file_is_refused_without_blocking() {
+    let dir = temp("fifo");
+    let fifo = dir.join("case.toml");
+    let made = Command::new("mkfifo").arg(&fifo).status().expect("mkfifo runs");
+    assert!(made.success());
+    // Nobody writes to the FIFO: opening it for reading would block forever.
+    for args in [
+        vec!["run", fifo.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap(), "--quiet"],
+        vec!["characteristic", fifo.to_str().unwrap(), "--out", dir.join("c.csv").to_str().unwrap(), "--quiet"],
+    ] {
+        let o = wait_at_most(spawn(&args), std::time::Duration::from_secs(10));
+        let err = one_error_line(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains("case.toml") && err.contains("FIFO") && err.contains("not a regular file"), "{err}");
+    }
+}
+
+#[test]
+fn an_over_limit_scenario_file_is_refused() {
+    let case = broken("big", None, None);
+    // 5 MiB of comments: valid TOML, but over the 4 MiB limit.
+    let mut text = std::fs::read_to_string(&case).unwrap();
+    text.push_str(&"# padding padding padding padding padding padding padding padding padding\n".repeat(80_000));
+    assert!(text.len() > 5 << 20);
+    std::fs::write(&case, text).unwrap();
+    fails_cleanly(&case, "case.toml", &["larger than the limit of 4 MiB"]);
+}
+
+#[test]
+fn a_negative_flag_value_gives_the_rule_in_one_line() {
+    let lc2 = examples().join("lc2.toml");
+    let lc2 = lc2.to_str().unwrap();
+    let o = run(&["run", lc2, "--t-end", "-1", "--quiet"]);
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--t-end: must be a positive number, got -1"), "{err}");
+    let o = run(&["run", lc2, "--integrator", "rk4", "--step", "-1e-3", "--quiet"]);
+    assert!(one_error_line(&o).contains("--step: must be a positive number"));
+    let o = run(&["modes", lc2, "--below-tip", "-5", "--quiet"]);
+    assert!(one_error_line(&o).contains("--below-tip: must be a positive number"));
+    let o = run(&["characteristic", "--s1", "-5", "--quiet"]);
+    assert!(one_error_line(&o).contains("--s1"));
+}
+
+#[test]
+fn malformed_flags_give_one_line_but_help_and_version_work() {
+    let lc2 = examples().join("lc2.toml");
+    let lc2 = lc2.to_str().unwrap();
+    for (args, expect) in [
+        (vec!["run", lc2, "--t-end", "abc"], "--t-end: invalid value 'abc'"),
+        (vec!["run", lc2, "--integrator", "euler"], "--integrator: invalid value 'euler', expected one of rk4"),
+        (vec!["run", lc2, "--bogus"], "unexpected argument '--bogus'"),
+        (vec!["run"], "required arguments were not provided: <SCENARIO>"),
+        (vec!["modes", lc2, "--count", "-3"], "--count: invalid value '-3'"),
+        (vec!["frobnicate"], "unrecognized subcommand 'frobnicate'"),
+    ] {
+        let o = run(&args);
+        let err = one_error_line(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(expect), "{args:?}: {err}");
+    }
+    let huge = "9".repeat(100_000) + "x";
+    let o = run(&["run", lc2, "--t-end", &huge]);
+    assert!(one_error_line(&o).len() < 500);
+    let o = run(&["run", "--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).lines().count() > 5);
+    let o = run(&["--version"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("offcrane "));
+}
+
+#[test]
+fn a_megabyte_value_key_or_table_name_gives_a_short_message() {
+    let mb = "x".repeat(1 << 20);
+    let value = broken("mb-value", None, Some(("mass_kg = 18000.0", &format!("mass_kg = \"{mb}\""))));
+    let key = broken("mb-key", None, Some(("[run]", &format!("[run]\n{mb} = 1"))));
+    let table = broken("mb-table", None, Some(("[run]", &format!("[{mb}]\n[run]"))));
+    let crane_path = broken("mb-crane", None, Some(("crane = \"reference-crane.toml\"", &format!("crane = \"{mb}\""))));
+    for case in [value, key, table, crane_path] {
+        let o = run(&["run", case.to_str().unwrap(), "--out", case.parent().unwrap().join("out").to_str().unwrap()]);
+        let err = one_error_line(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.len() < 500, "{} characters: {}", err.len(), &err[..600.min(err.len())]);
+        assert!(err.contains(" characters)"), "{err}");
+    }
+}
+
+#[test]
+fn a_long_crane_name_is_cut_in_warnings() {
+    // Δ2 beyond Δmax − Δsafe gives a warning that quotes the crane's name.
+    let name = "n".repeat(1 << 20);
+    let case = broken(
+        "long-name-warning",
+        Some(("safe_stroke_m = 0.05", "safe_stroke_m = 0.3")),
+        Some(("t_end_s = 12.0", "t_end_s = 0.1")),
+    );
+    let crane = case.parent().unwrap().join("reference-crane.toml");
+    let text = std::fs::read_to_string(&crane).unwrap();
+    let first = text.lines().find(|l| l.starts_with("name = ")).unwrap().to_string();
+    std::fs::write(&crane, text.replacen(&first, &format!("name = \"{name}\""), 1)).unwrap();
+    let o = run(&["run", case.to_str().unwrap(), "--out", case.parent().unwrap().join("out").to_str().unwrap()]);
+    assert!(o.status.success(), "{}", &stderr(&o)[..500.min(stderr(&o).len())]);
+    let err = stderr(&o);
+    let warning = err.lines().find(|l| l.starts_with("warning: ")).expect("a warning");
+    assert!(warning.len() < 600 && warning.contains("more characters"), "{warning}");
+    assert!(String::from_utf8_lossy(&o.stdout).lines().all(|l| l.len() < 300));
+}
+
+#[cfg(unix)]
+#[test]
+fn a_symlinked_result_file_is_replaced_not_followed() {
+    let out = temp("symlink-out");
+    let outside = temp("symlink-outside");
+    let target = outside.join("precious.csv");
+    std::fs::write(&target, "precious\n").unwrap();
+    std::os::unix::fs::symlink(&target, out.join("timeseries.csv")).unwrap();
+    let o = run(&[
+        "run",
+        examples().join("lc1.toml").to_str().unwrap(),
+        "--t-end",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "precious\n", "the target outside --out is unchanged");
+    let m = std::fs::symlink_metadata(out.join("timeseries.csv")).unwrap();
+    assert!(m.is_file() && !m.file_type().is_symlink(), "replaced by a regular file");
+    assert!(std::fs::read_to_string(out.join("timeseries.csv")).unwrap().starts_with("t_s,"));
+}
+
+#[cfg(unix)]
+#[test]
+fn a_symlinked_run_folder_of_paper_is_refused() {
+    let out = temp("paper-symlink");
+    let outside = temp("paper-symlink-outside");
+    std::fs::write(outside.join("summary.json"), "{}\n").unwrap();
+    std::os::unix::fs::symlink(&outside, out.join("lc1-sa")).unwrap();
+    let o = run(&["paper", "--out", out.to_str().unwrap(), "--quiet"]);
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("lc1-sa") && err.contains("symbolic link"), "{err}");
+    assert_eq!(std::fs::read_to_string(outside.join("summary.json")).unwrap(), "{}\n");
+    assert!(!out.join("peaks.md").exists());
+}
+
+#[test]
+fn no_plots_after_a_run_with_plots_leaves_no_plots() {
+    let out = temp("no-plots-after-plots");
+    let lc1 = examples().join("lc1.toml");
+    let args = ["run", lc1.to_str().unwrap(), "--t-end", "1", "--out", out.to_str().unwrap(), "--quiet"];
+    let o = run(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(out.join("plots.png").exists() && out.join("plots.svg").exists());
+    let o = run(&[&args[..], &["--no-plots"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!out.join("plots.png").exists() && !out.join("plots.svg").exists());
+    assert!(out.join("timeseries.csv").exists() && out.join("summary.json").exists());
+}
+
+#[test]
+fn a_failed_run_leaves_no_earlier_results_but_other_files_untouched() {
+    let out = temp("failed-after-good");
+    let lc1 = examples().join("lc1.toml");
+    let o = run(&["run", lc1.to_str().unwrap(), "--t-end", "1", "--out", out.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(out.join("notes.txt"), "my notes\n").unwrap();
+    // A temporary file of a killed run.
+    std::fs::write(out.join(".summary.json.offcrane-tmp-4000000-0"), "{").unwrap();
+    // RK4 with a 0.1 s step blows up.
+    let o = run(&[
+        "run",
+        lc1.to_str().unwrap(),
+        "--integrator",
+        "rk4",
+        "--step",
+        "0.1",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.starts_with(&format!("error: {}: numerical blow-up", lc1.display())), "names the case file: {err}");
+    let mut left: Vec<String> =
+        std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    left.sort();
+    assert_eq!(left, ["notes.txt"], "none of the earlier run's files, nor a temporary file");
+    assert_eq!(std::fs::read_to_string(out.join("notes.txt")).unwrap(), "my notes\n");
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_a_run_within_a_step_and_leaves_no_results() {
+    let out = temp("ctrl-c");
+    let lc1 = examples().join("lc1.toml");
+    // Earlier results, which the interrupted run must not leave behind.
+    let o = run(&["run", lc1.to_str().unwrap(), "--t-end", "1", "--out", out.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(out.join("summary.json").exists());
+    // RK4 at 1 µs: a minute or more for the 12 s of LC-1.
+    let child = spawn(&[
+        "run",
+        lc1.to_str().unwrap(),
+        "--integrator",
+        "rk4",
+        "--step",
+        "1e-6",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    // Running once the earlier results are gone (the handler is in place by then).
+    let started = std::time::Instant::now();
+    while out.join("summary.json").exists() {
+        assert!(started.elapsed().as_secs() < 20, "the run did not start");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill runs");
+    assert!(sent.success());
+    let o = wait_at_most(child, std::time::Duration::from_secs(5));
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains(&format!("{}: interrupted at t = ", lc1.display())), "{err}");
+    assert!(err.contains("no result files written"), "{err}");
+    for f in ["timeseries.csv", "summary.json", "plots.png", "plots.svg"] {
+        assert!(!out.join(f).exists(), "{f} left behind");
+    }
+}
