@@ -31,6 +31,7 @@ use crate::description::{
     SpeedProfile, TwoBlockAction, WinchMotor,
 };
 use crate::forces::shock_absorber::Characteristic;
+use crate::message;
 
 /// A scenario read from its files, with the warnings found on the way.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,16 +63,31 @@ pub struct ScenarioError {
     pub message: String,
 }
 
+/// Longest displayed [`ScenarioError`], in characters.
+const MAX_MESSAGE: usize = 400;
+/// Longest displayed file path of a [`ScenarioError`], in characters.
+const MAX_PATH: usize = 200;
+/// Longest displayed key path of a [`ScenarioError`], in characters.
+const MAX_FIELD: usize = 120;
+
 impl fmt::Display for ScenarioError {
+    /// One line, whatever the file holds: whitespace is collapsed, a long
+    /// path keeps its head and tail, long quoted values and keys are cut to
+    /// a prefix and `… (N more characters)` ([`crate::message`]), and the
+    /// whole line to 400 characters.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: ", self.file.display())?;
+        let file = self.file.display().to_string();
+        let mut text = message::one_line(&message::cut_middle(&file, MAX_PATH));
+        text.push_str(": ");
         if let Some(line) = self.line {
-            write!(f, "line {line}: ")?;
+            text.push_str(&format!("line {line}: "));
         }
         if let Some(field) = &self.field {
-            write!(f, "{field}: ")?;
+            text.push_str(&message::one_line(&message::cut(field, MAX_FIELD, 80)));
+            text.push_str(": ");
         }
-        f.write_str(&self.message)
+        text.push_str(&message::one_line(&self.message));
+        f.write_str(&message::cap(&text, MAX_MESSAGE))
     }
 }
 
@@ -137,13 +153,65 @@ pub fn parse_case(text: &str, file: &Path, crane: CraneDescription) -> Result<Lo
 // Reading and deserializing
 // ---------------------------------------------------------------------------
 
+/// Largest scenario file read, in bytes: 4 MiB (scenario files are a few
+/// kB). A larger file is refused without being read further.
+pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
+
+/// What a file that is not a regular file is, for a message.
+fn file_type_name(meta: &std::fs::Metadata) -> &'static str {
+    let t = meta.file_type();
+    if t.is_dir() {
+        return "a folder";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt as _;
+        if t.is_fifo() {
+            return "a named pipe (FIFO)";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "a device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    "not a file"
+}
+
+/// Reads a scenario file: a regular file (a symbolic link to one is
+/// followed) of at most [`MAX_FILE_BYTES`], in UTF-8. A device, pipe,
+/// socket or folder is refused before it is opened, so that neither
+/// `/dev/zero` nor a FIFO is read from.
 fn read_text(path: &Path, what: &str) -> Result<String, ScenarioError> {
-    std::fs::read_to_string(path).map_err(|e| ScenarioError {
+    use std::io::Read as _;
+    let err = |reason: String| ScenarioError {
         file: path.to_path_buf(),
         field: None,
         line: None,
-        message: format!("cannot read {what} {}: {e}", path.display()),
-    })
+        message: format!("cannot read {what} {}: {reason}", path.display()),
+    };
+    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(err(format!("it is {}, not a regular file", file_type_name(&meta))));
+    }
+    let too_large = || {
+        err(format!(
+            "larger than the limit of {} MiB ({MAX_FILE_BYTES} bytes) for a scenario file",
+            MAX_FILE_BYTES / (1024 * 1024)
+        ))
+    };
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(|e| err(e.to_string()))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| err(format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to())))
 }
 
 /// One key or array element of a parsed document: its dotted path, the span
@@ -650,7 +718,9 @@ fn crane_warnings(crane: &CraneDescription) -> Vec<String> {
             "crane \"{}\": shock_absorber.delta2_m = {delta2} m is longer than max_stroke_m − safe_stroke_m = {} m \
              − {} m = {admissible} m; the paper (§2) keeps the working stroke Δ2 below Δmax − Δsafe so that the \
              piston does not reach the bottom in normal operation",
-            crane.name, sa.max_stroke, sa.safe_stroke
+            message::one_line(&message::cut(&crane.name, message::MAX_QUOTED, 40)),
+            sa.max_stroke,
+            sa.safe_stroke
         ));
     }
     out
