@@ -149,7 +149,15 @@ fn issue_7_a_run_that_crawls_stops_with_the_likely_cause() {
     let mut sc = example("lc2.toml");
     sc.crane.luffing_rope.damping_time = 1e9;
     let e = integration_error(&sc);
-    assert!(matches!(e, IntegrationError::TooManySteps { .. } | IntegrationError::StepTooSmall { .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            IntegrationError::TooManySteps { .. }
+                | IntegrationError::StepTooSmall { .. }
+                | IntegrationError::Chattering { .. }
+        ),
+        "{e}"
+    );
     let text = e.to_string();
     assert!(text.contains("integrator = \"stiff\""), "{text}");
 }

@@ -270,7 +270,11 @@ pub enum IntegrationError {
         t: f64,
     },
     /// Events kept firing without time advancing (chattering).
-    #[error("event {index} ({name}) chatters at t = {t:.9} s: {count} events within {window:.1e} s")]
+    #[error(
+        "event {index} ({name}) chatters at t = {t:.9} s: {count} events within {window:.1e} s (a sign of \
+         equations too stiff for the integrator or of an extreme value: try integrator = \"stiff\", and look \
+         for extreme values such as rope EA, damping times, a light sheave or load)"
+    )]
     Chattering {
         /// Time, s.
         t: f64,
