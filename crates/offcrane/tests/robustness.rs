@@ -108,7 +108,8 @@ fn issue_7_a_hook_that_starts_inside_the_two_block_distance_is_refused() {
 
 #[test]
 fn issue_7_overflowing_values_stop_the_run_instead_of_writing_nan() {
-    let cases: [(&str, fn(&mut Scenario)); 4] = [
+    type Change = fn(&mut Scenario);
+    let cases: [(&str, Change); 4] = [
         ("king mass 1e308", |sc| sc.crane.king.mass = 1e308),
         ("hook speed 1e308", |sc| {
             if let HoistDrive::Kinematic(p) = &mut sc.case.hoist {

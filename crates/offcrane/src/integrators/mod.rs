@@ -363,7 +363,7 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
             });
         }
         // A step cut to reach the next bound may be as small as it likes.
-        let too_small = |h: f64| !(h >= settings.step_floor(t)) && h < bound - t;
+        let too_small = |h: f64| h.is_nan() || (h < settings.step_floor(t) && h < bound - t);
         if too_small(step) && step != bound - t {
             return Err(IntegrationError::StepTooSmall {
                 t,
