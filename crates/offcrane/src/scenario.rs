@@ -9,7 +9,8 @@
 //! Reading goes in two steps. First the text is deserialized into private
 //! structs that mirror the TOML exactly and refuse unknown keys; toml's
 //! message is kept and its span becomes a line number and a dotted key path.
-//! Then every value is checked and converted to the SI description types of
+//! Then every value is checked against its bound (the section "Bounds"
+//! below) and converted to the SI description types of
 //! [`crate::description`] (angles in the files are in degrees where the key
 //! says `_deg`, radians inside). Every failure is one [`ScenarioError`]
 //! naming the file, the dotted key, the rule and the offending value.
@@ -344,6 +345,351 @@ fn deserialize<T: DeserializeOwned>(text: &str, file: &Path) -> Result<(T, Index
 }
 
 // ---------------------------------------------------------------------------
+// Bounds
+// ---------------------------------------------------------------------------
+//
+// Every numeric key has a range, in the unit of its file; all of them are
+// here. Each range holds every real offshore crane and sea state with a wide
+// margin. Outside it a value is not physical, and it makes the arithmetic
+// overflow (NaN or inf in the results), the equations so stiff that the run
+// crawls, or the output grow without limit. docs/scenario.md shows each
+// range in the rule column of its key (a test below checks that it does).
+
+/// The admissible range of one kind of value, in the unit of the file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Bound {
+    lo: f64,
+    hi: f64,
+    /// `lo` itself is refused.
+    lo_open: bool,
+    /// `hi` itself is refused.
+    hi_open: bool,
+    /// Unit, as messages show it; "" for a pure number.
+    unit: &'static str,
+    /// The range in words, for messages; "" for none.
+    words: &'static str,
+}
+
+impl Bound {
+    const fn new(lo: f64, hi: f64, unit: &'static str, words: &'static str) -> Bound {
+        Bound { lo, hi, lo_open: false, hi_open: false, unit, words }
+    }
+
+    /// −hi … hi.
+    const fn symmetric(hi: f64, unit: &'static str, words: &'static str) -> Bound {
+        Bound::new(-hi, hi, unit, words)
+    }
+
+    const fn open_below(self) -> Bound {
+        Bound { lo_open: true, ..self }
+    }
+
+    const fn open_above(self) -> Bound {
+        Bound { hi_open: true, ..self }
+    }
+
+    fn contains(&self, v: f64) -> bool {
+        let above = if self.lo_open { v > self.lo } else { v >= self.lo };
+        let below = if self.hi_open { v < self.hi } else { v <= self.hi };
+        above && below
+    }
+
+    /// The range as the rule column of docs/scenario.md writes it, e.g.
+    /// `1e-3 … 1e10` or `1e-12 … 0.1 (0.1 excluded)`.
+    #[cfg(test)]
+    fn doc(&self) -> String {
+        let (lo, hi) = (short(self.lo), short(self.hi));
+        match (self.lo_open, self.hi_open) {
+            (false, false) => format!("{lo} … {hi}"),
+            (true, false) => format!("{lo} … {hi} ({lo} excluded)"),
+            (false, true) => format!("{lo} … {hi} ({hi} excluded)"),
+            (true, true) => format!("{lo} … {hi} (both excluded)"),
+        }
+    }
+
+    /// The range with its unit, for messages: `between 1e-3 and 1e10 kg (a
+    /// gram to 10⁷ t)`.
+    fn rule(&self) -> String {
+        let (lo, hi) = (short(self.lo), short(self.hi));
+        let space = if self.unit.is_empty() || self.unit.starts_with('°') { "" } else { " " };
+        let strictly = if self.lo_open && self.hi_open { "strictly " } else { "" };
+        let mut notes: Vec<String> = Vec::new();
+        if !self.words.is_empty() {
+            notes.push(self.words.to_string());
+        }
+        match (self.lo_open, self.hi_open) {
+            (true, false) => notes.push(format!("{lo} excluded")),
+            (false, true) => notes.push(format!("{hi} excluded")),
+            _ => {}
+        }
+        let notes = if notes.is_empty() { String::new() } else { format!(" ({})", notes.join("; ")) };
+        format!("{strictly}between {lo} and {hi}{space}{}{notes}", self.unit)
+    }
+
+    /// `v` if it is finite and in range, else the message: the rule and `v`.
+    fn check(&self, v: f64) -> Result<f64, String> {
+        if !v.is_finite() {
+            return Err(format!("must be a finite number, got {v} (nan and inf are not accepted)"));
+        }
+        if self.contains(v) {
+            return Ok(v);
+        }
+        let rule = self.rule();
+        let got = shown(v);
+        Err(if self.lo == 0.0 && !self.lo_open && v < 0.0 {
+            format!("must not be negative, {rule}, got {got}")
+        } else if self.lo >= 0.0 && v <= 0.0 {
+            format!("must be positive, {rule}, got {got}")
+        } else {
+            format!("must lie {rule}, got {got}")
+        })
+    }
+}
+
+/// Masses of the members and the king frame.
+const MASS: Bound = Bound::new(1e-3, 1e10, "kg", "a gram to 10⁷ t");
+/// Mass of the load (hook block and rope included). Below 0.1 kg the
+/// rope–load oscillation, ω² = falls·EA/(L·m), is so fast that the run
+/// crawls (a gram on LC-1 takes more than 100 s of computing).
+const LOAD_MASS: Bound = Bound::new(0.1, 1e10, "kg", "0.1 kg to 10⁷ t");
+/// Mass of the shock absorber sheave with the cylinder's moving parts:
+/// lighter than a kilogram, the sheave between the stiff rope and the stiff
+/// characteristic makes the equations absurdly stiff (8e-4 kg crawls).
+const SHEAVE_MASS: Bound = Bound::new(1.0, 1e10, "kg", "a kilogram to 10⁷ t");
+/// Central moments of inertia of the king frame: a gram at 3 cm to 10⁷ t at
+/// a radius of gyration of 10 m.
+const INERTIA: Bound = Bound::new(1e-6, 1e12, "kg·m²", "");
+/// Drum inertia of the hoist winch (drive train reduced to the drum);
+/// below 1 kg·m² the drum on the stiff rope makes the run crawl.
+const DRUM_INERTIA: Bound = Bound::new(1.0, 1e12, "kg·m²", "");
+/// Positive lengths: heights, the boom length, radii, radii of gyration,
+/// the hook's distance below the tip.
+const LENGTH: Bound = Bound::new(1e-3, 1e4, "m", "a millimetre to 10 km");
+/// Hoist rope slack at t = 0 (0 is a rope just taut).
+const SLACK: Bound = Bound::new(0.0, 1e4, "m", "");
+/// Each coordinate of a point or displacement.
+const COORDINATE: Bound = Bound::symmetric(1e4, "m", "10 km either way");
+/// Section stiffnesses EI and GJ of the members (the reference crane's lie
+/// between 4e9 and 9e10 N·m²).
+const SECTION_STIFFNESS: Bound = Bound::new(1e3, 1e15, "N·m²", "");
+/// Axial stiffness EA of one rope fall: a steel wire rope a metre thick
+/// has EA ≈ 5e10 N.
+const ROPE_EA: Bound = Bound::new(1e3, 1e11, "N", "");
+/// Damping times τ (b = τ·c) of the structure and the ropes; the reference
+/// values are a few ms, and beyond 10 s every mode is overdamped many times.
+const DAMPING_TIME: Bound = Bound::new(0.0, 10.0, "s", "");
+/// Gravitational acceleration.
+const GRAVITY: Bound = Bound::new(0.01, 100.0, "m/s²", "");
+/// Rope falls (a whole number).
+const FALLS: (u32, u32) = (1, 100);
+/// Luffing angle at which the luffing rope's unstretched length is set.
+const REFERENCE_ANGLE: Bound = Bound::new(0.0, 90.0, "°", "").open_below().open_above();
+/// Shock absorber forces S₁ and S₂ (up to the weight of 10⁵ t).
+const SA_FORCE: Bound = Bound::new(1.0, 1e9, "N", "");
+/// Shock absorber strokes Δ₁, Δ₂ and Δmax.
+const STROKE: Bound = Bound::new(1e-3, 10.0, "m", "");
+/// Safety stroke Δsafe.
+const SAFE_STROKE: Bound = Bound::new(0.0, 10.0, "m", "");
+/// Rounding parameter a of (3.27)–(3.29). Closer to 1 than 0.01, the
+/// factor e^{βaΔ} = e^{(2−a)/(a−1)} of (3.29) overflows.
+const ROUNDING: Bound = Bound::new(1.01, 10.0, "", "");
+/// Viscous damping of the shock absorber: 80 times the critical damping of
+/// the reference sheave on its stiff slope; more locks the sheave and makes
+/// the run crawl (1e9 N·s/m does).
+const SA_DAMPING: Bound = Bound::new(0.0, 1e7, "N·s/m", "");
+/// Stiffness of the bottoming stop.
+const STOP_STIFFNESS: Bound = Bound::new(1e3, 1e12, "N/m", "");
+/// Stall torque of the hoist motor at the drum.
+const WINCH_TORQUE: Bound = Bound::new(1.0, 1e8, "N·m", "");
+/// Rated and no-load speed of the hoist motor at the drum.
+const WINCH_SPEED: Bound = Bound::new(1e-3, 1e3, "rad/s", "");
+/// Cruise hook speed and luffing rope speed (offshore cranes: up to a few m/s).
+const ROPE_SPEED: Bound = Bound::symmetric(20.0, "m/s", "");
+/// Cruise slew rate (offshore cranes: 1–3 °/s); 90 °/s is 15 turns a minute.
+const SLEW_RATE: Bound = Bound::symmetric(90.0, "°/s", "");
+/// Ramp, start and stop times of the drives.
+const DRIVE_TIME: Bound = Bound::new(0.0, 1e5, "s", "");
+/// Drift velocity of the base or the vessel, each component.
+const DRIFT_VELOCITY: Bound = Bound::symmetric(50.0, "m/s", "");
+/// Amplitude of a translation term (the highest waves are about 30 m).
+const AMPLITUDE: Bound = Bound::symmetric(100.0, "m", "");
+/// Amplitude of a rotation term.
+const ANGULAR_AMPLITUDE: Bound = Bound::symmetric(45.0, "°", "");
+/// Period of a series term.
+const PERIOD: Bound = Bound::new(0.1, 1e4, "s", "");
+/// Circular frequency of a series term: the periods of [`PERIOD`].
+const OMEGA: Bound = Bound::new(2.0 * PI / 1e4, 2.0 * PI / 0.1, "rad/s", "periods of 0.1 s to 1e4 s");
+/// Phase of a series term.
+const PHASE: Bound = Bound::symmetric(1e3, "rad", "");
+/// End time of a run: a millisecond to 27.8 h (a 3-hour sea state is 1.08e4 s).
+const T_END: Bound = Bound::new(1e-3, 1e5, "s", "");
+/// Relative tolerance of the adaptive integrators: below 1e-12 (4 500
+/// times the machine epsilon) the error estimates are rounding noise.
+const RTOL: Bound = Bound::new(1e-12, 0.1, "", "").open_above();
+/// Absolute tolerance: below 1e-14 it is under the rounding error of the
+/// states (2.2e-16 times tens of metres) and the step size collapses.
+const ATOL: Bound = Bound::new(1e-14, 1.0, "", "");
+/// Fixed step of rk4 (also at most `t_end_s`).
+const RK4_STEP: Bound = Bound::new(1e-7, 1.0, "s", "");
+/// Interval between rows of the time series (also at most `t_end_s`, and
+/// within [`MAX_TIME_SERIES_ROWS`]).
+const OUTPUT_INTERVAL: Bound = Bound::new(1e-6, 1e5, "s", "");
+
+/// The most rows a time series may have: ⌈t_end_s / output_interval_s⌉ + 1
+/// ≤ 2 000 000. A row is one [`Sample`](crate::results::Sample) (224 bytes),
+/// so the series takes at most about 0.45 GB in memory and about 1 GB as
+/// CSV. The reference cases have 5 001 to 15 001 rows; a 3-hour sea state
+/// fits with an output interval of 5.5 ms.
+pub const MAX_TIME_SERIES_ROWS: u64 = 2_000_000;
+
+/// A number of a bound, short: `1e-3`, `0.01`, `62.83`, `1e10`.
+fn short(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 {
+        return "0".into();
+    }
+    let trim = |s: String| if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+    if (1e-2..1e3).contains(&a) {
+        let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+        trim(format!("{x:.decimals$}"))
+    } else {
+        let s = format!("{x:.3e}");
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        format!("{}e{exponent}", trim(mantissa.to_string()))
+    }
+}
+
+/// An offending value, exact, in exponent form when very large or small:
+/// `-22000`, `1e308`, `5e-324`.
+fn shown(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e6).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// `x` rounded up (`up`) or down to three significant digits.
+fn round3(x: f64, up: bool) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return x;
+    }
+    let round = |y: f64| if up { y.ceil() } else { y.floor() };
+    // Scale by a power of ten that is exact, so that 199 × 0.1 is 19.9.
+    let e = x.log10().floor() as i32 - 2;
+    if e >= 0 {
+        let p = 10f64.powi(e);
+        round(x / p) * p
+    } else {
+        let q = 10f64.powi(-e);
+        round(x * q) / q
+    }
+}
+
+/// Rows of the time series of a run: one at t = 0, one every
+/// `output_interval` up to `t_end`, one at `t_end`: ⌈t_end / output_interval⌉ + 1
+/// (as a float: it may be astronomically large for inputs not yet checked).
+pub fn time_series_rows(t_end: f64, output_interval: f64) -> f64 {
+    (t_end / output_interval).ceil() + 1.0
+}
+
+/// A run setting outside its bounds.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key}: {message}")]
+pub struct RunBoundError {
+    /// The case file key the rule is about: `run.t_end_s`, `run.rtol`,
+    /// `run.atol`, `run.step_s` or `run.output_interval_s`.
+    pub key: &'static str,
+    /// The rule broken and the offending value, one line.
+    pub message: String,
+}
+
+/// Checks the run length and the output interval against the bounds of
+/// `[run]` (docs/scenario.md): `t_end` in 1e-3 … 1e5 s, `output_interval`
+/// in 1e-6 s … `t_end`, and at most [`MAX_TIME_SERIES_ROWS`] rows. Returns
+/// the number of rows. The reader of case files applies it; a program that
+/// changes `t_end` or `output_interval` (the CLI's `--t-end`) should apply
+/// it again before the run.
+pub fn check_time_series(t_end: f64, output_interval: f64) -> Result<u64, RunBoundError> {
+    let fail = |key, message| Err(RunBoundError { key, message });
+    let t_end = match T_END.check(t_end) {
+        Ok(t) => t,
+        Err(m) => return fail("run.t_end_s", m),
+    };
+    let interval = match OUTPUT_INTERVAL.check(output_interval) {
+        Ok(v) => v,
+        Err(m) => return fail("run.output_interval_s", m),
+    };
+    if interval > t_end {
+        return fail(
+            "run.output_interval_s",
+            format!("must not exceed t_end_s = {} s, got {} s", shown(t_end), shown(interval)),
+        );
+    }
+    let rows = time_series_rows(t_end, interval);
+    let max = MAX_TIME_SERIES_ROWS as f64;
+    if rows > max {
+        let gb = max * std::mem::size_of::<crate::results::Sample>() as f64 / 1e9;
+        let mut least = round3(t_end / (max - 1.0), true);
+        while time_series_rows(t_end, least) > max {
+            least = round3(least * (1.0 + 1e-3), true);
+        }
+        let most = round3(interval * (max - 1.0), false).min(t_end);
+        return fail(
+            "run.output_interval_s",
+            format!(
+                "⌈t_end_s / output_interval_s⌉ + 1 = ⌈{} s / {} s⌉ + 1 = {} rows of time series, more than the limit \
+                 of {MAX_TIME_SERIES_ROWS} (about {gb:.2} GB in memory); raise output_interval_s to at least {} s or \
+                 shorten t_end_s to at most {} s",
+                shown(t_end),
+                shown(interval),
+                rows as u64,
+                short(least),
+                short(most),
+            ),
+        );
+    }
+    Ok(rows as u64)
+}
+
+/// Checks every setting of a run against the bounds of `[run]`
+/// (docs/scenario.md): the run length, the integrator's tolerances
+/// (`rtol` in 1e-12 … 0.1, 0.1 excluded; `atol` in 1e-14 … 1) or its fixed
+/// step (1e-7 … 1 s and at most `t_end`), and [`check_time_series`]. The
+/// reader of case files applies it; a program that changes the settings of
+/// a loaded scenario (the CLI's `--t-end`, `--rtol`, `--step`) should apply
+/// it again before the run.
+pub fn check_run(run: &RunSettings) -> Result<(), RunBoundError> {
+    let fail = |key, message| Err(RunBoundError { key, message });
+    if let Err(m) = T_END.check(run.t_end) {
+        return fail("run.t_end_s", m);
+    }
+    match run.integrator {
+        IntegratorChoice::Adaptive { rtol, atol } | IntegratorChoice::Stiff { rtol, atol } => {
+            if let Err(m) = RTOL.check(rtol) {
+                return fail("run.rtol", m);
+            }
+            if let Err(m) = ATOL.check(atol) {
+                return fail("run.atol", m);
+            }
+        }
+        IntegratorChoice::Rk4 { step } => {
+            if let Err(m) = RK4_STEP.check(step) {
+                return fail("run.step_s", m);
+            }
+            if step > run.t_end {
+                return fail(
+                    "run.step_s",
+                    format!("must not exceed t_end_s = {} s, got {} s", shown(run.t_end), shown(step)),
+                );
+            }
+        }
+    }
+    check_time_series(run.t_end, run.output_interval).map(|_| ())
+}
+
+// ---------------------------------------------------------------------------
 // Validation helpers
 // ---------------------------------------------------------------------------
 
@@ -364,52 +710,25 @@ impl Ctx<'_> {
         }
     }
 
-    fn finite(&self, key: &str, v: f64) -> Res<f64> {
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must be a finite number, got {v} (nan and inf are not accepted)")))
-        }
+    /// `v` if it is finite and within `bound`.
+    fn in_range(&self, key: &str, v: f64, bound: &Bound) -> Res<f64> {
+        bound.check(v).map_err(|m| self.err(key, m))
     }
 
-    fn positive(&self, key: &str, v: f64) -> Res<f64> {
-        let v = self.finite(key, v)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must be positive (> 0), got {v}")))
-        }
-    }
-
-    fn non_negative(&self, key: &str, v: f64) -> Res<f64> {
-        let v = self.finite(key, v)?;
-        if v >= 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(key, format!("must not be negative (≥ 0), got {v}")))
-        }
-    }
-
-    fn vec3(&self, key: &str, v: [f64; 3]) -> Res<Vector3<f64>> {
-        for (i, (c, axis)) in v.iter().zip(["x", "y", "z"]).enumerate() {
-            if !c.is_finite() {
-                return Err(self.err(
-                    key,
-                    format!(
-                        "component {} ({axis}) must be a finite number, got {c} (nan and inf are not accepted)",
-                        i + 1
-                    ),
-                ));
-            }
+    /// A point or vector, each component within `bound`.
+    fn vec3_in(&self, key: &str, v: [f64; 3], bound: &Bound) -> Res<Vector3<f64>> {
+        for (i, (&c, axis)) in v.iter().zip(["x", "y", "z"]).enumerate() {
+            bound.check(c).map_err(|m| self.err(key, format!("component {} ({axis}) {m}", i + 1)))?;
         }
         Ok(Vector3::new(v[0], v[1], v[2]))
     }
 
     fn falls(&self, key: &str, n: u32) -> Res<u32> {
-        if n >= 1 {
+        let (lo, hi) = FALLS;
+        if (lo..=hi).contains(&n) {
             Ok(n)
         } else {
-            Err(self.err(key, format!("must be at least 1, got {n}")))
+            Err(self.err(key, format!("must be a whole number from {lo} to {hi}, got {n}")))
         }
     }
 
@@ -559,62 +878,72 @@ const DEFAULT_TWO_BLOCK_DISTANCE: f64 = 2.0;
 const DEFAULT_SAFE_STROKE: f64 = 0.05;
 
 fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
-    let gravity = ctx.positive("gravity_m_s2", raw.gravity_m_s2.unwrap_or(DEFAULT_GRAVITY))?;
-    let structural_damping_time = ctx.non_negative("structural_damping_time_s", raw.structural_damping_time_s)?;
+    let gravity = ctx.in_range("gravity_m_s2", raw.gravity_m_s2.unwrap_or(DEFAULT_GRAVITY), &GRAVITY)?;
+    let structural_damping_time =
+        ctx.in_range("structural_damping_time_s", raw.structural_damping_time_s, &DAMPING_TIME)?;
 
     let p = &raw.pedestal;
     let pedestal = Pedestal {
-        height: ctx.positive("pedestal.height_m", p.height_m)?,
-        mass: ctx.positive("pedestal.mass_kg", p.mass_kg)?,
-        radius: ctx.positive("pedestal.radius_m", p.radius_m)?,
-        bending_stiffness: ctx.positive("pedestal.bending_stiffness_N_m2", p.bending_stiffness)?,
-        torsional_stiffness: ctx.positive("pedestal.torsional_stiffness_N_m2", p.torsional_stiffness)?,
+        height: ctx.in_range("pedestal.height_m", p.height_m, &LENGTH)?,
+        mass: ctx.in_range("pedestal.mass_kg", p.mass_kg, &MASS)?,
+        radius: ctx.in_range("pedestal.radius_m", p.radius_m, &LENGTH)?,
+        bending_stiffness: ctx.in_range("pedestal.bending_stiffness_N_m2", p.bending_stiffness, &SECTION_STIFFNESS)?,
+        torsional_stiffness: ctx.in_range(
+            "pedestal.torsional_stiffness_N_m2",
+            p.torsional_stiffness,
+            &SECTION_STIFFNESS,
+        )?,
     };
 
     let k = &raw.king;
-    let inertia = ctx.vec3("king.inertia_kg_m2", k.inertia_kg_m2)?;
-    if let Some(i) = inertia.iter().position(|&v| v <= 0.0) {
-        return Err(ctx.err(
-            "king.inertia_kg_m2",
-            format!("every moment of inertia must be positive (> 0), got {} for component {}", inertia[i], i + 1),
-        ));
-    }
     let king = KingFrame {
-        mass: ctx.positive("king.mass_kg", k.mass_kg)?,
-        centre_of_mass: ctx.vec3("king.centre_of_mass_m", k.centre_of_mass_m)?,
-        inertia,
+        mass: ctx.in_range("king.mass_kg", k.mass_kg, &MASS)?,
+        centre_of_mass: ctx.vec3_in("king.centre_of_mass_m", k.centre_of_mass_m, &COORDINATE)?,
+        inertia: ctx.vec3_in("king.inertia_kg_m2", k.inertia_kg_m2, &INERTIA)?,
     };
 
     let a = &raw.a_frame;
     let a_frame = AFrame {
-        foot: ctx.vec3("a_frame.foot_m", a.foot_m)?,
-        height: ctx.positive("a_frame.height_m", a.height_m)?,
-        mass: ctx.positive("a_frame.mass_kg", a.mass_kg)?,
-        radius_of_gyration: ctx.positive("a_frame.radius_of_gyration_m", a.radius_of_gyration_m)?,
-        bending_stiffness: ctx.positive("a_frame.bending_stiffness_N_m2", a.bending_stiffness)?,
+        foot: ctx.vec3_in("a_frame.foot_m", a.foot_m, &COORDINATE)?,
+        height: ctx.in_range("a_frame.height_m", a.height_m, &LENGTH)?,
+        mass: ctx.in_range("a_frame.mass_kg", a.mass_kg, &MASS)?,
+        radius_of_gyration: ctx.in_range("a_frame.radius_of_gyration_m", a.radius_of_gyration_m, &LENGTH)?,
+        bending_stiffness: ctx.in_range("a_frame.bending_stiffness_N_m2", a.bending_stiffness, &SECTION_STIFFNESS)?,
     };
 
     let b = &raw.boom;
     let boom = Boom {
-        foot_pin: ctx.vec3("boom.foot_pin_m", b.foot_pin_m)?,
-        length: ctx.positive("boom.length_m", b.length_m)?,
-        mass: ctx.positive("boom.mass_kg", b.mass_kg)?,
-        radius_of_gyration: ctx.positive("boom.radius_of_gyration_m", b.radius_of_gyration_m)?,
-        bending_stiffness_luffing: ctx.positive("boom.bending_stiffness_luffing_N_m2", b.bending_stiffness_luffing)?,
-        bending_stiffness_slewing: ctx.positive("boom.bending_stiffness_slewing_N_m2", b.bending_stiffness_slewing)?,
-        torsional_stiffness: ctx.positive("boom.torsional_stiffness_N_m2", b.torsional_stiffness)?,
+        foot_pin: ctx.vec3_in("boom.foot_pin_m", b.foot_pin_m, &COORDINATE)?,
+        length: ctx.in_range("boom.length_m", b.length_m, &LENGTH)?,
+        mass: ctx.in_range("boom.mass_kg", b.mass_kg, &MASS)?,
+        radius_of_gyration: ctx.in_range("boom.radius_of_gyration_m", b.radius_of_gyration_m, &LENGTH)?,
+        bending_stiffness_luffing: ctx.in_range(
+            "boom.bending_stiffness_luffing_N_m2",
+            b.bending_stiffness_luffing,
+            &SECTION_STIFFNESS,
+        )?,
+        bending_stiffness_slewing: ctx.in_range(
+            "boom.bending_stiffness_slewing_N_m2",
+            b.bending_stiffness_slewing,
+            &SECTION_STIFFNESS,
+        )?,
+        torsional_stiffness: ctx.in_range(
+            "boom.torsional_stiffness_N_m2",
+            b.torsional_stiffness,
+            &SECTION_STIFFNESS,
+        )?,
     };
 
     let shock_absorber = convert_shock_absorber(&raw.shock_absorber, ctx)?;
 
     let h = &raw.hoist_rope;
     let hoist_rope = HoistRope {
-        ea: ctx.positive("hoist_rope.ea_N", h.ea)?,
-        damping_time: ctx.non_negative("hoist_rope.damping_time_s", h.damping_time_s)?,
-        drum: ctx.vec3("hoist_rope.drum_m", h.drum_m)?,
-        drum_radius: ctx.positive("hoist_rope.drum_radius_m", h.drum_radius_m)?,
-        guide_sheave: ctx.vec3("hoist_rope.guide_sheave_m", h.guide_sheave_m)?,
-        tip_sheave: ctx.vec3("hoist_rope.tip_sheave_m", h.tip_sheave_m)?,
+        ea: ctx.in_range("hoist_rope.ea_N", h.ea, &ROPE_EA)?,
+        damping_time: ctx.in_range("hoist_rope.damping_time_s", h.damping_time_s, &DAMPING_TIME)?,
+        drum: ctx.vec3_in("hoist_rope.drum_m", h.drum_m, &COORDINATE)?,
+        drum_radius: ctx.in_range("hoist_rope.drum_radius_m", h.drum_radius_m, &LENGTH)?,
+        guide_sheave: ctx.vec3_in("hoist_rope.guide_sheave_m", h.guide_sheave_m, &COORDINATE)?,
+        tip_sheave: ctx.vec3_in("hoist_rope.tip_sheave_m", h.tip_sheave_m, &COORDINATE)?,
         falls: ctx.falls("hoist_rope.falls", h.falls)?,
         two_block_distance: {
             let key = "hoist_rope.two_block_distance_m";
@@ -627,23 +956,19 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
     };
 
     let l = &raw.luffing_rope;
-    let angle_key = "luffing_rope.reference_angle_deg";
-    let angle = ctx.finite(angle_key, l.reference_angle_deg)?;
-    if !(angle > 0.0 && angle < 90.0) {
-        return Err(ctx.err(angle_key, format!("must lie strictly between 0 and 90 degrees, got {angle}")));
-    }
+    let angle = ctx.in_range("luffing_rope.reference_angle_deg", l.reference_angle_deg, &REFERENCE_ANGLE)?;
     let luffing_rope = LuffingRope {
-        ea: ctx.positive("luffing_rope.ea_N", l.ea)?,
-        damping_time: ctx.non_negative("luffing_rope.damping_time_s", l.damping_time_s)?,
-        drum: ctx.vec3("luffing_rope.drum_m", l.drum_m)?,
-        bridle: ctx.vec3("luffing_rope.bridle_m", l.bridle_m)?,
+        ea: ctx.in_range("luffing_rope.ea_N", l.ea, &ROPE_EA)?,
+        damping_time: ctx.in_range("luffing_rope.damping_time_s", l.damping_time_s, &DAMPING_TIME)?,
+        drum: ctx.vec3_in("luffing_rope.drum_m", l.drum_m, &COORDINATE)?,
+        bridle: ctx.vec3_in("luffing_rope.bridle_m", l.bridle_m, &COORDINATE)?,
         falls: ctx.falls("luffing_rope.falls", l.falls)?,
         reference_angle: angle.to_radians(),
     };
 
     let w = &raw.hoist_winch;
-    let rated_speed = ctx.positive("hoist_winch.rated_speed_rad_s", w.rated_speed_rad_s)?;
-    let no_load_speed = ctx.positive("hoist_winch.no_load_speed_rad_s", w.no_load_speed_rad_s)?;
+    let rated_speed = ctx.in_range("hoist_winch.rated_speed_rad_s", w.rated_speed_rad_s, &WINCH_SPEED)?;
+    let no_load_speed = ctx.in_range("hoist_winch.no_load_speed_rad_s", w.no_load_speed_rad_s, &WINCH_SPEED)?;
     if no_load_speed <= rated_speed {
         return Err(ctx.err(
             "hoist_winch.no_load_speed_rad_s",
@@ -654,8 +979,8 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
         ));
     }
     let hoist_winch = WinchMotor {
-        drum_inertia: ctx.positive("hoist_winch.drum_inertia_kg_m2", w.drum_inertia_kg_m2)?,
-        stall_torque: ctx.positive("hoist_winch.stall_torque_N_m", w.stall_torque)?,
+        drum_inertia: ctx.in_range("hoist_winch.drum_inertia_kg_m2", w.drum_inertia_kg_m2, &DRUM_INERTIA)?,
+        stall_torque: ctx.in_range("hoist_winch.stall_torque_N_m", w.stall_torque, &WINCH_TORQUE)?,
         rated_speed,
         no_load_speed,
     };
@@ -677,11 +1002,18 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
 
 fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsorber> {
     const P: &str = "shock_absorber";
-    let sheave_mass = ctx.positive("shock_absorber.sheave_mass_kg", s.sheave_mass_kg)?;
-    let rest_position = ctx.vec3("shock_absorber.rest_position_m", s.rest_position_m)?;
-    for (key, v) in [("s1_N", s.s1), ("s2_N", s.s2), ("delta1_m", s.delta1_m), ("delta2_m", s.delta2_m), ("a", s.a)] {
-        ctx.finite(&join(P, key), v)?;
+    let sheave_mass = ctx.in_range("shock_absorber.sheave_mass_kg", s.sheave_mass_kg, &SHEAVE_MASS)?;
+    let rest_position = ctx.vec3_in("shock_absorber.rest_position_m", s.rest_position_m, &COORDINATE)?;
+    for (key, v, bound) in [
+        ("s1_N", s.s1, &SA_FORCE),
+        ("s2_N", s.s2, &SA_FORCE),
+        ("delta1_m", s.delta1_m, &STROKE),
+        ("delta2_m", s.delta2_m, &STROKE),
+    ] {
+        ctx.in_range(&join(P, key), v, bound)?;
     }
+    // The order of S1, S2, Δ1, Δ2, a > 1 and a soft working range: the
+    // characteristic's own rules; then the bound of a.
     let characteristic = Characteristic::new(s.s1, s.s2, s.delta1_m, s.delta2_m, s.a).map_err(|e| {
         let key = match e.field {
             "s1" => "s1_N",
@@ -693,17 +1025,18 @@ fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsor
         };
         ctx.err(&join(P, key), e.rule)
     })?;
-    let damping = ctx.non_negative("shock_absorber.damping_N_s_m", s.damping)?;
-    let max_stroke = ctx.positive("shock_absorber.max_stroke_m", s.max_stroke_m)?;
+    ctx.in_range("shock_absorber.a", s.a, &ROUNDING)?;
+    let damping = ctx.in_range("shock_absorber.damping_N_s_m", s.damping, &SA_DAMPING)?;
+    let max_stroke = ctx.in_range("shock_absorber.max_stroke_m", s.max_stroke_m, &STROKE)?;
     if max_stroke <= s.delta2_m {
         return Err(ctx.err(
             "shock_absorber.max_stroke_m",
             format!("must be greater than delta2_m = {} m, got {max_stroke} m", s.delta2_m),
         ));
     }
-    let stop_stiffness = ctx.positive("shock_absorber.stop_stiffness_N_m", s.stop_stiffness)?;
+    let stop_stiffness = ctx.in_range("shock_absorber.stop_stiffness_N_m", s.stop_stiffness, &STOP_STIFFNESS)?;
     let safe_stroke =
-        ctx.non_negative("shock_absorber.safe_stroke_m", s.safe_stroke_m.unwrap_or(DEFAULT_SAFE_STROKE))?;
+        ctx.in_range("shock_absorber.safe_stroke_m", s.safe_stroke_m.unwrap_or(DEFAULT_SAFE_STROKE), &SAFE_STROKE)?;
     Ok(ShockAbsorber { sheave_mass, rest_position, characteristic, damping, max_stroke, stop_stiffness, safe_stroke })
 }
 
@@ -906,21 +1239,18 @@ fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loa
     };
     let slew = match &raw.slew {
         Some(s) => {
-            profile(ctx, "slew", "rate_deg_s", s.rate_deg_s.to_radians(), s.rate_deg_s, s.ramp_s, s.start_s, s.stop_s)?
+            let speed =
+                Speed { key: "rate_deg_s", si: s.rate_deg_s.to_radians(), file: s.rate_deg_s, bound: &SLEW_RATE };
+            profile(ctx, "slew", speed, s.ramp_s, s.start_s, s.stop_s)?
         }
         None => SpeedProfile::STILL,
     };
     let luffing = match &raw.luffing {
-        Some(l) => profile(
-            ctx,
-            "luffing",
-            "rope_speed_m_s",
-            l.rope_speed_m_s,
-            l.rope_speed_m_s,
-            l.ramp_s,
-            l.start_s,
-            l.stop_s,
-        )?,
+        Some(l) => {
+            let speed =
+                Speed { key: "rope_speed_m_s", si: l.rope_speed_m_s, file: l.rope_speed_m_s, bound: &ROPE_SPEED };
+            profile(ctx, "luffing", speed, l.ramp_s, l.start_s, l.stop_s)?
+        }
         None => SpeedProfile::STILL,
     };
     let shock_absorber = raw.shock_absorber.unwrap_or(true);
@@ -965,17 +1295,12 @@ fn convert_structure(r: Option<&RawStructure>, ctx: &Ctx<'_>) -> Res<Discretizat
 /// `flexible`: some member has elements, so the equations are stiff and the
 /// stiff integrator is the default.
 fn convert_run(r: &RawRun, ctx: &Ctx<'_>, flexible: bool) -> Res<RunSettings> {
-    let t_end = ctx.positive("run.t_end_s", r.t_end_s)?;
     let kind = r.integrator.unwrap_or(if flexible { IntegratorKind::Stiff } else { IntegratorKind::Adaptive });
     let integrator = match kind {
         IntegratorKind::Adaptive | IntegratorKind::Stiff => {
             ctx.not_allowed("run.step_s", &r.step_s, "with an adaptive integrator (only with \"rk4\")")?;
             let default = if kind == IntegratorKind::Stiff { DEFAULT_STIFF_RTOL } else { DEFAULT_RTOL };
-            let rtol = ctx.finite("run.rtol", r.rtol.unwrap_or(default))?;
-            if !(rtol > 0.0 && rtol < 0.1) {
-                return Err(ctx.err("run.rtol", format!("must lie strictly between 0 and 0.1, got {rtol}")));
-            }
-            let atol = ctx.positive("run.atol", r.atol.unwrap_or(DEFAULT_ATOL))?;
+            let (rtol, atol) = (r.rtol.unwrap_or(default), r.atol.unwrap_or(DEFAULT_ATOL));
             if kind == IntegratorKind::Stiff {
                 IntegratorChoice::Stiff { rtol, atol }
             } else {
@@ -986,21 +1311,27 @@ fn convert_run(r: &RawRun, ctx: &Ctx<'_>, flexible: bool) -> Res<RunSettings> {
             let why = "with integrator = \"rk4\" (only with \"adaptive\" or \"stiff\"; the rk4 step is step_s)";
             ctx.not_allowed("run.rtol", &r.rtol, why)?;
             ctx.not_allowed("run.atol", &r.atol, why)?;
-            IntegratorChoice::Rk4 { step: ctx.positive("run.step_s", r.step_s.unwrap_or(DEFAULT_RK4_STEP))? }
+            IntegratorChoice::Rk4 { step: r.step_s.unwrap_or(DEFAULT_RK4_STEP) }
         }
     };
-    let output_interval =
-        ctx.positive("run.output_interval_s", r.output_interval_s.unwrap_or(DEFAULT_OUTPUT_INTERVAL))?;
-    if output_interval > t_end {
-        return Err(
-            ctx.err("run.output_interval_s", format!("must not exceed t_end_s = {t_end} s, got {output_interval} s"))
-        );
-    }
+    // The default interval, for a run shorter than it, is the whole run.
+    let output_interval = match r.output_interval_s {
+        Some(v) => v,
+        None if r.t_end_s.is_finite() && r.t_end_s > 0.0 => DEFAULT_OUTPUT_INTERVAL.min(r.t_end_s),
+        None => DEFAULT_OUTPUT_INTERVAL,
+    };
     let formulation = match r.formulation.unwrap_or(FormulationKind::Recursive) {
         FormulationKind::Recursive => Formulation::Recursive,
         FormulationKind::Trace => Formulation::Trace,
     };
-    Ok(RunSettings { t_end, integrator, output_interval, formulation })
+    let run = RunSettings { t_end: r.t_end_s, integrator, output_interval, formulation };
+    check_run(&run).map_err(|e| {
+        // With the default interval, a series too long is the run length's
+        // doing: name the key the file gives.
+        let key = if e.key == "run.output_interval_s" && r.output_interval_s.is_none() { "run.t_end_s" } else { e.key };
+        ctx.err(key, e.message)
+    })?;
+    Ok(run)
 }
 
 /// One series term as written in the file, amplitude in file units.
@@ -1011,27 +1342,27 @@ struct TermIn {
     phase: Option<f64>,
 }
 
-/// One series term; `amp_key` names the amplitude key, `to_si` converts the
-/// amplitude (1 for m, π/180 for degrees).
-fn harmonic(ctx: &Ctx<'_>, term: &str, amp_key: &str, to_si: f64, t: TermIn) -> Res<Harmonic> {
-    let amplitude = ctx.finite(&join(term, amp_key), t.amplitude)? * to_si;
+/// One series term; `amp_key` names the amplitude key, `amp_bound` bounds
+/// it in the file's unit, `to_si` converts it (1 for m, π/180 for degrees).
+fn harmonic(ctx: &Ctx<'_>, term: &str, amp_key: &str, amp_bound: &Bound, to_si: f64, t: TermIn) -> Res<Harmonic> {
+    let amplitude = ctx.in_range(&join(term, amp_key), t.amplitude, amp_bound)? * to_si;
     let (period, omega, phase) = (t.period, t.omega, t.phase);
     let omega = match (period, omega) {
-        (Some(p), None) => 2.0 * PI / ctx.positive(&join(term, "period_s"), p)?,
-        (None, Some(w)) => ctx.positive(&join(term, "omega_rad_s"), w)?,
+        (Some(p), None) => 2.0 * PI / ctx.in_range(&join(term, "period_s"), p, &PERIOD)?,
+        (None, Some(w)) => ctx.in_range(&join(term, "omega_rad_s"), w, &OMEGA)?,
         (Some(_), Some(_)) => {
             return Err(ctx.err(term, "give exactly one of period_s and omega_rad_s, not both"));
         }
         (None, None) => return Err(ctx.err(term, "give exactly one of period_s and omega_rad_s; neither is given")),
     };
-    let phase = ctx.finite(&join(term, "phase_rad"), phase.unwrap_or(0.0))?;
+    let phase = ctx.in_range(&join(term, "phase_rad"), phase.unwrap_or(0.0), &PHASE)?;
     Ok(Harmonic { amplitude, omega, phase })
 }
 
 fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_>) -> Res<RigidMotion> {
     let rest_key = join(prefix, "rest_position_m");
     let rest_position = match m.rest_position_m {
-        Some(p) => ctx.vec3(&rest_key, p)?,
+        Some(p) => ctx.vec3_in(&rest_key, p, &COORDINATE)?,
         None if rest_required => {
             return Err(ctx.err(
                 &rest_key,
@@ -1041,7 +1372,7 @@ fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_
         None => Vector3::zeros(),
     };
     let velocity = match m.velocity_m_s {
-        Some(v) => ctx.vec3(&join(prefix, "velocity_m_s"), v)?,
+        Some(v) => ctx.vec3_in(&join(prefix, "velocity_m_s"), v, &DRIFT_VELOCITY)?,
         None => Vector3::zeros(),
     };
     let mut series: [Vec<Harmonic>; 6] = Default::default();
@@ -1049,22 +1380,23 @@ fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_
         for (i, t) in terms.iter().enumerate() {
             let term = format!("{prefix}.{name}[{i}]");
             let t = TermIn { amplitude: t.amplitude_m, period: t.period_s, omega: t.omega_rad_s, phase: t.phase_rad };
-            slot.push(harmonic(ctx, &term, "amplitude_m", 1.0, t)?);
+            slot.push(harmonic(ctx, &term, "amplitude_m", &AMPLITUDE, 1.0, t)?);
         }
     }
     for (slot, (name, terms)) in series[3..].iter_mut().zip([("roll", &m.roll), ("pitch", &m.pitch), ("yaw", &m.yaw)]) {
         for (i, t) in terms.iter().enumerate() {
             let term = format!("{prefix}.{name}[{i}]");
             let t = TermIn { amplitude: t.amplitude_deg, period: t.period_s, omega: t.omega_rad_s, phase: t.phase_rad };
-            slot.push(harmonic(ctx, &term, "amplitude_deg", PI / 180.0, t)?);
+            slot.push(harmonic(ctx, &term, "amplitude_deg", &ANGULAR_AMPLITUDE, PI / 180.0, t)?);
         }
     }
     Ok(RigidMotion { rest_position, velocity, series })
 }
 
 fn convert_load(l: &RawLoad, ctx: &Ctx<'_>) -> Res<Load> {
-    let mass = ctx.positive("load.mass_kg", l.mass_kg)?;
-    let resting_point = ctx.vec3("load.resting_point_m", l.resting_point_m.unwrap_or(DEFAULT_RESTING_POINT))?;
+    let mass = ctx.in_range("load.mass_kg", l.mass_kg, &LOAD_MASS)?;
+    let resting_point =
+        ctx.vec3_in("load.resting_point_m", l.resting_point_m.unwrap_or(DEFAULT_RESTING_POINT), &COORDINATE)?;
     let start = match l.start {
         StartKind::InAir => {
             let why = "with start = \"in_air\" (only with \"on_deck\" or \"fixed_to_deck\")";
@@ -1074,8 +1406,8 @@ fn convert_load(l: &RawLoad, ctx: &Ctx<'_>) -> Res<Load> {
                 l.below_tip_m,
                 "with start = \"in_air\" (the hook's distance below the tip sheave, m)",
             )?;
-            let below_tip = ctx.positive("load.below_tip_m", below)?;
-            let offset = ctx.vec3("load.offset_m", l.offset_m.unwrap_or([0.0; 3]))?;
+            let below_tip = ctx.in_range("load.below_tip_m", below, &LENGTH)?;
+            let offset = ctx.vec3_in("load.offset_m", l.offset_m.unwrap_or([0.0; 3]), &COORDINATE)?;
             LoadStart::InAir { below_tip, offset }
         }
         kind @ (StartKind::OnDeck | StartKind::FixedToDeck) => {
@@ -1083,7 +1415,7 @@ fn convert_load(l: &RawLoad, ctx: &Ctx<'_>) -> Res<Load> {
             let why = format!("with start = \"{name}\" (only with \"in_air\")");
             ctx.not_allowed("load.below_tip_m", &l.below_tip_m, &why)?;
             ctx.not_allowed("load.offset_m", &l.offset_m, &why)?;
-            let slack = ctx.non_negative("load.slack_m", l.slack_m.unwrap_or(DEFAULT_SLACK))?;
+            let slack = ctx.in_range("load.slack_m", l.slack_m.unwrap_or(DEFAULT_SLACK), &SLACK)?;
             if kind == StartKind::OnDeck {
                 LoadStart::OnDeck { slack }
             } else {
@@ -1110,32 +1442,38 @@ fn convert_hoist(h: &RawHoist, ctx: &Ctx<'_>) -> Res<HoistDrive> {
                 h.hook_speed_m_s,
                 "with drive = \"kinematic\" (the hook speed, m/s)",
             )?;
-            let p = profile(ctx, "hoist", "hook_speed_m_s", speed, speed, h.ramp_s, h.start_s, h.stop_s)?;
+            let speed = Speed { key: "hook_speed_m_s", si: speed, file: speed, bound: &ROPE_SPEED };
+            let p = profile(ctx, "hoist", speed, h.ramp_s, h.start_s, h.stop_s)?;
             Ok(HoistDrive::Kinematic(p))
         }
     }
 }
 
-/// A trapezoidal speed profile. `speed_si` is the speed converted to SI,
-/// `speed_file` the value as written (checked for finiteness and quoted).
-#[allow(clippy::too_many_arguments)]
+/// The cruise speed of a drive: its key, its value converted to SI, the
+/// value as written (checked against `bound`, in the file's unit).
+struct Speed<'b> {
+    key: &'static str,
+    si: f64,
+    file: f64,
+    bound: &'b Bound,
+}
+
+/// A trapezoidal speed profile.
 fn profile(
     ctx: &Ctx<'_>,
     prefix: &str,
-    speed_key: &str,
-    speed_si: f64,
-    speed_file: f64,
+    speed: Speed<'_>,
     ramp: Option<f64>,
     start: Option<f64>,
     stop: Option<f64>,
 ) -> Res<SpeedProfile> {
-    ctx.finite(&join(prefix, speed_key), speed_file)?;
-    let ramp = ctx.non_negative(&join(prefix, "ramp_s"), ramp.unwrap_or(0.0))?;
-    let start = ctx.non_negative(&join(prefix, "start_s"), start.unwrap_or(0.0))?;
+    ctx.in_range(&join(prefix, speed.key), speed.file, speed.bound)?;
+    let ramp = ctx.in_range(&join(prefix, "ramp_s"), ramp.unwrap_or(0.0), &DRIVE_TIME)?;
+    let start = ctx.in_range(&join(prefix, "start_s"), start.unwrap_or(0.0), &DRIVE_TIME)?;
     let stop = match stop {
         Some(s) => {
             let key = join(prefix, "stop_s");
-            let s = ctx.finite(&key, s)?;
+            let s = ctx.in_range(&key, s, &DRIVE_TIME)?;
             if s < start + ramp {
                 return Err(ctx.err(
                     &key,
@@ -1150,7 +1488,7 @@ fn profile(
         }
         None => None,
     };
-    Ok(SpeedProfile { speed: speed_si, ramp, start, stop })
+    Ok(SpeedProfile { speed: speed.si, ramp, start, stop })
 }
 
 #[cfg(test)]
@@ -1205,6 +1543,202 @@ mod tests {
         let e = parse_crane("name = 'x'\n[boom\n", Path::new("c.toml")).unwrap_err();
         assert_eq!(e.line, Some(2), "{e}");
         assert!(!e.to_string().contains('\n'));
+    }
+
+    #[test]
+    fn numbers_in_messages() {
+        for (x, text) in [
+            (1e-3, "1e-3"),
+            (1e10, "1e10"),
+            (0.01, "0.01"),
+            (100.0, "100"),
+            (1e3, "1e3"),
+            (-1e4, "-1e4"),
+            (2.0 * PI / 0.1, "62.83"),
+            (2.0 * PI / 1e4, "6.283e-4"),
+            (1.01, "1.01"),
+            (0.0, "0"),
+            (1e-12, "1e-12"),
+        ] {
+            assert_eq!(short(x), text);
+        }
+        for (v, text) in [(-22000.0, "-22000"), (1e308, "1e308"), (5e-324, "5e-324"), (8e-4, "0.0008"), (1e6, "1e6")] {
+            assert_eq!(shown(v), text);
+        }
+        assert_eq!(round3(1.50000075e-5, true), 1.51e-5);
+        assert_eq!(round3(19.99999, false), 19.9);
+    }
+
+    #[test]
+    fn bound_messages() {
+        assert_eq!(MASS.check(1e-3), Ok(1e-3));
+        assert_eq!(MASS.check(1e10), Ok(1e10));
+        assert_eq!(MASS.check(1e308).unwrap_err(), "must lie between 1e-3 and 1e10 kg (a gram to 10⁷ t), got 1e308");
+        assert_eq!(
+            MASS.check(-22000.0).unwrap_err(),
+            "must be positive, between 1e-3 and 1e10 kg (a gram to 10⁷ t), got -22000"
+        );
+        assert_eq!(DAMPING_TIME.check(-1.0).unwrap_err(), "must not be negative, between 0 and 10 s, got -1");
+        assert_eq!(DAMPING_TIME.check(0.0), Ok(0.0));
+        assert_eq!(REFERENCE_ANGLE.check(90.0).unwrap_err(), "must lie strictly between 0 and 90°, got 90");
+        assert!(REFERENCE_ANGLE.check(0.0).unwrap_err().starts_with("must be positive, strictly between 0 and 90°"));
+        assert_eq!(RTOL.check(0.1).unwrap_err(), "must lie between 1e-12 and 0.1 (0.1 excluded), got 0.1");
+        assert_eq!(RTOL.check(1e-12), Ok(1e-12));
+        assert_eq!(
+            COORDINATE.check(-2e4).unwrap_err(),
+            "must lie between -1e4 and 1e4 m (10 km either way), got -20000"
+        );
+        assert!(MASS.check(f64::NAN).unwrap_err().contains("finite"));
+        assert!(MASS.check(f64::INFINITY).unwrap_err().contains("got inf"));
+    }
+
+    #[test]
+    fn run_settings_checked_as_the_reader_does() {
+        let run = |integrator, t_end, output_interval| RunSettings {
+            t_end,
+            integrator,
+            output_interval,
+            formulation: Formulation::Recursive,
+        };
+        let adaptive = |rtol, atol| IntegratorChoice::Adaptive { rtol, atol };
+        assert_eq!(check_run(&run(adaptive(1e-7, 1e-9), 12.0, 0.002)), Ok(()));
+        assert_eq!(check_run(&run(adaptive(1e-13, 1e-9), 12.0, 0.002)).unwrap_err().key, "run.rtol");
+        let stiff = IntegratorChoice::Stiff { rtol: 1e-4, atol: 1e-300 };
+        assert_eq!(check_run(&run(stiff, 12.0, 0.002)).unwrap_err().key, "run.atol");
+        let rk4 = |step| IntegratorChoice::Rk4 { step };
+        assert_eq!(check_run(&run(rk4(1e-4), 12.0, 0.002)), Ok(()));
+        assert_eq!(check_run(&run(rk4(1e-8), 12.0, 0.002)).unwrap_err().key, "run.step_s");
+        assert_eq!(check_run(&run(rk4(0.5), 0.25, 0.002)).unwrap_err().key, "run.step_s");
+        assert_eq!(check_run(&run(rk4(1e-4), 1e6, 0.002)).unwrap_err().key, "run.t_end_s");
+        let e = check_run(&run(rk4(1e-4), 1e4, 1e-6)).unwrap_err();
+        assert_eq!(e.key, "run.output_interval_s");
+        assert!(e.message.contains("10000000001 rows") && e.message.contains("at least 5.01e-3 s"), "{e}");
+        // Every suggested interval and run length fits.
+        for (t_end, interval) in [(30.0, 1e-5), (1e5, 1e-6), (10_800.0, 0.002), (12.0, 5e-6), (1e5, 0.05)] {
+            let e = check_time_series(t_end, interval).unwrap_err();
+            let after = |what: &str| -> f64 {
+                let rest = e.message.split(what).nth(1).unwrap();
+                rest.split(' ').next().unwrap().parse().unwrap()
+            };
+            assert!(check_time_series(t_end, after("at least ")).is_ok(), "{e}");
+            assert!(check_time_series(after("at most "), interval).is_ok(), "{e}");
+        }
+    }
+
+    /// docs/scenario.md shows the range of every numeric key in its rule
+    /// column, and no numeric key lacks one.
+    #[test]
+    fn the_docs_show_every_bound() {
+        let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/scenario.md")).unwrap();
+        let vector = |b: &Bound| format!("each component {}", b.doc());
+        let each = |b: &Bound| format!("each {}", b.doc());
+        let falls = format!("whole number {} … {}", FALLS.0, FALLS.1);
+        let drive = |s: &'static str, speed: &'static str, b: &Bound| {
+            vec![
+                (s, speed, b.doc()),
+                (s, "ramp_s", DRIVE_TIME.doc()),
+                (s, "start_s", DRIVE_TIME.doc()),
+                (s, "stop_s", DRIVE_TIME.doc()),
+            ]
+        };
+        let mut expected: Vec<(&str, &str, String)> = vec![
+            ("", "gravity_m_s2", GRAVITY.doc()),
+            ("", "structural_damping_time_s", DAMPING_TIME.doc()),
+            ("pedestal", "height_m", LENGTH.doc()),
+            ("pedestal", "mass_kg", MASS.doc()),
+            ("pedestal", "radius_m", LENGTH.doc()),
+            ("pedestal", "bending_stiffness_N_m2", SECTION_STIFFNESS.doc()),
+            ("pedestal", "torsional_stiffness_N_m2", SECTION_STIFFNESS.doc()),
+            ("king", "mass_kg", MASS.doc()),
+            ("king", "centre_of_mass_m", vector(&COORDINATE)),
+            ("king", "inertia_kg_m2", each(&INERTIA)),
+            ("a_frame", "foot_m", vector(&COORDINATE)),
+            ("a_frame", "height_m", LENGTH.doc()),
+            ("a_frame", "mass_kg", MASS.doc()),
+            ("a_frame", "radius_of_gyration_m", LENGTH.doc()),
+            ("a_frame", "bending_stiffness_N_m2", SECTION_STIFFNESS.doc()),
+            ("boom", "foot_pin_m", vector(&COORDINATE)),
+            ("boom", "length_m", LENGTH.doc()),
+            ("boom", "mass_kg", MASS.doc()),
+            ("boom", "radius_of_gyration_m", LENGTH.doc()),
+            ("boom", "bending_stiffness_luffing_N_m2", SECTION_STIFFNESS.doc()),
+            ("boom", "bending_stiffness_slewing_N_m2", SECTION_STIFFNESS.doc()),
+            ("boom", "torsional_stiffness_N_m2", SECTION_STIFFNESS.doc()),
+            ("shock_absorber", "sheave_mass_kg", SHEAVE_MASS.doc()),
+            ("shock_absorber", "rest_position_m", vector(&COORDINATE)),
+            ("shock_absorber", "s1_N", SA_FORCE.doc()),
+            ("shock_absorber", "s2_N", SA_FORCE.doc()),
+            ("shock_absorber", "delta1_m", STROKE.doc()),
+            ("shock_absorber", "delta2_m", STROKE.doc()),
+            ("shock_absorber", "a", ROUNDING.doc()),
+            ("shock_absorber", "damping_N_s_m", SA_DAMPING.doc()),
+            ("shock_absorber", "max_stroke_m", STROKE.doc()),
+            ("shock_absorber", "stop_stiffness_N_m", STOP_STIFFNESS.doc()),
+            ("shock_absorber", "safe_stroke_m", SAFE_STROKE.doc()),
+            ("hoist_rope", "ea_N", ROPE_EA.doc()),
+            ("hoist_rope", "damping_time_s", DAMPING_TIME.doc()),
+            ("hoist_rope", "drum_m", vector(&COORDINATE)),
+            ("hoist_rope", "drum_radius_m", LENGTH.doc()),
+            ("hoist_rope", "guide_sheave_m", vector(&COORDINATE)),
+            ("hoist_rope", "tip_sheave_m", vector(&COORDINATE)),
+            ("hoist_rope", "falls", falls.clone()),
+            ("luffing_rope", "ea_N", ROPE_EA.doc()),
+            ("luffing_rope", "damping_time_s", DAMPING_TIME.doc()),
+            ("luffing_rope", "drum_m", vector(&COORDINATE)),
+            ("luffing_rope", "bridle_m", vector(&COORDINATE)),
+            ("luffing_rope", "falls", falls),
+            ("luffing_rope", "reference_angle_deg", REFERENCE_ANGLE.doc()),
+            ("hoist_winch", "drum_inertia_kg_m2", DRUM_INERTIA.doc()),
+            ("hoist_winch", "stall_torque_N_m", WINCH_TORQUE.doc()),
+            ("hoist_winch", "rated_speed_rad_s", WINCH_SPEED.doc()),
+            ("hoist_winch", "no_load_speed_rad_s", WINCH_SPEED.doc()),
+            ("run", "t_end_s", T_END.doc()),
+            ("run", "rtol", RTOL.doc()),
+            ("run", "atol", ATOL.doc()),
+            ("run", "step_s", RK4_STEP.doc()),
+            ("run", "output_interval_s", OUTPUT_INTERVAL.doc()),
+            ("base", "rest_position_m", vector(&COORDINATE)),
+            ("base", "velocity_m_s", vector(&DRIFT_VELOCITY)),
+            ("base", "amplitude_m", AMPLITUDE.doc()),
+            ("base", "amplitude_deg", ANGULAR_AMPLITUDE.doc()),
+            ("base", "period_s", PERIOD.doc()),
+            ("base", "omega_rad_s", OMEGA.doc()),
+            ("base", "phase_rad", PHASE.doc()),
+            ("load", "mass_kg", LOAD_MASS.doc()),
+            ("load", "resting_point_m", vector(&COORDINATE)),
+            ("load", "slack_m", SLACK.doc()),
+            ("load", "below_tip_m", LENGTH.doc()),
+            ("load", "offset_m", vector(&COORDINATE)),
+        ];
+        expected.extend(drive("hoist", "hook_speed_m_s", &ROPE_SPEED));
+        expected.extend(drive("slew", "rate_deg_s", &SLEW_RATE));
+        expected.extend(drive("luffing", "rope_speed_m_s", &ROPE_SPEED));
+
+        // (file part, table, key) → (unit, rule) of every key row.
+        let mut rows: Vec<(String, String, String, String, String)> = Vec::new();
+        let (mut part, mut table) = (String::new(), String::new());
+        let first_code = |s: &str| s.split('`').nth(1).unwrap_or("").trim_matches(['[', ']']).to_string();
+        for line in doc.lines() {
+            if let Some(h) = line.strip_prefix("## ") {
+                part = h.to_string();
+                table.clear();
+            } else if let Some(h) = line.strip_prefix("### ") {
+                table = first_code(h);
+            } else if line.starts_with("| `") && (part == "Crane file" || part == "Case file") {
+                let cells: Vec<&str> = line.split(" | ").collect();
+                rows.push((part.clone(), table.clone(), first_code(cells[0]), cells[1].into(), cells[3].into()));
+            }
+        }
+        for (table, key, range) in &expected {
+            let found: Vec<_> = rows.iter().filter(|r| r.1 == *table && r.2 == *key).collect();
+            assert_eq!(found.len(), 1, "[{table}] {key}: {} rows in the docs", found.len());
+            assert!(found[0].4.contains(range.as_str()), "[{table}] {key}: rule `{}` lacks `{range}`", found[0].4);
+        }
+        for r in &rows {
+            let numeric = r.3 != "–";
+            let listed = expected.iter().any(|(t, k, _)| *t == r.1 && *k == r.2);
+            assert!(!numeric || listed, "[{}] {}: a numeric key without a bound in this test", r.1, r.2);
+        }
     }
 
     #[test]

@@ -429,7 +429,7 @@ fn other_rules() {
         ("s2_N", "s2_N = 90000", "shock_absorber.s2_N", &["greater than S1"]),
         ("reference_angle_deg", "reference_angle_deg = 90", "luffing_rope.reference_angle_deg", &["between 0 and 90"]),
         ("no_load_speed_rad_s", "no_load_speed_rad_s = 2.9", "hoist_winch.no_load_speed_rad_s", &["rated_speed"]),
-        ("falls = 4", "falls = 0", "hoist_rope.falls", &["at least 1"]),
+        ("falls = 4", "falls = 0", "hoist_rope.falls", &["whole number from 1 to 100", "got 0"]),
         ("falls = 8", "falls = -1", "luffing_rope.falls", &["expected u32"]),
         ("gravity_m_s2", "gravity_m_s2 = 0", "gravity_m_s2", &["positive"]),
         ("inertia_kg_m2", "inertia_kg_m2 = [4.0e5, 0.0, 6.0e5]", "king.inertia_kg_m2", &["positive"]),
@@ -444,7 +444,7 @@ fn other_rules() {
         ("stop_s", "stop_s = 14.0", "slew.stop_s", &["start_s + ramp_s"][..]),
         ("start_s", "start_s = -1.0", "slew.start_s", &["negative"]),
         ("output_interval_s", "output_interval_s = 31.0", "run.output_interval_s", &["t_end_s"]),
-        ("rtol", "rtol = 0.1", "run.rtol", &["between 0 and 0.1"]),
+        ("rtol", "rtol = 0.1", "run.rtol", &["between 1e-12 and 0.1", "0.1 excluded"]),
         ("atol", "atol = 0", "run.atol", &["positive"]),
         ("t_end_s", "t_end_s = -30", "run.t_end_s", &["positive"]),
         ("integrator", "integrator = \"euler\"", "run.integrator", &["unknown variant"]),
@@ -543,7 +543,10 @@ fn the_docs_are_right() {
     let crane = load_crane(&example("reference-crane.toml")).unwrap();
     let text =
         edit(&example_text("lc2.toml"), "heave", "heave = [{ amplitude_m = 0.75, period_s = 6.0, phase_deg = 0.0 }]");
-    let e = parse_case(&text, Path::new("examples/lc2.toml"), crane).unwrap_err();
+    let e = parse_case(&text, Path::new("examples/lc2.toml"), crane.clone()).unwrap_err();
+    assert!(doc.contains(&e.to_string()), "{e}");
+    let text = edit(&example_text("lc3.toml"), "output_interval_s", "output_interval_s = 1e-5");
+    let e = parse_case(&text, Path::new("examples/lc3.toml"), crane).unwrap_err();
     assert!(doc.contains(&e.to_string()), "{e}");
 }
 
@@ -572,4 +575,390 @@ fn file_kind_reads_the_top_level_keys() {
 
 fn load_crane_text(text: &str) -> Result<offcrane::description::CraneDescription, ScenarioError> {
     parse_crane(text, Path::new("crane.toml"))
+}
+
+// ---------------------------------------------------------------------------
+// Bounds: every number has a physical range (docs/scenario.md, "Bounds")
+// ---------------------------------------------------------------------------
+
+/// `text` with the line that starts with `old` inside the table `[table]`
+/// replaced by `new`.
+fn edit_in(text: &str, table: &str, old: &str, new: &str) -> String {
+    let header = format!("[{table}]");
+    let mut inside = false;
+    let mut hits = 0;
+    let mut out = String::new();
+    for l in text.lines() {
+        let t = l.trim_start();
+        if t.starts_with('[') {
+            inside = t.starts_with(&header);
+        }
+        if inside && t.starts_with(old) {
+            hits += 1;
+            out.push_str(new);
+        } else {
+            out.push_str(l);
+        }
+        out.push('\n');
+    }
+    assert_eq!(hits, 1, "`{old}` must start exactly one line of [{table}]");
+    out
+}
+
+fn crane_text_refused(text: &str, field: &str, words: &[&str]) {
+    let (e, path) = crane_error(text);
+    assert_names(&e, &path, field, words);
+    assert!(e.line.is_some(), "{e}");
+}
+
+/// The reference crane with one line changed is refused, naming `field`
+/// and every one of `words`.
+fn crane_refused(old: &str, new: &str, field: &str, words: &[&str]) {
+    crane_text_refused(&edit(&example_text("reference-crane.toml"), old, new), field, words);
+}
+
+/// The case file `case` with one line changed is refused.
+fn case_refused(case: &str, old: &str, new: &str, field: &str, words: &[&str]) {
+    let (e, path) = case_error(&edit(&example_text(case), old, new));
+    assert_names(&e, &path, field, words);
+}
+
+/// The crane text loads with lc2.
+fn crane_accepted(crane: &str) {
+    let (case, _) = write_pair(crane, &example_text("lc2.toml"));
+    let r = load_scenario(&case);
+    let _ = std::fs::remove_dir_all(case.parent().unwrap());
+    r.unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// The case text loads with the reference crane.
+fn case_accepted(case: &str) -> Loaded {
+    let crane = load_crane(&example("reference-crane.toml")).unwrap();
+    parse_case(case, Path::new("case.toml"), crane).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn shipped_examples_all_load() {
+    let mut cases = 0;
+    for entry in std::fs::read_dir(EXAMPLES).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|x| x != "toml") {
+            continue;
+        }
+        match file_kind(&path).unwrap_or_else(|e| panic!("{e}")) {
+            FileKind::Case => {
+                let l = load_scenario(&path).unwrap_or_else(|e| panic!("{e}"));
+                assert!(l.warnings.is_empty(), "{}: {:?}", path.display(), l.warnings);
+                cases += 1;
+            }
+            FileKind::Crane => {
+                load_crane(&path).unwrap_or_else(|e| panic!("{e}"));
+            }
+        }
+    }
+    assert!(cases >= 5, "{cases} case files");
+}
+
+#[test]
+fn mass_bounds() {
+    let words = ["between 1e-3 and 1e10 kg (a gram to 10⁷ t)", "got 1e308"];
+    crane_refused("mass_kg = 22000.0", "mass_kg = 1e308", "boom.mass_kg", &words);
+    crane_refused("mass_kg = 60000.0", "mass_kg = 5e-324", "king.mass_kg", &["between 1e-3 and 1e10 kg", "got 5e-324"]);
+    crane_refused(
+        "sheave_mass_kg",
+        "sheave_mass_kg = 8e-4",
+        "shock_absorber.sheave_mass_kg",
+        &["between 1 and 1e10 kg", "got 0.0008"],
+    );
+    crane_refused(
+        "inertia_kg_m2",
+        "inertia_kg_m2 = [4.0e5, 6.0e5, 1e13]",
+        "king.inertia_kg_m2",
+        &["component 3 (z)", "between 1e-6 and 1e12 kg·m²", "got 1e13"],
+    );
+    crane_refused(
+        "drum_inertia_kg_m2",
+        "drum_inertia_kg_m2 = 1e-3",
+        "hoist_winch.drum_inertia_kg_m2",
+        &["between 1 and 1e12 kg·m²"],
+    );
+    case_refused("lc2.toml", "mass_kg", "mass_kg = 1e308", "load.mass_kg", &["between 0.1 and 1e10 kg", "got 1e308"]);
+    case_refused("lc2.toml", "mass_kg", "mass_kg = 0.01", "load.mass_kg", &["between 0.1 and 1e10 kg", "got 0.01"]);
+    // The ends are legal, and so are the 1 kg loads of the tests.
+    crane_accepted(&edit(&example_text("reference-crane.toml"), "mass_kg = 22000.0", "mass_kg = 1e10"));
+    crane_accepted(&edit(&example_text("reference-crane.toml"), "mass_kg = 60000.0", "mass_kg = 1e-3"));
+    crane_accepted(&edit(&example_text("reference-crane.toml"), "sheave_mass_kg", "sheave_mass_kg = 1"));
+    assert_eq!(
+        case_accepted(&edit(&example_text("lc2.toml"), "mass_kg", "mass_kg = 1.0")).scenario.case.load.mass,
+        1.0
+    );
+}
+
+#[test]
+fn length_bounds() {
+    crane_refused(
+        "drum_radius_m",
+        "drum_radius_m = 5e-324",
+        "hoist_rope.drum_radius_m",
+        &["between 1e-3 and 1e4 m (a millimetre to 10 km)", "got 5e-324"],
+    );
+    crane_refused("length_m = 40.0", "length_m = 1e5", "boom.length_m", &["between 1e-3 and 1e4 m", "got 100000"]);
+    crane_refused(
+        "tip_sheave_m",
+        "tip_sheave_m = [1e308, 0.0, 0.0]",
+        "hoist_rope.tip_sheave_m",
+        &["component 1 (x)", "between -1e4 and 1e4 m", "got 1e308"],
+    );
+    case_refused(
+        "lc2.toml",
+        "slack_m",
+        "slack_m = -0.5",
+        "load.slack_m",
+        &["must not be negative", "between 0 and 1e4 m"],
+    );
+    case_refused(
+        "lc2.toml",
+        "rest_position_m",
+        "rest_position_m = [22.0, 0.0, -2e4]",
+        "vessel.rest_position_m",
+        &["component 3 (z)", "between -1e4 and 1e4 m", "got -20000"],
+    );
+    case_accepted(&edit(&example_text("lc2.toml"), "slack_m", "slack_m = 0.0"));
+}
+
+#[test]
+fn stiffness_bounds() {
+    let crane = example_text("reference-crane.toml");
+    crane_text_refused(
+        &edit_in(&crane, "luffing_rope", "ea_N", "ea_N = 1e308"),
+        "luffing_rope.ea_N",
+        &["between 1e3 and 1e11 N", "got 1e308"],
+    );
+    crane_text_refused(
+        &edit_in(&crane, "pedestal", "bending_stiffness_N_m2", "bending_stiffness_N_m2 = 1e16"),
+        "pedestal.bending_stiffness_N_m2",
+        &["between 1e3 and 1e15 N·m²", "got 1e16"],
+    );
+    crane_refused(
+        "stop_stiffness_N_m",
+        "stop_stiffness_N_m = 1e13",
+        "shock_absorber.stop_stiffness_N_m",
+        &["between 1e3 and 1e12 N/m"],
+    );
+    crane_refused("s1_N", "s1_N = 1e10", "shock_absorber.s1_N", &["between 1 and 1e9 N", "got 1e10"]);
+    crane_refused("delta1_m", "delta1_m = 1e-4", "shock_absorber.delta1_m", &["between 1e-3 and 10 m"]);
+    crane_refused("max_stroke_m", "max_stroke_m = 20", "shock_absorber.max_stroke_m", &["between 1e-3 and 10 m"]);
+    // a close to 1 overflows e^((2 − a)/(a − 1)); a ≤ 1 breaks the characteristic's own rule.
+    crane_refused("a = 1.1", "a = 1.001", "shock_absorber.a", &["between 1.01 and 10", "got 1.001"]);
+    crane_refused("a = 1.1", "a = 11", "shock_absorber.a", &["between 1.01 and 10", "got 11"]);
+    crane_refused("a = 1.1", "a = 1.0", "shock_absorber.a", &["greater than 1"]);
+    crane_accepted(&edit_in(&crane, "hoist_rope", "ea_N", "ea_N = 1e11"));
+}
+
+#[test]
+fn damping_bounds() {
+    let crane = example_text("reference-crane.toml");
+    crane_text_refused(
+        &edit_in(&crane, "luffing_rope", "damping_time_s", "damping_time_s = 1e9"),
+        "luffing_rope.damping_time_s",
+        &["between 0 and 10 s", "got 1e9"],
+    );
+    crane_refused(
+        "damping_N_s_m",
+        "damping_N_s_m = 1e9",
+        "shock_absorber.damping_N_s_m",
+        &["between 0 and 1e7 N·s/m", "got 1e9"],
+    );
+    crane_refused(
+        "structural_damping_time_s",
+        "structural_damping_time_s = -0.001",
+        "structural_damping_time_s",
+        &["must not be negative", "between 0 and 10 s"],
+    );
+    // 1 s (the tests' heavily damped ropes) and no damping at all are legal.
+    crane_accepted(&edit_in(&crane, "hoist_rope", "damping_time_s", "damping_time_s = 1.0"));
+    crane_accepted(&edit(&crane, "structural_damping_time_s", "structural_damping_time_s = 1.0"));
+    crane_accepted(&edit(&crane, "damping_N_s_m", "damping_N_s_m = 0"));
+}
+
+#[test]
+fn speed_bounds() {
+    case_refused(
+        "lc2.toml",
+        "hook_speed_m_s",
+        "hook_speed_m_s = 1e308",
+        "hoist.hook_speed_m_s",
+        &["between -20 and 20 m/s", "got 1e308"],
+    );
+    case_refused(
+        "lc3.toml",
+        "rate_deg_s",
+        "rate_deg_s = 400",
+        "slew.rate_deg_s",
+        &["between -90 and 90°/s", "got 400"],
+    );
+    case_refused(
+        "lc2.toml",
+        "[hoist]",
+        "[luffing]\nrope_speed_m_s = -30.0\n[hoist]",
+        "luffing.rope_speed_m_s",
+        &["between -20 and 20 m/s", "got -30"],
+    );
+    case_refused("lc3.toml", "stop_s", "stop_s = 1e6", "slew.stop_s", &["between 0 and 1e5 s", "got 1e6"]);
+    crane_refused(
+        "stall_torque_N_m",
+        "stall_torque_N_m = 1e9",
+        "hoist_winch.stall_torque_N_m",
+        &["between 1 and 1e8 N·m", "got 1e9"],
+    );
+    crane_refused(
+        "no_load_speed_rad_s",
+        "no_load_speed_rad_s = 1e4",
+        "hoist_winch.no_load_speed_rad_s",
+        &["between 1e-3 and 1e3 rad/s"],
+    );
+    case_accepted(&edit(&example_text("lc2.toml"), "hook_speed_m_s", "hook_speed_m_s = -20"));
+    case_accepted(&edit(&example_text("lc3.toml"), "rate_deg_s", "rate_deg_s = 90"));
+}
+
+#[test]
+fn motion_bounds() {
+    let heave = |term: &str| format!("heave = [{{ {term} }}]");
+    for (term, field, words) in [
+        ("amplitude_m = 1e3, period_s = 6.0", "amplitude_m", &["between -100 and 100 m", "got 1000"][..]),
+        ("amplitude_m = 0.75, period_s = 0.01", "period_s", &["between 0.1 and 1e4 s", "got 0.01"]),
+        (
+            "amplitude_m = 0.75, omega_rad_s = 1e3",
+            "omega_rad_s",
+            &["between 6.283e-4 and 62.83 rad/s", "periods of 0.1 s"],
+        ),
+        ("amplitude_m = 0.75, period_s = 6.0, phase_rad = 1e308", "phase_rad", &["between -1e3 and 1e3 rad"]),
+    ] {
+        case_refused("lc2.toml", "heave", &heave(term), &format!("vessel.heave[0].{field}"), words);
+    }
+    case_refused(
+        "lc3.toml",
+        "roll",
+        "roll = [{ amplitude_deg = 90.0, period_s = 10.0 }]",
+        "base.roll[0].amplitude_deg",
+        &["between -45 and 45°", "got 90"],
+    );
+    case_refused(
+        "lc2.toml",
+        "rest_position_m",
+        "rest_position_m = [22.0, 0.0, -20.0]\nvelocity_m_s = [0.0, 100.0, 0.0]",
+        "vessel.velocity_m_s",
+        &["component 2 (y)", "between -50 and 50 m/s"],
+    );
+    case_accepted(&edit(&example_text("lc2.toml"), "heave", &heave("amplitude_m = 30.0, period_s = 1e4")));
+    case_accepted(&edit(&example_text("lc3.toml"), "roll", "roll = [{ amplitude_deg = 45.0, omega_rad_s = 62.8 }]"));
+}
+
+#[test]
+fn run_setting_bounds() {
+    let lc2 = example_text("lc2.toml");
+    for (old, new, field, words) in [
+        ("atol", "atol = 1e-300", "run.atol", &["between 1e-14 and 1", "got 1e-300"][..]),
+        ("rtol", "rtol = 1e-13", "run.rtol", &["between 1e-12 and 0.1", "got 1e-13"]),
+        ("t_end_s", "t_end_s = 1e6", "run.t_end_s", &["between 1e-3 and 1e5 s", "got 1e6"]),
+        (
+            "output_interval_s",
+            "output_interval_s = 1e-9",
+            "run.output_interval_s",
+            &["between 1e-6 and 1e5 s", "got 1e-9"],
+        ),
+        ("output_interval_s", "output_interval_s = 1e-300", "run.output_interval_s", &["got 1e-300"]),
+    ] {
+        case_refused("lc2.toml", old, new, field, words);
+    }
+    let rk4 = edit(&edit(&edit(&lc2, "integrator", "integrator = \"rk4\""), "rtol", ""), "atol", "");
+    let (e, path) = case_error(&edit(&rk4, "output_interval_s", "output_interval_s = 0.002\nstep_s = 1e-9"));
+    assert_names(&e, &path, "run.step_s", &["between 1e-7 and 1 s", "got 1e-9"]);
+    let short = edit(&rk4, "t_end_s", "t_end_s = 0.5\nstep_s = 0.75");
+    let (e, path) = case_error(&short);
+    assert_names(&e, &path, "run.step_s", &["must not exceed t_end_s = 0.5 s", "got 0.75"]);
+    // The tolerances of the tests' reference runs, and a 3-hour sea state.
+    for (old, new) in [("rtol", "rtol = 1e-11\natol = 1e-13"), ("rtol", "rtol = 1e-12\natol = 1e-14")] {
+        case_accepted(&edit(&edit(&lc2, "atol", ""), old, new));
+    }
+    let sea = edit(&edit(&lc2, "t_end_s", "t_end_s = 10800.0"), "output_interval_s", "output_interval_s = 0.01");
+    assert_eq!(case_accepted(&sea).scenario.case.run.t_end, 10_800.0);
+    // A default interval longer than the run is the whole run.
+    let brief = edit(&edit(&lc2, "t_end_s", "t_end_s = 0.001"), "output_interval_s", "");
+    assert_eq!(case_accepted(&brief).scenario.case.run.output_interval, 0.001);
+}
+
+#[test]
+fn time_series_rows_limit() {
+    use offcrane::scenario::{check_time_series, MAX_TIME_SERIES_ROWS};
+    let text = edit(&example_text("lc3.toml"), "output_interval_s", "output_interval_s = 1e-5");
+    let (e, path) = case_error(&text);
+    assert_names(
+        &e,
+        &path,
+        "run.output_interval_s",
+        &[
+            "3000001 rows",
+            "limit of 2000000",
+            "GB in memory",
+            "raise output_interval_s to at least 1.51e-5 s",
+            "shorten t_end_s to at most 19.9 s",
+        ],
+    );
+    assert_eq!(e.line, text.lines().position(|l| l.starts_with("output_interval_s")).map(|i| i + 1));
+    // With the default interval the run length is named.
+    let long = edit(&edit(&example_text("lc2.toml"), "t_end_s", "t_end_s = 10800.0"), "output_interval_s", "");
+    let (e, path) = case_error(&long);
+    assert_names(&e, &path, "run.t_end_s", &["5400001 rows", "at least 5.41e-3 s"]);
+    // The advice works.
+    let fixed = edit(&long, "t_end_s", "t_end_s = 10800.0\noutput_interval_s = 5.41e-3");
+    case_accepted(&fixed);
+    // The same rule for a program that changes the settings (the CLI's --t-end).
+    assert_eq!(check_time_series(12.0, 0.002), Ok(6001));
+    assert_eq!(check_time_series(1e6, 0.002).unwrap_err().key, "run.t_end_s");
+    assert_eq!(check_time_series(12.0, 1e-9).unwrap_err().key, "run.output_interval_s");
+    assert_eq!(check_time_series(12.0, 13.0).unwrap_err().key, "run.output_interval_s");
+    let e = check_time_series(1e5, 0.002).unwrap_err();
+    assert_eq!(e.key, "run.output_interval_s");
+    assert!(e.to_string().starts_with("run.output_interval_s: ") && e.message.contains("50000001 rows"), "{e}");
+    // ⌈t_end / interval⌉ + 1 rows: the limit itself is legal, one more is not.
+    assert_eq!(check_time_series(1e5, 1e5 / 1_999_998.5), Ok(MAX_TIME_SERIES_ROWS));
+    let e = check_time_series(1e5, 1e5 / 1_999_999.5).unwrap_err();
+    assert!(e.message.contains("2000001 rows"), "{e}");
+}
+
+/// The values of the robustness issue, each alone in a shipped file, are
+/// refused before any run, on one line naming the key and the value.
+#[test]
+fn the_values_of_the_robustness_issue_are_refused() {
+    let crane = example_text("reference-crane.toml");
+    let crane_cases = [
+        (edit(&crane, "mass_kg = 60000.0", "mass_kg = 1e308"), "king.mass_kg", "1e308"),
+        (edit(&crane, "drum_radius_m", "drum_radius_m = 5e-324"), "hoist_rope.drum_radius_m", "5e-324"),
+        (edit_in(&crane, "luffing_rope", "ea_N", "ea_N = 1e308"), "luffing_rope.ea_N", "1e308"),
+        (
+            edit_in(&crane, "luffing_rope", "damping_time_s", "damping_time_s = 1e9"),
+            "luffing_rope.damping_time_s",
+            "1e9",
+        ),
+        (edit(&crane, "damping_N_s_m", "damping_N_s_m = 1e9"), "shock_absorber.damping_N_s_m", "1e9"),
+        (edit(&crane, "sheave_mass_kg", "sheave_mass_kg = 8e-4"), "shock_absorber.sheave_mass_kg", "0.0008"),
+    ];
+    for (text, field, got) in crane_cases {
+        crane_text_refused(&text, field, &["between", &format!("got {got}")]);
+    }
+    let lc2 = example_text("lc2.toml");
+    let case_cases = [
+        (edit(&lc2, "hook_speed_m_s", "hook_speed_m_s = 1e308"), "hoist.hook_speed_m_s", "1e308"),
+        (edit(&lc2, "mass_kg", "mass_kg = 1e308"), "load.mass_kg", "1e308"),
+        (edit(&lc2, "mass_kg", "mass_kg = 5e-324"), "load.mass_kg", "5e-324"),
+        (edit(&lc2, "atol", "atol = 1e-300"), "run.atol", "1e-300"),
+        (edit(&lc2, "output_interval_s", "output_interval_s = 1e-9"), "run.output_interval_s", "1e-9"),
+        (edit(&lc2, "output_interval_s", "output_interval_s = 1e-300"), "run.output_interval_s", "1e-300"),
+        (edit(&lc2, "t_end_s", "t_end_s = 1e6"), "run.t_end_s", "1e6"),
+    ];
+    for (text, field, got) in case_cases {
+        let (e, path) = case_error(&text);
+        assert_names(&e, &path, field, &["between", &format!("got {got}")]);
+    }
 }
