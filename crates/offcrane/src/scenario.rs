@@ -437,9 +437,9 @@ impl Bound {
         let rule = self.rule();
         let got = shown(v);
         Err(if self.lo == 0.0 && !self.lo_open && v < 0.0 {
-            format!("must not be negative, {rule}, got {got}")
+            format!("must not be negative (≥ 0), got {got}; it must lie {rule}")
         } else if self.lo >= 0.0 && v <= 0.0 {
-            format!("must be positive, {rule}, got {got}")
+            format!("must be positive (> 0), got {got}; it must lie {rule}")
         } else {
             format!("must lie {rule}, got {got}")
         })
@@ -478,6 +478,8 @@ const ROPE_EA: Bound = Bound::new(1e3, 1e11, "N", "");
 /// Damping times τ (b = τ·c) of the structure and the ropes; the reference
 /// values are a few ms, and beyond 10 s every mode is overdamped many times.
 const DAMPING_TIME: Bound = Bound::new(0.0, 10.0, "s", "");
+/// Hook-to-tip distance at which the anti-two-block limit trips.
+const TWO_BLOCK_DISTANCE: Bound = Bound::new(0.1, 100.0, "m", "");
 /// Gravitational acceleration.
 const GRAVITY: Bound = Bound::new(0.01, 100.0, "m/s²", "");
 /// Rope falls (a whole number).
@@ -945,14 +947,11 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
         guide_sheave: ctx.vec3_in("hoist_rope.guide_sheave_m", h.guide_sheave_m, &COORDINATE)?,
         tip_sheave: ctx.vec3_in("hoist_rope.tip_sheave_m", h.tip_sheave_m, &COORDINATE)?,
         falls: ctx.falls("hoist_rope.falls", h.falls)?,
-        two_block_distance: {
-            let key = "hoist_rope.two_block_distance_m";
-            let d = ctx.finite(key, h.two_block_distance_m.unwrap_or(DEFAULT_TWO_BLOCK_DISTANCE))?;
-            if !(0.1..=100.0).contains(&d) {
-                return Err(ctx.err(key, format!("must lie between 0.1 and 100 m, got {d} m")));
-            }
-            d
-        },
+        two_block_distance: ctx.in_range(
+            "hoist_rope.two_block_distance_m",
+            h.two_block_distance_m.unwrap_or(DEFAULT_TWO_BLOCK_DISTANCE),
+            &TWO_BLOCK_DISTANCE,
+        )?,
     };
 
     let l = &raw.luffing_rope;
@@ -1576,12 +1575,18 @@ mod tests {
         assert_eq!(MASS.check(1e308).unwrap_err(), "must lie between 1e-3 and 1e10 kg (a gram to 10⁷ t), got 1e308");
         assert_eq!(
             MASS.check(-22000.0).unwrap_err(),
-            "must be positive, between 1e-3 and 1e10 kg (a gram to 10⁷ t), got -22000"
+            "must be positive (> 0), got -22000; it must lie between 1e-3 and 1e10 kg (a gram to 10⁷ t)"
         );
-        assert_eq!(DAMPING_TIME.check(-1.0).unwrap_err(), "must not be negative, between 0 and 10 s, got -1");
+        assert_eq!(
+            DAMPING_TIME.check(-1.0).unwrap_err(),
+            "must not be negative (≥ 0), got -1; it must lie between 0 and 10 s"
+        );
         assert_eq!(DAMPING_TIME.check(0.0), Ok(0.0));
         assert_eq!(REFERENCE_ANGLE.check(90.0).unwrap_err(), "must lie strictly between 0 and 90°, got 90");
-        assert!(REFERENCE_ANGLE.check(0.0).unwrap_err().starts_with("must be positive, strictly between 0 and 90°"));
+        assert_eq!(
+            REFERENCE_ANGLE.check(0.0).unwrap_err(),
+            "must be positive (> 0), got 0; it must lie strictly between 0 and 90°"
+        );
         assert_eq!(RTOL.check(0.1).unwrap_err(), "must lie between 1e-12 and 0.1 (0.1 excluded), got 0.1");
         assert_eq!(RTOL.check(1e-12), Ok(1e-12));
         assert_eq!(
@@ -1682,6 +1687,7 @@ mod tests {
             ("hoist_rope", "guide_sheave_m", vector(&COORDINATE)),
             ("hoist_rope", "tip_sheave_m", vector(&COORDINATE)),
             ("hoist_rope", "falls", falls.clone()),
+            ("hoist_rope", "two_block_distance_m", TWO_BLOCK_DISTANCE.doc()),
             ("luffing_rope", "ea_N", ROPE_EA.doc()),
             ("luffing_rope", "damping_time_s", DAMPING_TIME.doc()),
             ("luffing_rope", "drum_m", vector(&COORDINATE)),
