@@ -450,7 +450,7 @@ impl Bound {
 const MASS: Bound = Bound::new(1e-3, 1e10, "kg", "a gram to 10⁷ t");
 /// Mass of the load (hook block and rope included). Below 0.1 kg the
 /// rope–load oscillation, ω² = falls·EA/(L·m), is so fast that the run
-/// crawls (a gram on LC-1 takes more than 100 s of computing).
+/// crawls (a gram on LC-1 does not finish in a minute).
 const LOAD_MASS: Bound = Bound::new(0.1, 1e10, "kg", "0.1 kg to 10⁷ t");
 /// Mass of the shock absorber sheave with the cylinder's moving parts:
 /// lighter than a kilogram, the sheave between the stiff rope and the stiff
@@ -459,8 +459,9 @@ const SHEAVE_MASS: Bound = Bound::new(1.0, 1e10, "kg", "a kilogram to 10⁷ t");
 /// Central moments of inertia of the king frame: a gram at 3 cm to 10⁷ t at
 /// a radius of gyration of 10 m.
 const INERTIA: Bound = Bound::new(1e-6, 1e12, "kg·m²", "");
-/// Drum inertia of the hoist winch (drive train reduced to the drum);
-/// below 1 kg·m² the drum on the stiff rope makes the run crawl.
+/// Drum inertia of the hoist winch (drive train reduced to the drum; the
+/// reference has 2 500 kg·m²); below 1 kg·m² the drum on the stiff rope
+/// makes the run crawl (1e-3 kg·m² on LC-3 does not finish in a minute).
 const DRUM_INERTIA: Bound = Bound::new(1.0, 1e12, "kg·m²", "");
 /// Positive lengths: heights, the boom length, radii, radii of gyration,
 /// the hook's distance below the tip.
@@ -492,14 +493,15 @@ const SA_FORCE: Bound = Bound::new(1.0, 1e9, "N", "");
 const STROKE: Bound = Bound::new(1e-3, 10.0, "m", "");
 /// Safety stroke Δsafe.
 const SAFE_STROKE: Bound = Bound::new(0.0, 10.0, "m", "");
-/// Rounding parameter a of (3.27)–(3.29). Closer to 1 than 0.01, the
-/// factor e^{βaΔ} = e^{(2−a)/(a−1)} of (3.29) overflows.
+/// Rounding parameter a of (3.27)–(3.29). Near 1 the factor
+/// e^{βaΔ} = e^{(2−a)/(a−1)} of (3.29) explodes: it overflows below
+/// a ≈ 1.0014, and a = 1.001 already stops the run.
 const ROUNDING: Bound = Bound::new(1.01, 10.0, "", "");
 /// Viscous damping of the shock absorber: 80 times the critical damping of
 /// the reference sheave on its stiff slope; more locks the sheave and makes
 /// the run crawl (1e9 N·s/m does).
 const SA_DAMPING: Bound = Bound::new(0.0, 1e7, "N·s/m", "");
-/// Stiffness of the bottoming stop.
+/// Stiffness of the bottoming stop (the reference has 1e9 N/m).
 const STOP_STIFFNESS: Bound = Bound::new(1e3, 1e12, "N/m", "");
 /// Stall torque of the hoist motor at the drum.
 const WINCH_TORQUE: Bound = Bound::new(1.0, 1e8, "N·m", "");
@@ -507,7 +509,7 @@ const WINCH_TORQUE: Bound = Bound::new(1.0, 1e8, "N·m", "");
 const WINCH_SPEED: Bound = Bound::new(1e-3, 1e3, "rad/s", "");
 /// Cruise hook speed and luffing rope speed (offshore cranes: up to a few m/s).
 const ROPE_SPEED: Bound = Bound::symmetric(20.0, "m/s", "");
-/// Cruise slew rate (offshore cranes: 1–3 °/s); 90 °/s is 15 turns a minute.
+/// Cruise slew rate (LC-3 slews at 2 °/s); 90 °/s is 15 turns a minute.
 const SLEW_RATE: Bound = Bound::symmetric(90.0, "°/s", "");
 /// Ramp, start and stop times of the drives.
 const DRIVE_TIME: Bound = Bound::new(0.0, 1e5, "s", "");
@@ -540,8 +542,9 @@ const OUTPUT_INTERVAL: Bound = Bound::new(1e-6, 1e5, "s", "");
 /// The most rows a time series may have: ⌈t_end_s / output_interval_s⌉ + 1
 /// ≤ 2 000 000. A row is one [`Sample`](crate::results::Sample) (224 bytes),
 /// so the series takes at most about 0.45 GB in memory and about 1 GB as
-/// CSV. The reference cases have 5 001 to 15 001 rows; a 3-hour sea state
-/// fits with an output interval of 5.5 ms.
+/// CSV, which a data frame still reads whole. The reference cases have
+/// 5 001 to 15 001 rows; a 3-hour sea state fits with an output interval of
+/// 5.5 ms.
 pub const MAX_TIME_SERIES_ROWS: u64 = 2_000_000;
 
 /// A number of a bound, short: `1e-3`, `0.01`, `62.83`, `1e10`.
