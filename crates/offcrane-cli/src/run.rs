@@ -123,6 +123,17 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
             }
         }
     };
+    // The bounds of [run] (docs/scenario.md), after the overrides: a run's
+    // length and output rows, tolerances and step.
+    if let Err(e) = offcrane::scenario::check_run(&case.run) {
+        let flag = match e.key {
+            "run.t_end_s" | "run.output_interval_s" if a.t_end.is_some() => "--t-end",
+            "run.rtol" if a.rtol.is_some() => "--rtol",
+            "run.step_s" if a.step.is_some() => "--step",
+            key => key,
+        };
+        return Err(Failure::input(format!("{flag}: {}", e.message)));
+    }
     Ok(())
 }
 

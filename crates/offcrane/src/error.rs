@@ -1,11 +1,9 @@
 //! The library's error type: one enum wrapping the errors of each layer.
 
-use std::path::PathBuf;
-
 use crate::integrators::IntegrationError;
 use crate::model::ModelError;
 use crate::output::OutputError;
-use crate::scenario::ScenarioError;
+use crate::scenario::{RunBoundError, ScenarioError};
 
 /// Anything that can stop a run.
 #[derive(Debug, thiserror::Error)]
@@ -13,6 +11,10 @@ pub enum Error {
     /// A scenario file is missing, malformed or breaks a rule.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
+    /// The run settings of a scenario built in code break a bound of
+    /// `[run]` (the reader of case files checks them already).
+    #[error("run settings: {0}")]
+    Settings(#[from] RunBoundError),
     /// The model cannot be built or started (no static equilibrium …).
     #[error(transparent)]
     Model(#[from] ModelError),
@@ -23,12 +25,4 @@ pub enum Error {
     /// written ([`crate::output`]).
     #[error(transparent)]
     Output(#[from] OutputError),
-    /// A result file could not be written.
-    #[error("{}: cannot write: {source}", path.display())]
-    Write {
-        /// The file.
-        path: PathBuf,
-        /// The cause.
-        source: std::io::Error,
-    },
 }

@@ -1226,7 +1226,8 @@ const DEFAULT_RESTING_POINT: [f64; 3] = [0.0, 0.0, 2.0];
 const DEFAULT_SLACK: f64 = 1.0;
 
 fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loaded> {
-    let structure = convert_structure(raw.structure.as_ref(), ctx)?;
+    let trace = raw.run.formulation == Some(FormulationKind::Trace);
+    let structure = convert_structure(raw.structure.as_ref(), ctx, trace)?;
     let run = convert_run(&raw.run, ctx, !structure.is_rigid())?;
     let base = match &raw.base {
         Some(m) => convert_motion(m, "base", false, ctx)?,
@@ -1274,16 +1275,22 @@ fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loa
     Ok(Loaded { scenario: Scenario { crane, case }, warnings })
 }
 
-/// Most segments a member may have (the cost grows with them; 200 is far
-/// beyond convergence of the beam tests).
-const MAX_ELEMENTS: i64 = 200;
+/// Most segments a member may have with the recursive formulation. The
+/// beam tests converge far below it; the stiff integrator's dense W-solve
+/// grows as n³ with the 3·n coordinates a member brings, and 50 segments in
+/// every member (355 coordinates) run LC-2 in about 10 s. BENCHMARKS.md.
+pub const MAX_ELEMENTS: i64 = 50;
+/// Most segments a member may have with the trace formulation, whose cost
+/// grows as the fourth power: 20 in every member run LC-2 in about 25 s.
+pub const MAX_ELEMENTS_TRACE: i64 = 20;
 
-fn convert_structure(r: Option<&RawStructure>, ctx: &Ctx<'_>) -> Res<Discretization> {
+fn convert_structure(r: Option<&RawStructure>, ctx: &Ctx<'_>, trace: bool) -> Res<Discretization> {
     let Some(r) = r else { return Ok(Discretization::RIGID) };
+    let (max, why) = if trace { (MAX_ELEMENTS_TRACE, " with formulation = \"trace\"") } else { (MAX_ELEMENTS, "") };
     let count = |key: &str, v: Option<i64>| -> Res<usize> {
         let v = v.unwrap_or(0);
-        if !(0..=MAX_ELEMENTS).contains(&v) {
-            return Err(ctx.err(key, format!("must be a whole number from 0 (rigid) to {MAX_ELEMENTS}, got {v}")));
+        if !(0..=max).contains(&v) {
+            return Err(ctx.err(key, format!("must be a whole number from 0 (rigid) to {max}{why}, got {v}")));
         }
         Ok(v as usize)
     };

@@ -128,6 +128,9 @@ pub fn run_cancellable(
     progress: &mut dyn FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<RunOutput, Error> {
+    // The bounds of [run] hold for scenarios built in code too: no run may
+    // ask for an unbounded time series.
+    crate::scenario::check_run(&scenario.case.run)?;
     let (mut model, init) = prepare(scenario)?;
     let run = &scenario.case.run;
     let mut settings = Settings::new(0.0, run.t_end, run.output_interval);

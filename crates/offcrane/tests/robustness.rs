@@ -189,3 +189,46 @@ fn issue_7_rk4_with_a_legal_small_step_is_not_cut_short() {
     let out = simulate::run(&sc, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
     assert!(out.summary.steps >= 200_000);
 }
+
+#[test]
+fn issue_7_the_documented_maximum_of_elements_runs() {
+    use offcrane::description::{Discretization, Formulation};
+    use offcrane::scenario::{MAX_ELEMENTS, MAX_ELEMENTS_TRACE};
+    for (formulation, max, t_end) in
+        [(Formulation::Recursive, MAX_ELEMENTS, 0.05), (Formulation::Trace, MAX_ELEMENTS_TRACE, 0.01)]
+    {
+        let mut sc = example("lc2-flexible.toml");
+        let n = max as usize;
+        sc.case.structure = Discretization { pedestal: n, a_frame: n, boom: n };
+        sc.case.run.formulation = formulation;
+        sc.case.run.t_end = t_end;
+        sc.case.run.output_interval = 0.01;
+        let out = simulate::run(&sc, &mut |_| {}).unwrap_or_else(|e| panic!("{formulation:?}, {n} elements: {e}"));
+        assert_eq!(out.summary.elements, [n, n, n]);
+    }
+}
+
+#[test]
+fn issue_7_more_elements_than_the_maximum_are_refused() {
+    let dir = std::env::temp_dir().join(format!("offcrane-elements-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    std::fs::copy(examples.join("reference-crane.toml"), dir.join("reference-crane.toml")).unwrap();
+    let text = std::fs::read_to_string(examples.join("lc2-flexible.toml")).unwrap();
+    let trace = |t: &str| t.replace("[run]", "[run]\nformulation = \"trace\"");
+    let boom = |t: &str, n: usize| t.replace("boom_elements = 7", &format!("boom_elements = {n}"));
+    for (what, case, ok) in [
+        ("50, recursive", boom(&text, 50), true),
+        ("51, recursive", boom(&text, 51), false),
+        ("20, trace", trace(&boom(&text, 20)), true),
+        ("21, trace", trace(&boom(&text, 21)), false),
+    ] {
+        std::fs::write(dir.join("case.toml"), &case).unwrap();
+        let result = load_scenario(&dir.join("case.toml"));
+        assert_eq!(result.is_ok(), ok, "{what}: {:?}", result.err().map(|e| e.to_string()));
+        if let Err(e) = result {
+            assert!(e.to_string().contains("structure.boom_elements"), "{e}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

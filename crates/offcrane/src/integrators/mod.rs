@@ -342,6 +342,15 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
     let chatter_count = 50;
 
     while t < t_end {
+        // Past a corner of the inputs (reached by a step, or by an event
+        // located on it): the right-hand side changes its form, start afresh.
+        if next_bp < breakpoints.len() && t >= breakpoints[next_bp] {
+            while next_bp < breakpoints.len() && t >= breakpoints[next_bp] {
+                next_bp += 1;
+            }
+            sys.rhs(t, &y, &mut f);
+            stats.rhs_evaluations += 1;
+        }
         let mut bound = t_end;
         if next_bp < breakpoints.len() {
             bound = bound.min(breakpoints[next_bp]);
@@ -350,6 +359,9 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
         if t + step >= bound - 1e-12 * scale {
             step = bound - t;
         }
+        // A step cut short to land on a bound says nothing of the step size
+        // the method can take: keep the uncut one for the next step.
+        let uncut = h.min(settings.max_step);
         let attempts = stats.steps + stats.rejected;
         let limit = settings.step_allowance + settings.max_steps_per_second * (t - t0);
         if attempts as f64 > limit {
@@ -517,7 +529,7 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                 // Restart small: the state may turn back at once (a bounce,
                 // a rope snapping slack again), and a long first step could
                 // hide a second sign change.
-                h = stepper.initial_step().min(attempt.next_step);
+                h = stepper.initial_step().min(next_size(step, uncut, attempt.next_step));
             }
             None => {
                 y.copy_from_slice(y1);
@@ -527,13 +539,7 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                     positive[i] = g0[i] > 0.0;
                 }
                 t = t1;
-                h = attempt.next_step;
-                if next_bp < breakpoints.len() && t >= breakpoints[next_bp] {
-                    next_bp += 1;
-                    // The right-hand side changes its form here: start afresh.
-                    sys.rhs(t, &y, &mut f);
-                    stats.rhs_evaluations += 1;
-                }
+                h = next_size(step, uncut, attempt.next_step);
             }
         }
         if observer.progress(t).is_break() {
@@ -545,6 +551,17 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
         observer.sample(sys, t_end, &y);
     }
     Ok(stats)
+}
+
+/// The size of the next step after an accepted `step`: the method's
+/// suggestion, but not below the `uncut` size when the step was cut to land
+/// on a bound.
+fn next_size(step: f64, uncut: f64, suggested: f64) -> f64 {
+    if step < uncut {
+        suggested.max(uncut)
+    } else {
+        suggested
+    }
 }
 
 /// (Re)starts at (t, y): f = f(t, y), the event functions and their sign
