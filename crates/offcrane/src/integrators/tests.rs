@@ -201,3 +201,55 @@ fn blow_up_is_reported_with_time_and_state() {
         e => panic!("{e}"),
     }
 }
+
+/// A clock y' = 1 with a breakpoint at t = 1 and an event function that
+/// jumps there (as a drive's state does at its corner): the event is located
+/// on the breakpoint itself.
+struct EventOnBreakpoint {
+    events: Vec<f64>,
+}
+
+impl OdeSystem for EventOnBreakpoint {
+    fn dim(&self) -> usize {
+        1
+    }
+    fn rhs(&mut self, _t: f64, _y: &[f64], dy: &mut [f64]) {
+        dy[0] = 1.0;
+    }
+    fn event_count(&self) -> usize {
+        1
+    }
+    fn events(&mut self, t: f64, _y: &[f64], g: &mut [f64]) {
+        g[0] = if t < 1.0 { -1.0 } else { 1.0 };
+    }
+    fn on_event(&mut self, _i: usize, _d: Direction, t: f64, _y: &mut [f64]) {
+        self.events.push(t);
+    }
+    fn breakpoints(&self) -> Vec<f64> {
+        vec![1.0]
+    }
+}
+
+#[test]
+fn an_event_on_a_breakpoint_neither_stalls_nor_steps_back() {
+    // Before: the breakpoint was passed by the event without being counted,
+    // and the next step was bound − t: zero (a hang of zero steps) or
+    // negative (a step back in time).
+    for stepper in 0..2 {
+        let mut sys = EventOnBreakpoint { events: vec![] };
+        let mut obs = Trace(vec![]);
+        let settings = Settings::new(0.0, 2.0, 0.25);
+        let stats = if stepper == 0 {
+            integrate(&mut sys, &mut Dopri5::new(1e-8, 1e-10), &[0.0], &settings, &mut obs)
+        } else {
+            integrate(&mut sys, &mut Rk4::new(0.1), &[0.0], &settings, &mut obs)
+        }
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(sys.events.len(), 1);
+        assert!((sys.events[0] - 1.0).abs() < 1e-9, "{:?}", sys.events);
+        assert!(obs.0.windows(2).all(|w| w[1].0 > w[0].0), "{:?}", obs.0);
+        assert_eq!(obs.0.last().unwrap().0, 2.0);
+        assert!((obs.0.last().unwrap().1 - 2.0).abs() < 1e-9);
+        assert!(stats.steps < 100, "{}", stats.steps);
+    }
+}
