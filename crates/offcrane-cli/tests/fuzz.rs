@@ -754,6 +754,7 @@ fn value_candidates(old: &Value) -> Vec<(&'static str, String)> {
                     i.checked_mul(1_000_000).map_or_else(|| toml_float(i as f64 * 1e6), |v| v.to_string()),
                 ));
                 c.push(("div1e6", toml_float(i as f64 / 1e6)));
+                c.push(("x10", i.checked_mul(10).map_or_else(|| toml_float(i as f64 * 10.0), |v| v.to_string())));
                 c.push(("sign-flip", i.checked_neg().map_or_else(|| "0".into(), |v| v.to_string())));
                 c.push(("wrong-type:int-to-float", toml_float(i as f64)));
                 c.push(("off-by-one", (i.saturating_add(1)).to_string()));
@@ -762,6 +763,9 @@ fn value_candidates(old: &Value) -> Vec<(&'static str, String)> {
             _ => {
                 c.push(("x1e6", toml_float(x * 1e6)));
                 c.push(("div1e6", toml_float(x / 1e6)));
+                // Plausible changes, which run to the end more often.
+                c.push(("x10", toml_float(x * 10.0)));
+                c.push(("div10", toml_float(x / 10.0)));
                 c.push(("sign-flip", toml_float(-x)));
                 let rounded = x.round();
                 if rounded.is_finite() && rounded.abs() < 9e18 {
@@ -1634,7 +1638,7 @@ fn run_all(cfg: &Config, make: &(dyn Fn(usize) -> Case + Sync)) -> Vec<Result1> 
                 let case = Case { files: BTreeMap::new(), ..case };
                 results.lock().unwrap().push(Result1 { case, outcome });
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                if n % 500 == 0 {
+                if n.is_multiple_of(500) {
                     eprintln!("fuzz: {n} of {} cases, {:.0} s", indices.len(), started.elapsed().as_secs_f64());
                 }
             });
@@ -1692,7 +1696,8 @@ fn signature(r: &Result1) -> String {
             o.detail.split(" = ").next().unwrap_or("").to_string()
         }
         Class::Hang => format!("after {}", r.case.mutations.first().map_or("", |m| m.kind.as_str())),
-        _ => o.stderr_head.first().cloned().unwrap_or_else(|| o.detail.clone()),
+        Class::Panic => o.detail.clone(),
+        _ => o.stderr_head.iter().find(|l| !l.trim().is_empty()).cloned().unwrap_or_else(|| o.detail.clone()),
     };
     let mut s = String::new();
     let mut last_digit = false;
@@ -1792,7 +1797,7 @@ fn report(results: &[Result1], cfg: &Config, wall: Duration) -> String {
     }
     // Slowest.
     let mut slow: Vec<&Result1> = results.iter().collect();
-    slow.sort_by(|a, b| b.outcome.wall.cmp(&a.outcome.wall));
+    slow.sort_by_key(|r| std::cmp::Reverse(r.outcome.wall));
     let _ = writeln!(
         s,
         "\n## Slowest cases\n\n| case | class | wall s | peak MB | mutation | flags |\n|---:|---|---:|---:|---|---|"
