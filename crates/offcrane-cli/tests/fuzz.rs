@@ -897,7 +897,27 @@ fn value_mutation(mut doc: DocumentMut, file: &str, rng: &mut Rng) -> Option<(Ve
     let mut cands = value_candidates(&old);
     // No mutation that leaves the text as it was (0.0 × 1e6).
     cands.retain(|(_, raw)| *raw != old_text);
-    let (kind, raw) = rng.pick(&cands).clone();
+    let num = match &old {
+        Value::Integer(i) => Some(*i.value() as f64),
+        Value::Float(f) => Some(*f.value()),
+        _ => None,
+    };
+    let (kind, raw) = match num {
+        // A third of the numbers are scaled by 10^u, u uniform in −6…6 (a
+        // tenth of them with the sign flipped too): legal values across the
+        // physical range, which mostly run to the end and test the results.
+        Some(x) if x != 0.0 && rng.chance(35) => {
+            let u = (rng.below(12_001) as f64 - 6000.0) / 1000.0;
+            let sign = if rng.chance(10) { -1.0 } else { 1.0 };
+            let y = sign * x * 10f64.powf(u);
+            let text = match old {
+                Value::Integer(_) if y.abs() < 9e15 => format!("{}", y.round() as i64),
+                _ => format!("{y:e}"),
+            };
+            ("scale", text)
+        }
+        _ => rng.pick(&cands).clone(),
+    };
     let raw = expand(&raw);
     let out = replace_raw(&mut doc, &path, &raw)?;
     let what =
@@ -1203,7 +1223,8 @@ struct Outcome {
     detail: String,
     exit: String,
     wall: Duration,
-    max_rss_kb: i64,
+    /// Largest VmHWM seen while polling, KiB (a lower bound of the peak).
+    peak_kb: u64,
     stderr_head: Vec<String>,
     stderr_lines: usize,
     stderr_bytes: usize,
@@ -1261,6 +1282,17 @@ fn signal_name(s: i32) -> String {
     }
 }
 
+/// The high-water mark of the resident memory of a running process, KiB
+/// (0 once it has exited).
+fn vm_hwm_kb(pid: libc::pid_t) -> u64 {
+    let Ok(status) = std::fs::read_to_string(format!("/proc/{pid}/status")) else { return 0 };
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .unwrap_or(0)
+}
+
 /// Runs a case in `dir` under the budgets and classifies the outcome.
 fn run_case(case: &Case, cfg: &Config) -> Outcome {
     let dir = base_dir(cfg).join(format!("case-{}", case.index));
@@ -1290,6 +1322,9 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
     let mut status: libc::c_int = 0;
     // SAFETY: a zeroed rusage is a valid out-parameter.
     let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    // The peak resident memory of the program, polled from /proc: the
+    // child's ru_maxrss would count the pages of this (forking) process.
+    let mut peak_kb = 0u64;
     let mut timed_out = false;
     let mut pause = Duration::from_millis(2);
     loop {
@@ -1299,6 +1334,7 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
             break;
         }
         assert!(r == 0, "wait4: {}", std::io::Error::last_os_error());
+        peak_kb = peak_kb.max(vm_hwm_kb(pid));
         if start.elapsed() > cfg.timeout {
             timed_out = true;
             // SAFETY: the child is not reaped yet, so the pid is still ours.
@@ -1316,7 +1352,7 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
     let status = std::process::ExitStatus::from_raw(status);
     let err_bytes = std::fs::read(dir.join("stderr.txt")).unwrap_or_default();
     let err = String::from_utf8_lossy(&err_bytes).into_owned();
-    let peak = u64::try_from(usage.ru_maxrss).unwrap_or(0) * 1024;
+    let peak = peak_kb * 1024;
     let (class, detail) = if !timed_out && peak > cfg.rss_bytes && !err.contains("memory allocation of") {
         let how = status.code().map_or_else(|| signal_name(status.signal().unwrap_or(0)), |c| format!("exit {c}"));
         (Class::Oom, format!("peak memory {} MiB over the {} MiB budget ({how})", peak >> 20, cfg.rss_bytes >> 20))
@@ -1344,7 +1380,7 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
         detail,
         exit,
         wall,
-        max_rss_kb: usage.ru_maxrss,
+        peak_kb,
         stderr_head,
         stderr_lines: lines.len(),
         stderr_bytes: err_bytes.len(),
@@ -1493,6 +1529,7 @@ fn check_outputs(case: &Case, dir: &Path) -> (Class, String) {
     // physical checks need.
     let mut series: Vec<[f64; 5]> = Vec::new();
     let mut line = String::new();
+    let mut vals = vec![0.0f64; cols.len()];
     loop {
         line.clear();
         match reader.read_line(&mut line) {
@@ -1505,7 +1542,6 @@ fn check_outputs(case: &Case, dir: &Path) -> (Class, String) {
         if cells.len() != cols.len() {
             return (Class::BadOutput, format!("row {rows} has {} cells, the header {}", cells.len(), cols.len()));
         }
-        let mut vals = [0.0f64; 32];
         for (i, c) in cells.iter().enumerate() {
             match c.parse::<f64>() {
                 Ok(v) => {
@@ -1668,10 +1704,10 @@ fn case_report(case: &Case, o: &Outcome, cfg: &Config) -> String {
     let _ = writeln!(s, "  command:  {}  (in the case folder; starts from {})", case.command_line(), case.case_file);
     let _ = writeln!(
         s,
-        "  outcome:  {}, {:.2} s, {} MB peak; {}",
+        "  outcome:  {}, {:.2} s, {} MiB peak; {}",
         o.exit,
         o.wall.as_secs_f64(),
-        o.max_rss_kb / 1024,
+        o.peak_kb / 1024,
         o.detail
     );
     if o.stderr_bytes > 0 {
@@ -1800,7 +1836,7 @@ fn report(results: &[Result1], cfg: &Config, wall: Duration) -> String {
     slow.sort_by_key(|r| std::cmp::Reverse(r.outcome.wall));
     let _ = writeln!(
         s,
-        "\n## Slowest cases\n\n| case | class | wall s | peak MB | mutation | flags |\n|---:|---|---:|---:|---|---|"
+        "\n## Slowest cases\n\n| case | class | wall s | peak MiB | mutation | flags |\n|---:|---|---:|---:|---|---|"
     );
     for r in slow.iter().take(15) {
         let _ = writeln!(
@@ -1809,7 +1845,7 @@ fn report(results: &[Result1], cfg: &Config, wall: Duration) -> String {
             r.case.index,
             r.outcome.class.name(),
             r.outcome.wall.as_secs_f64(),
-            r.outcome.max_rss_kb / 1024,
+            r.outcome.peak_kb / 1024,
             r.case.describe().replace('|', "\\|"),
             r.case.flags.iter().map(|f| shell_word(f)).collect::<Vec<_>>().join(" ").replace('|', "\\|")
         );
