@@ -1850,14 +1850,29 @@ fn report(results: &[Result1], cfg: &Config, wall: Duration) -> String {
             r.case.flags.iter().map(|f| shell_word(f)).collect::<Vec<_>>().join(" ").replace('|', "\\|")
         );
     }
-    let mut walls: Vec<f64> =
-        results.iter().filter(|r| r.outcome.class != Class::Hang).map(|r| r.outcome.wall.as_secs_f64()).collect();
+    // The passing cases bound the budget from below: the slowest of them
+    // must stay well inside it.
+    let mut passing: Vec<&Result1> = results.iter().filter(|r| !r.outcome.class.failed()).collect();
+    passing.sort_by_key(|r| std::cmp::Reverse(r.outcome.wall));
+    let _ = writeln!(s, "\nSlowest passing cases (OK or CLEAN_ERROR):\n");
+    for r in passing.iter().take(5) {
+        let _ = writeln!(
+            s,
+            "* case {}: {} in {:.2} s — {} — `{}`",
+            r.case.index,
+            r.outcome.class.name(),
+            r.outcome.wall.as_secs_f64(),
+            r.case.describe().replace('`', "'"),
+            r.case.command_line()
+        );
+    }
+    let mut walls: Vec<f64> = passing.iter().map(|r| r.outcome.wall.as_secs_f64()).collect();
     walls.sort_by(f64::total_cmp);
     if !walls.is_empty() {
         let q = |p: f64| walls[((walls.len() - 1) as f64 * p) as usize];
         let _ = writeln!(
             s,
-            "\nWall time of the cases that finished: median {:.3} s, 90 % {:.3} s, 99 % {:.3} s, max {:.3} s.",
+            "\nWall time of the passing cases: median {:.3} s, 90 % {:.3} s, 99 % {:.3} s, max {:.3} s.",
             q(0.5),
             q(0.9),
             q(0.99),
@@ -1919,62 +1934,130 @@ struct Pinned {
     /// (file, dotted path with `[i]` for elements, raw TOML text).
     edit: Option<(&'static str, &'static str, &'static str)>,
     flags: &'static [&'static str],
+    /// FIFOs to make in the case folder.
+    fifos: &'static [&'static str],
 }
 
-const PINNED: [Pinned; 9] = [
+const PINNED: [Pinned; 17] = [
     Pinned {
         name: "light load keeps resting with a negative deck support (NEGATIVE_SUPPORT before the fixes)",
         case_file: "lc2.toml",
         edit: Some(("lc2.toml", "load.mass_kg", "1000.0")),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "two-blocking: lc2 run on to 600 s (HANG before the fixes)",
         case_file: "lc2.toml",
         edit: None,
         flags: &["--t-end", "600"],
+        fifos: &[],
     },
     Pinned {
         name: "king.mass_kg = 1e308 (NAN_OUTPUT before the fixes)",
         case_file: "lc1.toml",
         edit: Some((CRANE_FILE, "king.mass_kg", "1e308")),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "output_interval_s = 1e-9 (OOM before the fixes)",
         case_file: "lc1.toml",
         edit: Some(("lc1.toml", "run.output_interval_s", "1e-9")),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "t_end_s = 1e6 (OOM before the fixes)",
         case_file: "lc1.toml",
         edit: Some(("lc1.toml", "run.t_end_s", "1e6")),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "luffing_rope.ea_N = 1e308 sits at t = 0 (HANG before the fixes)",
         case_file: "lc1.toml",
         edit: Some((CRANE_FILE, "luffing_rope.ea_N", "1e308")),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "crane = \"/dev/zero\" (OOM before the fixes)",
         case_file: "lc1.toml",
         edit: Some(("lc1.toml", "crane", "\"/dev/zero\"")),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "a 1 MiB string value echoed in the error (LONG_ERROR before the fixes)",
         case_file: "lc1.toml",
         edit: Some(("lc1.toml", "load.start", HUGE_STRING)),
         flags: &[],
+        fifos: &[],
     },
     Pinned {
         name: "--t-end -1: clap's error with usage lines (MULTI_LINE_ERROR before the fixes)",
         case_file: "lc1.toml",
         edit: None,
         flags: &["--t-end", "-1"],
+        fifos: &[],
+    },
+    // Found by the fuzzer on 2026-12-16 (docs/robustness.md).
+    Pinned {
+        name: "a FIFO as the crane file blocks in open() (HANG before the fixes)",
+        case_file: "lc1.toml",
+        edit: Some(("lc1.toml", "crane", "\"crane.fifo\"")),
+        flags: &[],
+        fifos: &["crane.fifo"],
+    },
+    Pinned {
+        name: "a multi-line string echoed in the error (MULTI_LINE_ERROR before the fixes)",
+        case_file: "lc1.toml",
+        edit: Some(("lc1.toml", "crane", "\"\"\"\nline one\nline two\n\"\"\"")),
+        flags: &[],
+        fifos: &[],
+    },
+    Pinned {
+        name: "5e-324 written out in 330 digits in the error (LONG_ERROR before the fixes)",
+        case_file: "lc3.toml",
+        edit: Some((CRANE_FILE, "hoist_winch.no_load_speed_rad_s", "5e-324")),
+        flags: &[],
+        fifos: &[],
+    },
+    Pinned {
+        name: "a blow-up on the flexible crane lists its 50-odd state components (LONG_ERROR before the fixes)",
+        case_file: "lc2-flexible.toml",
+        edit: None,
+        flags: &["--integrator", "rk4", "--step", "5e-4"],
+        fifos: &[],
+    },
+    Pinned {
+        name: "load.mass_kg = 1e308 gives an infinite deck support (NAN_OUTPUT before the fixes)",
+        case_file: "lc3.toml",
+        edit: Some(("lc3.toml", "load.mass_kg", "1e308")),
+        flags: &[],
+        fifos: &[],
+    },
+    Pinned {
+        name: "atol = 5e-324 makes the stiff integrator crawl without an error (HANG before the fixes)",
+        case_file: "lc2-flexible.toml",
+        edit: Some(("lc2-flexible.toml", "run.atol", "5e-324")),
+        flags: &[],
+        fifos: &[],
+    },
+    Pinned {
+        name: "output_interval_s = 1e-300: the row count overflows usize (HANG in release, PANIC in debug, before the fixes)",
+        case_file: "lc1.toml",
+        edit: Some(("lc1.toml", "run.output_interval_s", "1e-300")),
+        flags: &[],
+        fifos: &[],
+    },
+    Pinned {
+        name: "--step 1e-300: t + h == t, RK4 never advances (HANG before the fixes)",
+        case_file: "lc1.toml",
+        edit: None,
+        flags: &["--integrator", "rk4", "--step", "1e-300"],
+        fifos: &[],
     },
 ];
 
@@ -1999,7 +2082,7 @@ fn make_pinned(index: usize, originals: &BTreeMap<String, Vec<u8>>) -> Case {
         scenario: p.case_file.into(),
         mutations: Vec::new(),
         files: originals.clone(),
-        setup: Vec::new(),
+        setup: p.fifos.iter().map(|f| Setup::Fifo(f.to_string())).collect(),
         flags: p.flags.iter().map(|f| f.to_string()).collect(),
         quiet: true,
         plots: false,
