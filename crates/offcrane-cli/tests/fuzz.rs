@@ -1938,7 +1938,7 @@ struct Pinned {
     fifos: &'static [&'static str],
 }
 
-const PINNED: [Pinned; 17] = [
+const PINNED: [Pinned; 18] = [
     Pinned {
         name: "light load keeps resting with a negative deck support (NEGATIVE_SUPPORT before the fixes)",
         case_file: "lc2.toml",
@@ -2049,6 +2049,13 @@ const PINNED: [Pinned; 17] = [
         name: "output_interval_s = 1e-300: the row count overflows usize (HANG in release, PANIC in debug, before the fixes)",
         case_file: "lc1.toml",
         edit: Some(("lc1.toml", "run.output_interval_s", "1e-300")),
+        flags: &[],
+        fifos: &[],
+    },
+    Pinned {
+        name: "the 18 t load under the pedestal keeps resting while the rope pulls 5.8 MN (NEGATIVE_SUPPORT before the fixes)",
+        case_file: "lc1.toml",
+        edit: Some(("lc1.toml", "vessel.rest_position_m[0]", "0.0")),
         flags: &[],
         fifos: &[],
     },
