@@ -12,7 +12,8 @@
 //! * anything else is a failure class (see [`Class`]).
 //!
 //! `fuzz_ci` runs a bounded, seeded subset in `cargo test`; `fuzz_long`
-//! (ignored) runs 10 000 cases and writes a report. Environment:
+//! (ignored) runs 10 000 cases and writes a report; `fuzz_pinned` runs one
+//! hand-built case per known defect. Environment:
 //! `OFFCRANE_FUZZ_CASES`, `OFFCRANE_FUZZ_SEED`, `OFFCRANE_FUZZ_ONLY`
 //! (comma-separated case indices), `OFFCRANE_FUZZ_KEEP` (keep the case
 //! folders), `OFFCRANE_FUZZ_TIMEOUT_S`, `OFFCRANE_FUZZ_MEM_MB`,
