@@ -52,8 +52,12 @@ const LONG_CASES: usize = 10_000;
 const CASE_FILES: [&str; 5] = ["lc1.toml", "lc2.toml", "lc3.toml", "lc4.toml", "lc2-flexible.toml"];
 const CRANE_FILE: &str = "reference-crane.toml";
 
-/// Longest acceptable error line, in characters.
-const MAX_ERROR_CHARS: usize = 500;
+/// Longest acceptable error line, in characters: a rule with a cut value
+/// fits in 400 (`offcrane::message`); a numerical failure names the time,
+/// the cause and the state (the rigid-body coordinates and rates, and the
+/// largest sde rotation and rate of a flexible crane), about 500 with a
+/// long case path.
+const MAX_ERROR_CHARS: usize = 800;
 
 struct Config {
     cases: usize,
@@ -1184,7 +1188,7 @@ enum Class {
     BadOutput,
     /// An error exit with more than one line on stderr.
     MultiLineError,
-    /// An error line longer than 500 characters.
+    /// An error line longer than [`MAX_ERROR_CHARS`] characters.
     LongError,
     /// An error exit whose stderr is empty or does not start `error: `.
     MalformedError,
@@ -1444,8 +1448,8 @@ fn check_error(case: &Case, err: &str) -> (Class, String) {
 }
 
 /// Summary fields that are legitimately null (`Option` in `Summary`).
-const OPTIONAL_SUMMARY_FIELDS: [&str; 5] =
-    ["first_taut_t_s", "lift_off_t_s", "sa_stroke_max_m", "sa_stroke_max_t_s", "sa_stroke_margin_m"];
+const OPTIONAL_SUMMARY_FIELDS: [&str; 6] =
+    ["first_taut_t_s", "lift_off_t_s", "sa_stroke_max_m", "sa_stroke_max_t_s", "sa_stroke_margin_m", "two_block"];
 
 fn null_paths(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
     match v {

@@ -290,7 +290,7 @@ pub enum IntegrationError {
 }
 
 fn format_state(state: &[(String, f64)]) -> String {
-    state.iter().map(|(n, v)| format!("{n} = {v:.6e}")).collect::<Vec<_>>().join(", ")
+    state.iter().map(|(n, v)| format!("{n} = {v:.4e}")).collect::<Vec<_>>().join(", ")
 }
 
 /// The state as the system describes it for messages.

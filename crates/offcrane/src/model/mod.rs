@@ -1022,8 +1022,8 @@ impl OdeSystem for CraneModel {
     }
 
     /// The whole state when it is short; for a flexible crane the rigid-body
-    /// coordinates and rates in full, and of each member's sde rotations
-    /// (and rates) only the largest in magnitude.
+    /// coordinates and rates in full, and of the sde rotations (and of their
+    /// rates) only the largest in magnitude.
     fn describe_state(&self, y: &[f64]) -> Vec<(String, f64)> {
         let names = self.state_names();
         if y.len() <= 24 {
@@ -1036,16 +1036,12 @@ impl OdeSystem for CraneModel {
         }
         let mut out: Vec<(String, f64)> =
             (0..2 * n).filter(|&i| !structural[i % n]).map(|i| (names[i].clone(), y[i])).collect();
-        for (member, label) in self.members.iter().zip(["pedestal", "a_frame", "boom"]) {
-            for offset in [0, n] {
-                let largest = member
-                    .springs
-                    .iter()
-                    .map(|s| s.coordinate + offset)
-                    .max_by(|&a, &b| y[a].abs().total_cmp(&y[b].abs()));
-                if let Some(i) = largest {
-                    out.push((format!("{} (largest of the {label})", names[i]), y[i]));
-                }
+        // Of the sde rotations and of their rates, the largest in magnitude.
+        for offset in [0, n] {
+            let largest =
+                self.springs.iter().map(|s| s.coordinate + offset).max_by(|&a, &b| y[a].abs().total_cmp(&y[b].abs()));
+            if let Some(i) = largest {
+                out.push((format!("{} (largest sde)", names[i]), y[i]));
             }
         }
         out
@@ -1054,12 +1050,12 @@ impl OdeSystem for CraneModel {
     fn check(&self, _t: f64, y: &[f64]) -> Result<(), String> {
         let psi = y[self.layout.psi];
         if !(-std::f64::consts::FRAC_PI_2..=std::f64::consts::PI).contains(&psi) {
-            return Err(format!("the boom angle left the range −90°…180° (ψ = {:.1}°)", psi.to_degrees()));
+            return Err(format!("the boom angle left the range −90°…180° (ψ = {:.4e}°)", psi.to_degrees()));
         }
         if let Some(u) = self.layout.stroke {
             let max = self.shock_absorber.max_stroke;
             if !(-max..=2.0 * max).contains(&y[u]) {
-                return Err(format!("the shock absorber stroke left the range −Δmax…2Δmax (u = {:.3} m)", y[u]));
+                return Err(format!("the shock absorber stroke left the range −Δmax…2Δmax (u = {:.4e} m)", y[u]));
             }
         }
         let l = self.layout.load;
