@@ -535,6 +535,9 @@ const RTOL: Bound = Bound::new(1e-12, 0.1, "", "").open_above();
 const ATOL: Bound = Bound::new(1e-14, 1.0, "", "");
 /// Fixed step of rk4 (also at most `t_end_s`).
 const RK4_STEP: Bound = Bound::new(1e-7, 1.0, "s", "");
+/// Most fixed RK4 steps of a run: 10⁸ steps of four evaluations take about
+/// ten minutes on the rigid crane, hours on a flexible one.
+pub const MAX_RK4_STEPS: f64 = 1e8;
 /// Interval between rows of the time series (also at most `t_end_s`, and
 /// within [`MAX_TIME_SERIES_ROWS`]).
 const OUTPUT_INTERVAL: Bound = Bound::new(1e-6, 1e5, "s", "");
@@ -687,6 +690,22 @@ pub fn check_run(run: &RunSettings) -> Result<(), RunBoundError> {
                 return fail(
                     "run.step_s",
                     format!("must not exceed t_end_s = {} s, got {} s", shown(run.t_end), shown(step)),
+                );
+            }
+            let steps = run.t_end / step;
+            if steps > MAX_RK4_STEPS {
+                return fail(
+                    "run.step_s",
+                    format!(
+                        "t_end_s / step_s = {} s / {} s = {} fixed steps, more than the limit of {} (hours of \
+                         computing): raise step_s to at least {} s, shorten t_end_s, or use integrator = \
+                         \"adaptive\"",
+                        shown(run.t_end),
+                        shown(step),
+                        shown(steps.ceil()),
+                        shown(MAX_RK4_STEPS),
+                        shown(run.t_end / MAX_RK4_STEPS)
+                    ),
                 );
             }
         }
@@ -987,6 +1006,8 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
         no_load_speed,
     };
 
+    check_reeving(&boom, &a_frame, &shock_absorber, &hoist_rope, &luffing_rope, ctx)?;
+
     Ok(CraneDescription {
         name: raw.name,
         gravity,
@@ -1000,6 +1021,69 @@ fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
         luffing_rope,
         hoist_winch,
     })
+}
+
+/// Least distance between consecutive points of a rope's path, m. A rope
+/// segment of (nearly) zero length has no direction: its force turns over as
+/// the points pass each other, and the equations become singular or crawl.
+const MIN_SEGMENT: f64 = 0.1;
+
+/// The ropes' paths in the undeformed crane at the luffing rope's reference
+/// angle, and the shock absorber sheave over every stroke the model admits
+/// (−Δmax … 2Δmax), keep their points at least [`MIN_SEGMENT`] apart.
+fn check_reeving(
+    boom: &Boom,
+    a_frame: &AFrame,
+    sa: &ShockAbsorber,
+    hoist: &HoistRope,
+    luffing: &LuffingRope,
+    ctx: &Ctx<'_>,
+) -> Res<()> {
+    let (s, c) = luffing.reference_angle.sin_cos();
+    // A point of {4} in {2}: the boom turned by Ry(−ψ) about its foot pin.
+    let in_2 = |p: &Vector3<f64>| boom.foot_pin + Vector3::new(p.x * c - p.z * s, p.y, p.x * s + p.z * c);
+    let apex = a_frame.foot + Vector3::new(0.0, 0.0, a_frame.height);
+    let pairs = [
+        ("hoist_rope.guide_sheave_m", "the hoist drum (hoist_rope.drum_m)", hoist.drum, in_2(&hoist.guide_sheave)),
+        (
+            "hoist_rope.tip_sheave_m",
+            "the guide sheave (hoist_rope.guide_sheave_m)",
+            hoist.guide_sheave,
+            hoist.tip_sheave,
+        ),
+        ("luffing_rope.drum_m", "the A-frame apex", luffing.drum, apex),
+        ("luffing_rope.bridle_m", "the A-frame apex", apex, in_2(&luffing.bridle)),
+    ];
+    for (key, other, a, b) in pairs {
+        let d = (a - b).norm();
+        if d.is_nan() || d < MIN_SEGMENT {
+            return Err(ctx.err(
+                key,
+                format!(
+                    "lies {d:.3} m from {other} (at the reference angle, structure undeformed); the rope between \
+                     them must be at least {MIN_SEGMENT} m long"
+                ),
+            ));
+        }
+    }
+    // The sheave slides along −x of {4}: p(u) = rest − u·x̂, u in −Δmax … 2Δmax.
+    let g = hoist.guide_sheave;
+    let from = sa.rest_position + Vector3::new(sa.max_stroke, 0.0, 0.0);
+    let to = sa.rest_position - Vector3::new(2.0 * sa.max_stroke, 0.0, 0.0);
+    let along = to - from;
+    let f = ((g - from).dot(&along) / along.norm_squared()).clamp(0.0, 1.0);
+    let d = (from + f * along - g).norm();
+    if d.is_nan() || d < MIN_SEGMENT {
+        return Err(ctx.err(
+            "shock_absorber.rest_position_m",
+            format!(
+                "puts the sheave within {d:.3} m of the guide sheave hoist_rope.guide_sheave_m somewhere in its \
+                 stroke range −max_stroke_m … 2·max_stroke_m; the rope loop between them must stay at least \
+                 {MIN_SEGMENT} m long"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsorber> {
@@ -1625,6 +1709,11 @@ mod tests {
         assert_eq!(check_run(&run(rk4(1e-8), 12.0, 0.002)).unwrap_err().key, "run.step_s");
         assert_eq!(check_run(&run(rk4(0.5), 0.25, 0.002)).unwrap_err().key, "run.step_s");
         assert_eq!(check_run(&run(rk4(1e-4), 1e6, 0.002)).unwrap_err().key, "run.t_end_s");
+        // 1e-7 s steps are legal, but not 2e8 of them (hours of computing).
+        assert_eq!(check_run(&run(rk4(1e-7), 10.0, 0.002)), Ok(()));
+        let e = check_run(&run(rk4(1e-7), 20.0, 0.002)).unwrap_err();
+        assert_eq!(e.key, "run.step_s");
+        assert!(e.message.contains("at least 2e-7 s"), "{e}");
         let e = check_run(&run(rk4(1e-4), 1e4, 1e-6)).unwrap_err();
         assert_eq!(e.key, "run.output_interval_s");
         assert!(e.message.contains("10000000001 rows") && e.message.contains("at least 5.01e-3 s"), "{e}");

@@ -79,8 +79,23 @@ pub enum StaticsError {
     },
 }
 
+/// The unknowns by name; of many (a flexible crane's hundreds), only the
+/// eight largest in magnitude, so that a message stays one readable line.
 fn format_named(names: &[String], x: &[f64]) -> String {
-    names.iter().zip(x).map(|(n, v)| format!("{n} = {v:.6}")).collect::<Vec<_>>().join(", ")
+    const SHOWN: usize = 8;
+    let mut order: Vec<usize> = (0..x.len().min(names.len())).collect();
+    let more = order.len().saturating_sub(SHOWN);
+    if more > 0 {
+        order.sort_by(|&a, &b| x[b].abs().total_cmp(&x[a].abs()));
+        order.truncate(SHOWN);
+        order.sort_unstable();
+    }
+    let list = order.iter().map(|&i| format!("{} = {:.6}", names[i], x[i])).collect::<Vec<_>>().join(", ");
+    if more > 0 {
+        format!("{list} (the {SHOWN} largest of {} unknowns)", x.len())
+    } else {
+        list
+    }
 }
 
 /// Largest |vᵢ|; NaN if any vᵢ is NaN (`f64::max` would hide it).
@@ -198,6 +213,15 @@ mod tests {
         let f = |x: &[f64], r: &mut [f64]| r[0] = 1e12 * (x[0] - 1.0).max(0.0) - 1e3;
         let rep = newton(f, &[1.0], &[1.0], &NewtonOptions::default(), &["x".to_string()]).unwrap();
         assert!((rep.x[0] - (1.0 + 1e-9)).abs() < 1e-15, "{}", rep.x[0]);
+    }
+
+    #[test]
+    fn many_unknowns_are_summarised_by_the_largest() {
+        let names: Vec<String> = (0..300).map(|i| format!("boom{i}_ry_rad")).collect();
+        let x: Vec<f64> = (0..300).map(|i| if i == 123 { 7.0 } else { 1e-3 }).collect();
+        let text = format_named(&names, &x);
+        assert!(text.contains("boom123_ry_rad = 7.000000") && text.contains("8 largest of 300"), "{text}");
+        assert!(text.len() < 400, "{}", text.len());
     }
 
     #[test]

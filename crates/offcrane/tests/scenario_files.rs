@@ -962,3 +962,20 @@ fn the_values_of_the_robustness_issue_are_refused() {
         assert_names(&e, &path, field, &["between", &format!("got {got}")]);
     }
 }
+
+#[test]
+fn issue_7_a_sheave_that_slides_onto_its_guide_sheave_is_refused() {
+    // Found by the fuzzer: the sheave 3 cm from the guide sheave made the
+    // rope loop between them vanish, and the run crawled for minutes.
+    let text = example_text("reference-crane.toml");
+    let rest = edit(&text, "rest_position_m = [6.0, 0.0, 1.2]", "rest_position_m = [0.0328, 0.0, 1.2]");
+    let (e, file) = crane_error(&rest);
+    assert_names(&e, &file, "shock_absorber.rest_position_m", &["guide sheave", "0.1 m"]);
+    // Its stroke range reaches back to 2·Δmax = 1.3 m: 1.45 m is legal.
+    let near = edit(&text, "rest_position_m = [6.0, 0.0, 1.2]", "rest_position_m = [1.45, 0.0, 1.2]");
+    let (case, _) = write_pair(&near, &example_text("lc1.toml"));
+    load_scenario(&case).unwrap_or_else(|e| panic!("{e}"));
+    let guide = edit(&text, "guide_sheave_m = [0.0, 0.0, 1.2]", "guide_sheave_m = [40.0, 0.0, 0.05]");
+    let (e, file) = crane_error(&guide);
+    assert_names(&e, &file, "hoist_rope.tip_sheave_m", &["guide sheave", "at least 0.1 m"]);
+}
