@@ -1362,10 +1362,10 @@ fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loa
 /// Most segments a member may have with the recursive formulation. The
 /// beam tests converge far below it; the stiff integrator's dense W-solve
 /// grows as n³ with the 3·n coordinates a member brings, and 50 segments in
-/// every member (355 coordinates) run LC-2 in about 10 s. BENCHMARKS.md.
+/// every member (355 coordinates) run LC-2 in about 6 s (BENCHMARKS.md).
 pub const MAX_ELEMENTS: i64 = 50;
 /// Most segments a member may have with the trace formulation, whose cost
-/// grows as the fourth power: 20 in every member run LC-2 in about 25 s.
+/// grows much faster: 20 in every member run LC-2 in about 14 s.
 pub const MAX_ELEMENTS_TRACE: i64 = 20;
 
 fn convert_structure(r: Option<&RawStructure>, ctx: &Ctx<'_>, trace: bool) -> Res<Discretization> {

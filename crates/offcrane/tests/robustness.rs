@@ -25,8 +25,8 @@ struct Approach {
 impl Observer<CraneModel> for Approach {
     fn sample(&mut self, sys: &mut CraneModel, t: f64, y: &[f64]) {
         let e = *sys.observe(t, y);
-        if self.closest == 0.0 || e.hook_to_tip < self.closest {
-            self.closest = e.hook_to_tip;
+        if self.closest == 0.0 || e.hook_to_tip() < self.closest {
+            self.closest = e.hook_to_tip();
         }
         if let Some(trip) = sys.log().two_block {
             if t > trip.t_s {

@@ -93,11 +93,12 @@ impl CraneModel {
         }
         self.log = EventLog::default();
         self.evaluate(0.0, &y);
-        if self.last.hook_to_tip <= self.two_block_distance {
+        if self.last.hook_to_tip() <= self.two_block_distance {
             return Err(ModelError::Initial(format!(
                 "the hook starts {:.3} m from the tip sheave, within the anti-two-block distance of {} m \
                  (hoist_rope.two_block_distance_m)",
-                self.last.hook_to_tip, self.two_block_distance
+                self.last.hook_to_tip(),
+                self.two_block_distance
             )));
         }
         Ok(InitialState { y, newton_iterations: report.iterations, static_hook_load: self.load_mass * self.gravity })

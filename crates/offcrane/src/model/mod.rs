@@ -117,8 +117,6 @@ pub struct Evaluation {
     pub height_above_deck: f64,
     /// Boom tip sheave position in {0}, m.
     pub tip: Vector3<f64>,
-    /// Distance from the hook (load point) to the tip sheave, m.
-    pub hook_to_tip: f64,
     /// Drum speed, rad/s (force-driven hoist), else the kinematic drum speed.
     pub drum_speed: f64,
     /// Motor torque at the drum, N·m (force-driven hoist).
@@ -132,6 +130,14 @@ pub struct Landing {
     pub t_s: f64,
     /// Speed of the load towards the deck relative to the deck, m/s.
     pub relative_speed_m_s: f64,
+}
+
+impl Evaluation {
+    /// Distance from the hook (the load point) to the tip sheave, m: the
+    /// anti-two-block limit's measure (not needed by the right-hand side).
+    pub fn hook_to_tip(&self) -> f64 {
+        (self.tip - self.load_position).norm()
+    }
 }
 
 /// A trip of the anti-two-block limit.
@@ -766,7 +772,6 @@ impl CraneModel {
             deck_point,
             height_above_deck: height_above_deck(deck, &load_position, self.resting_point.z),
             tip,
-            hook_to_tip: (tip - load_position).norm(),
             drum_speed,
             motor_torque,
         };
@@ -878,7 +883,7 @@ impl OdeSystem for CraneModel {
             _ => 1.0,
         };
         g[event::TWO_BLOCK] = match self.log.two_block {
-            None => e.hook_to_tip - self.two_block_distance,
+            None => e.hook_to_tip() - self.two_block_distance,
             Some(_) => 1.0,
         };
         g[event::HOIST_STOPPED] = match &self.braking {
@@ -903,7 +908,7 @@ impl OdeSystem for CraneModel {
                     TwoBlockAction::StopHoist => "stop_hoist",
                     TwoBlockAction::EndRun => "end_run",
                 };
-                self.log.two_block = Some(TwoBlockTrip { t_s: t, distance_m: self.last.hook_to_tip, action });
+                self.log.two_block = Some(TwoBlockTrip { t_s: t, distance_m: self.last.hook_to_tip(), action });
                 match (self.two_block_action, self.hoist_drive, lay.drum) {
                     (TwoBlockAction::EndRun, _, _) => self.finished = true,
                     (TwoBlockAction::StopHoist, HoistDrive::Kinematic(p), _) => {
