@@ -54,10 +54,16 @@ boom_angle_deg,hook_load_N,load_vz_m_s,sa_force_N,deck_support_N,height_above_de
 motor_torque_N_m,load_state,slew_Fx_N,slew_Fy_N,slew_Fz_N,slew_Mx_N_m,slew_My_N_m,slew_Mz_N_m,\
 pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
 
+/// Number of columns of the time series.
+pub const COLUMNS: usize = 28;
+
 impl Sample {
-    /// Name of the first column whose value is NaN or infinite, if any.
-    pub fn first_non_finite(&self) -> Option<&'static str> {
-        let head = [
+    /// The row's values in the column order of [`CSV_HEADER`] (the load
+    /// state as 0.0, 1.0 or 2.0).
+    pub fn values(&self) -> [f64; COLUMNS] {
+        let [sx, sy, sz, smx, smy, smz] = self.slew_bearing;
+        let [px, py, pz, pmx, pmy, pmz] = self.foot_pin;
+        [
             self.t,
             self.hoist_tension,
             self.luffing_tension,
@@ -74,37 +80,35 @@ impl Sample {
             self.drum_speed,
             self.motor_torque,
             f64::from(self.load_state),
-        ];
-        let values = head.iter().chain(&self.slew_bearing).chain(&self.foot_pin);
-        let index = values.clone().position(|v| !v.is_finite())?;
+            sx,
+            sy,
+            sz,
+            smx,
+            smy,
+            smz,
+            px,
+            py,
+            pz,
+            pmx,
+            pmy,
+            pmz,
+        ]
+    }
+
+    /// Name of the first column whose value is NaN or infinite, if any.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        let index = self.values().iter().position(|v| !v.is_finite())?;
         CSV_HEADER.split(',').nth(index)
     }
-}
 
-impl Sample {
+    /// Writes the row: shortest round-trip decimal of each value (the load
+    /// state prints as 0, 1 or 2).
     fn csv_row(&self, out: &mut impl Write) -> std::io::Result<()> {
-        write!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            self.t,
-            self.hoist_tension,
-            self.luffing_tension,
-            self.load[0],
-            self.load[1],
-            self.load[2],
-            self.sa_stroke,
-            self.boom_angle_deg,
-            self.hook_load,
-            self.load_vz,
-            self.sa_force,
-            self.deck_support,
-            self.height_above_deck,
-            self.drum_speed,
-            self.motor_torque,
-            self.load_state
-        )?;
-        for v in self.slew_bearing.iter().chain(&self.foot_pin) {
-            write!(out, ",{v}")?;
+        for (i, v) in self.values().iter().enumerate() {
+            if i > 0 {
+                out.write_all(b",")?;
+            }
+            write!(out, "{v}")?;
         }
         writeln!(out)
     }
@@ -324,6 +328,27 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn one_value_per_column_in_header_order() {
+        assert_eq!(CSV_HEADER.split(',').count(), COLUMNS);
+        let s = Sample {
+            load_state: 1,
+            deck_support: f64::NAN,
+            foot_pin: [0.0, 0.0, 0.0, 0.0, 0.0, 7.5],
+            ..Default::default()
+        };
+        assert_eq!(s.first_non_finite(), Some("deck_support_N"));
+        let mut row = Vec::new();
+        Sample { load_state: 1, foot_pin: [0.0, 0.0, 0.0, 0.0, 0.0, 7.5], ..Default::default() }
+            .csv_row(&mut row)
+            .unwrap();
+        let row = String::from_utf8(row).unwrap();
+        let cells: Vec<&str> = row.trim_end().split(',').collect();
+        assert_eq!(cells.len(), COLUMNS);
+        assert_eq!(cells[15], "1");
+        assert_eq!(cells[27], "7.5");
+    }
 
     #[test]
     fn parabolic_refinement_finds_a_cosine_peak_between_samples() {

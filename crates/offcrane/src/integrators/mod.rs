@@ -409,26 +409,17 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
         // Events: the earliest sign change within the step.
         sys.events(t1, y1, &mut g1);
         stats.event_evaluations += 1;
-        let mut first: Option<(usize, f64)> = None;
-        for i in 0..ne {
-            if (g1[i] > 0.0) != positive[i] {
-                let theta = locate(
-                    sys,
-                    stepper,
-                    i,
-                    (t, t1 - t),
-                    1.0,
-                    positive[i],
-                    settings.event_tolerance,
-                    &mut ytmp,
-                    &mut gtmp,
-                    &mut stats,
-                );
-                if first.is_none_or(|(_, th)| theta < th) {
-                    first = Some((i, theta));
-                }
-            }
-        }
+        let mut first = earliest_change(
+            sys,
+            stepper,
+            &g1,
+            &positive,
+            (t, t1 - t),
+            1.0,
+            settings.event_tolerance,
+            (&mut ytmp, &mut gtmp),
+            &mut stats,
+        );
         // A function that leaves its side and comes back within one step is
         // invisible at the step's ends; where the system asks for it (a load
         // resting on the deck, whose lift-off must not be missed), probe the
@@ -438,25 +429,17 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                 stepper.interpolate(probe, &mut ytmp);
                 sys.events(t + probe * (t1 - t), &ytmp, &mut gprobe);
                 stats.event_evaluations += 1;
-                for i in 0..ne {
-                    if (gprobe[i] > 0.0) != positive[i] {
-                        let theta = locate(
-                            sys,
-                            stepper,
-                            i,
-                            (t, t1 - t),
-                            probe,
-                            positive[i],
-                            settings.event_tolerance,
-                            &mut ytmp,
-                            &mut gtmp,
-                            &mut stats,
-                        );
-                        if first.is_none_or(|(_, th)| theta < th) {
-                            first = Some((i, theta));
-                        }
-                    }
-                }
+                first = earliest_change(
+                    sys,
+                    stepper,
+                    &gprobe,
+                    &positive,
+                    (t, t1 - t),
+                    probe,
+                    settings.event_tolerance,
+                    (&mut ytmp, &mut gtmp),
+                    &mut stats,
+                );
                 if first.is_some() {
                     break;
                 }
@@ -610,6 +593,34 @@ fn not_finite(y: &[f64], f: &[f64]) -> Option<String> {
         return Some(format!("derivative of state component {i} is not finite (singular or overflowing equations)"));
     }
     None
+}
+
+/// The earliest sign change within the fraction [0, `upper`] of the last
+/// accepted step (t, h), given the event functions `g` at `upper` and their
+/// classes `positive` at its start: (index, θ) of the function that changes
+/// first, located by [`locate`].
+#[allow(clippy::too_many_arguments)]
+fn earliest_change<S: OdeSystem, I: Stepper>(
+    sys: &mut S,
+    stepper: &I,
+    g: &[f64],
+    positive: &[bool],
+    step: (f64, f64),
+    upper: f64,
+    tolerance: f64,
+    (y, gtmp): (&mut [f64], &mut [f64]),
+    stats: &mut Stats,
+) -> Option<(usize, f64)> {
+    let mut first: Option<(usize, f64)> = None;
+    for i in 0..g.len() {
+        if (g[i] > 0.0) != positive[i] {
+            let theta = locate(sys, stepper, i, step, upper, positive[i], tolerance, y, gtmp, stats);
+            if first.is_none_or(|(_, th)| theta < th) {
+                first = Some((i, theta));
+            }
+        }
+    }
+    first
 }
 
 /// Locates the sign change of event `index` within the fraction
