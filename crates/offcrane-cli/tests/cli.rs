@@ -231,12 +231,12 @@ fn bad_flags_give_one_clear_message() {
     assert!(stderr(&o).contains("--t-end"), "{}", stderr(&o));
 }
 
-#[test]
-fn numerical_blow_up_is_reported_not_written() {
-    let out = temp("blowup");
-    let o = run(&[
+/// `offcrane run CASE --integrator rk4 --step 0.1 --out OUT --quiet`: RK4
+/// far beyond its stability limit, a run that blows up.
+fn rk4_blow_up(case: &Path, out: &Path) -> Output {
+    run(&[
         "run",
-        examples().join("lc1.toml").to_str().unwrap(),
+        case.to_str().unwrap(),
         "--integrator",
         "rk4",
         "--step",
@@ -244,7 +244,13 @@ fn numerical_blow_up_is_reported_not_written() {
         "--out",
         out.to_str().unwrap(),
         "--quiet",
-    ]);
+    ])
+}
+
+#[test]
+fn numerical_blow_up_is_reported_not_written() {
+    let out = temp("blowup");
+    let o = rk4_blow_up(&examples().join("lc1.toml"), &out);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
     // Either the state blows up, or a sample inside an unstable step breaks
@@ -538,17 +544,7 @@ fn a_failed_run_leaves_no_earlier_results_but_other_files_untouched() {
     // A temporary file of a killed run.
     std::fs::write(out.join(".summary.json.offcrane-tmp-4000000-0"), "{").unwrap();
     // RK4 with a 0.1 s step blows up.
-    let o = run(&[
-        "run",
-        lc1.to_str().unwrap(),
-        "--integrator",
-        "rk4",
-        "--step",
-        "0.1",
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let o = rk4_blow_up(&lc1, &out);
     let err = one_error_line(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.starts_with(&format!("error: {}: numerical blow-up", lc1.display())), "names the case file: {err}");
