@@ -227,7 +227,10 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
         );
     }
     if let Some(tb) = &s.two_block {
-        let what = if tb.action == "end_run" { "run ended" } else { "hoist stopped" };
+        let what = match tb.action {
+            offcrane::description::TwoBlockAction::EndRun => "run ended",
+            offcrane::description::TwoBlockAction::StopHoist => "hoist stopped",
+        };
         println!(
             "  ANTI-TWO-BLOCK                 tripped at t = {:.3} s, hook {:.3} m from the tip sheave: {what}",
             tb.t_s, tb.distance_m

@@ -244,7 +244,8 @@ pub enum HoistDrive {
 
 /// What the anti-two-block limit does when the hook comes within
 /// [`HoistRope::two_block_distance`] of the tip sheave.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum TwoBlockAction {
     /// Stop the hoist: a kinematic hoist decelerates to rest over its ramp
     /// time (at once if it has none); a force-driven hoist's brake holds the

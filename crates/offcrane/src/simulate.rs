@@ -9,7 +9,7 @@ use std::time::Instant;
 use crate::description::{IntegratorChoice, Scenario};
 use crate::error::Error;
 use crate::forces::contact::LoadMode;
-use crate::integrators::{self, named_state, Dopri5, IntegrationError, Observer, Rk4, Rosenbrock, Settings, Stats};
+use crate::integrators::{self, Dopri5, IntegrationError, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats};
 use crate::model::{CraneModel, EventLog, InitialState};
 use crate::results::{self, peak, ConnectionPeaks, Sample, Summary};
 
@@ -92,7 +92,7 @@ impl Observer<CraneModel> for Collector<'_> {
         let s = sample(sys, t, y);
         if self.fault.is_none() {
             if let Some(reason) = sample_fault(&s, self.weight) {
-                self.fault = Some(IntegrationError::Invariant { t, reason, state: named_state(sys, y) });
+                self.fault = Some(IntegrationError::Invariant { t, reason, state: sys.describe_state(y) });
             }
         }
         self.samples.push(s);

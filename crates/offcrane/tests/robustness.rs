@@ -55,7 +55,7 @@ fn issue_7_two_block_stops_the_kinematic_hoist_at_the_limit() {
     let (obs, model) = run_approach(&sc);
     let trip = model.log().two_block.expect("the anti-two-block limit trips");
     assert!((trip.distance_m - limit).abs() < 1e-6, "{trip:?}");
-    assert_eq!(trip.action, "stop_hoist");
+    assert_eq!(trip.action, TwoBlockAction::StopHoist);
     // Hook travel while the drive decelerates over its 0.5 s ramp: v·ramp/2 =
     // 0.1 m; the load then hangs still (LC-2's crane base is fixed).
     let HoistDrive::Kinematic(p) = sc.case.hoist else { unreachable!() };
@@ -77,7 +77,7 @@ fn issue_7_two_block_can_end_the_run() {
     sc.case.two_block = TwoBlockAction::EndRun;
     let out = simulate::run(&sc, &mut |_| {}).unwrap();
     let trip = out.summary.two_block.expect("trip");
-    assert_eq!(trip.action, "end_run");
+    assert_eq!(trip.action, TwoBlockAction::EndRun);
     assert_eq!(out.summary.t_end_s, trip.t_s);
     assert_eq!(out.samples.last().unwrap().t, trip.t_s);
     // Before the trip the hoist rope carried the hanging load, no more.

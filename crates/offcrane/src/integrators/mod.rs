@@ -293,11 +293,6 @@ fn format_state(state: &[(String, f64)]) -> String {
     state.iter().map(|(n, v)| format!("{n} = {v:.4e}")).collect::<Vec<_>>().join(", ")
 }
 
-/// The state as the system describes it for messages.
-pub fn named_state<S: OdeSystem>(sys: &S, y: &[f64]) -> Vec<(String, f64)> {
-    sys.describe_state(y)
-}
-
 /// Runs `stepper` on `sys` from `y0` at `settings.t0` to `settings.t_end`,
 /// locating events and passing samples to `observer`.
 pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
@@ -371,18 +366,19 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                 limit,
                 per_second: settings.max_steps_per_second,
                 remedy: stepper.remedy().to_string(),
-                state: named_state(sys, &y),
+                state: sys.describe_state(&y),
             });
         }
         // A step cut to reach the next bound may be as small as it likes.
         let too_small = |h: f64| h.is_nan() || (h < settings.step_floor(t) && h < bound - t);
+        let step_too_small = |sys: &S, stepper: &I, h: f64| IntegrationError::StepTooSmall {
+            t,
+            h,
+            remedy: stepper.remedy().to_string(),
+            state: sys.describe_state(&y),
+        };
         if too_small(step) && step != bound - t {
-            return Err(IntegrationError::StepTooSmall {
-                t,
-                h: step,
-                remedy: stepper.remedy().to_string(),
-                state: named_state(sys, &y),
-            });
+            return Err(step_too_small(sys, stepper, step));
         }
         let attempt = stepper.attempt(sys, t, &y, &f, step);
         stats.rhs_evaluations += attempt.evaluations;
@@ -390,18 +386,13 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
             stats.rejected += 1;
             h = attempt.next_step;
             if too_small(h) {
-                return Err(IntegrationError::StepTooSmall {
-                    t,
-                    h,
-                    remedy: stepper.remedy().to_string(),
-                    state: named_state(sys, &y),
-                });
+                return Err(step_too_small(sys, stepper, h));
             }
             continue;
         }
         let (y1, f1) = stepper.end();
         if let Some(reason) = not_finite(y1, f1).or_else(|| sys.check(t + step, y1).err()) {
-            return Err(IntegrationError::BlowUp { t, reason, state: named_state(sys, &y) });
+            return Err(IntegrationError::BlowUp { t, reason, state: sys.describe_state(&y) });
         }
         let t1 = if step == bound - t { bound } else { t + step };
         stats.steps += 1;
@@ -561,7 +552,7 @@ fn start_at<S: OdeSystem>(
     sys.rhs(t, y, f);
     stats.rhs_evaluations += 1;
     if let Some(reason) = not_finite(y, f) {
-        return Err(IntegrationError::BlowUp { t, reason, state: named_state(sys, y) });
+        return Err(IntegrationError::BlowUp { t, reason, state: sys.describe_state(y) });
     }
     sys.events(t, y, g);
     stats.event_evaluations += 1;

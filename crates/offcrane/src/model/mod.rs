@@ -147,8 +147,8 @@ pub struct TwoBlockTrip {
     pub t_s: f64,
     /// Hook-to-tip-sheave distance at the trip, m.
     pub distance_m: f64,
-    /// "stop_hoist" or "end_run".
-    pub action: &'static str,
+    /// What the limit did (`"stop_hoist"` or `"end_run"` in JSON).
+    pub action: TwoBlockAction,
 }
 
 /// The kinematic hoist braking to rest after a two-block trip: its speed
@@ -904,11 +904,8 @@ impl OdeSystem for CraneModel {
             (event::BOTTOMING, Direction::Falling) => self.log.bottoming.push(t),
             (event::TWO_BLOCK, Direction::Falling) if self.log.two_block.is_none() => {
                 self.evaluate(t, y);
-                let action = match self.two_block_action {
-                    TwoBlockAction::StopHoist => "stop_hoist",
-                    TwoBlockAction::EndRun => "end_run",
-                };
-                self.log.two_block = Some(TwoBlockTrip { t_s: t, distance_m: self.last.hook_to_tip(), action });
+                self.log.two_block =
+                    Some(TwoBlockTrip { t_s: t, distance_m: self.last.hook_to_tip(), action: self.two_block_action });
                 match (self.two_block_action, self.hoist_drive, lay.drum) {
                     (TwoBlockAction::EndRun, _, _) => self.finished = true,
                     (TwoBlockAction::StopHoist, HoistDrive::Kinematic(p), _) => {
