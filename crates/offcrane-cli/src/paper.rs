@@ -56,7 +56,7 @@ fn run_folder(case: &str, flexible: bool, sa: bool) -> String {
 
 /// `offcrane paper`.
 pub fn execute(a: PaperArgs) -> Result<(), Failure> {
-    let cancel = interrupt::flag();
+    let cancel = interrupt::token();
     let jobs: Vec<(&'static str, (&str, &str), bool, bool)> = vec![
         ("lc1", LC1, true, false),
         ("lc1", LC1, false, false),
@@ -84,7 +84,8 @@ pub fn execute(a: PaperArgs) -> Result<(), Failure> {
         .map(|&(case, file, sa, flexible)| {
             let mut sc = shipped(file)?;
             sc.case.shock_absorber = sa;
-            let output = run_with_progress(&sc, true, cancel).map_err(|e| Failure::of_case(Path::new(file.0), e))?;
+            let output =
+                run_with_progress(&sc, true, true, cancel).map_err(|e| Failure::of_case(Path::new(file.0), e))?;
             Ok(Variant { case, shock_absorber: sa, flexible, output })
         })
         .collect::<Result<_, Failure>>()?;

@@ -1,7 +1,6 @@
 //! `offcrane run`.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Args, ValueEnum};
 use offcrane::description::{IntegratorChoice, Scenario};
@@ -9,7 +8,7 @@ use offcrane::integrators::IntegrationError;
 use offcrane::message::one_line;
 use offcrane::output;
 use offcrane::scenario::load_scenario;
-use offcrane::simulate::{self, RunOutput};
+use offcrane::simulate::{self, CancelToken, NoSamples, RunOutput, RunStatus, Simulation};
 
 use crate::figures;
 use crate::interrupt;
@@ -53,6 +52,11 @@ pub struct RunArgs {
     /// Do not write plots.
     #[arg(long)]
     pub no_plots: bool,
+    /// Keep no time series: write summary.json only (no timeseries.csv, no
+    /// plots). The run's memory then does not grow with its length, and
+    /// the limit on time series rows does not apply.
+    #[arg(long)]
+    pub no_timeseries: bool,
     /// No progress bar and no summary on the terminal.
     #[arg(long)]
     pub quiet: bool,
@@ -125,7 +129,9 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
     };
     // The bounds of [run] (docs/scenario.md), after the overrides: a run's
     // length and output rows, tolerances and step.
-    if let Err(e) = offcrane::scenario::check_run(&case.run) {
+    // Without a time series, the number of its rows is no bound.
+    let check = if a.no_timeseries { offcrane::scenario::check_work } else { offcrane::scenario::check_run };
+    if let Err(e) = check(&case.run) {
         let flag = match e.key {
             "run.t_end_s" | "run.output_interval_s" if a.t_end.is_some() => "--t-end",
             "run.rtol" if a.rtol.is_some() => "--rtol",
@@ -137,17 +143,33 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Runs a scenario with a progress bar; it stops within one step once
-/// `cancel` is set (by Ctrl-C), and a run that completes after `cancel` was
-/// set counts as interrupted too.
-pub fn run_with_progress(sc: &Scenario, quiet: bool, cancel: &AtomicBool) -> Result<RunOutput, offcrane::Error> {
+/// Runs a scenario with a progress bar, keeping its time series unless
+/// `keep` is false; it stops within one step once `cancel` is set (by
+/// Ctrl-C), and a run that completes after `cancel` was set counts as
+/// interrupted too.
+pub fn run_with_progress(
+    sc: &Scenario,
+    quiet: bool,
+    keep: bool,
+    cancel: &CancelToken,
+) -> Result<RunOutput, offcrane::Error> {
     let mut progress = Progress::new(&sc.case.name, sc.case.run.t_end, quiet);
-    let out = simulate::run_cancellable(sc, &mut |t| progress.update(t), cancel);
+    let out = if keep {
+        simulate::run_cancellable(sc, &mut |t| progress.update(t), cancel)
+    } else {
+        Simulation::new(sc)
+            .map(|s| s.with_cancel_token(cancel.clone()))
+            .and_then(|s| s.run_to_end(&mut NoSamples, &mut |t| progress.update(t)))
+    };
     progress.finish();
-    if out.is_ok() && cancel.load(Ordering::SeqCst) {
+    let out = out?;
+    if let RunStatus::Cancelled { t_s } = out.status {
+        return Err(IntegrationError::Cancelled { t: t_s }.into());
+    }
+    if cancel.is_cancelled() {
         return Err(IntegrationError::Cancelled { t: sc.case.run.t_end }.into());
     }
-    out
+    Ok(out)
 }
 
 /// The files `offcrane run` writes into `--out`; all of them are removed
@@ -157,7 +179,7 @@ pub const RUN_OUTPUTS: [&str; 4] = ["timeseries.csv", "summary.json", "plots.png
 
 /// `offcrane run`.
 pub fn execute(a: RunArgs) -> Result<(), Failure> {
-    let cancel = interrupt::flag();
+    let cancel = interrupt::token();
     let loaded = load_scenario(&a.scenario).map_err(offcrane::Error::from)?;
     let mut sc = loaded.scenario;
     if !a.quiet {
@@ -166,16 +188,22 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
         }
     }
     apply_overrides(&mut sc, &a)?;
+    let keep = !a.no_timeseries;
     // Before the run, so that a failed or interrupted run leaves none of
     // the earlier run's files to be taken for its own.
     output::prepare_folder(&a.out, &RUN_OUTPUTS).map_err(Failure::output_folder)?;
-    let out = run_with_progress(&sc, a.quiet, cancel).map_err(|e| Failure::of_case(&a.scenario, e))?;
+    let out = run_with_progress(&sc, a.quiet, keep, cancel).map_err(|e| Failure::of_case(&a.scenario, e))?;
     // Plots first, summary.json last: its presence marks a complete set.
-    if !a.no_plots {
+    if keep && !a.no_plots {
         let fig = figures::run_figure(&sc.case.name, &[(variant_label(&sc), &out)]);
         offcrane_plot::write_figure(&fig, &a.out.join("plots"))?;
     }
-    simulate::write_outputs(&a.out, &out)?;
+    if keep {
+        simulate::write_outputs(&a.out, &out)?;
+    } else {
+        let [_, json] = offcrane::output::RUN_FILES;
+        offcrane::results::write_summary(&a.out.join(json), &out.summary).map_err(offcrane::Error::from)?;
+    }
     if !a.quiet {
         print_summary(&a.out, &out);
     }

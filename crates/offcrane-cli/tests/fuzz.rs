@@ -1518,10 +1518,11 @@ fn check_outputs(case: &Case, dir: &Path) -> (Class, String) {
     let Ok(file) = std::fs::File::open(&csv_path) else { return (Class::MissingOutput, "timeseries.csv".into()) };
     let mut reader = BufReader::new(file);
     let mut header = String::new();
-    if reader.read_line(&mut header).is_err() || header.trim_end() != offcrane::results::CSV_HEADER {
+    let expected = offcrane::results::csv_header();
+    if reader.read_line(&mut header).is_err() || header.trim_end() != expected {
         return (Class::BadOutput, format!("CSV header {:?}", abbreviate(header.trim_end(), 80)));
     }
-    let cols: Vec<&str> = offcrane::results::CSV_HEADER.split(',').collect();
+    let cols: Vec<&str> = expected.split(',').collect();
     let col = |name: &str| cols.iter().position(|c| *c == name).unwrap();
     let (ct, chook, csup, cstate, cvz) =
         (col("t_s"), col("hook_load_N"), col("deck_support_N"), col("load_state"), col("load_vz_m_s"));

@@ -48,69 +48,285 @@ pub struct Sample {
     pub foot_pin: [f64; 6],
 }
 
-/// CSV header of [`Sample`], in column order.
-pub const CSV_HEADER: &str = "t_s,hoist_tension_N,luffing_tension_N,load_x_m,load_y_m,load_z_m,sa_stroke_m,\
-boom_angle_deg,hook_load_N,load_vz_m_s,sa_force_N,deck_support_N,height_above_deck_m,drum_speed_rad_s,\
-motor_torque_N_m,load_state,slew_Fx_N,slew_Fy_N,slew_Fz_N,slew_Mx_N_m,slew_My_N_m,slew_Mz_N_m,\
-pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
+/// One column of the time series: its name in the CSV header (the
+/// quantity with its unit as a suffix), its unit, what it is, and how to
+/// read it from a [`Sample`]. [`COLUMNS`] is the one table from which the
+/// CSV header, the CSV rows and any array export are made.
+#[derive(Debug, Clone, Copy)]
+pub struct Column {
+    /// Name in the CSV header, e.g. `hoist_tension_N`.
+    pub name: &'static str,
+    /// Unit ("" for a dimensionless code).
+    pub unit: &'static str,
+    /// What the column holds.
+    pub description: &'static str,
+    /// The column's value in a sample.
+    pub value: fn(&Sample) -> f64,
+}
 
 /// Number of columns of the time series.
-pub const COLUMNS: usize = 28;
+pub const COLUMN_COUNT: usize = 28;
+
+/// The columns of the time series, in CSV order.
+pub static COLUMNS: [Column; COLUMN_COUNT] = [
+    Column { name: "t_s", unit: "s", description: "time", value: |s| s.t },
+    Column {
+        name: "hoist_tension_N",
+        unit: "N",
+        description: "tension of one hoist rope line",
+        value: |s| s.hoist_tension,
+    },
+    Column {
+        name: "luffing_tension_N",
+        unit: "N",
+        description: "tension of one luffing rope line",
+        value: |s| s.luffing_tension,
+    },
+    Column { name: "load_x_m", unit: "m", description: "load (hook) x in {0}", value: |s| s.load[0] },
+    Column { name: "load_y_m", unit: "m", description: "load (hook) y in {0}", value: |s| s.load[1] },
+    Column { name: "load_z_m", unit: "m", description: "load (hook) z in {0}", value: |s| s.load[2] },
+    Column {
+        name: "sa_stroke_m",
+        unit: "m",
+        description: "shock absorber stroke (0 when locked)",
+        value: |s| s.sa_stroke,
+    },
+    Column { name: "boom_angle_deg", unit: "deg", description: "luffing angle ψ", value: |s| s.boom_angle_deg },
+    Column {
+        name: "hook_load_N",
+        unit: "N",
+        description: "magnitude of the hoist rope's force on the hook",
+        value: |s| s.hook_load,
+    },
+    Column { name: "load_vz_m_s", unit: "m/s", description: "vertical load velocity in {0}", value: |s| s.load_vz },
+    Column {
+        name: "sa_force_N",
+        unit: "N",
+        description: "shock absorber element force (0 when locked)",
+        value: |s| s.sa_force,
+    },
+    Column {
+        name: "deck_support_N",
+        unit: "N",
+        description: "normal force of the deck on the load (0 in the air)",
+        value: |s| s.deck_support,
+    },
+    Column {
+        name: "height_above_deck_m",
+        unit: "m",
+        description: "height of the load above its resting plane on the deck",
+        value: |s| s.height_above_deck,
+    },
+    Column { name: "drum_speed_rad_s", unit: "rad/s", description: "hoist drum speed", value: |s| s.drum_speed },
+    Column {
+        name: "motor_torque_N_m",
+        unit: "N·m",
+        description: "hoist motor torque at the drum (0 for a kinematic hoist)",
+        value: |s| s.motor_torque,
+    },
+    Column {
+        name: "load_state",
+        unit: "",
+        description: "0 in the air, 1 resting on the deck, 2 fixed to the deck",
+        value: |s| f64::from(s.load_state),
+    },
+    Column {
+        name: "slew_Fx_N",
+        unit: "N",
+        description: "slew bearing force along x of {2} (pedestal on the slewing part)",
+        value: |s| s.slew_bearing[0],
+    },
+    Column {
+        name: "slew_Fy_N",
+        unit: "N",
+        description: "slew bearing force along y of {2} (pedestal on the slewing part)",
+        value: |s| s.slew_bearing[1],
+    },
+    Column {
+        name: "slew_Fz_N",
+        unit: "N",
+        description: "slew bearing force along z of {2} (pedestal on the slewing part)",
+        value: |s| s.slew_bearing[2],
+    },
+    Column {
+        name: "slew_Mx_N_m",
+        unit: "N·m",
+        description: "slew bearing moment about x of {2}",
+        value: |s| s.slew_bearing[3],
+    },
+    Column {
+        name: "slew_My_N_m",
+        unit: "N·m",
+        description: "slew bearing moment about y of {2}",
+        value: |s| s.slew_bearing[4],
+    },
+    Column {
+        name: "slew_Mz_N_m",
+        unit: "N·m",
+        description: "slew bearing moment about z of {2}",
+        value: |s| s.slew_bearing[5],
+    },
+    Column {
+        name: "pin_Fx_N",
+        unit: "N",
+        description: "boom foot pin force along x of {2} (slewing part on the boom)",
+        value: |s| s.foot_pin[0],
+    },
+    Column {
+        name: "pin_Fy_N",
+        unit: "N",
+        description: "boom foot pin force along y of {2} (slewing part on the boom)",
+        value: |s| s.foot_pin[1],
+    },
+    Column {
+        name: "pin_Fz_N",
+        unit: "N",
+        description: "boom foot pin force along z of {2} (slewing part on the boom)",
+        value: |s| s.foot_pin[2],
+    },
+    Column {
+        name: "pin_Mx_N_m",
+        unit: "N·m",
+        description: "boom foot pin moment about x of {2}",
+        value: |s| s.foot_pin[3],
+    },
+    Column {
+        name: "pin_My_N_m",
+        unit: "N·m",
+        description: "boom foot pin moment about y of {2}",
+        value: |s| s.foot_pin[4],
+    },
+    Column {
+        name: "pin_Mz_N_m",
+        unit: "N·m",
+        description: "boom foot pin moment about z of {2}",
+        value: |s| s.foot_pin[5],
+    },
+];
+
+/// The CSV header: the column names of [`COLUMNS`] joined by commas.
+pub fn csv_header() -> String {
+    COLUMNS.iter().map(|c| c.name).collect::<Vec<_>>().join(",")
+}
 
 impl Sample {
-    /// The row's values in the column order of [`CSV_HEADER`] (the load
-    /// state as 0.0, 1.0 or 2.0).
-    pub fn values(&self) -> [f64; COLUMNS] {
-        let [sx, sy, sz, smx, smy, smz] = self.slew_bearing;
-        let [px, py, pz, pmx, pmy, pmz] = self.foot_pin;
-        [
-            self.t,
-            self.hoist_tension,
-            self.luffing_tension,
-            self.load[0],
-            self.load[1],
-            self.load[2],
-            self.sa_stroke,
-            self.boom_angle_deg,
-            self.hook_load,
-            self.load_vz,
-            self.sa_force,
-            self.deck_support,
-            self.height_above_deck,
-            self.drum_speed,
-            self.motor_torque,
-            f64::from(self.load_state),
-            sx,
-            sy,
-            sz,
-            smx,
-            smy,
-            smz,
-            px,
-            py,
-            pz,
-            pmx,
-            pmy,
-            pmz,
-        ]
+    /// The row's values in the order of [`COLUMNS`] (the load state as
+    /// 0.0, 1.0 or 2.0).
+    pub fn values(&self) -> [f64; COLUMN_COUNT] {
+        std::array::from_fn(|i| (COLUMNS[i].value)(self))
     }
 
     /// Name of the first column whose value is NaN or infinite, if any.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        let index = self.values().iter().position(|v| !v.is_finite())?;
-        CSV_HEADER.split(',').nth(index)
+        COLUMNS.iter().find(|c| !(c.value)(self).is_finite()).map(|c| c.name)
+    }
+}
+
+/// Appends `v` to `out` as Rust's `{}` formatting writes it: the shortest
+/// decimal that reads back as the same `f64`, in positional notation
+/// without an exponent ("1", "0.00001234", "-0", "NaN", "inf"). The digits
+/// come from [`zmij`] (Schubfach, the shortest round-trip digits that `{}`
+/// also yields), several times faster than `{}` through `std::fmt`; only
+/// their layout is done here.
+pub fn push_decimal(out: &mut Vec<u8>, v: f64, buffer: &mut zmij::Buffer) {
+    if !v.is_finite() {
+        out.extend_from_slice(if v.is_nan() {
+            b"NaN"
+        } else if v > 0.0 {
+            b"inf"
+        } else {
+            b"-inf"
+        });
+        return;
+    }
+    let text = buffer.format_finite(v).as_bytes();
+    let (negative, text) = match text.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, text),
+    };
+    // text = I[.F][e[-]X]: value = I.F × 10^X.
+    let (mantissa, exponent) = match text.iter().position(|&c| c == b'e' || c == b'E') {
+        Some(i) => {
+            let (m, e) = (&text[..i], &text[i + 1..]);
+            let (sign, digits) = match e.split_first() {
+                Some((b'-', d)) => (-1i32, d),
+                Some((b'+', d)) => (1, d),
+                _ => (1, e),
+            };
+            (m, sign * digits.iter().fold(0i32, |acc, &d| acc * 10 + i32::from(d - b'0')))
+        }
+        None => (text, 0),
+    };
+    let dot = mantissa.iter().position(|&c| c == b'.').unwrap_or(mantissa.len());
+    // The digits without the dot; the decimal point sits after `point` of them.
+    let mut digits = [0u8; 40];
+    let mut len = 0;
+    for &c in mantissa.iter().filter(|&&c| c != b'.') {
+        digits[len] = c;
+        len += 1;
+    }
+    let mut point = dot as i32 + exponent;
+    let leading = digits[..len].iter().take_while(|&&c| c == b'0').count();
+    let digits_all = digits;
+    let mut d = &digits_all[leading..len];
+    point -= leading as i32;
+    while let Some((&b'0', rest)) = d.split_last() {
+        d = rest;
+    }
+    if negative {
+        out.push(b'-');
+    }
+    if d.is_empty() {
+        out.push(b'0');
+    } else if point <= 0 {
+        out.extend_from_slice(b"0.");
+        out.extend(std::iter::repeat_n(b'0', (-point) as usize));
+        out.extend_from_slice(d);
+    } else if point as usize >= d.len() {
+        out.extend_from_slice(d);
+        out.extend(std::iter::repeat_n(b'0', point as usize - d.len()));
+    } else {
+        let (int, frac) = d.split_at(point as usize);
+        out.extend_from_slice(int);
+        out.push(b'.');
+        out.extend_from_slice(frac);
+    }
+}
+
+/// Writes the time series as CSV: the header of [`COLUMNS`] at creation,
+/// then one row per [`CsvWriter::row`], each value as [`push_decimal`]
+/// writes it, buffered.
+pub struct CsvWriter<W: Write> {
+    out: std::io::BufWriter<W>,
+    line: Vec<u8>,
+    buffer: zmij::Buffer,
+}
+
+impl<W: Write> CsvWriter<W> {
+    /// Starts a CSV on `out` with the header line.
+    pub fn new(out: W) -> std::io::Result<Self> {
+        let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+        out.write_all(csv_header().as_bytes())?;
+        out.write_all(b"\n")?;
+        Ok(CsvWriter { out, line: Vec::with_capacity(64 * COLUMN_COUNT), buffer: zmij::Buffer::new() })
     }
 
-    /// Writes the row: shortest round-trip decimal of each value (the load
-    /// state prints as 0, 1 or 2).
-    fn csv_row(&self, out: &mut impl Write) -> std::io::Result<()> {
-        for (i, v) in self.values().iter().enumerate() {
+    /// Writes one row.
+    pub fn row(&mut self, s: &Sample) -> std::io::Result<()> {
+        self.line.clear();
+        for (i, c) in COLUMNS.iter().enumerate() {
             if i > 0 {
-                out.write_all(b",")?;
+                self.line.push(b',');
             }
-            write!(out, "{v}")?;
+            push_decimal(&mut self.line, (c.value)(s), &mut self.buffer);
         }
-        writeln!(out)
+        self.line.push(b'\n');
+        self.out.write_all(&self.line)
+    }
+
+    /// Flushes and returns the underlying writer.
+    pub fn finish(self) -> std::io::Result<W> {
+        self.out.into_inner().map_err(|e| e.into_error())
     }
 }
 
@@ -126,39 +342,78 @@ pub struct Peak {
     pub t: f64,
 }
 
+/// The refined maximum of a quantity sampled one value at a time, without
+/// keeping the samples: it holds the largest sample so far with its two
+/// neighbours, and refines between them at the end as [`Peak`] says. Fed
+/// the samples of a run in order, it gives the same peak as [`peak`] of
+/// the stored samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PeakTracker {
+    /// The previous sample (t, value).
+    previous: Option<(f64, f64)>,
+    /// The largest sample (t, value), its predecessor and its successor.
+    best: (f64, f64),
+    before: Option<(f64, f64)>,
+    after: Option<(f64, f64)>,
+    /// Samples seen.
+    count: usize,
+}
+
+impl Default for PeakTracker {
+    fn default() -> Self {
+        PeakTracker { previous: None, best: (f64::NAN, f64::NEG_INFINITY), before: None, after: None, count: 0 }
+    }
+}
+
+impl PeakTracker {
+    /// Takes the value `v` sampled at time `t` (s).
+    #[inline]
+    pub fn push(&mut self, t: f64, v: f64) {
+        if v > self.best.1 {
+            self.best = (t, v);
+            self.before = self.previous;
+            self.after = None;
+        } else if self.after.is_none() && self.previous.is_some_and(|p| p == self.best) {
+            self.after = Some((t, v));
+        }
+        self.previous = Some((t, v));
+        self.count += 1;
+    }
+
+    /// The refined peak of the samples so far (NaN for none).
+    pub fn peak(&self) -> Peak {
+        if self.count == 0 {
+            return Peak { value: f64::NAN, t: f64::NAN };
+        }
+        let best = Peak { value: self.best.1, t: self.best.0 };
+        let (Some((ta, a)), Some((tc, c))) = (self.before, self.after) else {
+            return best;
+        };
+        let b = best.value;
+        let dt = 0.5 * (tc - ta);
+        // Equal spacing only (the last sample may sit at the end time).
+        if ((best.t - ta) - dt).abs() > 1e-9 * dt {
+            return best;
+        }
+        let curvature = a - 2.0 * b + c;
+        if curvature >= 0.0 {
+            return best;
+        }
+        let offset = 0.5 * (a - c) / curvature;
+        if offset.abs() > 0.5 {
+            return best;
+        }
+        Peak { value: b - 0.125 * (a - c) * (a - c) / curvature, t: best.t + offset * dt }
+    }
+}
+
 /// Finds the refined maximum of `value(sample)` over `samples`.
 pub fn peak(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> Peak {
-    if samples.is_empty() {
-        return Peak { value: f64::NAN, t: f64::NAN };
+    let mut p = PeakTracker::default();
+    for s in samples {
+        p.push(s.t, value(s));
     }
-    let mut best = Peak { value: f64::NEG_INFINITY, t: f64::NAN };
-    let mut at = 0;
-    for (i, s) in samples.iter().enumerate() {
-        let v = value(s);
-        if v > best.value {
-            best = Peak { value: v, t: s.t };
-            at = i;
-        }
-    }
-    if at == 0 || at + 1 >= samples.len() {
-        return best;
-    }
-    let (a, b, c) = (value(&samples[at - 1]), best.value, value(&samples[at + 1]));
-    let (ta, tc) = (samples[at - 1].t, samples[at + 1].t);
-    let dt = 0.5 * (tc - ta);
-    // Equal spacing only (the last sample may sit at the end time).
-    if ((best.t - ta) - dt).abs() > 1e-9 * dt {
-        return best;
-    }
-    let curvature = a - 2.0 * b + c;
-    if curvature >= 0.0 {
-        return best;
-    }
-    let offset = 0.5 * (a - c) / curvature;
-    if offset.abs() > 0.5 {
-        return best;
-    }
-    Peak { value: b - 0.125 * (a - c) * (a - c) / curvature, t: best.t + offset * dt }
+    p.peak()
 }
 
 /// Extremes of one time series.
@@ -177,8 +432,32 @@ pub struct Extremes {
 impl Extremes {
     /// Extremes of `value` over `samples` (refined as [`peak`]).
     pub fn of(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> Self {
-        let hi = peak(samples, &value);
-        let lo = peak(samples, |s| -value(s));
+        let mut e = ExtremesTracker::default();
+        for s in samples {
+            e.push(s.t, value(s));
+        }
+        e.extremes()
+    }
+}
+
+/// The [`Extremes`] of a quantity sampled one value at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ExtremesTracker {
+    hi: PeakTracker,
+    lo: PeakTracker,
+}
+
+impl ExtremesTracker {
+    /// Takes the value `v` sampled at time `t` (s).
+    #[inline]
+    pub fn push(&mut self, t: f64, v: f64) {
+        self.hi.push(t, v);
+        self.lo.push(t, -v);
+    }
+
+    /// The extremes so far.
+    pub fn extremes(&self) -> Extremes {
+        let (hi, lo) = (self.hi.peak(), self.lo.peak());
         Extremes { max: hi.value, max_t_s: hi.t, min: -lo.value, min_t_s: lo.t }
     }
 }
@@ -211,8 +490,39 @@ pub struct ConnectionPeaks {
 impl ConnectionPeaks {
     /// From the six components picked by `of`.
     pub fn of(samples: &[Sample], of: impl Fn(&Sample) -> [f64; 6]) -> Self {
-        let c = |i: usize| Extremes::of(samples, |s| of(s)[i]);
-        let max = |f: &dyn Fn(&[f64; 6]) -> f64| peak(samples, |s| f(&of(s))).value;
+        let mut c = ConnectionTracker::default();
+        for s in samples {
+            c.push(s.t, &of(s));
+        }
+        c.peaks()
+    }
+}
+
+/// The [`ConnectionPeaks`] of the six load components of a connection
+/// sampled one instant at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ConnectionTracker {
+    components: [ExtremesTracker; 6],
+    radial: PeakTracker,
+    force: PeakTracker,
+    tilting: PeakTracker,
+}
+
+impl ConnectionTracker {
+    /// Takes the components [Fx, Fy, Fz, Mx, My, Mz] sampled at time `t` (s).
+    #[inline]
+    pub fn push(&mut self, t: f64, r: &[f64; 6]) {
+        for (c, &v) in self.components.iter_mut().zip(r) {
+            c.push(t, v);
+        }
+        self.radial.push(t, r[0].hypot(r[1]));
+        self.force.push(t, (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt());
+        self.tilting.push(t, r[3].hypot(r[4]));
+    }
+
+    /// The peaks so far.
+    pub fn peaks(&self) -> ConnectionPeaks {
+        let c = |i: usize| self.components[i].extremes();
         ConnectionPeaks {
             Fx_N: c(0),
             Fy_N: c(1),
@@ -220,10 +530,45 @@ impl ConnectionPeaks {
             Mx_N_m: c(3),
             My_N_m: c(4),
             Mz_N_m: c(5),
-            radial_force_max_N: max(&|r| r[0].hypot(r[1])),
-            force_max_N: max(&|r| (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt()),
-            tilting_moment_max_N_m: max(&|r| r[3].hypot(r[4])),
+            radial_force_max_N: self.radial.peak().value,
+            force_max_N: self.force.peak().value,
+            tilting_moment_max_N_m: self.tilting.peak().value,
         }
+    }
+}
+
+/// The peaks of a run's summary, built one sample at a time (memory
+/// independent of the run's length): hoist and luffing rope tension, hook
+/// load, shock absorber stroke, the slew bearing and foot pin loads, and
+/// the last sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SummaryPeaks {
+    /// Tension of one hoist rope line, N.
+    pub hoist_tension: PeakTracker,
+    /// Tension of one luffing rope line, N.
+    pub luffing_tension: PeakTracker,
+    /// Hook load, N.
+    pub hook_load: PeakTracker,
+    /// Shock absorber stroke, m.
+    pub sa_stroke: PeakTracker,
+    /// Slew bearing loads.
+    pub slew_bearing: ConnectionTracker,
+    /// Boom foot pin loads.
+    pub foot_pin: ConnectionTracker,
+    /// The last sample taken.
+    pub last: Option<Sample>,
+}
+
+impl SummaryPeaks {
+    /// Takes one sample.
+    pub fn push(&mut self, s: &Sample) {
+        self.hoist_tension.push(s.t, s.hoist_tension);
+        self.luffing_tension.push(s.t, s.luffing_tension);
+        self.hook_load.push(s.t, s.hook_load);
+        self.sa_stroke.push(s.t, s.sa_stroke);
+        self.slew_bearing.push(s.t, &s.slew_bearing);
+        self.foot_pin.push(s.t, &s.foot_pin);
+        self.last = Some(*s);
     }
 }
 
@@ -298,14 +643,13 @@ pub struct Summary {
     pub solver_wall_s: f64,
 }
 
-/// Writes the time series as CSV with [`CSV_HEADER`] to `out`.
+/// Writes the time series as CSV ([`CsvWriter`]) to `out`.
 pub fn csv_to(out: &mut dyn Write, samples: &[Sample]) -> std::io::Result<()> {
-    let mut out = std::io::BufWriter::new(out);
-    writeln!(out, "{CSV_HEADER}")?;
+    let mut w = CsvWriter::new(out)?;
     for s in samples {
-        s.csv_row(&mut out)?;
+        w.row(s)?;
     }
-    out.flush()
+    w.finish()?.flush()
 }
 
 /// The summary as pretty JSON, with a final newline.
@@ -314,7 +658,7 @@ pub fn summary_json(summary: &Summary) -> std::io::Result<String> {
     Ok(text + "\n")
 }
 
-/// Writes the time series as CSV with [`CSV_HEADER`] to `path`, whole
+/// Writes the time series as CSV ([`CsvWriter`]) to `path`, whole
 /// ([`crate::output`]: a temporary file, then a rename).
 pub fn write_csv(path: &Path, samples: &[Sample]) -> Result<(), OutputError> {
     output::write_with(path, |w| csv_to(w, samples))
@@ -329,9 +673,16 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> 
 mod tests {
     use super::*;
 
+    /// The header of the CSV as it was written before the column table:
+    /// the table must reproduce it byte for byte.
+    const HEADER_BEFORE: &str = "t_s,hoist_tension_N,luffing_tension_N,load_x_m,load_y_m,load_z_m,sa_stroke_m,\
+boom_angle_deg,hook_load_N,load_vz_m_s,sa_force_N,deck_support_N,height_above_deck_m,drum_speed_rad_s,\
+motor_torque_N_m,load_state,slew_Fx_N,slew_Fy_N,slew_Fz_N,slew_Mx_N_m,slew_My_N_m,slew_Mz_N_m,\
+pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
+
     #[test]
     fn one_value_per_column_in_header_order() {
-        assert_eq!(CSV_HEADER.split(',').count(), COLUMNS);
+        assert_eq!(csv_header(), HEADER_BEFORE);
         let s = Sample {
             load_state: 1,
             deck_support: f64::NAN,
@@ -339,15 +690,96 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(s.first_non_finite(), Some("deck_support_N"));
-        let mut row = Vec::new();
-        Sample { load_state: 1, foot_pin: [0.0, 0.0, 0.0, 0.0, 0.0, 7.5], ..Default::default() }
-            .csv_row(&mut row)
+        let mut out = Vec::new();
+        csv_to(&mut out, &[Sample { load_state: 1, foot_pin: [0.0, 0.0, 0.0, 0.0, 0.0, 7.5], ..Default::default() }])
             .unwrap();
-        let row = String::from_utf8(row).unwrap();
-        let cells: Vec<&str> = row.trim_end().split(',').collect();
-        assert_eq!(cells.len(), COLUMNS);
+        let text = String::from_utf8(out).unwrap();
+        let row = text.lines().nth(1).unwrap();
+        let cells: Vec<&str> = row.split(',').collect();
+        assert_eq!(cells.len(), COLUMN_COUNT);
         assert_eq!(cells[15], "1");
         assert_eq!(cells[27], "7.5");
+        // Each column reads its own field.
+        let probe = Sample {
+            t: 1.0,
+            hoist_tension: 2.0,
+            luffing_tension: 3.0,
+            load: [4.0, 5.0, 6.0],
+            sa_stroke: 7.0,
+            boom_angle_deg: 8.0,
+            hook_load: 9.0,
+            load_vz: 10.0,
+            sa_force: 11.0,
+            deck_support: 12.0,
+            height_above_deck: 13.0,
+            drum_speed: 14.0,
+            motor_torque: 15.0,
+            load_state: 2,
+            slew_bearing: [17.0, 18.0, 19.0, 20.0, 21.0, 22.0],
+            foot_pin: [23.0, 24.0, 25.0, 26.0, 27.0, 28.0],
+        };
+        let v = probe.values();
+        for (i, x) in v.iter().enumerate() {
+            let expected = if i == 15 { 2.0 } else { (i + 1) as f64 };
+            assert_eq!(*x, expected, "column {} ({})", i, COLUMNS[i].name);
+        }
+    }
+
+    /// The fast formatter writes exactly what `{}` writes, for special
+    /// values, integers, powers of ten at both ends of the range,
+    /// subnormals, and a million pseudo-random bit patterns and
+    /// crane-sized numbers.
+    #[test]
+    fn decimals_are_those_of_display() {
+        let mut buffer = zmij::Buffer::new();
+        let mut check = |v: f64| {
+            let mut out = Vec::new();
+            push_decimal(&mut out, v, &mut buffer);
+            assert_eq!(String::from_utf8(out).unwrap(), format!("{v}"), "bits {:#x}", v.to_bits());
+        };
+        for v in [0.0, -0.0, 1.0, -1.0, 0.1, 0.5, 2.0, 10.0, 1e15, 1e16, 1e17, 1e22, 1e23, 1e-5, 1e-6, 1e-7] {
+            check(v);
+        }
+        for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324] {
+            check(v);
+        }
+        for e in -320..=308 {
+            check(10f64.powi(e));
+            check(-1.2345678901234567 * 10f64.powi(e));
+        }
+        // xorshift64*: bit patterns over the whole range, and values of the
+        // size a crane produces (1e-9 … 1e7).
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = || {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            x.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        };
+        for _ in 0..500_000 {
+            check(f64::from_bits(next()));
+            let u = (next() >> 11) as f64 / (1u64 << 53) as f64;
+            check((u - 0.5) * 10f64.powf(-9.0 + 16.0 * ((next() >> 11) as f64 / (1u64 << 53) as f64)));
+        }
+    }
+
+    #[test]
+    fn the_tracker_keeps_the_peak_of_stored_samples() {
+        // Ties, a peak at either end, NaN-free: against a direct search.
+        let values = [1.0, 3.0, 3.0, 2.0, 5.0, 5.0, 4.0, 0.0];
+        let samples: Vec<Sample> = values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| Sample { t: i as f64 * 0.5, hoist_tension: v, ..Default::default() })
+            .collect();
+        let p = peak(&samples, |s| s.hoist_tension);
+        // The first of the equal maxima at t = 2.0, refined by (2, 5, 5).
+        let (a, b, c) = (2.0, 5.0, 5.0);
+        let curvature: f64 = a - 2.0 * b + c;
+        let offset = 0.5 * (a - c) / curvature;
+        assert_eq!(p, Peak { value: b - 0.125 * (a - c) * (a - c) / curvature, t: 2.0 + offset * 0.5 });
+        assert_eq!(peak(&samples[..1], |s| s.hoist_tension), Peak { value: 1.0, t: 0.0 });
+        assert!(peak(&[], |s| s.hoist_tension).value.is_nan());
     }
 
     #[test]

@@ -669,6 +669,15 @@ pub fn check_time_series(t_end: f64, output_interval: f64) -> Result<u64, RunBou
 /// a loaded scenario (the CLI's `--t-end`, `--rtol`, `--step`) should apply
 /// it again before the run.
 pub fn check_run(run: &RunSettings) -> Result<(), RunBoundError> {
+    check_work(run)?;
+    check_time_series(run.t_end, run.output_interval).map(|_| ())
+}
+
+/// The bounds of [`check_run`] but the number of rows of the time series:
+/// those that bound a run's work whether or not its time series is kept
+/// (a run that keeps none, `--no-timeseries`, may have any number of
+/// output instants; it still needs an output interval of at least 1e-6 s).
+pub fn check_work(run: &RunSettings) -> Result<(), RunBoundError> {
     let fail = |key, message| Err(RunBoundError { key, message });
     if let Err(m) = T_END.check(run.t_end) {
         return fail("run.t_end_s", m);
@@ -710,7 +719,16 @@ pub fn check_run(run: &RunSettings) -> Result<(), RunBoundError> {
             }
         }
     }
-    check_time_series(run.t_end, run.output_interval).map(|_| ())
+    if let Err(m) = OUTPUT_INTERVAL.check(run.output_interval) {
+        return fail("run.output_interval_s", m);
+    }
+    if run.output_interval > run.t_end {
+        return fail(
+            "run.output_interval_s",
+            format!("must not exceed t_end_s = {} s, got {} s", shown(run.t_end), shown(run.output_interval)),
+        );
+    }
+    Ok(())
 }
 
 // ---------------------------------------------------------------------------

@@ -1,22 +1,184 @@
-//! A whole run: scenario → model → initial equilibrium → integration →
-//! time series and summary.
+//! A run of a scenario that the caller drives: [`Simulation`] builds the
+//! model (or takes a shared [`Crane`]), finds the initial equilibrium, and
+//! steps the integration one step at a time, building the summary as it
+//! goes and passing each output sample to a [`SampleSink`] (keep all, thin,
+//! write straight to CSV, or none). It stops early when a sink says so or
+//! when its [`CancelToken`] is set, from any thread, and then returns what
+//! was computed so far, marked [`RunStatus::Cancelled`]. [`run`] is the
+//! loop over it that keeps every sample.
 
+use std::io::Write;
 use std::ops::ControlFlow;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::Instant;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
-use crate::description::{IntegratorChoice, Scenario};
+use crate::description::{IntegratorChoice, LoadCase, Scenario, ShockAbsorber};
 use crate::error::Error;
 use crate::forces::contact::LoadMode;
-use crate::integrators::{self, Dopri5, IntegrationError, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats};
-use crate::model::{CraneModel, EventLog, InitialState};
-use crate::results::{self, peak, ConnectionPeaks, Sample, Summary};
+use crate::integrators::{
+    Dopri5, Integration, IntegrationError, Method, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats, StepOutcome,
+};
+use crate::model::{Crane, CraneModel, EventLog, InitialState};
+use crate::results::{self, CsvWriter, Sample, Summary, SummaryPeaks};
+
+/// Asks a [`Simulation`] to stop, from any thread: cheap to clone, all
+/// clones share one flag. The run stops within one integration step of
+/// [`CancelToken::cancel`].
+#[derive(Debug, Clone, Default)]
+pub struct CancelToken(Arc<AtomicBool>);
+
+impl CancelToken {
+    /// A token not yet cancelled.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Asks every run holding this token to stop.
+    pub fn cancel(&self) {
+        self.0.store(true, Ordering::SeqCst);
+    }
+
+    /// Whether [`CancelToken::cancel`] was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+/// Where the output samples of a run go. [`ControlFlow::Break`] stops the
+/// run (as a cancel does) after the current step.
+pub trait SampleSink {
+    /// One sample, in time order.
+    fn sample(&mut self, sample: &Sample) -> ControlFlow<()>;
+}
+
+/// Keeps every sample.
+impl SampleSink for Vec<Sample> {
+    fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
+        self.push(*sample);
+        ControlFlow::Continue(())
+    }
+}
+
+/// Keeps no sample: the run's memory does not grow with its length.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoSamples;
+
+impl SampleSink for NoSamples {
+    fn sample(&mut self, _: &Sample) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
+}
+
+impl<S: SampleSink + ?Sized> SampleSink for &mut S {
+    fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
+        (**self).sample(sample)
+    }
+}
+
+/// Both sinks get every sample; the run stops if either asks.
+impl<A: SampleSink, B: SampleSink> SampleSink for (A, B) {
+    fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
+        let a = self.0.sample(sample);
+        let b = self.1.sample(sample);
+        if a.is_break() || b.is_break() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
+}
+
+/// Passes on the first sample, then the first at or after each multiple of
+/// `interval` from it (to a rounding of 1e-9·`interval`, so that output
+/// times on a grid that the interval divides are kept): a thinned time
+/// series, e.g. for a live plot or a long run.
+#[derive(Debug, Clone)]
+pub struct Thinned<S> {
+    interval: f64,
+    /// The first sample's time and the next multiple due.
+    next: Option<(f64, f64)>,
+    /// The sink that gets the thinned samples.
+    pub inner: S,
+}
+
+impl<S: SampleSink> Thinned<S> {
+    /// Thins to `interval` (s) in front of `inner`.
+    pub fn new(interval: f64, inner: S) -> Self {
+        Thinned { interval, next: None, inner }
+    }
+}
+
+impl<S: SampleSink> SampleSink for Thinned<S> {
+    fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
+        let slack = 1e-9 * self.interval;
+        if self.next.is_some_and(|(_, next)| sample.t < next - slack) {
+            return ControlFlow::Continue(());
+        }
+        let start = self.next.map_or(sample.t, |(start, _)| start);
+        // The next multiple of the interval after this sample.
+        let k = ((sample.t - start + slack) / self.interval).floor() + 1.0;
+        self.next = Some((start, start + k * self.interval));
+        self.inner.sample(sample)
+    }
+}
+
+/// Writes each sample as a CSV row as it comes ([`CsvWriter`]); a write
+/// error stops the run and is kept for [`CsvSink::finish`].
+pub struct CsvSink<W: Write> {
+    writer: CsvWriter<W>,
+    error: Option<std::io::Error>,
+}
+
+impl<W: Write> CsvSink<W> {
+    /// A CSV on `out`, header written.
+    pub fn new(out: W) -> std::io::Result<Self> {
+        Ok(CsvSink { writer: CsvWriter::new(out)?, error: None })
+    }
+
+    /// Flushes; the first write error, if any.
+    pub fn finish(self) -> std::io::Result<W> {
+        if let Some(e) = self.error {
+            return Err(e);
+        }
+        self.writer.finish()
+    }
+}
+
+impl<W: Write> SampleSink for CsvSink<W> {
+    fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
+        if self.error.is_some() {
+            return ControlFlow::Break(());
+        }
+        match self.writer.row(sample) {
+            Ok(()) => ControlFlow::Continue(()),
+            Err(e) => {
+                self.error = Some(e);
+                ControlFlow::Break(())
+            }
+        }
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RunStatus {
+    /// It reached its end time, or an anti-two-block trip ended it.
+    Completed,
+    /// It was cancelled ([`CancelToken`], or a sink asked to stop) at
+    /// `t_s`; the results are those up to then.
+    Cancelled {
+        /// Time reached, s.
+        t_s: f64,
+    },
+}
 
 /// What a run produces.
 #[derive(Debug, Clone)]
 pub struct RunOutput {
-    /// The time series at the output interval.
+    /// The time series at the output interval, if it was kept ([`run`]
+    /// keeps it; a [`Simulation`] gives it to its sink instead).
     pub samples: Vec<Sample>,
     /// The summary.
     pub summary: Summary,
@@ -24,18 +186,8 @@ pub struct RunOutput {
     pub log: EventLog,
     /// Integration counts.
     pub stats: Stats,
-}
-
-/// Collects samples, checks them, reports progress and watches the cancel
-/// flag.
-struct Collector<'a> {
-    samples: Vec<Sample>,
-    progress: &'a mut dyn FnMut(f64),
-    cancel: &'a AtomicBool,
-    /// The load's weight m·g, N, the scale of the support force check.
-    weight: f64,
-    /// The first sample that broke an invariant.
-    fault: Option<IntegrationError>,
+    /// Completed, or cancelled with the time reached.
+    pub status: RunStatus,
 }
 
 /// Why a sample cannot be a result: a value that is not finite, or a load
@@ -87,22 +239,338 @@ pub fn sample(model: &mut CraneModel, t: f64, y: &[f64]) -> Sample {
     }
 }
 
-impl Observer<CraneModel> for Collector<'_> {
+/// The integration's observer inside a [`Simulation`]: makes each sample,
+/// checks it, adds it to the summary's peaks and passes it to the sink.
+struct Feed<'a> {
+    peaks: &'a mut SummaryPeaks,
+    sink: &'a mut dyn SampleSink,
+    cancel: &'a CancelToken,
+    /// The load's weight m·g, N, the scale of the support force check.
+    weight: f64,
+    /// The first sample that broke an invariant.
+    fault: &'a mut Option<IntegrationError>,
+    /// The sink asked to stop.
+    stop: bool,
+}
+
+impl Observer<CraneModel> for Feed<'_> {
     fn sample(&mut self, sys: &mut CraneModel, t: f64, y: &[f64]) {
         let s = sample(sys, t, y);
         if self.fault.is_none() {
             if let Some(reason) = sample_fault(&s, self.weight) {
-                self.fault = Some(IntegrationError::Invariant { t, reason, state: sys.describe_state(y) });
+                *self.fault = Some(IntegrationError::Invariant { t, reason, state: sys.describe_state(y) });
             }
         }
-        self.samples.push(s);
+        self.peaks.push(&s);
+        if self.sink.sample(&s).is_break() {
+            self.stop = true;
+        }
     }
-    fn progress(&mut self, t: f64) -> ControlFlow<()> {
-        (self.progress)(t);
-        if self.fault.is_some() || self.cancel.load(Ordering::Relaxed) {
+    fn progress(&mut self, _t: f64) -> ControlFlow<()> {
+        if self.fault.is_some() || self.stop || self.cancel.is_cancelled() {
             ControlFlow::Break(())
         } else {
             ControlFlow::Continue(())
+        }
+    }
+}
+
+/// What the summary needs to know of the scenario.
+#[derive(Debug, Clone)]
+struct Labels {
+    case: String,
+    crane: String,
+    shock_absorber: Option<ShockAbsorber>,
+    elements: [usize; 3],
+    weight: f64,
+}
+
+/// Where a [`Simulation`] stands after a call of [`Simulation::step`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Simulated time reached, s.
+    pub t: f64,
+    /// End time of the run, s.
+    pub t_end: f64,
+    /// `None` while the run goes on; how it ended once it is over.
+    pub status: Option<RunStatus>,
+}
+
+impl Progress {
+    /// Whether the run is over.
+    pub fn is_done(&self) -> bool {
+        self.status.is_some()
+    }
+}
+
+/// One run of a load case on a crane, stepped by the caller: the crane in
+/// its run ([`CraneModel`]), its initial equilibrium, the integration, and
+/// the summary as far as it has got.
+///
+/// ```no_run
+/// # use offcrane::simulate::{Simulation, NoSamples};
+/// # fn demo(scenario: &offcrane::description::Scenario) -> Result<(), offcrane::Error> {
+/// let mut sim = Simulation::new(scenario)?;
+/// let cancel = sim.cancel_token(); // hand to another thread to stop the run
+/// while !sim.step(&mut NoSamples)?.is_done() {}
+/// println!("peak hook load {} N", sim.summary().hook_load_max_N);
+/// # Ok(()) }
+/// ```
+pub struct Simulation {
+    model: CraneModel,
+    /// Present once started (the first step passes the first sample).
+    integration: Option<Integration<Method>>,
+    method: Option<Method>,
+    settings: Settings,
+    init: InitialState,
+    peaks: SummaryPeaks,
+    labels: Labels,
+    fault: Option<IntegrationError>,
+    cancel: CancelToken,
+    wall: Duration,
+    status: Option<RunStatus>,
+}
+
+impl Simulation {
+    /// Builds the crane and the model of `scenario` and finds the initial
+    /// equilibrium.
+    pub fn new(scenario: &Scenario) -> Result<Self, Error> {
+        crate::scenario::check_work(&scenario.case.run)?;
+        Self::on_crane(Arc::new(Crane::new(scenario)?), &scenario.case)
+    }
+
+    /// A run of `case` on a crane built before (and perhaps shared with
+    /// other runs): the case's element counts, shock absorber setting and
+    /// hoist kind must be those of the crane.
+    pub fn on_crane(crane: Arc<Crane>, case: &LoadCase) -> Result<Self, Error> {
+        crate::scenario::check_work(&case.run)?;
+        let labels = Labels {
+            case: case.name.clone(),
+            crane: crane.name().to_string(),
+            shock_absorber: case.shock_absorber.then(|| crane.shock_absorber().clone()),
+            elements: [case.structure.pedestal, case.structure.a_frame, case.structure.boom],
+            weight: case.load.mass * crane.gravity(),
+        };
+        let mut model = CraneModel::for_case(crane, case)?;
+        let init = model.initial_state()?;
+        let run = &case.run;
+        let mut settings = Settings::new(0.0, run.t_end, run.output_interval);
+        let method = match run.integrator {
+            IntegratorChoice::Rk4 { step } => {
+                // A fixed step takes 1/h steps per second, and a few more at events.
+                settings.max_steps_per_second = settings.max_steps_per_second.max(2.0 / step);
+                Method::Rk4(Rk4::new(step))
+            }
+            IntegratorChoice::Adaptive { rtol, atol } => Method::Dopri5(Dopri5::new(rtol, atol)),
+            IntegratorChoice::Stiff { rtol, atol } => Method::Rosenbrock(Rosenbrock::new(rtol, atol)),
+        };
+        Ok(Simulation {
+            model,
+            integration: None,
+            method: Some(method),
+            settings,
+            init,
+            peaks: SummaryPeaks::default(),
+            labels,
+            fault: None,
+            cancel: CancelToken::new(),
+            wall: Duration::ZERO,
+            status: None,
+        })
+    }
+
+    /// Starts from the state `y` = [q, q̇] at t = 0 instead of the static
+    /// equilibrium (before the first step only; `y` must have the model's
+    /// dimension and be finite).
+    pub fn set_initial_state(&mut self, y: &[f64]) -> Result<(), Error> {
+        let fail = |m: String| Err(Error::Model(crate::model::ModelError::Initial(m)));
+        if self.integration.is_some() {
+            return fail("the run has started".into());
+        }
+        if y.len() != self.model.dim() {
+            return fail(format!("{} state components given, the model has {}", y.len(), self.model.dim()));
+        }
+        if let Some(i) = y.iter().position(|v| !v.is_finite()) {
+            return fail(format!("state component {i} is not finite"));
+        }
+        self.init.y = y.to_vec();
+        Ok(())
+    }
+
+    /// Uses `token` to cancel this run (e.g. one token for many runs).
+    pub fn with_cancel_token(mut self, token: CancelToken) -> Self {
+        self.cancel = token;
+        self
+    }
+
+    /// The token that cancels this run, to hand to another thread.
+    pub fn cancel_token(&self) -> CancelToken {
+        self.cancel.clone()
+    }
+
+    /// The initial state and how it was found.
+    pub fn initial_state(&self) -> &InitialState {
+        &self.init
+    }
+
+    /// The crane in this run (its event log, last evaluation, …).
+    pub fn model(&self) -> &CraneModel {
+        &self.model
+    }
+
+    /// Simulated time reached, s.
+    pub fn t(&self) -> f64 {
+        self.integration.as_ref().map_or(self.settings.t0, |i| i.t())
+    }
+
+    /// End time of the run, s.
+    pub fn t_end(&self) -> f64 {
+        self.settings.t_end
+    }
+
+    /// The state y = [q, q̇] at [`Simulation::t`].
+    pub fn state(&self) -> &[f64] {
+        self.integration.as_ref().map_or(&self.init.y, |i| i.state())
+    }
+
+    /// Where the run stands.
+    pub fn progress(&self) -> Progress {
+        Progress { t: self.t(), t_end: self.settings.t_end, status: self.status }
+    }
+
+    /// One integration step (accepted or rejected), its samples passed to
+    /// `sink`. Once the run is over it returns at once with the status.
+    /// A numerical failure (a blow-up, steps too small or too many, a
+    /// broken invariant of the results) is an error; a cancel is not: the
+    /// run is then over with [`RunStatus::Cancelled`].
+    pub fn step(&mut self, sink: &mut dyn SampleSink) -> Result<Progress, Error> {
+        if self.status.is_some() {
+            return Ok(self.progress());
+        }
+        let started = Instant::now();
+        let mut feed = Feed {
+            peaks: &mut self.peaks,
+            sink,
+            cancel: &self.cancel,
+            weight: self.labels.weight,
+            fault: &mut self.fault,
+            stop: false,
+        };
+        let outcome = match &mut self.integration {
+            None => {
+                let method = self.method.take().expect("a simulation not started has its method");
+                Integration::start(&mut self.model, method, &self.init.y, self.settings, &mut feed).map(|i| {
+                    let finished = i.is_finished();
+                    self.integration = Some(i);
+                    if finished {
+                        StepOutcome::Finished
+                    } else {
+                        StepOutcome::Accepted
+                    }
+                })
+            }
+            Some(i) => i.step(&mut self.model, &mut feed),
+        };
+        self.wall += started.elapsed();
+        // A broken invariant stops the run (the driver sees a request to stop).
+        if let Some(fault) = self.fault.take() {
+            self.status = Some(RunStatus::Cancelled { t_s: self.t() });
+            return Err(fault.into());
+        }
+        match outcome {
+            Ok(StepOutcome::Finished) => self.status = Some(RunStatus::Completed),
+            Ok(_) => {}
+            Err(IntegrationError::Cancelled { t }) => self.status = Some(RunStatus::Cancelled { t_s: t }),
+            Err(e) => {
+                self.status = Some(RunStatus::Cancelled { t_s: self.t() });
+                return Err(e.into());
+            }
+        }
+        Ok(self.progress())
+    }
+
+    /// Steps until the simulated time reaches `t` (s) (the last step may
+    /// pass it) or the run is over.
+    pub fn advance_to(&mut self, t: f64, sink: &mut dyn SampleSink) -> Result<Progress, Error> {
+        loop {
+            let p = self.step(sink)?;
+            if p.is_done() || p.t >= t {
+                return Ok(p);
+            }
+        }
+    }
+
+    /// Steps to the end; `progress` is called with the simulated time after
+    /// every step.
+    pub fn run_to_end(mut self, sink: &mut dyn SampleSink, progress: &mut dyn FnMut(f64)) -> Result<RunOutput, Error> {
+        while !self.step(sink)?.is_done() {
+            progress(self.t());
+        }
+        Ok(self.finish())
+    }
+
+    /// The summary of the run so far (of the whole run once it is over).
+    pub fn summary(&self) -> Summary {
+        let p = &self.peaks;
+        let (hoist, luffing, hook) = (p.hoist_tension.peak(), p.luffing_tension.peak(), p.hook_load.peak());
+        let stroke = self.labels.shock_absorber.as_ref().map(|sa| (p.sa_stroke.peak(), sa));
+        let log = self.model.log();
+        let stats = self.stats();
+        let integrator = match (&self.integration, &self.method) {
+            (Some(i), _) => crate::integrators::Stepper::name(i.stepper()),
+            (None, Some(m)) => crate::integrators::Stepper::name(m),
+            (None, None) => "",
+        };
+        let init = &self.init;
+        Summary {
+            case: self.labels.case.clone(),
+            crane: self.labels.crane.clone(),
+            shock_absorber: stroke.is_some(),
+            integrator: integrator.to_string(),
+            t_end_s: p.last.map_or(self.settings.t_end, |s| s.t),
+            hoist_tension_max_N: hoist.value,
+            hoist_tension_max_t_s: hoist.t,
+            luffing_tension_max_N: luffing.value,
+            luffing_tension_max_t_s: luffing.t,
+            hook_load_max_N: hook.value,
+            static_hook_load_N: init.static_hook_load,
+            dynamic_factor: hook.value / init.static_hook_load,
+            first_taut_t_s: log.first_taut,
+            slack_t_s: log.slack.clone(),
+            lift_off_t_s: log.lift_offs.first().copied(),
+            landings: log.landings.clone(),
+            sa_stroke_max_m: stroke.map(|(s, _)| s.value),
+            sa_stroke_max_t_s: stroke.map(|(s, _)| s.t),
+            sa_stroke_margin_m: stroke.map(|(s, sa)| sa.margin(s.value)),
+            sa_bottoming_t_s: log.bottoming.clone(),
+            two_block: log.two_block,
+            load_z_end_m: p.last.map_or(f64::NAN, |s| s.load[2]),
+            slew_bearing: p.slew_bearing.peaks(),
+            foot_pin: p.foot_pin.peaks(),
+            elements: self.labels.elements,
+            steps: stats.steps,
+            rejected_steps: stats.rejected,
+            rhs_evaluations: stats.rhs_evaluations,
+            events: stats.events,
+            newton_iterations: init.newton_iterations,
+            solver_wall_s: self.wall.as_secs_f64(),
+        }
+    }
+
+    /// Integration counts so far.
+    pub fn stats(&self) -> Stats {
+        self.integration.as_ref().map(|i| i.stats()).unwrap_or_default()
+    }
+
+    /// The results: the summary, the event log, the counts and the status
+    /// (no samples: they went to the sinks).
+    pub fn finish(self) -> RunOutput {
+        RunOutput {
+            samples: Vec::new(),
+            summary: self.summary(),
+            log: self.model.log().clone(),
+            stats: self.stats(),
+            status: self.status.unwrap_or(RunStatus::Cancelled { t_s: self.t() }),
         }
     }
 }
@@ -114,115 +582,32 @@ pub fn prepare(scenario: &Scenario) -> Result<(CraneModel, InitialState), Error>
     Ok((model, init))
 }
 
-/// Runs `scenario`; `progress` is called with the simulated time after
-/// every step.
+/// Runs `scenario` to its end keeping every sample; `progress` is called
+/// with the simulated time after every step.
 pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<RunOutput, Error> {
-    run_cancellable(scenario, progress, &AtomicBool::new(false))
+    run_cancellable(scenario, progress, &CancelToken::new())
 }
 
 /// As [`run`], but the run stops within one step of `cancel` being set
-/// (from another thread, or a Ctrl-C handler) with
-/// [`IntegrationError::Cancelled`](crate::integrators::IntegrationError::Cancelled).
+/// (from another thread, or a Ctrl-C handler) and returns the results so
+/// far with [`RunStatus::Cancelled`].
 pub fn run_cancellable(
     scenario: &Scenario,
     progress: &mut dyn FnMut(f64),
-    cancel: &AtomicBool,
+    cancel: &CancelToken,
 ) -> Result<RunOutput, Error> {
     // The bounds of [run] hold for scenarios built in code too: no run may
     // ask for an unbounded time series.
     crate::scenario::check_run(&scenario.case.run)?;
-    let (mut model, init) = prepare(scenario)?;
-    let run = &scenario.case.run;
-    let mut settings = Settings::new(0.0, run.t_end, run.output_interval);
-    if let IntegratorChoice::Rk4 { step } = run.integrator {
-        // A fixed step takes 1/h steps per second, and a few more at events.
-        settings.max_steps_per_second = settings.max_steps_per_second.max(2.0 / step);
-    }
+    let sim = Simulation::new(scenario)?.with_cancel_token(cancel.clone());
     // Reserve for the expected rows, but never in proportion to an input
     // without a bound (the vector grows as needed beyond).
+    let run = &scenario.case.run;
     let capacity = ((run.t_end / run.output_interval).ceil() as usize).saturating_add(2).min(1 << 16);
-    let mut collector = Collector {
-        samples: Vec::with_capacity(capacity),
-        progress,
-        cancel,
-        weight: scenario.case.load.mass * scenario.crane.gravity,
-        fault: None,
-    };
-    let started = Instant::now();
-    let result = match run.integrator {
-        IntegratorChoice::Rk4 { step } => {
-            let mut s = Rk4::new(step);
-            integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector).map(|st| (st, "rk4"))
-        }
-        IntegratorChoice::Adaptive { rtol, atol } => {
-            let mut s = Dopri5::new(rtol, atol);
-            integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector).map(|st| (st, "dopri5"))
-        }
-        IntegratorChoice::Stiff { rtol, atol } => {
-            let mut s = Rosenbrock::new(rtol, atol);
-            integrators::integrate(&mut model, &mut s, &init.y, &settings, &mut collector).map(|st| (st, "ros34pw2"))
-        }
-    };
-    // A broken invariant stops the run (the driver sees a request to stop).
-    if let Some(fault) = collector.fault.take() {
-        return Err(fault.into());
-    }
-    let (stats, name) = result?;
-    let solver_wall = started.elapsed().as_secs_f64();
-    let samples = collector.samples;
-    let log = model.log().clone();
-    let summary = summarize(scenario, &samples, &log, &stats, name, &init, solver_wall);
-    Ok(RunOutput { samples, summary, log, stats })
-}
-
-fn summarize(
-    scenario: &Scenario,
-    samples: &[Sample],
-    log: &EventLog,
-    stats: &Stats,
-    integrator: &str,
-    init: &InitialState,
-    solver_wall: f64,
-) -> Summary {
-    let hoist = peak(samples, |s| s.hoist_tension);
-    let luffing = peak(samples, |s| s.luffing_tension);
-    let hook = peak(samples, |s| s.hook_load);
-    let sa_on = scenario.case.shock_absorber;
-    let stroke = sa_on.then(|| peak(samples, |s| s.sa_stroke));
-    let sa = &scenario.crane.shock_absorber;
-    Summary {
-        case: scenario.case.name.clone(),
-        crane: scenario.crane.name.clone(),
-        shock_absorber: sa_on,
-        integrator: integrator.to_string(),
-        t_end_s: samples.last().map_or(scenario.case.run.t_end, |s| s.t),
-        hoist_tension_max_N: hoist.value,
-        hoist_tension_max_t_s: hoist.t,
-        luffing_tension_max_N: luffing.value,
-        luffing_tension_max_t_s: luffing.t,
-        hook_load_max_N: hook.value,
-        static_hook_load_N: init.static_hook_load,
-        dynamic_factor: hook.value / init.static_hook_load,
-        first_taut_t_s: log.first_taut,
-        slack_t_s: log.slack.clone(),
-        lift_off_t_s: log.lift_offs.first().copied(),
-        landings: log.landings.clone(),
-        sa_stroke_max_m: stroke.map(|p| p.value),
-        sa_stroke_max_t_s: stroke.map(|p| p.t),
-        sa_stroke_margin_m: stroke.map(|p| sa.margin(p.value)),
-        sa_bottoming_t_s: log.bottoming.clone(),
-        two_block: log.two_block,
-        load_z_end_m: samples.last().map_or(f64::NAN, |s| s.load[2]),
-        slew_bearing: ConnectionPeaks::of(samples, |s| s.slew_bearing),
-        foot_pin: ConnectionPeaks::of(samples, |s| s.foot_pin),
-        elements: [scenario.case.structure.pedestal, scenario.case.structure.a_frame, scenario.case.structure.boom],
-        steps: stats.steps,
-        rejected_steps: stats.rejected,
-        rhs_evaluations: stats.rhs_evaluations,
-        events: stats.events,
-        newton_iterations: init.newton_iterations,
-        solver_wall_s: solver_wall,
-    }
+    let mut samples = Vec::with_capacity(capacity);
+    let mut out = sim.run_to_end(&mut samples, progress)?;
+    out.samples = samples;
+    Ok(out)
 }
 
 /// Writes `timeseries.csv` and then `summary.json` ([`RUN_FILES`](crate::output::RUN_FILES))

@@ -126,6 +126,78 @@ pub trait Stepper {
     }
 }
 
+/// A borrowed stepper steps as the stepper itself (so that [`integrate`]
+/// can leave the stepper with its caller).
+impl<I: Stepper + ?Sized> Stepper for &mut I {
+    fn name(&self) -> &'static str {
+        (**self).name()
+    }
+    fn init(&mut self, dim: usize) {
+        (**self).init(dim)
+    }
+    fn initial_step(&self) -> f64 {
+        (**self).initial_step()
+    }
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+        (**self).attempt(sys, t, y, f0, h)
+    }
+    fn end(&self) -> (&[f64], &[f64]) {
+        (**self).end()
+    }
+    fn interpolate(&self, theta: f64, out: &mut [f64]) {
+        (**self).interpolate(theta, out)
+    }
+    fn remedy(&self) -> &'static str {
+        (**self).remedy()
+    }
+}
+
+/// One of the three methods, chosen at run time (a [`Stepper`] that
+/// dispatches to the one it holds).
+#[derive(Debug, Clone)]
+pub enum Method {
+    /// Classical RK4, fixed step.
+    Rk4(Rk4),
+    /// Dormand–Prince 5(4), adaptive.
+    Dopri5(Dopri5),
+    /// Rosenbrock-W ROS34PW2, adaptive, for stiff (flexible) cranes.
+    Rosenbrock(Rosenbrock),
+}
+
+macro_rules! dispatch {
+    ($self:expr, $m:ident => $e:expr) => {
+        match $self {
+            Method::Rk4($m) => $e,
+            Method::Dopri5($m) => $e,
+            Method::Rosenbrock($m) => $e,
+        }
+    };
+}
+
+impl Stepper for Method {
+    fn name(&self) -> &'static str {
+        dispatch!(self, m => m.name())
+    }
+    fn init(&mut self, dim: usize) {
+        dispatch!(self, m => m.init(dim))
+    }
+    fn initial_step(&self) -> f64 {
+        dispatch!(self, m => m.initial_step())
+    }
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+        dispatch!(self, m => m.attempt(sys, t, y, f0, h))
+    }
+    fn end(&self) -> (&[f64], &[f64]) {
+        dispatch!(self, m => m.end())
+    }
+    fn interpolate(&self, theta: f64, out: &mut [f64]) {
+        dispatch!(self, m => m.interpolate(theta, out))
+    }
+    fn remedy(&self) -> &'static str {
+        dispatch!(self, m => m.remedy())
+    }
+}
+
 /// Settings of the driver.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
@@ -294,7 +366,8 @@ fn format_state(state: &[(String, f64)]) -> String {
 }
 
 /// Runs `stepper` on `sys` from `y0` at `settings.t0` to `settings.t_end`,
-/// locating events and passing samples to `observer`.
+/// locating events and passing samples to `observer`: [`Integration`]
+/// stepped to its end.
 pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
     sys: &mut S,
     stepper: &mut I,
@@ -302,62 +375,196 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
     settings: &Settings,
     observer: &mut O,
 ) -> Result<Stats, IntegrationError> {
-    let n = sys.dim();
-    let ne = sys.event_count();
-    stepper.init(n);
-    let mut stats = Stats::default();
-    let (t0, t_end) = (settings.t0, settings.t_end);
-    let mut t = t0;
-    let mut y = y0.to_vec();
-    let mut f = vec![0.0; n];
-    let mut ytmp = vec![0.0; n];
-    let mut g0 = vec![0.0; ne];
-    let mut g1 = vec![0.0; ne];
-    let mut gtmp = vec![0.0; ne];
-    let mut gprobe = vec![0.0; ne];
-    let mut breakpoints: Vec<f64> = sys.breakpoints().into_iter().filter(|&b| b > t0 && b < t_end).collect();
-    breakpoints.sort_by(f64::total_cmp);
-    breakpoints.dedup();
-    let mut next_bp = 0;
-    let scale = t_end.abs().max(1.0);
+    let mut run = Integration::start(sys, stepper, y0, *settings, observer)?;
+    while run.step(sys, observer)? != StepOutcome::Finished {}
+    Ok(run.stats())
+}
 
-    let mut positive = vec![false; ne];
-    let mut was = vec![false; ne];
-    start_at(sys, t, &y, &mut f, &mut g0, &mut positive, &mut stats)?;
+/// What one call of [`Integration::step`] did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepOutcome {
+    /// A step was attempted and rejected by the error control (the time did
+    /// not advance; the next attempt is smaller).
+    Rejected,
+    /// A step was accepted (and ended at an event, if one was located in it).
+    Accepted,
+    /// The run is over: the end time was reached, or the system finished
+    /// early ([`OdeSystem::finished`]). The last sample has been passed on.
+    Finished,
+}
 
-    observer.sample(sys, t, &y);
-    let dt_out = settings.output_interval;
-    let mut next_sample: u64 = 1;
-    let sample_time = |k: u64| (t0 + k as f64 * dt_out).min(t_end);
+/// Chatter guard: more than this many events of one function within
+/// [`CHATTER_WINDOW`] stop the run.
+const CHATTER_COUNT: usize = 50;
+/// Chatter guard's window, s.
+const CHATTER_WINDOW: f64 = 1e-6;
 
-    let mut h = stepper.initial_step().min(settings.max_step);
-    // Chatter guard: recent event times.
-    let mut recent: Vec<(usize, f64)> = Vec::new();
-    let chatter_window = 1e-6;
-    let chatter_count = 50;
+/// A run of a [`Stepper`] on an [`OdeSystem`] that the caller drives, one
+/// step at a time ([`Integration::step`]): it stops every step at the next
+/// input corner, checks the event functions after every step (and inside
+/// it where the system asks), locates each sign change, lets the system
+/// react, and passes samples at the output times to an [`Observer`]. The
+/// system is passed to every call rather than held, so that the caller may
+/// look at it (and at [`Integration::state`]) between steps.
+#[derive(Debug, Clone)]
+pub struct Integration<I: Stepper> {
+    stepper: I,
+    settings: Settings,
+    t: f64,
+    y: Vec<f64>,
+    f: Vec<f64>,
+    ytmp: Vec<f64>,
+    g0: Vec<f64>,
+    g1: Vec<f64>,
+    gtmp: Vec<f64>,
+    gprobe: Vec<f64>,
+    breakpoints: Vec<f64>,
+    next_bp: usize,
+    scale: f64,
+    positive: Vec<bool>,
+    was: Vec<bool>,
+    /// Index of the next output sample; `u64::MAX` once the end's was taken.
+    next_sample: u64,
+    h: f64,
+    /// Recent events (index, time) for the chatter guard.
+    recent: Vec<(usize, f64)>,
+    stats: Stats,
+    finished: bool,
+}
 
-    while t < t_end {
+impl<I: Stepper> Integration<I> {
+    /// Starts at (`settings.t0`, `y0`): evaluates f and the event functions
+    /// there and passes the first sample to `observer`.
+    pub fn start<S: OdeSystem, O: Observer<S>>(
+        sys: &mut S,
+        mut stepper: I,
+        y0: &[f64],
+        settings: Settings,
+        observer: &mut O,
+    ) -> Result<Self, IntegrationError> {
+        let n = sys.dim();
+        let ne = sys.event_count();
+        stepper.init(n);
+        let (t0, t_end) = (settings.t0, settings.t_end);
+        let mut breakpoints: Vec<f64> = sys.breakpoints().into_iter().filter(|&b| b > t0 && b < t_end).collect();
+        breakpoints.sort_by(f64::total_cmp);
+        breakpoints.dedup();
+        let h = stepper.initial_step().min(settings.max_step);
+        let mut run = Integration {
+            stepper,
+            settings,
+            t: t0,
+            y: y0.to_vec(),
+            f: vec![0.0; n],
+            ytmp: vec![0.0; n],
+            g0: vec![0.0; ne],
+            g1: vec![0.0; ne],
+            gtmp: vec![0.0; ne],
+            gprobe: vec![0.0; ne],
+            breakpoints,
+            next_bp: 0,
+            scale: t_end.abs().max(1.0),
+            positive: vec![false; ne],
+            was: vec![false; ne],
+            next_sample: 1,
+            h,
+            recent: Vec::new(),
+            stats: Stats::default(),
+            finished: false,
+        };
+        start_at(sys, run.t, &run.y, &mut run.f, &mut run.g0, &mut run.positive, &mut run.stats)?;
+        observer.sample(sys, run.t, &run.y);
+        if run.t >= t_end {
+            run.finish(sys, observer);
+        }
+        Ok(run)
+    }
+
+    /// Time reached, s.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// State at [`Integration::t`].
+    pub fn state(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// Counts so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// The settings of the run.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The stepper.
+    pub fn stepper(&self) -> &I {
+        &self.stepper
+    }
+
+    /// Whether the run is over ([`StepOutcome::Finished`] was returned).
+    pub fn is_finished(&self) -> bool {
+        self.finished
+    }
+
+    /// The time of output sample `k`, s.
+    fn sample_time(&self, k: u64) -> f64 {
+        (self.settings.t0 + k as f64 * self.settings.output_interval).min(self.settings.t_end)
+    }
+
+    /// The last sample at the end time itself (unless it was taken), and
+    /// the end.
+    fn finish<S: OdeSystem, O: Observer<S>>(&mut self, sys: &mut S, observer: &mut O) {
+        if self.next_sample != u64::MAX {
+            observer.sample(sys, self.settings.t_end, &self.y);
+            self.next_sample = u64::MAX;
+        }
+        self.finished = true;
+    }
+
+    /// Attempts one step: rejected by the error control, or accepted (ended
+    /// at the earliest event inside it, which the system then reacts to),
+    /// with the samples inside it passed to `observer`. After an accepted
+    /// step [`Observer::progress`] is asked whether to go on;
+    /// [`ControlFlow::Break`] ends the run with
+    /// [`IntegrationError::Cancelled`]. Once finished, further calls return
+    /// [`StepOutcome::Finished`] and do nothing.
+    pub fn step<S: OdeSystem, O: Observer<S>>(
+        &mut self,
+        sys: &mut S,
+        observer: &mut O,
+    ) -> Result<StepOutcome, IntegrationError> {
+        if self.finished {
+            return Ok(StepOutcome::Finished);
+        }
+        let settings = self.settings;
+        let (t0, t_end) = (settings.t0, settings.t_end);
+        let ne = self.g0.len();
+        let t = self.t;
         // Past a corner of the inputs (reached by a step, or by an event
         // located on it): the right-hand side changes its form, start afresh.
-        if next_bp < breakpoints.len() && t >= breakpoints[next_bp] {
-            while next_bp < breakpoints.len() && t >= breakpoints[next_bp] {
-                next_bp += 1;
+        if self.next_bp < self.breakpoints.len() && t >= self.breakpoints[self.next_bp] {
+            while self.next_bp < self.breakpoints.len() && t >= self.breakpoints[self.next_bp] {
+                self.next_bp += 1;
             }
-            sys.rhs(t, &y, &mut f);
-            stats.rhs_evaluations += 1;
+            sys.rhs(t, &self.y, &mut self.f);
+            self.stats.rhs_evaluations += 1;
         }
         let mut bound = t_end;
-        if next_bp < breakpoints.len() {
-            bound = bound.min(breakpoints[next_bp]);
+        if self.next_bp < self.breakpoints.len() {
+            bound = bound.min(self.breakpoints[self.next_bp]);
         }
-        let mut step = h.min(settings.max_step);
-        if t + step >= bound - 1e-12 * scale {
+        let mut step = self.h.min(settings.max_step);
+        if t + step >= bound - 1e-12 * self.scale {
             step = bound - t;
         }
         // A step cut short to land on a bound says nothing of the step size
         // the method can take: keep the uncut one for the next step.
-        let uncut = h.min(settings.max_step);
-        let attempts = stats.steps + stats.rejected;
+        let uncut = self.h.min(settings.max_step);
+        let attempts = self.stats.steps + self.stats.rejected;
         let limit = settings.step_allowance + settings.max_steps_per_second * (t - t0);
         if attempts as f64 > limit {
             return Err(IntegrationError::TooManySteps {
@@ -365,51 +572,51 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
                 attempts,
                 limit,
                 per_second: settings.max_steps_per_second,
-                remedy: stepper.remedy().to_string(),
-                state: sys.describe_state(&y),
+                remedy: self.stepper.remedy().to_string(),
+                state: sys.describe_state(&self.y),
             });
         }
         // A step cut to reach the next bound may be as small as it likes.
         let too_small = |h: f64| h.is_nan() || (h < settings.step_floor(t) && h < bound - t);
-        let step_too_small = |sys: &S, stepper: &I, h: f64| IntegrationError::StepTooSmall {
+        let step_too_small = |sys: &S, stepper: &I, y: &[f64], h: f64| IntegrationError::StepTooSmall {
             t,
             h,
             remedy: stepper.remedy().to_string(),
-            state: sys.describe_state(&y),
+            state: sys.describe_state(y),
         };
         if too_small(step) && step != bound - t {
-            return Err(step_too_small(sys, stepper, step));
+            return Err(step_too_small(sys, &self.stepper, &self.y, step));
         }
-        let attempt = stepper.attempt(sys, t, &y, &f, step);
-        stats.rhs_evaluations += attempt.evaluations;
+        let attempt = self.stepper.attempt(sys, t, &self.y, &self.f, step);
+        self.stats.rhs_evaluations += attempt.evaluations;
         if !attempt.accepted {
-            stats.rejected += 1;
-            h = attempt.next_step;
-            if too_small(h) {
-                return Err(step_too_small(sys, stepper, h));
+            self.stats.rejected += 1;
+            self.h = attempt.next_step;
+            if too_small(self.h) {
+                return Err(step_too_small(sys, &self.stepper, &self.y, self.h));
             }
-            continue;
+            return Ok(StepOutcome::Rejected);
         }
-        let (y1, f1) = stepper.end();
+        let (y1, f1) = self.stepper.end();
         if let Some(reason) = not_finite(y1, f1).or_else(|| sys.check(t + step, y1).err()) {
-            return Err(IntegrationError::BlowUp { t, reason, state: sys.describe_state(&y) });
+            return Err(IntegrationError::BlowUp { t, reason, state: sys.describe_state(&self.y) });
         }
         let t1 = if step == bound - t { bound } else { t + step };
-        stats.steps += 1;
+        self.stats.steps += 1;
 
         // Events: the earliest sign change within the step.
-        sys.events(t1, y1, &mut g1);
-        stats.event_evaluations += 1;
+        sys.events(t1, y1, &mut self.g1);
+        self.stats.event_evaluations += 1;
         let mut first = earliest_change(
             sys,
-            stepper,
-            &g1,
-            &positive,
+            &self.stepper,
+            &self.g1,
+            &self.positive,
             (t, t1 - t),
             1.0,
             settings.event_tolerance,
-            (&mut ytmp, &mut gtmp),
-            &mut stats,
+            (&mut self.ytmp, &mut self.gtmp),
+            &mut self.stats,
         );
         // A function that leaves its side and comes back within one step is
         // invisible at the step's ends; where the system asks for it (a load
@@ -417,19 +624,19 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
         // dense output inside the step too.
         if first.is_none() && ne > 0 && sys.watch_inside_steps() {
             for probe in [0.25, 0.5, 0.75] {
-                stepper.interpolate(probe, &mut ytmp);
-                sys.events(t + probe * (t1 - t), &ytmp, &mut gprobe);
-                stats.event_evaluations += 1;
+                self.stepper.interpolate(probe, &mut self.ytmp);
+                sys.events(t + probe * (t1 - t), &self.ytmp, &mut self.gprobe);
+                self.stats.event_evaluations += 1;
                 first = earliest_change(
                     sys,
-                    stepper,
-                    &gprobe,
-                    &positive,
+                    &self.stepper,
+                    &self.gprobe,
+                    &self.positive,
                     (t, t1 - t),
                     probe,
                     settings.event_tolerance,
-                    (&mut ytmp, &mut gtmp),
-                    &mut stats,
+                    (&mut self.ytmp, &mut self.gtmp),
+                    &mut self.stats,
                 );
                 if first.is_some() {
                     break;
@@ -444,87 +651,90 @@ pub fn integrate<S: OdeSystem, I: Stepper, O: Observer<S>>(
         // Samples up to the point reached; one at an event's instant itself is
         // taken after the system has reacted to it (in its new mode).
         let due = |ts: f64| if first.is_some() { ts < t_reached } else { ts <= t_reached };
-        while due(sample_time(next_sample)) && t < t_end {
-            let ts = sample_time(next_sample);
+        while due(self.sample_time(self.next_sample)) && t < t_end {
+            let ts = self.sample_time(self.next_sample);
             let theta = if t1 > t { (ts - t) / (t1 - t) } else { 1.0 };
-            stepper.interpolate(theta.clamp(0.0, 1.0), &mut ytmp);
-            observer.sample(sys, ts, &ytmp);
+            self.stepper.interpolate(theta.clamp(0.0, 1.0), &mut self.ytmp);
+            observer.sample(sys, ts, &self.ytmp);
             if ts >= t_end {
-                next_sample = u64::MAX;
+                self.next_sample = u64::MAX;
                 break;
             }
-            next_sample += 1;
+            self.next_sample += 1;
         }
 
         match first {
             Some((index, theta)) => {
                 let te = t + theta * (t1 - t);
-                stepper.interpolate(theta, &mut y);
-                t = te;
+                self.stepper.interpolate(theta, &mut self.y);
+                self.t = te;
                 // The classes just before the event: those of the step's start,
                 // as `index` is the earliest sign change in the step.
-                was.copy_from_slice(&positive);
-                let direction = if positive[index] { Direction::Falling } else { Direction::Rising };
+                self.was.copy_from_slice(&self.positive);
+                let direction = if self.positive[index] { Direction::Falling } else { Direction::Rising };
                 let mut pending = Some((index, direction));
                 let mut cascade = 0;
                 while let Some((i, direction)) = pending {
-                    sys.on_event(i, direction, te, &mut y);
-                    stats.events += 1;
-                    recent.retain(|&(_, tr)| te - tr < chatter_window);
-                    recent.push((i, te));
-                    let same = recent.iter().filter(|&&(j, _)| j == i).count();
-                    if same > chatter_count || cascade > 4 * ne {
+                    sys.on_event(i, direction, te, &mut self.y);
+                    self.stats.events += 1;
+                    self.recent.retain(|&(_, tr)| te - tr < CHATTER_WINDOW);
+                    self.recent.push((i, te));
+                    let same = self.recent.iter().filter(|&&(j, _)| j == i).count();
+                    if same > CHATTER_COUNT || cascade > 4 * ne {
                         return Err(IntegrationError::Chattering {
                             t: te,
                             index: i,
                             name: sys.event_name(i),
                             count: same.max(cascade),
-                            window: chatter_window,
+                            window: CHATTER_WINDOW,
                         });
                     }
                     cascade += 1;
-                    start_at(sys, t, &y, &mut f, &mut g0, &mut positive, &mut stats)?;
+                    start_at(sys, te, &self.y, &mut self.f, &mut self.g0, &mut self.positive, &mut self.stats)?;
                     // The function that fired is on its new side (its meaning
                     // may have changed with the system's mode: take it as it is).
-                    was[i] = positive[i];
-                    observer.event(sys, i, direction, t, &y);
+                    self.was[i] = self.positive[i];
+                    observer.event(sys, i, direction, te, &self.y);
                     // A function that jumped across zero at the event (a rope
                     // going taut with a damping force that at once exceeds
                     // the load's weight) has fired too, at the same instant.
+                    let (positive, was) = (&self.positive, &mut self.was);
                     pending = (0..ne).find(|&j| positive[j] != was[j]).map(|j| {
                         was[j] = positive[j];
                         (j, if positive[j] { Direction::Rising } else { Direction::Falling })
                     });
                 }
                 if sys.finished() {
-                    observer.sample(sys, t, &y);
-                    return Ok(stats);
+                    observer.sample(sys, self.t, &self.y);
+                    self.next_sample = u64::MAX;
+                    self.finished = true;
+                    return Ok(StepOutcome::Finished);
                 }
                 // Restart small: the state may turn back at once (a bounce,
                 // a rope snapping slack again), and a long first step could
                 // hide a second sign change.
-                h = stepper.initial_step().min(next_size(step, uncut, attempt.next_step));
+                self.h = self.stepper.initial_step().min(next_size(step, uncut, attempt.next_step));
             }
             None => {
-                y.copy_from_slice(y1);
-                f.copy_from_slice(f1);
-                g0.copy_from_slice(&g1);
+                self.y.copy_from_slice(y1);
+                self.f.copy_from_slice(f1);
+                self.g0.copy_from_slice(&self.g1);
                 for i in 0..ne {
-                    positive[i] = g0[i] > 0.0;
+                    self.positive[i] = self.g0[i] > 0.0;
                 }
-                t = t1;
-                h = next_size(step, uncut, attempt.next_step);
+                self.t = t1;
+                self.h = next_size(step, uncut, attempt.next_step);
             }
         }
-        if observer.progress(t).is_break() {
-            return Err(IntegrationError::Cancelled { t });
+        if observer.progress(self.t).is_break() {
+            return Err(IntegrationError::Cancelled { t: self.t });
         }
+        if self.t >= t_end {
+            self.finish(sys, observer);
+            return Ok(StepOutcome::Finished);
+        }
+        Ok(StepOutcome::Accepted)
     }
-    if next_sample != u64::MAX {
-        // The last sample at the end time itself.
-        observer.sample(sys, t_end, &y);
-    }
-    Ok(stats)
 }
 
 /// The size of the next step after an accepted `step`: the method's

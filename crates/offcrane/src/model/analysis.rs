@@ -38,22 +38,22 @@ impl CraneModel {
     /// recursive Newton–Euler pass with the accelerations of the equations
     /// of motion.
     pub fn reactions(&mut self, t: f64, y: &[f64]) -> Reactions {
-        let n = self.layout.n;
+        let n = self.crane.layout.n;
         let mut qdd = std::mem::take(&mut self.ws.qdd);
         self.accelerations(t, y, &mut qdd);
         if self.formulation == Formulation::Trace {
             let (q, qd) = y.split_at(n);
             let base = self.frame_motion(&self.base, self.fixed_base, t);
-            recursive::forward(&self.tree, &base, self.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
-            self.ws.hoist.apply_point_forces(&self.hoist_rope, self.last.hoist.tension, &mut self.rcache);
-            self.ws.luffing.apply_point_forces(&self.luffing_rope, self.last.luffing.tension, &mut self.rcache);
+            recursive::forward(&self.crane.tree, &base, self.crane.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
+            self.ws.hoist.apply_point_forces(&self.crane.hoist_rope, self.last.hoist.tension, &mut self.rcache);
+            self.ws.luffing.apply_point_forces(&self.crane.luffing_rope, self.last.luffing.tension, &mut self.rcache);
         }
-        recursive::inverse_dynamics(&self.tree, &mut self.rcache, Some(&qdd), &mut self.ws.e);
+        recursive::inverse_dynamics(&self.crane.tree, &mut self.rcache, Some(&qdd), &mut self.ws.e);
         self.ws.qdd = qdd;
         self.last_valid = false;
-        let (slew_moment, slew_force) = self.rcache.joint_force(self.king);
-        let (m, f) = self.rcache.joint_force(self.boom_root);
-        let r = self.rcache.joint_rotation(self.boom_root);
+        let (slew_moment, slew_force) = self.rcache.joint_force(self.crane.king);
+        let (m, f) = self.rcache.joint_force(self.crane.boom_root);
+        let r = self.rcache.joint_rotation(self.crane.boom_root);
         Reactions { slew_force, slew_moment, pin_force: r * f, pin_moment: r * m }
     }
 
@@ -62,14 +62,20 @@ impl CraneModel {
     pub(super) fn residual(&mut self, t: f64, y: &[f64], free: &[usize], r: &mut [f64]) {
         self.evaluate(t, y);
         match self.formulation {
-            Formulation::Trace => {
-                lagrange::mass_matrix_and_bias(&self.tree, &self.cache, self.gravity, &mut self.ws.a, &mut self.ws.e)
-            }
+            Formulation::Trace => lagrange::mass_matrix_and_bias(
+                &self.crane.tree,
+                &self.cache,
+                self.crane.gravity,
+                &mut self.ws.a,
+                &mut self.ws.e,
+            ),
             // e less the ropes' generalized forces.
-            Formulation::Recursive => recursive::inverse_dynamics(&self.tree, &mut self.rcache, None, &mut self.ws.e),
+            Formulation::Recursive => {
+                recursive::inverse_dynamics(&self.crane.tree, &mut self.rcache, None, &mut self.ws.e)
+            }
         }
         self.last_valid = false;
-        let tree = self.layout.tree;
+        let tree = self.crane.layout.tree;
         for (slot, &i) in free.iter().enumerate() {
             r[slot] = if i < tree { self.ws.q_force[i] - self.ws.e[i] } else { self.ws.q_force[i] };
         }
@@ -81,7 +87,7 @@ impl CraneModel {
     /// load in the air, the load's. M is the mass matrix; K = −∂r/∂q and
     /// C = −∂r/∂q̇ by central differences of the residual.
     pub fn linearize(&mut self, y: &[f64]) -> Linearization {
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let n = lay.n;
         let mut free: Vec<usize> = (0..lay.tree).collect();
         if self.mode == LoadMode::Air {
@@ -93,10 +99,14 @@ impl CraneModel {
         self.evaluate(0.0, y);
         let mut m = DMatrix::zeros(nf, nf);
         match self.formulation {
-            Formulation::Recursive => recursive::mass_matrix(&self.tree, &mut self.rcache, &mut self.ws.a),
-            Formulation::Trace => {
-                lagrange::mass_matrix_and_bias(&self.tree, &self.cache, self.gravity, &mut self.ws.a, &mut self.ws.e)
-            }
+            Formulation::Recursive => recursive::mass_matrix(&self.crane.tree, &mut self.rcache, &mut self.ws.a),
+            Formulation::Trace => lagrange::mass_matrix_and_bias(
+                &self.crane.tree,
+                &self.cache,
+                self.crane.gravity,
+                &mut self.ws.a,
+                &mut self.ws.e,
+            ),
         }
         for i in 0..lay.tree {
             for j in 0..lay.tree {
@@ -137,17 +147,17 @@ impl CraneModel {
         self.formulation = formulation;
         self.last_valid = false;
         let origin = |b: usize| self.rcache.pose(b).1;
-        let mut pts: Vec<Vector3<f64>> = self.members[0].elements.iter().map(|&b| origin(b)).collect();
-        pts.push(self.rcache.point_position(self.king, &Vector3::zeros()));
-        pts.extend(self.members[1].elements.iter().map(|&b| origin(b)));
+        let mut pts: Vec<Vector3<f64>> = self.crane.members[0].elements.iter().map(|&b| origin(b)).collect();
+        pts.push(self.rcache.point_position(self.crane.king, &Vector3::zeros()));
+        pts.extend(self.crane.members[1].elements.iter().map(|&b| origin(b)));
         let lu = &self.ws.luffing.pos;
         pts.push(lu[1]); // apex
         pts.push(lu[2]); // bridle
         pts.push(self.last.tip);
         pts.push(self.last.load_position);
         pts.push(self.last.tip);
-        pts.extend(self.members[2].elements.iter().rev().map(|&b| origin(b)));
-        pts.push(self.rcache.point_position(self.king, &Vector3::zeros()));
+        pts.extend(self.crane.members[2].elements.iter().rev().map(|&b| origin(b)));
+        pts.push(self.rcache.point_position(self.crane.king, &Vector3::zeros()));
         pts
     }
 
@@ -159,19 +169,21 @@ impl CraneModel {
         self.evaluate(t, y);
         self.formulation = formulation;
         self.last_valid = false;
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let v = self.last.load_velocity;
-        let mut kinetic = lagrange::kinetic_energy(&self.tree, &self.cache) + 0.5 * self.load_mass * v.norm_squared();
+        let mut kinetic =
+            lagrange::kinetic_energy(&self.crane.tree, &self.cache) + 0.5 * self.load_mass * v.norm_squared();
         if let Some(d) = lay.drum {
-            kinetic += 0.5 * self.motor.drum_inertia * y[lay.n + d].powi(2);
+            kinetic += 0.5 * self.crane.motor.drum_inertia * y[lay.n + d].powi(2);
         }
-        let gravity = lagrange::potential_energy(&self.tree, &self.cache, self.gravity)
-            + self.load_mass * self.gravity * self.last.load_position.z;
-        let mut elastic = self.hoist_rope.energy(&self.last.hoist) + self.luffing_rope.energy(&self.last.luffing);
+        let gravity = lagrange::potential_energy(&self.crane.tree, &self.cache, self.crane.gravity)
+            + self.load_mass * self.crane.gravity * self.last.load_position.z;
+        let mut elastic =
+            self.crane.hoist_rope.energy(&self.last.hoist) + self.crane.luffing_rope.energy(&self.last.luffing);
         if let Some(u) = lay.stroke {
-            elastic += self.shock_absorber.energy(y[u]);
+            elastic += self.crane.shock_absorber.energy(y[u]);
         }
-        elastic += self.springs.iter().map(|s| 0.5 * s.stiffness * y[s.coordinate].powi(2)).sum::<f64>();
+        elastic += self.crane.springs.iter().map(|s| 0.5 * s.stiffness * y[s.coordinate].powi(2)).sum::<f64>();
         Energy { kinetic, gravity, elastic }
     }
 }

@@ -10,10 +10,10 @@ impl CraneModel {
     /// t = 0 pose) by Newton's method (§3.9), then the initial velocities
     /// that q̇ = 0 gives on a moving base.
     pub fn initial_state(&mut self) -> Result<InitialState, ModelError> {
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let n = lay.n;
         let mut y = vec![0.0; 2 * n];
-        y[lay.psi] = self.psi_ref;
+        y[lay.psi] = self.crane.psi_ref;
         let deck0 = self.vessel.motion(0.0);
         let base0 = self.base.motion(0.0);
         let mut free: Vec<usize> = (0..lay.tree).collect();
@@ -37,9 +37,9 @@ impl CraneModel {
                 self.hoist_unstretched0 = self.last.hoist.length;
                 self.hoist_engaged = true;
                 // Start from the stretch of the static hook load.
-                let c = self.hoist_rope.stiffness(self.hoist_unstretched0);
-                let stretch = self.load_mass * self.gravity / self.hoist_falls / c;
-                y[lay.load + 2] -= stretch / self.hoist_falls;
+                let c = self.crane.hoist_rope.stiffness(self.hoist_unstretched0);
+                let stretch = self.load_mass * self.crane.gravity / self.crane.hoist_falls / c;
+                y[lay.load + 2] -= stretch / self.crane.hoist_falls;
                 free.extend(lay.load..lay.load + 3);
             }
         }
@@ -93,15 +93,19 @@ impl CraneModel {
         }
         self.log = EventLog::default();
         self.evaluate(0.0, &y);
-        if self.last.hook_to_tip() <= self.two_block_distance {
+        if self.last.hook_to_tip() <= self.crane.two_block_distance {
             return Err(ModelError::Initial(format!(
                 "the hook starts {:.3} m from the tip sheave, within the anti-two-block distance of {} m \
                  (hoist_rope.two_block_distance_m)",
                 self.last.hook_to_tip(),
-                self.two_block_distance
+                self.crane.two_block_distance
             )));
         }
-        Ok(InitialState { y, newton_iterations: report.iterations, static_hook_load: self.load_mass * self.gravity })
+        Ok(InitialState {
+            y,
+            newton_iterations: report.iterations,
+            static_hook_load: self.load_mass * self.crane.gravity,
+        })
     }
 
     pub(super) fn state_names_for(&self, idx: &[usize]) -> Vec<String> {

@@ -20,14 +20,17 @@
 //! m q̈_L = F_rope − m g ẑ (3.35)–(3.36), or follows the deck while it rests
 //! on it; the drum obeys J α̈ = M(α̇) − S·r.
 
+use std::sync::Arc;
+
 use nalgebra::{DMatrix, DVector, Vector3};
 
 use crate::bodies::{Body, Joint, JointKind, PseudoInertia, Tree, TreeError, Variable};
 use crate::description::{
-    Formulation, HoistDrive, LoadStart, Scenario, ShockAbsorber, SpeedProfile, TwoBlockAction, WinchMotor,
+    Discretization, Formulation, HoistDrive, LoadCase, LoadStart, Scenario, ShockAbsorber, SpeedProfile,
+    TwoBlockAction, WinchMotor,
 };
 use crate::drives::DriveState;
-use crate::forces::contact::{deck_normal, height_above_deck, support_force, LoadMode};
+use crate::forces::contact::LoadMode;
 use crate::forces::rope::{Anchor, PathPoint, Rope, RopeState};
 use crate::integrators::{Direction, OdeSystem};
 use crate::kinematics::{apply, rigid_inverse, translation, Axis, Motion4};
@@ -38,6 +41,7 @@ use crate::statics::StaticsError;
 
 mod analysis;
 mod equilibrium;
+mod load;
 mod points;
 mod stiff;
 
@@ -223,6 +227,13 @@ pub enum ModelError {
     /// The initial state is not physical.
     #[error("initial state: {0}")]
     Initial(String),
+    /// A case run on a crane built for other structural choices.
+    #[error("case does not fit the crane: {0}")]
+    Mismatch(String),
+}
+
+fn working(on: bool) -> String {
+    if on { "working" } else { "locked" }.to_string()
 }
 
 #[derive(Debug, Clone)]
@@ -246,14 +257,18 @@ struct Workspace {
     w_gradient: DVector<f64>,
 }
 
-/// The assembled crane: an [`OdeSystem`] in the state y = [q, q̇].
+/// The assembled crane: the kinematic tree of its structure with its
+/// spring-damping elements, the reeving of the hoist and luffing ropes, the
+/// shock absorber and the winch, built once from a crane description and
+/// the structural choices of a load case (element counts, shock absorber
+/// working or locked, kinematic or force-driven hoist). It is read-only
+/// and `Send + Sync`: many runs ([`CraneModel`]) on many threads share one
+/// through an [`Arc`].
 #[derive(Debug, Clone)]
-pub struct CraneModel {
+pub struct Crane {
+    name: String,
     gravity: f64,
     tree: Tree,
-    formulation: Formulation,
-    cache: TreeCache,
-    rcache: RecursiveCache,
     layout: Layout,
     king: usize,
     boom_root: usize,
@@ -262,13 +277,38 @@ pub struct CraneModel {
     /// The pedestal, A-frame and boom as built.
     members: [Member; 3],
     psi_ref: f64,
+    motor: WinchMotor,
+    two_block_distance: f64,
+    drum_radius: f64,
+    hoist_falls: f64,
+    hoist_rope: Rope,
+    luffing_rope: Rope,
+    /// Unstretched length of the luffing rope: its length at the reference
+    /// angle with the structure undeformed, m.
+    luffing_unstretched0: f64,
+    shock_absorber: ShockAbsorber,
+    /// The element counts it was built with.
+    structure: Discretization,
+}
+
+/// A crane in one run: the shared [`Crane`], what the run imposes on it
+/// (base and vessel motion, slewing, luffing and hoist drives, the load,
+/// the anti-two-block action, the formulation) and everything that changes
+/// as the run goes (the load's mode, the event log, the hoist rope's
+/// unstretched length after the initial equilibrium, the braking after a
+/// two-block trip, caches and workspaces). It is the [`OdeSystem`] in the
+/// state y = [q, q̇] that the integrators step.
+#[derive(Debug, Clone)]
+pub struct CraneModel {
+    crane: Arc<Crane>,
+    formulation: Formulation,
+    cache: TreeCache,
+    rcache: RecursiveCache,
     base: crate::description::RigidMotion,
     vessel: crate::description::RigidMotion,
     slew: SpeedProfile,
     luffing_drive: SpeedProfile,
     hoist_drive: HoistDrive,
-    motor: WinchMotor,
-    two_block_distance: f64,
     two_block_action: TwoBlockAction,
     /// After a two-block trip: the kinematic hoist's deceleration.
     braking: Option<Braking>,
@@ -276,14 +316,8 @@ pub struct CraneModel {
     drum_held: bool,
     /// The run is over (a two-block trip that ends it).
     finished: bool,
-    drum_radius: f64,
-    hoist_falls: f64,
-    hoist_rope: Rope,
-    luffing_rope: Rope,
     hoist_unstretched0: f64,
-    luffing_unstretched0: f64,
     hoist_engaged: bool,
-    shock_absorber: ShockAbsorber,
     load_mass: f64,
     resting_point: Vector3<f64>,
     load_start: LoadStart,
@@ -313,9 +347,11 @@ pub struct InitialState {
     pub static_hook_load: f64,
 }
 
-impl CraneModel {
-    /// Assembles the model of `scenario` (no equilibrium yet: see
-    /// [`CraneModel::initial_state`]).
+impl Crane {
+    /// Assembles the crane of `scenario`: its crane description with the
+    /// case's element counts, shock absorber (working or locked) and hoist
+    /// kind (kinematic or force-driven); the case's drives, motions and load
+    /// are for [`CraneModel::for_case`].
     pub fn new(scenario: &Scenario) -> Result<Self, ModelError> {
         let crane = &scenario.crane;
         let case = &scenario.case;
@@ -470,8 +506,118 @@ impl CraneModel {
             pedestal.springs.iter().chain(&a_frame.springs).chain(&boom.springs).copied().collect();
         let boom_root = boom.elements[0];
 
-        let cache = TreeCache::new(&tree);
-        let rcache = RecursiveCache::new(&tree);
+        let mut crane = Crane {
+            name: crane.name.clone(),
+            gravity: crane.gravity,
+            tree,
+            layout,
+            king,
+            boom_root,
+            tip,
+            springs,
+            members: [pedestal, a_frame, boom],
+            psi_ref: lr.reference_angle,
+            motor: crane.hoist_winch.clone(),
+            two_block_distance: hr.two_block_distance,
+            drum_radius: hr.drum_radius,
+            hoist_falls: f64::from(hr.falls),
+            hoist_rope,
+            luffing_rope,
+            luffing_unstretched0: f64::INFINITY,
+            shock_absorber: sa.clone(),
+            structure: nd,
+        };
+        // Luffing rope: unstretched at the reference angle, structure undeformed.
+        let mut probe = CraneModel::for_case(Arc::new(crane.clone()), case)?;
+        let mut y = vec![0.0; 2 * layout.n];
+        y[layout.psi] = lr.reference_angle;
+        probe.frozen = true;
+        probe.evaluate(0.0, &y);
+        crane.luffing_unstretched0 = probe.last.luffing.length;
+        Ok(crane)
+    }
+
+    /// Where the coordinates sit in q.
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
+    /// The kinematic tree of the structure.
+    pub fn tree(&self) -> &Tree {
+        &self.tree
+    }
+
+    /// The springs of the structure's spring-damping elements.
+    pub fn springs(&self) -> &[Spring] {
+        &self.springs
+    }
+
+    /// The element counts of the pedestal, A-frame and boom it was built with.
+    pub fn structure(&self) -> Discretization {
+        self.structure
+    }
+
+    /// Whether the shock absorber works (it has its stroke coordinate).
+    pub fn has_shock_absorber(&self) -> bool {
+        self.layout.stroke.is_some()
+    }
+
+    /// Whether the hoist is force-driven (the drum angle is a coordinate).
+    pub fn has_force_hoist(&self) -> bool {
+        self.layout.drum.is_some()
+    }
+
+    /// The crane's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Gravitational acceleration, m/s².
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// The shock absorber's parameters.
+    pub fn shock_absorber(&self) -> &ShockAbsorber {
+        &self.shock_absorber
+    }
+
+    /// Unstretched length of the luffing rope, m.
+    pub fn luffing_unstretched(&self) -> f64 {
+        self.luffing_unstretched0
+    }
+}
+
+impl CraneModel {
+    /// Assembles the model of `scenario` (no equilibrium yet: see
+    /// [`CraneModel::initial_state`]): a new [`Crane`] in a run of the
+    /// scenario's case.
+    pub fn new(scenario: &Scenario) -> Result<Self, ModelError> {
+        Self::for_case(Arc::new(Crane::new(scenario)?), &scenario.case)
+    }
+
+    /// A run of `case` on the shared `crane`: the case's motions, drives,
+    /// load and formulation; its element counts, shock absorber setting and
+    /// hoist kind must be those the crane was built with.
+    pub fn for_case(crane: Arc<Crane>, case: &LoadCase) -> Result<Self, ModelError> {
+        let force_hoist = matches!(case.hoist, HoistDrive::Force);
+        let mismatch = |what: &str, built: String, asked: String| {
+            Err(ModelError::Mismatch(format!("the crane was built with {what} {built}, the case asks for {asked}")))
+        };
+        if case.structure != crane.structure {
+            return mismatch("elements", format!("{:?}", crane.structure), format!("{:?}", case.structure));
+        }
+        if case.shock_absorber != crane.has_shock_absorber() {
+            return mismatch("the shock absorber", working(crane.has_shock_absorber()), working(case.shock_absorber));
+        }
+        if force_hoist != crane.has_force_hoist() {
+            let kind = |f: bool| if f { "a force-driven hoist" } else { "a kinematic hoist" }.to_string();
+            return mismatch("", kind(crane.has_force_hoist()), kind(force_hoist));
+        }
+        let layout = crane.layout;
+        let tree_n = layout.tree;
+        let cache = TreeCache::new(&crane.tree);
+        let rcache = RecursiveCache::new(&crane.tree);
         let ws = Workspace {
             a: DMatrix::zeros(tree_n, tree_n),
             b: DVector::zeros(tree_n),
@@ -479,8 +625,8 @@ impl CraneModel {
             q_force: vec![0.0; layout.n],
             qdd: vec![0.0; layout.n],
             inputs: [DriveState::default()],
-            hoist: PointBuffers::new(&hoist_rope, layout.n),
-            luffing: PointBuffers::new(&luffing_rope, layout.n),
+            hoist: PointBuffers::new(&crane.hoist_rope, layout.n),
+            luffing: PointBuffers::new(&crane.luffing_rope, layout.n),
             w_mass: DMatrix::zeros(layout.n, layout.n),
             w_stiffness: DMatrix::zeros(layout.n, layout.n),
             w_damping: DMatrix::zeros(layout.n, layout.n),
@@ -494,59 +640,42 @@ impl CraneModel {
             LoadStart::OnDeck { .. } => LoadMode::Resting(case.load.resting_point),
             LoadStart::FixedToDeck { .. } => LoadMode::Fixed(case.load.resting_point),
         };
-        let mut model = CraneModel {
-            gravity: crane.gravity,
-            tree,
+        let fixed_base = case.base.is_fixed().then(|| case.base.motion(0.0));
+        let fixed_vessel = case.vessel.is_fixed().then(|| case.vessel.motion(0.0));
+        Ok(CraneModel {
+            crane,
             formulation: case.run.formulation,
             cache,
             rcache,
-            layout,
-            king,
-            boom_root,
-            tip,
-            springs,
-            members: [pedestal, a_frame, boom],
-            psi_ref: lr.reference_angle,
             base: case.base.clone(),
             vessel: case.vessel.clone(),
             slew: case.slew,
             luffing_drive: case.luffing,
             hoist_drive: case.hoist,
-            motor: crane.hoist_winch.clone(),
-            two_block_distance: hr.two_block_distance,
             two_block_action: case.two_block,
             braking: None,
             drum_held: false,
             finished: false,
-            drum_radius: hr.drum_radius,
-            hoist_falls: f64::from(hr.falls),
-            hoist_rope,
-            luffing_rope,
             hoist_unstretched0: f64::INFINITY,
-            luffing_unstretched0: f64::INFINITY,
             hoist_engaged: false,
-            shock_absorber: sa.clone(),
             load_mass: case.load.mass,
             resting_point: case.load.resting_point,
             load_start: case.load.start,
             mode,
             frozen: false,
-            fixed_base: case.base.is_fixed().then(|| case.base.motion(0.0)),
-            fixed_vessel: case.vessel.is_fixed().then(|| case.vessel.motion(0.0)),
+            fixed_base,
+            fixed_vessel,
             ws,
             last: Evaluation::default(),
             last_y: vec![0.0; 2 * layout.n],
             last_valid: false,
             log: EventLog::default(),
-        };
-        // Luffing rope: unstretched at the reference angle, structure undeformed.
-        let mut y = vec![0.0; 2 * model.layout.n];
-        y[model.layout.psi] = lr.reference_angle;
-        model.frozen = true;
-        model.evaluate(0.0, &y);
-        model.frozen = false;
-        model.luffing_unstretched0 = model.last.luffing.length;
-        Ok(model)
+        })
+    }
+
+    /// The shared crane of this run.
+    pub fn crane(&self) -> &Arc<Crane> {
+        &self.crane
     }
 
     /// The formulation in use.
@@ -562,17 +691,17 @@ impl CraneModel {
 
     /// The springs of the structure's spring-damping elements.
     pub fn springs(&self) -> &[Spring] {
-        &self.springs
+        self.crane.springs()
     }
 
     /// Where the coordinates sit in q.
     pub fn layout(&self) -> Layout {
-        self.layout
+        self.crane.layout
     }
 
     /// The kinematic tree of the structure.
     pub fn tree(&self) -> &Tree {
-        &self.tree
+        self.crane.tree()
     }
 
     /// The current load mode.
@@ -587,7 +716,7 @@ impl CraneModel {
 
     /// Unstretched lengths of the hoist and luffing ropes at t = 0, m.
     pub fn unstretched_lengths(&self) -> (f64, f64) {
-        (self.hoist_unstretched0, self.luffing_unstretched0)
+        (self.hoist_unstretched0, self.crane.luffing_unstretched0)
     }
 
     /// Sets the hoist rope's unstretched length at t = 0, m.
@@ -632,7 +761,7 @@ impl CraneModel {
     /// Kinematics and forces at (t, y): fills the workspace's generalized
     /// forces and `self.last`.
     fn evaluate(&mut self, t: f64, y: &[f64]) {
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let n = lay.n;
         let (q, qd) = y.split_at(n);
         // Fixed frames by reference: a Motion4 is 384 bytes to copy.
@@ -654,33 +783,42 @@ impl CraneModel {
         self.ws.inputs[0] = self.drive_state(&self.slew, t);
         match self.formulation {
             Formulation::Trace => {
-                lagrange::forward_kinematics(&self.tree, base, q, qd, &self.ws.inputs, &mut self.cache);
-                self.ws.hoist.update_trace(&self.hoist_rope, &self.tree, &self.cache, lay, q, qd);
-                self.ws.luffing.update_trace(&self.luffing_rope, &self.tree, &self.cache, lay, q, qd);
+                lagrange::forward_kinematics(&self.crane.tree, base, q, qd, &self.ws.inputs, &mut self.cache);
+                self.ws.hoist.update_trace(&self.crane.hoist_rope, &self.crane.tree, &self.cache, lay, q, qd);
+                self.ws.luffing.update_trace(&self.crane.luffing_rope, &self.crane.tree, &self.cache, lay, q, qd);
             }
             Formulation::Recursive => {
-                recursive::forward(&self.tree, base, self.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
-                self.ws.hoist.update_recursive(&self.hoist_rope, &self.rcache, lay, q, qd);
-                self.ws.luffing.update_recursive(&self.luffing_rope, &self.rcache, lay, q, qd);
+                recursive::forward(
+                    &self.crane.tree,
+                    base,
+                    self.crane.gravity,
+                    q,
+                    qd,
+                    &self.ws.inputs,
+                    &mut self.rcache,
+                );
+                self.ws.hoist.update_recursive(&self.crane.hoist_rope, &self.rcache, lay, q, qd);
+                self.ws.luffing.update_recursive(&self.crane.luffing_rope, &self.rcache, lay, q, qd);
             }
         }
 
         // Hoist rope (3.32)–(3.33).
-        let (hl, hld) = self.hoist_rope.geometry(&self.ws.hoist.pos, &self.ws.hoist.vel, &mut self.ws.hoist.units);
+        let (hl, hld) =
+            self.crane.hoist_rope.geometry(&self.ws.hoist.pos, &self.ws.hoist.vel, &mut self.ws.hoist.units);
         let (paid_in, paid_in_rate, drum_speed) = match (self.hoist_drive, lay.drum) {
-            (HoistDrive::Force, Some(d)) => (self.drum_radius * q[d], self.drum_radius * qd[d], qd[d]),
+            (HoistDrive::Force, Some(d)) => (self.crane.drum_radius * q[d], self.crane.drum_radius * qd[d], qd[d]),
             (HoistDrive::Kinematic(p), _) => {
                 let s = match &self.braking {
                     Some(b) => b.state(t),
                     None => self.drive_state(&p, t),
                 };
-                let f = self.hoist_falls;
-                (f * s.position, f * s.speed, f * s.speed / self.drum_radius)
+                let f = self.crane.hoist_falls;
+                (f * s.position, f * s.speed, f * s.speed / self.crane.drum_radius)
             }
             _ => (0.0, 0.0, 0.0),
         };
         let hoist = if self.hoist_engaged {
-            self.hoist_rope.state(hl, hld, self.hoist_unstretched0 - paid_in, -paid_in_rate)
+            self.crane.hoist_rope.state(hl, hld, self.hoist_unstretched0 - paid_in, -paid_in_rate)
         } else {
             RopeState {
                 length: hl,
@@ -692,37 +830,37 @@ impl CraneModel {
             }
         };
         let (ll, lld) =
-            self.luffing_rope.geometry(&self.ws.luffing.pos, &self.ws.luffing.vel, &mut self.ws.luffing.units);
+            self.crane.luffing_rope.geometry(&self.ws.luffing.pos, &self.ws.luffing.vel, &mut self.ws.luffing.units);
         let lu = self.drive_state(&self.luffing_drive, t);
-        let luffing = self.luffing_rope.state(ll, lld, self.luffing_unstretched0 - lu.position, -lu.speed);
+        let luffing = self.crane.luffing_rope.state(ll, lld, self.crane.luffing_unstretched0 - lu.position, -lu.speed);
 
         // Generalized forces Q (the non-inertial side of Lagrange's equations).
         let qf = &mut self.ws.q_force;
         qf.iter_mut().for_each(|v| *v = 0.0);
         match self.formulation {
             Formulation::Trace => {
-                self.ws.hoist.add_generalized_forces(&self.hoist_rope, hoist.tension, lay, qf);
-                self.ws.luffing.add_generalized_forces(&self.luffing_rope, luffing.tension, lay, qf);
+                self.ws.hoist.add_generalized_forces(&self.crane.hoist_rope, hoist.tension, lay, qf);
+                self.ws.luffing.add_generalized_forces(&self.crane.luffing_rope, luffing.tension, lay, qf);
             }
             Formulation::Recursive => {
-                self.ws.hoist.apply_point_forces(&self.hoist_rope, hoist.tension, &mut self.rcache);
-                self.ws.luffing.apply_point_forces(&self.luffing_rope, luffing.tension, &mut self.rcache);
+                self.ws.hoist.apply_point_forces(&self.crane.hoist_rope, hoist.tension, &mut self.rcache);
+                self.ws.luffing.apply_point_forces(&self.crane.luffing_rope, luffing.tension, &mut self.rcache);
             }
         }
         // The falls' pull on the hook (the last path point).
-        let last = self.hoist_rope.points.len() - 1;
-        let rope_on_load = self.ws.hoist.point_force(&self.hoist_rope, hoist.tension, last);
+        let last = self.crane.hoist_rope.points.len() - 1;
+        let rope_on_load = self.ws.hoist.point_force(&self.crane.hoist_rope, hoist.tension, last);
         for j in 0..3 {
             qf[lay.load + j] = rope_on_load[j];
         }
-        qf[lay.load + 2] -= self.load_mass * self.gravity;
+        qf[lay.load + 2] -= self.load_mass * self.crane.gravity;
         // The spring-damping elements (3.14), (3.17).
-        for s in &self.springs {
+        for s in &self.crane.springs {
             qf[s.coordinate] -= s.stiffness * q[s.coordinate] + s.damping * qd[s.coordinate];
         }
         let (stroke, stroke_rate, sa_force) = match lay.stroke {
             Some(u) => {
-                let f = self.shock_absorber.force(q[u], qd[u]);
+                let f = self.crane.shock_absorber.force(q[u], qd[u]);
                 qf[u] -= f;
                 (q[u], qd[u], f)
             }
@@ -732,29 +870,15 @@ impl CraneModel {
         if let Some(d) = lay.drum {
             // A held drum: the brake takes the rope's pull, the motor is cut.
             if !self.drum_held {
-                motor_torque = self.motor.torque(qd[d]);
-                qf[d] += motor_torque - hoist.tension * self.drum_radius;
+                let (torque, net) = self.crane.drum_torques(qd[d], hoist.tension);
+                motor_torque = torque;
+                qf[d] += net;
             }
         }
-
-        // Load and deck.
-        let load_position = Vector3::new(q[lay.load], q[lay.load + 1], q[lay.load + 2]);
-        let load_velocity = Vector3::new(qd[lay.load], qd[lay.load + 1], qd[lay.load + 2]);
-        let normal = deck_normal(deck);
-        let deck_point = match self.mode {
-            LoadMode::Resting(at) | LoadMode::Fixed(at) => deck.point(&at),
-            LoadMode::Air => {
-                let local = apply(&rigid_inverse(&deck.pose), &load_position);
-                deck.point(&Vector3::new(local.x, local.y, self.resting_point.z))
-            }
-        };
-        let support = match self.mode {
-            LoadMode::Air => Vector3::zeros(),
-            _ => support_force(self.load_mass, &deck_point.2, self.gravity, &rope_on_load),
-        };
+        let contact = self.contact(deck, q, qd, &rope_on_load);
         let tip = match self.formulation {
-            Formulation::Trace => apply(&self.cache.frames[self.tip.0].pose, &self.tip.1),
-            Formulation::Recursive => self.rcache.point_position(self.tip.0, &self.tip.1),
+            Formulation::Trace => apply(&self.cache.frames[self.crane.tip.0].pose, &self.crane.tip.1),
+            Formulation::Recursive => self.rcache.point_position(self.crane.tip.0, &self.crane.tip.1),
         };
         self.last = Evaluation {
             t,
@@ -764,13 +888,13 @@ impl CraneModel {
             stroke,
             stroke_rate,
             shock_absorber_force: sa_force,
-            load_position,
-            load_velocity,
+            load_position: contact.position,
+            load_velocity: contact.velocity,
             rope_force_on_load: rope_on_load,
-            support_force: support,
-            deck_normal: normal,
-            deck_point,
-            height_above_deck: height_above_deck(deck, &load_position, self.resting_point.z),
+            support_force: contact.support,
+            deck_normal: contact.normal,
+            deck_point: contact.deck_point,
+            height_above_deck: contact.height,
             tip,
             drum_speed,
             motor_torque,
@@ -789,11 +913,17 @@ impl CraneModel {
     /// The accelerations q̈ at (t, y), written into `qdd`.
     fn accelerations(&mut self, t: f64, y: &[f64], qdd: &mut [f64]) {
         self.evaluate(t, y);
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let nt = lay.tree;
         match self.formulation {
             Formulation::Trace => {
-                lagrange::mass_matrix_and_bias(&self.tree, &self.cache, self.gravity, &mut self.ws.a, &mut self.ws.e);
+                lagrange::mass_matrix_and_bias(
+                    &self.crane.tree,
+                    &self.cache,
+                    self.crane.gravity,
+                    &mut self.ws.a,
+                    &mut self.ws.e,
+                );
                 for k in 0..nt {
                     self.ws.b[k] = self.ws.q_force[k] - self.ws.e[k];
                 }
@@ -813,34 +943,20 @@ impl CraneModel {
             Formulation::Recursive => {
                 // O(n): the articulated-body algorithm under the joint forces
                 // (springs, shock absorber) and the ropes' point forces.
-                recursive::articulated_body(&self.tree, &mut self.rcache, &self.ws.q_force[..nt], &mut qdd[..nt]);
+                recursive::articulated_body(&self.crane.tree, &mut self.rcache, &self.ws.q_force[..nt], &mut qdd[..nt]);
             }
         }
-        let l = lay.load;
-        match self.mode {
-            LoadMode::Air => {
-                for j in 0..3 {
-                    qdd[l + j] = self.ws.q_force[l + j] / self.load_mass;
-                }
-            }
-            LoadMode::Resting(_) | LoadMode::Fixed(_) => {
-                let a = self.last.deck_point.2;
-                qdd[l..l + 3].copy_from_slice(a.as_slice());
-            }
-        }
-        if let Some(d) = lay.drum {
-            qdd[d] = if self.frozen || self.drum_held { 0.0 } else { self.ws.q_force[d] / self.motor.drum_inertia };
-        }
+        self.load_and_drum_accelerations(qdd);
     }
 }
 
 impl OdeSystem for CraneModel {
     fn dim(&self) -> usize {
-        2 * self.layout.n
+        2 * self.crane.layout.n
     }
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let n = self.layout.n;
+        let n = self.crane.layout.n;
         let (dq, dqd) = dy.split_at_mut(n);
         dq.copy_from_slice(&y[n..]);
         self.accelerations(t, y, dqd);
@@ -869,8 +985,8 @@ impl OdeSystem for CraneModel {
         let e = &self.last;
         g[event::HOIST_ROPE] = e.hoist.taut_indicator;
         g[event::LUFFING_ROPE] = e.luffing.taut_indicator;
-        g[event::BOTTOMING] = match self.layout.stroke {
-            Some(_) => self.shock_absorber.max_stroke - e.stroke,
+        g[event::BOTTOMING] = match self.crane.layout.stroke {
+            Some(_) => self.crane.shock_absorber.max_stroke - e.stroke,
             None => 1.0,
         };
         g[event::CONTACT] = match self.mode {
@@ -878,12 +994,12 @@ impl OdeSystem for CraneModel {
             LoadMode::Resting(_) => e.support_force.dot(&e.deck_normal),
             LoadMode::Fixed(_) => 1.0,
         };
-        g[event::MOTOR] = match self.layout.drum {
-            Some(d) if !self.drum_held => self.motor.rated_speed - y[self.layout.n + d],
+        g[event::MOTOR] = match self.crane.layout.drum {
+            Some(d) if !self.drum_held => self.crane.motor.rated_speed - y[self.crane.layout.n + d],
             _ => 1.0,
         };
         g[event::TWO_BLOCK] = match self.log.two_block {
-            None => e.hook_to_tip() - self.two_block_distance,
+            None => e.hook_to_tip() - self.crane.two_block_distance,
             Some(_) => 1.0,
         };
         g[event::HOIST_STOPPED] = match &self.braking {
@@ -894,7 +1010,7 @@ impl OdeSystem for CraneModel {
 
     fn on_event(&mut self, index: usize, direction: Direction, t: f64, y: &mut [f64]) {
         self.last_valid = false;
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let n = lay.n;
         match (index, direction) {
             (event::HOIST_ROPE, Direction::Rising) => {
@@ -923,39 +1039,8 @@ impl OdeSystem for CraneModel {
                 self.last_valid = false;
             }
             (event::CONTACT, Direction::Falling) => match self.mode {
-                LoadMode::Resting(at) => {
-                    // Lift-off: the load leaves the deck with the deck's motion.
-                    self.log.lift_offs.push(t);
-                    self.mode = LoadMode::Air;
-                    self.last_valid = false;
-                    let (p, v, _) = self.vessel.motion(t).point(&at);
-                    y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
-                    y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
-                }
-                LoadMode::Air => {
-                    self.evaluate(t, y);
-                    let e = self.last;
-                    let relative = (e.load_velocity - e.deck_point.1).dot(&e.deck_normal);
-                    if relative < 0.0 {
-                        self.log.landings.push(Landing { t_s: t, relative_speed_m_s: -relative });
-                    }
-                    // Perfectly plastic impact: rest on the deck where it landed.
-                    let deck = self.vessel.motion(t);
-                    let mut local = apply(&rigid_inverse(&deck.pose), &e.load_position);
-                    local.z = self.resting_point.z;
-                    let (p, v, _) = deck.point(&local);
-                    y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
-                    y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
-                    self.mode = LoadMode::Resting(local);
-                    self.last_valid = false;
-                    // If the ropes already pull harder than the deck can hold,
-                    // it leaves again at once with the deck's velocity.
-                    self.evaluate(t, y);
-                    if self.last.support_force.dot(&self.last.deck_normal) <= 0.0 {
-                        self.mode = LoadMode::Air;
-                        self.last_valid = false;
-                    }
-                }
+                LoadMode::Resting(at) => self.lift_off(t, y, &at),
+                LoadMode::Air => self.land(t, y),
                 LoadMode::Fixed(_) => {}
             },
             _ => {}
@@ -990,9 +1075,9 @@ impl OdeSystem for CraneModel {
     }
 
     fn state_names(&self) -> Vec<String> {
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let mut q = vec![String::new(); lay.n];
-        for body in self.tree.bodies() {
+        for body in self.crane.tree.bodies() {
             if let Variable::Coordinate(k) = body.joint.variable {
                 // "boom[3].Y" → "boom3_ry_rad"
                 let name: String =
@@ -1031,17 +1116,21 @@ impl OdeSystem for CraneModel {
         if y.len() <= 24 {
             return names.into_iter().zip(y.iter().copied()).collect();
         }
-        let n = self.layout.n;
+        let n = self.crane.layout.n;
         let mut structural = vec![false; n];
-        for s in &self.springs {
+        for s in &self.crane.springs {
             structural[s.coordinate] = true;
         }
         let mut out: Vec<(String, f64)> =
             (0..2 * n).filter(|&i| !structural[i % n]).map(|i| (names[i].clone(), y[i])).collect();
         // Of the sde rotations and of their rates, the largest in magnitude.
         for offset in [0, n] {
-            let largest =
-                self.springs.iter().map(|s| s.coordinate + offset).max_by(|&a, &b| y[a].abs().total_cmp(&y[b].abs()));
+            let largest = self
+                .crane
+                .springs
+                .iter()
+                .map(|s| s.coordinate + offset)
+                .max_by(|&a, &b| y[a].abs().total_cmp(&y[b].abs()));
             if let Some(i) = largest {
                 out.push((format!("{} (largest sde)", names[i]), y[i]));
             }
@@ -1050,21 +1139,34 @@ impl OdeSystem for CraneModel {
     }
 
     fn check(&self, _t: f64, y: &[f64]) -> Result<(), String> {
-        let psi = y[self.layout.psi];
+        let psi = y[self.crane.layout.psi];
         if !(-std::f64::consts::FRAC_PI_2..=std::f64::consts::PI).contains(&psi) {
             return Err(format!("the boom angle left the range −90°…180° (ψ = {:.4e}°)", psi.to_degrees()));
         }
-        if let Some(u) = self.layout.stroke {
-            let max = self.shock_absorber.max_stroke;
+        if let Some(u) = self.crane.layout.stroke {
+            let max = self.crane.shock_absorber.max_stroke;
             if !(-max..=2.0 * max).contains(&y[u]) {
                 return Err(format!("the shock absorber stroke left the range −Δmax…2Δmax (u = {:.4e} m)", y[u]));
             }
         }
-        let l = self.layout.load;
+        let l = self.crane.layout.load;
         let d = Vector3::new(y[l], y[l + 1], y[l + 2]).norm();
         if d > 1.0e4 {
             return Err(format!("the load is {d:.3e} m from the origin"));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod sharing {
+    use super::*;
+
+    #[test]
+    fn the_crane_is_shared_across_threads_and_a_run_can_move_to_one() {
+        fn send_sync<T: Send + Sync>() {}
+        fn send<T: Send>() {}
+        send_sync::<Crane>();
+        send::<CraneModel>();
     }
 }

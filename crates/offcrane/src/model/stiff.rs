@@ -14,7 +14,7 @@ impl CraneModel {
     /// velocity terms are left to the method's explicit part; a W-method
     /// keeps its order for any such approximation.
     pub(super) fn structured_prepare_w(&mut self, t: f64, y: &[f64], gamma_h: f64) -> Option<bool> {
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let nt = lay.tree;
         let nw = lay.n;
         let formulation = self.formulation;
@@ -24,38 +24,39 @@ impl CraneModel {
         self.last_valid = false;
         let ws = &mut self.ws;
         ws.w_mass.fill(0.0);
-        recursive::mass_matrix(&self.tree, &mut self.rcache, &mut ws.a);
+        recursive::mass_matrix(&self.crane.tree, &mut self.rcache, &mut ws.a);
         ws.w_mass.view_mut((0, 0), (nt, nt)).copy_from(&ws.a.view((0, 0), (nt, nt)));
         for j in 0..3 {
             ws.w_mass[(nt + j, nt + j)] = self.load_mass;
         }
         if let Some(d) = lay.drum {
-            ws.w_mass[(d, d)] = self.motor.drum_inertia;
+            ws.w_mass[(d, d)] = self.crane.motor.drum_inertia;
         }
         ws.w_stiffness.fill(0.0);
         ws.w_damping.fill(0.0);
-        for s in &self.springs {
+        for s in &self.crane.springs {
             ws.w_stiffness[(s.coordinate, s.coordinate)] = s.stiffness;
             ws.w_damping[(s.coordinate, s.coordinate)] = s.damping;
         }
         if let Some(u) = lay.stroke {
-            let sa = &self.shock_absorber;
+            let sa = &self.crane.shock_absorber;
             let over = if y[u] > sa.max_stroke { sa.stop_stiffness } else { 0.0 };
             ws.w_stiffness[(u, u)] = sa.characteristic.stiffness(y[u]) + over;
             ws.w_damping[(u, u)] = sa.damping;
         }
         if let Some(d) = lay.drum.filter(|_| !self.drum_held) {
             // −∂M/∂ω: the torque falls with speed above the rated speed.
-            let (m, w) = (&self.motor, y[lay.n + d]);
+            let (m, w) = (&self.crane.motor, y[lay.n + d]);
             if w > m.rated_speed {
                 ws.w_damping[(d, d)] = m.stall_torque / (m.no_load_speed - m.rated_speed);
             }
         }
         // Ropes: rank-one stiffness and damping along the stretch gradient.
         let free_load = self.mode == LoadMode::Air;
-        for (rope, buf, state) in
-            [(&self.luffing_rope, &ws.luffing, self.last.luffing), (&self.hoist_rope, &ws.hoist, self.last.hoist)]
-        {
+        for (rope, buf, state) in [
+            (&self.crane.luffing_rope, &ws.luffing, self.last.luffing),
+            (&self.crane.hoist_rope, &ws.hoist, self.last.hoist),
+        ] {
             if state.tension <= 0.0 {
                 continue;
             }
@@ -63,7 +64,7 @@ impl CraneModel {
             buf.apply_point_forces(rope, 1.0, &mut self.rcache);
             let g = &mut ws.w_gradient;
             g.fill(0.0);
-            recursive::external_generalized_forces(&self.tree, &mut self.rcache, &mut g.as_mut_slice()[..nt]);
+            recursive::external_generalized_forces(&self.crane.tree, &mut self.rcache, &mut g.as_mut_slice()[..nt]);
             if free_load && rope.points.last().is_some_and(|p| p.anchor == Anchor::Load) {
                 let last = rope.points.len() - 1;
                 let on_load = buf.point_force(rope, 1.0, last);
@@ -72,8 +73,9 @@ impl CraneModel {
                 }
             }
             // A held drum takes no part (its row of J is zero).
-            if let (Some(d), true) = (lay.drum.filter(|_| !self.drum_held), std::ptr::eq(rope, &self.hoist_rope)) {
-                g[d] = self.drum_radius;
+            if let (Some(d), true) = (lay.drum.filter(|_| !self.drum_held), std::ptr::eq(rope, &self.crane.hoist_rope))
+            {
+                g[d] = self.crane.drum_radius;
             }
             let c = rope.stiffness(state.unstretched);
             let b = rope.damping_time * c;
@@ -98,7 +100,7 @@ impl CraneModel {
     /// Solves (I − γhJ) x = b by block elimination: with y = (q, v),
     /// (M + γhC + (γh)²K) x_v = M b_v − γh K b_q, x_q = b_q + γh x_v.
     pub(super) fn structured_solve_w(&mut self, b: &mut [f64]) {
-        let lay = self.layout;
+        let lay = self.crane.layout;
         let (n, nw, gh) = (lay.n, lay.n, self.ws.w_gamma_h);
         let ws = &mut self.ws;
         let Some(factor) = &ws.w_factor else {

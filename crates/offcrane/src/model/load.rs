@@ -1,0 +1,138 @@
+//! The load, its contact with the supply vessel's deck, and the hoist drum.
+//!
+//! The load is a material point in {0}. In the air it obeys
+//! m q̈_L = F_rope − m g ẑ (3.35)–(3.36); resting on the deck (or fixed to
+//! it) it moves with the deck point it stands on, and the deck carries the
+//! support force of [`crate::forces::contact`]. The contact event is the
+//! height above the deck in the air and the normal support force while
+//! resting: lift-off when the support force reaches zero, landing when the
+//! height does (a perfectly plastic impact). A force-driven hoist's drum
+//! obeys J α̈ = M(α̇) − S·r, M the motor characteristic of
+//! [`crate::drives`], S the tension of the rope's line on the drum, r the
+//! drum radius; after an anti-two-block trip the brake holds it.
+
+use nalgebra::Vector3;
+
+use super::{Crane, CraneModel, Landing};
+use crate::forces::contact::{deck_normal, height_above_deck, support_force, LoadMode};
+use crate::kinematics::{apply, rigid_inverse, Motion4};
+
+/// The load and the deck under it at one instant.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Contact {
+    /// Load position and velocity in {0}, m and m/s.
+    pub position: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    /// Deck normal in {0}.
+    pub normal: Vector3<f64>,
+    /// Position, velocity and acceleration of the deck point under the
+    /// load (its resting point while resting), {0}.
+    pub deck_point: (Vector3<f64>, Vector3<f64>, Vector3<f64>),
+    /// Force of the deck on the load (zero in the air), N.
+    pub support: Vector3<f64>,
+    /// Height of the load above its resting plane, m.
+    pub height: f64,
+}
+
+impl Crane {
+    /// The hoist motor's torque at drum speed `speed` (rad/s) and the net
+    /// torque on the drum with the rope's line pulling at `tension` (N):
+    /// (M(α̇), M(α̇) − S·r), N·m.
+    #[inline]
+    pub(super) fn drum_torques(&self, speed: f64, tension: f64) -> (f64, f64) {
+        let torque = self.motor.torque(speed);
+        (torque, torque - tension * self.drum_radius)
+    }
+}
+
+impl CraneModel {
+    /// The load and the deck under it: the state's load coordinates, the
+    /// deck point below (or the resting point) and the support force that
+    /// keeps a resting load on the deck against the rope force `rope_on_load`.
+    #[inline]
+    pub(super) fn contact(&self, deck: &Motion4, q: &[f64], qd: &[f64], rope_on_load: &Vector3<f64>) -> Contact {
+        let l = self.crane.layout.load;
+        let position = Vector3::new(q[l], q[l + 1], q[l + 2]);
+        let velocity = Vector3::new(qd[l], qd[l + 1], qd[l + 2]);
+        let normal = deck_normal(deck);
+        let deck_point = match self.mode {
+            LoadMode::Resting(at) | LoadMode::Fixed(at) => deck.point(&at),
+            LoadMode::Air => {
+                let local = apply(&rigid_inverse(&deck.pose), &position);
+                deck.point(&Vector3::new(local.x, local.y, self.resting_point.z))
+            }
+        };
+        let support = match self.mode {
+            LoadMode::Air => Vector3::zeros(),
+            _ => support_force(self.load_mass, &deck_point.2, self.crane.gravity, rope_on_load),
+        };
+        let height = height_above_deck(deck, &position, self.resting_point.z);
+        Contact { position, velocity, normal, deck_point, support, height }
+    }
+
+    /// The load's accelerations (free, or the deck's) and the drum's, after
+    /// [`CraneModel::evaluate`] filled the generalized forces.
+    #[inline]
+    pub(super) fn load_and_drum_accelerations(&self, qdd: &mut [f64]) {
+        let lay = self.crane.layout;
+        let l = lay.load;
+        match self.mode {
+            LoadMode::Air => {
+                for j in 0..3 {
+                    qdd[l + j] = self.ws.q_force[l + j] / self.load_mass;
+                }
+            }
+            LoadMode::Resting(_) | LoadMode::Fixed(_) => {
+                let a = self.last.deck_point.2;
+                qdd[l..l + 3].copy_from_slice(a.as_slice());
+            }
+        }
+        if let Some(d) = lay.drum {
+            qdd[d] =
+                if self.frozen || self.drum_held { 0.0 } else { self.ws.q_force[d] / self.crane.motor.drum_inertia };
+        }
+    }
+
+    /// Lift-off at `t` from the resting point `at` of {D}: the load leaves
+    /// the deck with the deck's motion.
+    pub(super) fn lift_off(&mut self, t: f64, y: &mut [f64], at: &Vector3<f64>) {
+        let lay = self.crane.layout;
+        let n = lay.n;
+        self.log.lift_offs.push(t);
+        self.mode = LoadMode::Air;
+        self.last_valid = false;
+        let (p, v, _) = self.vessel.motion(t).point(at);
+        y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
+        y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
+    }
+
+    /// Landing at `t`: logged with the relative normal speed; a perfectly
+    /// plastic impact, after which the load rests where it landed, unless
+    /// the ropes already pull harder than the deck can hold.
+    pub(super) fn land(&mut self, t: f64, y: &mut [f64]) {
+        let lay = self.crane.layout;
+        let n = lay.n;
+        self.evaluate(t, y);
+        let e = self.last;
+        let relative = (e.load_velocity - e.deck_point.1).dot(&e.deck_normal);
+        if relative < 0.0 {
+            self.log.landings.push(Landing { t_s: t, relative_speed_m_s: -relative });
+        }
+        // Perfectly plastic impact: rest on the deck where it landed.
+        let deck = self.vessel.motion(t);
+        let mut local = apply(&rigid_inverse(&deck.pose), &e.load_position);
+        local.z = self.resting_point.z;
+        let (p, v, _) = deck.point(&local);
+        y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
+        y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
+        self.mode = LoadMode::Resting(local);
+        self.last_valid = false;
+        // If the ropes already pull harder than the deck can hold,
+        // it leaves again at once with the deck's velocity.
+        self.evaluate(t, y);
+        if self.last.support_force.dot(&self.last.deck_normal) <= 0.0 {
+            self.mode = LoadMode::Air;
+            self.last_valid = false;
+        }
+    }
+}

@@ -1,0 +1,311 @@
+//! The library API of a run (issue 8): a simulation the caller steps and
+//! cancels, results streamed to sinks with the summary built as the run
+//! goes, and one assembled crane shared by many runs.
+
+use std::ops::ControlFlow;
+use std::path::Path;
+use std::sync::mpsc;
+use std::sync::Arc;
+
+use offcrane::description::{HoistDrive, Scenario};
+use offcrane::model::Crane;
+use offcrane::results::{self, Sample};
+use offcrane::scenario::load_scenario;
+use offcrane::simulate::{self, CsvSink, NoSamples, RunStatus, SampleSink, Simulation, Thinned};
+
+fn example(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
+    load_scenario(&path).unwrap_or_else(|e| panic!("{name}: {e}")).scenario
+}
+
+fn short(name: &str, t_end: f64) -> Scenario {
+    let mut sc = example(name);
+    sc.case.run.t_end = t_end;
+    sc.case.run.output_interval = sc.case.run.output_interval.min(t_end);
+    sc
+}
+
+/// The summary with its wall-clock time zeroed: everything else must be
+/// identical between runs of the same case.
+fn comparable(mut s: results::Summary) -> results::Summary {
+    s.solver_wall_s = 0.0;
+    s
+}
+
+/// A quantity of a sample.
+type Quantity = fn(&Sample) -> f64;
+
+/// The peak of stored samples as the summary found it before it was built
+/// while the run goes (the array search it replaced): the largest sample,
+/// refined by the parabola through it and its neighbours when they are
+/// equally spaced, the parabola is concave and its vertex within half an
+/// interval.
+fn oracle_peak(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> (f64, f64) {
+    if samples.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let (mut best, mut bt, mut at) = (f64::NEG_INFINITY, f64::NAN, 0);
+    for (i, s) in samples.iter().enumerate() {
+        if value(s) > best {
+            (best, bt, at) = (value(s), s.t, i);
+        }
+    }
+    if at == 0 || at + 1 >= samples.len() {
+        return (best, bt);
+    }
+    let (a, b, c) = (value(&samples[at - 1]), best, value(&samples[at + 1]));
+    let (ta, tc) = (samples[at - 1].t, samples[at + 1].t);
+    let dt = 0.5 * (tc - ta);
+    if ((bt - ta) - dt).abs() > 1e-9 * dt {
+        return (best, bt);
+    }
+    let curvature = a - 2.0 * b + c;
+    if curvature >= 0.0 {
+        return (best, bt);
+    }
+    let offset = 0.5 * (a - c) / curvature;
+    if offset.abs() > 0.5 {
+        return (best, bt);
+    }
+    (b - 0.125 * (a - c) * (a - c) / curvature, bt + offset * dt)
+}
+
+#[test]
+fn the_streamed_summary_equals_the_one_from_stored_samples() {
+    for (name, t_end) in [("lc1.toml", 6.0), ("lc2.toml", 8.0), ("lc3.toml", 4.0), ("lc4.toml", 4.0)] {
+        let sc = short(name, t_end);
+        // Kept: every sample; streamed: none kept.
+        let kept = simulate::run(&sc, &mut |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let streamed = Simulation::new(&sc).unwrap().run_to_end(&mut NoSamples, &mut |_| {}).unwrap();
+        assert!(streamed.samples.is_empty());
+        assert_eq!(streamed.status, RunStatus::Completed);
+        let (k, s) = (comparable(kept.summary.clone()), comparable(streamed.summary));
+        assert_eq!(k, s, "{name}");
+        // And both are the peaks of the stored samples as found from the array.
+        let samples = &kept.samples;
+        let checks: [(&str, Quantity, f64, f64); 4] = [
+            ("hoist", |s| s.hoist_tension, k.hoist_tension_max_N, k.hoist_tension_max_t_s),
+            ("luffing", |s| s.luffing_tension, k.luffing_tension_max_N, k.luffing_tension_max_t_s),
+            ("hook", |s| s.hook_load, k.hook_load_max_N, f64::NAN),
+            ("slew Fz", |s| s.slew_bearing[2], k.slew_bearing.Fz_N.max, k.slew_bearing.Fz_N.max_t_s),
+        ];
+        for (what, f, value, t) in checks {
+            let (v, tv) = oracle_peak(samples, f);
+            assert_eq!(v, value, "{name} {what}");
+            if !t.is_nan() {
+                assert_eq!(tv, t, "{name} {what} time");
+            }
+        }
+        let (min, _) = oracle_peak(samples, |s| -s.foot_pin[0]);
+        assert_eq!(-min, k.foot_pin.Fx_N.min, "{name} pin Fx min");
+        let (tilt, _) = oracle_peak(samples, |s| s.slew_bearing[3].hypot(s.slew_bearing[4]));
+        assert_eq!(tilt, k.slew_bearing.tilting_moment_max_N_m, "{name} tilting");
+        assert_eq!(k.load_z_end_m, samples.last().unwrap().load[2]);
+    }
+}
+
+#[test]
+fn sinks_see_the_samples_a_kept_run_stores() {
+    let sc = short("lc2.toml", 3.0);
+    let kept = simulate::run(&sc, &mut |_| {}).unwrap();
+    // Straight to CSV while running = the CSV of the stored samples.
+    let mut direct = CsvSink::new(Vec::new()).unwrap();
+    let mut thinned = Thinned::new(0.1, Vec::new());
+    let mut both = (&mut direct, &mut thinned);
+    Simulation::new(&sc).unwrap().run_to_end(&mut both, &mut |_| {}).unwrap();
+    let mut stored = Vec::new();
+    results::csv_to(&mut stored, &kept.samples).unwrap();
+    assert_eq!(direct.finish().unwrap(), stored);
+    // Thinned to 0.1 s from 2 ms samples: the samples at 0, 0.1, 0.2, …
+    // (the output grid holds every multiple of 0.1 s to rounding).
+    let t: Vec<f64> = thinned.inner.iter().map(|s| s.t).collect();
+    assert_eq!(t.len(), 31, "{t:?}");
+    for (k, t) in t.iter().enumerate() {
+        assert!((t - 0.1 * k as f64).abs() < 1e-12, "sample {k} at {t} s");
+    }
+}
+
+/// A sink that, at the first sample at or after `at` s, tells the main
+/// thread and waits until it has cancelled the run.
+struct Rendezvous {
+    at: f64,
+    told: Option<f64>,
+    ask: mpsc::Sender<f64>,
+    done: mpsc::Receiver<()>,
+    after: usize,
+}
+
+impl SampleSink for Rendezvous {
+    fn sample(&mut self, s: &Sample) -> ControlFlow<()> {
+        if self.told.is_some() {
+            self.after += 1;
+        } else if s.t >= self.at {
+            self.told = Some(s.t);
+            self.ask.send(s.t).unwrap();
+            self.done.recv().unwrap();
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+#[test]
+fn a_cancel_from_another_thread_stops_within_one_step_with_the_results_so_far() {
+    let sc = short("lc2.toml", 12.0);
+    let sim = Simulation::new(&sc).unwrap();
+    let token = sim.cancel_token();
+    let (ask, asked) = mpsc::channel();
+    let (done, wait) = mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        let mut sink = Rendezvous { at: 5.0, told: None, ask, done: wait, after: 0 };
+        let mut sim = sim;
+        let mut steps_after = 0;
+        loop {
+            let p = sim.step(&mut sink).unwrap();
+            if sink.told.is_some() {
+                steps_after += 1;
+            }
+            if p.is_done() {
+                break;
+            }
+        }
+        (sim.finish(), sink.told.unwrap(), sink.after, steps_after)
+    });
+    let t_told = asked.recv().unwrap();
+    token.cancel();
+    done.send(()).unwrap();
+    let (out, told, after, steps_after) = worker.join().unwrap();
+    assert_eq!(told, t_told);
+    // The step in which the sample was taken is the last.
+    assert_eq!(steps_after, 1, "steps after the cancel");
+    let RunStatus::Cancelled { t_s } = out.status else { panic!("not cancelled: {:?}", out.status) };
+    // Within the step: the adaptive step of LC-2 is at most 0.1 s.
+    assert!(t_s >= told && t_s - told <= 0.1, "stopped at {t_s} s, cancelled at {told} s");
+    assert!(after as f64 <= 0.1 / sc.case.run.output_interval + 1.0);
+    // The partial summary covers the run up to there: the snatch of LC-2
+    // happened before 5 s.
+    assert!(out.summary.t_end_s <= t_s && out.summary.t_end_s >= told);
+    let full = simulate::run(&sc, &mut |_| {}).unwrap();
+    assert!(full.summary.hoist_tension_max_t_s < told);
+    assert_eq!(out.summary.hoist_tension_max_N, full.summary.hoist_tension_max_N);
+    assert!(out.summary.steps < full.summary.steps);
+}
+
+#[test]
+fn a_sink_can_stop_the_run() {
+    struct Until(f64);
+    impl SampleSink for Until {
+        fn sample(&mut self, s: &Sample) -> ControlFlow<()> {
+            if s.t >= self.0 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        }
+    }
+    let sc = short("lc2.toml", 6.0);
+    let out = Simulation::new(&sc).unwrap().run_to_end(&mut Until(1.0), &mut |_| {}).unwrap();
+    let RunStatus::Cancelled { t_s } = out.status else { panic!("{:?}", out.status) };
+    assert!((1.0..1.2).contains(&t_s), "{t_s}");
+}
+
+#[test]
+fn stepping_by_hand_and_advancing_give_the_run_to_the_end() {
+    let sc = short("lc2.toml", 4.0);
+    let whole = simulate::run(&sc, &mut |_| {}).unwrap();
+    let mut sim = Simulation::new(&sc).unwrap();
+    let mut samples = Vec::new();
+    for t in [0.5, 1.0, 2.5, 4.0, 10.0] {
+        let p = sim.advance_to(t, &mut samples).unwrap();
+        assert!(p.t >= t.min(4.0) || p.is_done(), "{p:?}");
+    }
+    assert_eq!(sim.progress().status, Some(RunStatus::Completed));
+    // A step after the end does nothing.
+    let n = samples.len();
+    sim.step(&mut samples).unwrap();
+    assert_eq!(samples.len(), n);
+    assert_eq!(samples, whole.samples);
+    assert_eq!(comparable(sim.finish().summary), comparable(whole.summary));
+}
+
+/// LC-2 with another hoist speed, load mass and vessel heave: the drives
+/// and the load are the run's, the crane is shared.
+fn variant(k: usize) -> Scenario {
+    let mut sc = short("lc2.toml", 5.0);
+    if let HoistDrive::Kinematic(p) = &mut sc.case.hoist {
+        p.speed *= 1.0 + 0.25 * k as f64;
+    }
+    sc.case.load.mass *= 1.0 - 0.2 * k as f64;
+    sc.case.vessel.series[2][0].amplitude *= 1.0 + 0.1 * k as f64;
+    sc
+}
+
+#[test]
+fn one_shared_crane_on_many_threads_equals_fresh_models() {
+    let base = variant(0);
+    let crane = Arc::new(Crane::new(&base).unwrap());
+    let fresh: Vec<_> = (0..4).map(|k| simulate::run(&variant(k), &mut |_| {}).unwrap()).collect();
+    let shared: Vec<_> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..4)
+            .map(|k| {
+                let crane = Arc::clone(&crane);
+                scope.spawn(move || {
+                    let mut samples = Vec::new();
+                    let out = Simulation::on_crane(crane, &variant(k).case)
+                        .unwrap()
+                        .run_to_end(&mut samples, &mut |_| {})
+                        .unwrap();
+                    (samples, out)
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (k, ((samples, out), fresh)) in shared.into_iter().zip(&fresh).enumerate() {
+        assert_eq!(samples, fresh.samples, "variant {k}");
+        assert_eq!(comparable(out.summary), comparable(fresh.summary.clone()), "variant {k}");
+        assert_eq!(out.log, fresh.log, "variant {k}");
+    }
+    // The variants differ (the test would not see a shared state otherwise).
+    assert_ne!(fresh[0].summary.hoist_tension_max_N, fresh[1].summary.hoist_tension_max_N);
+}
+
+#[test]
+fn a_shared_crane_runs_from_another_initial_state() {
+    // From the state a first run reached at 2 s, a second run on the same
+    // crane goes on as the first did (to the accuracy of a restart).
+    let sc = short("lc1.toml", 2.0);
+    let crane = Arc::new(Crane::new(&sc).unwrap());
+    let mut first = Simulation::on_crane(Arc::clone(&crane), &sc.case).unwrap();
+    let mut a = Vec::new();
+    first.advance_to(1.0, &mut a).unwrap();
+    let y = first.state().to_vec();
+    let t1 = first.t();
+    // Equilibrium state again: a fresh run from the static equilibrium's y0
+    // given explicitly equals the run that found it.
+    let mut again = Simulation::on_crane(Arc::clone(&crane), &sc.case).unwrap();
+    let y0 = again.initial_state().y.clone();
+    again.set_initial_state(&y0).unwrap();
+    let mut b = Vec::new();
+    again.advance_to(1.0, &mut b).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(again.state(), &y[..]);
+    assert_eq!(again.t(), t1);
+    // A state of the wrong size is refused with a message.
+    let mut bad = Simulation::on_crane(crane, &sc.case).unwrap();
+    let e = bad.set_initial_state(&[0.0; 3]).unwrap_err().to_string();
+    assert!(e.contains("3 state components"), "{e}");
+}
+
+#[test]
+fn a_case_that_does_not_fit_the_crane_is_refused() {
+    let sc = example("lc2.toml");
+    let crane = Arc::new(Crane::new(&sc).unwrap());
+    let mut other = sc.case.clone();
+    other.shock_absorber = false;
+    let e = Simulation::on_crane(Arc::clone(&crane), &other).err().expect("refused").to_string();
+    assert!(e.contains("shock absorber"), "{e}");
+    let mut other = sc.case.clone();
+    other.structure.boom = 3;
+    let e = Simulation::on_crane(crane, &other).err().expect("refused").to_string();
+    assert!(e.contains("elements"), "{e}");
+}
