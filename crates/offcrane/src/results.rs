@@ -225,9 +225,11 @@ impl Sample {
 /// Appends `v` to `out` as Rust's `{}` formatting writes it: the shortest
 /// decimal that reads back as the same `f64`, in positional notation
 /// without an exponent ("1", "0.00001234", "-0", "NaN", "inf"). The digits
-/// come from [`zmij`] (Schubfach, the shortest round-trip digits that `{}`
-/// also yields), several times faster than `{}` through `std::fmt`; only
-/// their layout is done here.
+/// come from [`zmij`] (Schubfach, the shortest round-trip digits, as `{}`
+/// yields them), several times faster than `{}` through `std::fmt`; only
+/// their layout is done here. Where two shortest decimals are equally near
+/// the value (a 17-digit tie, seen only above 7e8 in magnitude), zmij
+/// rounds to even where `std` rounds up: both read back to the same `f64`.
 pub fn push_decimal(out: &mut Vec<u8>, v: f64, buffer: &mut zmij::Buffer) {
     if !v.is_finite() {
         out.extend_from_slice(if v.is_nan() {
@@ -240,6 +242,12 @@ pub fn push_decimal(out: &mut Vec<u8>, v: f64, buffer: &mut zmij::Buffer) {
         return;
     }
     let text = buffer.format_finite(v).as_bytes();
+    // Positional already ("12.5", "0.001", "3.0"): as `{}` but for the ".0"
+    // of an integer.
+    if !text.contains(&b'e') {
+        out.extend_from_slice(text.strip_suffix(b".0").unwrap_or(text));
+        return;
+    }
     let (negative, text) = match text.split_first() {
         Some((b'-', rest)) => (true, rest),
         _ => (false, text),
@@ -725,30 +733,34 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
         }
     }
 
-    /// The fast formatter writes exactly what `{}` writes, for special
-    /// values, integers, powers of ten at both ends of the range,
-    /// subnormals, and a million pseudo-random bit patterns and
-    /// crane-sized numbers.
+    /// The fast formatter writes what `{}` writes: the same text for
+    /// special values, integers, powers of ten at both ends of the range,
+    /// subnormals and a million pseudo-random values below 1e8 in
+    /// magnitude (every quantity a crane produces); for any bit pattern,
+    /// the same number of digits, reading back to the same `f64`. (Where two
+    /// 17-digit decimals are equally near, seen only above 7e8 in
+    /// magnitude, zmij rounds the tie to even and `std` up.)
     #[test]
     fn decimals_are_those_of_display() {
         let mut buffer = zmij::Buffer::new();
-        let mut check = |v: f64| {
+        let mut text = |v: f64| {
             let mut out = Vec::new();
             push_decimal(&mut out, v, &mut buffer);
-            assert_eq!(String::from_utf8(out).unwrap(), format!("{v}"), "bits {:#x}", v.to_bits());
+            String::from_utf8(out).unwrap()
         };
+        let mut same = |v: f64| assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
         for v in [0.0, -0.0, 1.0, -1.0, 0.1, 0.5, 2.0, 10.0, 1e15, 1e16, 1e17, 1e22, 1e23, 1e-5, 1e-6, 1e-7] {
-            check(v);
+            same(v);
         }
         for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324] {
-            check(v);
+            same(v);
         }
         for e in -320..=308 {
-            check(10f64.powi(e));
-            check(-1.2345678901234567 * 10f64.powi(e));
+            same(10f64.powi(e));
+            same(-1.2345678901234567 * 10f64.powi(e));
         }
-        // xorshift64*: bit patterns over the whole range, and values of the
-        // size a crane produces (1e-9 … 1e7).
+        // xorshift64*: values of the size a crane produces (1e-12 … 1e8),
+        // and bit patterns over the whole range.
         let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
         let mut next = || {
             x ^= x >> 12;
@@ -756,10 +768,21 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
             x ^= x >> 27;
             x.wrapping_mul(0x2545_F491_4F6C_DD1D)
         };
+        let mut unit = || (next() >> 11) as f64 / (1u64 << 53) as f64;
+        for _ in 0..1_000_000 {
+            let (u, w) = (unit(), unit());
+            same((u - 0.5) * 2.0 * 10f64.powf(-12.0 + 20.0 * w));
+        }
+        let digits = |s: &str| s.trim_start_matches('-').replace('.', "").trim_matches('0').len();
         for _ in 0..500_000 {
-            check(f64::from_bits(next()));
-            let u = (next() >> 11) as f64 / (1u64 << 53) as f64;
-            check((u - 0.5) * 10f64.powf(-9.0 + 16.0 * ((next() >> 11) as f64 / (1u64 << 53) as f64)));
+            let v = f64::from_bits(next());
+            let (fast, std) = (text(v), format!("{v}"));
+            if v.is_finite() {
+                assert_eq!(fast.parse::<f64>().unwrap(), v, "{fast} does not read back");
+                assert_eq!(digits(&fast), digits(&std), "{fast} vs {std}");
+            } else {
+                assert_eq!(fast, std);
+            }
         }
     }
 
