@@ -594,3 +594,51 @@ fn ctrl_c_stops_a_run_within_a_step_and_leaves_no_results() {
         assert!(!out.join(f).exists(), "{f} left behind");
     }
 }
+
+#[test]
+fn no_timeseries_writes_the_same_summary_only() {
+    let lc2 = examples().join("lc2.toml");
+    let (with, without) = (temp("ts-with"), temp("ts-without"));
+    let o = run(&["run", lc2.to_str().unwrap(), "--t-end", "4", "--out", with.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Earlier results in the folder are removed, as for every run.
+    std::fs::create_dir_all(&without).unwrap();
+    std::fs::write(without.join("timeseries.csv"), "old").unwrap();
+    std::fs::write(without.join("plots.png"), "old").unwrap();
+    let o = run(&[
+        "run",
+        lc2.to_str().unwrap(),
+        "--t-end",
+        "4",
+        "--out",
+        without.to_str().unwrap(),
+        "--quiet",
+        "--no-timeseries",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for gone in ["timeseries.csv", "plots.png", "plots.svg"] {
+        assert!(!without.join(gone).exists(), "{gone} written or left");
+    }
+    let strip = |mut v: serde_json::Value| {
+        v.as_object_mut().unwrap().remove("solver_wall_s");
+        v
+    };
+    assert_eq!(strip(json(&with.join("summary.json"))), strip(json(&without.join("summary.json"))));
+}
+
+#[test]
+fn no_timeseries_lifts_the_row_limit_of_a_long_run() {
+    // 4 100 s at 2 ms: 2.05 million rows, over the limit of 2 million.
+    let case = examples().join("lc2-hanging.toml");
+    let out = temp("ts-long");
+    let args = ["run", case.to_str().unwrap(), "--t-end", "4100", "--out", out.to_str().unwrap(), "--quiet"];
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(one_error_line(&o).contains("--t-end") && stderr(&o).contains("rows"), "{}", stderr(&o));
+    let o = run(&[&args[..], &["--no-timeseries"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = json(&out.join("summary.json"));
+    assert_eq!(s["t_end_s"].as_f64(), Some(4100.0));
+    // The load hangs on its rope over the heaving deck after the hoist stops.
+    assert!(s["landings"].as_array().unwrap().is_empty());
+}
