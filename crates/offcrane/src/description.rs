@@ -6,6 +6,18 @@
 //! vessel motion, drives, load, run length, numerics). Both are produced by
 //! [`crate::scenario`] from TOML files and checked there; the model
 //! ([`crate::model`]) is assembled from them and never reads files itself.
+//! A description built or edited in code is held to the same rules by
+//! [`Scenario::validate`], and written back as TOML by
+//! [`crate::scenario::to_toml`].
+//!
+//! Every type derives serde's `Serialize` and `Deserialize` (points and
+//! vectors as arrays `[x, y, z]`, in SI units and radians as here; the TOML
+//! files use the units of their keys and are read by [`crate::scenario`]).
+//! Deserializing checks nothing but the shock absorber characteristic's own
+//! rules: call [`Scenario::validate`] on the result. The defaults of the
+//! scenario files live here, as associated constants (e.g.
+//! [`IntegratorChoice::DEFAULT_RTOL`]) and `Default` implementations; the
+//! reader and the command line use them.
 //!
 //! Frames follow `reference-crane.md`: {0} inertial with z up; {A} the crane
 //! base; {2} the slewing part (origin on the pedestal axis at the slew
@@ -13,11 +25,24 @@
 //! supply vessel. Points are given in the frame named in their doc comment.
 
 use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
-use crate::forces::shock_absorber::Characteristic;
+/// Serde for a point or vector as an array `[x, y, z]`.
+mod vec3 {
+    use nalgebra::Vector3;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Vector3<f64>, s: S) -> Result<S::Ok, S::Error> {
+        [v.x, v.y, v.z].serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vector3<f64>, D::Error> {
+        <[f64; 3]>::deserialize(d).map(Vector3::from)
+    }
+}
 
 /// The crane: structure, shock absorber, ropes and hoist winch.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CraneDescription {
     /// Free text naming the crane.
     pub name: String,
@@ -44,8 +69,13 @@ pub struct CraneDescription {
     pub hoist_winch: WinchMotor,
 }
 
+impl CraneDescription {
+    /// Default gravitational acceleration, m/s² (`gravity_m_s2`).
+    pub const DEFAULT_GRAVITY: f64 = 9.81;
+}
+
 /// Vertical tube from the pedestal foot (origin of {A}) to the slew bearing.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Pedestal {
     /// Height of the slew bearing above the pedestal foot, m.
     pub height: f64,
@@ -60,21 +90,24 @@ pub struct Pedestal {
 }
 
 /// The slewing part, one rigid body.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct KingFrame {
     /// Mass, kg.
     pub mass: f64,
     /// Centre of mass in {2}, m.
+    #[serde(with = "vec3")]
     pub centre_of_mass: Vector3<f64>,
     /// Central principal moments of inertia about axes parallel to {2}, kg·m².
+    #[serde(with = "vec3")]
     pub inertia: Vector3<f64>,
 }
 
 /// The A-frame: a vertical member on the slewing part.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AFrame {
     /// Foot of the member in {2}, m. The apex (luffing rope sheave) is
     /// `height` above it.
+    #[serde(with = "vec3")]
     pub foot: Vector3<f64>,
     /// Height from foot to apex, m.
     pub height: f64,
@@ -87,9 +120,10 @@ pub struct AFrame {
 }
 
 /// The boom, hinged on its foot pin; its luffing angle ψ is a coordinate.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Boom {
     /// Foot pin in {2}, m.
+    #[serde(with = "vec3")]
     pub foot_pin: Vector3<f64>,
     /// Length from the foot pin to the tip sheave along x of {4}, m.
     pub length: f64,
@@ -107,12 +141,13 @@ pub struct Boom {
 
 /// The shock absorber: a sheave sliding along the boom axis towards the
 /// foot, held by the characteristic of §3.5.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ShockAbsorber {
     /// Mass of the sheave with the cylinder's moving parts, kg.
     pub sheave_mass: f64,
     /// Sheave position at zero stroke in {4}, m. Stroke u moves it by −u
     /// along x of {4}.
+    #[serde(with = "vec3")]
     pub rest_position: Vector3<f64>,
     /// The force–stroke characteristic (S₁, S₂, Δ₁, Δ₂, a).
     pub characteristic: Characteristic,
@@ -126,21 +161,93 @@ pub struct ShockAbsorber {
     pub safe_stroke: f64,
 }
 
+impl ShockAbsorber {
+    /// Default safety stroke Δsafe, m (`safe_stroke_m`).
+    pub const DEFAULT_SAFE_STROKE: f64 = 0.05;
+}
+
+/// The force–stroke characteristic of the shock absorber's elastic element
+/// (§3.5, (3.27)–(3.31)): its parameters S₁, S₂ (N), Δ₁, Δ₂ (m) and a, and
+/// the constants derived from them, kept so that the force law costs no
+/// more per call than its formula.
+///
+/// It is built by `Characteristic::new`, which checks the parameters' own
+/// rules (0 < S₁ < S₂, 0 < Δ₁ < Δ₂, a > 1, a soft working range); the
+/// derivation and the force law (`force`, `stiffness`, `energy`) are in
+/// [`crate::forces::shock_absorber`]. Serde writes and reads it as its
+/// five parameters ([`CharacteristicParameters`]), checking them on the way
+/// in.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "CharacteristicParameters", into = "CharacteristicParameters")]
+pub struct Characteristic {
+    /// S₁, N.
+    pub(crate) s1: f64,
+    /// S₂, N.
+    pub(crate) s2: f64,
+    /// Δ₁, m.
+    pub(crate) delta1: f64,
+    /// Δ₂, m.
+    pub(crate) delta2: f64,
+    /// Rounding parameter a.
+    pub(crate) a: f64,
+    /// Stiff slope c = S₁/Δ₁, N/m.
+    pub(crate) c: f64,
+    /// Soft slope k = (S₂ − S₁)/(Δ₂ − Δ₁), N/m.
+    pub(crate) k: f64,
+    /// Half-width Δ of the soft piece, m.
+    pub(crate) half_stroke: f64,
+    /// Half-height S of the soft piece, N.
+    pub(crate) half_force: f64,
+    /// Centre Δ̄ of the soft piece, m.
+    pub(crate) centre_stroke: f64,
+    /// Centre S̄ of the soft piece, N.
+    pub(crate) centre_force: f64,
+    /// Shape parameter α, N/m².
+    pub(crate) alpha: f64,
+    /// Shape parameter β, 1/m.
+    pub(crate) beta: f64,
+}
+
+/// The five parameters of a [`Characteristic`], as plain data (the keys
+/// `s1_N`, `s2_N`, `delta1_m`, `delta2_m` and `a` of a crane file).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CharacteristicParameters {
+    /// Force S₁ at the end of the first stiff piece, N.
+    pub s1: f64,
+    /// Force S₂ at the end of the working range, N.
+    pub s2: f64,
+    /// Stroke Δ₁ at S₁, m.
+    pub delta1: f64,
+    /// Stroke Δ₂ at S₂, m.
+    pub delta2: f64,
+    /// Rounding parameter a.
+    pub a: f64,
+}
+
+impl From<Characteristic> for CharacteristicParameters {
+    fn from(c: Characteristic) -> Self {
+        CharacteristicParameters { s1: c.s1, s2: c.s2, delta1: c.delta1, delta2: c.delta2, a: c.a }
+    }
+}
+
 /// The hoist rope: drum → guide sheave G → shock absorber sheave → G → tip
 /// sheave → `falls` falls to the hook.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HoistRope {
     /// Axial stiffness EA of one fall, N.
     pub ea: f64,
     /// Damping time, s: b = τ·c with c the current stiffness.
     pub damping_time: f64,
     /// Drum (rope leaving point) in {2}, m.
+    #[serde(with = "vec3")]
     pub drum: Vector3<f64>,
     /// Drum radius, m.
     pub drum_radius: f64,
     /// Guide sheave G in {4}, m.
+    #[serde(with = "vec3")]
     pub guide_sheave: Vector3<f64>,
     /// Boom tip sheave in {4}, m.
+    #[serde(with = "vec3")]
     pub tip_sheave: Vector3<f64>,
     /// Number of falls between the tip and the hook.
     pub falls: u32,
@@ -149,17 +256,25 @@ pub struct HoistRope {
     pub two_block_distance: f64,
 }
 
+impl HoistRope {
+    /// Default anti-two-block distance, m (`two_block_distance_m`): the
+    /// switch trips with the hook 2 m below the tip sheave.
+    pub const DEFAULT_TWO_BLOCK_DISTANCE: f64 = 2.0;
+}
+
 /// The luffing rope: drum → A-frame apex sheave → `falls` falls to the
 /// boom's bridle point.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LuffingRope {
     /// Axial stiffness EA of one fall, N.
     pub ea: f64,
     /// Damping time, s: b = τ·c.
     pub damping_time: f64,
     /// Drum (rope leaving point) in {2}, m.
+    #[serde(with = "vec3")]
     pub drum: Vector3<f64>,
     /// Bridle point in {4}, m.
+    #[serde(with = "vec3")]
     pub bridle: Vector3<f64>,
     /// Number of falls between the apex and the bridle.
     pub falls: u32,
@@ -172,7 +287,7 @@ pub struct LuffingRope {
 ///
 /// M(ω) = `stall_torque` for ω ≤ `rated_speed` (also ω < 0), falling
 /// linearly to 0 at `no_load_speed` and on along the same line beyond.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WinchMotor {
     /// Drum inertia (with the drive train reduced to the drum), kg·m².
     pub drum_inertia: f64,
@@ -185,7 +300,7 @@ pub struct WinchMotor {
 }
 
 /// One term A·sin(ω·t + φ) of a pseudo-harmonic series (3.2).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Harmonic {
     /// Amplitude A, m for translations, rad for rotations.
     pub amplitude: f64,
@@ -198,12 +313,14 @@ pub struct Harmonic {
 /// Prescribed motion of a rigid frame ({A} or {D}) in {0}:
 /// ⁰T = Trans(p₀ + v·t + (x, y, z)) · Rz(yaw) · Ry(pitch) · Rx(roll), each of
 /// the six coordinates a series (3.2).
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct RigidMotion {
     /// Position p₀ of the frame's origin at rest, in {0}, m.
+    #[serde(with = "vec3")]
     pub rest_position: Vector3<f64>,
     /// Uniform drift velocity v, m/s (a vessel under way). Zero for the
     /// paper's cases.
+    #[serde(with = "vec3")]
     pub velocity: Vector3<f64>,
     /// Series for surge, sway, heave (m) and roll, pitch, yaw (rad), in that
     /// order. An empty series is a coordinate at rest.
@@ -214,7 +331,7 @@ pub struct RigidMotion {
 /// to `speed` at `start + ramp`, holds, and from `stop` (if any) falls
 /// linearly to 0 at `stop + ramp`. The distance covered is
 /// `speed·(stop − start)`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SpeedProfile {
     /// Cruise speed (units of the drive: m/s or rad/s).
     pub speed: f64,
@@ -231,8 +348,16 @@ impl SpeedProfile {
     pub const STILL: SpeedProfile = SpeedProfile { speed: 0.0, ramp: 0.0, start: 0.0, stop: None };
 }
 
+impl Default for SpeedProfile {
+    /// [`SpeedProfile::STILL`]: a drive not given in the case file.
+    fn default() -> Self {
+        SpeedProfile::STILL
+    }
+}
+
 /// How the hoist winch is driven.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum HoistDrive {
     /// Kinematic: the hook speed (rope speed at the drum ÷ falls), m/s,
     /// follows the profile.
@@ -244,7 +369,7 @@ pub enum HoistDrive {
 
 /// What the anti-two-block limit does when the hook comes within
 /// [`HoistRope::two_block_distance`] of the tip sheave.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TwoBlockAction {
     /// Stop the hoist: a kinematic hoist decelerates to rest over its ramp
@@ -257,7 +382,8 @@ pub enum TwoBlockAction {
 }
 
 /// Where the load starts (§3.7).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum LoadStart {
     /// Hanging in the air at static equilibrium. The hoist rope is paid out
     /// so that the hook hangs `below_tip` (m) under the tip sheave in the
@@ -268,6 +394,7 @@ pub enum LoadStart {
         /// Geometric hook distance below the tip sheave, m.
         below_tip: f64,
         /// Initial displacement from equilibrium, m, in {0}.
+        #[serde(with = "vec3")]
         offset: Vector3<f64>,
     },
     /// Resting on the vessel deck until the ropes lift it; it may land again.
@@ -283,20 +410,32 @@ pub enum LoadStart {
     },
 }
 
+impl LoadStart {
+    /// Default hoist rope slack of a load on the deck, m (`slack_m`).
+    pub const DEFAULT_SLACK: f64 = 1.0;
+}
+
 /// The load: a material point at the hook, hook block and rope included.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Load {
     /// Mass, kg.
     pub mass: f64,
     /// Resting point of the load (the hook) in {D}, m; its z is the height
     /// of the hook above the deck plane when the load rests on the deck.
+    #[serde(with = "vec3")]
     pub resting_point: Vector3<f64>,
     /// Initial case.
     pub start: LoadStart,
 }
 
+impl Load {
+    /// Default resting point of the hook in {D}, m (`resting_point_m`).
+    pub const DEFAULT_RESTING_POINT: Vector3<f64> = Vector3::new(0.0, 0.0, 2.0);
+}
+
 /// Which integrator advances the equations of motion.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum IntegratorChoice {
     /// The paper's classical Runge–Kutta method with fixed step `step`, s.
     Rk4 {
@@ -320,8 +459,40 @@ pub enum IntegratorChoice {
     },
 }
 
+impl IntegratorChoice {
+    /// Default relative tolerance of the adaptive integrator (`rtol`).
+    pub const DEFAULT_RTOL: f64 = 1e-7;
+    /// Default relative tolerance of the stiff integrator (`rtol`): peaks
+    /// within 0.01 % on the flexible LC-2.
+    pub const DEFAULT_STIFF_RTOL: f64 = 1e-4;
+    /// Default absolute tolerance of both (`atol`).
+    pub const DEFAULT_ATOL: f64 = 1e-9;
+    /// Default RK4 step, s (`step_s`).
+    pub const DEFAULT_RK4_STEP: f64 = 1e-4;
+    /// Dormand–Prince with the default tolerances.
+    pub const ADAPTIVE: IntegratorChoice =
+        IntegratorChoice::Adaptive { rtol: Self::DEFAULT_RTOL, atol: Self::DEFAULT_ATOL };
+    /// Rosenbrock-W with the default tolerances.
+    pub const STIFF: IntegratorChoice =
+        IntegratorChoice::Stiff { rtol: Self::DEFAULT_STIFF_RTOL, atol: Self::DEFAULT_ATOL };
+    /// RK4 with the default step.
+    pub const RK4: IntegratorChoice = IntegratorChoice::Rk4 { step: Self::DEFAULT_RK4_STEP };
+
+    /// The default integrator of a crane divided into `structure`:
+    /// [`IntegratorChoice::ADAPTIVE`] for the rigid crane,
+    /// [`IntegratorChoice::STIFF`] when some member has elements.
+    pub fn default_for(structure: &Discretization) -> IntegratorChoice {
+        if structure.is_rigid() {
+            Self::ADAPTIVE
+        } else {
+            Self::STIFF
+        }
+    }
+}
+
 /// Which formulation of Lagrange's equations evaluates A and e.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Formulation {
     /// Composite-rigid-body and recursive Newton–Euler algorithms
     /// ([`crate::recursive`]): cost linear in the number of bodies.
@@ -333,7 +504,7 @@ pub enum Formulation {
 }
 
 /// Number of segments n of each flexible member (0: rigid), §3.2–3.4.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Discretization {
     /// n₁, pedestal segments (three rotations each).
     pub pedestal: usize,
@@ -354,7 +525,7 @@ impl Discretization {
 }
 
 /// Settings of a run.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RunSettings {
     /// End time, s (the run starts at t = 0).
     pub t_end: f64,
@@ -366,8 +537,25 @@ pub struct RunSettings {
     pub formulation: Formulation,
 }
 
+impl RunSettings {
+    /// Default interval between rows of the time series, s
+    /// (`output_interval_s`), for runs at least as long.
+    pub const DEFAULT_OUTPUT_INTERVAL: f64 = 0.002;
+
+    /// The default output interval of a run of `t_end` seconds:
+    /// [`RunSettings::DEFAULT_OUTPUT_INTERVAL`], or the whole run if it is
+    /// shorter (a `t_end` that is not a positive number gets the constant).
+    pub fn default_output_interval(t_end: f64) -> f64 {
+        if t_end.is_finite() && t_end > 0.0 {
+            Self::DEFAULT_OUTPUT_INTERVAL.min(t_end)
+        } else {
+            Self::DEFAULT_OUTPUT_INTERVAL
+        }
+    }
+}
+
 /// A load case: what the crane does and what moves it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LoadCase {
     /// Short name, e.g. "LC-2".
     pub name: String,
@@ -399,7 +587,7 @@ pub struct LoadCase {
 }
 
 /// A crane and a load case together: everything a run needs.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Scenario {
     /// The crane.
     pub crane: CraneDescription,

@@ -46,7 +46,15 @@
 //! reference values by 5 mm), so ȳ(0) is slightly negative (−2.2 kN): the
 //! curve is used as it is, without shifting it, and the sheave's rest
 //! position under its own weight is found by the static equilibrium.
+//!
+//! # Data and laws
+//!
+//! The parameters are plain data of the description of the description
+//! ([`crate::description::ShockAbsorber`], [`Characteristic`]); this module
+//! holds the laws: the characteristic's derived constants and its force,
+//! slope and energy, and the shock absorber's force with damper and stop.
 
+pub use crate::description::{Characteristic, CharacteristicParameters};
 use crate::description::ShockAbsorber;
 
 /// Why a set of characteristic parameters is not admissible.
@@ -59,31 +67,13 @@ pub struct CharacteristicError {
     pub rule: String,
 }
 
-/// The force–stroke characteristic of the elastic element (3.27)–(3.31),
-/// with its derived constants.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Characteristic {
-    s1: f64,
-    s2: f64,
-    delta1: f64,
-    delta2: f64,
-    a: f64,
-    /// Stiff slope c = S₁/Δ₁, N/m.
-    c: f64,
-    /// Soft slope k = (S₂ − S₁)/(Δ₂ − Δ₁), N/m.
-    k: f64,
-    /// Half-width Δ of the soft piece, m.
-    half_stroke: f64,
-    /// Half-height S of the soft piece, N.
-    half_force: f64,
-    /// Centre Δ̄ of the soft piece, m.
-    centre_stroke: f64,
-    /// Centre S̄ of the soft piece, N.
-    centre_force: f64,
-    /// Shape parameter α, N/m².
-    alpha: f64,
-    /// Shape parameter β, 1/m.
-    beta: f64,
+impl TryFrom<CharacteristicParameters> for Characteristic {
+    type Error = CharacteristicError;
+
+    /// [`Characteristic::new`] of the five parameters.
+    fn try_from(p: CharacteristicParameters) -> Result<Self, CharacteristicError> {
+        Characteristic::new(p.s1, p.s2, p.delta1, p.delta2, p.a)
+    }
 }
 
 impl Characteristic {
@@ -144,6 +134,10 @@ impl Characteristic {
         })
     }
 
+    /// The five parameters S₁, S₂, Δ₁, Δ₂, a.
+    pub fn parameters(&self) -> CharacteristicParameters {
+        CharacteristicParameters::from(*self)
+    }
     /// S₁, N.
     pub fn s1(&self) -> f64 {
         self.s1
