@@ -1,0 +1,547 @@
+//! Conversion of the raw file structs into the validated description: each
+//! value checked against its bound and rule (in the file's unit), defaults
+//! filled in from [`crate::description`], degrees turned into radians.
+//! [`Scenario::validate`](crate::description::Scenario::validate) runs the
+//! same conversion on a description written back into raw structs, so every
+//! rule exists once.
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+
+use super::diagnostics::*;
+use super::raw::*;
+use super::Loaded;
+use crate::description::{
+    AFrame, Boom, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope, IntegratorChoice,
+    KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RigidMotion, RunSettings, Scenario, ShockAbsorber,
+    SpeedProfile, TwoBlockAction, WinchMotor,
+};
+use crate::forces::shock_absorber::Characteristic;
+
+/// Degrees of a file → radians, for `reference_angle_deg` and `rate_deg_s`
+/// ([`super::write`] inverts it exactly).
+pub(super) fn deg_to_rad(deg: f64) -> f64 {
+    deg.to_radians()
+}
+
+/// Degrees of a series amplitude (`amplitude_deg`) → radians.
+pub(super) fn amplitude_deg_to_rad(deg: f64) -> f64 {
+    deg * (PI / 180.0)
+}
+
+/// A series term's period → its circular frequency.
+pub(super) fn period_to_omega(period: f64) -> f64 {
+    2.0 * PI / period
+}
+
+pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
+    let gravity = ctx.in_range("gravity_m_s2", raw.gravity_m_s2.unwrap_or(CraneDescription::DEFAULT_GRAVITY), &GRAVITY)?;
+    let structural_damping_time =
+        ctx.in_range("structural_damping_time_s", raw.structural_damping_time_s, &DAMPING_TIME)?;
+
+    let p = &raw.pedestal;
+    let pedestal = Pedestal {
+        height: ctx.in_range("pedestal.height_m", p.height_m, &LENGTH)?,
+        mass: ctx.in_range("pedestal.mass_kg", p.mass_kg, &MASS)?,
+        radius: ctx.in_range("pedestal.radius_m", p.radius_m, &LENGTH)?,
+        bending_stiffness: ctx.in_range("pedestal.bending_stiffness_N_m2", p.bending_stiffness, &SECTION_STIFFNESS)?,
+        torsional_stiffness: ctx.in_range(
+            "pedestal.torsional_stiffness_N_m2",
+            p.torsional_stiffness,
+            &SECTION_STIFFNESS,
+        )?,
+    };
+
+    let k = &raw.king;
+    let king = KingFrame {
+        mass: ctx.in_range("king.mass_kg", k.mass_kg, &MASS)?,
+        centre_of_mass: ctx.vec3_in("king.centre_of_mass_m", k.centre_of_mass_m, &COORDINATE)?,
+        inertia: ctx.vec3_in("king.inertia_kg_m2", k.inertia_kg_m2, &INERTIA)?,
+    };
+
+    let a = &raw.a_frame;
+    let a_frame = AFrame {
+        foot: ctx.vec3_in("a_frame.foot_m", a.foot_m, &COORDINATE)?,
+        height: ctx.in_range("a_frame.height_m", a.height_m, &LENGTH)?,
+        mass: ctx.in_range("a_frame.mass_kg", a.mass_kg, &MASS)?,
+        radius_of_gyration: ctx.in_range("a_frame.radius_of_gyration_m", a.radius_of_gyration_m, &LENGTH)?,
+        bending_stiffness: ctx.in_range("a_frame.bending_stiffness_N_m2", a.bending_stiffness, &SECTION_STIFFNESS)?,
+    };
+
+    let b = &raw.boom;
+    let boom = Boom {
+        foot_pin: ctx.vec3_in("boom.foot_pin_m", b.foot_pin_m, &COORDINATE)?,
+        length: ctx.in_range("boom.length_m", b.length_m, &LENGTH)?,
+        mass: ctx.in_range("boom.mass_kg", b.mass_kg, &MASS)?,
+        radius_of_gyration: ctx.in_range("boom.radius_of_gyration_m", b.radius_of_gyration_m, &LENGTH)?,
+        bending_stiffness_luffing: ctx.in_range(
+            "boom.bending_stiffness_luffing_N_m2",
+            b.bending_stiffness_luffing,
+            &SECTION_STIFFNESS,
+        )?,
+        bending_stiffness_slewing: ctx.in_range(
+            "boom.bending_stiffness_slewing_N_m2",
+            b.bending_stiffness_slewing,
+            &SECTION_STIFFNESS,
+        )?,
+        torsional_stiffness: ctx.in_range(
+            "boom.torsional_stiffness_N_m2",
+            b.torsional_stiffness,
+            &SECTION_STIFFNESS,
+        )?,
+    };
+
+    let shock_absorber = convert_shock_absorber(&raw.shock_absorber, ctx)?;
+
+    let h = &raw.hoist_rope;
+    let hoist_rope = HoistRope {
+        ea: ctx.in_range("hoist_rope.ea_N", h.ea, &ROPE_EA)?,
+        damping_time: ctx.in_range("hoist_rope.damping_time_s", h.damping_time_s, &DAMPING_TIME)?,
+        drum: ctx.vec3_in("hoist_rope.drum_m", h.drum_m, &COORDINATE)?,
+        drum_radius: ctx.in_range("hoist_rope.drum_radius_m", h.drum_radius_m, &LENGTH)?,
+        guide_sheave: ctx.vec3_in("hoist_rope.guide_sheave_m", h.guide_sheave_m, &COORDINATE)?,
+        tip_sheave: ctx.vec3_in("hoist_rope.tip_sheave_m", h.tip_sheave_m, &COORDINATE)?,
+        falls: ctx.falls("hoist_rope.falls", h.falls)?,
+        two_block_distance: ctx.in_range(
+            "hoist_rope.two_block_distance_m",
+            h.two_block_distance_m.unwrap_or(HoistRope::DEFAULT_TWO_BLOCK_DISTANCE),
+            &TWO_BLOCK_DISTANCE,
+        )?,
+    };
+
+    let l = &raw.luffing_rope;
+    let angle = ctx.in_range("luffing_rope.reference_angle_deg", l.reference_angle_deg, &REFERENCE_ANGLE)?;
+    let luffing_rope = LuffingRope {
+        ea: ctx.in_range("luffing_rope.ea_N", l.ea, &ROPE_EA)?,
+        damping_time: ctx.in_range("luffing_rope.damping_time_s", l.damping_time_s, &DAMPING_TIME)?,
+        drum: ctx.vec3_in("luffing_rope.drum_m", l.drum_m, &COORDINATE)?,
+        bridle: ctx.vec3_in("luffing_rope.bridle_m", l.bridle_m, &COORDINATE)?,
+        falls: ctx.falls("luffing_rope.falls", l.falls)?,
+        reference_angle: deg_to_rad(angle),
+    };
+
+    let w = &raw.hoist_winch;
+    let rated_speed = ctx.in_range("hoist_winch.rated_speed_rad_s", w.rated_speed_rad_s, &WINCH_SPEED)?;
+    let no_load_speed = ctx.in_range("hoist_winch.no_load_speed_rad_s", w.no_load_speed_rad_s, &WINCH_SPEED)?;
+    if no_load_speed <= rated_speed {
+        return Err(ctx.err(
+            "hoist_winch.no_load_speed_rad_s",
+            format!(
+                "must be greater than rated_speed_rad_s = {rated_speed} (the torque falls from the rated to the \
+                 no-load speed), got {no_load_speed}"
+            ),
+        ));
+    }
+    let hoist_winch = WinchMotor {
+        drum_inertia: ctx.in_range("hoist_winch.drum_inertia_kg_m2", w.drum_inertia_kg_m2, &DRUM_INERTIA)?,
+        stall_torque: ctx.in_range("hoist_winch.stall_torque_N_m", w.stall_torque, &WINCH_TORQUE)?,
+        rated_speed,
+        no_load_speed,
+    };
+
+    check_reeving(&boom, &a_frame, &shock_absorber, &hoist_rope, &luffing_rope, ctx)?;
+
+    Ok(CraneDescription {
+        name: raw.name,
+        gravity,
+        pedestal,
+        king,
+        a_frame,
+        boom,
+        structural_damping_time,
+        shock_absorber,
+        hoist_rope,
+        luffing_rope,
+        hoist_winch,
+    })
+}
+
+/// Least distance between consecutive points of a rope's path, m. A rope
+/// segment of (nearly) zero length has no direction: its force turns over as
+/// the points pass each other, and the equations become singular or crawl.
+const MIN_SEGMENT: f64 = 0.1;
+
+/// The ropes' paths in the undeformed crane at the luffing rope's reference
+/// angle, and the shock absorber sheave over every stroke the model admits
+/// (−Δmax … 2Δmax), keep their points at least [`MIN_SEGMENT`] apart.
+fn check_reeving(
+    boom: &Boom,
+    a_frame: &AFrame,
+    sa: &ShockAbsorber,
+    hoist: &HoistRope,
+    luffing: &LuffingRope,
+    ctx: &Ctx<'_>,
+) -> Res<()> {
+    let (s, c) = luffing.reference_angle.sin_cos();
+    // A point of {4} in {2}: the boom turned by Ry(−ψ) about its foot pin.
+    let in_2 = |p: &Vector3<f64>| boom.foot_pin + Vector3::new(p.x * c - p.z * s, p.y, p.x * s + p.z * c);
+    let apex = a_frame.foot + Vector3::new(0.0, 0.0, a_frame.height);
+    let pairs = [
+        ("hoist_rope.guide_sheave_m", "the hoist drum (hoist_rope.drum_m)", hoist.drum, in_2(&hoist.guide_sheave)),
+        (
+            "hoist_rope.tip_sheave_m",
+            "the guide sheave (hoist_rope.guide_sheave_m)",
+            hoist.guide_sheave,
+            hoist.tip_sheave,
+        ),
+        ("luffing_rope.drum_m", "the A-frame apex", luffing.drum, apex),
+        ("luffing_rope.bridle_m", "the A-frame apex", apex, in_2(&luffing.bridle)),
+    ];
+    for (key, other, a, b) in pairs {
+        let d = (a - b).norm();
+        if d.is_nan() || d < MIN_SEGMENT {
+            return Err(ctx.err(
+                key,
+                format!(
+                    "lies {d:.3} m from {other} (at the reference angle, structure undeformed); the rope between \
+                     them must be at least {MIN_SEGMENT} m long"
+                ),
+            ));
+        }
+    }
+    // The sheave slides along −x of {4}: p(u) = rest − u·x̂, u in −Δmax … 2Δmax.
+    let g = hoist.guide_sheave;
+    let from = sa.rest_position + Vector3::new(sa.max_stroke, 0.0, 0.0);
+    let to = sa.rest_position - Vector3::new(2.0 * sa.max_stroke, 0.0, 0.0);
+    let along = to - from;
+    let f = ((g - from).dot(&along) / along.norm_squared()).clamp(0.0, 1.0);
+    let d = (from + f * along - g).norm();
+    if d.is_nan() || d < MIN_SEGMENT {
+        return Err(ctx.err(
+            "shock_absorber.rest_position_m",
+            format!(
+                "puts the sheave within {d:.3} m of the guide sheave hoist_rope.guide_sheave_m somewhere in its \
+                 stroke range −max_stroke_m … 2·max_stroke_m; the rope loop between them must stay at least \
+                 {MIN_SEGMENT} m long"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsorber> {
+    const P: &str = "shock_absorber";
+    let sheave_mass = ctx.in_range("shock_absorber.sheave_mass_kg", s.sheave_mass_kg, &SHEAVE_MASS)?;
+    let rest_position = ctx.vec3_in("shock_absorber.rest_position_m", s.rest_position_m, &COORDINATE)?;
+    for (key, v, bound) in [
+        ("s1_N", s.s1, &SA_FORCE),
+        ("s2_N", s.s2, &SA_FORCE),
+        ("delta1_m", s.delta1_m, &STROKE),
+        ("delta2_m", s.delta2_m, &STROKE),
+    ] {
+        ctx.in_range(&join(P, key), v, bound)?;
+    }
+    // The order of S1, S2, Δ1, Δ2, a > 1 and a soft working range: the
+    // characteristic's own rules; then the bound of a.
+    let characteristic = Characteristic::new(s.s1, s.s2, s.delta1_m, s.delta2_m, s.a).map_err(|e| {
+        let key = match e.field {
+            "s1" => "s1_N",
+            "s2" => "s2_N",
+            "delta1" => "delta1_m",
+            "delta2" => "delta2_m",
+            "a" => "a",
+            other => other,
+        };
+        ctx.err(&join(P, key), e.rule)
+    })?;
+    ctx.in_range("shock_absorber.a", s.a, &ROUNDING)?;
+    let damping = ctx.in_range("shock_absorber.damping_N_s_m", s.damping, &SA_DAMPING)?;
+    let max_stroke = ctx.in_range("shock_absorber.max_stroke_m", s.max_stroke_m, &STROKE)?;
+    if max_stroke <= s.delta2_m {
+        return Err(ctx.err(
+            "shock_absorber.max_stroke_m",
+            format!("must be greater than delta2_m = {} m, got {max_stroke} m", s.delta2_m),
+        ));
+    }
+    let stop_stiffness = ctx.in_range("shock_absorber.stop_stiffness_N_m", s.stop_stiffness, &STOP_STIFFNESS)?;
+    let safe_stroke =
+        ctx.in_range("shock_absorber.safe_stroke_m", s.safe_stroke_m.unwrap_or(ShockAbsorber::DEFAULT_SAFE_STROKE), &SAFE_STROKE)?;
+    Ok(ShockAbsorber { sheave_mass, rest_position, characteristic, damping, max_stroke, stop_stiffness, safe_stroke })
+}
+
+/// Doubts about a valid crane, one line each.
+
+pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loaded> {
+    let trace = raw.run.formulation == Some(FormulationKind::Trace);
+    let structure = convert_structure(raw.structure.as_ref(), ctx, trace)?;
+    let run = convert_run(&raw.run, ctx, !structure.is_rigid())?;
+    let base = match &raw.base {
+        Some(m) => convert_motion(m, "base", false, ctx)?,
+        None => RigidMotion::default(),
+    };
+    let vessel = convert_motion(&raw.vessel, "vessel", true, ctx)?;
+    let load = convert_load(&raw.load, ctx)?;
+    let hoist = convert_hoist(&raw.hoist, ctx)?;
+    let two_block = match raw.hoist.two_block.unwrap_or(TwoBlockKind::StopHoist) {
+        TwoBlockKind::StopHoist => TwoBlockAction::StopHoist,
+        TwoBlockKind::EndRun => TwoBlockAction::EndRun,
+    };
+    let slew = match &raw.slew {
+        Some(s) => {
+            let speed =
+                Speed { key: "rate_deg_s", si: deg_to_rad(s.rate_deg_s), file: s.rate_deg_s, bound: &SLEW_RATE };
+            profile(ctx, "slew", speed, s.ramp_s, s.start_s, s.stop_s)?
+        }
+        None => SpeedProfile::STILL,
+    };
+    let luffing = match &raw.luffing {
+        Some(l) => {
+            let speed =
+                Speed { key: "rope_speed_m_s", si: l.rope_speed_m_s, file: l.rope_speed_m_s, bound: &ROPE_SPEED };
+            profile(ctx, "luffing", speed, l.ramp_s, l.start_s, l.stop_s)?
+        }
+        None => SpeedProfile::STILL,
+    };
+    let shock_absorber = raw.shock_absorber.unwrap_or(true);
+    let warnings = if shock_absorber { crane_warnings(&crane) } else { Vec::new() };
+    let case = LoadCase {
+        name: raw.name,
+        description: raw.description.unwrap_or_default(),
+        base,
+        vessel,
+        load,
+        hoist,
+        two_block,
+        slew,
+        luffing,
+        shock_absorber,
+        structure,
+        run,
+    };
+    Ok(Loaded { scenario: Scenario { crane, case }, warnings })
+}
+
+/// Most segments a member may have with the recursive formulation. The
+/// beam tests converge far below it; the stiff integrator's dense W-solve
+/// grows as n³ with the 3·n coordinates a member brings, and 50 segments in
+/// every member (355 coordinates) run LC-2 in about 6 s (BENCHMARKS.md).
+pub const MAX_ELEMENTS: i64 = 50;
+/// Most segments a member may have with the trace formulation, whose cost
+/// grows much faster: 20 in every member run LC-2 in about 14 s.
+pub const MAX_ELEMENTS_TRACE: i64 = 20;
+
+fn convert_structure(r: Option<&RawStructure>, ctx: &Ctx<'_>, trace: bool) -> Res<Discretization> {
+    let Some(r) = r else { return Ok(Discretization::RIGID) };
+    let (max, why) = if trace { (MAX_ELEMENTS_TRACE, " with formulation = \"trace\"") } else { (MAX_ELEMENTS, "") };
+    let count = |key: &str, v: Option<i64>| -> Res<usize> {
+        let v = v.unwrap_or(0);
+        if !(0..=max).contains(&v) {
+            return Err(ctx.err(key, format!("must be a whole number from 0 (rigid) to {max}{why}, got {v}")));
+        }
+        Ok(v as usize)
+    };
+    Ok(Discretization {
+        pedestal: count("structure.pedestal_elements", r.pedestal_elements)?,
+        a_frame: count("structure.a_frame_elements", r.a_frame_elements)?,
+        boom: count("structure.boom_elements", r.boom_elements)?,
+    })
+}
+
+/// `flexible`: some member has elements, so the equations are stiff and the
+/// stiff integrator is the default.
+fn convert_run(r: &RawRun, ctx: &Ctx<'_>, flexible: bool) -> Res<RunSettings> {
+    let kind = r.integrator.unwrap_or(if flexible { IntegratorKind::Stiff } else { IntegratorKind::Adaptive });
+    let integrator = match kind {
+        IntegratorKind::Adaptive | IntegratorKind::Stiff => {
+            ctx.not_allowed("run.step_s", &r.step_s, "with an adaptive integrator (only with \"rk4\")")?;
+            let default = if kind == IntegratorKind::Stiff {
+                IntegratorChoice::DEFAULT_STIFF_RTOL
+            } else {
+                IntegratorChoice::DEFAULT_RTOL
+            };
+            let (rtol, atol) = (r.rtol.unwrap_or(default), r.atol.unwrap_or(IntegratorChoice::DEFAULT_ATOL));
+            if kind == IntegratorKind::Stiff {
+                IntegratorChoice::Stiff { rtol, atol }
+            } else {
+                IntegratorChoice::Adaptive { rtol, atol }
+            }
+        }
+        IntegratorKind::Rk4 => {
+            let why = "with integrator = \"rk4\" (only with \"adaptive\" or \"stiff\"; the rk4 step is step_s)";
+            ctx.not_allowed("run.rtol", &r.rtol, why)?;
+            ctx.not_allowed("run.atol", &r.atol, why)?;
+            IntegratorChoice::Rk4 { step: r.step_s.unwrap_or(IntegratorChoice::DEFAULT_RK4_STEP) }
+        }
+    };
+    // The default interval, for a run shorter than it, is the whole run.
+    let output_interval = r.output_interval_s.unwrap_or_else(|| RunSettings::default_output_interval(r.t_end_s));
+    let formulation = match r.formulation.unwrap_or(FormulationKind::Recursive) {
+        FormulationKind::Recursive => Formulation::Recursive,
+        FormulationKind::Trace => Formulation::Trace,
+    };
+    let run = RunSettings { t_end: r.t_end_s, integrator, output_interval, formulation };
+    check_run(&run).map_err(|e| {
+        // With the default interval, a series too long is the run length's
+        // doing: name the key the file gives.
+        let key = if e.key == "run.output_interval_s" && r.output_interval_s.is_none() { "run.t_end_s" } else { e.key };
+        ctx.err(key, e.message)
+    })?;
+    Ok(run)
+}
+
+/// One series term as written in the file, amplitude in file units.
+struct TermIn {
+    amplitude: f64,
+    period: Option<f64>,
+    omega: Option<f64>,
+    phase: Option<f64>,
+}
+
+/// One series term; `amp_key` names the amplitude key, `amp_bound` bounds
+/// it in the file's unit, `to_si` converts it (the identity for m,
+/// [`amplitude_deg_to_rad`] for degrees).
+fn harmonic(
+    ctx: &Ctx<'_>,
+    term: &str,
+    amp_key: &str,
+    amp_bound: &Bound,
+    to_si: fn(f64) -> f64,
+    t: TermIn,
+) -> Res<Harmonic> {
+    let amplitude = to_si(ctx.in_range(&join(term, amp_key), t.amplitude, amp_bound)?);
+    let (period, omega, phase) = (t.period, t.omega, t.phase);
+    let omega = match (period, omega) {
+        (Some(p), None) => period_to_omega(ctx.in_range(&join(term, "period_s"), p, &PERIOD)?),
+        (None, Some(w)) => ctx.in_range(&join(term, "omega_rad_s"), w, &OMEGA)?,
+        (Some(_), Some(_)) => {
+            return Err(ctx.err(term, "give exactly one of period_s and omega_rad_s, not both"));
+        }
+        (None, None) => return Err(ctx.err(term, "give exactly one of period_s and omega_rad_s; neither is given")),
+    };
+    let phase = ctx.in_range(&join(term, "phase_rad"), phase.unwrap_or(0.0), &PHASE)?;
+    Ok(Harmonic { amplitude, omega, phase })
+}
+
+fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_>) -> Res<RigidMotion> {
+    let rest_key = join(prefix, "rest_position_m");
+    let rest_position = match m.rest_position_m {
+        Some(p) => ctx.vec3_in(&rest_key, p, &COORDINATE)?,
+        None if rest_required => {
+            return Err(ctx.err(
+                &rest_key,
+                format!("missing required key (the position of the origin of [{prefix}] in {{0}} at rest, e.g. [22.0, 0.0, -20.0])"),
+            ));
+        }
+        None => Vector3::zeros(),
+    };
+    let velocity = match m.velocity_m_s {
+        Some(v) => ctx.vec3_in(&join(prefix, "velocity_m_s"), v, &DRIFT_VELOCITY)?,
+        None => Vector3::zeros(),
+    };
+    let mut series: [Vec<Harmonic>; 6] = Default::default();
+    for (slot, (name, terms)) in series.iter_mut().zip([("surge", &m.surge), ("sway", &m.sway), ("heave", &m.heave)]) {
+        for (i, t) in terms.iter().enumerate() {
+            let term = format!("{prefix}.{name}[{i}]");
+            let t = TermIn { amplitude: t.amplitude_m, period: t.period_s, omega: t.omega_rad_s, phase: t.phase_rad };
+            slot.push(harmonic(ctx, &term, "amplitude_m", &AMPLITUDE, |a| a, t)?);
+        }
+    }
+    for (slot, (name, terms)) in series[3..].iter_mut().zip([("roll", &m.roll), ("pitch", &m.pitch), ("yaw", &m.yaw)]) {
+        for (i, t) in terms.iter().enumerate() {
+            let term = format!("{prefix}.{name}[{i}]");
+            let t = TermIn { amplitude: t.amplitude_deg, period: t.period_s, omega: t.omega_rad_s, phase: t.phase_rad };
+            slot.push(harmonic(ctx, &term, "amplitude_deg", &ANGULAR_AMPLITUDE, amplitude_deg_to_rad, t)?);
+        }
+    }
+    Ok(RigidMotion { rest_position, velocity, series })
+}
+
+fn convert_load(l: &RawLoad, ctx: &Ctx<'_>) -> Res<Load> {
+    let mass = ctx.in_range("load.mass_kg", l.mass_kg, &LOAD_MASS)?;
+    let resting_point =
+        ctx.vec3_in("load.resting_point_m", l.resting_point_m.unwrap_or(Load::DEFAULT_RESTING_POINT.into()), &COORDINATE)?;
+    let start = match l.start {
+        StartKind::InAir => {
+            let why = "with start = \"in_air\" (only with \"on_deck\" or \"fixed_to_deck\")";
+            ctx.not_allowed("load.slack_m", &l.slack_m, why)?;
+            let below = ctx.required(
+                "load.below_tip_m",
+                l.below_tip_m,
+                "with start = \"in_air\" (the hook's distance below the tip sheave, m)",
+            )?;
+            let below_tip = ctx.in_range("load.below_tip_m", below, &LENGTH)?;
+            let offset = ctx.vec3_in("load.offset_m", l.offset_m.unwrap_or([0.0; 3]), &COORDINATE)?;
+            LoadStart::InAir { below_tip, offset }
+        }
+        kind @ (StartKind::OnDeck | StartKind::FixedToDeck) => {
+            let name = if kind == StartKind::OnDeck { "on_deck" } else { "fixed_to_deck" };
+            let why = format!("with start = \"{name}\" (only with \"in_air\")");
+            ctx.not_allowed("load.below_tip_m", &l.below_tip_m, &why)?;
+            ctx.not_allowed("load.offset_m", &l.offset_m, &why)?;
+            let slack = ctx.in_range("load.slack_m", l.slack_m.unwrap_or(LoadStart::DEFAULT_SLACK), &SLACK)?;
+            if kind == StartKind::OnDeck {
+                LoadStart::OnDeck { slack }
+            } else {
+                LoadStart::FixedToDeck { slack }
+            }
+        }
+    };
+    Ok(Load { mass, resting_point, start })
+}
+
+fn convert_hoist(h: &RawHoist, ctx: &Ctx<'_>) -> Res<HoistDrive> {
+    match h.drive {
+        DriveKind::Force => {
+            let why = "with drive = \"force\" (only with \"kinematic\"; the force-driven hoist follows [hoist_winch] of the crane file)";
+            ctx.not_allowed("hoist.hook_speed_m_s", &h.hook_speed_m_s, why)?;
+            ctx.not_allowed("hoist.ramp_s", &h.ramp_s, why)?;
+            ctx.not_allowed("hoist.start_s", &h.start_s, why)?;
+            ctx.not_allowed("hoist.stop_s", &h.stop_s, why)?;
+            Ok(HoistDrive::Force)
+        }
+        DriveKind::Kinematic => {
+            let speed = ctx.required(
+                "hoist.hook_speed_m_s",
+                h.hook_speed_m_s,
+                "with drive = \"kinematic\" (the hook speed, m/s)",
+            )?;
+            let speed = Speed { key: "hook_speed_m_s", si: speed, file: speed, bound: &ROPE_SPEED };
+            let p = profile(ctx, "hoist", speed, h.ramp_s, h.start_s, h.stop_s)?;
+            Ok(HoistDrive::Kinematic(p))
+        }
+    }
+}
+
+/// The cruise speed of a drive: its key, its value converted to SI, the
+/// value as written (checked against `bound`, in the file's unit).
+struct Speed<'b> {
+    key: &'static str,
+    si: f64,
+    file: f64,
+    bound: &'b Bound,
+}
+
+/// A trapezoidal speed profile.
+fn profile(
+    ctx: &Ctx<'_>,
+    prefix: &str,
+    speed: Speed<'_>,
+    ramp: Option<f64>,
+    start: Option<f64>,
+    stop: Option<f64>,
+) -> Res<SpeedProfile> {
+    ctx.in_range(&join(prefix, speed.key), speed.file, speed.bound)?;
+    let ramp = ctx.in_range(&join(prefix, "ramp_s"), ramp.unwrap_or(0.0), &DRIVE_TIME)?;
+    let start = ctx.in_range(&join(prefix, "start_s"), start.unwrap_or(0.0), &DRIVE_TIME)?;
+    let stop = match stop {
+        Some(s) => {
+            let key = join(prefix, "stop_s");
+            let s = ctx.in_range(&key, s, &DRIVE_TIME)?;
+            if s < start + ramp {
+                return Err(ctx.err(
+                    &key,
+                    format!(
+                        "must be at least start_s + ramp_s = {start} s + {ramp} s = {} s (the drive must reach its \
+                         speed before it slows down), got {s} s",
+                        start + ramp
+                    ),
+                ));
+            }
+            Some(s)
+        }
+        None => None,
+    };
+    Ok(SpeedProfile { speed: speed.si, ramp, start, stop })
+}
+

@@ -1,0 +1,370 @@
+//! The scenario files as they are written: structs that mirror the TOML
+//! keys exactly (units of the keys, degrees where a key says `_deg`),
+//! refuse unknown keys when read, and leave out absent optional keys when
+//! written. [`super::convert`] checks them and turns them into the
+//! description; [`super::write`] makes them from a description.
+
+use serde::de::{self, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+// ---------------------------------------------------------------------------
+// Crane file
+// ---------------------------------------------------------------------------
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawCrane {
+    pub(super) name: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) gravity_m_s2: Option<f64>,
+    pub(super) structural_damping_time_s: f64,
+    pub(super) pedestal: RawPedestal,
+    pub(super) king: RawKing,
+    pub(super) a_frame: RawAFrame,
+    pub(super) boom: RawBoom,
+    pub(super) shock_absorber: RawShockAbsorber,
+    pub(super) hoist_rope: RawHoistRope,
+    pub(super) luffing_rope: RawLuffingRope,
+    pub(super) hoist_winch: RawWinch,
+}
+
+/// The crane of a case file: the path of its crane file (`crane =
+/// "reference-crane.toml"`), or the crane file's keys in a table of the case
+/// file (`[crane]`, `[crane.pedestal]`, …; what `offcrane check --resolved`
+/// writes).
+pub(super) enum RawCraneRef {
+    File(String),
+    Inline(Box<RawCrane>),
+}
+
+impl<'de> Deserialize<'de> for RawCraneRef {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct CraneVisitor;
+        impl<'de> Visitor<'de> for CraneVisitor {
+            type Value = RawCraneRef;
+
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a string (the path of the crane file) or a table (the crane inline)")
+            }
+
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<RawCraneRef, E> {
+                Ok(RawCraneRef::File(v.to_string()))
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<RawCraneRef, A::Error> {
+                RawCrane::deserialize(de::value::MapAccessDeserializer::new(map))
+                    .map(|c| RawCraneRef::Inline(Box::new(c)))
+            }
+        }
+        d.deserialize_any(CraneVisitor)
+    }
+}
+
+impl Serialize for RawCraneRef {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            RawCraneRef::File(path) => path.serialize(s),
+            RawCraneRef::Inline(crane) => crane.serialize(s),
+        }
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawPedestal {
+    pub(super) height_m: f64,
+    pub(super) mass_kg: f64,
+    pub(super) radius_m: f64,
+    #[serde(rename = "bending_stiffness_N_m2")]
+    pub(super) bending_stiffness: f64,
+    #[serde(rename = "torsional_stiffness_N_m2")]
+    pub(super) torsional_stiffness: f64,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawKing {
+    pub(super) mass_kg: f64,
+    pub(super) centre_of_mass_m: [f64; 3],
+    pub(super) inertia_kg_m2: [f64; 3],
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawAFrame {
+    pub(super) foot_m: [f64; 3],
+    pub(super) height_m: f64,
+    pub(super) mass_kg: f64,
+    pub(super) radius_of_gyration_m: f64,
+    #[serde(rename = "bending_stiffness_N_m2")]
+    pub(super) bending_stiffness: f64,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawBoom {
+    pub(super) foot_pin_m: [f64; 3],
+    pub(super) length_m: f64,
+    pub(super) mass_kg: f64,
+    pub(super) radius_of_gyration_m: f64,
+    #[serde(rename = "bending_stiffness_luffing_N_m2")]
+    pub(super) bending_stiffness_luffing: f64,
+    #[serde(rename = "bending_stiffness_slewing_N_m2")]
+    pub(super) bending_stiffness_slewing: f64,
+    #[serde(rename = "torsional_stiffness_N_m2")]
+    pub(super) torsional_stiffness: f64,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawShockAbsorber {
+    pub(super) sheave_mass_kg: f64,
+    pub(super) rest_position_m: [f64; 3],
+    #[serde(rename = "s1_N")]
+    pub(super) s1: f64,
+    #[serde(rename = "s2_N")]
+    pub(super) s2: f64,
+    pub(super) delta1_m: f64,
+    pub(super) delta2_m: f64,
+    pub(super) a: f64,
+    #[serde(rename = "damping_N_s_m")]
+    pub(super) damping: f64,
+    pub(super) max_stroke_m: f64,
+    #[serde(rename = "stop_stiffness_N_m")]
+    pub(super) stop_stiffness: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) safe_stroke_m: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawHoistRope {
+    #[serde(rename = "ea_N")]
+    pub(super) ea: f64,
+    pub(super) damping_time_s: f64,
+    pub(super) drum_m: [f64; 3],
+    pub(super) drum_radius_m: f64,
+    pub(super) guide_sheave_m: [f64; 3],
+    pub(super) tip_sheave_m: [f64; 3],
+    pub(super) falls: u32,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) two_block_distance_m: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLuffingRope {
+    #[serde(rename = "ea_N")]
+    pub(super) ea: f64,
+    pub(super) damping_time_s: f64,
+    pub(super) drum_m: [f64; 3],
+    pub(super) bridle_m: [f64; 3],
+    pub(super) falls: u32,
+    pub(super) reference_angle_deg: f64,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawWinch {
+    pub(super) drum_inertia_kg_m2: f64,
+    #[serde(rename = "stall_torque_N_m")]
+    pub(super) stall_torque: f64,
+    pub(super) rated_speed_rad_s: f64,
+    pub(super) no_load_speed_rad_s: f64,
+}
+
+// ---------------------------------------------------------------------------
+// Case file
+// ---------------------------------------------------------------------------
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawCase {
+    pub(super) name: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) description: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) shock_absorber: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) structure: Option<RawStructure>,
+    pub(super) run: RawRun,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) base: Option<RawMotion>,
+    pub(super) vessel: RawMotion,
+    pub(super) load: RawLoad,
+    pub(super) hoist: RawHoist,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) slew: Option<RawSlew>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) luffing: Option<RawLuffing>,
+    /// Last, so that a case written with its crane inline shows the case
+    /// first.
+    pub(super) crane: RawCraneRef,
+}
+
+#[derive(Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawStructure {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) pedestal_elements: Option<i64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) a_frame_elements: Option<i64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) boom_elements: Option<i64>,
+}
+
+#[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum FormulationKind {
+    Recursive,
+    Trace,
+}
+
+#[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum IntegratorKind {
+    Adaptive,
+    Stiff,
+    Rk4,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawRun {
+    pub(super) t_end_s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) integrator: Option<IntegratorKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) rtol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) atol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) step_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) output_interval_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) formulation: Option<FormulationKind>,
+}
+
+#[derive(Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawMotion {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) rest_position_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) velocity_m_s: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) surge: Vec<RawLinearTerm>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) sway: Vec<RawLinearTerm>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) heave: Vec<RawLinearTerm>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) roll: Vec<RawAngularTerm>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) pitch: Vec<RawAngularTerm>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(super) yaw: Vec<RawAngularTerm>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLinearTerm {
+    pub(super) amplitude_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) period_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) omega_rad_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) phase_rad: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawAngularTerm {
+    pub(super) amplitude_deg: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) period_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) omega_rad_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) phase_rad: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum StartKind {
+    OnDeck,
+    FixedToDeck,
+    InAir,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLoad {
+    pub(super) mass_kg: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) resting_point_m: Option<[f64; 3]>,
+    pub(super) start: StartKind,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) slack_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) below_tip_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) offset_m: Option<[f64; 3]>,
+}
+
+#[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum DriveKind {
+    Kinematic,
+    Force,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawHoist {
+    pub(super) drive: DriveKind,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) hook_speed_m_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) ramp_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) start_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) stop_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) two_block: Option<TwoBlockKind>,
+}
+
+#[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum TwoBlockKind {
+    StopHoist,
+    EndRun,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSlew {
+    pub(super) rate_deg_s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) ramp_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) start_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) stop_s: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLuffing {
+    pub(super) rope_speed_m_s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) ramp_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) start_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) stop_s: Option<f64>,
+}
+

@@ -1,0 +1,312 @@
+//! Writing a description back as scenario files: the description mapped
+//! onto the raw file structs of [`super::raw`], every default written out,
+//! in the files' units.
+//!
+//! Reading what is written gives the same description, bit for bit: TOML
+//! floats are written as the shortest decimal that reads back to the same
+//! f64, and where the file's unit differs from the description's (degrees,
+//! a period for a circular frequency) the value written is one whose
+//! conversion by the reader ([`super::convert`]) gives the description's
+//! value exactly — for a description read from a file there always is one.
+//! A value set in code that no file value converts to exactly (an angle in
+//! radians that is not the image of any f64 in degrees) is written as the
+//! nearest, and reads back within a rounding error.
+
+use nalgebra::Vector3;
+
+use super::convert::{amplitude_deg_to_rad, deg_to_rad, period_to_omega};
+use super::diagnostics::PERIOD;
+use super::raw::*;
+use crate::description::{
+    CraneDescription, Formulation, Harmonic, HoistDrive, IntegratorChoice, LoadCase, LoadStart, RigidMotion,
+    Scenario, SpeedProfile, TwoBlockAction,
+};
+
+/// The number written for `target`, a value the reader computes as
+/// `to_description(written)`: the shortest in decimal of the f64s near
+/// `guess` that `to_description` maps onto `target` bit for bit, or `guess`
+/// if none does.
+fn preimage(target: f64, guess: f64, to_description: impl Fn(f64) -> f64) -> f64 {
+    if !guess.is_finite() {
+        return guess;
+    }
+    let mut candidates = vec![guess];
+    let (mut below, mut above) = (guess, guess);
+    for _ in 0..8 {
+        below = below.next_down();
+        above = above.next_up();
+        candidates.extend([below, above]);
+    }
+    let mut best: Option<(usize, f64)> = None;
+    for v in candidates {
+        if to_description(v).to_bits() == target.to_bits() {
+            let len = v.to_string().len();
+            if best.is_none_or(|(l, _)| len < l) {
+                best = Some((len, v));
+            }
+        }
+    }
+    best.map_or(guess, |(_, v)| v)
+}
+
+/// Degrees for an angle or rate of `reference_angle_deg` or `rate_deg_s`.
+fn degrees(rad: f64) -> f64 {
+    preimage(rad, rad.to_degrees(), deg_to_rad)
+}
+
+fn arr(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+pub(super) fn raw_crane(c: &CraneDescription) -> RawCrane {
+    let (p, k, a, b) = (&c.pedestal, &c.king, &c.a_frame, &c.boom);
+    let (sa, h, l, w) = (&c.shock_absorber, &c.hoist_rope, &c.luffing_rope, &c.hoist_winch);
+    let ch = sa.characteristic.parameters();
+    RawCrane {
+        name: c.name.clone(),
+        gravity_m_s2: Some(c.gravity),
+        structural_damping_time_s: c.structural_damping_time,
+        pedestal: RawPedestal {
+            height_m: p.height,
+            mass_kg: p.mass,
+            radius_m: p.radius,
+            bending_stiffness: p.bending_stiffness,
+            torsional_stiffness: p.torsional_stiffness,
+        },
+        king: RawKing { mass_kg: k.mass, centre_of_mass_m: arr(&k.centre_of_mass), inertia_kg_m2: arr(&k.inertia) },
+        a_frame: RawAFrame {
+            foot_m: arr(&a.foot),
+            height_m: a.height,
+            mass_kg: a.mass,
+            radius_of_gyration_m: a.radius_of_gyration,
+            bending_stiffness: a.bending_stiffness,
+        },
+        boom: RawBoom {
+            foot_pin_m: arr(&b.foot_pin),
+            length_m: b.length,
+            mass_kg: b.mass,
+            radius_of_gyration_m: b.radius_of_gyration,
+            bending_stiffness_luffing: b.bending_stiffness_luffing,
+            bending_stiffness_slewing: b.bending_stiffness_slewing,
+            torsional_stiffness: b.torsional_stiffness,
+        },
+        shock_absorber: RawShockAbsorber {
+            sheave_mass_kg: sa.sheave_mass,
+            rest_position_m: arr(&sa.rest_position),
+            s1: ch.s1,
+            s2: ch.s2,
+            delta1_m: ch.delta1,
+            delta2_m: ch.delta2,
+            a: ch.a,
+            damping: sa.damping,
+            max_stroke_m: sa.max_stroke,
+            stop_stiffness: sa.stop_stiffness,
+            safe_stroke_m: Some(sa.safe_stroke),
+        },
+        hoist_rope: RawHoistRope {
+            ea: h.ea,
+            damping_time_s: h.damping_time,
+            drum_m: arr(&h.drum),
+            drum_radius_m: h.drum_radius,
+            guide_sheave_m: arr(&h.guide_sheave),
+            tip_sheave_m: arr(&h.tip_sheave),
+            falls: h.falls,
+            two_block_distance_m: Some(h.two_block_distance),
+        },
+        luffing_rope: RawLuffingRope {
+            ea: l.ea,
+            damping_time_s: l.damping_time,
+            drum_m: arr(&l.drum),
+            bridle_m: arr(&l.bridle),
+            falls: l.falls,
+            reference_angle_deg: degrees(l.reference_angle),
+        },
+        hoist_winch: RawWinch {
+            drum_inertia_kg_m2: w.drum_inertia,
+            stall_torque: w.stall_torque,
+            rated_speed_rad_s: w.rated_speed,
+            no_load_speed_rad_s: w.no_load_speed,
+        },
+    }
+}
+
+/// `(period_s, omega_rad_s)` of a term: the period if one within its bound
+/// converts to ω exactly and is written shorter than ω, else ω itself.
+fn frequency(omega: f64) -> (Option<f64>, Option<f64>) {
+    let period = preimage(omega, period_to_omega(omega), period_to_omega);
+    let exact = period_to_omega(period).to_bits() == omega.to_bits();
+    if exact && PERIOD.contains(period) && period.to_string().len() <= omega.to_string().len() {
+        (Some(period), None)
+    } else {
+        (None, Some(omega))
+    }
+}
+
+fn linear_term(h: &Harmonic) -> RawLinearTerm {
+    let (period_s, omega_rad_s) = frequency(h.omega);
+    RawLinearTerm { amplitude_m: h.amplitude, period_s, omega_rad_s, phase_rad: Some(h.phase) }
+}
+
+fn angular_term(h: &Harmonic) -> RawAngularTerm {
+    let (period_s, omega_rad_s) = frequency(h.omega);
+    let amplitude_deg = preimage(h.amplitude, h.amplitude.to_degrees(), amplitude_deg_to_rad);
+    RawAngularTerm { amplitude_deg, period_s, omega_rad_s, phase_rad: Some(h.phase) }
+}
+
+fn raw_motion(m: &RigidMotion) -> RawMotion {
+    let linear = |i: usize| m.series[i].iter().map(linear_term).collect();
+    let angular = |i: usize| m.series[i].iter().map(angular_term).collect();
+    RawMotion {
+        rest_position_m: Some(arr(&m.rest_position)),
+        velocity_m_s: Some(arr(&m.velocity)),
+        surge: linear(0),
+        sway: linear(1),
+        heave: linear(2),
+        roll: angular(3),
+        pitch: angular(4),
+        yaw: angular(5),
+    }
+}
+
+/// `(speed as written, ramp, start, stop)` of a drive profile.
+type Profile = (f64, Option<f64>, Option<f64>, Option<f64>);
+
+fn profile(p: &SpeedProfile, speed: f64) -> Profile {
+    (speed, Some(p.ramp), Some(p.start), p.stop)
+}
+
+/// The case as a case file whose crane is `crane`.
+pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
+    let run = &c.run;
+    let (integrator, rtol, atol, step_s) = match run.integrator {
+        IntegratorChoice::Adaptive { rtol, atol } => (IntegratorKind::Adaptive, Some(rtol), Some(atol), None),
+        IntegratorChoice::Stiff { rtol, atol } => (IntegratorKind::Stiff, Some(rtol), Some(atol), None),
+        IntegratorChoice::Rk4 { step } => (IntegratorKind::Rk4, None, None, Some(step)),
+    };
+    let formulation = match run.formulation {
+        Formulation::Recursive => FormulationKind::Recursive,
+        Formulation::Trace => FormulationKind::Trace,
+    };
+    let count = |n: usize| Some(i64::try_from(n).unwrap_or(i64::MAX));
+    let load = &c.load;
+    let (start, slack_m, below_tip_m, offset_m) = match load.start {
+        LoadStart::InAir { below_tip, offset } => (StartKind::InAir, None, Some(below_tip), Some(arr(&offset))),
+        LoadStart::OnDeck { slack } => (StartKind::OnDeck, Some(slack), None, None),
+        LoadStart::FixedToDeck { slack } => (StartKind::FixedToDeck, Some(slack), None, None),
+    };
+    let two_block = Some(match c.two_block {
+        TwoBlockAction::StopHoist => TwoBlockKind::StopHoist,
+        TwoBlockAction::EndRun => TwoBlockKind::EndRun,
+    });
+    let hoist = match &c.hoist {
+        HoistDrive::Kinematic(p) => {
+            let (speed, ramp_s, start_s, stop_s) = profile(p, p.speed);
+            RawHoist { drive: DriveKind::Kinematic, hook_speed_m_s: Some(speed), ramp_s, start_s, stop_s, two_block }
+        }
+        HoistDrive::Force => RawHoist {
+            drive: DriveKind::Force,
+            hook_speed_m_s: None,
+            ramp_s: None,
+            start_s: None,
+            stop_s: None,
+            two_block,
+        },
+    };
+    let (rate_deg_s, ramp_s, start_s, stop_s) = profile(&c.slew, degrees(c.slew.speed));
+    let slew = RawSlew { rate_deg_s, ramp_s, start_s, stop_s };
+    let (rope_speed_m_s, ramp_s, start_s, stop_s) = profile(&c.luffing, c.luffing.speed);
+    let luffing = RawLuffing { rope_speed_m_s, ramp_s, start_s, stop_s };
+    RawCase {
+        name: c.name.clone(),
+        description: Some(c.description.clone()),
+        shock_absorber: Some(c.shock_absorber),
+        structure: Some(RawStructure {
+            pedestal_elements: count(c.structure.pedestal),
+            a_frame_elements: count(c.structure.a_frame),
+            boom_elements: count(c.structure.boom),
+        }),
+        run: RawRun {
+            t_end_s: run.t_end,
+            integrator: Some(integrator),
+            rtol,
+            atol,
+            step_s,
+            output_interval_s: Some(run.output_interval),
+            formulation: Some(formulation),
+        },
+        base: Some(raw_motion(&c.base)),
+        vessel: raw_motion(&c.vessel),
+        load: RawLoad {
+            mass_kg: load.mass,
+            resting_point_m: Some(arr(&load.resting_point)),
+            start,
+            slack_m,
+            below_tip_m,
+            offset_m,
+        },
+        hoist,
+        slew: Some(slew),
+        luffing: Some(luffing),
+        crane,
+    }
+}
+
+/// TOML text of a raw file struct.
+fn to_text<T: serde::Serialize>(raw: &T) -> String {
+    // The raw structs hold only strings, numbers, booleans, arrays and
+    // tables, with every table after the plain keys of its parent: toml
+    // writes them all.
+    toml::to_string(raw).expect("a scenario file struct is always representable in TOML")
+}
+
+/// The scenario as one case file with its crane inline: the case's keys,
+/// then the crane file's keys under `[crane]` (`[crane.pedestal]`, …).
+/// Every default is written out. [`super::parse_scenario`] (or
+/// [`super::load_scenario`], or `offcrane run`) reads it back to `scenario`
+/// exactly, wherever the text is saved.
+pub fn to_toml(scenario: &Scenario) -> String {
+    to_text(&raw_case(&scenario.case, RawCraneRef::Inline(Box::new(raw_crane(&scenario.crane)))))
+}
+
+/// The crane as a crane file, every default written out; [`super::parse_crane`]
+/// reads it back to `crane` exactly.
+pub fn crane_to_toml(crane: &CraneDescription) -> String {
+    to_text(&raw_crane(crane))
+}
+
+/// The load case as a case file naming its crane file `crane_path` (written
+/// as given: relative to the folder the case file will be in, or
+/// absolute), every default written out.
+pub fn case_to_toml(case: &LoadCase, crane_path: &str) -> String {
+    to_text(&raw_case(case, RawCraneRef::File(crane_path.to_string())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn degrees_come_back_exactly() {
+        for deg in [60.0, 1.5, 0.8, 2.0, -90.0, 45.0, 1e-3, 33.3, 0.1] {
+            let rad = deg_to_rad(deg);
+            let back = degrees(rad);
+            assert_eq!(deg_to_rad(back).to_bits(), rad.to_bits(), "{deg}");
+            assert_eq!(back, deg, "the shortest preimage of {deg}° is {deg} itself");
+        }
+        for deg in [1.5, 0.8, -45.0, 12.345] {
+            let rad = amplitude_deg_to_rad(deg);
+            assert_eq!(preimage(rad, rad.to_degrees(), amplitude_deg_to_rad), deg);
+        }
+    }
+
+    #[test]
+    fn periods_come_back_exactly_or_omega_is_written() {
+        for period in [6.0, 7.0, 8.0, 9.0, 10.0, 0.1, 1e4, 6.5] {
+            let omega = period_to_omega(period);
+            assert_eq!(frequency(omega), (Some(period), None), "{period}");
+        }
+        assert_eq!(frequency(0.9), (None, Some(0.9)));
+        // Out of the period bound: ω as it is.
+        assert_eq!(frequency(1e3), (None, Some(1e3)));
+    }
+}
