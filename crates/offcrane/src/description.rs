@@ -13,8 +13,7 @@
 //! Every type derives serde's `Serialize` and `Deserialize` (points and
 //! vectors as arrays `[x, y, z]`, in SI units and radians as here; the TOML
 //! files use the units of their keys and are read by [`crate::scenario`]).
-//! Deserializing checks nothing but the shock absorber characteristic's own
-//! rules: call [`Scenario::validate`] on the result. The defaults of the
+//! Deserializing checks nothing: call [`Scenario::validate`] on the result. The defaults of the
 //! scenario files live here, as associated constants (e.g.
 //! [`IntegratorChoice::DEFAULT_RTOL`]) and `Default` implementations; the
 //! reader and the command line use them.
@@ -172,13 +171,14 @@ impl ShockAbsorber {
 /// more per call than its formula.
 ///
 /// It is built by `Characteristic::new`, which checks the parameters' own
-/// rules (0 < S₁ < S₂, 0 < Δ₁ < Δ₂, a > 1, a soft working range); the
+/// rules (0 < S₁ < S₂, 0 < Δ₁ < Δ₂, a > 1, a soft working range), or from
+/// any parameters by `Characteristic::from_parameters` (checked later by
+/// [`Scenario::validate`], like every other value of a description); the
 /// derivation and the force law (`force`, `stiffness`, `energy`) are in
 /// [`crate::forces::shock_absorber`]. Serde writes and reads it as its
-/// five parameters ([`CharacteristicParameters`]), checking them on the way
-/// in.
+/// five parameters ([`CharacteristicParameters`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "CharacteristicParameters", into = "CharacteristicParameters")]
+#[serde(from = "CharacteristicParameters", into = "CharacteristicParameters")]
 pub struct Characteristic {
     /// S₁, N.
     pub(crate) s1: f64,

@@ -6,9 +6,12 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use offcrane::description::{HoistDrive, IntegratorChoice, LoadStart, SpeedProfile};
+use offcrane::description::{
+    Characteristic, CharacteristicParameters, HoistDrive, IntegratorChoice, LoadStart, Scenario, SpeedProfile,
+};
 use offcrane::scenario::{
-    file_kind, load_crane, load_scenario, parse_case, parse_crane, FileKind, Loaded, ScenarioError,
+    case_to_toml, crane_to_toml, file_kind, load_crane, load_scenario, parse_case, parse_crane, parse_scenario,
+    to_toml, FileKind, Loaded, ScenarioError,
 };
 
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples");
@@ -978,4 +981,324 @@ fn issue_7_a_sheave_that_slides_onto_its_guide_sheave_is_refused() {
     let guide = edit(&text, "guide_sheave_m = [0.0, 0.0, 1.2]", "guide_sheave_m = [40.0, 0.0, 0.05]");
     let (e, file) = crane_error(&guide);
     assert_names(&e, &file, "hoist_rope.tip_sheave_m", &["guide sheave", "at least 0.1 m"]);
+}
+
+// ---------------------------------------------------------------------------
+// Scenarios as data: written back as TOML, and validated in code
+// ---------------------------------------------------------------------------
+
+/// Every shipped case file, loaded.
+fn shipped_cases() -> Vec<(PathBuf, Loaded)> {
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(EXAMPLES).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|x| x == "toml") && file_kind(&path).unwrap() == FileKind::Case {
+            let l = load_scenario(&path).unwrap_or_else(|e| panic!("{e}"));
+            out.push((path, l));
+        }
+    }
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    assert!(out.len() >= 5, "{} case files", out.len());
+    out
+}
+
+/// Equal, and equal bit for bit (`==` on f64 takes -0 for 0).
+fn assert_same(a: &Scenario, b: &Scenario, what: &str) {
+    assert_eq!(a, b, "{what}");
+    assert_eq!(format!("{a:?}"), format!("{b:?}"), "{what}");
+}
+
+#[test]
+fn every_example_written_as_toml_reads_back_to_the_same_scenario() {
+    for (path, l) in shipped_cases() {
+        let what = path.display().to_string();
+        let text = to_toml(&l.scenario);
+        // Self-contained: read from a folder without the crane file.
+        let back = parse_scenario(&text, Path::new("/nonexistent/resolved.toml")).unwrap_or_else(|e| panic!("{e}"));
+        assert_same(&back.scenario, &l.scenario, &what);
+        assert_eq!(back.warnings, l.warnings, "{what}");
+        assert_eq!(to_toml(&back.scenario), text, "{what}: writing is idempotent");
+        // Every default is written out.
+        for key in ["gravity_m_s2", "safe_stroke_m", "two_block_distance_m", "output_interval_s", "formulation"] {
+            assert!(text.contains(key), "{what}: no {key} in\n{text}");
+        }
+        // The crane and the case as separate files.
+        let crane = parse_crane(&crane_to_toml(&l.scenario.crane), Path::new("c.toml")).unwrap();
+        assert_eq!(crane, l.scenario.crane, "{what}");
+        let case_text = case_to_toml(&l.scenario.case, "reference-crane.toml");
+        let (case_path, _) = write_pair(&crane_to_toml(&crane), &case_text);
+        let back = load_scenario(&case_path).unwrap_or_else(|e| panic!("{e}"));
+        let _ = std::fs::remove_dir_all(case_path.parent().unwrap());
+        assert_same(&back.scenario, &l.scenario, &what);
+        // serde (JSON here) gives the same description.
+        let json = serde_json::to_string(&l.scenario).unwrap();
+        let from_json: Scenario = serde_json::from_str(&json).unwrap();
+        assert_same(&from_json, &l.scenario, &what);
+        // validate() agrees with the reader.
+        assert_eq!(l.scenario.validate(), Ok(l.warnings.clone()), "{what}");
+    }
+}
+
+#[test]
+fn the_written_form_keeps_the_files_units() {
+    let l = load("lc3.toml");
+    let text = to_toml(&l.scenario);
+    println!("{text}");
+    assert!(text.contains("reference_angle_deg = 60.0"), "{text}");
+    assert!(text.contains("rate_deg_s = 2.0"), "{text}");
+    assert!(text.contains("amplitude_deg = 1.5"), "{text}");
+    assert!(text.contains("period_s = 7.0"), "{text}");
+    assert!(text.find("name = \"LC-3\"").unwrap() < text.find("[crane]").unwrap(), "the case first:\n{text}");
+    // A value set in code with no exact decimal form is still accepted back.
+    let mut sc = l.scenario.clone();
+    sc.case.slew.speed = 0.1;
+    sc.case.vessel.series[1][0].omega = 0.9;
+    let back = parse_scenario(&to_toml(&sc), Path::new("x.toml")).unwrap();
+    assert!((back.scenario.case.slew.speed - 0.1).abs() <= 1e-16);
+    assert_eq!(back.scenario.case.vessel.series[1][0].omega, 0.9);
+}
+
+#[test]
+fn an_inline_crane_is_checked_under_its_key_path() {
+    let l = load("lc1.toml");
+    let text = to_toml(&l.scenario);
+    let bad = set_in_toml(&text, "crane.boom.mass_kg", "-22000.0");
+    let e = parse_scenario(&bad, Path::new("one.toml")).unwrap_err();
+    assert_names(&e, Path::new("one.toml"), "crane.boom.mass_kg", &["positive", "-22000"]);
+    let line = bad.lines().position(|l| l.contains("-22000")).unwrap() + 1;
+    assert_eq!(e.line, Some(line), "{e}");
+    let bad = set_in_toml(&text, "crane.boom.mas_kg", "1.0");
+    let e = parse_scenario(&bad, Path::new("one.toml")).unwrap_err();
+    assert_names(&e, Path::new("one.toml"), "crane.boom.mas_kg", &["unknown field"]);
+    let mut doc: toml_edit::DocumentMut = text.parse().unwrap();
+    doc["crane"]["shock_absorber"].as_table_mut().unwrap().remove("delta1_m");
+    let e = parse_scenario(&doc.to_string(), Path::new("one.toml")).unwrap_err();
+    assert_names(&e, Path::new("one.toml"), "crane.shock_absorber.delta1_m", &["missing field"]);
+    let bad = set_in_toml(&example_text("lc1.toml"), "crane", "1");
+    let (e, case) = case_error(&bad);
+    assert_names(&e, &case, "crane", &["a string (the path of the crane file) or a table"]);
+}
+
+/// `text` with the value at the dotted key path `key` (`a.b[0].c`) set to
+/// `value` (TOML), tables created as needed.
+fn set_in_toml(text: &str, key: &str, value: &str) -> String {
+    let mut doc: toml_edit::DocumentMut = text.parse().unwrap();
+    let value: toml_edit::Value = value.parse().unwrap();
+    let mut item = doc.as_item_mut();
+    for part in key.split('.') {
+        let (name, index) = match part.split_once('[') {
+            Some((n, i)) => (n, Some(i.trim_end_matches(']').parse::<usize>().unwrap())),
+            None => (part, None),
+        };
+        item = &mut item[name];
+        if let Some(i) = index {
+            item = &mut item[i];
+        }
+    }
+    *item = toml_edit::Item::Value(value);
+    doc.to_string()
+}
+
+/// A bad value: the case file it is tried with, the key path as
+/// [`Scenario::validate`] names it (`crane.` + the crane file's key, or
+/// `case.` + the case file's), the value as TOML in the key's unit, and
+/// words of the message.
+type BadInput = (&'static str, &'static str, &'static str, &'static [&'static str]);
+
+/// The one table of bad inputs that drives both the TOML reader and
+/// `Scenario::validate`.
+const BAD_INPUTS: &[BadInput] = &[
+    ("lc1.toml", "crane.gravity_m_s2", "0.0", &["positive"]),
+    ("lc1.toml", "crane.structural_damping_time_s", "-0.001", &["must not be negative", "between 0 and 10 s"]),
+    ("lc1.toml", "crane.pedestal.bending_stiffness_N_m2", "1e16", &["between 1e3 and 1e15 N·m²"]),
+    ("lc1.toml", "crane.king.mass_kg", "1e308", &["between 1e-3 and 1e10 kg", "got 1e308"]),
+    ("lc1.toml", "crane.king.inertia_kg_m2", "[4.0e5, 6.0e5, 1e13]", &["component 3 (z)", "1e-6 and 1e12"]),
+    ("lc1.toml", "crane.a_frame.height_m", "1e5", &["between 1e-3 and 1e4 m"]),
+    ("lc1.toml", "crane.boom.mass_kg", "-22000.0", &["positive", "-22000"]),
+    ("lc1.toml", "crane.boom.foot_pin_m", "[2.0, 2e4, 2.5]", &["component 2 (y)"]),
+    ("lc1.toml", "crane.shock_absorber.sheave_mass_kg", "8e-4", &["between 1 and 1e10 kg", "got 0.0008"]),
+    ("lc1.toml", "crane.shock_absorber.rest_position_m", "[0.0328, 0.0, 1.2]", &["guide sheave", "0.1 m"]),
+    ("lc1.toml", "crane.shock_absorber.s1_N", "1e10", &["between 1 and 1e9 N"]),
+    ("lc1.toml", "crane.shock_absorber.s2_N", "90000.0", &["greater than S1"]),
+    ("lc1.toml", "crane.shock_absorber.delta2_m", "0.02", &["greater than delta1"]),
+    ("lc1.toml", "crane.shock_absorber.a", "1.001", &["between 1.01 and 10", "got 1.001"]),
+    ("lc1.toml", "crane.shock_absorber.a", "1.0", &["greater than 1"]),
+    ("lc1.toml", "crane.shock_absorber.damping_N_s_m", "1e9", &["between 0 and 1e7 N·s/m"]),
+    ("lc1.toml", "crane.shock_absorber.max_stroke_m", "0.5", &["greater than delta2_m"]),
+    ("lc1.toml", "crane.shock_absorber.stop_stiffness_N_m", "1e13", &["between 1e3 and 1e12 N/m"]),
+    ("lc1.toml", "crane.shock_absorber.safe_stroke_m", "11.0", &["between 0 and 10 m"]),
+    ("lc1.toml", "crane.hoist_rope.ea_N", "1e308", &["between 1e3 and 1e11 N"]),
+    ("lc1.toml", "crane.hoist_rope.drum_radius_m", "5e-324", &["got 5e-324"]),
+    ("lc1.toml", "crane.hoist_rope.tip_sheave_m", "[1e308, 0.0, 0.0]", &["component 1 (x)"]),
+    ("lc1.toml", "crane.hoist_rope.tip_sheave_m", "[0.05, 0.0, 1.2]", &["guide sheave", "at least 0.1 m"]),
+    ("lc1.toml", "crane.hoist_rope.guide_sheave_m", "[-3.616, 0.0, 4.263]", &["hoist drum", "at least 0.1 m"]),
+    ("lc1.toml", "crane.hoist_rope.falls", "0", &["whole number from 1 to 100", "got 0"]),
+    ("lc1.toml", "crane.hoist_rope.two_block_distance_m", "0.01", &["between 0.1 and 100 m"]),
+    ("lc1.toml", "crane.luffing_rope.damping_time_s", "1e9", &["between 0 and 10 s"]),
+    ("lc1.toml", "crane.luffing_rope.falls", "101", &["whole number from 1 to 100"]),
+    ("lc1.toml", "crane.luffing_rope.reference_angle_deg", "90.0", &["strictly between 0 and 90°"]),
+    ("lc1.toml", "crane.hoist_winch.drum_inertia_kg_m2", "1e-3", &["between 1 and 1e12 kg·m²"]),
+    ("lc1.toml", "crane.hoist_winch.stall_torque_N_m", "1e9", &["between 1 and 1e8 N·m"]),
+    ("lc1.toml", "crane.hoist_winch.no_load_speed_rad_s", "2.9", &["rated_speed"]),
+    ("lc2.toml", "case.run.t_end_s", "1e6", &["between 1e-3 and 1e5 s"]),
+    ("lc2.toml", "case.run.rtol", "0.1", &["0.1 excluded"]),
+    ("lc2.toml", "case.run.atol", "1e-300", &["between 1e-14 and 1"]),
+    ("lc2.toml", "case.run.output_interval_s", "1e-9", &["between 1e-6 and 1e5 s"]),
+    ("lc2.toml", "case.run.output_interval_s", "13.0", &["must not exceed t_end_s"]),
+    ("lc2.toml", "case.run.output_interval_s", "5e-6", &["2400001 rows", "limit of 2000000"]),
+    ("lc2.toml", "case.structure.boom_elements", "51", &["whole number from 0 (rigid) to 50"]),
+    ("lc2.toml", "case.vessel.rest_position_m", "[22.0, 0.0, -2e4]", &["component 3 (z)"]),
+    ("lc2.toml", "case.vessel.velocity_m_s", "[0.0, 100.0, 0.0]", &["between -50 and 50 m/s"]),
+    ("lc2.toml", "case.vessel.heave[0].amplitude_m", "1e3", &["between -100 and 100 m"]),
+    ("lc2.toml", "case.vessel.heave[0].phase_rad", "1e308", &["between -1e3 and 1e3 rad"]),
+    ("lc2.toml", "case.load.mass_kg", "0.01", &["between 0.1 and 1e10 kg"]),
+    ("lc2.toml", "case.load.resting_point_m", "[0.0, 0.0, 2e4]", &["component 3 (z)"]),
+    ("lc2.toml", "case.load.slack_m", "-0.5", &["must not be negative"]),
+    ("lc2.toml", "case.hoist.hook_speed_m_s", "1e308", &["between -20 and 20 m/s"]),
+    ("lc2.toml", "case.hoist.ramp_s", "1e6", &["between 0 and 1e5 s"]),
+    ("lc2.toml", "case.hoist.stop_s", "0.25", &["start_s + ramp_s"]),
+    ("lc3.toml", "case.base.roll[0].amplitude_deg", "90.0", &["between -45 and 45°"]),
+    ("lc3.toml", "case.slew.rate_deg_s", "400.0", &["between -90 and 90°/s"]),
+    ("lc3.toml", "case.slew.stop_s", "1e6", &["between 0 and 1e5 s"]),
+    ("lc3.toml", "case.slew.start_s", "-1.0", &["must not be negative"]),
+];
+
+/// The file key of a path of [`BAD_INPUTS`]: `(true, key)` for the crane
+/// file, `(false, key)` for the case file.
+fn file_key(key: &str) -> (bool, &str) {
+    match (key.strip_prefix("crane."), key.strip_prefix("case.")) {
+        (Some(k), _) => (true, k),
+        (_, Some(k)) => (false, k),
+        _ => panic!("{key}: neither crane. nor case."),
+    }
+}
+
+#[test]
+fn the_reader_refuses_every_bad_input() {
+    for &(case, key, value, words) in BAD_INPUTS {
+        let (in_crane, file_key) = file_key(key);
+        let (e, path) = if in_crane {
+            crane_error(&set_in_toml(&example_text("reference-crane.toml"), file_key, value))
+        } else {
+            case_error(&set_in_toml(&example_text(case), file_key, value))
+        };
+        assert_names(&e, &path, file_key, words);
+        assert!(e.line.is_some(), "{e}");
+        // The same in one file with the crane inline: the full path.
+        let one = to_toml(&load(case).scenario);
+        let one_key = if in_crane { key } else { file_key };
+        let e = parse_scenario(&set_in_toml(&one, one_key, value), Path::new("one.toml")).unwrap_err();
+        assert_names(&e, Path::new("one.toml"), one_key, words);
+        assert!(e.line.is_some(), "{e}");
+    }
+}
+
+/// The scenario with the value at `key` (a path of [`BAD_INPUTS`]) set to
+/// `value` (TOML, in the key's unit), as code or a form would set it.
+fn set_in_scenario(sc: &mut Scenario, key: &str, value: &str) {
+    let v: toml_edit::Value = value.parse().unwrap();
+    let x = v.as_float().or_else(|| v.as_integer().map(|i| i as f64)).unwrap_or(f64::NAN);
+    let p = || {
+        let a = v.as_array().unwrap();
+        let c: Vec<f64> = a.iter().map(|c| c.as_float().unwrap()).collect();
+        nalgebra::Vector3::new(c[0], c[1], c[2])
+    };
+    let (c, k) = (&mut sc.crane, &mut sc.case);
+    let ch = c.shock_absorber.characteristic.parameters();
+    let characteristic = Characteristic::from_parameters;
+    let kinematic = |k: &mut offcrane::description::LoadCase| match &mut k.hoist {
+        HoistDrive::Kinematic(p) => *p,
+        HoistDrive::Force => panic!("not kinematic"),
+    };
+    match key {
+        "crane.gravity_m_s2" => c.gravity = x,
+        "crane.structural_damping_time_s" => c.structural_damping_time = x,
+        "crane.pedestal.bending_stiffness_N_m2" => c.pedestal.bending_stiffness = x,
+        "crane.king.mass_kg" => c.king.mass = x,
+        "crane.king.inertia_kg_m2" => c.king.inertia = p(),
+        "crane.a_frame.height_m" => c.a_frame.height = x,
+        "crane.boom.mass_kg" => c.boom.mass = x,
+        "crane.boom.foot_pin_m" => c.boom.foot_pin = p(),
+        "crane.shock_absorber.sheave_mass_kg" => c.shock_absorber.sheave_mass = x,
+        "crane.shock_absorber.rest_position_m" => c.shock_absorber.rest_position = p(),
+        "crane.shock_absorber.s1_N" => {
+            c.shock_absorber.characteristic = characteristic(CharacteristicParameters { s1: x, ..ch })
+        }
+        "crane.shock_absorber.s2_N" => {
+            c.shock_absorber.characteristic = characteristic(CharacteristicParameters { s2: x, ..ch })
+        }
+        "crane.shock_absorber.delta2_m" => {
+            c.shock_absorber.characteristic = characteristic(CharacteristicParameters { delta2: x, ..ch })
+        }
+        "crane.shock_absorber.a" => {
+            c.shock_absorber.characteristic = characteristic(CharacteristicParameters { a: x, ..ch })
+        }
+        "crane.shock_absorber.damping_N_s_m" => c.shock_absorber.damping = x,
+        "crane.shock_absorber.max_stroke_m" => c.shock_absorber.max_stroke = x,
+        "crane.shock_absorber.stop_stiffness_N_m" => c.shock_absorber.stop_stiffness = x,
+        "crane.shock_absorber.safe_stroke_m" => c.shock_absorber.safe_stroke = x,
+        "crane.hoist_rope.ea_N" => c.hoist_rope.ea = x,
+        "crane.hoist_rope.drum_radius_m" => c.hoist_rope.drum_radius = x,
+        "crane.hoist_rope.tip_sheave_m" => c.hoist_rope.tip_sheave = p(),
+        "crane.hoist_rope.guide_sheave_m" => c.hoist_rope.guide_sheave = p(),
+        "crane.hoist_rope.falls" => c.hoist_rope.falls = x as u32,
+        "crane.hoist_rope.two_block_distance_m" => c.hoist_rope.two_block_distance = x,
+        "crane.luffing_rope.damping_time_s" => c.luffing_rope.damping_time = x,
+        "crane.luffing_rope.falls" => c.luffing_rope.falls = x as u32,
+        "crane.luffing_rope.reference_angle_deg" => c.luffing_rope.reference_angle = x.to_radians(),
+        "crane.hoist_winch.drum_inertia_kg_m2" => c.hoist_winch.drum_inertia = x,
+        "crane.hoist_winch.stall_torque_N_m" => c.hoist_winch.stall_torque = x,
+        "crane.hoist_winch.no_load_speed_rad_s" => c.hoist_winch.no_load_speed = x,
+        "case.run.t_end_s" => k.run.t_end = x,
+        "case.run.rtol" => match &mut k.run.integrator {
+            IntegratorChoice::Adaptive { rtol, .. } | IntegratorChoice::Stiff { rtol, .. } => *rtol = x,
+            IntegratorChoice::Rk4 { .. } => panic!("rk4"),
+        },
+        "case.run.atol" => match &mut k.run.integrator {
+            IntegratorChoice::Adaptive { atol, .. } | IntegratorChoice::Stiff { atol, .. } => *atol = x,
+            IntegratorChoice::Rk4 { .. } => panic!("rk4"),
+        },
+        "case.run.output_interval_s" => k.run.output_interval = x,
+        "case.structure.boom_elements" => k.structure.boom = x as usize,
+        "case.vessel.rest_position_m" => k.vessel.rest_position = p(),
+        "case.vessel.velocity_m_s" => k.vessel.velocity = p(),
+        "case.vessel.heave[0].amplitude_m" => k.vessel.series[2][0].amplitude = x,
+        "case.vessel.heave[0].phase_rad" => k.vessel.series[2][0].phase = x,
+        "case.load.mass_kg" => k.load.mass = x,
+        "case.load.resting_point_m" => k.load.resting_point = p(),
+        "case.load.slack_m" => match &mut k.load.start {
+            LoadStart::OnDeck { slack } | LoadStart::FixedToDeck { slack } => *slack = x,
+            LoadStart::InAir { .. } => panic!("in air"),
+        },
+        "case.hoist.hook_speed_m_s" => k.hoist = HoistDrive::Kinematic(SpeedProfile { speed: x, ..kinematic(k) }),
+        "case.hoist.ramp_s" => k.hoist = HoistDrive::Kinematic(SpeedProfile { ramp: x, ..kinematic(k) }),
+        "case.hoist.stop_s" => k.hoist = HoistDrive::Kinematic(SpeedProfile { stop: Some(x), ..kinematic(k) }),
+        "case.base.roll[0].amplitude_deg" => k.base.series[3][0].amplitude = x * (PI / 180.0),
+        "case.slew.rate_deg_s" => k.slew.speed = x.to_radians(),
+        "case.slew.stop_s" => k.slew.stop = Some(x),
+        "case.slew.start_s" => k.slew.start = x,
+        other => panic!("no setter for {other}"),
+    }
+}
+
+#[test]
+fn validate_refuses_every_bad_input_naming_the_same_key() {
+    for &(case, key, value, words) in BAD_INPUTS {
+        let mut sc = load(case).scenario;
+        set_in_scenario(&mut sc, key, value);
+        let e = sc.validate().expect_err(key);
+        assert_eq!(e.key, key, "{e}");
+        for w in words {
+            assert!(e.message.contains(w), "`{w}` not in: {e}");
+        }
+        assert!(e.to_string().starts_with(&format!("{key}: ")), "{e}");
+        // The same message as the reader's, but for the line.
+        let (in_crane, file_key) = file_key(key);
+        let (read, _) = if in_crane {
+            crane_error(&set_in_toml(&example_text("reference-crane.toml"), file_key, value))
+        } else {
+            case_error(&set_in_toml(&example_text(case), file_key, value))
+        };
+        assert_eq!(e.message, read.message, "{key}");
+    }
 }

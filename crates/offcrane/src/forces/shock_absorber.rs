@@ -67,12 +67,10 @@ pub struct CharacteristicError {
     pub rule: String,
 }
 
-impl TryFrom<CharacteristicParameters> for Characteristic {
-    type Error = CharacteristicError;
-
-    /// [`Characteristic::new`] of the five parameters.
-    fn try_from(p: CharacteristicParameters) -> Result<Self, CharacteristicError> {
-        Characteristic::new(p.s1, p.s2, p.delta1, p.delta2, p.a)
+impl From<CharacteristicParameters> for Characteristic {
+    /// [`Characteristic::from_parameters`]: unchecked.
+    fn from(p: CharacteristicParameters) -> Self {
+        Characteristic::from_parameters(p)
     }
 }
 
@@ -114,10 +112,23 @@ impl Characteristic {
                 ),
             );
         }
+        Ok(Self::from_parameters(CharacteristicParameters { s1, s2, delta1, delta2, a }))
+    }
+
+    /// The characteristic of any five parameters, without checking them:
+    /// for a description made or edited in code, which
+    /// [`Scenario::validate`](crate::description::Scenario::validate) then
+    /// holds to the rules of [`Characteristic::new`] and the bounds of the
+    /// crane file (parameters that break them give meaningless, possibly
+    /// non-finite, constants).
+    pub fn from_parameters(p: CharacteristicParameters) -> Self {
+        let CharacteristicParameters { s1, s2, delta1, delta2, a } = p;
+        let c = s1 / delta1;
+        let k = (s2 - s1) / (delta2 - delta1);
         let half_stroke = 0.5 * (delta2 - delta1);
         let beta = (2.0 - a) / (a * (a - 1.0) * half_stroke);
         let alpha = (a - 1.0) * (c - k) / (a * a * half_stroke * (beta * a * half_stroke).exp());
-        Ok(Characteristic {
+        Characteristic {
             s1,
             s2,
             delta1,
@@ -131,7 +142,7 @@ impl Characteristic {
             centre_force: 0.5 * (s1 + s2),
             alpha,
             beta,
-        })
+        }
     }
 
     /// The five parameters S₁, S₂, Δ₁, Δ₂, a.
