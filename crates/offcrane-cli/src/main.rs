@@ -3,6 +3,7 @@
 //! `offcrane` crate.
 
 mod characteristic;
+mod check;
 mod figures;
 mod interrupt;
 mod modes;
@@ -41,6 +42,9 @@ enum Command {
     /// equilibrium with the load hanging.
     #[command(allow_negative_numbers = true)]
     Modes(modes::ModesArgs),
+    /// Validate a load case and its crane (or a crane file) without running
+    /// it; --resolved prints it with every default filled in.
+    Check(check::CheckArgs),
 }
 
 /// An error for the user: one message, and the exit code it gets.
@@ -159,6 +163,7 @@ fn main() -> ExitCode {
         Command::Paper(a) => paper::execute(a),
         Command::Characteristic(a) => characteristic::execute(a),
         Command::Modes(a) => modes::execute(a),
+        Command::Check(a) => check::execute(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

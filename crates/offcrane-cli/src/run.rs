@@ -41,11 +41,11 @@ pub struct RunArgs {
     /// Integrator (overrides the file's [run] integrator): adaptive for the rigid crane, stiff for the flexible one.
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
-    /// RK4 step size, s (default 1e-4 s, or the file's step_s).
-    #[arg(long, value_name = "H", allow_hyphen_values = true)]
+    /// RK4 step size, s (default: the file's step_s, or the library's default).
+    #[arg(long, value_name = "H", allow_hyphen_values = true, help = step_help())]
     pub step: Option<f64>,
-    /// Relative tolerance of the adaptive or stiff integrator (default 1e-7 adaptive, 1e-4 stiff).
-    #[arg(long, value_name = "R", allow_hyphen_values = true)]
+    /// Relative tolerance of the adaptive or stiff integrator (default: the library's).
+    #[arg(long, value_name = "R", allow_hyphen_values = true, help = rtol_help())]
     pub rtol: Option<f64>,
     /// End time of the run, s (overrides the file's t_end_s).
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
@@ -56,6 +56,20 @@ pub struct RunArgs {
     /// No progress bar and no summary on the terminal.
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// Help of `--step`, with the default from the library.
+fn step_help() -> String {
+    format!("RK4 step size, s (default {:e} s, or the file's step_s)", IntegratorChoice::DEFAULT_RK4_STEP)
+}
+
+/// Help of `--rtol`, with the defaults from the library.
+fn rtol_help() -> String {
+    format!(
+        "Relative tolerance of the adaptive or stiff integrator (default {:e} adaptive, {:e} stiff)",
+        IntegratorChoice::DEFAULT_RTOL,
+        IntegratorChoice::DEFAULT_STIFF_RTOL
+    )
 }
 
 fn positive(flag: &str, v: f64) -> Result<f64, Failure> {
@@ -90,7 +104,7 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
             let step = match (a.step, current) {
                 (Some(h), _) => positive("--step", h)?,
                 (None, IntegratorChoice::Rk4 { step }) => step,
-                (None, _) => 1e-4,
+                (None, _) => IntegratorChoice::DEFAULT_RK4_STEP,
             };
             IntegratorChoice::Rk4 { step }
         }
@@ -103,13 +117,17 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
                 (IntegratorArg::Adaptive, IntegratorChoice::Adaptive { .. })
                     | (IntegratorArg::Stiff, IntegratorChoice::Stiff { .. })
             );
-            let default_rtol = if kind == IntegratorArg::Stiff { 1e-4 } else { 1e-7 };
+            let default_rtol = if kind == IntegratorArg::Stiff {
+                IntegratorChoice::DEFAULT_STIFF_RTOL
+            } else {
+                IntegratorChoice::DEFAULT_RTOL
+            };
             let (rtol0, atol) = match current {
                 IntegratorChoice::Adaptive { atol, .. } | IntegratorChoice::Stiff { atol, .. } if switching => {
                     (default_rtol, atol)
                 }
                 IntegratorChoice::Adaptive { rtol, atol } | IntegratorChoice::Stiff { rtol, atol } => (rtol, atol),
-                _ => (default_rtol, 1e-9),
+                _ => (default_rtol, IntegratorChoice::DEFAULT_ATOL),
             };
             let rtol = match a.rtol {
                 Some(r) if r.is_finite() && r > 0.0 && r < 0.1 => r,
