@@ -594,3 +594,95 @@ fn ctrl_c_stops_a_run_within_a_step_and_leaves_no_results() {
         assert!(!out.join(f).exists(), "{f} left behind");
     }
 }
+
+// ---------------------------------------------------------------------------
+// offcrane check
+// ---------------------------------------------------------------------------
+
+/// The shipped case files (a crane file has no `crane` key).
+fn example_cases() -> Vec<PathBuf> {
+    let mut cases: Vec<PathBuf> = std::fs::read_dir(examples())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter(|p| std::fs::read_to_string(p).unwrap().lines().any(|l| l.starts_with("crane = ")))
+        .collect();
+    cases.sort();
+    assert!(cases.len() >= 5, "{cases:?}");
+    cases
+}
+
+#[test]
+fn check_says_ok_and_gives_warnings_and_errors_in_one_line() {
+    let lc3 = examples().join("lc3.toml");
+    let o = run(&["check", lc3.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(out.lines().count(), 1, "{out}");
+    assert!(out.starts_with("ok: ") && out.contains("lc3.toml") && out.contains("LC-3"), "{out}");
+    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+    let o = run(&["check", examples().join("reference-crane.toml").to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok: "));
+    // A warning: Δ2 beyond Δmax − Δsafe.
+    let warned = broken("check-warning", Some(("safe_stroke_m = 0.05", "safe_stroke_m = 0.3")), None);
+    let o = run(&["check", warned.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).starts_with("warning: ") && stderr(&o).contains("delta2_m"), "{}", stderr(&o));
+    // Errors as `run` gives them: one line naming the file, the key and the rule, exit 2.
+    let bad = broken("check-bad", Some(("mass_kg = 22000", "mass_kg = -22000")), None);
+    let o = run(&["check", bad.to_str().unwrap(), "--resolved"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(o.stdout.is_empty());
+    let err = stderr(&o);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.starts_with("error: ") && err.contains("reference-crane.toml") && err.contains("boom.mass_kg"), "{err}");
+    let bad = broken("check-bad-case", None, Some(("mass_kg = 18000.0", "mass_kg = 0.01")));
+    let o = run(&["check", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("case.toml") && stderr(&o).contains("load.mass_kg"), "{}", stderr(&o));
+}
+
+/// `check --resolved` prints one self-contained case file that `run` reads
+/// to the same results, byte for byte, for every shipped example; it is
+/// saved in a folder without the crane file.
+#[test]
+fn check_resolved_runs_to_byte_identical_results_for_every_example() {
+    let dir = temp("resolved");
+    for case in example_cases() {
+        let stem = case.file_stem().unwrap().to_str().unwrap().to_string();
+        let o = run(&["check", case.to_str().unwrap(), "--resolved"]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stderr(&o).starts_with("ok: "), "{}", stderr(&o));
+        let resolved = dir.join(format!("{stem}.toml"));
+        std::fs::write(&resolved, &o.stdout).unwrap();
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(text.contains("\n[crane]\n") && text.contains("output_interval_s"), "{text}");
+        // Resolving the resolved file changes nothing.
+        let again = run(&["check", resolved.to_str().unwrap(), "--resolved"]);
+        assert!(again.status.success(), "{}", stderr(&again));
+        assert_eq!(again.stdout, o.stdout, "{stem}");
+
+        let outputs: Vec<PathBuf> = [&case, &resolved]
+            .iter()
+            .enumerate()
+            .map(|(i, file)| {
+                let out = dir.join(format!("{stem}-out-{i}"));
+                let args = ["run", file.to_str().unwrap(), "--t-end", "1", "--no-plots", "--quiet", "--out"];
+                let o = run(&[&args[..], &[out.to_str().unwrap()]].concat());
+                assert!(o.status.success(), "{}: {}", file.display(), stderr(&o));
+                out
+            })
+            .collect();
+        let csv = |i: usize| std::fs::read(outputs[i].join("timeseries.csv")).unwrap();
+        assert!(csv(0).len() > 1000, "{stem}");
+        assert!(csv(0) == csv(1), "{stem}: timeseries.csv differs");
+        let summary = |i: usize| {
+            let mut s = json(&outputs[i].join("summary.json"));
+            s.as_object_mut().unwrap().remove("solver_wall_s");
+            s
+        };
+        assert_eq!(summary(0), summary(1), "{stem}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
