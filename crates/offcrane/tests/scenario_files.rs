@@ -1302,3 +1302,19 @@ fn validate_refuses_every_bad_input_naming_the_same_key() {
         assert_eq!(e.message, read.message, "{key}");
     }
 }
+
+/// The `validate` lines quoted in docs/scenario.md are what it gives.
+#[test]
+fn the_docs_quote_validate() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/scenario.md")).unwrap();
+    for (case, key, value) in [
+        ("lc2.toml", "crane.shock_absorber.s1_N", "1e10"),
+        ("lc2.toml", "case.load.mass_kg", "0.01"),
+        ("lc2.toml", "case.vessel.heave[0].amplitude_m", "1e3"),
+    ] {
+        let mut sc = load(case).scenario;
+        set_in_scenario(&mut sc, key, value);
+        let e = sc.validate().unwrap_err();
+        assert!(doc.contains(&format!("\n{e}\n")), "{e}");
+    }
+}
