@@ -636,7 +636,10 @@ fn check_says_ok_and_gives_warnings_and_errors_in_one_line() {
     assert!(o.stdout.is_empty());
     let err = stderr(&o);
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.starts_with("error: ") && err.contains("reference-crane.toml") && err.contains("boom.mass_kg"), "{err}");
+    assert!(
+        err.starts_with("error: ") && err.contains("reference-crane.toml") && err.contains("boom.mass_kg"),
+        "{err}"
+    );
     let bad = broken("check-bad-case", None, Some(("mass_kg = 18000.0", "mass_kg = 0.01")));
     let o = run(&["check", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));

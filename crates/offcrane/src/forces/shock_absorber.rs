@@ -54,8 +54,8 @@
 //! holds the laws: the characteristic's derived constants and its force,
 //! slope and energy, and the shock absorber's force with damper and stop.
 
-pub use crate::description::{Characteristic, CharacteristicParameters};
 use crate::description::ShockAbsorber;
+pub use crate::description::{Characteristic, CharacteristicParameters};
 
 /// Why a set of characteristic parameters is not admissible.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -35,8 +35,10 @@ pub(super) fn period_to_omega(period: f64) -> f64 {
     2.0 * PI / period
 }
 
+/// The crane of a crane file (or of a case file's `[crane]`).
 pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
-    let gravity = ctx.in_range("gravity_m_s2", raw.gravity_m_s2.unwrap_or(CraneDescription::DEFAULT_GRAVITY), &GRAVITY)?;
+    let gravity =
+        ctx.in_range("gravity_m_s2", raw.gravity_m_s2.unwrap_or(CraneDescription::DEFAULT_GRAVITY), &GRAVITY)?;
     let structural_damping_time =
         ctx.in_range("structural_damping_time_s", raw.structural_damping_time_s, &DAMPING_TIME)?;
 
@@ -255,13 +257,16 @@ fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsor
         ));
     }
     let stop_stiffness = ctx.in_range("shock_absorber.stop_stiffness_N_m", s.stop_stiffness, &STOP_STIFFNESS)?;
-    let safe_stroke =
-        ctx.in_range("shock_absorber.safe_stroke_m", s.safe_stroke_m.unwrap_or(ShockAbsorber::DEFAULT_SAFE_STROKE), &SAFE_STROKE)?;
+    let safe_stroke = ctx.in_range(
+        "shock_absorber.safe_stroke_m",
+        s.safe_stroke_m.unwrap_or(ShockAbsorber::DEFAULT_SAFE_STROKE),
+        &SAFE_STROKE,
+    )?;
     Ok(ShockAbsorber { sheave_mass, rest_position, characteristic, damping, max_stroke, stop_stiffness, safe_stroke })
 }
 
-/// Doubts about a valid crane, one line each.
-
+/// The load case of a case file, against its validated crane, with the
+/// warnings about both.
 pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription) -> Res<Loaded> {
     let trace = raw.run.formulation == Some(FormulationKind::Trace);
     let structure = convert_structure(raw.structure.as_ref(), ctx, trace)?;
@@ -449,8 +454,11 @@ fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_
 
 fn convert_load(l: &RawLoad, ctx: &Ctx<'_>) -> Res<Load> {
     let mass = ctx.in_range("load.mass_kg", l.mass_kg, &LOAD_MASS)?;
-    let resting_point =
-        ctx.vec3_in("load.resting_point_m", l.resting_point_m.unwrap_or(Load::DEFAULT_RESTING_POINT.into()), &COORDINATE)?;
+    let resting_point = ctx.vec3_in(
+        "load.resting_point_m",
+        l.resting_point_m.unwrap_or(Load::DEFAULT_RESTING_POINT.into()),
+        &COORDINATE,
+    )?;
     let start = match l.start {
         StartKind::InAir => {
             let why = "with start = \"in_air\" (only with \"on_deck\" or \"fixed_to_deck\")";
@@ -544,4 +552,3 @@ fn profile(
     };
     Ok(SpeedProfile { speed: speed.si, ramp, start, stop })
 }
-

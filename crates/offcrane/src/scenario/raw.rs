@@ -367,4 +367,3 @@ pub(super) struct RawLuffing {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) stop_s: Option<f64>,
 }
-

@@ -18,8 +18,8 @@ use super::convert::{amplitude_deg_to_rad, deg_to_rad, period_to_omega};
 use super::diagnostics::PERIOD;
 use super::raw::*;
 use crate::description::{
-    CraneDescription, Formulation, Harmonic, HoistDrive, IntegratorChoice, LoadCase, LoadStart, RigidMotion,
-    Scenario, SpeedProfile, TwoBlockAction,
+    CraneDescription, Formulation, Harmonic, HoistDrive, IntegratorChoice, LoadCase, LoadStart, RigidMotion, Scenario,
+    SpeedProfile, TwoBlockAction,
 };
 
 /// The number written for `target`, a value the reader computes as
