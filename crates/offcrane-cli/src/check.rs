@@ -1,6 +1,7 @@
 //! `offcrane check`: validates a scenario without running it, and prints
 //! it with every default filled in.
 
+use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
@@ -75,7 +76,17 @@ pub fn execute(a: CheckArgs) -> Result<(), Failure> {
     match resolved {
         Some(text) => {
             eprintln!("{}", one_line(&ok));
-            print!("# Written by offcrane check --resolved: every default filled in; SI units, each key names its unit.\n\n{text}");
+            let text = format!(
+                "# Written by offcrane check --resolved: every default filled in; SI units, each key names its unit.\n\n{text}"
+            );
+            let mut out = std::io::stdout().lock();
+            match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+                // A reader that stopped early (`| head`) is not an error.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    return Err(Failure { message: format!("stdout: {e}"), code: 1 });
+                }
+                _ => {}
+            }
         }
         None => println!("{}", one_line(&ok)),
     }
