@@ -70,8 +70,10 @@ pub struct ScenarioError {
     /// The file the error is in (the crane file for crane errors, the case
     /// file for case errors).
     pub file: PathBuf,
-    /// Dotted TOML key path of the offending value, e.g.
-    /// `shock_absorber.delta2_m` or `base.heave[1].period_s`.
+    /// Dotted TOML key path of the offending value in `file`, e.g.
+    /// `shock_absorber.delta2_m` or `base.heave[1].period_s`; a key of a
+    /// crane held inline in a case file is under `crane.`
+    /// (`crane.shock_absorber.delta2_m`).
     pub field: Option<String>,
     /// 1-based line of the offending key or value, when known.
     pub line: Option<usize>,
