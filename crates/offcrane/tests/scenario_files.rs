@@ -1120,6 +1120,8 @@ const BAD_INPUTS: &[BadInput] = &[
     ("lc1.toml", "crane.shock_absorber.rest_position_m", "[0.0328, 0.0, 1.2]", &["guide sheave", "0.1 m"]),
     ("lc1.toml", "crane.shock_absorber.s1_N", "1e10", &["between 1 and 1e9 N"]),
     ("lc1.toml", "crane.shock_absorber.s2_N", "90000.0", &["greater than S1"]),
+    ("lc1.toml", "crane.shock_absorber.s2_N", "1e9", &["softer than the end ranges"]),
+    ("lc1.toml", "crane.shock_absorber.delta1_m", "1e-4", &["between 1e-3 and 10 m"]),
     ("lc1.toml", "crane.shock_absorber.delta2_m", "0.02", &["greater than delta1"]),
     ("lc1.toml", "crane.shock_absorber.a", "1.001", &["between 1.01 and 10", "got 1.001"]),
     ("lc1.toml", "crane.shock_absorber.a", "1.0", &["greater than 1"]),
@@ -1135,10 +1137,12 @@ const BAD_INPUTS: &[BadInput] = &[
     ("lc1.toml", "crane.hoist_rope.falls", "0", &["whole number from 1 to 100", "got 0"]),
     ("lc1.toml", "crane.hoist_rope.two_block_distance_m", "0.01", &["between 0.1 and 100 m"]),
     ("lc1.toml", "crane.luffing_rope.damping_time_s", "1e9", &["between 0 and 10 s"]),
+    ("lc1.toml", "crane.luffing_rope.drum_m", "[-1.0, 0.0, 16.05]", &["A-frame apex", "at least 0.1 m"]),
     ("lc1.toml", "crane.luffing_rope.falls", "101", &["whole number from 1 to 100"]),
     ("lc1.toml", "crane.luffing_rope.reference_angle_deg", "90.0", &["strictly between 0 and 90°"]),
     ("lc1.toml", "crane.hoist_winch.drum_inertia_kg_m2", "1e-3", &["between 1 and 1e12 kg·m²"]),
     ("lc1.toml", "crane.hoist_winch.stall_torque_N_m", "1e9", &["between 1 and 1e8 N·m"]),
+    ("lc1.toml", "crane.hoist_winch.rated_speed_rad_s", "1e4", &["between 1e-3 and 1e3 rad/s"]),
     ("lc1.toml", "crane.hoist_winch.no_load_speed_rad_s", "2.9", &["rated_speed"]),
     ("lc2.toml", "case.run.t_end_s", "1e6", &["between 1e-3 and 1e5 s"]),
     ("lc2.toml", "case.run.rtol", "0.1", &["0.1 excluded"]),
@@ -1227,6 +1231,9 @@ fn set_in_scenario(sc: &mut Scenario, key: &str, value: &str) {
         "crane.shock_absorber.s2_N" => {
             c.shock_absorber.characteristic = characteristic(CharacteristicParameters { s2: x, ..ch })
         }
+        "crane.shock_absorber.delta1_m" => {
+            c.shock_absorber.characteristic = characteristic(CharacteristicParameters { delta1: x, ..ch })
+        }
         "crane.shock_absorber.delta2_m" => {
             c.shock_absorber.characteristic = characteristic(CharacteristicParameters { delta2: x, ..ch })
         }
@@ -1244,10 +1251,12 @@ fn set_in_scenario(sc: &mut Scenario, key: &str, value: &str) {
         "crane.hoist_rope.falls" => c.hoist_rope.falls = x as u32,
         "crane.hoist_rope.two_block_distance_m" => c.hoist_rope.two_block_distance = x,
         "crane.luffing_rope.damping_time_s" => c.luffing_rope.damping_time = x,
+        "crane.luffing_rope.drum_m" => c.luffing_rope.drum = p(),
         "crane.luffing_rope.falls" => c.luffing_rope.falls = x as u32,
         "crane.luffing_rope.reference_angle_deg" => c.luffing_rope.reference_angle = x.to_radians(),
         "crane.hoist_winch.drum_inertia_kg_m2" => c.hoist_winch.drum_inertia = x,
         "crane.hoist_winch.stall_torque_N_m" => c.hoist_winch.stall_torque = x,
+        "crane.hoist_winch.rated_speed_rad_s" => c.hoist_winch.rated_speed = x,
         "crane.hoist_winch.no_load_speed_rad_s" => c.hoist_winch.no_load_speed = x,
         "case.run.t_end_s" => k.run.t_end = x,
         "case.run.rtol" => match &mut k.run.integrator {
