@@ -46,8 +46,16 @@
 //! reference values by 5 mm), so ȳ(0) is slightly negative (−2.2 kN): the
 //! curve is used as it is, without shifting it, and the sheave's rest
 //! position under its own weight is found by the static equilibrium.
+//!
+//! # Data and laws
+//!
+//! The parameters are plain data of the description of the description
+//! ([`crate::description::ShockAbsorber`], [`Characteristic`]); this module
+//! holds the laws: the characteristic's derived constants and its force,
+//! slope and energy, and the shock absorber's force with damper and stop.
 
 use crate::description::ShockAbsorber;
+pub use crate::description::{Characteristic, CharacteristicParameters};
 
 /// Why a set of characteristic parameters is not admissible.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -59,31 +67,11 @@ pub struct CharacteristicError {
     pub rule: String,
 }
 
-/// The force–stroke characteristic of the elastic element (3.27)–(3.31),
-/// with its derived constants.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Characteristic {
-    s1: f64,
-    s2: f64,
-    delta1: f64,
-    delta2: f64,
-    a: f64,
-    /// Stiff slope c = S₁/Δ₁, N/m.
-    c: f64,
-    /// Soft slope k = (S₂ − S₁)/(Δ₂ − Δ₁), N/m.
-    k: f64,
-    /// Half-width Δ of the soft piece, m.
-    half_stroke: f64,
-    /// Half-height S of the soft piece, N.
-    half_force: f64,
-    /// Centre Δ̄ of the soft piece, m.
-    centre_stroke: f64,
-    /// Centre S̄ of the soft piece, N.
-    centre_force: f64,
-    /// Shape parameter α, N/m².
-    alpha: f64,
-    /// Shape parameter β, 1/m.
-    beta: f64,
+impl From<CharacteristicParameters> for Characteristic {
+    /// [`Characteristic::from_parameters`]: unchecked.
+    fn from(p: CharacteristicParameters) -> Self {
+        Characteristic::from_parameters(p)
+    }
 }
 
 impl Characteristic {
@@ -124,10 +112,23 @@ impl Characteristic {
                 ),
             );
         }
+        Ok(Self::from_parameters(CharacteristicParameters { s1, s2, delta1, delta2, a }))
+    }
+
+    /// The characteristic of any five parameters, without checking them:
+    /// for a description made or edited in code, which
+    /// [`Scenario::validate`](crate::description::Scenario::validate) then
+    /// holds to the rules of [`Characteristic::new`] and the bounds of the
+    /// crane file (parameters that break them give meaningless, possibly
+    /// non-finite, constants).
+    pub fn from_parameters(p: CharacteristicParameters) -> Self {
+        let CharacteristicParameters { s1, s2, delta1, delta2, a } = p;
+        let c = s1 / delta1;
+        let k = (s2 - s1) / (delta2 - delta1);
         let half_stroke = 0.5 * (delta2 - delta1);
         let beta = (2.0 - a) / (a * (a - 1.0) * half_stroke);
         let alpha = (a - 1.0) * (c - k) / (a * a * half_stroke * (beta * a * half_stroke).exp());
-        Ok(Characteristic {
+        Characteristic {
             s1,
             s2,
             delta1,
@@ -141,9 +142,13 @@ impl Characteristic {
             centre_force: 0.5 * (s1 + s2),
             alpha,
             beta,
-        })
+        }
     }
 
+    /// The five parameters S₁, S₂, Δ₁, Δ₂, a.
+    pub fn parameters(&self) -> CharacteristicParameters {
+        CharacteristicParameters::from(*self)
+    }
     /// S₁, N.
     pub fn s1(&self) -> f64 {
         self.s1

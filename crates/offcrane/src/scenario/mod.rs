@@ -1,0 +1,279 @@
+//! Scenario files: TOML text → validated [`Scenario`] (crane + load case),
+//! and back.
+//!
+//! A scenario is two files. The *case file* says what happens (base and
+//! vessel motion, drives, load, run settings); its key `crane = "..."` names
+//! the *crane file* (geometry, masses, ropes, shock absorber, winch), as a
+//! path relative to the case file's folder. A case file may instead hold
+//! its crane inline, as the table `[crane]` with the crane file's keys
+//! (`[crane.pedestal]`, …): one self-contained file, as [`to_toml`] writes
+//! it. `docs/scenario.md` lists every key; `examples/` holds the reference
+//! crane and its load cases.
+//!
+//! Reading goes in two steps. First the text is deserialized into private
+//! structs that mirror the TOML exactly and refuse unknown keys (`raw`,
+//! read by `read`); toml's message is kept and its span becomes a line
+//! number and a dotted key path. Then every value is checked against its
+//! bound and rule (`diagnostics`) and converted to the SI description
+//! types of [`crate::description`] (`convert`; angles in the files are in
+//! degrees where the key says `_deg`, radians inside). Every failure is one
+//! [`ScenarioError`] naming the file, the dotted key, the rule and the
+//! offending value. Nothing here panics on any input.
+//!
+//! The way back: [`to_toml`], [`crane_to_toml`] and [`case_to_toml`] write a
+//! description as files that read back to it exactly (`write`), and
+//! [`Scenario::validate`] holds a description made or edited in code to the
+//! rules of the files, by running the same conversion on it.
+
+mod convert;
+mod diagnostics;
+mod raw;
+mod read;
+mod write;
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use crate::description::{CraneDescription, Scenario};
+use crate::message;
+
+use convert::{convert_case, convert_crane};
+use diagnostics::{crane_warnings, Ctx};
+use raw::{RawCase, RawCrane, RawCraneRef};
+use read::{deserialize, read_text};
+
+pub use convert::{MAX_ELEMENTS, MAX_ELEMENTS_TRACE};
+pub use diagnostics::{
+    check_run, check_time_series, check_work, time_series_rows, RunBoundError, MAX_RK4_STEPS, MAX_TIME_SERIES_ROWS,
+};
+pub use read::MAX_FILE_BYTES;
+pub use write::{case_to_toml, crane_to_toml, to_toml};
+
+/// A scenario read from its files, with the warnings found on the way.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loaded {
+    /// The validated crane and load case.
+    pub scenario: Scenario,
+    /// Findings that are admissible but doubtful (e.g. a shock absorber whose
+    /// working stroke Δ₂ reaches into the safety stroke), one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Why a scenario file was refused.
+///
+/// Displayed on one line as `<file>: <field>: <message>`, or
+/// `<file>: line N: <field>: <message>` when the line is known,
+/// `<file>: line N: <message>` when no key applies (a syntax error), or
+/// `<file>: <message>` (a file that cannot be read).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub struct ScenarioError {
+    /// The file the error is in (the crane file for crane errors, the case
+    /// file for case errors).
+    pub file: PathBuf,
+    /// Dotted TOML key path of the offending value in `file`, e.g.
+    /// `shock_absorber.delta2_m` or `base.heave[1].period_s`; a key of a
+    /// crane held inline in a case file is under `crane.`
+    /// (`crane.shock_absorber.delta2_m`).
+    pub field: Option<String>,
+    /// 1-based line of the offending key or value, when known.
+    pub line: Option<usize>,
+    /// What is wrong: the rule broken and the offending value.
+    pub message: String,
+}
+
+/// Longest displayed [`ScenarioError`], in characters.
+const MAX_MESSAGE: usize = 400;
+/// Longest displayed file path of a [`ScenarioError`], in characters.
+const MAX_PATH: usize = 200;
+/// Longest displayed key path of a [`ScenarioError`], in characters.
+const MAX_FIELD: usize = 120;
+
+impl fmt::Display for ScenarioError {
+    /// One line, whatever the file holds: whitespace is collapsed, a long
+    /// path keeps its head and tail, long quoted values and keys are cut to
+    /// a prefix and `… (N more characters)` ([`crate::message`]), and the
+    /// whole line to 400 characters.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let file = self.file.display().to_string();
+        let mut text = message::one_line(&message::cut_middle(&file, MAX_PATH));
+        text.push_str(": ");
+        if let Some(line) = self.line {
+            text.push_str(&format!("line {line}: "));
+        }
+        if let Some(field) = &self.field {
+            text.push_str(&message::one_line(&message::cut(field, MAX_FIELD, 80)));
+            text.push_str(": ");
+        }
+        text.push_str(&message::one_line(&self.message));
+        f.write_str(&message::cap(&text, MAX_MESSAGE))
+    }
+}
+
+/// Reads a case file and its crane, and validates both.
+///
+/// The case file's `crane` key is a path relative to the case file's folder
+/// (or absolute), or the crane itself as a table (`[crane]`). Errors in the
+/// case file name the case file; errors in a crane file, including a crane
+/// file that cannot be read, name the crane file; errors in an inline crane
+/// name the case file and the key path under `crane.`.
+pub fn load_scenario(case_path: &Path) -> Result<Loaded, ScenarioError> {
+    let text = read_text(case_path, "case file")?;
+    parse_scenario(&text, case_path)
+}
+
+/// Validates the text of a case file and its crane: the crane inline
+/// (`[crane]`), or the crane file its `crane` key names, read relative to
+/// the folder of `file`. `file` is used for messages and to find that
+/// folder.
+pub fn parse_scenario(text: &str, file: &Path) -> Result<Loaded, ScenarioError> {
+    let (mut raw, index) = deserialize::<RawCase>(text, file)?;
+    let crane_ref = std::mem::replace(&mut raw.crane, RawCraneRef::File(String::new()));
+    let crane = match crane_ref {
+        RawCraneRef::File(name) => {
+            let crane_path = file.parent().unwrap_or_else(|| Path::new("")).join(name);
+            let crane_text = read_text(&crane_path, "crane file").map_err(|mut e| {
+                e.message = format!("{} (named by key `crane` in {})", e.message, file.display());
+                e
+            })?;
+            parse_crane(&crane_text, &crane_path)?
+        }
+        RawCraneRef::Inline(crane) => convert_crane(*crane, &Ctx { file, index: Some(&index), prefix: "crane." })?,
+    };
+    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane)
+}
+
+/// What a scenario file holds, by its top-level keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// A load case: it names its crane file, or holds its crane, with the
+    /// top-level key `crane`.
+    Case,
+    /// A crane description (no `crane` key).
+    Crane,
+}
+
+/// Whether the file at `path` is a case file or a crane file, from its
+/// top-level keys (it is parsed as TOML, not yet validated).
+pub fn file_kind(path: &Path) -> Result<FileKind, ScenarioError> {
+    let text = read_text(path, "scenario file")?;
+    let (table, _) = deserialize::<toml::Table>(&text, path)?;
+    Ok(if table.contains_key("crane") { FileKind::Case } else { FileKind::Crane })
+}
+
+/// Reads and validates a crane file.
+pub fn load_crane(path: &Path) -> Result<CraneDescription, ScenarioError> {
+    let text = read_text(path, "crane file")?;
+    parse_crane(&text, path)
+}
+
+/// Validates the text of a crane file. `file` is used only in messages.
+pub fn parse_crane(text: &str, file: &Path) -> Result<CraneDescription, ScenarioError> {
+    let (raw, index) = deserialize::<RawCrane>(text, file)?;
+    convert_crane(raw, &Ctx { file, index: Some(&index), prefix: "" })
+}
+
+/// Validates the text of a case file against an already validated crane.
+/// `file` is used only in messages. The case's `crane` key must be present
+/// (a path, or a table whose keys are checked for spelling and type only)
+/// but is not followed: `crane` is the crane used.
+pub fn parse_case(text: &str, file: &Path, crane: CraneDescription) -> Result<Loaded, ScenarioError> {
+    let (raw, index) = deserialize::<RawCase>(text, file)?;
+    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane)
+}
+
+// ---------------------------------------------------------------------------
+// Validation of a description made or edited in code
+// ---------------------------------------------------------------------------
+
+/// Why a description made or edited in code breaks a rule of the scenario
+/// files: displayed as `<key>: <message>`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key}: {message}")]
+pub struct ValidationError {
+    /// The key the rule is about, as a dotted path into the scenario: the
+    /// crane file's key path after `crane.` (`crane.shock_absorber.s1_N`),
+    /// the case file's after `case.` (`case.load.mass_kg`,
+    /// `case.vessel.heave[0].omega_rad_s`), in the keys' units as
+    /// docs/scenario.md lists them.
+    pub key: String,
+    /// The rule broken and the offending value (in the key's unit), one line.
+    pub message: String,
+}
+
+impl ValidationError {
+    fn from_scenario_error(e: ScenarioError) -> ValidationError {
+        ValidationError { key: e.field.unwrap_or_default(), message: e.message }
+    }
+}
+
+/// Where the values of a description come from, for [`ValidationError`].
+const IN_CODE: &str = "";
+
+impl CraneDescription {
+    /// Checks the crane against every rule of a crane file (bounds, the
+    /// characteristic's order, the reeving, …), by writing it as the file
+    /// would hold it and reading that with the file reader's own rules.
+    /// Returns the warnings of [`Scenario::validate`] for a case that uses
+    /// the shock absorber; the error names the key as `crane.<key path>`.
+    pub fn validate(&self) -> Result<Vec<String>, ValidationError> {
+        let ctx = Ctx { file: Path::new(IN_CODE), index: None, prefix: "crane." };
+        convert_crane(write::raw_crane(self), &ctx).map_err(ValidationError::from_scenario_error)?;
+        Ok(crane_warnings(self))
+    }
+}
+
+impl Scenario {
+    /// Checks the scenario against every rule the TOML reader applies to
+    /// its files, so that a scenario made or edited in code (or in a form)
+    /// is held to the same rules: the scenario is written as its files would
+    /// hold it ([`to_toml`]'s raw form, in the files' units) and read with
+    /// the reader's own conversion. Returns the warnings the reader gives
+    /// (e.g. a working stroke reaching into the safety stroke); the error
+    /// names the first broken rule's key as `crane.<key path>` or
+    /// `case.<key path>` ([`ValidationError::key`]).
+    pub fn validate(&self) -> Result<Vec<String>, ValidationError> {
+        let crane = Ctx { file: Path::new(IN_CODE), index: None, prefix: "crane." };
+        convert_crane(write::raw_crane(&self.crane), &crane).map_err(ValidationError::from_scenario_error)?;
+        let case = Ctx { file: Path::new(IN_CODE), index: None, prefix: "case." };
+        let raw = write::raw_case(&self.case, RawCraneRef::File(String::new()));
+        let loaded = convert_case(raw, &case, self.crane.clone()).map_err(ValidationError::from_scenario_error)?;
+        Ok(loaded.warnings)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn display_forms() {
+        let mut e = ScenarioError {
+            file: PathBuf::from("a/b.toml"),
+            field: Some("boom.mass_kg".into()),
+            line: Some(7),
+            message: "must be positive (> 0), got -1".into(),
+        };
+        assert_eq!(e.to_string(), "a/b.toml: line 7: boom.mass_kg: must be positive (> 0), got -1");
+        e.line = None;
+        assert_eq!(e.to_string(), "a/b.toml: boom.mass_kg: must be positive (> 0), got -1");
+        e.field = None;
+        e.line = Some(3);
+        assert_eq!(e.to_string(), "a/b.toml: line 3: must be positive (> 0), got -1");
+        e.line = None;
+        assert_eq!(e.to_string(), "a/b.toml: must be positive (> 0), got -1");
+    }
+
+    #[test]
+    fn syntax_error_has_a_line() {
+        let e = parse_crane("name = 'x'\n[boom\n", Path::new("c.toml")).unwrap_err();
+        assert_eq!(e.line, Some(2), "{e}");
+        assert!(!e.to_string().contains('\n'));
+    }
+
+    #[test]
+    fn missing_field_gets_its_path() {
+        let e = parse_crane("name = 'x'\n", Path::new("c.toml")).unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("structural_damping_time_s"), "{e}");
+        assert!(e.message.contains("missing field"), "{e}");
+    }
+}
