@@ -9,7 +9,7 @@
 //! spring-damping element) are chains of one-variable joints through
 //! massless bodies (the articulated-body algorithm of [`crate::recursive`]
 //! takes each such triple as one spherical step). The tree is plain data;
-//! the algorithms that evaluate it live in [`crate::lagrange`] and
+//! the algorithms that evaluate it live in [`crate::trace`] and
 //! [`crate::recursive`].
 
 use nalgebra::{Matrix3, Matrix4, Vector3};

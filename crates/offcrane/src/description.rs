@@ -328,7 +328,7 @@ pub enum Formulation {
     #[default]
     Recursive,
     /// The paper's traces of products of transformation matrices
-    /// ([`crate::lagrange`], (3.7)–(3.26)): the reference.
+    /// ([`crate::trace`], (3.7)–(3.26)): the reference.
     Trace,
 }
 

@@ -12,6 +12,9 @@
 //! ([`description`]) → model ([`model`]) → solver ([`integrators`],
 //! [`statics`]) → results ([`results`]), written whole through a temporary
 //! name and a rename ([`output`]).
+//! The model's equations of motion come from Featherstone's recursive
+//! algorithms ([`recursive`], the default) or from the paper's formulation,
+//! Lagrange's equations by traces of pseudo-inertia products ([`trace`]).
 #![warn(missing_docs)]
 // Numerical kernels index several arrays in step; index loops read clearer.
 #![allow(clippy::needless_range_loop)]
@@ -24,7 +27,6 @@ pub mod excitation;
 pub mod forces;
 pub mod integrators;
 pub mod kinematics;
-pub mod lagrange;
 pub mod message;
 pub mod model;
 pub mod modes;
@@ -35,5 +37,6 @@ pub mod results;
 pub mod scenario;
 pub mod simulate;
 pub mod statics;
+pub mod trace;
 
 pub use error::Error;

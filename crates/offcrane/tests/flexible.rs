@@ -139,7 +139,7 @@ mod cantilever {
     use nalgebra::{DMatrix, Matrix3, Vector3};
     use offcrane::bodies::{JointKind, Tree, Variable};
     use offcrane::kinematics::{Axis, Motion4};
-    use offcrane::lagrange::{self, TreeCache};
+    use offcrane::trace::{self as lagrange, TreeCache};
     use offcrane::modes::natural_modes;
     use offcrane::mrfem::{self, Member, MemberSpec, Section};
     use offcrane::recursive::{self, RecursiveCache};
@@ -369,7 +369,7 @@ fn composite_rigid_body_and_newton_euler_match_the_trace_formulation() {
     // Σ tr(Tₖ H (T̈₀ + G)ᵀ), on the flexible crane with a moving base and a
     // slew input, at random states.
     use offcrane::drives::DriveState;
-    use offcrane::lagrange::{self, TreeCache};
+    use offcrane::trace::{self as lagrange, TreeCache};
     use offcrane::recursive::{self, RecursiveCache};
     let mut sc = example("lc3.toml");
     sc.case.structure = Discretization { pedestal: 4, a_frame: 3, boom: 7 };

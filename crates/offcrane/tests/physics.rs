@@ -10,7 +10,7 @@ use offcrane::description::{HoistDrive, IntegratorChoice, LoadStart, Scenario, S
 use offcrane::drives::DriveState;
 use offcrane::integrators::{integrate, Dopri5, Observer, Rk4, Settings};
 use offcrane::kinematics::Motion4;
-use offcrane::lagrange::{self, TreeCache};
+use offcrane::trace::{self as lagrange, TreeCache};
 use offcrane::model::CraneModel;
 use offcrane::results::{peak, Sample};
 use offcrane::scenario::load_scenario;

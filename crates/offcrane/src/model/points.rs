@@ -6,7 +6,7 @@ use nalgebra::Vector3;
 use crate::bodies::Tree;
 use crate::forces::rope::{Anchor, Rope};
 use crate::kinematics::apply;
-use crate::lagrange::TreeCache;
+use crate::trace::TreeCache;
 use crate::recursive::RecursiveCache;
 
 use super::Layout;
