@@ -139,10 +139,10 @@ mod cantilever {
     use nalgebra::{DMatrix, Matrix3, Vector3};
     use offcrane::bodies::{JointKind, Tree, Variable};
     use offcrane::kinematics::{Axis, Motion4};
-    use offcrane::trace::{self as lagrange, TreeCache};
     use offcrane::modes::natural_modes;
     use offcrane::mrfem::{self, Member, MemberSpec, Section};
     use offcrane::recursive::{self, RecursiveCache};
+    use offcrane::trace::{self as lagrange, TreeCache};
 
     const L: f64 = 10.0;
     const EI: f64 = 2.0e8;
@@ -369,8 +369,8 @@ fn composite_rigid_body_and_newton_euler_match_the_trace_formulation() {
     // Σ tr(Tₖ H (T̈₀ + G)ᵀ), on the flexible crane with a moving base and a
     // slew input, at random states.
     use offcrane::drives::DriveState;
-    use offcrane::trace::{self as lagrange, TreeCache};
     use offcrane::recursive::{self, RecursiveCache};
+    use offcrane::trace::{self as lagrange, TreeCache};
     let mut sc = example("lc3.toml");
     sc.case.structure = Discretization { pedestal: 4, a_frame: 3, boom: 7 };
     let model = CraneModel::new(&sc).unwrap();

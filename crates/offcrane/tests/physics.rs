@@ -10,11 +10,11 @@ use offcrane::description::{HoistDrive, IntegratorChoice, LoadStart, Scenario, S
 use offcrane::drives::DriveState;
 use offcrane::integrators::{integrate, Dopri5, Observer, Rk4, Settings};
 use offcrane::kinematics::Motion4;
-use offcrane::trace::{self as lagrange, TreeCache};
 use offcrane::model::CraneModel;
 use offcrane::results::{peak, Sample};
 use offcrane::scenario::load_scenario;
 use offcrane::simulate::{self, sample};
+use offcrane::trace::{self as lagrange, TreeCache};
 
 fn example(name: &str) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);

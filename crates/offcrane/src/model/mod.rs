@@ -31,10 +31,10 @@ use crate::forces::contact::{deck_normal, height_above_deck, support_force, Load
 use crate::forces::rope::{Anchor, PathPoint, Rope, RopeState};
 use crate::integrators::{Direction, OdeSystem};
 use crate::kinematics::{apply, rigid_inverse, translation, Axis, Motion4};
-use crate::trace::{self as lagrange, TreeCache};
 use crate::mrfem::{self, Member, MemberSpec, Section, Spring};
 use crate::recursive::{self, RecursiveCache};
 use crate::statics::StaticsError;
+use crate::trace::{self as lagrange, TreeCache};
 
 mod analysis;
 mod equilibrium;

@@ -6,8 +6,8 @@ use nalgebra::Vector3;
 use crate::bodies::Tree;
 use crate::forces::rope::{Anchor, Rope};
 use crate::kinematics::apply;
-use crate::trace::TreeCache;
 use crate::recursive::RecursiveCache;
+use crate::trace::TreeCache;
 
 use super::Layout;
 

@@ -9,8 +9,8 @@ use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3};
 use crate::bodies::{JointKind, Tree, Variable};
 
 use super::spatial::{
-    axis_component, force_of, force_to_parent, inertia_to_parent, motion_to_child, mul_skew, rotate_block, six,
-    six_f, skew_mul, Force, Motion, Rotation,
+    axis_component, force_of, force_to_parent, inertia_to_parent, motion_to_child, mul_skew, rotate_block, six, six_f,
+    skew_mul, Force, Motion, Rotation,
 };
 use super::RecursiveCache;
 

@@ -157,7 +157,6 @@ pub(super) enum Rotation<'a> {
     Matrix(&'a Matrix3<f64>),
 }
 
-
 /// R M Rᵀ, skipped when R is the identity.
 #[inline(always)]
 pub(super) fn rotate_block(r: Rotation, m: &Matrix3<f64>) -> Matrix3<f64> {
@@ -292,7 +291,11 @@ impl Turn {
 /// row and column K keep their K entry and turn their I, J entries, the
 /// (I, J) block becomes R₂ M₂ R₂ᵀ. 24 products instead of 54.
 #[inline(always)]
-pub(super) fn similar_in_plane<const I: usize, const J: usize, const K: usize>(c: f64, s: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
+pub(super) fn similar_in_plane<const I: usize, const J: usize, const K: usize>(
+    c: f64,
+    s: f64,
+    m: &Matrix3<f64>,
+) -> Matrix3<f64> {
     let mut out = [[0.0; 3]; 3];
     out[K][K] = m[(K, K)];
     out[I][K] = c * m[(I, K)] - s * m[(J, K)];
