@@ -171,6 +171,7 @@ pub(super) fn rotate_block(r: Rotation, m: &Matrix3<f64>) -> Matrix3<f64> {
 /// rotation `r` (child → parent) and translation `p`, by 3×3 blocks: with
 /// I = [[A, B], [Bᵀ, C]] rotated to A' = RARᵀ, B' = RBRᵀ, C' = RCRᵀ,
 /// the shift by p gives [[A' − B'p̃ − (B'p̃)ᵀ − p̃C'p̃, B' + p̃C'], [·ᵀ, C']].
+#[inline]
 pub(super) fn inertia_to_parent(r: Rotation, p: &Vector3<f64>, i: &Matrix6<f64>) -> Matrix6<f64> {
     let a = rotate_block(r, &i.fixed_view::<3, 3>(0, 0).into_owned());
     let b = rotate_block(r, &i.fixed_view::<3, 3>(0, 3).into_owned());
@@ -202,6 +203,7 @@ pub(super) fn axis_component(kind: &JointKind) -> Option<(usize, f64)> {
 /// in parent coordinates, from the placement split into rotation `pr`
 /// (`None`: identity) and translation `pp`. Equals [`crate::bodies::Joint::pose`]
 /// without the 4×4 products.
+#[inline]
 pub(super) fn joint_transform(
     pr: Option<&Matrix3<f64>>,
     pp: &Vector3<f64>,
@@ -221,6 +223,7 @@ pub(super) fn joint_transform(
 }
 
 /// The motion subspace S of a joint along a body axis (zero when rigid).
+#[inline]
 pub(super) fn joint_axis(kind: &JointKind) -> Motion {
     let unit = |axis: Axis, sign: f64| {
         let mut e = Vector3::zeros();
