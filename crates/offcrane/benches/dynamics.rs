@@ -6,8 +6,11 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::Vector3;
 use offcrane::description::{Discretization, Formulation, IntegratorChoice, Scenario};
+use offcrane::description::{Harmonic, RigidMotion};
 use offcrane::drives::DriveState;
+use offcrane::excitation::{FrameMotion, Rao, Wave, WaveMotion};
 use offcrane::integrators::OdeSystem;
 use offcrane::kinematics::Motion4;
 use offcrane::model::CraneModel;
@@ -114,5 +117,54 @@ fn runs(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, rhs, rhs_flexible, recursive_parts, runs);
+/// 200 wave components between 0.3 and 2.1 rad/s with pseudo-random
+/// phases and six pseudo-random RAOs each.
+fn sea_200() -> Vec<(Wave, [Rao; 6])> {
+    let mut seed = 17u64;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    (0..200)
+        .map(|k| {
+            let omega = 0.3 + 1.8 * (k as f64 + 0.5) / 200.0;
+            let wave = Wave { amplitude: 0.05 * (1.0 + rnd()), omega, phase: 3.0 * rnd() };
+            let raos = std::array::from_fn(|i| Rao {
+                amplitude: if i < 3 { 1.0 + 0.5 * rnd() } else { 0.02 * (1.0 + rnd()) },
+                phase: 3.0 * rnd(),
+            });
+            (wave, raos)
+        })
+        .collect()
+}
+
+/// One evaluation of a frame's motion: 200 wave components through six
+/// RAOs each (one sin_cos per component), the same motion as six sums of
+/// 200 sines (6·200 sin_cos), and LC-2's vessel heave (one sine).
+fn frame_motion(c: &mut Criterion) {
+    let mut g = c.benchmark_group("frame_motion");
+    let rest = Vector3::new(22.0, 0.0, -20.0);
+    let sea = sea_200();
+    let waves = FrameMotion::from(WaveMotion::new(rest, Vector3::zeros(), sea.iter().copied()));
+    // a|H| cos(ωt + φ + ψ) = a|H| sin(ωt + φ + ψ + π/2), per coordinate.
+    let mut naive = RigidMotion::at_rest(rest);
+    for (i, s) in naive.series.iter_mut().enumerate() {
+        *s = sea
+            .iter()
+            .map(|(w, r)| Harmonic {
+                amplitude: w.amplitude * r[i].amplitude,
+                omega: w.omega,
+                phase: w.phase + r[i].phase + std::f64::consts::FRAC_PI_2,
+            })
+            .collect();
+    }
+    let naive = FrameMotion::from(&naive);
+    let lc2 = FrameMotion::from(&lc2(true).case.vessel);
+    g.bench_function("waves_200", |b| b.iter(|| waves.motion(black_box(1.3))));
+    g.bench_function("naive_200", |b| b.iter(|| naive.motion(black_box(1.3))));
+    g.bench_function("lc2_single_sine", |b| b.iter(|| lc2.motion(black_box(1.3))));
+    g.finish();
+}
+
+criterion_group!(benches, rhs, rhs_flexible, recursive_parts, runs, frame_motion);
 criterion_main!(benches);

@@ -1,0 +1,252 @@
+//! Prescribed motion of the crane base {A} and of the supply vessel {D}.
+//!
+//! Each of the six coordinates (surge, sway, heave, roll, pitch, yaw) is a
+//! pseudo-harmonic series (3.2)
+//!
+//! yᵢ(t) = Σⱼ Aᵢⱼ sin(ωᵢⱼ t + φᵢⱼ),
+//!
+//! with exact derivatives ẏᵢ = Σ Aω cos(ωt + φ), ÿᵢ = −Σ Aω² sin(ωt + φ).
+//! The pose is ⁰T = Trans(p₀ + v t + (x, y, z)) · Rz(yaw) · Ry(pitch) ·
+//! Rx(roll) (reference-crane.md), differentiated by the product rule.
+//!
+//! [`FrameMotion`] is the run-time form of a frame's motion: at rest, the
+//! per-coordinate series of a [`RigidMotion`], or wave components mapped
+//! through the six response amplitude operators ([`WaveMotion`], one
+//! `sin_cos` per component instead of one per component and coordinate).
+//! It is an enum so that further kinds of motion (recorded time series) can
+//! be added as variants without changing its users.
+
+mod waves;
+
+pub use waves::{Rao, Wave, WaveMotion};
+
+use nalgebra::Vector3;
+
+use crate::description::{Harmonic, RigidMotion};
+use crate::kinematics::{Axis, Motion4};
+
+/// Value, rate and acceleration of one pseudo-harmonic series at time `t`.
+pub fn series(terms: &[Harmonic], t: f64) -> (f64, f64, f64) {
+    terms.iter().fold((0.0, 0.0, 0.0), |(y, v, a), h| {
+        let (s, c) = (h.omega * t + h.phase).sin_cos();
+        (y + h.amplitude * s, v + h.amplitude * h.omega * c, a - h.amplitude * h.omega * h.omega * s)
+    })
+}
+
+/// The pose Trans(p₀ + v t + (x, y, z)) · Rz(yaw) · Ry(pitch) · Rx(roll) and
+/// its derivatives from the six coordinates' (value, rate, acceleration)
+/// `dofs` (surge, sway, heave, roll, pitch, yaw). The rotations whose flag
+/// in `rotates` (roll, pitch, yaw) is false are the identity and skipped.
+#[inline]
+fn compose(
+    rest_position: &Vector3<f64>,
+    velocity: &Vector3<f64>,
+    t: f64,
+    dofs: &[(f64, f64, f64); 6],
+    rotates: [bool; 3],
+) -> Motion4 {
+    let mut p = Vector3::zeros();
+    let mut v = Vector3::zeros();
+    let mut a = Vector3::zeros();
+    for i in 0..3 {
+        let (y, yd, ydd) = dofs[i];
+        p[i] = rest_position[i] + velocity[i] * t + y;
+        v[i] = velocity[i] + yd;
+        a[i] = ydd;
+    }
+    [(5, Axis::Z), (4, Axis::Y), (3, Axis::X)].into_iter().filter(|&(i, _)| rotates[i - 3]).fold(
+        Motion4::translation(&p, &v, &a),
+        |m, (i, axis)| {
+            let (y, yd, ydd) = dofs[i];
+            m.then(&Motion4::rotation(axis, y, yd, ydd))
+        },
+    )
+}
+
+impl RigidMotion {
+    /// A frame at rest at `position`.
+    pub fn at_rest(position: Vector3<f64>) -> Self {
+        RigidMotion { rest_position: position, ..Default::default() }
+    }
+
+    /// Whether the frame never moves.
+    pub fn is_fixed(&self) -> bool {
+        self.velocity == Vector3::zeros() && self.series.iter().all(|s| s.iter().all(|h| h.amplitude == 0.0))
+    }
+
+    /// The pose of the frame in {0} at time `t` (s) with its exact first and
+    /// second time derivatives.
+    #[inline]
+    pub fn motion(&self, t: f64) -> Motion4 {
+        let dofs: [(f64, f64, f64); 6] = std::array::from_fn(|i| series(&self.series[i], t));
+        // Rotations without terms are the identity and are skipped.
+        let rotates = std::array::from_fn(|i| !self.series[3 + i].is_empty());
+        compose(&self.rest_position, &self.velocity, t, &dofs, rotates)
+    }
+}
+
+/// A frame's prescribed motion, ready to evaluate at any time: the
+/// run-time counterpart of [`RigidMotion`] that can hold more than sums of
+/// sines.
+///
+/// The enum is `non_exhaustive`: further kinds of motion (recorded motion
+/// time series are the next) become further variants, and code outside the
+/// crate that matches on it already has a wildcard arm. Every variant is
+/// evaluated by [`FrameMotion::motion`] without allocating.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum FrameMotion {
+    /// A frame at rest in the given pose (rates zero), returned as is.
+    Fixed(Motion4),
+    /// The per-coordinate sums of sines (3.2) of a description, evaluated
+    /// exactly as [`RigidMotion::motion`] does (the same results, bit for
+    /// bit): 6·N `sin_cos` for N terms in each coordinate.
+    Harmonic(RigidMotion),
+    /// Wave components through complex transfer functions: one `sin_cos`
+    /// per component for all six coordinates.
+    Waves(WaveMotion),
+}
+
+impl FrameMotion {
+    /// The pose of the frame in {0} at time `t` (s) with its exact first and
+    /// second time derivatives.
+    #[inline]
+    pub fn motion(&self, t: f64) -> Motion4 {
+        match self {
+            FrameMotion::Fixed(m) => *m,
+            FrameMotion::Harmonic(m) => m.motion(t),
+            FrameMotion::Waves(w) => w.motion(t),
+        }
+    }
+
+    /// Whether the frame never moves.
+    pub fn is_fixed(&self) -> bool {
+        match self {
+            FrameMotion::Fixed(_) => true,
+            FrameMotion::Harmonic(m) => m.is_fixed(),
+            FrameMotion::Waves(w) => w.is_fixed(),
+        }
+    }
+
+    /// The pose of a [`FrameMotion::Fixed`] frame by reference (a
+    /// [`Motion4`] is 384 bytes to copy); `None` for the other variants,
+    /// even when they happen not to move ([`FrameMotion::from`] turns those
+    /// into `Fixed`).
+    pub fn as_fixed(&self) -> Option<&Motion4> {
+        match self {
+            FrameMotion::Fixed(m) => Some(m),
+            _ => None,
+        }
+    }
+}
+
+impl From<&RigidMotion> for FrameMotion {
+    /// `Fixed` at the pose of t = 0 when the description never moves (the
+    /// model's cached fixed frames up to now), `Harmonic` otherwise.
+    fn from(m: &RigidMotion) -> Self {
+        if m.is_fixed() {
+            FrameMotion::Fixed(m.motion(0.0))
+        } else {
+            FrameMotion::Harmonic(m.clone())
+        }
+    }
+}
+
+impl From<WaveMotion> for FrameMotion {
+    fn from(w: WaveMotion) -> Self {
+        FrameMotion::Waves(w)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub(super) fn lc3_base() -> RigidMotion {
+        let h = |amplitude: f64, period: f64, phase: f64| Harmonic {
+            amplitude,
+            omega: 2.0 * std::f64::consts::PI / period,
+            phase,
+        };
+        let mut m = RigidMotion::at_rest(Vector3::zeros());
+        m.series[2] = vec![h(0.4, 8.0, 0.0), h(0.1, 3.0, 0.2)];
+        m.series[3] = vec![h(1.5f64.to_radians(), 10.0, 0.5)];
+        m.series[4] = vec![h(0.8f64.to_radians(), 7.0, 0.0)];
+        m.series[5] = vec![h(0.5f64.to_radians(), 11.0, 1.0)];
+        m.velocity = Vector3::new(1.0, 0.0, 0.0);
+        m
+    }
+
+    #[test]
+    fn derivatives_are_exact() {
+        let m = lc3_base();
+        let h = 1e-4;
+        for t in [0.0, 1.7, 5.2] {
+            let mo = m.motion(t);
+            let fd1 = (m.motion(t + h).pose - m.motion(t - h).pose) / (2.0 * h);
+            let fd2 = (m.motion(t + h).pose - 2.0 * mo.pose + m.motion(t - h).pose) / (h * h);
+            assert!((mo.velocity - fd1).abs().max() < 1e-8);
+            assert!((mo.acceleration - fd2).abs().max() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn composition_order_is_trans_yaw_pitch_roll() {
+        let mut m = RigidMotion::at_rest(Vector3::new(1.0, 2.0, 3.0));
+        let q = std::f64::consts::FRAC_PI_2;
+        // A constant angle: amplitude q with sin(0·t + π/2) = 1.
+        let c = |a| vec![Harmonic { amplitude: a, omega: 0.0, phase: q }];
+        m.series[5] = c(q); // yaw 90°
+        m.series[3] = c(q); // roll 90°
+        let pose = m.motion(0.0).pose;
+        // Rz(90°)·Rx(90°) maps local y to z, local z to −x... check directly.
+        let y_local = pose.fixed_view::<3, 1>(0, 1).into_owned();
+        assert!((y_local - Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-12);
+        let x_local = pose.fixed_view::<3, 1>(0, 0).into_owned();
+        assert!((x_local - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
+        assert!((pose.fixed_view::<3, 1>(0, 3).into_owned() - Vector3::new(1.0, 2.0, 3.0)).norm() < 1e-15);
+    }
+
+    /// Every entry of the three matrices, as bits.
+    fn bits(m: &Motion4) -> Vec<u64> {
+        [m.pose, m.velocity, m.acceleration].iter().flat_map(|x| x.iter().map(|v| v.to_bits())).collect()
+    }
+
+    /// The evaluation before `compose` was factored out, kept verbatim as
+    /// the reference for the shipped results.
+    fn motion_as_shipped(m: &RigidMotion, t: f64) -> Motion4 {
+        let mut p = Vector3::zeros();
+        let mut v = Vector3::zeros();
+        let mut a = Vector3::zeros();
+        for i in 0..3 {
+            let (y, yd, ydd) = series(&m.series[i], t);
+            p[i] = m.rest_position[i] + m.velocity[i] * t + y;
+            v[i] = m.velocity[i] + yd;
+            a[i] = ydd;
+        }
+        [(5, Axis::Z), (4, Axis::Y), (3, Axis::X)].into_iter().filter(|&(i, _)| !m.series[i].is_empty()).fold(
+            Motion4::translation(&p, &v, &a),
+            |mo, (i, axis)| {
+                let (y, yd, ydd) = series(&m.series[i], t);
+                mo.then(&Motion4::rotation(axis, y, yd, ydd))
+            },
+        )
+    }
+
+    #[test]
+    fn frame_motion_from_a_description_is_bit_identical() {
+        let mut heave_only = RigidMotion::at_rest(Vector3::new(22.0, 0.0, -20.0));
+        heave_only.series[2] = vec![Harmonic { amplitude: 0.75, omega: 2.0 * std::f64::consts::PI / 6.0, phase: 0.0 }];
+        let mut zero_terms = RigidMotion::at_rest(Vector3::new(1.0, -2.0, 3.0));
+        zero_terms.series[4] = vec![Harmonic { amplitude: 0.0, omega: 1.0, phase: 0.3 }];
+        for m in [lc3_base(), heave_only, zero_terms, RigidMotion::at_rest(Vector3::new(4.0, 5.0, 6.0))] {
+            let f = FrameMotion::from(&m);
+            assert_eq!(f.is_fixed(), m.is_fixed());
+            assert_eq!(f.as_fixed().is_some(), m.is_fixed());
+            for t in [0.0, 0.37, 1.7, 5.2, 11.9, 123.456] {
+                assert_eq!(bits(&f.motion(t)), bits(&m.motion(t)), "t = {t}");
+                assert_eq!(bits(&m.motion(t)), bits(&motion_as_shipped(&m, t)), "t = {t}");
+            }
+        }
+    }
+}
