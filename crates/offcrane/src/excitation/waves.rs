@@ -54,6 +54,10 @@ impl Rao {
     pub const UNIT: Rao = Rao { amplitude: 1.0, phase: 0.0 };
 }
 
+/// Components per batch of `sin_cos` calls in [`WaveMotion::coordinates`]
+/// (a stack buffer of 512 bytes).
+const CHUNK: usize = 32;
+
 /// One component as evaluated: frequency, phase and the six coordinates'
 /// cosine and sine coefficients P, Q (amplitude and RAO folded in).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,14 +126,21 @@ impl WaveMotion {
         let mut y = [0.0; 6];
         let mut v = [0.0; 6];
         let mut a = [0.0; 6];
-        for k in &self.terms {
-            let (s, c) = (k.omega * t + k.phase).sin_cos();
-            let (wc, ws, w2) = (k.omega * c, k.omega * s, k.omega * k.omega);
-            for i in 0..6 {
-                let yi = k.p[i] * c + k.q[i] * s;
-                y[i] += yi;
-                v[i] += k.q[i] * wc - k.p[i] * ws;
-                a[i] -= w2 * yi;
+        // The sines and cosines of a chunk first, then its sums: a call
+        // inside the sums' loop would spill the 18 sums around every call.
+        let mut sc = [(0.0, 0.0); CHUNK];
+        for chunk in self.terms.chunks(CHUNK) {
+            for (k, out) in chunk.iter().zip(sc.iter_mut()) {
+                *out = (k.omega * t + k.phase).sin_cos();
+            }
+            for (k, &(s, c)) in chunk.iter().zip(sc.iter()) {
+                let (wc, ws, w2) = (k.omega * c, k.omega * s, k.omega * k.omega);
+                for i in 0..6 {
+                    let yi = k.p[i] * c + k.q[i] * s;
+                    y[i] += yi;
+                    v[i] += k.q[i] * wc - k.p[i] * ws;
+                    a[i] -= w2 * yi;
+                }
             }
         }
         std::array::from_fn(|i| (y[i], v[i], a[i]))
