@@ -641,6 +641,7 @@ fn no_timeseries_lifts_the_row_limit_of_a_long_run() {
     assert_eq!(s["t_end_s"].as_f64(), Some(4100.0));
     // The load hangs on its rope over the heaving deck after the hoist stops.
     assert!(s["landings"].as_array().unwrap().is_empty());
+}
 
 // ---------------------------------------------------------------------------
 // offcrane check

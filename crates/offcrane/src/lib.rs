@@ -12,6 +12,9 @@
 //! ([`description`]) → model ([`model`]) → solver ([`integrators`],
 //! [`statics`]) → results ([`results`]), written whole through a temporary
 //! name and a rename ([`output`]).
+//! The model's equations of motion come from Featherstone's recursive
+//! algorithms ([`recursive`], the default) or from the paper's formulation,
+//! Lagrange's equations by traces of pseudo-inertia products ([`trace`]).
 //!
 //! # The API in brief
 //!
@@ -58,7 +61,6 @@ pub mod excitation;
 pub mod forces;
 pub mod integrators;
 pub mod kinematics;
-pub mod lagrange;
 pub mod message;
 pub mod model;
 pub mod modes;
@@ -69,6 +71,7 @@ pub mod results;
 pub mod scenario;
 pub mod simulate;
 pub mod statics;
+pub mod trace;
 
 pub use description::Scenario;
 pub use error::Error;

@@ -139,10 +139,10 @@ mod cantilever {
     use nalgebra::{DMatrix, Matrix3, Vector3};
     use offcrane::bodies::{JointKind, Tree, Variable};
     use offcrane::kinematics::{Axis, Motion4};
-    use offcrane::lagrange::{self, TreeCache};
     use offcrane::modes::natural_modes;
     use offcrane::mrfem::{self, Member, MemberSpec, Section};
     use offcrane::recursive::{self, RecursiveCache};
+    use offcrane::trace::{self, TreeCache};
 
     const L: f64 = 10.0;
     const EI: f64 = 2.0e8;
@@ -176,7 +176,7 @@ mod cantilever {
     fn tip_jacobians(tree: &Tree, member: &Member) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
         let n = tree.coordinate_count();
         let mut cache = TreeCache::new(tree);
-        lagrange::forward_kinematics(tree, &Motion4::identity(), &vec![0.0; n], &vec![0.0; n], &[], &mut cache);
+        trace::forward_kinematics(tree, &Motion4::identity(), &vec![0.0; n], &vec![0.0; n], &[], &mut cache);
         let (b, local) = member.locate(&Vector3::new(L, 0.0, 0.0));
         let linear = (0..n).map(|k| cache.point_jacobian(b, &local, k)).collect();
         // Angular: ω̃ₖ = (∂R/∂qₖ) Rᵀ.
@@ -369,8 +369,8 @@ fn composite_rigid_body_and_newton_euler_match_the_trace_formulation() {
     // Σ tr(Tₖ H (T̈₀ + G)ᵀ), on the flexible crane with a moving base and a
     // slew input, at random states.
     use offcrane::drives::DriveState;
-    use offcrane::lagrange::{self, TreeCache};
     use offcrane::recursive::{self, RecursiveCache};
+    use offcrane::trace::{self, TreeCache};
     let mut sc = example("lc3.toml");
     sc.case.structure = Discretization { pedestal: 4, a_frame: 3, boom: 7 };
     let model = CraneModel::new(&sc).unwrap();
@@ -386,10 +386,10 @@ fn composite_rigid_body_and_newton_euler_match_the_trace_formulation() {
         let t = 3.0 + rng.next();
         let base = sc.case.base.motion(t);
         let slew = [DriveState { position: rng.next(), speed: 0.3 * rng.next(), acceleration: rng.next() }];
-        lagrange::forward_kinematics(&tree, &base, &q, &qd, &slew, &mut tc);
+        trace::forward_kinematics(&tree, &base, &q, &qd, &slew, &mut tc);
         let mut a_trace = nalgebra::DMatrix::zeros(n, n);
         let mut e_trace = vec![0.0; n];
-        lagrange::mass_matrix_and_bias(&tree, &tc, g, &mut a_trace, &mut e_trace);
+        trace::mass_matrix_and_bias(&tree, &tc, g, &mut a_trace, &mut e_trace);
         recursive::forward(&tree, &base, g, &q, &qd, &slew, &mut rc);
         let mut a_rec = nalgebra::DMatrix::zeros(n, n);
         let mut e_rec = vec![0.0; n];

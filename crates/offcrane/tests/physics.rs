@@ -10,11 +10,11 @@ use offcrane::description::{HoistDrive, IntegratorChoice, LoadStart, Scenario, S
 use offcrane::drives::DriveState;
 use offcrane::integrators::{integrate, Dopri5, Observer, Rk4, Settings};
 use offcrane::kinematics::Motion4;
-use offcrane::lagrange::{self, TreeCache};
 use offcrane::model::CraneModel;
 use offcrane::results::{peak, Sample};
 use offcrane::scenario::load_scenario;
 use offcrane::simulate::{self, sample};
+use offcrane::trace::{self, TreeCache};
 
 fn example(name: &str) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
@@ -303,8 +303,8 @@ fn trace_formulation_matches_lagrange_by_finite_differences() {
     let mut cache = TreeCache::new(&tree);
     let mut eval = |q: &[f64], qd: &[f64], t: f64| -> (f64, f64) {
         let b: Motion4 = base.motion(t);
-        lagrange::forward_kinematics(&tree, &b, q, qd, &[slew(t)], &mut cache);
-        (lagrange::kinetic_energy(&tree, &cache), lagrange::potential_energy(&tree, &cache, g))
+        trace::forward_kinematics(&tree, &b, q, qd, &[slew(t)], &mut cache);
+        (trace::kinetic_energy(&tree, &cache), trace::potential_energy(&tree, &cache, g))
     };
     let q = vec![0.9, 0.1];
     let qd = vec![0.3, -0.4];
@@ -312,10 +312,10 @@ fn trace_formulation_matches_lagrange_by_finite_differences() {
     // The formulation under test.
     let b = base.motion(t);
     let mut cache2 = TreeCache::new(&tree);
-    lagrange::forward_kinematics(&tree, &b, &q, &qd, &[slew(t)], &mut cache2);
+    trace::forward_kinematics(&tree, &b, &q, &qd, &[slew(t)], &mut cache2);
     let mut a = nalgebra::DMatrix::zeros(n, n);
     let mut e = vec![0.0; n];
-    lagrange::mass_matrix_and_bias(&tree, &cache2, g, &mut a, &mut e);
+    trace::mass_matrix_and_bias(&tree, &cache2, g, &mut a, &mut e);
     // ∂E/∂q̇ₖ by central differences (E is quadratic in q̇).
     let dedqd = |eval: &mut Energies<'_>, q: &[f64], qd: &[f64], t: f64, k: usize| {
         let h = 1e-3;

@@ -43,7 +43,7 @@ impl CraneModel {
         self.accelerations(t, y, &mut qdd);
         if self.formulation == Formulation::Trace {
             let (q, qd) = y.split_at(n);
-            let base = self.frame_motion(&self.base, self.fixed_base, t);
+            let base = self.frame_motion(&self.base, t);
             recursive::forward(&self.crane.tree, &base, self.crane.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
             self.ws.hoist.apply_point_forces(&self.crane.hoist_rope, self.last.hoist.tension, &mut self.rcache);
             self.ws.luffing.apply_point_forces(&self.crane.luffing_rope, self.last.luffing.tension, &mut self.rcache);
@@ -62,7 +62,7 @@ impl CraneModel {
     pub(super) fn residual(&mut self, t: f64, y: &[f64], free: &[usize], r: &mut [f64]) {
         self.evaluate(t, y);
         match self.formulation {
-            Formulation::Trace => lagrange::mass_matrix_and_bias(
+            Formulation::Trace => trace::mass_matrix_and_bias(
                 &self.crane.tree,
                 &self.cache,
                 self.crane.gravity,
@@ -100,7 +100,7 @@ impl CraneModel {
         let mut m = DMatrix::zeros(nf, nf);
         match self.formulation {
             Formulation::Recursive => recursive::mass_matrix(&self.crane.tree, &mut self.rcache, &mut self.ws.a),
-            Formulation::Trace => lagrange::mass_matrix_and_bias(
+            Formulation::Trace => trace::mass_matrix_and_bias(
                 &self.crane.tree,
                 &self.cache,
                 self.crane.gravity,
@@ -172,11 +172,11 @@ impl CraneModel {
         let lay = self.crane.layout;
         let v = self.last.load_velocity;
         let mut kinetic =
-            lagrange::kinetic_energy(&self.crane.tree, &self.cache) + 0.5 * self.load_mass * v.norm_squared();
+            trace::kinetic_energy(&self.crane.tree, &self.cache) + 0.5 * self.load_mass * v.norm_squared();
         if let Some(d) = lay.drum {
             kinetic += 0.5 * self.crane.motor.drum_inertia * y[lay.n + d].powi(2);
         }
-        let gravity = lagrange::potential_energy(&self.crane.tree, &self.cache, self.crane.gravity)
+        let gravity = trace::potential_energy(&self.crane.tree, &self.cache, self.crane.gravity)
             + self.load_mass * self.crane.gravity * self.last.load_position.z;
         let mut elastic =
             self.crane.hoist_rope.energy(&self.last.hoist) + self.crane.luffing_rope.energy(&self.last.luffing);

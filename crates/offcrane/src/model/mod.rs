@@ -16,7 +16,7 @@
 //!
 //! The state is y = [q, q̇]. The tree's coordinates (the structure's) get
 //! their equations from [`crate::recursive`] (default) or
-//! [`crate::lagrange`] (the paper's trace formulation); the load is a material point,
+//! [`crate::trace`] (the paper's trace formulation); the load is a material point,
 //! m q̈_L = F_rope − m g ẑ (3.35)–(3.36), or follows the deck while it rests
 //! on it; the drum obeys J α̈ = M(α̇) − S·r.
 
@@ -30,14 +30,15 @@ use crate::description::{
     TwoBlockAction, WinchMotor,
 };
 use crate::drives::DriveState;
+use crate::excitation::FrameMotion;
 use crate::forces::contact::LoadMode;
 use crate::forces::rope::{Anchor, PathPoint, Rope, RopeState};
 use crate::integrators::{Direction, OdeSystem};
 use crate::kinematics::{apply, rigid_inverse, translation, Axis, Motion4};
-use crate::lagrange::{self, TreeCache};
 use crate::mrfem::{self, Member, MemberSpec, Section, Spring};
 use crate::recursive::{self, RecursiveCache};
 use crate::statics::StaticsError;
+use crate::trace::{self, TreeCache};
 
 mod analysis;
 mod equilibrium;
@@ -304,8 +305,9 @@ pub struct CraneModel {
     formulation: Formulation,
     cache: TreeCache,
     rcache: RecursiveCache,
-    base: crate::description::RigidMotion,
-    vessel: crate::description::RigidMotion,
+    /// Motion of the crane base {A} and of the supply vessel {D}.
+    base: FrameMotion,
+    vessel: FrameMotion,
     slew: SpeedProfile,
     luffing_drive: SpeedProfile,
     hoist_drive: HoistDrive,
@@ -323,9 +325,6 @@ pub struct CraneModel {
     load_start: LoadStart,
     mode: LoadMode,
     frozen: bool,
-    /// The motions of {A} and {D} when they never move.
-    fixed_base: Option<Motion4>,
-    fixed_vessel: Option<Motion4>,
     ws: Workspace,
     last: Evaluation,
     /// The state of `last`, to reuse it when the events are asked for at the
@@ -640,15 +639,13 @@ impl CraneModel {
             LoadStart::OnDeck { .. } => LoadMode::Resting(case.load.resting_point),
             LoadStart::FixedToDeck { .. } => LoadMode::Fixed(case.load.resting_point),
         };
-        let fixed_base = case.base.is_fixed().then(|| case.base.motion(0.0));
-        let fixed_vessel = case.vessel.is_fixed().then(|| case.vessel.motion(0.0));
         Ok(CraneModel {
             crane,
             formulation: case.run.formulation,
             cache,
             rcache,
-            base: case.base.clone(),
-            vessel: case.vessel.clone(),
+            base: FrameMotion::from(&case.base),
+            vessel: FrameMotion::from(&case.vessel),
             slew: case.slew,
             luffing_drive: case.luffing,
             hoist_drive: case.hoist,
@@ -663,8 +660,6 @@ impl CraneModel {
             load_start: case.load.start,
             mode,
             frozen: false,
-            fixed_base,
-            fixed_vessel,
             ws,
             last: Evaluation::default(),
             last_y: vec![0.0; 2 * layout.n],
@@ -746,9 +741,9 @@ impl CraneModel {
     }
 
     #[inline(always)]
-    fn frame_motion(&self, m: &crate::description::RigidMotion, fixed: Option<Motion4>, t: f64) -> Motion4 {
-        if let Some(f) = fixed {
-            return f;
+    fn frame_motion(&self, m: &FrameMotion, t: f64) -> Motion4 {
+        if let Some(f) = m.as_fixed() {
+            return *f;
         }
         let mo = m.motion(t);
         if self.frozen {
@@ -766,24 +761,24 @@ impl CraneModel {
         let (q, qd) = y.split_at(n);
         // Fixed frames by reference: a Motion4 is 384 bytes to copy.
         let (base_now, deck_now);
-        let base = match &self.fixed_base {
+        let base = match self.base.as_fixed() {
             Some(f) => f,
             None => {
-                base_now = self.frame_motion(&self.base, None, t);
+                base_now = self.frame_motion(&self.base, t);
                 &base_now
             }
         };
-        let deck = match &self.fixed_vessel {
+        let deck = match self.vessel.as_fixed() {
             Some(f) => f,
             None => {
-                deck_now = self.frame_motion(&self.vessel, None, t);
+                deck_now = self.frame_motion(&self.vessel, t);
                 &deck_now
             }
         };
         self.ws.inputs[0] = self.drive_state(&self.slew, t);
         match self.formulation {
             Formulation::Trace => {
-                lagrange::forward_kinematics(&self.crane.tree, base, q, qd, &self.ws.inputs, &mut self.cache);
+                trace::forward_kinematics(&self.crane.tree, base, q, qd, &self.ws.inputs, &mut self.cache);
                 self.ws.hoist.update_trace(&self.crane.hoist_rope, &self.crane.tree, &self.cache, lay, q, qd);
                 self.ws.luffing.update_trace(&self.crane.luffing_rope, &self.crane.tree, &self.cache, lay, q, qd);
             }
@@ -917,7 +912,7 @@ impl CraneModel {
         let nt = lay.tree;
         match self.formulation {
             Formulation::Trace => {
-                lagrange::mass_matrix_and_bias(
+                trace::mass_matrix_and_bias(
                     &self.crane.tree,
                     &self.cache,
                     self.crane.gravity,
