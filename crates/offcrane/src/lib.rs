@@ -13,8 +13,8 @@
 //! [`statics`]) → results ([`results`]), written whole through a temporary
 //! name and a rename ([`output`]).
 //! The model's equations of motion come from Featherstone's recursive
-//! algorithms ([`recursive`], the default) or from the paper's formulation,
-//! Lagrange's equations by traces of pseudo-inertia products ([`trace`]).
+//! algorithms (`recursive`, the default) or from the paper's formulation,
+//! Lagrange's equations by traces of pseudo-inertia products (`trace`).
 //!
 //! # The API in brief
 //!
@@ -66,11 +66,18 @@ pub mod model;
 pub mod modes;
 pub mod mrfem;
 pub mod output;
+/// Kernels of the recursive formulation and their cache: not part of the
+/// API (the model calls them); public only for the crate's own tests of
+/// the two formulations' agreement and its benchmarks of the kernels.
+#[doc(hidden)]
 pub mod recursive;
 pub mod results;
 pub mod scenario;
 pub mod simulate;
 pub mod statics;
+/// Kernels of the trace formulation and their cache: not part of the API,
+/// as `recursive`.
+#[doc(hidden)]
 pub mod trace;
 
 pub use description::Scenario;

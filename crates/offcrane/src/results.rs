@@ -626,6 +626,10 @@ pub struct Summary {
     pub sa_stroke_margin_m: Option<f64>,
     /// Times the shock absorber bottomed out on its stop, s.
     pub sa_bottoming_t_s: Vec<f64>,
+    /// Events beyond the first 10 000 of their kind (slack, lift-off,
+    /// landing, bottoming), counted but not listed above; absent when 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub events_not_listed: usize,
     /// The anti-two-block trip (the hook came within
     /// `hoist_rope.two_block_distance_m` of the tip sheave), if any.
     pub two_block: Option<TwoBlockTrip>,
@@ -649,6 +653,10 @@ pub struct Summary {
     pub newton_iterations: usize,
     /// Wall-clock time of the integration alone, s.
     pub solver_wall_s: f64,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// Writes the time series as CSV ([`CsvWriter`]) to `out`.

@@ -543,6 +543,7 @@ impl Simulation {
             sa_stroke_max_t_s: stroke.map(|(s, _)| s.t),
             sa_stroke_margin_m: stroke.map(|(s, sa)| sa.margin(s.value)),
             sa_bottoming_t_s: log.bottoming.clone(),
+            events_not_listed: log.unlisted,
             two_block: log.two_block,
             load_z_end_m: p.last.map_or(f64::NAN, |s| s.load[2]),
             slew_bearing: p.slew_bearing.peaks(),

@@ -13,7 +13,7 @@
 
 use nalgebra::Vector3;
 
-use super::{Crane, CraneModel, Landing};
+use super::{Crane, CraneModel, EventLog, Landing};
 use crate::forces::contact::{deck_normal, height_above_deck, support_force, LoadMode};
 use crate::kinematics::{apply, rigid_inverse, Motion4};
 
@@ -98,7 +98,7 @@ impl CraneModel {
     pub(super) fn lift_off(&mut self, t: f64, y: &mut [f64], at: &Vector3<f64>) {
         let lay = self.crane.layout;
         let n = lay.n;
-        self.log.lift_offs.push(t);
+        EventLog::record(&mut self.log.lift_offs, &mut self.log.unlisted, t);
         self.mode = LoadMode::Air;
         self.last_valid = false;
         let (p, v, _) = self.vessel.motion(t).point(at);
@@ -116,7 +116,8 @@ impl CraneModel {
         let e = self.last;
         let relative = (e.load_velocity - e.deck_point.1).dot(&e.deck_normal);
         if relative < 0.0 {
-            self.log.landings.push(Landing { t_s: t, relative_speed_m_s: -relative });
+            let landing = Landing { t_s: t, relative_speed_m_s: -relative };
+            EventLog::record(&mut self.log.landings, &mut self.log.unlisted, landing);
         }
         // Perfectly plastic impact: rest on the deck where it landed.
         let deck = self.vessel.motion(t);

@@ -196,6 +196,24 @@ pub struct EventLog {
     pub bottoming: Vec<f64>,
     /// The anti-two-block trip, if the hook came that close to the tip.
     pub two_block: Option<TwoBlockTrip>,
+    /// Events beyond [`EventLog::MAX_LISTED`] of their kind, counted but not
+    /// listed (so that a run's memory does not grow with its length).
+    pub unlisted: usize,
+}
+
+impl EventLog {
+    /// Most events of one kind (slack, lift-off, landing, bottoming) listed.
+    pub const MAX_LISTED: usize = 10_000;
+
+    /// Appends `entry` to `list` unless it holds [`EventLog::MAX_LISTED`]
+    /// already; then counts it in `unlisted`.
+    pub(crate) fn record<T>(list: &mut Vec<T>, unlisted: &mut usize, entry: T) {
+        if list.len() < Self::MAX_LISTED {
+            list.push(entry);
+        } else {
+            *unlisted += 1;
+        }
+    }
 }
 
 /// Energy of the system, J.
@@ -1011,8 +1029,10 @@ impl OdeSystem for CraneModel {
             (event::HOIST_ROPE, Direction::Rising) => {
                 self.log.first_taut.get_or_insert(t);
             }
-            (event::HOIST_ROPE, Direction::Falling) => self.log.slack.push(t),
-            (event::BOTTOMING, Direction::Falling) => self.log.bottoming.push(t),
+            (event::HOIST_ROPE, Direction::Falling) => EventLog::record(&mut self.log.slack, &mut self.log.unlisted, t),
+            (event::BOTTOMING, Direction::Falling) => {
+                EventLog::record(&mut self.log.bottoming, &mut self.log.unlisted, t)
+            }
             (event::TWO_BLOCK, Direction::Falling) if self.log.two_block.is_none() => {
                 self.evaluate(t, y);
                 self.log.two_block =
@@ -1163,5 +1183,16 @@ mod sharing {
         fn send<T: Send>() {}
         send_sync::<Crane>();
         send::<CraneModel>();
+    }
+
+    #[test]
+    fn event_lists_stop_growing_and_count_the_rest() {
+        let (mut list, mut unlisted) = (Vec::new(), 0);
+        for i in 0..EventLog::MAX_LISTED + 5 {
+            EventLog::record(&mut list, &mut unlisted, i);
+        }
+        assert_eq!(list.len(), EventLog::MAX_LISTED);
+        assert_eq!(list.last(), Some(&(EventLog::MAX_LISTED - 1)));
+        assert_eq!(unlisted, 5);
     }
 }
