@@ -172,6 +172,12 @@ pub enum RunStatus {
         /// Time reached, s.
         t_s: f64,
     },
+    /// A numerical failure ended it at `t_s`; [`Simulation::step`] returned
+    /// the error.
+    Failed {
+        /// Time of the last good state, s.
+        t_s: f64,
+    },
 }
 
 /// What a run produces.
@@ -474,7 +480,7 @@ impl Simulation {
         self.wall += started.elapsed();
         // A broken invariant stops the run (the driver sees a request to stop).
         if let Some(fault) = self.fault.take() {
-            self.status = Some(RunStatus::Cancelled { t_s: self.t() });
+            self.status = Some(RunStatus::Failed { t_s: self.t() });
             return Err(fault.into());
         }
         match outcome {
@@ -482,7 +488,7 @@ impl Simulation {
             Ok(_) => {}
             Err(IntegrationError::Cancelled { t }) => self.status = Some(RunStatus::Cancelled { t_s: t }),
             Err(e) => {
-                self.status = Some(RunStatus::Cancelled { t_s: self.t() });
+                self.status = Some(RunStatus::Failed { t_s: self.t() });
                 return Err(e.into());
             }
         }
@@ -564,7 +570,8 @@ impl Simulation {
     }
 
     /// The results: the summary, the event log, the counts and the status
-    /// (no samples: they went to the sinks).
+    /// (no samples: they went to the sinks). A run not stepped to its end
+    /// counts as cancelled where it stands.
     pub fn finish(self) -> RunOutput {
         RunOutput {
             samples: Vec::new(),

@@ -309,3 +309,27 @@ fn a_case_that_does_not_fit_the_crane_is_refused() {
     let e = Simulation::on_crane(crane, &other).err().expect("refused").to_string();
     assert!(e.contains("elements"), "{e}");
 }
+
+#[test]
+fn a_failed_run_returns_its_error_and_stays_failed() {
+    // RK4 with a step far beyond its stability limit on the stiff ropes.
+    let mut sc = example("lc1.toml");
+    sc.case.run.integrator = offcrane::description::IntegratorChoice::Rk4 { step: 0.1 };
+    let mut sim = Simulation::new(&sc).unwrap();
+    let mut samples = Vec::new();
+    let e = loop {
+        match sim.step(&mut samples) {
+            Ok(p) => assert!(!p.is_done(), "the run should fail, not end: {p:?}"),
+            Err(e) => break e.to_string(),
+        }
+    };
+    assert!(e.contains(" at t = ") && e.contains("psi_rad = "), "{e}");
+    let RunStatus::Failed { t_s } = sim.progress().status.expect("over") else { panic!("{:?}", sim.progress()) };
+    assert!(t_s > 0.0 && t_s < sc.case.run.t_end);
+    // No non-finite sample reached the sink.
+    assert!(samples.iter().all(|s| s.first_non_finite().is_none()));
+    // Stepping on does nothing.
+    let n = samples.len();
+    assert!(sim.step(&mut samples).unwrap().is_done());
+    assert_eq!(samples.len(), n);
+}
