@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use clap::Args;
 use offcrane::description::{IntegratorChoice, Scenario};
 use offcrane::message::one_line;
-use offcrane::scenario::{crane_to_toml, file_kind, load_crane, load_scenario, to_toml, FileKind};
+use offcrane::scenario::{check_time_series, crane_to_toml, file_kind, load_crane, load_scenario, to_toml, FileKind};
 
 use crate::figures::short_name;
 use crate::Failure;
@@ -58,7 +58,12 @@ fn summary(sc: &Scenario) -> String {
 pub fn execute(a: CheckArgs) -> Result<(), Failure> {
     let (what, warnings, resolved) = match file_kind(&a.scenario).map_err(offcrane::Error::from)? {
         FileKind::Case => {
-            let loaded = load_scenario(&a.scenario).map_err(offcrane::Error::from)?;
+            let mut loaded = load_scenario(&a.scenario).map_err(offcrane::Error::from)?;
+            let run = &loaded.scenario.case.run;
+            // Valid, but `offcrane run` keeps the series only up to its limit.
+            if let Err(e) = check_time_series(run.t_end, run.output_interval) {
+                loaded.warnings.push(format!("{e}; `offcrane run` needs --no-timeseries for this case"));
+            }
             let resolved = a.resolved.then(|| to_toml(&loaded.scenario));
             (summary(&loaded.scenario), loaded.warnings, resolved)
         }

@@ -146,17 +146,30 @@ pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
         }
     };
     // The bounds of [run] (docs/scenario.md), after the overrides: a run's
-    // length and output rows, tolerances and step.
-    // Without a time series, the number of its rows is no bound.
-    let check = if a.no_timeseries { offcrane::scenario::check_work } else { offcrane::scenario::check_run };
-    if let Err(e) = check(&case.run) {
-        let flag = match e.key {
-            "run.t_end_s" | "run.output_interval_s" if a.t_end.is_some() => "--t-end",
-            "run.rtol" if a.rtol.is_some() => "--rtol",
-            "run.step_s" if a.step.is_some() => "--step",
-            key => key,
-        };
-        return Err(Failure::input(format!("{flag}: {}", e.message)));
+    // length, tolerances and step, and, if its time series is kept, the
+    // number of its rows.
+    let flag_of = |key: &'static str| match key {
+        "run.t_end_s" | "run.output_interval_s" if a.t_end.is_some() => "--t-end",
+        "run.rtol" if a.rtol.is_some() => "--rtol",
+        "run.step_s" if a.step.is_some() => "--step",
+        key => key,
+    };
+    // A key the file set is named with the file.
+    let named = |key: &'static str| match flag_of(key) {
+        flag if flag.starts_with("--") => flag.to_string(),
+        key => format!("{}: {key}", a.scenario.display()),
+    };
+    if let Err(e) = offcrane::scenario::check_work(&case.run) {
+        return Err(Failure::input(format!("{}: {}", named(e.key), e.message)));
+    }
+    if !a.no_timeseries {
+        if let Err(e) = offcrane::scenario::check_time_series(case.run.t_end, case.run.output_interval) {
+            return Err(Failure::input(format!(
+                "{}: {}; or keep no time series (--no-timeseries)",
+                named(e.key),
+                e.message
+            )));
+        }
     }
     Ok(())
 }

@@ -737,3 +737,30 @@ fn check_resolved_runs_to_byte_identical_results_for_every_example() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_case_file_of_more_rows_than_a_kept_series_may_have_runs_without_it() {
+    // The case file itself asks for 4 100 s at 2 ms: valid, but its time
+    // series (2.05 million rows) can only be run without being kept.
+    let dir = temp("rows-case");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(examples().join("reference-crane.toml"), dir.join("reference-crane.toml")).unwrap();
+    let text = std::fs::read_to_string(examples().join("lc2-hanging.toml")).unwrap();
+    let case = dir.join("long.toml");
+    std::fs::write(&case, text.replace("t_end_s = 30.0", "t_end_s = 4100.0")).unwrap();
+    let c = case.to_str().unwrap();
+    let o = run(&["check", c]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("warning: ") && stderr(&o).contains("--no-timeseries"), "{}", stderr(&o));
+    let out = dir.join("out");
+    let o = run(&["run", c, "--out", out.to_str().unwrap(), "--quiet"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let line = one_error_line(&o);
+    for w in [c, "run.output_interval_s", "2050001 rows", "--no-timeseries"] {
+        assert!(line.contains(w), "{w}: {line}");
+    }
+    let o = run(&["run", c, "--out", out.to_str().unwrap(), "--quiet", "--no-timeseries"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(json(&out.join("summary.json"))["t_end_s"].as_f64(), Some(4100.0));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -9,12 +9,9 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
 use offcrane::description::{Discretization, Formulation, IntegratorChoice, Scenario};
 use offcrane::description::{Harmonic, RigidMotion};
-use offcrane::drives::DriveState;
 use offcrane::excitation::{FrameMotion, Rao, Wave, WaveMotion};
 use offcrane::integrators::OdeSystem;
-use offcrane::kinematics::Motion4;
 use offcrane::model::CraneModel;
-use offcrane::recursive::{self, RecursiveCache};
 use offcrane::scenario::load_scenario;
 use offcrane::simulate;
 
@@ -58,38 +55,21 @@ fn rhs_flexible(c: &mut Criterion) {
     g.finish();
 }
 
-/// The recursive right-hand side's two parts on the flexible crane
-/// (n₁ = 4, n₃ = 3, n₄ = 7) at random-ish joint rates: the forward
-/// kinematics pass and the articulated-body algorithm.
+/// The model's evaluation without the accelerations on the flexible crane
+/// (n₁ = 4, n₃ = 3, n₄ = 7): forward pass, ropes, springs, shock absorber,
+/// load and deck. (The kernels themselves, the forward pass and the
+/// articulated-body algorithm, are crate-private since issue 8; profile
+/// them inside a run with callgrind or perf.)
 fn recursive_parts(c: &mut Criterion) {
     let mut sc = lc2(true);
     sc.case.structure = Discretization { pedestal: 4, a_frame: 3, boom: 7 };
-    let model = CraneModel::new(&sc).unwrap();
-    let tree = model.tree();
-    let n = tree.coordinate_count();
-    let q: Vec<f64> = (0..n).map(|k| 1e-3 * ((k * 7 % 11) as f64 - 5.0)).collect();
-    let qd: Vec<f64> = (0..n).map(|k| 1e-2 * ((k * 5 % 13) as f64 - 6.0)).collect();
-    let tau: Vec<f64> = (0..n).map(|k| 1e3 * ((k * 3 % 7) as f64 - 3.0)).collect();
-    let inputs = [DriveState { position: 0.3, speed: 0.05, acceleration: 0.01 }];
-    let base = Motion4::identity();
-    let mut cache = RecursiveCache::new(tree);
-    let mut qdd = vec![0.0; n];
     let mut whole = CraneModel::new(&sc).unwrap();
     let y = whole.initial_state().unwrap().y;
     let mut g = c.benchmark_group("rhs-parts/n4=7");
-    // The model's evaluation without the accelerations: forward pass,
-    // ropes, springs, shock absorber, load and deck.
     g.bench_function("evaluate", |b| {
         b.iter(|| {
             whole.observe(black_box(1.0), black_box(&y));
         })
-    });
-    g.bench_function("forward", |b| {
-        b.iter(|| recursive::forward(tree, &base, 9.81, black_box(&q), black_box(&qd), &inputs, &mut cache))
-    });
-    recursive::forward(tree, &base, 9.81, &q, &qd, &inputs, &mut cache);
-    g.bench_function("articulated-body", |b| {
-        b.iter(|| recursive::articulated_body(tree, &mut cache, black_box(&tau), &mut qdd))
     });
     g.finish();
 }

@@ -66,19 +66,14 @@ pub mod model;
 pub mod modes;
 pub mod mrfem;
 pub mod output;
-/// Kernels of the recursive formulation and their cache: not part of the
-/// API (the model calls them); public only for the crate's own tests of
-/// the two formulations' agreement and its benchmarks of the kernels.
-#[doc(hidden)]
-pub mod recursive;
+// Kernels of the two formulations and their caches: the model calls them;
+// they are not part of the API.
+pub(crate) mod recursive;
 pub mod results;
 pub mod scenario;
 pub mod simulate;
 pub mod statics;
-/// Kernels of the trace formulation and their cache: not part of the API,
-/// as `recursive`.
-#[doc(hidden)]
-pub mod trace;
+pub(crate) mod trace;
 
 pub use description::Scenario;
 pub use error::Error;

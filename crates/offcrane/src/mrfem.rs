@@ -180,3 +180,6 @@ pub fn build(tree: &mut Tree, spec: &MemberSpec, next_coordinate: &mut usize) ->
     }
     Ok(Member { elements, starts, axis: spec.axis, springs })
 }
+
+#[cfg(test)]
+mod cantilever_tests;

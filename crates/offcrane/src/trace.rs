@@ -167,3 +167,6 @@ pub fn potential_energy(tree: &Tree, cache: &TreeCache, gravity: f64) -> f64 {
         })
         .sum()
 }
+
+#[cfg(test)]
+mod lagrange_tests;

@@ -893,29 +893,33 @@ fn run_setting_bounds() {
 
 #[test]
 fn time_series_rows_limit() {
-    use offcrane::scenario::{check_time_series, MAX_TIME_SERIES_ROWS};
+    use offcrane::scenario::{check_run, check_time_series, check_work, MAX_TIME_SERIES_ROWS};
+    // The number of rows bounds keeping a time series, not a scenario: the
+    // reader and validate() accept a run of any rows (it may be run without
+    // its time series); check_run, applied where the series is kept
+    // (simulate::run, `offcrane run` without --no-timeseries), refuses it.
     let text = edit(&example_text("lc3.toml"), "output_interval_s", "output_interval_s = 1e-5");
-    let (e, path) = case_error(&text);
-    assert_names(
-        &e,
-        &path,
-        "run.output_interval_s",
-        &[
-            "3000001 rows",
-            "limit of 2000000",
-            "GB in memory",
-            "raise output_interval_s to at least 1.51e-5 s",
-            "shorten t_end_s to at most 19.9 s",
-        ],
-    );
-    assert_eq!(e.line, text.lines().position(|l| l.starts_with("output_interval_s")).map(|i| i + 1));
-    // With the default interval the run length is named.
+    let sc = case_accepted(&text).scenario;
+    assert!(sc.validate().is_ok());
+    assert!(check_work(&sc.case.run).is_ok());
+    let e = check_run(&sc.case.run).unwrap_err();
+    assert_eq!(e.key, "run.output_interval_s");
+    for w in [
+        "3000001 rows",
+        "limit of 2000000",
+        "GB in memory",
+        "raise output_interval_s to at least 1.51e-5 s",
+        "shorten t_end_s to at most 19.9 s",
+    ] {
+        assert!(e.message.contains(w), "{w}: {e}");
+    }
     let long = edit(&edit(&example_text("lc2.toml"), "t_end_s", "t_end_s = 10800.0"), "output_interval_s", "");
-    let (e, path) = case_error(&long);
-    assert_names(&e, &path, "run.t_end_s", &["5400001 rows", "at least 5.41e-3 s"]);
+    let sc = case_accepted(&long).scenario;
+    let e = check_run(&sc.case.run).unwrap_err();
+    assert!(e.message.contains("5400001 rows") && e.message.contains("at least 5.41e-3 s"), "{e}");
     // The advice works.
     let fixed = edit(&long, "t_end_s", "t_end_s = 10800.0\noutput_interval_s = 5.41e-3");
-    case_accepted(&fixed);
+    assert!(check_run(&case_accepted(&fixed).scenario.case.run).is_ok());
     // The same rule for a program that changes the settings (the CLI's --t-end).
     assert_eq!(check_time_series(12.0, 0.002), Ok(6001));
     assert_eq!(check_time_series(1e6, 0.002).unwrap_err().key, "run.t_end_s");
@@ -1149,7 +1153,6 @@ const BAD_INPUTS: &[BadInput] = &[
     ("lc2.toml", "case.run.atol", "1e-300", &["between 1e-14 and 1"]),
     ("lc2.toml", "case.run.output_interval_s", "1e-9", &["between 1e-6 and 1e5 s"]),
     ("lc2.toml", "case.run.output_interval_s", "13.0", &["must not exceed t_end_s"]),
-    ("lc2.toml", "case.run.output_interval_s", "5e-6", &["2400001 rows", "limit of 2000000"]),
     ("lc2.toml", "case.structure.boom_elements", "51", &["whole number from 0 (rigid) to 50"]),
     ("lc2.toml", "case.vessel.rest_position_m", "[22.0, 0.0, -2e4]", &["component 3 (z)"]),
     ("lc2.toml", "case.vessel.velocity_m_s", "[0.0, 100.0, 0.0]", &["between -50 and 50 m/s"]),

@@ -285,3 +285,6 @@ pub fn forward(
         c.external[b] = Force::default();
     }
 }
+
+#[cfg(test)]
+mod against_trace_tests;

@@ -376,9 +376,11 @@ fn convert_run(r: &RawRun, ctx: &Ctx<'_>, flexible: bool) -> Res<RunSettings> {
         FormulationKind::Trace => Formulation::Trace,
     };
     let run = RunSettings { t_end: r.t_end_s, integrator, output_interval, formulation };
-    check_run(&run).map_err(|e| {
-        // With the default interval, a series too long is the run length's
-        // doing: name the key the file gives.
+    // The bounds of a run's work; the number of rows of its time series is
+    // a bound of keeping it, checked where it is kept (`check_run`).
+    check_work(&run).map_err(|e| {
+        // With the default interval, an interval the run cannot have is the
+        // run length's doing: name the key the file gives.
         let key = if e.key == "run.output_interval_s" && r.output_interval_s.is_none() { "run.t_end_s" } else { e.key };
         ctx.err(key, e.message)
     })?;
