@@ -548,9 +548,12 @@ fn the_docs_are_right() {
         edit(&example_text("lc2.toml"), "heave", "heave = [{ amplitude_m = 0.75, period_s = 6.0, phase_deg = 0.0 }]");
     let e = parse_case(&text, Path::new("examples/lc2.toml"), crane.clone()).unwrap_err();
     assert!(doc.contains(&e.to_string()), "{e}");
+    // The row limit, quoted as `offcrane run` prints it: the rule's message
+    // after the file and the key.
     let text = edit(&example_text("lc3.toml"), "output_interval_s", "output_interval_s = 1e-5");
-    let e = parse_case(&text, Path::new("examples/lc3.toml"), crane).unwrap_err();
-    assert!(doc.contains(&e.to_string()), "{e}");
+    let run = parse_case(&text, Path::new("examples/lc3.toml"), crane).unwrap().scenario.case.run;
+    let e = offcrane::scenario::check_run(&run).unwrap_err();
+    assert!(doc.contains(&format!("examples/lc3.toml: {}", e)), "{e}");
 }
 
 #[test]
