@@ -75,6 +75,9 @@ pub mod simulate;
 pub mod statics;
 pub(crate) mod trace;
 
+#[cfg(test)]
+mod test_support;
+
 pub use description::Scenario;
 pub use error::Error;
 pub use model::{Crane, CraneModel};

@@ -1,25 +1,9 @@
 //! The recursive formulation's mass matrix (CRBA) and bias (RNEA) against
 //! the paper's trace formulation, on the flexible crane at random states.
 
-use std::path::Path;
-
-use crate::description::{Discretization, Scenario};
+use crate::description::Discretization;
 use crate::model::CraneModel;
-use crate::scenario::load_scenario;
-
-fn example(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
-    load_scenario(&path).unwrap_or_else(|e| panic!("{e}")).scenario
-}
-
-/// A small linear congruential generator, uniform in (−1, 1).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-}
+use crate::test_support::{example, Lcg};
 
 #[test]
 fn composite_rigid_body_and_newton_euler_match_the_trace_formulation() {

@@ -1,19 +1,11 @@
 //! The trace formulation's A and e against Lagrange's equations applied by
 //! finite differences to the kinetic and potential energy alone.
 
-use std::path::Path;
-
-use crate::description::Scenario;
 use crate::drives::DriveState;
 use crate::kinematics::Motion4;
 use crate::model::CraneModel;
-use crate::scenario::load_scenario;
+use crate::test_support::example;
 use crate::trace::{self, TreeCache};
-
-fn example(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
-    load_scenario(&path).unwrap_or_else(|e| panic!("{e}")).scenario
-}
 
 /// Kinetic and potential energy as functions of (q, q̇, t).
 type Energies<'a> = dyn FnMut(&[f64], &[f64], f64) -> (f64, f64) + 'a;
