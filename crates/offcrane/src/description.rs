@@ -495,11 +495,11 @@ impl IntegratorChoice {
 #[serde(rename_all = "snake_case")]
 pub enum Formulation {
     /// Composite-rigid-body and recursive Newton–Euler algorithms
-    /// ([`crate::recursive`]): cost linear in the number of bodies.
+    /// (`crate::recursive`): cost linear in the number of bodies.
     #[default]
     Recursive,
     /// The paper's traces of products of transformation matrices
-    /// ([`crate::trace`], (3.7)–(3.26)): the reference.
+    /// (`crate::trace`, (3.7)–(3.26)): the reference.
     Trace,
 }
 

@@ -15,8 +15,8 @@
 //! | α, hoist drum angle reeled in | rad | force-driven hoist |
 //!
 //! The state is y = [q, q̇]. The tree's coordinates (the structure's) get
-//! their equations from [`crate::recursive`] (default) or
-//! [`crate::trace`] (the paper's trace formulation); the load is a material point,
+//! their equations from `crate::recursive` (default) or
+//! `crate::trace` (the paper's trace formulation); the load is a material point,
 //! m q̈_L = F_rope − m g ẑ (3.35)–(3.36), or follows the deck while it rests
 //! on it; the drum obeys J α̈ = M(α̇) − S·r.
 

@@ -9,7 +9,7 @@
 //! ([`articulated_body`]).
 //!
 //! All give the same A q̈ = Q − e as the trace formulation of
-//! [`crate::trace`] (3.38) — the same kinetic energy, the same
+//! `crate::trace` (3.38) — the same kinetic energy, the same
 //! coordinates — at a cost linear in the number of bodies for e and
 //! proportional to bodies × depth for A, instead of bodies × coordinates².
 //! The tests compare the two on random states of the flexible crane.
