@@ -1,0 +1,371 @@
+//! The application: menus, the toolbar (quick toggles, Run, progress), the
+//! scenario panel, the runs list, the summary table and the plots. New
+//! panels (crane view, characteristic, modes, exports) slot in as further
+//! entries of [`View`].
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use egui::{Color32, RichText, Ui};
+use toml::{Table, Value};
+
+use crate::docs::KeyDocs;
+use crate::filedialog::{FileDialog, Purpose};
+use crate::forms::{Edit, Editor};
+use crate::plots::Plots;
+use crate::runs::Runs;
+
+/// The folder of the shipped examples.
+pub fn examples_dir() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples"))
+}
+
+/// The shipped load cases (`examples/*.toml` that are case files), by name.
+pub fn examples() -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = std::fs::read_dir(examples_dir())
+        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
+        .unwrap_or_default();
+    out.retain(|p| {
+        p.extension().is_some_and(|e| e == "toml")
+            && matches!(offcrane::scenario::file_kind(p), Ok(offcrane::scenario::FileKind::Case))
+    });
+    out.sort();
+    out
+}
+
+/// The main area's views.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum View {
+    /// Runs list, summary table and plots.
+    Results,
+}
+
+/// The structure of the quick toggle "flexible": pedestal, A-frame, boom
+/// elements (the paper's Fig. 10).
+pub const FLEXIBLE_ELEMENTS: [i64; 3] = [4, 3, 7];
+
+/// The window's state.
+pub struct OffcraneApp {
+    /// The scenario being edited, if one is open.
+    pub editor: Option<Editor>,
+    /// The runs of the session.
+    pub runs: Runs,
+    /// The plots' state.
+    pub plots: Plots,
+    /// The last file message (saved, or why opening failed).
+    pub message: Option<(String, bool)>,
+    /// The view of the main area.
+    pub view: View,
+    dialog: Option<FileDialog>,
+    docs: KeyDocs,
+    examples: Vec<PathBuf>,
+    ctx: Option<egui::Context>,
+}
+
+impl Default for OffcraneApp {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl OffcraneApp {
+    /// A window with no scenario open.
+    pub fn new() -> Self {
+        OffcraneApp {
+            editor: None,
+            runs: Runs::default(),
+            plots: Plots::default(),
+            message: None,
+            view: View::Results,
+            dialog: None,
+            docs: KeyDocs::shipped(),
+            examples: examples(),
+            ctx: None,
+        }
+    }
+
+    /// Opens a load case (and its crane file).
+    pub fn open(&mut self, path: &Path) -> Result<(), String> {
+        match offcrane::load_scenario(path) {
+            Ok(loaded) => {
+                self.editor = Some(Editor::new(&loaded.scenario, path));
+                self.message = Some((format!("opened {}", path.display()), false));
+                Ok(())
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                self.message = Some((msg.clone(), true));
+                Err(msg)
+            }
+        }
+    }
+
+    /// Writes the edited scenario to `path` as one self-contained case
+    /// file (crane inline), whole, and makes it the editor's file.
+    pub fn save_to(&mut self, path: &Path) -> Result<(), String> {
+        let result = (|| {
+            let editor = self.editor.as_mut().ok_or("no scenario is open")?;
+            let scenario = editor.scenario().ok_or("the scenario has errors; fix them before saving")?;
+            let text = offcrane::scenario::to_toml(scenario);
+            offcrane::output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())?;
+            editor.file = path.to_owned();
+            Ok(format!("saved {}", path.display()))
+        })();
+        self.report(result)
+    }
+
+    /// Writes the crane of the edited scenario to `path` as a crane file.
+    pub fn save_crane_to(&mut self, path: &Path) -> Result<(), String> {
+        let result = (|| {
+            let editor = self.editor.as_ref().ok_or("no scenario is open")?;
+            let scenario = editor.scenario().ok_or("the scenario has errors; fix them before saving")?;
+            let text = offcrane::scenario::crane_to_toml(&scenario.crane);
+            offcrane::output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())?;
+            Ok(format!("saved the crane file {}", path.display()))
+        })();
+        self.report(result)
+    }
+
+    fn report(&mut self, result: Result<String, String>) -> Result<(), String> {
+        match result {
+            Ok(m) => {
+                self.message = Some((m, false));
+                Ok(())
+            }
+            Err(e) => {
+                self.message = Some((e.clone(), true));
+                Err(e)
+            }
+        }
+    }
+
+    /// Starts a run of the edited scenario, if it is runnable and no run
+    /// is going on.
+    pub fn start_run(&mut self) -> bool {
+        if self.runs.running().is_some() {
+            return false;
+        }
+        let Some(scenario) = self.editor.as_ref().and_then(Editor::runnable).cloned() else {
+            return false;
+        };
+        let ctx = self.ctx.clone();
+        self.runs.start(scenario, move || {
+            if let Some(ctx) = &ctx {
+                ctx.request_repaint();
+            }
+        });
+        true
+    }
+
+    /// Cancels the run going on.
+    pub fn cancel_run(&mut self) {
+        if let Some(r) = self.runs.running() {
+            r.cancel();
+        }
+    }
+
+    /// The whole window.
+    pub fn ui(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        self.ctx = Some(ctx.clone());
+        self.runs.poll();
+        if self.runs.running().is_some() {
+            ctx.request_repaint_after(Duration::from_millis(50));
+        }
+        egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
+        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
+        egui::Panel::left("scenario").resizable(true).default_size(480.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().id_salt("scenario-scroll").show(ui, |ui| match &mut self.editor {
+                Some(editor) => {
+                    ui.heading("Scenario");
+                    ui.label(format!("file: {}", editor.file.display()));
+                    editor.ui(ui, &self.docs);
+                }
+                None => {
+                    ui.label("No scenario open: File → Open…, or File → Examples.");
+                }
+            });
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.selectable_value(&mut self.view, View::Results, "Runs and plots");
+            });
+            ui.separator();
+            match self.view {
+                View::Results => {
+                    egui::ScrollArea::vertical().id_salt("results-scroll").show(ui, |ui| {
+                        ui.heading("Runs");
+                        self.runs.ui(ui);
+                        egui::CollapsingHeader::new("Summary").default_open(true).show(ui, |ui| self.runs.summary_ui(ui));
+                        egui::CollapsingHeader::new("Time series").default_open(true).show(ui, |ui| self.plots.ui(ui, &self.runs));
+                    });
+                }
+            }
+        });
+        if let Some(dialog) = &mut self.dialog {
+            let (chosen, still_open) = dialog.show(&ctx);
+            let purpose = dialog.purpose;
+            if !still_open {
+                self.dialog = None;
+            }
+            if let Some(path) = chosen {
+                let ok = match purpose {
+                    Purpose::Open => self.open(&path),
+                    Purpose::SaveCase => self.save_to(&path),
+                    Purpose::SaveCrane => self.save_crane_to(&path),
+                }
+                .is_ok();
+                if ok {
+                    self.dialog = None;
+                }
+            }
+        }
+    }
+
+    fn dialog_start(&self) -> PathBuf {
+        self.editor.as_ref().map(|e| e.file.clone()).unwrap_or_else(|| std::env::current_dir().unwrap_or_default())
+    }
+
+    fn menu_ui(&mut self, ui: &mut Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("Open…").clicked() {
+                    self.dialog = Some(FileDialog::new(Purpose::Open, &self.dialog_start()));
+                }
+                let valid = self.editor.as_ref().is_some_and(|e| e.scenario().is_some());
+                if ui.add_enabled(valid, egui::Button::new("Save")).on_hover_text("write the case file with its crane inline").clicked() {
+                    if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
+                        let _ = self.save_to(&path);
+                    }
+                }
+                if ui.add_enabled(valid, egui::Button::new("Save as…")).clicked() {
+                    self.dialog = Some(FileDialog::new(Purpose::SaveCase, &self.dialog_start()));
+                }
+                if ui.add_enabled(valid, egui::Button::new("Save crane as…")).clicked() {
+                    let start = self.dialog_start().with_file_name("crane.toml");
+                    self.dialog = Some(FileDialog::new(Purpose::SaveCrane, &start));
+                }
+                ui.separator();
+                ui.menu_button("Examples", |ui| {
+                    for p in self.examples.clone() {
+                        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                        if ui.button(name).clicked() {
+                            let _ = self.open(&p);
+                        }
+                    }
+                });
+            });
+        });
+    }
+
+    fn toolbar_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            if let Some(editor) = &mut self.editor {
+                quick_toggles(ui, editor);
+                ui.separator();
+            }
+            let running = self.runs.running().is_some();
+            if running {
+                if ui.button("Cancel").clicked() {
+                    self.cancel_run();
+                }
+            } else {
+                let problem = match &self.editor {
+                    None => Some("no scenario open".to_owned()),
+                    Some(e) => e.problem(),
+                };
+                let r = ui.add_enabled(problem.is_none(), egui::Button::new("Run"));
+                let r = match &problem {
+                    Some(p) => r.on_disabled_hover_text(format!("Run is disabled: {p}")),
+                    None => r.on_hover_text("run the scenario on a worker thread"),
+                };
+                if r.clicked() {
+                    self.start_run();
+                }
+            }
+            if let Some(run) = self.runs.running() {
+                let frac = if run.t_end > 0.0 { (run.t / run.t_end).clamp(0.0, 1.0) as f32 } else { 0.0 };
+                let eta = run.eta_s().map_or("–".to_owned(), |s| format!("{s:.1} s"));
+                ui.add(
+                    egui::ProgressBar::new(frac)
+                        .desired_width(300.0)
+                        .text(format!("t = {:.2} / {:.2} s, ETA {eta}", run.t, run.t_end)),
+                );
+            } else if let Some(run) = self.runs.last() {
+                let text = format!("{}: {}", run.name, run.status_text());
+                if run.error.is_some() {
+                    ui.label(RichText::new(text).color(Color32::RED));
+                } else {
+                    ui.label(text);
+                }
+            }
+        });
+        if let Some((m, is_error)) = &self.message {
+            let color = if *is_error { Color32::RED } else { ui.visuals().text_color() };
+            ui.label(RichText::new(m).color(color));
+        }
+    }
+}
+
+/// The quick toggles: shock absorber working or locked, rigid or flexible,
+/// integrator. Each is an edit of the scenario, validated like any edit.
+fn quick_toggles(ui: &mut Ui, editor: &mut Editor) {
+    let mut edits = Vec::new();
+    let mut sa = editor.get("shock_absorber").and_then(Value::as_bool).unwrap_or(true);
+    if ui.checkbox(&mut sa, "Shock absorber working").on_hover_text("off: the sheave is locked at zero stroke").changed() {
+        edits.push(Edit::Set("shock_absorber".into(), Value::Boolean(sa)));
+    }
+    let count = |k: &str| editor.get(&format!("structure.{k}")).and_then(Value::as_integer).unwrap_or(0);
+    let flexible_now = count("pedestal_elements") + count("a_frame_elements") + count("boom_elements") > 0;
+    let mut flexible = flexible_now;
+    ui.label("Crane:");
+    ui.radio_value(&mut flexible, false, "rigid");
+    let [n1, n3, n4] = FLEXIBLE_ELEMENTS;
+    ui.radio_value(&mut flexible, true, format!("flexible {n1}/{n3}/{n4}")).on_hover_text("pedestal, A-frame and boom elements");
+    if flexible != flexible_now {
+        let mut t = Table::new();
+        if flexible {
+            for (k, n) in ["pedestal_elements", "a_frame_elements", "boom_elements"].iter().zip(FLEXIBLE_ELEMENTS) {
+                t.insert((*k).into(), Value::Integer(n));
+            }
+            edits.push(Edit::Set("structure".into(), Value::Table(t)));
+        } else {
+            edits.push(Edit::Remove("structure".into()));
+        }
+    }
+    let now = editor.get("run.integrator").and_then(Value::as_str).unwrap_or("adaptive").to_owned();
+    let mut choice = now.clone();
+    egui::ComboBox::from_label("integrator").selected_text(&choice).show_ui(ui, |ui| {
+        for c in ["adaptive", "stiff", "rk4"] {
+            ui.selectable_value(&mut choice, c.to_owned(), c);
+        }
+    });
+    if choice != now {
+        edits.extend(integrator_edits(editor, &choice));
+    }
+    for e in edits {
+        editor.apply(e);
+    }
+}
+
+/// The edits that switch the integrator: its name, and the keys that the
+/// new one does not take or whose default differs removed (`rtol`, `atol`
+/// for rk4; `step_s` and `rtol` for adaptive and stiff, whose default
+/// tolerances differ), so that the library's defaults apply.
+pub fn integrator_edits(editor: &Editor, choice: &str) -> Vec<Edit> {
+    let mut edits = vec![Edit::Set("run.integrator".into(), Value::String(choice.to_owned()))];
+    let drop: &[&str] = if choice == "rk4" { &["rtol", "atol"] } else { &["step_s", "rtol"] };
+    for k in drop {
+        let path = format!("run.{k}");
+        if editor.get(&path).is_some() {
+            edits.push(Edit::Remove(path));
+        }
+    }
+    edits
+}
+
+impl eframe::App for OffcraneApp {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+        OffcraneApp::ui(self, ui);
+    }
+}

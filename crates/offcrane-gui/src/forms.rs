@@ -1,0 +1,524 @@
+//! The scenario editor: the scenario's self-contained TOML form
+//! (`offcrane::scenario::to_toml`, crane inline) held as a TOML table and
+//! shown as nested groups of fields. Every edit re-reads the whole text
+//! with `parse_scenario` and `Scenario::validate`; the library's message is
+//! shown beside the field whose dotted key it names, and the scenario is
+//! runnable only while there is none.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+use egui::{Color32, RichText, Ui};
+use offcrane::scenario::{parse_scenario, to_toml};
+use offcrane::Scenario;
+use toml::{Table, Value};
+
+use crate::docs::KeyDocs;
+
+/// Why the edited scenario is refused: the library's key and message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    /// Dotted key path named by the library, if any.
+    pub field: Option<String>,
+    /// The rule broken and the value.
+    pub message: String,
+    /// The whole error line as the library displays it.
+    pub display: String,
+}
+
+/// One step of a dotted key path.
+#[derive(Debug, Clone, PartialEq)]
+enum Seg {
+    Key(String),
+    Index(usize),
+}
+
+fn parse_path(path: &str) -> Vec<Seg> {
+    let mut segs = Vec::new();
+    for part in path.split('.') {
+        let mut it = part.split('[');
+        if let Some(key) = it.next() {
+            segs.push(Seg::Key(key.to_owned()));
+        }
+        for idx in it {
+            if let Ok(i) = idx.trim_end_matches(']').parse() {
+                segs.push(Seg::Index(i));
+            }
+        }
+    }
+    segs
+}
+
+fn child<'a>(v: &'a mut Value, seg: &Seg) -> Option<&'a mut Value> {
+    match (v, seg) {
+        (Value::Table(t), Seg::Key(k)) => t.get_mut(k),
+        (Value::Array(a), Seg::Index(i)) => a.get_mut(*i),
+        _ => None,
+    }
+}
+
+/// An edit made in the form, applied after the frame's widgets.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Edit {
+    /// The text of a number or string field changed.
+    Text(String, String),
+    /// A value set (boolean, choice).
+    Set(String, Value),
+    /// A key or array element removed.
+    Remove(String),
+    /// An element appended to an array.
+    Push(String, Value),
+}
+
+/// The scenario being edited.
+pub struct Editor {
+    table: Table,
+    /// The case file's path, for messages (and a crane file named by path).
+    pub file: PathBuf,
+    /// Texts of the number and string fields, by dotted path.
+    texts: HashMap<String, String>,
+    /// Number fields whose text is not a number.
+    bad_numbers: BTreeMap<String, String>,
+    scenario: Option<Scenario>,
+    error: Option<FieldError>,
+    warnings: Vec<String>,
+    /// The TOML view's text while it is shown (`None`: the forms).
+    toml_text: Option<String>,
+    toml_error: Option<String>,
+}
+
+/// The TOML text of a table.
+fn table_text(table: &Table) -> String {
+    toml::to_string(table).unwrap_or_default()
+}
+
+/// The text a number field starts with.
+fn number_text(v: &Value) -> Option<String> {
+    match v {
+        Value::Integer(i) => Some(i.to_string()),
+        Value::Float(f) => Some(f.to_string()),
+        _ => None,
+    }
+}
+
+/// A term of a motion series, for "add term".
+fn new_term(key: &str) -> Option<Value> {
+    let amplitude = match key {
+        "surge" | "sway" | "heave" => "amplitude_m",
+        "roll" | "pitch" | "yaw" => "amplitude_deg",
+        _ => return None,
+    };
+    let mut t = Table::new();
+    t.insert(amplitude.into(), Value::Float(0.0));
+    t.insert("period_s".into(), Value::Float(10.0));
+    t.insert("phase_rad".into(), Value::Float(0.0));
+    Some(Value::Table(t))
+}
+
+impl Editor {
+    /// An editor on `scenario`, read from (or to be saved as) `file`.
+    pub fn new(scenario: &Scenario, file: &Path) -> Self {
+        let table = toml::from_str(&to_toml(scenario)).expect("to_toml writes valid TOML");
+        let mut editor = Editor {
+            table,
+            file: file.to_owned(),
+            texts: HashMap::new(),
+            bad_numbers: BTreeMap::new(),
+            scenario: None,
+            error: None,
+            warnings: Vec::new(),
+            toml_text: None,
+            toml_error: None,
+        };
+        editor.revalidate();
+        editor
+    }
+
+    /// Re-reads the edited text with the library.
+    fn revalidate(&mut self) {
+        let text = table_text(&self.table);
+        self.warnings.clear();
+        match parse_scenario(&text, &self.file) {
+            Ok(loaded) => match loaded.scenario.validate() {
+                Ok(more) => {
+                    self.warnings = loaded.warnings;
+                    self.warnings.extend(more);
+                    self.scenario = Some(loaded.scenario);
+                    self.error = None;
+                }
+                Err(e) => {
+                    self.scenario = None;
+                    self.error = Some(FieldError { field: Some(e.key.clone()), message: e.message.clone(), display: e.to_string() });
+                }
+            },
+            Err(e) => {
+                self.scenario = None;
+                self.error = Some(FieldError { field: e.field.clone(), message: e.message.clone(), display: e.to_string() });
+            }
+        }
+    }
+
+    /// The edited scenario, if the library accepts it.
+    pub fn scenario(&self) -> Option<&Scenario> {
+        self.scenario.as_ref()
+    }
+
+    /// The scenario if it can be run: accepted, and no field holds text
+    /// that is not a number.
+    pub fn runnable(&self) -> Option<&Scenario> {
+        if self.bad_numbers.is_empty() && self.toml_error.is_none() {
+            self.scenario.as_ref()
+        } else {
+            None
+        }
+    }
+
+    /// The library's error, if it refuses the edited scenario.
+    pub fn error(&self) -> Option<&FieldError> {
+        self.error.as_ref()
+    }
+
+    /// Why the scenario cannot be run, in one line.
+    pub fn problem(&self) -> Option<String> {
+        if let Some((path, msg)) = self.bad_numbers.iter().next() {
+            return Some(format!("{path}: {msg}"));
+        }
+        if let Some(e) = &self.toml_error {
+            return Some(e.clone());
+        }
+        self.error.as_ref().map(|e| e.display.clone())
+    }
+
+    /// The library's warnings on the accepted scenario.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The value at a dotted path.
+    pub fn get(&self, path: &str) -> Option<&Value> {
+        let segs = parse_path(path);
+        let (first, rest) = segs.split_first()?;
+        let Seg::Key(k) = first else { return None };
+        let mut v = self.table.get(k)?;
+        for seg in rest {
+            v = match (v, seg) {
+                (Value::Table(t), Seg::Key(k)) => t.get(k)?,
+                (Value::Array(a), Seg::Index(i)) => a.get(*i)?,
+                _ => return None,
+            };
+        }
+        Some(v)
+    }
+
+    fn get_mut(&mut self, segs: &[Seg]) -> Option<&mut Value> {
+        let (first, rest) = segs.split_first()?;
+        let Seg::Key(k) = first else { return None };
+        let mut v = self.table.get_mut(k)?;
+        for seg in rest {
+            v = child(v, seg)?;
+        }
+        Some(v)
+    }
+
+    /// Applies one edit and re-validates. A number field's text that is
+    /// not a number keeps the last value and marks the field.
+    pub fn apply(&mut self, edit: Edit) {
+        match edit {
+            Edit::Text(path, text) => {
+                let old = self.get(&path).cloned();
+                self.texts.insert(path.clone(), text.clone());
+                let new = match old {
+                    Some(Value::String(_)) => Some(Value::String(text)),
+                    Some(Value::Integer(_)) | Some(Value::Float(_)) => {
+                        let t = text.trim();
+                        match (t.parse::<i64>(), t.parse::<f64>()) {
+                            (Ok(i), _) if matches!(old, Some(Value::Integer(_))) => Some(Value::Integer(i)),
+                            (_, Ok(f)) => Some(Value::Float(f)),
+                            _ => {
+                                self.bad_numbers.insert(path.clone(), format!("not a number: {t:?}"));
+                                None
+                            }
+                        }
+                    }
+                    _ => None,
+                };
+                if let Some(v) = new {
+                    self.bad_numbers.remove(&path);
+                    self.set_value(&path, v);
+                }
+            }
+            Edit::Set(path, v) => {
+                self.texts.clear();
+                self.bad_numbers.clear();
+                self.set_value(&path, v);
+            }
+            Edit::Remove(path) => {
+                self.texts.clear();
+                self.bad_numbers.clear();
+                let mut segs = parse_path(&path);
+                if let Some(last) = segs.pop() {
+                    let parent = if segs.is_empty() { None } else { self.get_mut(&segs) };
+                    match (parent, last) {
+                        (None, Seg::Key(k)) if segs.is_empty() => {
+                            self.table.remove(&k);
+                        }
+                        (Some(Value::Table(t)), Seg::Key(k)) => {
+                            t.remove(&k);
+                        }
+                        (Some(Value::Array(a)), Seg::Index(i)) if i < a.len() => {
+                            a.remove(i);
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            Edit::Push(path, v) => {
+                self.texts.clear();
+                self.bad_numbers.clear();
+                if let Some(Value::Array(a)) = self.get_mut(&parse_path(&path)) {
+                    a.push(v);
+                }
+            }
+        }
+        self.revalidate();
+    }
+
+    /// Sets the value at `path`, creating the key (and tables on the way)
+    /// if missing.
+    fn set_value(&mut self, path: &str, v: Value) {
+        fn set_in(t: &mut Table, segs: &[Seg], v: Value) {
+            match segs {
+                [Seg::Key(k)] => {
+                    t.insert(k.clone(), v);
+                }
+                [Seg::Key(k), Seg::Index(i), rest @ ..] => {
+                    if let Some(Value::Array(a)) = t.get_mut(k) {
+                        if rest.is_empty() {
+                            if *i < a.len() {
+                                a[*i] = v;
+                            }
+                        } else if let Some(Value::Table(e)) = a.get_mut(*i) {
+                            set_in(e, rest, v);
+                        }
+                    }
+                }
+                [Seg::Key(k), rest @ ..] if !rest.is_empty() => {
+                    let e = t.entry(k.clone()).or_insert_with(|| Value::Table(Table::new()));
+                    if let Value::Table(e) = e {
+                        set_in(e, rest, v);
+                    }
+                }
+                _ => {}
+            }
+        }
+        set_in(&mut self.table, &parse_path(path), v);
+    }
+
+    /// The editor's panel: the library's verdict, then the forms or the
+    /// TOML text.
+    pub fn ui(&mut self, ui: &mut Ui, docs: &KeyDocs) {
+        if let Some(p) = self.problem() {
+            ui.label(RichText::new(p).color(Color32::RED));
+        } else {
+            ui.label(RichText::new("Scenario valid").color(Color32::DARK_GREEN));
+        }
+        for w in &self.warnings {
+            ui.label(RichText::new(format!("warning: {w}")).color(Color32::from_rgb(180, 120, 0)));
+        }
+        let mut show_toml = self.toml_text.is_some();
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut show_toml, false, "Forms");
+            ui.selectable_value(&mut show_toml, true, "TOML");
+        });
+        if show_toml != self.toml_text.is_some() {
+            self.toml_text = show_toml.then(|| table_text(&self.table));
+            self.toml_error = None;
+            self.texts.clear();
+            self.bad_numbers.clear();
+        }
+        ui.separator();
+        if let Some(text) = &mut self.toml_text {
+            let changed = ui.add(egui::TextEdit::multiline(text).code_editor().desired_width(f32::INFINITY)).changed();
+            if changed {
+                match toml::from_str::<Table>(text) {
+                    Ok(t) => {
+                        self.table = t;
+                        self.toml_error = None;
+                        self.revalidate();
+                    }
+                    Err(e) => self.toml_error = Some(format!("TOML: {}", e.to_string().replace('\n', " "))),
+                }
+            }
+            return;
+        }
+        let mut form = Form { texts: &mut self.texts, bad: &self.bad_numbers, error: self.error.as_ref(), docs, edits: Vec::new() };
+        form.table(ui, "", &self.table);
+        let edits = form.edits;
+        for e in edits {
+            self.apply(e);
+        }
+    }
+}
+
+/// One frame of the forms.
+struct Form<'a> {
+    texts: &'a mut HashMap<String, String>,
+    bad: &'a BTreeMap<String, String>,
+    error: Option<&'a FieldError>,
+    docs: &'a KeyDocs,
+    edits: Vec<Edit>,
+}
+
+fn join(prefix: &str, key: &str) -> String {
+    if prefix.is_empty() {
+        key.to_owned()
+    } else {
+        format!("{prefix}.{key}")
+    }
+}
+
+impl Form<'_> {
+    /// The message beside the field at `path`, if any.
+    fn message(&self, path: &str) -> Option<String> {
+        if let Some(m) = self.bad.get(path) {
+            return Some(m.clone());
+        }
+        self.error.filter(|e| e.field.as_deref() == Some(path)).map(|e| e.message.clone())
+    }
+
+    fn order(&self, path: &str, v: &Value) -> usize {
+        match v {
+            Value::Table(_) => self.docs.table_order(path).unwrap_or(usize::MAX),
+            _ => self.docs.lookup(path).map_or(usize::MAX, |d| d.order),
+        }
+    }
+
+    fn table(&mut self, ui: &mut Ui, prefix: &str, table: &Table) {
+        let mut keys: Vec<(&String, &Value)> = table.iter().collect();
+        keys.sort_by_key(|(k, v)| self.order(&join(prefix, k), v));
+        let leaves: Vec<_> = keys.iter().filter(|(k, v)| !v.is_table() && !is_terms(k, v)).collect();
+        if !leaves.is_empty() {
+            egui::Grid::new(("form", prefix)).num_columns(3).striped(true).show(ui, |ui| {
+                for (k, v) in leaves {
+                    let path = join(prefix, k);
+                    self.leaf(ui, &path, k, v);
+                    ui.end_row();
+                }
+            });
+        }
+        for (k, v) in keys.iter().filter(|(k, v)| is_terms(k, v)) {
+            let path = join(prefix, k);
+            self.terms(ui, &path, k, v);
+        }
+        for (k, v) in keys.iter().filter(|(_, v)| v.is_table()) {
+            let path = join(prefix, k);
+            let title = format!("[{path}]");
+            let t = v.as_table().expect("filtered");
+            egui::CollapsingHeader::new(title).id_salt(&path).default_open(true).show(ui, |ui| {
+                self.table(ui, &path, t);
+            });
+        }
+    }
+
+    /// A series of terms (`vessel.heave`): an array of tables, or an empty
+    /// array of a key that takes terms.
+    fn terms(&mut self, ui: &mut Ui, path: &str, key: &str, v: &Value) {
+        let items = v.as_array().expect("terms are arrays");
+        let header = format!("{key} ({} terms)", items.len());
+        let resp = egui::CollapsingHeader::new(header).id_salt(path).default_open(true).show(ui, |ui| {
+            for (i, item) in items.iter().enumerate() {
+                let ipath = format!("{path}[{i}]");
+                ui.horizontal(|ui| {
+                    ui.label(format!("{key}[{i}]"));
+                    if ui.small_button("remove").on_hover_text("remove this term").clicked() {
+                        self.edits.push(Edit::Remove(ipath.clone()));
+                    }
+                });
+                if let Some(t) = item.as_table() {
+                    ui.indent(&ipath, |ui| self.table(ui, &ipath, t));
+                }
+            }
+            if let Some(term) = new_term(key) {
+                if ui.small_button("add term").clicked() {
+                    self.edits.push(Edit::Push(path.to_owned(), term));
+                }
+            }
+        });
+        if let Some(doc) = self.docs.lookup(path) {
+            resp.header_response.on_hover_text(doc.tooltip());
+        }
+        if let Some(m) = self.message(path) {
+            ui.label(RichText::new(m).color(Color32::RED));
+        }
+    }
+
+    fn leaf(&mut self, ui: &mut Ui, path: &str, key: &str, v: &Value) {
+        let label = ui.label(key);
+        let tip = self.docs.lookup(path).map(|d| d.tooltip());
+        if let Some(tip) = &tip {
+            label.clone().on_hover_text(tip.as_str());
+        }
+        ui.horizontal(|ui| match v {
+            Value::Boolean(b) => {
+                let mut b = *b;
+                let r = ui.checkbox(&mut b, "").labelled_by(label.id);
+                if r.changed() {
+                    self.edits.push(Edit::Set(path.to_owned(), Value::Boolean(b)));
+                }
+            }
+            Value::Array(a) => {
+                for (i, e) in a.iter().enumerate() {
+                    let ipath = format!("{path}[{i}]");
+                    self.text_field(ui, &ipath, e, 70.0, tip.as_deref());
+                }
+            }
+            Value::Integer(_) | Value::Float(_) | Value::String(_) => {
+                let width = if v.is_str() { 200.0 } else { 110.0 };
+                self.text_field(ui, path, v, width, tip.as_deref());
+            }
+            other => {
+                ui.label(other.to_string());
+            }
+        });
+        let mut msgs: Vec<String> = self.message(path).into_iter().collect();
+        if let Value::Array(a) = v {
+            msgs.extend((0..a.len()).filter_map(|i| self.message(&format!("{path}[{i}]"))));
+        }
+        if msgs.is_empty() {
+            ui.label("");
+        } else {
+            ui.label(RichText::new(msgs.join("; ")).color(Color32::RED));
+        }
+    }
+
+    /// A text field for a number or string; its placeholder is the dotted
+    /// key path (which also names it for accessibility and tests).
+    fn text_field(&mut self, ui: &mut Ui, path: &str, v: &Value, width: f32, tip: Option<&str>) {
+        let text = self.texts.entry(path.to_owned()).or_insert_with(|| match v {
+            Value::String(s) => s.clone(),
+            other => number_text(other).unwrap_or_else(|| other.to_string()),
+        });
+        let bad = self.bad.contains_key(path)
+            || self.error.is_some_and(|e| e.field.as_deref() == Some(path));
+        let mut edit = egui::TextEdit::singleline(text).hint_text(path).desired_width(width);
+        if bad {
+            edit = edit.text_color(Color32::RED);
+        }
+        let mut r = ui.add(edit);
+        if let Some(tip) = tip {
+            r = r.on_hover_text(tip);
+        }
+        if r.changed() {
+            self.edits.push(Edit::Text(path.to_owned(), text.clone()));
+        }
+    }
+}
+
+/// Whether a value is a series of terms (shown as a group, not a field).
+fn is_terms(key: &str, v: &Value) -> bool {
+    match v {
+        Value::Array(a) if a.is_empty() => new_term(key).is_some(),
+        Value::Array(a) => a.iter().all(Value::is_table),
+        _ => false,
+    }
+}

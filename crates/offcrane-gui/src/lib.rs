@@ -1,0 +1,13 @@
+//! offcrane's desktop front end: edit a scenario, run it on a worker
+//! thread, keep several runs and compare them. Everything physical goes
+//! through the `offcrane` library API; this crate only shows it.
+
+pub mod app;
+pub mod docs;
+pub mod filedialog;
+pub mod forms;
+pub mod plots;
+pub mod runner;
+pub mod runs;
+
+pub use app::OffcraneApp;

@@ -1,0 +1,219 @@
+//! The time-series plots: the shown runs overlaid, on a shared and linked
+//! time axis, with a cursor that reads out every curve at one time. Long
+//! series are drawn decimated to the min and max of each pixel column.
+
+use egui::{Id, Ui};
+use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use offcrane::{Column, Sample, COLUMNS};
+
+use crate::runs::Runs;
+
+/// One plot: a title, the unit of its y axis, and its columns.
+pub struct PlotSpec {
+    /// Title.
+    pub title: &'static str,
+    /// Unit of the y axis.
+    pub unit: &'static str,
+    /// CSV names of the columns drawn.
+    pub columns: &'static [&'static str],
+}
+
+/// The plots, in order.
+pub const PLOTS: &[PlotSpec] = &[
+    PlotSpec { title: "Rope tension (one line)", unit: "N", columns: &["hoist_tension_N", "luffing_tension_N"] },
+    PlotSpec { title: "Hook load", unit: "N", columns: &["hook_load_N"] },
+    PlotSpec { title: "Load height in {0}", unit: "m", columns: &["load_z_m"] },
+    PlotSpec { title: "Height above deck", unit: "m", columns: &["height_above_deck_m"] },
+    PlotSpec { title: "Sheave stroke", unit: "m", columns: &["sa_stroke_m"] },
+    PlotSpec { title: "Sheave force", unit: "N", columns: &["sa_force_N"] },
+    PlotSpec { title: "Drum speed", unit: "rad/s", columns: &["drum_speed_rad_s"] },
+    PlotSpec { title: "Motor torque", unit: "N·m", columns: &["motor_torque_N_m"] },
+    PlotSpec { title: "Slew bearing forces", unit: "N", columns: &["slew_Fx_N", "slew_Fy_N", "slew_Fz_N"] },
+    PlotSpec { title: "Slew bearing moments", unit: "N·m", columns: &["slew_Mx_N_m", "slew_My_N_m", "slew_Mz_N_m"] },
+    PlotSpec { title: "Boom foot pin forces", unit: "N", columns: &["pin_Fx_N", "pin_Fy_N", "pin_Fz_N"] },
+    PlotSpec { title: "Boom foot pin moments", unit: "N·m", columns: &["pin_Mx_N_m", "pin_My_N_m", "pin_Mz_N_m"] },
+];
+
+/// The column of a CSV name.
+pub fn column(name: &str) -> Option<&'static Column> {
+    COLUMNS.iter().find(|c| c.name == name)
+}
+
+/// The points to draw of a series sorted by time, for `x_min ..= x_max`
+/// shown over `buckets` pixel columns: every point when there are few,
+/// else the first, min, max and last point of each column (in time order),
+/// plus the neighbours just outside the range and the series' ends (so
+/// that the automatic bounds still see the whole run).
+pub fn decimate(points: &[[f64; 2]], x_min: f64, x_max: f64, buckets: usize) -> Vec<[f64; 2]> {
+    let n = points.len();
+    if n <= 2 || !(x_max > x_min) || buckets == 0 {
+        return points.to_vec();
+    }
+    let lo = points.partition_point(|p| p[0] < x_min).saturating_sub(1);
+    let hi = (points.partition_point(|p| p[0] <= x_max) + 1).min(n);
+    let mut out = Vec::new();
+    if lo > 0 {
+        out.push(points[0]);
+    }
+    let visible = &points[lo..hi];
+    if visible.len() <= 4 * buckets {
+        out.extend_from_slice(visible);
+    } else {
+        let width = (x_max - x_min) / buckets as f64;
+        let bucket = |x: f64| ((x - x_min) / width).floor() as i64;
+        let mut i = 0;
+        while i < visible.len() {
+            let b = bucket(visible[i][0]);
+            let mut j = i;
+            let (mut imin, mut imax) = (i, i);
+            while j < visible.len() && bucket(visible[j][0]) == b {
+                if visible[j][1] < visible[imin][1] {
+                    imin = j;
+                }
+                if visible[j][1] > visible[imax][1] {
+                    imax = j;
+                }
+                j += 1;
+            }
+            let mut idx = vec![i, imin, imax, j - 1];
+            idx.sort_unstable();
+            idx.dedup();
+            out.extend(idx.into_iter().map(|k| visible[k]));
+            i = j;
+        }
+    }
+    if hi < n {
+        out.push(points[n - 1]);
+    }
+    out
+}
+
+/// The sample nearest to time `t` (samples sorted by time).
+pub fn nearest(samples: &[Sample], t: f64) -> Option<&Sample> {
+    let i = samples.partition_point(|s| s.t < t);
+    let after = samples.get(i);
+    let before = i.checked_sub(1).and_then(|j| samples.get(j));
+    match (before, after) {
+        (Some(b), Some(a)) => Some(if (t - b.t) <= (a.t - t) { b } else { a }),
+        (b, a) => b.or(a),
+    }
+}
+
+/// What the plots remember between frames.
+#[derive(Default)]
+pub struct Plots {
+    /// Time under the cursor, s.
+    pub cursor_t: Option<f64>,
+    hidden: Vec<&'static str>,
+}
+
+impl Plots {
+    /// The plots of the shown runs.
+    pub fn ui(&mut self, ui: &mut Ui, runs: &Runs) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Plots:");
+            for spec in PLOTS {
+                let mut on = !self.hidden.contains(&spec.title);
+                if ui.checkbox(&mut on, spec.title).changed() {
+                    if on {
+                        self.hidden.retain(|t| *t != spec.title);
+                    } else {
+                        self.hidden.push(spec.title);
+                    }
+                }
+            }
+        });
+        match self.cursor_t {
+            Some(t) => ui.label(format!("cursor: t = {t:.4} s (values of the nearest sample of each run)")),
+            None => ui.label("Move the mouse over a plot to read the values; drag to pan, scroll or ctrl+scroll to zoom, double-click to reset."),
+        };
+        let shown: Vec<_> = runs.list.iter().filter(|r| r.shown && !r.samples.is_empty()).collect();
+        let mut hovered_t = None;
+        let link = Id::new("offcrane-time");
+        for spec in PLOTS.iter().filter(|s| !self.hidden.contains(&s.title)) {
+            ui.strong(spec.title);
+            let cursor_t = self.cursor_t;
+            let width_px = ui.available_width().max(100.0) as usize;
+            let resp = Plot::new(spec.title)
+                .height(180.0)
+                .x_axis_label("t (s)")
+                .y_axis_label(format!("({})", spec.unit))
+                .link_axis(link, [true, false])
+                .link_cursor(link, [true, false])
+                .legend(Legend::default())
+                .show(ui, |plot_ui| {
+                    let b = plot_ui.plot_bounds();
+                    for run in &shown {
+                        for name in spec.columns {
+                            let Some(col) = column(name) else { continue };
+                            let pts: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.t, (col.value)(s)]).collect();
+                            let pts = decimate(&pts, b.min()[0], b.max()[0], width_px);
+                            plot_ui.line(Line::new(format!("{} {}", run.name, col.name), PlotPoints::from(pts)));
+                        }
+                    }
+                    if let Some(t) = cursor_t {
+                        plot_ui.vline(VLine::new("cursor", t));
+                    }
+                    if plot_ui.response().hovered() {
+                        plot_ui.pointer_coordinate().map(|p| p.x)
+                    } else {
+                        None
+                    }
+                });
+            if let Some(t) = resp.inner {
+                hovered_t = Some(t);
+            }
+            if let Some(t) = self.cursor_t {
+                ui.horizontal_wrapped(|ui| {
+                    for run in &shown {
+                        let Some(s) = nearest(&run.samples, t) else { continue };
+                        for name in spec.columns {
+                            if let Some(col) = column(name) {
+                                ui.label(format!("{} {} = {:.6e} {}", run.name, col.name, (col.value)(s), col.unit));
+                            }
+                        }
+                    }
+                });
+            }
+        }
+        if hovered_t.is_some() {
+            self.cursor_t = hovered_t;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_extremes_and_ends_and_bounds_the_count() {
+        let pts: Vec<[f64; 2]> = (0..100_000).map(|i| {
+            let t = i as f64 * 1e-3;
+            [t, (t * 7.0).sin() + if i == 54_321 { 5.0 } else { 0.0 }]
+        }).collect();
+        let d = decimate(&pts, 0.0, 100.0, 500);
+        assert!(d.len() <= 4 * 500 + 4, "{}", d.len());
+        assert!(d.contains(&pts[54_321]), "the spike survives");
+        assert_eq!(d.first(), pts.first());
+        assert_eq!(d.last(), pts.last());
+        assert!(d.windows(2).all(|w| w[0][0] <= w[1][0]), "time order");
+        // Zoomed in: the range is drawn in full, with one neighbour each side and the ends.
+        let z = decimate(&pts, 10.0, 10.1, 500);
+        assert_eq!(z.first(), pts.first());
+        assert_eq!(z.last(), pts.last());
+        assert!(z.len() >= 101 && z.len() < 110, "{}", z.len());
+        // Few points: all of them.
+        assert_eq!(decimate(&pts[..10], 0.0, 1.0, 500), pts[..10].to_vec());
+    }
+
+    #[test]
+    fn every_plotted_column_exists() {
+        for spec in PLOTS {
+            for name in spec.columns {
+                let col = column(name).unwrap_or_else(|| panic!("{name} is not a column"));
+                assert_eq!(col.unit.replace(' ', "·"), spec.unit.replace(' ', "·"), "{name}");
+            }
+        }
+    }
+}

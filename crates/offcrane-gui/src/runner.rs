@@ -1,0 +1,142 @@
+//! Runs on a worker thread: a `std::thread` owns the `Simulation`, steps
+//! it, and streams progress and a thinned copy of the samples back over a
+//! channel; the window cancels it through the run's `CancelToken`.
+
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use offcrane::{CancelToken, RunStatus, Sample, Scenario, Simulation, Summary, Thinned};
+
+/// Most samples a run keeps for the plots (thinned beyond).
+pub const MAX_PLOT_SAMPLES: f64 = 50_000.0;
+
+/// How often the worker reports.
+const REPORT_EVERY: Duration = Duration::from_millis(50);
+
+/// What the worker reports.
+#[derive(Debug)]
+pub enum Report {
+    /// Simulated time reached, and the samples since the last report.
+    Progress {
+        /// Time reached, s.
+        t: f64,
+        /// End time, s.
+        t_end: f64,
+        /// New samples (thinned).
+        samples: Vec<Sample>,
+    },
+    /// The run is over.
+    Done(Box<Done>),
+}
+
+/// How a run ended.
+#[derive(Debug, Clone)]
+pub struct Done {
+    /// The run's summary (of the samples so far, for a run that did not
+    /// complete); none if the run could not start.
+    pub summary: Option<Summary>,
+    /// Completed, cancelled or failed, with the time.
+    pub status: RunStatus,
+    /// The library's error of a failed run, as the CLI prints it.
+    pub error: Option<String>,
+    /// The last samples.
+    pub samples: Vec<Sample>,
+}
+
+/// The interval the plots' copy of the samples is thinned to: the output
+/// interval, or longer so that a run keeps at most [`MAX_PLOT_SAMPLES`].
+pub fn plot_interval(scenario: &Scenario) -> f64 {
+    let run = &scenario.case.run;
+    run.output_interval.max(run.t_end / MAX_PLOT_SAMPLES)
+}
+
+/// A run on its thread.
+pub struct Worker {
+    rx: Receiver<Report>,
+    cancel: CancelToken,
+    handle: Option<JoinHandle<()>>,
+}
+
+impl Worker {
+    /// Starts `scenario` on a new thread; `wake` is called after each
+    /// report (the window asks for a repaint).
+    pub fn start(scenario: Scenario, wake: impl Fn() + Send + 'static) -> Self {
+        let (tx, rx) = channel();
+        let cancel = CancelToken::new();
+        let token = cancel.clone();
+        let handle = std::thread::Builder::new()
+            .name("offcrane-run".into())
+            .spawn(move || work(&scenario, token, &tx, &wake))
+            .expect("spawning the run thread");
+        Worker { rx, cancel, handle: Some(handle) }
+    }
+
+    /// Asks the run to stop (within one integration step).
+    pub fn cancel(&self) {
+        self.cancel.cancel();
+    }
+
+    /// The reports that have arrived.
+    pub fn poll(&self) -> Vec<Report> {
+        self.rx.try_iter().collect()
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.cancel.cancel();
+        if let Some(h) = self.handle.take() {
+            let _ = h.join();
+        }
+    }
+}
+
+fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dyn Fn()) {
+    let send = |r: Report| {
+        let ok = tx.send(r).is_ok();
+        wake();
+        ok
+    };
+    let mut sim = match Simulation::new(scenario) {
+        Ok(sim) => sim.with_cancel_token(cancel.clone()),
+        Err(e) => {
+            send(Report::Done(Box::new(Done {
+                summary: None,
+                status: RunStatus::Failed { t_s: 0.0 },
+                error: Some(e.to_string()),
+                samples: Vec::new(),
+            })));
+            return;
+        }
+    };
+    let mut sink = Thinned::new(plot_interval(scenario), Vec::new());
+    let mut last = None::<Instant>;
+    let mut error = None;
+    loop {
+        match sim.step(&mut sink) {
+            Ok(p) if p.is_done() => break,
+            Ok(p) => {
+                if last.is_none_or(|l| l.elapsed() >= REPORT_EVERY) {
+                    last = Some(Instant::now());
+                    let samples = std::mem::take(&mut sink.inner);
+                    if !send(Report::Progress { t: p.t, t_end: p.t_end, samples }) {
+                        // The window is gone.
+                        cancel.cancel();
+                    }
+                }
+            }
+            Err(e) => {
+                error = Some(e.to_string());
+                break;
+            }
+        }
+    }
+    let out = sim.finish();
+    send(Report::Done(Box::new(Done {
+        summary: Some(out.summary),
+        status: out.status,
+        error,
+        samples: std::mem::take(&mut sink.inner),
+    })));
+}

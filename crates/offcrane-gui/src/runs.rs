@@ -1,0 +1,270 @@
+//! The runs kept for comparison: each with its name, settings, progress,
+//! samples (thinned) and, once over, its summary and status.
+
+use std::time::Instant;
+
+use egui::{Color32, RichText, Ui};
+use offcrane::description::IntegratorChoice;
+use offcrane::{RunStatus, Sample, Scenario, Summary};
+
+use crate::runner::{Report, Worker};
+
+/// One run.
+pub struct Run {
+    /// Number in the session, from 1.
+    pub id: usize,
+    /// Case name and number.
+    pub name: String,
+    /// Shock absorber, structure, integrator.
+    pub settings: String,
+    /// The scenario run.
+    pub scenario: Scenario,
+    /// The samples so far (thinned for the plots).
+    pub samples: Vec<Sample>,
+    /// Simulated time reached, s.
+    pub t: f64,
+    /// End time, s.
+    pub t_end: f64,
+    started: Instant,
+    /// Wall time the run took, s (once over).
+    pub wall_s: Option<f64>,
+    /// The summary (once over, unless the run could not start).
+    pub summary: Option<Summary>,
+    /// How it ended (once over).
+    pub status: Option<RunStatus>,
+    /// The library's error of a failed run.
+    pub error: Option<String>,
+    /// Whether its curves are drawn.
+    pub shown: bool,
+    worker: Option<Worker>,
+}
+
+/// The settings of a scenario that the quick toggles change, in one line.
+pub fn settings_text(s: &Scenario) -> String {
+    let c = &s.case;
+    let sa = if c.shock_absorber { "SA working" } else { "SA locked" };
+    let d = &c.structure;
+    let structure = if d.pedestal + d.a_frame + d.boom == 0 {
+        "rigid".to_owned()
+    } else {
+        format!("flexible {}/{}/{}", d.pedestal, d.a_frame, d.boom)
+    };
+    let integrator = match c.run.integrator {
+        IntegratorChoice::Rk4 { step } => format!("rk4 h={step} s"),
+        IntegratorChoice::Adaptive { rtol, .. } => format!("adaptive rtol={rtol}"),
+        IntegratorChoice::Stiff { rtol, .. } => format!("stiff rtol={rtol}"),
+    };
+    format!("{sa}, {structure}, {integrator}, t_end={} s", c.run.t_end)
+}
+
+impl Run {
+    /// Whether it is still going.
+    pub fn is_running(&self) -> bool {
+        self.status.is_none()
+    }
+
+    /// Estimated wall time to the end, s (from the rate so far).
+    pub fn eta_s(&self) -> Option<f64> {
+        let elapsed = self.started.elapsed().as_secs_f64();
+        (self.t > 0.0).then(|| elapsed / self.t * (self.t_end - self.t).max(0.0))
+    }
+
+    /// Asks the run to stop.
+    pub fn cancel(&self) {
+        if let Some(w) = &self.worker {
+            w.cancel();
+        }
+    }
+
+    /// Takes the worker's reports.
+    pub fn poll(&mut self) {
+        let Some(w) = &self.worker else { return };
+        for r in w.poll() {
+            match r {
+                Report::Progress { t, t_end, samples } => {
+                    self.t = t;
+                    self.t_end = t_end;
+                    self.samples.extend(samples);
+                }
+                Report::Done(done) => {
+                    self.samples.extend(done.samples);
+                    if let RunStatus::Cancelled { t_s } | RunStatus::Failed { t_s } = done.status {
+                        self.t = t_s;
+                    } else {
+                        self.t = self.t_end;
+                    }
+                    self.summary = done.summary;
+                    self.status = Some(done.status);
+                    self.error = done.error;
+                    self.wall_s = Some(self.started.elapsed().as_secs_f64());
+                }
+            }
+        }
+        if self.status.is_some() {
+            self.worker = None;
+        }
+    }
+
+    /// The status in words.
+    pub fn status_text(&self) -> String {
+        match (self.status, &self.error) {
+            (None, _) => format!("running, t = {:.2} s", self.t),
+            (Some(RunStatus::Completed), _) => "completed".into(),
+            (Some(RunStatus::Cancelled { t_s }), _) => format!("cancelled at t = {t_s:.3} s"),
+            (Some(RunStatus::Failed { t_s }), Some(e)) => format!("failed at t = {t_s:.6} s: {e}"),
+            (Some(RunStatus::Failed { t_s }), None) => format!("failed at t = {t_s:.6} s"),
+        }
+    }
+}
+
+/// The runs of the session.
+#[derive(Default)]
+pub struct Runs {
+    /// In the order started.
+    pub list: Vec<Run>,
+    /// The run whose summary table is shown (an id).
+    pub selected: Option<usize>,
+    next_id: usize,
+}
+
+impl Runs {
+    /// Starts `scenario` on a worker thread; `wake` is called when it reports.
+    pub fn start(&mut self, scenario: Scenario, wake: impl Fn() + Send + 'static) {
+        self.next_id += 1;
+        let id = self.next_id;
+        let run = Run {
+            id,
+            name: format!("#{id} {}", scenario.case.name),
+            settings: settings_text(&scenario),
+            t: 0.0,
+            t_end: scenario.case.run.t_end,
+            samples: Vec::new(),
+            started: Instant::now(),
+            wall_s: None,
+            summary: None,
+            status: None,
+            error: None,
+            shown: true,
+            worker: Some(Worker::start(scenario.clone(), wake)),
+            scenario,
+        };
+        self.list.push(run);
+        self.selected = Some(id);
+    }
+
+    /// The run going on, if any.
+    pub fn running(&self) -> Option<&Run> {
+        self.list.iter().find(|r| r.is_running())
+    }
+
+    /// Takes every run's reports.
+    pub fn poll(&mut self) {
+        for r in &mut self.list {
+            r.poll();
+        }
+    }
+
+    /// The last run started.
+    pub fn last(&self) -> Option<&Run> {
+        self.list.last()
+    }
+
+    /// The list: show, name, settings, status and peaks of each run.
+    pub fn ui(&mut self, ui: &mut Ui) {
+        if self.list.is_empty() {
+            ui.label("No runs yet: open a scenario and press Run.");
+            return;
+        }
+        let mut remove = None;
+        egui::ScrollArea::horizontal().id_salt("runs").show(ui, |ui| {
+            egui::Grid::new("runs-grid").striped(true).num_columns(9).show(ui, |ui| {
+                for h in ["show", "run", "settings", "status", "hoist max", "luffing max", "hook load max", "DAF", ""] {
+                    ui.strong(h);
+                }
+                ui.end_row();
+                for r in &mut self.list {
+                    ui.checkbox(&mut r.shown, "").on_hover_text("draw this run in the plots");
+                    if ui.selectable_label(self.selected == Some(r.id), &r.name).on_hover_text("show its summary").clicked() {
+                        self.selected = Some(r.id);
+                    }
+                    ui.label(&r.settings);
+                    let status = r.status_text();
+                    if r.error.is_some() {
+                        ui.label(RichText::new(status).color(Color32::RED));
+                    } else {
+                        ui.label(status);
+                    }
+                    match &r.summary {
+                        Some(s) if !r.is_running() => {
+                            ui.label(format!("{:.2} kN", s.hoist_tension_max_N / 1e3));
+                            ui.label(format!("{:.2} kN", s.luffing_tension_max_N / 1e3));
+                            ui.label(format!("{:.2} kN", s.hook_load_max_N / 1e3));
+                            ui.label(format!("{:.3}", s.dynamic_factor));
+                        }
+                        _ => {
+                            for _ in 0..4 {
+                                ui.label("–");
+                            }
+                        }
+                    }
+                    if !r.is_running() && ui.small_button("remove").clicked() {
+                        remove = Some(r.id);
+                    } else if r.is_running() {
+                        ui.label("");
+                    }
+                    ui.end_row();
+                }
+            });
+        });
+        if let Some(id) = remove {
+            self.list.retain(|r| r.id != id);
+            if self.selected == Some(id) {
+                self.selected = self.list.last().map(|r| r.id);
+            }
+        }
+    }
+
+    /// The summary table of the selected run: the numbers of its
+    /// `summary.json`, key by key.
+    pub fn summary_ui(&self, ui: &mut Ui) {
+        let Some(run) = self.selected.and_then(|id| self.list.iter().find(|r| r.id == id)) else {
+            return;
+        };
+        let Some(summary) = run.summary.as_ref().filter(|_| !run.is_running()) else {
+            ui.label(format!("{}: no summary yet", run.name));
+            return;
+        };
+        ui.label(format!("Summary of {} ({})", run.name, run.status_text()));
+        let rows = summary_rows(summary);
+        egui::Grid::new("summary-grid").striped(true).num_columns(2).show(ui, |ui| {
+            for (k, v) in rows {
+                ui.label(k);
+                ui.label(v);
+                ui.end_row();
+            }
+        });
+    }
+}
+
+/// The key paths and values of a summary as `summary.json` writes them.
+pub fn summary_rows(summary: &Summary) -> Vec<(String, String)> {
+    fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>) {
+        match v {
+            serde_json::Value::Object(m) => {
+                for (k, v) in m {
+                    let p = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                    flatten(&p, v, out);
+                }
+            }
+            serde_json::Value::String(s) => out.push((prefix.to_owned(), s.clone())),
+            other => out.push((prefix.to_owned(), other.to_string())),
+        }
+    }
+    let mut out = Vec::new();
+    if let Ok(text) = offcrane::results::summary_json(summary) {
+        if let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) {
+            flatten("", &v, &mut out);
+        }
+    }
+    out
+}
