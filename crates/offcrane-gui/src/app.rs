@@ -182,7 +182,7 @@ impl OffcraneApp {
                     editor.ui(ui, &self.docs);
                 }
                 None => {
-                    ui.label("No scenario open: File → Open…, or File → Examples.");
+                    ui.label("No scenario open: File > Open…, or File > Examples.");
                 }
             });
         });

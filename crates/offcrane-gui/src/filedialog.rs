@@ -99,7 +99,7 @@ impl FileDialog {
         egui::Window::new(self.purpose.title()).collapsible(false).default_width(520.0).open(&mut open).show(ctx, |ui| {
             ui.horizontal(|ui| {
                 ui.label("Path");
-                let r = ui.add(egui::TextEdit::singleline(&mut self.path).hint_text("file path").desired_width(420.0));
+                let r = ui.add(egui::TextEdit::singleline(&mut self.path).hint_text("file path").desired_width(420.0)).on_hover_text("file path");
                 if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
                     chosen = Some(PathBuf::from(&self.path));
                 }
@@ -107,7 +107,7 @@ impl FileDialog {
             ui.label(format!("Folder: {}", self.dir.display()));
             let mut go = None;
             egui::ScrollArea::vertical().max_height(300.0).show(ui, |ui| {
-                if ui.selectable_label(false, "📁 ..").clicked() {
+                if ui.selectable_label(false, "[folder] ..").clicked() {
                     go = self.dir.parent().map(Path::to_owned);
                 }
                 match &self.entries {
@@ -115,7 +115,7 @@ impl FileDialog {
                         for e in entries {
                             let full = self.dir.join(&e.name);
                             if e.is_dir {
-                                if ui.selectable_label(false, format!("📁 {}", e.name)).clicked() {
+                                if ui.selectable_label(false, format!("[folder] {}", e.name)).clicked() {
                                     go = Some(full);
                                 }
                             } else {

@@ -491,8 +491,8 @@ impl Form<'_> {
         }
     }
 
-    /// A text field for a number or string; its placeholder is the dotted
-    /// key path (which also names it for accessibility and tests).
+    /// A text field for a number or string; its placeholder and the first
+    /// line of its tooltip are the dotted key path.
     fn text_field(&mut self, ui: &mut Ui, path: &str, v: &Value, width: f32, tip: Option<&str>) {
         let text = self.texts.entry(path.to_owned()).or_insert_with(|| match v {
             Value::String(s) => s.clone(),
@@ -504,10 +504,13 @@ impl Form<'_> {
         if bad {
             edit = edit.text_color(Color32::RED);
         }
-        let mut r = ui.add(edit);
-        if let Some(tip) = tip {
-            r = r.on_hover_text(tip);
-        }
+        // The tooltip starts with the dotted key (it also names the field
+        // for accessibility, and so for the tests).
+        let tip = match tip {
+            Some(tip) => format!("{path}\n{tip}"),
+            None => path.to_owned(),
+        };
+        let r = ui.add(edit).on_hover_text(tip);
         if r.changed() {
             self.edits.push(Edit::Text(path.to_owned(), text.clone()));
         }

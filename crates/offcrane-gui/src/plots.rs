@@ -129,7 +129,7 @@ impl Plots {
         };
         let shown: Vec<_> = runs.list.iter().filter(|r| r.shown && !r.samples.is_empty()).collect();
         let mut hovered_t = None;
-        let link = Id::new("offcrane-time");
+        let link = Id::unique("offcrane-time");
         for spec in PLOTS.iter().filter(|s| !self.hidden.contains(&s.title)) {
             ui.strong(spec.title);
             let cursor_t = self.cursor_t;

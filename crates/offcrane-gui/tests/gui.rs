@@ -1,0 +1,235 @@
+//! Headless UI tests of the window (egui_kittest, no renderer): the
+//! widgets are found through the accessibility tree, clicked and typed
+//! into, and the results read from the app state and from the shown text.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::Harness;
+use offcrane::RunStatus;
+use offcrane_gui::runs::summary_rows;
+use offcrane_gui::OffcraneApp;
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
+}
+
+fn harness(app: OffcraneApp) -> Harness<'static, OffcraneApp> {
+    Harness::builder().with_size([1800.0, 1600.0]).build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app)
+}
+
+fn opened(name: &str) -> Harness<'static, OffcraneApp> {
+    let mut app = OffcraneApp::new();
+    app.open(&example(name)).unwrap();
+    let mut h = harness(app);
+    h.step();
+    h
+}
+
+/// Steps the window until `done` holds (at most 300 s of wall time).
+fn step_until(h: &mut Harness<'_, OffcraneApp>, what: &str, done: impl Fn(&OffcraneApp) -> bool) {
+    let start = Instant::now();
+    while !done(h.state()) {
+        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for {what}");
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    h.step();
+}
+
+/// Types `text` into the form field of the dotted key `path` (replacing
+/// its text).
+fn set_field(h: &mut Harness<'_, OffcraneApp>, path: &str, text: &str) {
+    let path = path.to_owned();
+    h.get_by(move |n| n.role() == egui::accesskit::Role::TextInput && n.label().is_some_and(|l| l.lines().next() == Some(&path)))
+        .set_text_value_accesskit(text);
+    h.step();
+    h.step();
+}
+
+fn run_finished(app: &OffcraneApp) -> bool {
+    app.runs.last().is_some_and(|r| !r.is_running())
+}
+
+#[test]
+fn lc2_run_shows_the_peaks_of_the_library() {
+    let mut h = opened("lc2.toml");
+    set_field(&mut h, "run.t_end_s", "4");
+    let scenario = h.state().editor.as_ref().unwrap().runnable().expect("LC-2 shortened is valid").clone();
+    assert_eq!(scenario.case.run.t_end, 4.0);
+    assert!(!h.get_by_label("Run").accesskit_node().is_disabled());
+    h.get_by_label("Run").click();
+    h.step();
+    assert!(h.state().runs.last().is_some(), "Run started a run");
+    step_until(&mut h, "the LC-2 run", run_finished);
+
+    let expected = offcrane::simulate::run(&scenario, &mut |_| {}).unwrap();
+    let run = h.state().runs.last().unwrap();
+    assert_eq!(run.status, Some(RunStatus::Completed), "{}", run.status_text());
+    assert_eq!(run.scenario, scenario);
+    let shown = run.summary.as_ref().unwrap();
+    assert_eq!(shown.hoist_tension_max_N, expected.summary.hoist_tension_max_N);
+    // Every number of summary.json but the solver's wall time.
+    let strip = |rows: Vec<(String, String)>| rows.into_iter().filter(|(k, _)| k != "solver_wall_s").collect::<Vec<_>>();
+    assert_eq!(strip(summary_rows(shown)), strip(summary_rows(&expected.summary)));
+    assert!(run.samples.len() > 100, "the plots got samples");
+
+    // The shown text: the summary table (summary.json's numbers) and the runs list.
+    let peak = serde_json::to_string(&expected.summary.hoist_tension_max_N).unwrap();
+    h.get_by_label("hoist_tension_max_N");
+    assert!(h.query_by_label(&peak).is_some(), "summary table shows {peak}");
+    let kn = format!("{:.2} kN", expected.summary.hoist_tension_max_N / 1e3);
+    assert!(h.query_by_label(&kn).is_some(), "runs list shows {kn}");
+}
+
+#[test]
+fn negative_mass_shows_the_library_message_and_disables_run() {
+    let mut h = opened("lc2.toml");
+    assert!(!h.get_by_label("Run").accesskit_node().is_disabled());
+    set_field(&mut h, "load.mass_kg", "-1");
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("a negative mass is refused");
+    assert_eq!(error.field.as_deref(), Some("load.mass_kg"));
+    assert!(error.message.contains("-1"), "{}", error.message);
+    // The message beside the field, the whole error line above the forms.
+    h.get_by_label(&error.message);
+    h.get_by_label(&error.display);
+    assert!(h.get_by_label("Run").accesskit_node().is_disabled());
+    h.get_by_label("Run").click();
+    h.step();
+    assert!(h.state().runs.list.is_empty(), "a disabled Run starts nothing");
+
+    // Text that is not a number keeps Run disabled too.
+    set_field(&mut h, "load.mass_kg", "18 t");
+    assert!(h.get_by_label("Run").accesskit_node().is_disabled());
+    h.get_by_label("load.mass_kg: not a number: \"18 t\"");
+
+    set_field(&mut h, "load.mass_kg", "18000");
+    assert!(h.state().editor.as_ref().unwrap().error().is_none());
+    assert!(!h.get_by_label("Run").accesskit_node().is_disabled());
+}
+
+#[test]
+fn flexible_run_cancelled_part_way_stops() {
+    let mut h = opened("lc2-flexible.toml");
+    h.get_by_label("Run").click();
+    step_until(&mut h, "the first progress", |app| app.runs.last().is_some_and(|r| r.t > 0.0 || !r.is_running()));
+    assert!(h.state().runs.last().unwrap().is_running(), "the flexible run was over before it could be cancelled");
+    h.get_by_label("Cancel").click();
+    step_until(&mut h, "the cancel", run_finished);
+    let run = h.state().runs.last().unwrap();
+    match run.status {
+        Some(RunStatus::Cancelled { t_s }) => assert!(t_s > 0.0 && t_s < 12.0, "cancelled at {t_s}"),
+        other => panic!("not cancelled: {other:?}"),
+    }
+    let shown = format!("{}: {}", run.name, run.status_text());
+    assert!(shown.contains("cancelled at t = "));
+    h.get_by_label(&shown);
+    // Run is offered again.
+    assert!(!h.get_by_label("Run").accesskit_node().is_disabled());
+}
+
+#[test]
+fn save_as_then_reopen_gives_the_same_scenario() {
+    let mut h = opened("lc2.toml");
+    set_field(&mut h, "load.mass_kg", "20000");
+    set_field(&mut h, "vessel.heave[0].amplitude_m", "1.25");
+    let edited = h.state().editor.as_ref().unwrap().runnable().unwrap().clone();
+    assert_eq!(edited.case.load.mass, 20000.0);
+
+    let dir = std::env::temp_dir().join(format!("offcrane-gui-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("edited.toml");
+    h.get_by_label("File").click();
+    h.step();
+    h.get_by_label("Save as…").click();
+    h.step();
+    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path")).set_text_value_accesskit(&path.display().to_string());
+    h.step();
+    h.get_by_label("Save file").click();
+    h.step();
+    h.step();
+    assert!(path.is_file(), "saved: {:?}", h.state().message);
+    assert_eq!(h.state().editor.as_ref().unwrap().file, path);
+
+    let reread = offcrane::load_scenario(&path).unwrap().scenario;
+    assert_eq!(reread, edited);
+    offcrane::scenario::check_run(&reread.case.run).unwrap();
+    let mut again = OffcraneApp::new();
+    again.open(&path).unwrap();
+    assert_eq!(again.editor.as_ref().unwrap().scenario(), Some(&edited));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn quick_toggles_edit_the_scenario() {
+    let mut h = opened("lc2.toml");
+    let scenario = |h: &Harness<'_, OffcraneApp>| h.state().editor.as_ref().unwrap().runnable().cloned().unwrap();
+    assert!(scenario(&h).case.shock_absorber);
+    h.get_by_label("Shock absorber working").click();
+    h.step();
+    assert!(!scenario(&h).case.shock_absorber);
+    h.get_by_label("flexible 4/3/7").click();
+    h.step();
+    let s = scenario(&h).case.structure;
+    assert_eq!((s.pedestal, s.a_frame, s.boom), (4, 3, 7));
+    h.get_by_label("rigid").click();
+    h.step();
+    assert_eq!(scenario(&h).case.structure.boom, 0);
+    let editor = h.state_mut().editor.as_mut().unwrap();
+    for e in offcrane_gui::app::integrator_edits(editor, "rk4") {
+        editor.apply(e);
+    }
+    h.step();
+    assert!(matches!(scenario(&h).case.run.integrator, offcrane::description::IntegratorChoice::Rk4 { .. }));
+}
+
+#[test]
+fn a_failed_run_shows_the_library_error_in_the_window() {
+    let mut h = opened("lc2.toml");
+    {
+        let editor = h.state_mut().editor.as_mut().unwrap();
+        for e in offcrane_gui::app::integrator_edits(editor, "rk4") {
+            editor.apply(e);
+        }
+    }
+    h.step();
+    // A step far too long for the rope stiffness: the integration blows up.
+    h.state_mut().editor.as_mut().unwrap().apply(offcrane_gui::forms::Edit::Set("run.step_s".into(), toml::Value::Float(0.5)));
+    h.state_mut().editor.as_mut().unwrap().apply(offcrane_gui::forms::Edit::Set("run.output_interval_s".into(), toml::Value::Float(0.5)));
+    h.step();
+    assert!(h.state().editor.as_ref().unwrap().runnable().is_some(), "{:?}", h.state().editor.as_ref().unwrap().problem());
+    h.get_by_label("Run").click();
+    step_until(&mut h, "the failing run", run_finished);
+    let run = h.state().runs.last().unwrap();
+    let Some(RunStatus::Failed { .. }) = run.status else { panic!("not failed: {}", run.status_text()) };
+    let error = run.error.clone().unwrap();
+    let expected = offcrane::simulate::run(&run.scenario, &mut |_| {}).unwrap_err().to_string();
+    assert_eq!(error, expected, "the CLI's message");
+    let shown = format!("{}: {}", run.name, run.status_text());
+    assert!(shown.contains(&error));
+    h.get_by_label(&shown);
+}
+
+#[test]
+fn examples_menu_lists_the_load_cases() {
+    let names: Vec<String> = offcrane_gui::app::examples()
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    for n in ["lc1.toml", "lc2.toml", "lc2-flexible.toml", "lc4.toml"] {
+        assert!(names.contains(&n.to_owned()), "{names:?}");
+    }
+    assert!(!names.contains(&"reference-crane.toml".to_owned()), "a crane file is not a load case");
+    let mut h = harness(OffcraneApp::new());
+    h.step();
+    assert!(h.get_by_label("Run").accesskit_node().is_disabled(), "nothing to run yet");
+    h.get_by_label("File").click();
+    h.step();
+    h.get_by_label("Examples").click();
+    h.step();
+    h.get_by_label("lc1.toml").click();
+    h.step();
+    let editor = h.state().editor.as_ref().expect("lc1 opened from the menu");
+    assert_eq!(editor.scenario().unwrap().case.name, "LC-1");
+}
