@@ -196,8 +196,12 @@ impl OffcraneApp {
                     egui::ScrollArea::vertical().id_salt("results-scroll").show(ui, |ui| {
                         ui.heading("Runs");
                         self.runs.ui(ui);
-                        egui::CollapsingHeader::new("Summary").default_open(true).show(ui, |ui| self.runs.summary_ui(ui));
-                        egui::CollapsingHeader::new("Time series").default_open(true).show(ui, |ui| self.plots.ui(ui, &self.runs));
+                        egui::CollapsingHeader::new("Summary")
+                            .default_open(true)
+                            .show(ui, |ui| self.runs.summary_ui(ui));
+                        egui::CollapsingHeader::new("Time series")
+                            .default_open(true)
+                            .show(ui, |ui| self.plots.ui(ui, &self.runs));
                     });
                 }
             }
@@ -233,7 +237,11 @@ impl OffcraneApp {
                     self.dialog = Some(FileDialog::new(Purpose::Open, &self.dialog_start()));
                 }
                 let valid = self.editor.as_ref().is_some_and(|e| e.scenario().is_some());
-                if ui.add_enabled(valid, egui::Button::new("Save")).on_hover_text("write the case file with its crane inline").clicked() {
+                if ui
+                    .add_enabled(valid, egui::Button::new("Save"))
+                    .on_hover_text("write the case file with its crane inline")
+                    .clicked()
+                {
                     if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
                         let _ = self.save_to(&path);
                     }
@@ -312,7 +320,11 @@ impl OffcraneApp {
 fn quick_toggles(ui: &mut Ui, editor: &mut Editor) {
     let mut edits = Vec::new();
     let mut sa = editor.get("shock_absorber").and_then(Value::as_bool).unwrap_or(true);
-    if ui.checkbox(&mut sa, "Shock absorber working").on_hover_text("off: the sheave is locked at zero stroke").changed() {
+    if ui
+        .checkbox(&mut sa, "Shock absorber working")
+        .on_hover_text("off: the sheave is locked at zero stroke")
+        .changed()
+    {
         edits.push(Edit::Set("shock_absorber".into(), Value::Boolean(sa)));
     }
     let count = |k: &str| editor.get(&format!("structure.{k}")).and_then(Value::as_integer).unwrap_or(0);
@@ -321,7 +333,8 @@ fn quick_toggles(ui: &mut Ui, editor: &mut Editor) {
     ui.label("Crane:");
     ui.radio_value(&mut flexible, false, "rigid");
     let [n1, n3, n4] = FLEXIBLE_ELEMENTS;
-    ui.radio_value(&mut flexible, true, format!("flexible {n1}/{n3}/{n4}")).on_hover_text("pedestal, A-frame and boom elements");
+    ui.radio_value(&mut flexible, true, format!("flexible {n1}/{n3}/{n4}"))
+        .on_hover_text("pedestal, A-frame and boom elements");
     if flexible != flexible_now {
         let mut t = Table::new();
         if flexible {

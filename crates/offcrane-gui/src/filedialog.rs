@@ -96,58 +96,63 @@ impl FileDialog {
         let mut chosen = None;
         let mut open = true;
         let mut cancel = false;
-        egui::Window::new(self.purpose.title()).collapsible(false).default_width(520.0).open(&mut open).show(ctx, |ui| {
-            ui.horizontal(|ui| {
-                ui.label("Path");
-                let r = ui.add(egui::TextEdit::singleline(&mut self.path).hint_text("file path").desired_width(420.0)).on_hover_text("file path");
-                if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                    chosen = Some(PathBuf::from(&self.path));
-                }
-            });
-            ui.label(format!("Folder: {}", self.dir.display()));
-            let mut go = None;
-            egui::ScrollArea::vertical().max_height(300.0).show(ui, |ui| {
-                if ui.selectable_label(false, "[folder] ..").clicked() {
-                    go = self.dir.parent().map(Path::to_owned);
-                }
-                match &self.entries {
-                    Ok(entries) => {
-                        for e in entries {
-                            let full = self.dir.join(&e.name);
-                            if e.is_dir {
-                                if ui.selectable_label(false, format!("[folder] {}", e.name)).clicked() {
-                                    go = Some(full);
-                                }
-                            } else {
-                                let r = ui.selectable_label(self.path == full.display().to_string(), &e.name);
-                                if r.clicked() {
-                                    self.path = full.display().to_string();
-                                }
-                                if r.double_clicked() {
-                                    chosen = Some(full);
+        egui::Window::new(self.purpose.title()).collapsible(false).default_width(520.0).open(&mut open).show(
+            ctx,
+            |ui| {
+                ui.horizontal(|ui| {
+                    ui.label("Path");
+                    let r = ui
+                        .add(egui::TextEdit::singleline(&mut self.path).hint_text("file path").desired_width(420.0))
+                        .on_hover_text("file path");
+                    if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+                        chosen = Some(PathBuf::from(&self.path));
+                    }
+                });
+                ui.label(format!("Folder: {}", self.dir.display()));
+                let mut go = None;
+                egui::ScrollArea::vertical().max_height(300.0).show(ui, |ui| {
+                    if ui.selectable_label(false, "[folder] ..").clicked() {
+                        go = self.dir.parent().map(Path::to_owned);
+                    }
+                    match &self.entries {
+                        Ok(entries) => {
+                            for e in entries {
+                                let full = self.dir.join(&e.name);
+                                if e.is_dir {
+                                    if ui.selectable_label(false, format!("[folder] {}", e.name)).clicked() {
+                                        go = Some(full);
+                                    }
+                                } else {
+                                    let r = ui.selectable_label(self.path == full.display().to_string(), &e.name);
+                                    if r.clicked() {
+                                        self.path = full.display().to_string();
+                                    }
+                                    if r.double_clicked() {
+                                        chosen = Some(full);
+                                    }
                                 }
                             }
                         }
+                        Err(e) => {
+                            ui.colored_label(egui::Color32::RED, e);
+                        }
                     }
-                    Err(e) => {
-                        ui.colored_label(egui::Color32::RED, e);
+                });
+                if let Some(dir) = go {
+                    self.path = format!("{}/", dir.display());
+                    self.enter(dir);
+                }
+                ui.horizontal(|ui| {
+                    let ready = !self.path.trim().is_empty() && !self.path.ends_with('/');
+                    if ui.add_enabled(ready, egui::Button::new(self.purpose.button())).clicked() {
+                        chosen = Some(PathBuf::from(self.path.trim()));
                     }
-                }
-            });
-            if let Some(dir) = go {
-                self.path = format!("{}/", dir.display());
-                self.enter(dir);
-            }
-            ui.horizontal(|ui| {
-                let ready = !self.path.trim().is_empty() && !self.path.ends_with('/');
-                if ui.add_enabled(ready, egui::Button::new(self.purpose.button())).clicked() {
-                    chosen = Some(PathBuf::from(self.path.trim()));
-                }
-                if ui.button("Cancel").clicked() {
-                    cancel = true;
-                }
-            });
-        });
+                    if ui.button("Cancel").clicked() {
+                        cancel = true;
+                    }
+                });
+            },
+        );
         if let Some(p) = &chosen {
             if p.is_dir() {
                 // A folder typed in: go there instead.

@@ -148,12 +148,17 @@ impl Editor {
                 }
                 Err(e) => {
                     self.scenario = None;
-                    self.error = Some(FieldError { field: Some(e.key.clone()), message: e.message.clone(), display: e.to_string() });
+                    self.error = Some(FieldError {
+                        field: Some(e.key.clone()),
+                        message: e.message.clone(),
+                        display: e.to_string(),
+                    });
                 }
             },
             Err(e) => {
                 self.scenario = None;
-                self.error = Some(FieldError { field: e.field.clone(), message: e.message.clone(), display: e.to_string() });
+                self.error =
+                    Some(FieldError { field: e.field.clone(), message: e.message.clone(), display: e.to_string() });
             }
         }
     }
@@ -351,7 +356,13 @@ impl Editor {
             }
             return;
         }
-        let mut form = Form { texts: &mut self.texts, bad: &self.bad_numbers, error: self.error.as_ref(), docs, edits: Vec::new() };
+        let mut form = Form {
+            texts: &mut self.texts,
+            bad: &self.bad_numbers,
+            error: self.error.as_ref(),
+            docs,
+            edits: Vec::new(),
+        };
         form.table(ui, "", &self.table);
         let edits = form.edits;
         for e in edits {
@@ -498,8 +509,7 @@ impl Form<'_> {
             Value::String(s) => s.clone(),
             other => number_text(other).unwrap_or_else(|| other.to_string()),
         });
-        let bad = self.bad.contains_key(path)
-            || self.error.is_some_and(|e| e.field.as_deref() == Some(path));
+        let bad = self.bad.contains_key(path) || self.error.is_some_and(|e| e.field.as_deref() == Some(path));
         let mut edit = egui::TextEdit::singleline(text).hint_text(path).desired_width(width);
         if bad {
             edit = edit.text_color(Color32::RED);

@@ -46,7 +46,7 @@ pub fn column(name: &str) -> Option<&'static Column> {
 /// that the automatic bounds still see the whole run).
 pub fn decimate(points: &[[f64; 2]], x_min: f64, x_max: f64, buckets: usize) -> Vec<[f64; 2]> {
     let n = points.len();
-    if n <= 2 || !(x_max > x_min) || buckets == 0 {
+    if n <= 2 || x_max.partial_cmp(&x_min) != Some(std::cmp::Ordering::Greater) || buckets == 0 {
         return points.to_vec();
     }
     let lo = points.partition_point(|p| p[0] < x_min).saturating_sub(1);
@@ -188,10 +188,12 @@ mod tests {
 
     #[test]
     fn decimation_keeps_extremes_and_ends_and_bounds_the_count() {
-        let pts: Vec<[f64; 2]> = (0..100_000).map(|i| {
-            let t = i as f64 * 1e-3;
-            [t, (t * 7.0).sin() + if i == 54_321 { 5.0 } else { 0.0 }]
-        }).collect();
+        let pts: Vec<[f64; 2]> = (0..100_000)
+            .map(|i| {
+                let t = i as f64 * 1e-3;
+                [t, (t * 7.0).sin() + if i == 54_321 { 5.0 } else { 0.0 }]
+            })
+            .collect();
         let d = decimate(&pts, 0.0, 100.0, 500);
         assert!(d.len() <= 4 * 500 + 4, "{}", d.len());
         assert!(d.contains(&pts[54_321]), "the spike survives");

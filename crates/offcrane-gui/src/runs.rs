@@ -184,7 +184,11 @@ impl Runs {
                 ui.end_row();
                 for r in &mut self.list {
                     ui.checkbox(&mut r.shown, "").on_hover_text("draw this run in the plots");
-                    if ui.selectable_label(self.selected == Some(r.id), &r.name).on_hover_text("show its summary").clicked() {
+                    if ui
+                        .selectable_label(self.selected == Some(r.id), &r.name)
+                        .on_hover_text("show its summary")
+                        .clicked()
+                    {
                         self.selected = Some(r.id);
                     }
                     ui.label(&r.settings);

@@ -42,8 +42,10 @@ fn step_until(h: &mut Harness<'_, OffcraneApp>, what: &str, done: impl Fn(&Offcr
 /// its text).
 fn set_field(h: &mut Harness<'_, OffcraneApp>, path: &str, text: &str) {
     let path = path.to_owned();
-    h.get_by(move |n| n.role() == egui::accesskit::Role::TextInput && n.label().is_some_and(|l| l.lines().next() == Some(&path)))
-        .set_text_value_accesskit(text);
+    h.get_by(move |n| {
+        n.role() == egui::accesskit::Role::TextInput && n.label().is_some_and(|l| l.lines().next() == Some(&path))
+    })
+    .set_text_value_accesskit(text);
     h.step();
     h.step();
 }
@@ -71,7 +73,8 @@ fn lc2_run_shows_the_peaks_of_the_library() {
     let shown = run.summary.as_ref().unwrap();
     assert_eq!(shown.hoist_tension_max_N, expected.summary.hoist_tension_max_N);
     // Every number of summary.json but the solver's wall time.
-    let strip = |rows: Vec<(String, String)>| rows.into_iter().filter(|(k, _)| k != "solver_wall_s").collect::<Vec<_>>();
+    let strip =
+        |rows: Vec<(String, String)>| rows.into_iter().filter(|(k, _)| k != "solver_wall_s").collect::<Vec<_>>();
     assert_eq!(strip(summary_rows(shown)), strip(summary_rows(&expected.summary)));
     assert!(run.samples.len() > 100, "the plots got samples");
 
@@ -141,10 +144,11 @@ fn save_as_then_reopen_gives_the_same_scenario() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("edited.toml");
     h.get_by_label("File").click();
-    h.step();
+    h.run();
     h.get_by_label("Save as…").click();
-    h.step();
-    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path")).set_text_value_accesskit(&path.display().to_string());
+    h.run();
+    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path"))
+        .set_text_value_accesskit(&path.display().to_string());
     h.step();
     h.get_by_label("Save file").click();
     h.step();
@@ -195,10 +199,22 @@ fn a_failed_run_shows_the_library_error_in_the_window() {
     }
     h.step();
     // A step far too long for the rope stiffness: the integration blows up.
-    h.state_mut().editor.as_mut().unwrap().apply(offcrane_gui::forms::Edit::Set("run.step_s".into(), toml::Value::Float(0.5)));
-    h.state_mut().editor.as_mut().unwrap().apply(offcrane_gui::forms::Edit::Set("run.output_interval_s".into(), toml::Value::Float(0.5)));
+    h.state_mut()
+        .editor
+        .as_mut()
+        .unwrap()
+        .apply(offcrane_gui::forms::Edit::Set("run.step_s".into(), toml::Value::Float(0.5)));
+    h.state_mut()
+        .editor
+        .as_mut()
+        .unwrap()
+        .apply(offcrane_gui::forms::Edit::Set("run.output_interval_s".into(), toml::Value::Float(0.5)));
     h.step();
-    assert!(h.state().editor.as_ref().unwrap().runnable().is_some(), "{:?}", h.state().editor.as_ref().unwrap().problem());
+    assert!(
+        h.state().editor.as_ref().unwrap().runnable().is_some(),
+        "{:?}",
+        h.state().editor.as_ref().unwrap().problem()
+    );
     h.get_by_label("Run").click();
     step_until(&mut h, "the failing run", run_finished);
     let run = h.state().runs.last().unwrap();
@@ -213,10 +229,8 @@ fn a_failed_run_shows_the_library_error_in_the_window() {
 
 #[test]
 fn examples_menu_lists_the_load_cases() {
-    let names: Vec<String> = offcrane_gui::app::examples()
-        .iter()
-        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
-        .collect();
+    let names: Vec<String> =
+        offcrane_gui::app::examples().iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
     for n in ["lc1.toml", "lc2.toml", "lc2-flexible.toml", "lc4.toml"] {
         assert!(names.contains(&n.to_owned()), "{names:?}");
     }
@@ -225,11 +239,11 @@ fn examples_menu_lists_the_load_cases() {
     h.step();
     assert!(h.get_by_label("Run").accesskit_node().is_disabled(), "nothing to run yet");
     h.get_by_label("File").click();
-    h.step();
-    h.get_by_label("Examples").click();
-    h.step();
+    h.run();
+    h.get_by_label("Examples").hover();
+    h.run();
     h.get_by_label("lc1.toml").click();
-    h.step();
+    h.run();
     let editor = h.state().editor.as_ref().expect("lc1 opened from the menu");
     assert_eq!(editor.scenario().unwrap().case.name, "LC-1");
 }
