@@ -515,7 +515,10 @@ impl Form<'_> {
             other => number_text(other).unwrap_or_else(|| other.to_string()),
         });
         let bad = self.bad.contains_key(path) || self.error.is_some_and(|e| e.field.as_deref() == Some(path));
-        let mut edit = egui::TextEdit::singleline(text).hint_text(path).desired_width(width);
+        // At least `width` wide: in a grid cell the available width is the
+        // column's width of the last frame, which would otherwise never grow.
+        let mut edit =
+            egui::TextEdit::singleline(text).hint_text(path).desired_width(width).min_size(egui::vec2(width, 0.0));
         if bad {
             edit = edit.text_color(Color32::RED);
         }
