@@ -6,9 +6,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use nalgebra::Vector3;
-use offcrane::description::{LoadStart, Scenario};
-use offcrane::model::CraneModel;
-use offcrane::modes::natural_modes;
+use offcrane::modes::ModalAnalysis;
 use offcrane::output;
 use offcrane::scenario::load_scenario;
 use offcrane_plot::{Figure, Panel, Series};
@@ -45,20 +43,9 @@ fn model_error(case: &Path) -> impl Fn(&dyn std::fmt::Display) -> Failure + '_ {
     move |e| Failure { message: format!("{}: {e}", case.display()), code: 1 }
 }
 
-/// The hook distance below the tip when the load rests on the deck.
-fn just_lifted(sc: &Scenario, case: &Path) -> Result<f64, Failure> {
-    let model_error = model_error(case);
-    let mut probe = sc.clone();
-    probe.case.load.start = LoadStart::OnDeck { slack: 0.0 };
-    let mut m = CraneModel::new(&probe).map_err(|e| model_error(&e))?;
-    let y = m.initial_state().map_err(|e| model_error(&e))?.y;
-    let e = *m.observe(0.0, &y);
-    Ok(e.tip.z - e.load_position.z)
-}
-
 /// `offcrane modes`.
 pub fn execute(a: ModesArgs) -> Result<(), Failure> {
-    let mut sc = load_scenario(&a.scenario).map_err(offcrane::Error::from)?.scenario;
+    let sc = load_scenario(&a.scenario).map_err(offcrane::Error::from)?.scenario;
     if a.count == 0 {
         return Err(Failure::input("--count: must be at least 1"));
     }
@@ -68,16 +55,9 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
     // Before the computation, so that a failure leaves no earlier results.
     output::prepare_folder(&a.out, &MODES_OUTPUTS).map_err(Failure::output_folder)?;
     let model_error = model_error(&a.scenario);
-    let below = match a.below_tip {
-        Some(b) => b,
-        None => just_lifted(&sc, &a.scenario)?,
-    };
-    sc.case.load.start = LoadStart::InAir { below_tip: below, offset: Vector3::zeros() };
-    sc.case.base = offcrane::description::RigidMotion::at_rest(sc.case.base.rest_position);
-    let mut model = CraneModel::new(&sc).map_err(|e| model_error(&e))?;
-    let y = model.initial_state().map_err(|e| model_error(&e))?.y;
-    let lin = model.linearize(&y);
-    let modes = natural_modes(&lin.m, &lin.c, &lin.k).map_err(|e| model_error(&e))?;
+    let mut analysis = ModalAnalysis::at_equilibrium(&sc, a.below_tip).map_err(|e| model_error(&e))?;
+    let below = analysis.below_tip;
+    let modes = analysis.modes.clone();
     let count = a.count.min(modes.len());
     let nd = sc.case.structure;
     let state = format!(
@@ -88,7 +68,7 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
         nd.pedestal,
         nd.a_frame,
         nd.boom,
-        lin.coordinates.len()
+        analysis.coordinates.len()
     );
     let mut csv = String::from("mode,frequency_Hz,damping_ratio\n");
     for (i, m) in modes.iter().take(count).enumerate() {
@@ -98,27 +78,17 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
 
     // Mode shapes: the crane's outline, undeformed and displaced, seen from
     // the side (x–z) and from above (x–y).
-    let base_pts = model.skeleton(0.0, &y);
+    let y = analysis.y.clone();
+    let base_pts = analysis.model.skeleton(0.0, &y);
     let size = base_pts.iter().map(|p| p.norm()).fold(0.0, f64::max);
-    let n = y.len() / 2;
     let shown = count.min(6);
     let mut fig = Figure::new(format!("Mode shapes of {} ({})", short_name(&sc.crane.name), short_name(&sc.case.name)));
     fig.columns = 2;
     for (i, m) in modes.iter().take(shown).enumerate() {
-        // Scale so that the largest displacement is 8 % of the crane's size.
-        let trial = 1e-6;
-        let displaced = |s: f64, model: &mut CraneModel| {
-            let mut yy = y.clone();
-            for (slot, &c) in lin.coordinates.iter().enumerate() {
-                yy[c] += s * m.shape[slot];
-            }
-            debug_assert!(yy.len() == 2 * n);
-            model.skeleton(0.0, &yy)
-        };
-        let probe = displaced(trial, &mut model);
-        let d = probe.iter().zip(&base_pts).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max);
-        let scale = if d > 0.0 { 0.08 * size * trial / d } else { 0.0 };
-        let pts = displaced(scale, &mut model);
+        // Scaled so that the largest displacement is 8 % of the crane's size.
+        let scale = analysis.amplitude_for(i, 0.08);
+        let displaced = analysis.displaced(i, scale);
+        let pts = analysis.model.skeleton(0.0, &displaced);
         for (view, (ix, iy), ylabel) in [("side", (0, 2), "z [m]"), ("top", (0, 1), "y [m]")] {
             let series = |label: &str, p: &[Vector3<f64>]| Series {
                 label: label.to_string(),

@@ -1,5 +1,6 @@
 //! Natural frequencies and mode shapes of a linearised system
-//! M δq̈ + C δq̇ + K δq = 0.
+//! M δq̈ + C δq̇ + K δq = 0 ([`natural_modes`]), and of a scenario's crane
+//! about its static equilibrium with the load hanging ([`ModalAnalysis`]).
 //!
 //! The undamped problem K φ = ω² M φ is solved as a symmetric one: with the
 //! Cholesky factor M = L Lᵀ, S = L⁻¹ K L⁻ᵀ has eigenvalues ω² and
@@ -8,7 +9,10 @@
 //! damping proportional to M and K (the structural damping b = τ c is
 //! proportional to the springs), an approximation otherwise.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Vector3};
+
+use crate::description::{LoadStart, RigidMotion, Scenario};
+use crate::model::{CraneModel, ModelError};
 
 /// One natural mode.
 #[derive(Debug, Clone, PartialEq)]
@@ -72,6 +76,103 @@ pub fn natural_modes(m: &DMatrix<f64>, c: &DMatrix<f64>, k: &DMatrix<f64>) -> Re
         modes.push(Mode { omega, frequency_hz: omega / (2.0 * std::f64::consts::PI), damping_ratio, shape: phi });
     }
     Ok(modes)
+}
+
+/// Why the modes of a scenario cannot be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModalError {
+    /// The model cannot be built or has no static equilibrium.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The eigenvalue problem fails.
+    #[error(transparent)]
+    Modes(#[from] ModesError),
+    /// The hook distance below the boom tip is not a positive length.
+    #[error("the hook distance below the boom tip must be a positive number of metres, got {0}")]
+    BelowTip(f64),
+}
+
+/// The natural modes of a scenario's crane, linearised about its static
+/// equilibrium with the load hanging still below the boom tip, base and
+/// vessel at rest (what `offcrane modes` computes and the GUI animates).
+#[derive(Debug, Clone)]
+pub struct ModalAnalysis {
+    /// The hanging case analysed: the scenario with the load in the air
+    /// `below_tip` below the boom tip and the base at rest.
+    pub scenario: Scenario,
+    /// Hook distance below the boom tip, m.
+    pub below_tip: f64,
+    /// The model of the hanging case.
+    pub model: CraneModel,
+    /// The static equilibrium y = [q, q̇] (q̇ = 0).
+    pub y: Vec<f64>,
+    /// Indices in q of the linearisation's coordinates (the rows of each
+    /// mode shape).
+    pub coordinates: Vec<usize>,
+    /// The modes, by ascending frequency.
+    pub modes: Vec<Mode>,
+}
+
+impl ModalAnalysis {
+    /// The modes of `scenario` with the hook `below_tip` m below the boom
+    /// tip, or, if `None`, at the height where the load just lifts off the
+    /// deck (the hook distance below the tip of the case's load resting on
+    /// the deck with its rope just taut).
+    pub fn at_equilibrium(scenario: &Scenario, below_tip: Option<f64>) -> Result<Self, ModalError> {
+        if let Some(b) = below_tip.filter(|b| !(b.is_finite() && *b > 0.0)) {
+            return Err(ModalError::BelowTip(b));
+        }
+        let below_tip = match below_tip {
+            Some(b) => b,
+            None => {
+                let mut probe = scenario.clone();
+                probe.case.load.start = LoadStart::OnDeck { slack: 0.0 };
+                let mut m = CraneModel::new(&probe)?;
+                let y = m.initial_state()?.y;
+                let e = *m.observe(0.0, &y);
+                e.tip.z - e.load_position.z
+            }
+        };
+        let mut sc = scenario.clone();
+        sc.case.load.start = LoadStart::InAir { below_tip, offset: Vector3::zeros() };
+        sc.case.base = RigidMotion::at_rest(sc.case.base.rest_position);
+        let mut model = CraneModel::new(&sc)?;
+        let y = model.initial_state()?.y;
+        let lin = model.linearize(&y);
+        let modes = natural_modes(&lin.m, &lin.c, &lin.k)?;
+        Ok(ModalAnalysis { scenario: sc, below_tip, model, y, coordinates: lin.coordinates, modes })
+    }
+
+    /// The equilibrium state displaced by `amplitude` times the shape of
+    /// mode `mode` (from 0): y + amplitude·φ in the coordinates of φ
+    /// (rates zero). The shapes are mass-normalised, so `amplitude` is in
+    /// √kg·m; see [`ModalAnalysis::amplitude_for`].
+    pub fn displaced(&self, mode: usize, amplitude: f64) -> Vec<f64> {
+        let mut y = self.y.clone();
+        for (slot, &c) in self.coordinates.iter().enumerate() {
+            y[c] += amplitude * self.modes[mode].shape[slot];
+        }
+        y
+    }
+
+    /// The amplitude of mode `mode` at which the crane's drawing moves by
+    /// at most `fraction` of the crane's size (the largest distance of a
+    /// drawn point from {0}'s origin) — a visible mode shape (0 for a mode
+    /// that moves no drawn point). Found from a small trial displacement,
+    /// the drawing being linear in it.
+    pub fn amplitude_for(&mut self, mode: usize, fraction: f64) -> f64 {
+        let rest = self.model.skeleton(0.0, &self.y);
+        let size = rest.iter().map(|p| p.norm()).fold(0.0, f64::max);
+        let trial = 1e-6;
+        let y = self.displaced(mode, trial);
+        let moved = self.model.skeleton(0.0, &y);
+        let d = moved.iter().zip(&rest).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max);
+        if d > 0.0 {
+            fraction * size * trial / d
+        } else {
+            0.0
+        }
+    }
 }
 
 #[cfg(test)]

@@ -46,6 +46,9 @@ pub struct Sample {
     /// Boom foot pin: force of the slewing part on the boom, N, and its
     /// moment about the pin, N·m, in {2} axes: [Fx, Fy, Fz, Mx, My, Mz].
     pub foot_pin: [f64; 6],
+    /// Height (z in {0}) of the deck point under the load (its resting
+    /// point while it rests), m: the deck's heave as the load sees it.
+    pub deck_z: f64,
 }
 
 /// One column of the time series: its name in the CSV header (the
@@ -65,7 +68,7 @@ pub struct Column {
 }
 
 /// Number of columns of the time series.
-pub const COLUMN_COUNT: usize = 28;
+pub const COLUMN_COUNT: usize = 29;
 
 /// The columns of the time series, in CSV order.
 pub static COLUMNS: [Column; COLUMN_COUNT] = [
@@ -201,6 +204,12 @@ pub static COLUMNS: [Column; COLUMN_COUNT] = [
         unit: "N·m",
         description: "boom foot pin moment about z of {2}",
         value: |s| s.foot_pin[5],
+    },
+    Column {
+        name: "deck_z_m",
+        unit: "m",
+        description: "z in {0} of the deck point under the load (its resting point while resting)",
+        value: |s| s.deck_z,
     },
 ];
 
@@ -689,12 +698,13 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> 
 mod tests {
     use super::*;
 
-    /// The header of the CSV as it was written before the column table:
-    /// the table must reproduce it byte for byte.
+    /// The header of the CSV as it was written before the column table,
+    /// with `deck_z_m` appended since: the table must reproduce it byte for
+    /// byte (new columns go at the end, so earlier columns keep their place).
     const HEADER_BEFORE: &str = "t_s,hoist_tension_N,luffing_tension_N,load_x_m,load_y_m,load_z_m,sa_stroke_m,\
 boom_angle_deg,hook_load_N,load_vz_m_s,sa_force_N,deck_support_N,height_above_deck_m,drum_speed_rad_s,\
 motor_torque_N_m,load_state,slew_Fx_N,slew_Fy_N,slew_Fz_N,slew_Mx_N_m,slew_My_N_m,slew_Mz_N_m,\
-pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
+pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m";
 
     #[test]
     fn one_value_per_column_in_header_order() {
@@ -733,6 +743,7 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m";
             load_state: 2,
             slew_bearing: [17.0, 18.0, 19.0, 20.0, 21.0, 22.0],
             foot_pin: [23.0, 24.0, 25.0, 26.0, 27.0, 28.0],
+            deck_z: 29.0,
         };
         let v = probe.values();
         for (i, x) in v.iter().enumerate() {

@@ -20,7 +20,7 @@ use crate::forces::contact::LoadMode;
 use crate::integrators::{
     Dopri5, Integration, IntegrationError, Method, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats, StepOutcome,
 };
-use crate::model::{Crane, CraneModel, EventLog, InitialState};
+use crate::model::{Crane, CraneModel, Drawing, EventLog, InitialState};
 use crate::results::{self, CsvWriter, Sample, Summary, SummaryPeaks};
 
 /// Asks a [`Simulation`] to stop, from any thread: cheap to clone, all
@@ -51,6 +51,15 @@ impl CancelToken {
 pub trait SampleSink {
     /// One sample, in time order.
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()>;
+
+    /// One sample, with a way to draw the crane at its instant: `draw`
+    /// evaluates the run's model at the sample's state and returns the
+    /// [`Drawing`] (a few microseconds; call it only for the samples whose
+    /// picture you keep). The simulation calls this one; by default it
+    /// passes the sample on to [`SampleSink::sample`] and draws nothing.
+    fn sample_with_drawing(&mut self, sample: &Sample, _draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
+        self.sample(sample)
+    }
 }
 
 /// Keeps every sample.
@@ -75,18 +84,26 @@ impl<S: SampleSink + ?Sized> SampleSink for &mut S {
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
         (**self).sample(sample)
     }
+    fn sample_with_drawing(&mut self, sample: &Sample, draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
+        (**self).sample_with_drawing(sample, draw)
+    }
 }
 
 /// Both sinks get every sample; the run stops if either asks.
 impl<A: SampleSink, B: SampleSink> SampleSink for (A, B) {
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
-        let a = self.0.sample(sample);
-        let b = self.1.sample(sample);
-        if a.is_break() || b.is_break() {
-            ControlFlow::Break(())
-        } else {
-            ControlFlow::Continue(())
-        }
+        either_breaks(self.0.sample(sample), self.1.sample(sample))
+    }
+    fn sample_with_drawing(&mut self, sample: &Sample, draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
+        either_breaks(self.0.sample_with_drawing(sample, draw), self.1.sample_with_drawing(sample, draw))
+    }
+}
+
+fn either_breaks(a: ControlFlow<()>, b: ControlFlow<()>) -> ControlFlow<()> {
+    if a.is_break() || b.is_break() {
+        ControlFlow::Break(())
+    } else {
+        ControlFlow::Continue(())
     }
 }
 
@@ -108,19 +125,35 @@ impl<S: SampleSink> Thinned<S> {
     pub fn new(interval: f64, inner: S) -> Self {
         Thinned { interval, next: None, inner }
     }
+
+    /// Whether a sample at `t` is passed on (and if so, the next time due).
+    fn due(&mut self, t: f64) -> bool {
+        let slack = 1e-9 * self.interval;
+        if self.next.is_some_and(|(_, next)| t < next - slack) {
+            return false;
+        }
+        let start = self.next.map_or(t, |(start, _)| start);
+        // The next multiple of the interval after this sample.
+        let k = ((t - start + slack) / self.interval).floor() + 1.0;
+        self.next = Some((start, start + k * self.interval));
+        true
+    }
 }
 
 impl<S: SampleSink> SampleSink for Thinned<S> {
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
-        let slack = 1e-9 * self.interval;
-        if self.next.is_some_and(|(_, next)| sample.t < next - slack) {
-            return ControlFlow::Continue(());
+        if self.due(sample.t) {
+            self.inner.sample(sample)
+        } else {
+            ControlFlow::Continue(())
         }
-        let start = self.next.map_or(sample.t, |(start, _)| start);
-        // The next multiple of the interval after this sample.
-        let k = ((sample.t - start + slack) / self.interval).floor() + 1.0;
-        self.next = Some((start, start + k * self.interval));
-        self.inner.sample(sample)
+    }
+    fn sample_with_drawing(&mut self, sample: &Sample, draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
+        if self.due(sample.t) {
+            self.inner.sample_with_drawing(sample, draw)
+        } else {
+            ControlFlow::Continue(())
+        }
     }
 }
 
@@ -242,6 +275,7 @@ pub fn sample(model: &mut CraneModel, t: f64, y: &[f64]) -> Sample {
         load_state: state,
         slew_bearing: six(r.slew_force, r.slew_moment),
         foot_pin: six(r.pin_force, r.pin_moment),
+        deck_z: e.deck_point.0.z,
     }
 }
 
@@ -268,7 +302,7 @@ impl Observer<CraneModel> for Feed<'_> {
             }
         }
         self.peaks.push(&s);
-        if self.sink.sample(&s).is_break() {
+        if self.sink.sample_with_drawing(&s, &mut || sys.drawing(t, y)).is_break() {
             self.stop = true;
         }
     }

@@ -41,12 +41,14 @@ use crate::statics::StaticsError;
 use crate::trace::{self, TreeCache};
 
 mod analysis;
+mod drawing;
 mod equilibrium;
 mod load;
 mod points;
 mod stiff;
 
 pub use analysis::{Linearization, Reactions};
+pub use drawing::{Drawing, Point, RopeDrawing, Structure};
 use points::PointBuffers;
 
 /// Where each coordinate sits in q.
@@ -295,6 +297,8 @@ pub struct Crane {
     springs: Vec<Spring>,
     /// The pedestal, A-frame and boom as built.
     members: [Member; 3],
+    /// The far end of each member: its element and the point in it.
+    member_ends: [(usize, Vector3<f64>); 3],
     psi_ref: f64,
     motor: WinchMotor,
     two_block_distance: f64,
@@ -532,6 +536,11 @@ impl Crane {
             boom_root,
             tip,
             springs,
+            member_ends: [
+                pedestal.locate(&Vector3::new(0.0, 0.0, p.height)),
+                apex,
+                boom.locate(&Vector3::new(bm.length, 0.0, 0.0)),
+            ],
             members: [pedestal, a_frame, boom],
             psi_ref: lr.reference_angle,
             motor: crane.hoist_winch.clone(),

@@ -208,8 +208,8 @@ pub const MAX_RK4_STEPS: f64 = 1e8;
 pub(super) const OUTPUT_INTERVAL: Bound = Bound::new(1e-6, 1e5, "s", "");
 
 /// The most rows a time series may have: ⌈t_end_s / output_interval_s⌉ + 1
-/// ≤ 2 000 000. A row is one [`Sample`](crate::results::Sample) (224 bytes),
-/// so the series takes at most about 0.45 GB in memory and about 1 GB as
+/// ≤ 2 000 000. A row is one [`Sample`](crate::results::Sample) (232 bytes),
+/// so the series takes at most about 0.46 GB in memory and about 1 GB as
 /// CSV, which a data frame still reads whole. The reference cases have
 /// 5 001 to 15 001 rows; a 3-hour sea state fits with an output interval of
 /// 5.5 ms.
