@@ -9,9 +9,11 @@ use std::time::Duration;
 use egui::{Color32, RichText, Ui};
 use toml::{Table, Value};
 
+use crate::crane_view::CraneView;
 use crate::docs::KeyDocs;
 use crate::filedialog::{FileDialog, Purpose};
 use crate::forms::{Edit, Editor};
+use crate::modes_view::ModesView;
 use crate::plots::Plots;
 use crate::runs::Runs;
 
@@ -36,8 +38,12 @@ pub fn examples() -> Vec<PathBuf> {
 /// The main area's views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum View {
-    /// Runs list, summary table and plots.
+    /// Runs list, summary table, the crane moving and the plots.
     Results,
+    /// The shock absorber characteristic with a run's working range.
+    ShockAbsorber,
+    /// The natural modes: table and animated shapes.
+    Modes,
 }
 
 /// The structure of the quick toggle "flexible": pedestal, A-frame, boom
@@ -52,6 +58,10 @@ pub struct OffcraneApp {
     pub runs: Runs,
     /// The plots' state.
     pub plots: Plots,
+    /// The crane view's state (its time is the plots' cursor).
+    pub crane: CraneView,
+    /// The modes view's state.
+    pub modes: ModesView,
     /// The last file message (saved, or why opening failed).
     pub message: Option<(String, bool)>,
     /// The view of the main area.
@@ -75,6 +85,8 @@ impl OffcraneApp {
             editor: None,
             runs: Runs::default(),
             plots: Plots::default(),
+            crane: CraneView::default(),
+            modes: ModesView::default(),
             message: None,
             view: View::Results,
             dialog: None,
@@ -188,7 +200,9 @@ impl OffcraneApp {
         });
         egui::CentralPanel::default().show(ui, |ui| {
             ui.horizontal(|ui| {
-                ui.selectable_value(&mut self.view, View::Results, "Runs and plots");
+                ui.selectable_value(&mut self.view, View::Results, "Runs, crane and plots");
+                ui.selectable_value(&mut self.view, View::ShockAbsorber, "Shock absorber");
+                ui.selectable_value(&mut self.view, View::Modes, "Modes");
             });
             ui.separator();
             match self.view {
@@ -196,13 +210,24 @@ impl OffcraneApp {
                     egui::ScrollArea::vertical().id_salt("results-scroll").show(ui, |ui| {
                         ui.heading("Runs");
                         self.runs.ui(ui);
-                        egui::CollapsingHeader::new("Summary")
+                        egui::CollapsingHeader::new("Crane")
                             .default_open(true)
-                            .show(ui, |ui| self.runs.summary_ui(ui));
+                            .show(ui, |ui| self.crane.ui(ui, &self.runs, &mut self.plots.cursor_t));
                         egui::CollapsingHeader::new("Time series")
                             .default_open(true)
                             .show(ui, |ui| self.plots.ui(ui, &self.runs));
+                        egui::CollapsingHeader::new("Summary")
+                            .default_open(true)
+                            .show(ui, |ui| self.runs.summary_ui(ui));
                     });
+                }
+                View::ShockAbsorber => {
+                    let sa = self.editor.as_ref().and_then(Editor::scenario).map(|s| &s.crane.shock_absorber);
+                    crate::characteristic_view::ui(ui, sa, &self.runs);
+                }
+                View::Modes => {
+                    let scenario = self.editor.as_ref().and_then(Editor::scenario);
+                    self.modes.ui(ui, scenario);
                 }
             }
         });

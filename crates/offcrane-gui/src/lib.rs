@@ -3,9 +3,12 @@
 //! through the `offcrane` library API; this crate only shows it.
 
 pub mod app;
+pub mod characteristic_view;
+pub mod crane_view;
 pub mod docs;
 pub mod filedialog;
 pub mod forms;
+pub mod modes_view;
 pub mod plots;
 pub mod runner;
 pub mod runs;

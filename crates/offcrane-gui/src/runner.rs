@@ -6,10 +6,19 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use offcrane::{CancelToken, RunStatus, Sample, Scenario, Simulation, Summary, Thinned};
+use std::ops::ControlFlow;
+
+use offcrane::model::Drawing;
+use offcrane::{CancelToken, RunStatus, Sample, SampleSink, Scenario, Simulation, Summary, Thinned};
 
 /// Most samples a run keeps for the plots (thinned beyond).
 pub const MAX_PLOT_SAMPLES: f64 = 50_000.0;
+
+/// Most drawings of the crane a run keeps for the crane view (thinned beyond).
+pub const MAX_FRAMES: f64 = 5_000.0;
+
+/// The shortest interval between the crane view's drawings, s (50 a second).
+pub const FRAME_INTERVAL: f64 = 0.02;
 
 /// How often the worker reports.
 const REPORT_EVERY: Duration = Duration::from_millis(50);
@@ -25,6 +34,8 @@ pub enum Report {
         t_end: f64,
         /// New samples (thinned).
         samples: Vec<Sample>,
+        /// New drawings of the crane (thinned further).
+        frames: Vec<Drawing>,
     },
     /// The run is over.
     Done(Box<Done>),
@@ -42,6 +53,22 @@ pub struct Done {
     pub error: Option<String>,
     /// The last samples.
     pub samples: Vec<Sample>,
+    /// The last drawings.
+    pub frames: Vec<Drawing>,
+}
+
+/// Keeps the drawing of every sample it gets (behind a [`Thinned`]).
+#[derive(Debug, Default)]
+pub struct Frames(pub Vec<Drawing>);
+
+impl SampleSink for Frames {
+    fn sample(&mut self, _: &Sample) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
+    fn sample_with_drawing(&mut self, _: &Sample, draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
+        self.0.push(draw());
+        ControlFlow::Continue(())
+    }
 }
 
 /// The interval the plots' copy of the samples is thinned to: the output
@@ -49,6 +76,16 @@ pub struct Done {
 pub fn plot_interval(scenario: &Scenario) -> f64 {
     let run = &scenario.case.run;
     run.output_interval.max(run.t_end / MAX_PLOT_SAMPLES)
+}
+
+/// The interval of the crane view's drawings: [`FRAME_INTERVAL`], the
+/// plots' interval, or longer so that a run keeps at most [`MAX_FRAMES`].
+/// Drawings fall on plot samples (both thin the same output times).
+pub fn frame_interval(scenario: &Scenario) -> f64 {
+    let plots = plot_interval(scenario);
+    let wanted = FRAME_INTERVAL.max(scenario.case.run.t_end / MAX_FRAMES);
+    // A whole number of plot intervals, so that every drawing has its sample.
+    plots * (wanted / plots).round().max(1.0)
 }
 
 /// A run on its thread.
@@ -106,11 +143,13 @@ fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dy
                 status: RunStatus::Failed { t_s: 0.0 },
                 error: Some(e.to_string()),
                 samples: Vec::new(),
+                frames: Vec::new(),
             })));
             return;
         }
     };
-    let mut sink = Thinned::new(plot_interval(scenario), Vec::new());
+    let mut sink =
+        (Thinned::new(plot_interval(scenario), Vec::new()), Thinned::new(frame_interval(scenario), Frames::default()));
     let mut last = None::<Instant>;
     let mut error = None;
     loop {
@@ -119,8 +158,9 @@ fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dy
             Ok(p) => {
                 if last.is_none_or(|l| l.elapsed() >= REPORT_EVERY) {
                     last = Some(Instant::now());
-                    let samples = std::mem::take(&mut sink.inner);
-                    if !send(Report::Progress { t: p.t, t_end: p.t_end, samples }) {
+                    let samples = std::mem::take(&mut sink.0.inner);
+                    let frames = std::mem::take(&mut sink.1.inner.0);
+                    if !send(Report::Progress { t: p.t, t_end: p.t_end, samples, frames }) {
                         // The window is gone.
                         cancel.cancel();
                     }
@@ -137,6 +177,7 @@ fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dy
         summary: Some(out.summary),
         status: out.status,
         error,
-        samples: std::mem::take(&mut sink.inner),
+        samples: std::mem::take(&mut sink.0.inner),
+        frames: std::mem::take(&mut sink.1.inner.0),
     })));
 }

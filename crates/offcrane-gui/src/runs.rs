@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use egui::{Color32, RichText, Ui};
 use offcrane::description::IntegratorChoice;
+use offcrane::model::Drawing;
 use offcrane::{RunStatus, Sample, Scenario, Summary};
 
 use crate::runner::{Report, Worker};
@@ -21,6 +22,9 @@ pub struct Run {
     pub scenario: Scenario,
     /// The samples so far (thinned for the plots).
     pub samples: Vec<Sample>,
+    /// Drawings of the crane so far (thinned further, for the crane view),
+    /// each at the time of one of `samples`.
+    pub frames: Vec<Drawing>,
     /// Simulated time reached, s.
     pub t: f64,
     /// End time, s.
@@ -81,13 +85,15 @@ impl Run {
         let Some(w) = &self.worker else { return };
         for r in w.poll() {
             match r {
-                Report::Progress { t, t_end, samples } => {
+                Report::Progress { t, t_end, samples, frames } => {
                     self.t = t;
                     self.t_end = t_end;
                     self.samples.extend(samples);
+                    self.frames.extend(frames);
                 }
                 Report::Done(done) => {
                     self.samples.extend(done.samples);
+                    self.frames.extend(done.frames);
                     if let RunStatus::Cancelled { t_s } | RunStatus::Failed { t_s } = done.status {
                         self.t = t_s;
                     } else {
@@ -139,6 +145,7 @@ impl Runs {
             t: 0.0,
             t_end: scenario.case.run.t_end,
             samples: Vec::new(),
+            frames: Vec::new(),
             started: Instant::now(),
             wall_s: None,
             summary: None,

@@ -1,0 +1,424 @@
+//! The crane moving: a side elevation (x–z of {0}) and a plan (x–y) drawn
+//! from the library's [`Drawing`]s of a run (pedestal, king, A-frame, boom
+//! deformed to a chosen scale, the ropes, a slack rope sagging, the shock
+//! absorber sheave at its stroke, the hook and load, the deck under it),
+//! with play, pause, speed and a time line that is the plots' cursor, with
+//! the run's events marked on it. The modes view draws mode shapes with
+//! the same [`draw`].
+
+use std::time::Instant;
+
+use egui::{Color32, Stroke, Ui};
+use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon};
+use offcrane::model::{Drawing, Point};
+use offcrane::Summary;
+
+use crate::runs::{Run, Runs};
+
+/// Which plane a view shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Projection {
+    /// Side elevation: x and z of {0}.
+    Side,
+    /// Plan: x and y of {0}.
+    Plan,
+}
+
+impl Projection {
+    fn axes(self) -> (usize, usize) {
+        match self {
+            Projection::Side => (0, 2),
+            Projection::Plan => (0, 1),
+        }
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            Projection::Side => "Side elevation (x–z of {0})",
+            Projection::Plan => "Plan (x–y of {0})",
+        }
+    }
+
+    fn y_label(self) -> &'static str {
+        match self {
+            Projection::Side => "z (m)",
+            Projection::Plan => "y (m)",
+        }
+    }
+}
+
+/// Colours of the parts.
+const STRUCTURE: Color32 = Color32::from_rgb(90, 90, 100);
+const BOOM: Color32 = Color32::from_rgb(230, 140, 20);
+const A_FRAME: Color32 = Color32::from_rgb(40, 110, 200);
+const ROPE: Color32 = Color32::from_rgb(30, 30, 30);
+const SLACK: Color32 = Color32::from_rgb(220, 30, 30);
+const DECK: Color32 = Color32::from_rgb(30, 140, 90);
+
+/// Points along a rope span from `a` to `b` that is `slack` m longer than
+/// the chord: a parabola bulging by d perpendicular to the chord, down (in
+/// −z of {0}) as far as the chord allows, sideways (in x) for a vertical
+/// span such as the hoist falls; its length L + 8d²/(3L) takes up the
+/// slack, d = √(3 L s / 8).
+pub fn sagging_span(a: &Point, b: &Point, slack: f64) -> Vec<Point> {
+    let c: Point = std::array::from_fn(|i| b[i] - a[i]);
+    let chord = c.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if slack <= 0.0 || chord <= 0.0 {
+        return vec![*a, *b];
+    }
+    let e: Point = std::array::from_fn(|i| c[i] / chord);
+    // The part of a direction perpendicular to the chord.
+    let across = |v: Point| -> Point {
+        let along = (0..3).map(|i| v[i] * e[i]).sum::<f64>();
+        std::array::from_fn(|i| v[i] - along * e[i])
+    };
+    let norm = |v: &Point| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut n = across([0.0, 0.0, -1.0]);
+    if norm(&n) < 0.2 {
+        n = across([1.0, 0.0, 0.0]);
+    }
+    let len = norm(&n);
+    let n: Point = std::array::from_fn(|i| n[i] / len);
+    let sag = (3.0 * chord * slack / 8.0).sqrt();
+    (0..=24)
+        .map(|k| {
+            let s = f64::from(k) / 24.0;
+            std::array::from_fn(|i| a[i] + s * c[i] + 4.0 * sag * s * (1.0 - s) * n[i])
+        })
+        .collect()
+}
+
+fn line(pts: &[Point], proj: Projection) -> PlotPoints<'static> {
+    let (i, j) = proj.axes();
+    PlotPoints::from(pts.iter().map(|p| [p[i], p[j]]).collect::<Vec<_>>())
+}
+
+/// Draws `d` into a plot in projection `proj`, with the structure's
+/// deformation multiplied by `scale`. The hook is drawn where the drawing
+/// has it (returned, for the tests: what the view shows).
+pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection) -> Point {
+    let s = d.structure_scaled(scale);
+    let member = |plot: &mut PlotUi, name: &str, pts: &[Point], color: Color32, width: f32| {
+        plot.line(Line::new(name.to_owned(), line(pts, proj)).color(color).width(width));
+    };
+    // The deck under the hook: a 16 m × 8 m patch of the supply vessel's deck.
+    let corners = d.deck_corners(8.0, 4.0);
+    let deck: Vec<Point> = corners.iter().chain(std::iter::once(&corners[0])).copied().collect();
+    let (i, j) = proj.axes();
+    if proj == Projection::Plan {
+        let poly: Vec<[f64; 2]> = corners.iter().map(|p| [p[i], p[j]]).collect();
+        plot.polygon(
+            Polygon::new("deck", PlotPoints::from(poly))
+                .fill_color(DECK.gamma_multiply(0.25))
+                .stroke(Stroke::new(1.5, DECK)),
+        );
+    } else {
+        member(plot, "deck", &deck, DECK, 3.0);
+    }
+    member(plot, "pedestal", &s.pedestal, STRUCTURE, 6.0);
+    let king: Vec<Point> = s.king.iter().chain(std::iter::once(&s.king[0])).copied().collect();
+    member(plot, "king", &king, STRUCTURE, 4.0);
+    member(plot, "A-frame", &s.a_frame, A_FRAME, 4.0);
+    member(plot, "boom", &s.boom, BOOM, 5.0);
+    // Luffing rope: drum, apex, bridle (the falls to the bridle as one line).
+    let luffing_color = if d.luffing.is_taut() { ROPE } else { SLACK };
+    let luffing: Vec<Point> =
+        s.luffing_path
+            .windows(2)
+            .enumerate()
+            .flat_map(|(k, w)| {
+                if k == s.luffing_path.len() - 2 {
+                    sagging_span(&w[0], &w[1], d.luffing.slack)
+                } else {
+                    w.to_vec()
+                }
+            })
+            .collect();
+    member(plot, "luffing rope", &luffing, luffing_color, 1.5);
+    // Hoist rope: over the sheaves to the tip, then the falls to the hook,
+    // where a slack rope hangs.
+    let hp = &s.hoist_path;
+    let n = hp.len();
+    let mut hoist: Vec<Point> = hp[..n - 1].to_vec();
+    hoist.extend(sagging_span(&hp[n - 2], &hp[n - 1], d.hoist.slack).into_iter().skip(1));
+    let hoist_name = if d.hoist.is_taut() { "hoist rope" } else { "hoist rope (slack)" };
+    member(plot, hoist_name, &hoist, if d.hoist.is_taut() { ROPE } else { SLACK }, 1.5);
+    let marker = |plot: &mut PlotUi, name: String, p: &Point, shape: MarkerShape, radius: f32, color: Color32| {
+        plot.points(Points::new(name, vec![[p[i], p[j]]]).shape(shape).radius(radius).color(color).filled(true));
+    };
+    marker(
+        plot,
+        format!("shock absorber sheave (stroke {:.3} m)", d.stroke),
+        &s.sheave,
+        MarkerShape::Circle,
+        5.0,
+        Color32::from_rgb(150, 40, 160),
+    );
+    marker(plot, "tip sheave".into(), &s.tip, MarkerShape::Circle, 3.5, ROPE);
+    marker(plot, "hook and load".into(), &d.hook, MarkerShape::Square, 7.0, Color32::from_rgb(200, 160, 0));
+    d.hook
+}
+
+/// The extent of every drawing of a run in a projection, with a margin:
+/// the view keeps it, so that the crane does not jump as it moves.
+fn extent(frames: &[Drawing], proj: Projection) -> Option<([f64; 2], [f64; 2])> {
+    let (i, j) = proj.axes();
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for d in frames {
+        let corners = d.deck_corners(8.0, 4.0);
+        for p in d.points().chain(&corners) {
+            for (k, c) in [p[i], p[j]].into_iter().enumerate() {
+                lo[k] = lo[k].min(c);
+                hi[k] = hi[k].max(c);
+            }
+        }
+    }
+    lo[0].is_finite().then(|| ([lo[0] - 2.0, lo[1] - 2.0], [hi[0] + 2.0, hi[1] + 2.0]))
+}
+
+/// The drawing nearest to time `t` (drawings in time order).
+pub fn nearest_frame(frames: &[Drawing], t: f64) -> Option<&Drawing> {
+    let i = frames.partition_point(|d| d.t < t);
+    let after = frames.get(i);
+    let before = i.checked_sub(1).and_then(|j| frames.get(j));
+    match (before, after) {
+        (Some(b), Some(a)) => Some(if (t - b.t) <= (a.t - t) { b } else { a }),
+        (b, a) => b.or(a),
+    }
+}
+
+/// One event of a run on the time line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// Time, s.
+    pub t: f64,
+    /// What happened.
+    pub what: &'static str,
+}
+
+/// The events of a run's summary, in time order: the hoist rope going
+/// taut and slack, lift-off, landings, bottoming of the shock absorber,
+/// an anti-two-block trip.
+pub fn events(s: &Summary) -> Vec<Event> {
+    let mut out = Vec::new();
+    out.extend(s.first_taut_t_s.map(|t| Event { t, what: "hoist rope taut" }));
+    out.extend(s.lift_off_t_s.map(|t| Event { t, what: "lift-off" }));
+    out.extend(s.slack_t_s.iter().map(|&t| Event { t, what: "hoist rope slack" }));
+    out.extend(s.landings.iter().map(|l| Event { t: l.t_s, what: "landing" }));
+    out.extend(s.sa_bottoming_t_s.iter().map(|&t| Event { t, what: "shock absorber bottoms out" }));
+    out.extend(s.two_block.as_ref().map(|tb| Event { t: tb.t_s, what: "anti-two-block trip" }));
+    out.sort_by(|a, b| a.t.total_cmp(&b.t));
+    out
+}
+
+fn event_color(what: &str) -> Color32 {
+    match what {
+        "lift-off" => Color32::from_rgb(0, 150, 0),
+        "landing" => Color32::from_rgb(220, 30, 30),
+        "hoist rope slack" => Color32::from_rgb(230, 120, 0),
+        "hoist rope taut" => Color32::from_rgb(40, 110, 200),
+        _ => Color32::from_rgb(150, 40, 160),
+    }
+}
+
+/// What the crane view remembers between frames.
+pub struct CraneView {
+    /// Whether the animation plays.
+    pub playing: bool,
+    /// Simulated seconds per second of wall time.
+    pub speed: f64,
+    /// Deformation scale factor of the flexible members.
+    pub deformation_scale: f64,
+    /// The hook position drawn in the last frame, {0}, m, and the time of
+    /// the drawing it came from, s.
+    pub drawn: Option<(f64, Point)>,
+    last_tick: Option<Instant>,
+}
+
+impl Default for CraneView {
+    fn default() -> Self {
+        CraneView { playing: false, speed: 1.0, deformation_scale: 1.0, drawn: None, last_tick: None }
+    }
+}
+
+impl CraneView {
+    /// The crane of the selected run (or the last one) at time `*t`, which
+    /// is the plots' cursor: the time line and the animation move it.
+    pub fn ui(&mut self, ui: &mut Ui, runs: &Runs, t: &mut Option<f64>) {
+        let run = runs.selected.and_then(|id| runs.list.iter().find(|r| r.id == id)).or(runs.list.last());
+        let Some(run) = run.filter(|r| !r.frames.is_empty()) else {
+            self.drawn = None;
+            ui.label("No run to show yet: press Run; the crane is drawn as the run goes.");
+            return;
+        };
+        let t_last = run.frames.last().map_or(0.0, |d| d.t);
+        self.controls(ui, run, t, t_last);
+        let now = t.unwrap_or(t_last).clamp(0.0, t_last);
+        let Some(d) = nearest_frame(&run.frames, now) else { return };
+        ui.label(format!(
+            "{} at t = {:.3} s: hoist rope {}, shock absorber stroke {:.3} m, hook at ({:.2}, {:.2}, {:.2}) m, \
+             {:.2} m above the deck point",
+            run.name,
+            d.t,
+            if d.hoist.is_taut() {
+                format!("{:.1} kN per line", d.hoist.tension / 1e3)
+            } else {
+                format!("slack by {:.3} m", d.hoist.slack)
+            },
+            d.stroke,
+            d.hook[0],
+            d.hook[1],
+            d.hook[2],
+            d.hook[2] - d.deck_point[2],
+        ));
+        let width = ((ui.available_width() - 12.0) / 2.0).max(150.0);
+        let mut hook = None;
+        ui.horizontal(|ui| {
+            for proj in [Projection::Side, Projection::Plan] {
+                ui.vertical(|ui| {
+                    ui.strong(proj.title());
+                    let mut plot = Plot::new(("crane-view", proj.title()))
+                        .width(width)
+                        .height(340.0)
+                        .data_aspect(1.0)
+                        .x_axis_label("x (m)")
+                        .y_axis_label(proj.y_label())
+                        .legend(Legend::default());
+                    if let Some((lo, hi)) = extent(&run.frames, proj) {
+                        plot = plot.include_x(lo[0]).include_x(hi[0]).include_y(lo[1]).include_y(hi[1]);
+                    }
+                    plot.show(ui, |p| {
+                        hook = Some(draw(p, d, self.deformation_scale, proj));
+                    });
+                });
+            }
+        });
+        self.drawn = hook.map(|h| (d.t, h));
+    }
+
+    /// Play, pause, speed, deformation scale and the time line with the
+    /// run's events.
+    fn controls(&mut self, ui: &mut Ui, run: &Run, t: &mut Option<f64>, t_last: f64) {
+        let mut now = t.unwrap_or(t_last).clamp(0.0, t_last);
+        if self.playing {
+            let tick = Instant::now();
+            if let Some(last) = self.last_tick {
+                now += self.speed * tick.duration_since(last).as_secs_f64();
+            }
+            self.last_tick = Some(tick);
+            if now >= t_last {
+                now = t_last;
+                self.playing = false;
+                self.last_tick = None;
+            }
+            *t = Some(now);
+            ui.ctx().request_repaint();
+        }
+        ui.horizontal_wrapped(|ui| {
+            let label = if self.playing { "Pause" } else { "Play" };
+            if ui.button(label).clicked() {
+                self.playing = !self.playing;
+                self.last_tick = None;
+                if self.playing && now >= t_last {
+                    now = 0.0;
+                    *t = Some(now);
+                }
+            }
+            ui.label("speed");
+            egui::ComboBox::from_id_salt("crane-speed").selected_text(format!("{}×", self.speed)).show_ui(ui, |ui| {
+                for s in [0.1, 0.25, 0.5, 1.0, 2.0, 5.0] {
+                    ui.selectable_value(&mut self.speed, s, format!("{s}×"));
+                }
+            });
+            ui.separator();
+            ui.label("deformation scale");
+            ui.add(egui::Slider::new(&mut self.deformation_scale, 1.0..=1000.0).logarithmic(true))
+                .on_hover_text("the flexible members' elastic deformation multiplied by this (1: true scale)");
+            ui.separator();
+            let mut edit = now;
+            let r = ui.add(
+                egui::DragValue::new(&mut edit)
+                    .range(0.0..=t_last)
+                    .speed(0.01)
+                    .max_decimals(4)
+                    .prefix("t = ")
+                    .suffix(" s"),
+            );
+            if r.changed() {
+                *t = Some(edit);
+                now = edit;
+            }
+        });
+        // The time line: a slider over the run with its events marked under it.
+        let mut scrub = now;
+        let width = ui.available_width().max(200.0);
+        ui.spacing_mut().slider_width = width - 80.0;
+        let r = ui.add(egui::Slider::new(&mut scrub, 0.0..=t_last).show_value(false).text("time line"));
+        if r.changed() {
+            *t = Some(scrub);
+            self.playing = false;
+        }
+        let events = run.summary.as_ref().filter(|_| !run.is_running()).map(events).unwrap_or_default();
+        let rail = r.rect.with_max_x(r.rect.left() + ui.spacing().slider_width);
+        let (marks, _) = ui.allocate_exact_size(egui::vec2(width, 14.0), egui::Sense::hover());
+        let painter = ui.painter_at(marks);
+        let x_of = |t: f64| rail.left() + (t / t_last.max(1e-12)) as f32 * rail.width();
+        for e in &events {
+            let x = x_of(e.t);
+            painter.line_segment(
+                [egui::pos2(x, marks.top()), egui::pos2(x, marks.bottom())],
+                Stroke::new(2.0, event_color(e.what)),
+            );
+        }
+        let cursor_x = x_of(now);
+        painter.line_segment(
+            [egui::pos2(cursor_x, marks.top()), egui::pos2(cursor_x, marks.bottom())],
+            Stroke::new(1.0, ui.visuals().text_color()),
+        );
+        if events.is_empty() {
+            ui.label("events: none (yet)");
+        } else {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("events:");
+                for e in events.iter().take(40) {
+                    let text = egui::RichText::new(format!("{} {:.3} s", e.what, e.t)).color(event_color(e.what));
+                    if ui.link(text).on_hover_text("go to this time").clicked() {
+                        *t = Some(e.t.min(t_last));
+                        self.playing = false;
+                    }
+                }
+                if events.len() > 40 {
+                    ui.label(format!("… and {} more", events.len() - 40));
+                }
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sagging span, inclined or vertical, is as long as the chord
+    /// plus the slack, to the parabola's small-sag approximation (a
+    /// relative error ~ (d/L)², 2 % at d/L = 0.08) and the 24 chords that
+    /// draw it; it ends at the span's ends.
+    #[test]
+    fn a_slack_span_takes_up_its_slack() {
+        let spans: [(Point, Point); 2] = [([0.0, 0.0, 30.0], [20.0, 0.0, 10.0]), ([25.0, 0.0, 30.0], [25.0, 0.0, 2.0])];
+        for (a, b) in spans {
+            let chord = (0..3).map(|i| (b[i] - a[i]).powi(2)).sum::<f64>().sqrt();
+            for slack in [0.01, 0.1, 0.5] {
+                let pts = sagging_span(&a, &b, slack);
+                assert_eq!(pts.first(), Some(&a));
+                assert_eq!(pts.last(), Some(&b));
+                let length: f64 =
+                    pts.windows(2).map(|w| (0..3).map(|i| (w[1][i] - w[0][i]).powi(2)).sum::<f64>().sqrt()).sum();
+                let excess = length - chord;
+                assert!((excess - slack).abs() < 0.05 * slack, "slack {slack}: excess {excess}");
+            }
+            assert_eq!(sagging_span(&a, &b, 0.0), vec![a, b]);
+        }
+    }
+}

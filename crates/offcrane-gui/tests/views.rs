@@ -1,0 +1,109 @@
+//! The crane view, the shock absorber characteristic and the modes view
+//! (headless, no renderer): what they draw and show against the library.
+
+mod common;
+
+use common::{opened, ran, shows};
+use egui_kittest::kittest::Queryable;
+use offcrane::modes::ModalAnalysis;
+use offcrane::RunStatus;
+
+/// Scrubbing the time line moves the crane and the plots' cursor to that
+/// time; the hook is drawn where the library's time series has the load
+/// then, and a slack hoist rope is drawn slack.
+#[test]
+fn scrubbing_draws_the_hook_where_the_time_series_has_it() {
+    let mut h = ran("lc2.toml", "4");
+    let scenario = h.state().runs.last().unwrap().scenario.clone();
+    assert_eq!(h.state().runs.last().unwrap().status, Some(RunStatus::Completed));
+    let expected = offcrane::simulate::run(&scenario, &mut |_| {}).unwrap().samples;
+    for target in [2.5, 0.0, 3.13] {
+        h.get_by(|n| n.role() == egui::accesskit::Role::Slider && n.label().as_deref() == Some("time line"))
+            .set_value_accesskit(target);
+        h.step();
+        h.step();
+        assert_eq!(h.state().plots.cursor_t, Some(target), "the plots' cursor follows the time line");
+        let (t, hook) = h.state().crane.drawn.expect("the crane is drawn");
+        // The nearest drawing: drawings every 0.02 s.
+        assert!((t - target).abs() <= 0.01 + 1e-9, "drawn at {t} for {target}");
+        let sample = expected.iter().find(|s| s.t == t).unwrap_or_else(|| panic!("a sample at {t}"));
+        assert_eq!(hook, sample.load, "hook at t = {t}");
+        let shown = h.state().runs.last().unwrap().samples.iter().find(|s| s.t == t).copied();
+        assert_eq!(shown.map(|s| s.load), Some(sample.load), "the plots have the same sample");
+        let text = format!("hook at ({:.2}, {:.2}, {:.2}) m", hook[0], hook[1], hook[2]);
+        assert!(shows(&h, &text), "{text} is shown");
+        if target == 0.0 {
+            // LC-2 starts with 1 m of slack in the hoist rope.
+            assert!(shows(&h, "slack by 1.000 m"));
+            assert_eq!(h.query_all_by_label("hoist rope (slack)").count(), 2, "side and plan draw it slack");
+        }
+    }
+    // The events of the summary are on the time line.
+    let summary = h.state().runs.last().unwrap().summary.clone().unwrap();
+    let lift_off = summary.lift_off_t_s.expect("LC-2 lifts off within 4 s");
+    h.get_by_label(&format!("lift-off {lift_off:.3} s")).click_accesskit();
+    h.step();
+    assert_eq!(h.state().plots.cursor_t, Some(lift_off), "an event's link goes to its time");
+}
+
+/// Play advances the time and stops at the end of the run.
+#[test]
+fn play_runs_to_the_end_and_stops() {
+    let mut h = ran("lc2.toml", "0.5");
+    h.state_mut().crane.speed = 5.0;
+    h.get_by_label("Play").click_accesskit();
+    h.step();
+    assert!(h.state().crane.playing);
+    let start = std::time::Instant::now();
+    while h.state().crane.playing {
+        assert!(start.elapsed().as_secs() < 30, "play did not end");
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let t_end = h.state().runs.last().unwrap().frames.last().unwrap().t;
+    assert_eq!(h.state().plots.cursor_t, Some(t_end));
+}
+
+/// The characteristic view shows the edited crane's parameters and the
+/// run's working range: its largest stroke is the samples', at most the
+/// summary's (refined between samples) peak.
+#[test]
+fn characteristic_view_marks_the_working_range() {
+    let mut h = ran("lc2.toml", "4");
+    h.get_by_label("Shock absorber").click();
+    h.step();
+    let run = h.state().runs.last().unwrap();
+    let sa = &run.scenario.crane.shock_absorber;
+    let peak = run.summary.as_ref().unwrap().sa_stroke_max_m.unwrap();
+    let max = run.samples.iter().map(|s| s.sa_stroke).fold(f64::NEG_INFINITY, f64::max);
+    assert!(max <= peak + 1e-12 && max >= 0.99 * peak, "sample max {max}, summary {peak}");
+    let text = format!("S₁ = {:.1} kN", sa.characteristic.s1() / 1e3);
+    assert!(shows(&h, &text), "{text}");
+    let range = format!("… {max:.4} m of stroke");
+    assert!(shows(&h, &range), "{range}");
+}
+
+/// The modes view lists the library's modes of the edited scenario and
+/// draws the chosen mode's shape.
+#[test]
+fn modes_view_lists_the_library_modes() {
+    let mut h = opened("lc2.toml");
+    h.get_by_label("Modes").click();
+    h.step();
+    h.get_by_label("Compute modes").click();
+    h.step();
+    h.step();
+    let scenario = h.state().editor.as_ref().unwrap().scenario().unwrap().clone();
+    let expected = ModalAnalysis::at_equilibrium(&scenario, None).unwrap();
+    let table = h.state().modes.table();
+    assert_eq!(table.len(), expected.modes.len());
+    for (row, m) in table.iter().zip(&expected.modes) {
+        assert_eq!(*row, (m.frequency_hz, m.damping_ratio));
+    }
+    assert!(shows(&h, &format!("{:.4}", expected.modes[0].frequency_hz)));
+    // The shape at both ends of its swing differs from the equilibrium.
+    let rest = h.state_mut().modes.drawing(0, 0.0).unwrap();
+    let plus = h.state_mut().modes.drawing(0, 1.0).unwrap();
+    assert_eq!(rest.hook.len(), 3);
+    assert_ne!(plus.structure, rest.structure);
+}
