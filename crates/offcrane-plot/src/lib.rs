@@ -42,6 +42,7 @@ use std::sync::OnceLock;
 use image::ImageEncoder as _;
 use offcrane::output::Staged;
 
+pub mod paper;
 mod text;
 
 use text::{Label, TextMode};
