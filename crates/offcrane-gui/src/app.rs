@@ -10,6 +10,7 @@ use egui::{Color32, RichText, Ui};
 use toml::{Table, Value};
 
 use crate::docs::KeyDocs;
+use crate::export::Exports;
 use crate::filedialog::{FileDialog, Purpose};
 use crate::forms::{Edit, Editor};
 use crate::plots::Plots;
@@ -56,6 +57,8 @@ pub struct OffcraneApp {
     pub message: Option<(String, bool)>,
     /// The view of the main area.
     pub view: View,
+    /// The exports (the one running on its thread).
+    pub export: Exports,
     dialog: Option<FileDialog>,
     docs: KeyDocs,
     examples: Vec<PathBuf>,
@@ -77,6 +80,7 @@ impl OffcraneApp {
             plots: Plots::default(),
             message: None,
             view: View::Results,
+            export: Exports::default(),
             dialog: None,
             docs: KeyDocs::shipped(),
             examples: examples(),
@@ -139,6 +143,25 @@ impl OffcraneApp {
         }
     }
 
+    /// Does the export `purpose` (an `Export*` or `PaperFolder` purpose of
+    /// the file dialog) to `path` ([`crate::export`]); its message, or that
+    /// of its start for one that runs on a worker thread, goes to
+    /// [`OffcraneApp::message`].
+    pub fn export_to(&mut self, purpose: Purpose, path: &Path) -> Result<(), String> {
+        let ctx = self.ctx.clone();
+        let wake = move || {
+            if let Some(ctx) = &ctx {
+                ctx.request_repaint();
+            }
+        };
+        let specs = self.plots.shown_specs();
+        let result = self
+            .export
+            .export_to(purpose, path, &self.runs, &specs, wake)
+            .map(|m| m.unwrap_or_else(|| format!("exporting to {} …", path.display())));
+        self.report(result)
+    }
+
     /// Starts a run of the edited scenario, if it is runnable and no run
     /// is going on.
     pub fn start_run(&mut self) -> bool {
@@ -174,6 +197,12 @@ impl OffcraneApp {
         }
         egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
         egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
+        if self.export.busy() {
+            let done = egui::Panel::top("export-job").show(ui, |ui| self.export.job_ui(ui)).inner;
+            if let Some(result) = done {
+                let _ = self.report(result);
+            }
+        }
         egui::Panel::left("scenario").resizable(true).default_size(480.0).show(ui, |ui| {
             egui::ScrollArea::vertical().id_salt("scenario-scroll").show(ui, |ui| match &mut self.editor {
                 Some(editor) => {
@@ -217,6 +246,7 @@ impl OffcraneApp {
                     Purpose::Open => self.open(&path),
                     Purpose::SaveCase => self.save_to(&path),
                     Purpose::SaveCrane => self.save_crane_to(&path),
+                    export => self.export_to(export, &path),
                 }
                 .is_ok();
                 if ok {
@@ -263,6 +293,19 @@ impl OffcraneApp {
                     }
                 });
             });
+            if let Some(purpose) = self.export.menu_ui(ui, &self.runs) {
+                let name = match purpose {
+                    Purpose::ExportCsv => "timeseries.csv",
+                    Purpose::ExportSummary => "summary.json",
+                    Purpose::ExportPlots => "plots.png",
+                    _ => "paper/",
+                };
+                let start = match &self.editor {
+                    Some(e) => e.file.with_file_name(name),
+                    None => std::env::current_dir().unwrap_or_default().join(name),
+                };
+                self.dialog = Some(FileDialog::new(purpose, &start));
+            }
         });
     }
 

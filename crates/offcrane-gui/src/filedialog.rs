@@ -1,5 +1,6 @@
 //! A file dialog drawn in egui (no system GUI toolkit): a path field and
-//! the entries of its folder (`..`, sub-folders, `.toml` files).
+//! the entries of its folder (`..`, sub-folders, the files of the
+//! purpose's kinds), or a folder to choose.
 
 use std::path::{Path, PathBuf};
 
@@ -14,6 +15,14 @@ pub enum Purpose {
     SaveCase,
     /// Save the crane as a crane file.
     SaveCrane,
+    /// Export the selected run's time series (CSV).
+    ExportCsv,
+    /// Export the selected run's summary (JSON).
+    ExportSummary,
+    /// Export the plots shown (PNG and SVG, the path's stem).
+    ExportPlots,
+    /// Choose the folder for the paper's figures.
+    PaperFolder,
 }
 
 impl Purpose {
@@ -22,6 +31,10 @@ impl Purpose {
             Purpose::Open => "Open a load case",
             Purpose::SaveCase => "Save the load case as (crane inline)",
             Purpose::SaveCrane => "Save the crane file as",
+            Purpose::ExportCsv => "Export the time series (CSV) as",
+            Purpose::ExportSummary => "Export the summary (JSON) as",
+            Purpose::ExportPlots => "Export the plots as (.png and .svg)",
+            Purpose::PaperFolder => "Folder for the paper figures 8-10",
         }
     }
 
@@ -29,7 +42,25 @@ impl Purpose {
         match self {
             Purpose::Open => "Open file",
             Purpose::SaveCase | Purpose::SaveCrane => "Save file",
+            Purpose::ExportCsv | Purpose::ExportSummary | Purpose::ExportPlots => "Export",
+            Purpose::PaperFolder => "Choose folder",
         }
+    }
+
+    /// The file endings listed (none for a folder).
+    pub fn extensions(self) -> &'static [&'static str] {
+        match self {
+            Purpose::Open | Purpose::SaveCase | Purpose::SaveCrane => &["toml"],
+            Purpose::ExportCsv => &["csv"],
+            Purpose::ExportSummary => &["json"],
+            Purpose::ExportPlots => &["png", "svg"],
+            Purpose::PaperFolder => &[],
+        }
+    }
+
+    /// Whether a folder is chosen rather than a file.
+    pub fn is_folder(self) -> bool {
+        self == Purpose::PaperFolder
     }
 }
 
@@ -45,6 +76,11 @@ pub struct Entry {
 /// The `..`-less entries of `dir` the dialog lists: folders (not hidden)
 /// and `.toml` files, folders first, by name.
 pub fn list(dir: &Path) -> std::io::Result<Vec<Entry>> {
+    list_of(dir, &["toml"])
+}
+
+/// As [`list`], with the files ending in `.E` for each `E` of `extensions`.
+pub fn list_of(dir: &Path, extensions: &[&str]) -> std::io::Result<Vec<Entry>> {
     let mut out = Vec::new();
     for e in std::fs::read_dir(dir)? {
         let e = e?;
@@ -53,7 +89,8 @@ pub fn list(dir: &Path) -> std::io::Result<Vec<Entry>> {
         if name.starts_with('.') {
             continue;
         }
-        if is_dir || name.ends_with(".toml") {
+        let kind = Path::new(&name).extension().and_then(|e| e.to_str());
+        if is_dir || kind.is_some_and(|k| extensions.contains(&k)) {
             out.push(Entry { is_dir, name });
         }
     }
@@ -86,7 +123,7 @@ impl FileDialog {
 
     fn enter(&mut self, dir: PathBuf) {
         let dir = dir.canonicalize().unwrap_or(dir);
-        self.entries = list(&dir).map_err(|e| format!("{}: {e}", dir.display()));
+        self.entries = list_of(&dir, self.purpose.extensions()).map_err(|e| format!("{}: {e}", dir.display()));
         self.dir = dir;
     }
 
@@ -143,9 +180,11 @@ impl FileDialog {
                     self.enter(dir);
                 }
                 ui.horizontal(|ui| {
-                    let ready = !self.path.trim().is_empty() && !self.path.ends_with('/');
+                    let folder = self.purpose.is_folder();
+                    let ready = !self.path.trim().is_empty() && (folder || !self.path.ends_with('/'));
                     if ui.add_enabled(ready, egui::Button::new(self.purpose.button())).clicked() {
-                        chosen = Some(PathBuf::from(self.path.trim()));
+                        let p = self.path.trim();
+                        chosen = Some(PathBuf::from(if folder && p.len() > 1 { p.trim_end_matches('/') } else { p }));
                     }
                     if ui.button("Cancel").clicked() {
                         cancel = true;
@@ -154,7 +193,7 @@ impl FileDialog {
             },
         );
         if let Some(p) = &chosen {
-            if p.is_dir() {
+            if p.is_dir() && !self.purpose.is_folder() {
                 // A folder typed in: go there instead.
                 let p = p.clone();
                 self.path = format!("{}/", p.display());

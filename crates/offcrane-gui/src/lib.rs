@@ -4,6 +4,7 @@
 
 pub mod app;
 pub mod docs;
+pub mod export;
 pub mod filedialog;
 pub mod forms;
 pub mod plots;

@@ -108,6 +108,11 @@ pub struct Plots {
 }
 
 impl Plots {
+    /// The plots shown (not switched off), in order.
+    pub fn shown_specs(&self) -> Vec<&'static PlotSpec> {
+        PLOTS.iter().filter(|s| !self.hidden.contains(&s.title)).collect()
+    }
+
     /// The plots of the shown runs.
     pub fn ui(&mut self, ui: &mut Ui, runs: &Runs) {
         ui.horizontal_wrapped(|ui| {

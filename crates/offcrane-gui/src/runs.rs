@@ -152,6 +152,48 @@ impl Runs {
         self.selected = Some(id);
     }
 
+    /// Adds a run that is over without a worker thread, e.g. one run
+    /// elsewhere through the library (benchmarks, tests): `scenario` as
+    /// run, `samples` as the window keeps them (thinned to
+    /// [`crate::runner::plot_interval`], e.g. through `offcrane::Thinned`),
+    /// its `summary` and `status` (from `Simulation::finish`), the library's
+    /// error of a failed run, and its wall time in s. It is shown in the
+    /// plots and selected. Returns its id.
+    pub fn push_finished(
+        &mut self,
+        scenario: Scenario,
+        samples: Vec<Sample>,
+        summary: Summary,
+        status: RunStatus,
+        error: Option<String>,
+        wall_s: f64,
+    ) -> usize {
+        self.next_id += 1;
+        let id = self.next_id;
+        let t = match status {
+            RunStatus::Cancelled { t_s } | RunStatus::Failed { t_s } => t_s,
+            RunStatus::Completed => scenario.case.run.t_end,
+        };
+        self.list.push(Run {
+            id,
+            name: format!("#{id} {}", scenario.case.name),
+            settings: settings_text(&scenario),
+            t,
+            t_end: scenario.case.run.t_end,
+            samples,
+            started: Instant::now(),
+            wall_s: Some(wall_s),
+            summary: Some(summary),
+            status: Some(status),
+            error,
+            shown: true,
+            worker: None,
+            scenario,
+        });
+        self.selected = Some(id);
+        id
+    }
+
     /// The run going on, if any.
     pub fn running(&self) -> Option<&Run> {
         self.list.iter().find(|r| r.is_running())
