@@ -42,7 +42,7 @@ impl Purpose {
         match self {
             Purpose::Open => "Open file",
             Purpose::SaveCase | Purpose::SaveCrane => "Save file",
-            Purpose::ExportCsv | Purpose::ExportSummary | Purpose::ExportPlots => "Export",
+            Purpose::ExportCsv | Purpose::ExportSummary | Purpose::ExportPlots => "Export file",
             Purpose::PaperFolder => "Choose folder",
         }
     }
