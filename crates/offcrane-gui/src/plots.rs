@@ -105,6 +105,8 @@ pub struct Plots {
     /// Time under the cursor, s.
     pub cursor_t: Option<f64>,
     hidden: Vec<&'static str>,
+    /// Height of a plot as last drawn (axes included), points.
+    plot_height: Option<f32>,
 }
 
 impl Plots {
@@ -139,6 +141,16 @@ impl Plots {
             ui.strong(spec.title);
             let cursor_t = self.cursor_t;
             let width_px = ui.available_width().max(100.0) as usize;
+            // A plot scrolled out of view takes its space but draws nothing:
+            // its curves would be built, decimated and clipped away.
+            if let Some(h) = self.plot_height {
+                let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+                if !ui.is_rect_visible(rect) {
+                    ui.allocate_space(rect.size());
+                    self.readouts_ui(ui, spec, &shown);
+                    continue;
+                }
+            }
             let resp = Plot::new(spec.title)
                 .height(180.0)
                 .x_axis_label("t (s)")
@@ -165,25 +177,30 @@ impl Plots {
                         None
                     }
                 });
+            self.plot_height = Some(resp.response.rect.height());
             if let Some(t) = resp.inner {
                 hovered_t = Some(t);
             }
-            if let Some(t) = self.cursor_t {
-                ui.horizontal_wrapped(|ui| {
-                    for run in &shown {
-                        let Some(s) = nearest(&run.samples, t) else { continue };
-                        for name in spec.columns {
-                            if let Some(col) = column(name) {
-                                ui.label(format!("{} {} = {:.6e} {}", run.name, col.name, (col.value)(s), col.unit));
-                            }
-                        }
-                    }
-                });
-            }
+            self.readouts_ui(ui, spec, &shown);
         }
         if hovered_t.is_some() {
             self.cursor_t = hovered_t;
         }
+    }
+
+    /// The values of the plot's curves at the cursor's time.
+    fn readouts_ui(&self, ui: &mut Ui, spec: &PlotSpec, shown: &[&crate::runs::Run]) {
+        let Some(t) = self.cursor_t else { return };
+        ui.horizontal_wrapped(|ui| {
+            for run in shown {
+                let Some(s) = nearest(&run.samples, t) else { continue };
+                for name in spec.columns {
+                    if let Some(col) = column(name) {
+                        ui.label(format!("{} {} = {:.6e} {}", run.name, col.name, (col.value)(s), col.unit));
+                    }
+                }
+            }
+        });
     }
 }
 

@@ -1,0 +1,121 @@
+//! Responsiveness of the window (issue 9): one frame of the main view
+//! with four finished runs overlaid in the 12 plots, one of them the 12 s
+//! flexible LC-2 run; egui's layout of the frame plus the tessellation of
+//! its shapes (what eframe does each frame before the GPU), in
+//! egui_kittest's harness without a renderer (which also builds the
+//! AccessKit tree each frame; the window does that only for a screen
+//! reader). Run with
+//! `cargo bench -p offcrane-gui --bench frame`; figures in BENCHMARKS.md.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use egui::{Pos2, Rect, Vec2};
+use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::Harness;
+use offcrane::{Scenario, Simulation, Thinned};
+use offcrane_gui::runner::plot_interval;
+use offcrane_gui::OffcraneApp;
+
+/// The window size of `offcrane-gui` (main.rs), points.
+const WINDOW: Vec2 = Vec2::new(1400.0, 900.0);
+
+fn example(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
+    offcrane::load_scenario(&path).expect(name).scenario
+}
+
+/// The app with LC-1, LC-2 with and without the shock absorber, and LC-2
+/// on the flexible crane (n₁ = 4, n₃ = 3, n₄ = 7, 12 s; examples/lc2-flexible.toml)
+/// finished, each with the samples a worker keeps for the plots.
+fn app_with_four_runs() -> OffcraneApp {
+    let mut app = OffcraneApp::new();
+    app.open(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc2.toml")).unwrap();
+    let mut lc2_no_sa = example("lc2.toml");
+    lc2_no_sa.case.shock_absorber = false;
+    let flexible = example("lc2-flexible.toml");
+    assert_eq!(flexible.case.run.t_end, 12.0);
+    assert_eq!(
+        (flexible.case.structure.pedestal, flexible.case.structure.a_frame, flexible.case.structure.boom),
+        (4, 3, 7)
+    );
+    for sc in [example("lc1.toml"), example("lc2.toml"), lc2_no_sa, flexible] {
+        let started = std::time::Instant::now();
+        let mut sink = Thinned::new(plot_interval(&sc), Vec::new());
+        let out = Simulation::new(&sc).unwrap().run_to_end(&mut sink, &mut |_| {}).unwrap();
+        app.runs.push_finished(sc, sink.inner, out.summary, out.status, None, started.elapsed().as_secs_f64());
+    }
+    app
+}
+
+/// The window in a headless harness (no renderer) at the size of
+/// `offcrane-gui`'s window.
+fn harness(app: OffcraneApp) -> Harness<'static, OffcraneApp> {
+    Harness::builder().with_size(WINDOW).build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app)
+}
+
+/// One frame: egui's layout (and the harness's AccessKit tree), then the
+/// tessellation of its shapes; returns the number of triangle indices.
+fn frame(h: &mut Harness<'_, OffcraneApp>) -> usize {
+    h.step();
+    let out = h.output();
+    let prims = h.ctx.tessellate(out.shapes.clone(), out.pixels_per_point);
+    prims
+        .iter()
+        .map(|p| match &p.primitive {
+            egui::epaint::Primitive::Mesh(m) => m.indices.len(),
+            egui::epaint::Primitive::Callback(_) => 0,
+        })
+        .sum()
+}
+
+/// The title label of the first plot (not its checkbox in the plot list).
+fn first_plot_title(h: &Harness<'_, OffcraneApp>) -> Rect {
+    let title = offcrane_gui::plots::PLOTS[0].title;
+    h.query_all_by_label(title)
+        .find(|n| n.accesskit_node().role() == egui::accesskit::Role::Label)
+        .expect("the first plot's title")
+        .rect()
+}
+
+fn bench(c: &mut Criterion) {
+    let app = app_with_four_runs();
+    let samples: Vec<usize> = app.runs.list.iter().map(|r| r.samples.len()).collect();
+    eprintln!("samples per run: {samples:?}");
+    let mut h = harness(app);
+    for _ in 0..5 {
+        frame(&mut h);
+    }
+    let mut g = c.benchmark_group("frame");
+    // As opened: the runs list and the summary table in view, the plots
+    // below them (laid out, clipped).
+    g.bench_function("four-runs/as-opened", |b| b.iter(|| black_box(frame(&mut h))));
+    // Scrolled down to the plots.
+    h.query_all_by_label(offcrane_gui::plots::PLOTS[0].title)
+        .find(|n| n.accesskit_node().role() == egui::accesskit::Role::Label)
+        .expect("the first plot's title")
+        .scroll_to_me();
+    for _ in 0..5 {
+        frame(&mut h);
+    }
+    let title = first_plot_title(&h);
+    assert!(title.top() >= 0.0 && title.bottom() < WINDOW.y, "the first plot is in view: {title:?}");
+    eprintln!("first plot's title at {title:?}; {} triangle indices", frame(&mut h));
+    g.bench_function("four-runs/plots-in-view", |b| b.iter(|| black_box(frame(&mut h))));
+    // The pointer over the first plot, moving: the cursor line and the
+    // read-outs of every curve at its time.
+    let mut x = 0.0f32;
+    g.bench_function("four-runs/hover", |b| {
+        b.iter(|| {
+            x = (x + 7.0) % 600.0;
+            h.hover_at(Pos2::new(title.left() + 100.0 + x, title.bottom() + 90.0));
+            black_box(frame(&mut h))
+        })
+    });
+    assert!(h.state().plots.cursor_t.is_some(), "the pointer was over the plot");
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
