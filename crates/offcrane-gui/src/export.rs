@@ -29,6 +29,12 @@ pub fn is_thinned(run: &Run) -> bool {
     plot_interval(&run.scenario) > run.scenario.case.run.output_interval
 }
 
+/// Whether the CSV export of `run` runs it again ([`csv_by_rerun`]): a
+/// completed run whose copy in the window is thinned.
+pub fn needs_rerun(run: &Run) -> bool {
+    is_thinned(run) && run.status == Some(RunStatus::Completed)
+}
+
 /// Writes the time series of `run` to `path` from the samples the window
 /// keeps, with the header and number format of `offcrane run`'s
 /// `timeseries.csv` ([`offcrane::results::write_csv`]). Returns the
@@ -74,7 +80,14 @@ pub fn csv_by_rerun(
         let mut sink = CsvSink::new(w)?;
         match sim.run_to_end(&mut sink, &mut |t| progress(t / t_end)) {
             Ok(out) if out.status == RunStatus::Completed => {}
-            Ok(out) => outcome = Err(format!("stopped ({:?}): no file written", out.status)),
+            Ok(out) => {
+                let at = match out.status {
+                    RunStatus::Cancelled { t_s } => format!("cancelled at t = {t_s} s"),
+                    RunStatus::Failed { t_s } => format!("failed at t = {t_s} s"),
+                    RunStatus::Completed => unreachable!("matched above"),
+                };
+                outcome = Err(format!("time series of {run_name} {at}: no file written"));
+            }
             Err(e) => outcome = Err(e.to_string()),
         }
         sink.finish()?;
@@ -277,7 +290,8 @@ impl Exports {
             let finished = selected.filter(|r| !r.is_running());
             let name = finished.map_or(String::new(), |r| format!(" of {}", r.name));
             let free = !self.busy();
-            let csv = free && finished.is_some_and(|r| !r.samples.is_empty());
+            // A thinned run's complete CSV is a job: one at a time.
+            let csv = finished.is_some_and(|r| !r.samples.is_empty() && (free || !needs_rerun(r)));
             if ui
                 .add_enabled(csv, egui::Button::new(format!("Time series{name} (CSV)…")))
                 .on_hover_text("timeseries.csv as offcrane run writes it")
@@ -318,7 +332,8 @@ impl Exports {
     }
 
     /// Does the export `purpose` to `path`; a long one starts a [`Job`]
-    /// (then `Ok(None)`), a short one returns its message.
+    /// (then `Ok(None)`; refused while one runs), a short one returns its
+    /// message.
     pub fn export_to(
         &mut self,
         purpose: Purpose,
@@ -327,16 +342,17 @@ impl Exports {
         specs: &[&PlotSpec],
         wake: impl Fn() + Send + 'static,
     ) -> Result<Option<String>, String> {
-        if self.busy() {
-            return Err("an export is running".into());
-        }
+        let busy = || Err::<Option<String>, String>("an export is running; wait for it or cancel it".into());
         let selected = || {
             runs.selected.and_then(|id| runs.list.iter().find(|r| r.id == id)).ok_or("no run is selected".to_owned())
         };
         match purpose {
             Purpose::ExportCsv => {
                 let run = selected()?;
-                if is_thinned(run) && run.status == Some(RunStatus::Completed) {
+                if needs_rerun(run) {
+                    if self.busy() {
+                        return busy();
+                    }
                     let (name, scenario, path) = (run.name.clone(), run.scenario.clone(), path.to_owned());
                     self.job = Some(Job::start(
                         format!("time series of {name}, run again for every output row"),
@@ -351,6 +367,9 @@ impl Exports {
             Purpose::ExportSummary => write_summary(selected()?, path).map(Some),
             Purpose::ExportPlots => write_plots(runs, specs, path).map(Some),
             Purpose::PaperFolder => {
+                if self.busy() {
+                    return busy();
+                }
                 let out: PathBuf = path.to_owned();
                 self.job = Some(Job::start("paper figures 8–10", move |p, c| paper_to(&out, p, c), wake));
                 Ok(None)

@@ -143,6 +143,15 @@ fn a_thinned_run_exports_its_complete_time_series_by_running_again() {
     let expected = offcrane::simulate::run(&scenario, &mut |_| {}).unwrap();
     assert_eq!(expected.samples.len(), 60_001);
     assert_eq!(std::fs::read(&csv).unwrap(), csv_of(&expected.samples));
+
+    // Cancelled: no file, the library's message.
+    let token = offcrane::CancelToken::new();
+    token.cancel();
+    let cancelled = dir.join("cancelled.csv");
+    let e = offcrane_gui::export::csv_by_rerun(&name, &scenario, &cancelled, &|_| {}, &token).unwrap_err();
+    assert!(e.contains("cancelled at t = "), "{e}");
+    assert!(!cancelled.exists());
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "no temporary file is left");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
