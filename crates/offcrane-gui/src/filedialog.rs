@@ -219,4 +219,16 @@ mod tests {
         let first_file = entries.iter().position(|e| !e.is_dir).unwrap();
         assert!(entries[first_file..].iter().all(|e| !e.is_dir), "folders first");
     }
+
+    #[test]
+    fn export_purposes_list_their_own_files_and_the_folder_purpose_none() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+        let csv = list_of(Path::new(dir), Purpose::ExportSummary.extensions()).unwrap();
+        assert!(csv.iter().any(|e| e.is_dir && e.name == "examples"));
+        assert!(!csv.iter().any(|e| e.name == "Cargo.toml"), "no .toml for a JSON export");
+        let folders = list_of(Path::new(dir), Purpose::PaperFolder.extensions()).unwrap();
+        assert!(!folders.is_empty() && folders.iter().all(|e| e.is_dir));
+        assert!(Purpose::PaperFolder.is_folder() && !Purpose::ExportCsv.is_folder());
+        assert_eq!(Purpose::ExportPlots.extensions(), ["png", "svg"]);
+    }
 }
