@@ -6,6 +6,7 @@ pub mod app;
 pub mod characteristic_view;
 pub mod crane_view;
 pub mod docs;
+pub mod export;
 pub mod filedialog;
 pub mod forms;
 pub mod modes_view;
