@@ -15,7 +15,7 @@ use egui::{Pos2, Rect, Vec2};
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use offcrane::{Scenario, Simulation, Thinned};
-use offcrane_gui::runner::plot_interval;
+use offcrane_gui::runner::{frame_interval, plot_interval, Done, Frames};
 use offcrane_gui::OffcraneApp;
 
 /// The window size of `offcrane-gui` (main.rs), points.
@@ -42,9 +42,17 @@ fn app_with_four_runs() -> OffcraneApp {
     );
     for sc in [example("lc1.toml"), example("lc2.toml"), lc2_no_sa, flexible] {
         let started = std::time::Instant::now();
-        let mut sink = Thinned::new(plot_interval(&sc), Vec::new());
+        let mut sink =
+            (Thinned::new(plot_interval(&sc), Vec::new()), Thinned::new(frame_interval(&sc), Frames::default()));
         let out = Simulation::new(&sc).unwrap().run_to_end(&mut sink, &mut |_| {}).unwrap();
-        app.runs.push_finished(sc, sink.inner, out.summary, out.status, None, started.elapsed().as_secs_f64());
+        let done = Done {
+            summary: Some(out.summary),
+            status: out.status,
+            error: None,
+            samples: sink.0.inner,
+            frames: sink.1.inner.0,
+        };
+        app.runs.push_finished(sc, done, started.elapsed().as_secs_f64());
     }
     app
 }

@@ -8,7 +8,7 @@ use offcrane::description::IntegratorChoice;
 use offcrane::model::Drawing;
 use offcrane::{RunStatus, Sample, Scenario, Summary};
 
-use crate::runner::{Report, Worker};
+use crate::runner::{Done, Report, Worker};
 
 /// One run.
 pub struct Run {
@@ -161,23 +161,15 @@ impl Runs {
 
     /// Adds a run that is over without a worker thread, e.g. one run
     /// elsewhere through the library (benchmarks, tests): `scenario` as
-    /// run, `samples` as the window keeps them (thinned to
-    /// [`crate::runner::plot_interval`], e.g. through `offcrane::Thinned`),
-    /// its `summary` and `status` (from `Simulation::finish`), the library's
-    /// error of a failed run, and its wall time in s. It is shown in the
-    /// plots and selected. Returns its id.
-    pub fn push_finished(
-        &mut self,
-        scenario: Scenario,
-        samples: Vec<Sample>,
-        summary: Summary,
-        status: RunStatus,
-        error: Option<String>,
-        wall_s: f64,
-    ) -> usize {
+    /// run, and how it ended as the worker reports it ([`Done`]: the
+    /// samples thinned to [`crate::runner::plot_interval`], the drawings to
+    /// [`crate::runner::frame_interval`], the summary, status and error),
+    /// with its wall time in s. It is shown in the plots and selected.
+    /// Returns its id.
+    pub fn push_finished(&mut self, scenario: Scenario, done: Done, wall_s: f64) -> usize {
         self.next_id += 1;
         let id = self.next_id;
-        let t = match status {
+        let t = match done.status {
             RunStatus::Cancelled { t_s } | RunStatus::Failed { t_s } => t_s,
             RunStatus::Completed => scenario.case.run.t_end,
         };
@@ -187,12 +179,13 @@ impl Runs {
             settings: settings_text(&scenario),
             t,
             t_end: scenario.case.run.t_end,
-            samples,
+            samples: done.samples,
+            frames: done.frames,
             started: Instant::now(),
             wall_s: Some(wall_s),
-            summary: Some(summary),
-            status: Some(status),
-            error,
+            summary: done.summary,
+            status: Some(done.status),
+            error: done.error,
             shown: true,
             worker: None,
             scenario,
