@@ -124,6 +124,10 @@ pub struct Runs {
     pub list: Vec<Run>,
     /// The run whose summary table is shown (an id).
     pub selected: Option<usize>,
+    /// Shows "–" for the solver's wall time in the summary table (the
+    /// one number of a run that differs from one run to the next), for
+    /// reproducible snapshot images.
+    pub hide_wall_time: bool,
     next_id: usize,
 }
 
@@ -242,6 +246,7 @@ impl Runs {
         let rows = summary_rows(summary);
         egui::Grid::new("summary-grid").striped(true).num_columns(2).show(ui, |ui| {
             for (k, v) in rows {
+                let v = if self.hide_wall_time && k == "solver_wall_s" { "–".to_owned() } else { v };
                 ui.label(k);
                 ui.label(v);
                 ui.end_row();

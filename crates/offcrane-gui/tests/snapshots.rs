@@ -1,0 +1,159 @@
+//! Snapshot images of the main views, drawn by a real renderer (wgpu; on
+//! Linux Mesa's software Vulkan driver, lavapipe) and compared with the
+//! images kept in `tests/snapshots/` within a small tolerance.
+//!
+//! Without a wgpu adapter (a machine without `mesa-vulkan-drivers` and
+//! `libvulkan1`) every test here says so on stderr and passes without
+//! checking anything; `tests/gui.rs` needs no renderer at all.
+//!
+//! After a wanted change of the look, write the new images with
+//! `UPDATE_SNAPSHOTS=1 cargo test -p offcrane-gui --test snapshots`, look
+//! at them, and commit them. A failing comparison leaves
+//! `tests/snapshots/NAME.new.png` and `NAME.diff.png` beside the image.
+//!
+//! A new view is one more `#[test]` calling [`snapshot`] with its name and
+//! a `setup` that brings the window to that view.
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui_kittest::kittest::Queryable;
+use egui_kittest::wgpu::WgpuTestRenderer;
+use egui_kittest::{Harness, SnapshotOptions};
+use offcrane::RunStatus;
+use offcrane_gui::OffcraneApp;
+
+/// The window size of every snapshot, logical points (one pixel each).
+const SIZE: [f32; 2] = [1400.0, 900.0];
+
+/// Per-pixel colour tolerance (kittest's weighted squared YIQ distance):
+/// its default, which absorbs the anti-aliasing differences between
+/// drivers.
+const THRESHOLD: f32 = 0.6;
+
+/// Pixels that may exceed [`THRESHOLD`]: a few hundred of the 1.26 M, so
+/// that another Mesa version's rounding of glyph edges passes while a
+/// moved widget, a changed number or a missing curve (thousands of
+/// pixels) fails.
+const MAX_FAILED_PIXELS: usize = 300;
+
+/// The case files are opened by this path, relative to the crate (the
+/// tests' working directory), so that the path shown in the window does
+/// not depend on where the checkout is.
+fn example(name: &str) -> PathBuf {
+    Path::new("../../examples").join(name)
+}
+
+/// A renderer on the first wgpu adapter found (software rasterizers
+/// first), or `None` after saying on stderr what to install.
+///
+/// The backends are Vulkan, Metal and DX12 (`WGPU_BACKEND` overrides):
+/// not GL, which Mesa's EGL would offer on a machine without the Vulkan
+/// driver and which draws a little differently from the lavapipe the
+/// images were made with.
+fn renderer() -> Option<WgpuTestRenderer> {
+    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
+    if let egui_wgpu::WgpuSetup::CreateNew(new) = &mut setup {
+        new.instance_descriptor.backends =
+            egui_wgpu::wgpu::Backends::from_env().unwrap_or(egui_wgpu::wgpu::Backends::PRIMARY);
+    }
+    let instance = pollster::block_on(setup.new_instance());
+    let config = egui_wgpu::WgpuConfiguration { wgpu_setup: setup, ..Default::default() };
+    let created = pollster::block_on(egui_wgpu::RenderState::create(
+        &config,
+        &instance,
+        None,
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    ));
+    // Straight to the process's stderr: the test harness captures `eprintln!`.
+    let mut err = std::io::stderr();
+    match created {
+        Ok(state) => {
+            let info = state.adapter.get_info();
+            let _ = writeln!(err, "snapshots: rendering with {} ({:?}, {})", info.name, info.backend, info.driver_info);
+            Some(WgpuTestRenderer::from_render_state(state))
+        }
+        Err(e) => {
+            let _ = writeln!(
+                err,
+                "snapshots: SKIPPED, no wgpu adapter ({e}); to run the snapshot tests install a Vulkan driver, \
+                 on Debian/Ubuntu: apt-get install mesa-vulkan-drivers libvulkan1"
+            );
+            None
+        }
+    }
+}
+
+/// Builds the window (a new [`OffcraneApp`] at [`SIZE`], wall times
+/// hidden), lets `setup` bring it to the view, and compares its image
+/// with `tests/snapshots/{name}.png`. Skips when there is no renderer.
+fn snapshot(name: &str, setup: impl FnOnce(&mut Harness<'static, OffcraneApp>)) {
+    let Some(renderer) = renderer() else { return };
+    let mut app = OffcraneApp::new();
+    app.runs.hide_wall_time = true;
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .renderer(renderer)
+        .build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app);
+    h.step();
+    setup(&mut h);
+    // No hover effects, tooltips or cursor; a few frames for the layout
+    // (grid columns take their widths from the frame before).
+    h.remove_cursor();
+    for _ in 0..4 {
+        h.step();
+    }
+    let options = SnapshotOptions::new()
+        .threshold(THRESHOLD)
+        .max_failed_pixels(MAX_FAILED_PIXELS)
+        .output_path(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots"));
+    if let Err(e) = h.try_snapshot_options(name, &options) {
+        panic!("{e}");
+    }
+}
+
+/// Opens `name` from the examples, as File > Open would.
+fn open(h: &mut Harness<'_, OffcraneApp>, name: &str) {
+    h.state_mut().open(&example(name)).unwrap();
+    h.step();
+}
+
+/// Presses Run and steps the window until the run is over (at most
+/// 300 s of wall time), then checks that it completed.
+fn run_to_the_end(h: &mut Harness<'_, OffcraneApp>) {
+    h.get_by_label("Run").click();
+    h.step();
+    assert!(h.state().runs.last().is_some(), "Run started a run");
+    let start = Instant::now();
+    while h.state().runs.last().is_some_and(|r| r.is_running()) {
+        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the run");
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let run = h.state().runs.last().unwrap();
+    assert_eq!(run.status, Some(RunStatus::Completed), "{}", run.status_text());
+}
+
+#[test]
+fn lc2_opened() {
+    snapshot("lc2-opened", |h| open(h, "lc2.toml"));
+}
+
+#[test]
+fn lc2_run_summary() {
+    snapshot("lc2-run-summary", |h| {
+        open(h, "lc2.toml");
+        run_to_the_end(h);
+    });
+}
+
+#[test]
+fn lc2_run_plots() {
+    snapshot("lc2-run-plots", |h| {
+        open(h, "lc2.toml");
+        run_to_the_end(h);
+        // The summary table folded away, so that the plots come up.
+        h.get_by_label("Summary").click();
+    });
+}
