@@ -28,15 +28,17 @@ use offcrane_gui::OffcraneApp;
 const SIZE: [f32; 2] = [1400.0, 900.0];
 
 /// Per-pixel colour tolerance (kittest's weighted squared YIQ distance):
-/// its default, which absorbs the anti-aliasing differences between
+/// its default, meant to absorb the anti-aliasing differences between
 /// drivers.
 const THRESHOLD: f32 = 0.6;
 
-/// Pixels that may exceed [`THRESHOLD`]: a few hundred of the 1.26 M, so
-/// that another Mesa version's rounding of glyph edges passes while a
-/// moved widget, a changed number or a missing curve (thousands of
-/// pixels) fails.
-const MAX_FAILED_PIXELS: usize = 300;
+/// Pixels that may exceed [`THRESHOLD`]. Measured on these views:
+/// lavapipe against itself differs in no pixel; Mesa's GL llvmpipe
+/// (`WGPU_BACKEND=gl`) against the lavapipe images in 2 pixels at
+/// threshold 0 and none at 0.6; unticking one checkbox fails 25 pixels,
+/// ending the curves one sample (2 ms) earlier 836. So 10: a little room
+/// for another driver's rounding, less than the smallest real change.
+const MAX_FAILED_PIXELS: usize = 10;
 
 /// The case files are opened by this path, relative to the crate (the
 /// tests' working directory), so that the path shown in the window does
