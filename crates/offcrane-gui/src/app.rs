@@ -44,6 +44,10 @@ pub enum View {
 /// elements (the paper's Fig. 10).
 pub const FLEXIBLE_ELEMENTS: [i64; 3] = [4, 3, 7];
 
+/// Width of the results view from which the summary table stands beside
+/// the plots rather than above them, points.
+pub const SIDE_BY_SIDE_WIDTH: f32 = 1000.0;
+
 /// The window's state.
 pub struct OffcraneApp {
     /// The scenario being edited, if one is open.
@@ -196,12 +200,29 @@ impl OffcraneApp {
                     egui::ScrollArea::vertical().id_salt("results-scroll").show(ui, |ui| {
                         ui.heading("Runs");
                         self.runs.ui(ui);
-                        egui::CollapsingHeader::new("Summary")
-                            .default_open(true)
-                            .show(ui, |ui| self.runs.summary_ui(ui));
-                        egui::CollapsingHeader::new("Time series")
-                            .default_open(true)
-                            .show(ui, |ui| self.plots.ui(ui, &self.runs));
+                        let summary = |ui: &mut Ui, runs: &Runs| {
+                            egui::CollapsingHeader::new("Summary")
+                                .default_open(true)
+                                .show(ui, |ui| runs.summary_ui(ui));
+                        };
+                        // The summary table beside the plots when there is
+                        // room, so that its long list does not push them
+                        // out of the window.
+                        if ui.available_width() >= SIDE_BY_SIDE_WIDTH {
+                            ui.horizontal_top(|ui| {
+                                ui.vertical(|ui| summary(ui, &self.runs));
+                                ui.vertical(|ui| {
+                                    egui::CollapsingHeader::new("Time series")
+                                        .default_open(true)
+                                        .show(ui, |ui| self.plots.ui(ui, &self.runs));
+                                });
+                            });
+                        } else {
+                            summary(ui, &self.runs);
+                            egui::CollapsingHeader::new("Time series")
+                                .default_open(true)
+                                .show(ui, |ui| self.plots.ui(ui, &self.runs));
+                        }
                     });
                 }
             }

@@ -9,5 +9,6 @@ pub mod forms;
 pub mod plots;
 pub mod runner;
 pub mod runs;
+pub mod screenshot;
 
 pub use app::OffcraneApp;
