@@ -9,7 +9,7 @@
 use std::time::Instant;
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon};
+use egui_plot::{Line, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon};
 use offcrane::model::{Drawing, Point};
 use offcrane::Summary;
 
@@ -48,12 +48,13 @@ impl Projection {
 }
 
 /// Colours of the parts.
-const STRUCTURE: Color32 = Color32::from_rgb(90, 90, 100);
+const STRUCTURE: Color32 = Color32::from_rgb(140, 140, 155);
 const BOOM: Color32 = Color32::from_rgb(230, 140, 20);
 const A_FRAME: Color32 = Color32::from_rgb(40, 110, 200);
-const ROPE: Color32 = Color32::from_rgb(30, 30, 30);
 const SLACK: Color32 = Color32::from_rgb(220, 30, 30);
 const DECK: Color32 = Color32::from_rgb(30, 140, 90);
+const SHEAVE: Color32 = Color32::from_rgb(170, 60, 190);
+const HOOK: Color32 = Color32::from_rgb(210, 170, 0);
 
 /// Points along a rope span from `a` to `b` that is `slack` m longer than
 /// the chord: a parabola bulging by d perpendicular to the chord, down (in
@@ -94,9 +95,12 @@ fn line(pts: &[Point], proj: Projection) -> PlotPoints<'static> {
 }
 
 /// Draws `d` into a plot in projection `proj`, with the structure's
-/// deformation multiplied by `scale`. The hook is drawn where the drawing
-/// has it (returned, for the tests: what the view shows).
-pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection) -> Point {
+/// deformation multiplied by `scale`, taut ropes in `ink` (the theme's
+/// strong text colour). The hook is drawn where the drawing has it
+/// (returned, for the tests: what the view shows).
+pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection, ink: Color32) -> Point {
+    #[allow(non_snake_case)]
+    let ROPE = ink;
     let s = d.structure_scaled(scale);
     let member = |plot: &mut PlotUi, name: &str, pts: &[Point], color: Color32, width: f32| {
         plot.line(Line::new(name.to_owned(), line(pts, proj)).color(color).width(width));
@@ -152,11 +156,30 @@ pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection) -> Poi
         &s.sheave,
         MarkerShape::Circle,
         5.0,
-        Color32::from_rgb(150, 40, 160),
+        SHEAVE,
     );
     marker(plot, "tip sheave".into(), &s.tip, MarkerShape::Circle, 3.5, ROPE);
-    marker(plot, "hook and load".into(), &d.hook, MarkerShape::Square, 7.0, Color32::from_rgb(200, 160, 0));
+    marker(plot, "hook and load".into(), &d.hook, MarkerShape::Square, 7.0, HOOK);
     d.hook
+}
+
+/// The colour key of [`draw`] (a legend inside the plots would cover the crane).
+pub fn key(ui: &mut Ui) {
+    let ink = ui.visuals().strong_text_color();
+    ui.horizontal_wrapped(|ui| {
+        for (name, color) in [
+            ("pedestal and king", STRUCTURE),
+            ("A-frame", A_FRAME),
+            ("boom", BOOM),
+            ("ropes", ink),
+            ("slack rope", SLACK),
+            ("shock absorber sheave (dot)", SHEAVE),
+            ("hook and load (square)", HOOK),
+            ("deck", DECK),
+        ] {
+            ui.label(egui::RichText::new(name).color(color).strong());
+        }
+    });
 }
 
 /// The extent of every drawing of a run in a projection, with a margin:
@@ -272,6 +295,7 @@ impl CraneView {
             d.hook[2],
             d.hook[2] - d.deck_point[2],
         ));
+        key(ui);
         let width = ((ui.available_width() - 12.0) / 2.0).max(150.0);
         let mut hook = None;
         ui.horizontal(|ui| {
@@ -283,13 +307,13 @@ impl CraneView {
                         .height(340.0)
                         .data_aspect(1.0)
                         .x_axis_label("x (m)")
-                        .y_axis_label(proj.y_label())
-                        .legend(Legend::default());
+                        .y_axis_label(proj.y_label());
                     if let Some((lo, hi)) = extent(&run.frames, proj) {
                         plot = plot.include_x(lo[0]).include_x(hi[0]).include_y(lo[1]).include_y(hi[1]);
                     }
+                    let ink = ui.visuals().strong_text_color();
                     plot.show(ui, |p| {
-                        hook = Some(draw(p, d, self.deformation_scale, proj));
+                        hook = Some(draw(p, d, self.deformation_scale, proj, ink));
                     });
                 });
             }
@@ -325,8 +349,7 @@ impl CraneView {
                     *t = Some(now);
                 }
             }
-            ui.label("speed");
-            egui::ComboBox::from_id_salt("crane-speed").selected_text(format!("{}×", self.speed)).show_ui(ui, |ui| {
+            egui::ComboBox::from_label("speed").selected_text(format!("{}×", self.speed)).show_ui(ui, |ui| {
                 for s in [0.1, 0.25, 0.5, 1.0, 2.0, 5.0] {
                     ui.selectable_value(&mut self.speed, s, format!("{s}×"));
                 }

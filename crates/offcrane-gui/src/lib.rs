@@ -13,5 +13,6 @@ pub mod modes_view;
 pub mod plots;
 pub mod runner;
 pub mod runs;
+pub mod screenshot;
 
 pub use app::OffcraneApp;

@@ -6,12 +6,12 @@
 use std::time::Instant;
 
 use egui::Ui;
-use egui_plot::{Legend, Plot};
+use egui_plot::Plot;
 use offcrane::model::Drawing;
 use offcrane::modes::ModalAnalysis;
 use offcrane::Scenario;
 
-use crate::crane_view::{draw, Projection};
+use crate::crane_view::{draw, key, Projection};
 
 /// How often an animated mode shape swings, Hz (whatever its frequency).
 pub const ANIMATION_HZ: f64 = 0.5;
@@ -132,6 +132,7 @@ impl ModesView {
             c.analysis.coordinates.len()
         ));
         let rows = self.table();
+        key(ui);
         ui.horizontal_top(|ui| {
             ui.vertical(|ui| {
                 egui::ScrollArea::vertical().id_salt("modes-table").max_height(380.0).show(ui, |ui| {
@@ -180,8 +181,7 @@ impl ModesView {
                         .height(380.0)
                         .data_aspect(1.0)
                         .x_axis_label("x (m)")
-                        .y_axis_label(if proj == Projection::Side { "z (m)" } else { "y (m)" })
-                        .legend(Legend::default());
+                        .y_axis_label(if proj == Projection::Side { "z (m)" } else { "y (m)" });
                     let (i, j) = if proj == Projection::Side { (0, 2) } else { (0, 1) };
                     for p in plus.points().chain(minus.points()) {
                         plot = plot
@@ -190,8 +190,9 @@ impl ModesView {
                             .include_y(p[j] - 2.0)
                             .include_y(p[j] + 2.0);
                     }
+                    let ink = ui.visuals().strong_text_color();
                     plot.show(ui, |p| {
-                        draw(p, &d, 1.0, proj);
+                        draw(p, &d, 1.0, proj, ink);
                     });
                 });
             }

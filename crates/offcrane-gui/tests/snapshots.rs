@@ -1,0 +1,185 @@
+//! Snapshot images of the main views, drawn by a real renderer (wgpu; on
+//! Linux Mesa's software Vulkan driver, lavapipe) and compared with the
+//! images kept in `tests/snapshots/` within a small tolerance.
+//!
+//! Without a wgpu adapter (a machine without `mesa-vulkan-drivers` and
+//! `libvulkan1`) every test here says so on stderr and passes without
+//! checking anything; `tests/gui.rs` needs no renderer at all.
+//!
+//! After a wanted change of the look, write the new images with
+//! `UPDATE_SNAPSHOTS=1 cargo test -p offcrane-gui --test snapshots`, look
+//! at them, and commit them. A failing comparison leaves
+//! `tests/snapshots/NAME.new.png` and `NAME.diff.png` beside the image.
+//!
+//! A new view is one more `#[test]` calling [`snapshot`] with its name and
+//! a `setup` that brings the window to that view.
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui_kittest::kittest::Queryable;
+use egui_kittest::wgpu::WgpuTestRenderer;
+use egui_kittest::{Harness, SnapshotOptions};
+use offcrane::RunStatus;
+use offcrane_gui::OffcraneApp;
+
+/// The window size of every snapshot, logical points (one pixel each).
+const SIZE: [f32; 2] = [1400.0, 900.0];
+
+/// Per-pixel colour tolerance (kittest's weighted squared YIQ distance):
+/// its default, meant to absorb the anti-aliasing differences between
+/// drivers.
+const THRESHOLD: f32 = 0.6;
+
+/// Pixels that may exceed [`THRESHOLD`]. Measured on these views:
+/// lavapipe against itself differs in no pixel; Mesa's GL llvmpipe
+/// (`WGPU_BACKEND=gl`) against the lavapipe images in 2 pixels at
+/// threshold 0 and none at 0.6; unticking one checkbox fails 25 pixels,
+/// ending the curves one sample (2 ms) earlier 836. So 10: a little room
+/// for another driver's rounding, less than the smallest real change.
+const MAX_FAILED_PIXELS: usize = 10;
+
+/// The case files are opened by this path, relative to the crate (the
+/// tests' working directory), so that the path shown in the window does
+/// not depend on where the checkout is.
+fn example(name: &str) -> PathBuf {
+    Path::new("../../examples").join(name)
+}
+
+/// A renderer on the first wgpu adapter found (software rasterizers
+/// first), or `None` after saying on stderr what to install.
+///
+/// The backends are Vulkan, Metal and DX12 (`WGPU_BACKEND` overrides):
+/// not GL, which Mesa's EGL would offer on a machine without the Vulkan
+/// driver and which draws a little differently from the lavapipe the
+/// images were made with.
+fn renderer() -> Option<WgpuTestRenderer> {
+    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
+    if let egui_wgpu::WgpuSetup::CreateNew(new) = &mut setup {
+        new.instance_descriptor.backends =
+            egui_wgpu::wgpu::Backends::from_env().unwrap_or(egui_wgpu::wgpu::Backends::PRIMARY);
+    }
+    let instance = pollster::block_on(setup.new_instance());
+    let config = egui_wgpu::WgpuConfiguration { wgpu_setup: setup, ..Default::default() };
+    let created = pollster::block_on(egui_wgpu::RenderState::create(
+        &config,
+        &instance,
+        None,
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    ));
+    // Straight to the process's stderr: the test harness captures `eprintln!`.
+    let mut err = std::io::stderr();
+    match created {
+        Ok(state) => {
+            let info = state.adapter.get_info();
+            let _ = writeln!(err, "snapshots: rendering with {} ({:?}, {})", info.name, info.backend, info.driver_info);
+            Some(WgpuTestRenderer::from_render_state(state))
+        }
+        Err(e) => {
+            let _ = writeln!(
+                err,
+                "snapshots: SKIPPED, no wgpu adapter ({e}); to run the snapshot tests install a Vulkan driver, \
+                 on Debian/Ubuntu: apt-get install mesa-vulkan-drivers libvulkan1"
+            );
+            None
+        }
+    }
+}
+
+/// Builds the window (a new [`OffcraneApp`] at [`SIZE`], wall times
+/// hidden), lets `setup` bring it to the view, and compares its image
+/// with `tests/snapshots/{name}.png`. Skips when there is no renderer.
+fn snapshot(name: &str, setup: impl FnOnce(&mut Harness<'static, OffcraneApp>)) {
+    let Some(renderer) = renderer() else { return };
+    let mut app = OffcraneApp::new();
+    app.runs.hide_wall_time = true;
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .renderer(renderer)
+        .build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app);
+    h.step();
+    setup(&mut h);
+    // No hover effects, tooltips or cursor; a few frames for the layout
+    // (grid columns take their widths from the frame before).
+    h.remove_cursor();
+    for _ in 0..4 {
+        h.step();
+    }
+    let options = SnapshotOptions::new()
+        .threshold(THRESHOLD)
+        .max_failed_pixels(MAX_FAILED_PIXELS)
+        .output_path(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots"));
+    if let Err(e) = h.try_snapshot_options(name, &options) {
+        panic!("{e}");
+    }
+}
+
+/// Opens `name` from the examples, as File > Open would.
+fn open(h: &mut Harness<'_, OffcraneApp>, name: &str) {
+    h.state_mut().open(&example(name)).unwrap();
+    h.step();
+}
+
+/// Presses Run and steps the window until the run is over (at most
+/// 300 s of wall time), then checks that it completed.
+fn run_to_the_end(h: &mut Harness<'_, OffcraneApp>) {
+    h.get_by_label("Run").click();
+    h.step();
+    assert!(h.state().runs.last().is_some(), "Run started a run");
+    let start = Instant::now();
+    while h.state().runs.last().is_some_and(|r| r.is_running()) {
+        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the run");
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let run = h.state().runs.last().unwrap();
+    assert_eq!(run.status, Some(RunStatus::Completed), "{}", run.status_text());
+}
+
+#[test]
+fn lc2_opened() {
+    snapshot("lc2-opened", |h| open(h, "lc2.toml"));
+}
+
+#[test]
+fn lc2_run_crane() {
+    snapshot("lc2-run-crane", |h| {
+        open(h, "lc2.toml");
+        run_to_the_end(h);
+        // The crane at 3 s, hanging just after lift-off.
+        h.state_mut().plots.cursor_t = Some(3.0);
+    });
+}
+
+#[test]
+fn lc2_run_plots() {
+    snapshot("lc2-run-plots", |h| {
+        open(h, "lc2.toml");
+        run_to_the_end(h);
+        // The crane view folded away, so that the plots come up.
+        h.get_by_label("Crane").click();
+    });
+}
+
+#[test]
+fn lc2_shock_absorber() {
+    snapshot("lc2-shock-absorber", |h| {
+        open(h, "lc2.toml");
+        run_to_the_end(h);
+        h.get_by_label("Shock absorber").click();
+    });
+}
+
+#[test]
+fn lc2_modes() {
+    snapshot("lc2-modes", |h| {
+        open(h, "lc2.toml");
+        h.get_by_label("Modes").click();
+        h.step();
+        h.get_by_label("Compute modes").click();
+        h.step();
+        // The first mode shape at the end of its swing, still.
+        h.state_mut().modes.playing = false;
+    });
+}
