@@ -94,11 +94,19 @@ fn line(pts: &[Point], proj: Projection) -> PlotPoints<'static> {
     PlotPoints::from(pts.iter().map(|p| [p[i], p[j]]).collect::<Vec<_>>())
 }
 
+/// What [`draw`] drew, in {0} (for the tests: what the view shows).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drawn {
+    /// The hook.
+    pub hook: Point,
+    /// The hoist rope's polyline from the drum to the hook (sagging where slack).
+    pub hoist: Vec<Point>,
+}
+
 /// Draws `d` into a plot in projection `proj`, with the structure's
 /// deformation multiplied by `scale`, taut ropes in `ink` (the theme's
-/// strong text colour). The hook is drawn where the drawing has it
-/// (returned, for the tests: what the view shows).
-pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection, ink: Color32) -> Point {
+/// strong text colour). The hook is drawn where the drawing has it.
+pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection, ink: Color32) -> Drawn {
     #[allow(non_snake_case)]
     let ROPE = ink;
     let s = d.structure_scaled(scale);
@@ -147,6 +155,7 @@ pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection, ink: C
     hoist.extend(sagging_span(&hp[n - 2], &hp[n - 1], d.hoist.slack).into_iter().skip(1));
     let hoist_name = if d.hoist.is_taut() { "hoist rope" } else { "hoist rope (slack)" };
     member(plot, hoist_name, &hoist, if d.hoist.is_taut() { ROPE } else { SLACK }, 1.5);
+    let hoist = hoist.clone();
     let marker = |plot: &mut PlotUi, name: String, p: &Point, shape: MarkerShape, radius: f32, color: Color32| {
         plot.points(Points::new(name, vec![[p[i], p[j]]]).shape(shape).radius(radius).color(color).filled(true));
     };
@@ -160,7 +169,7 @@ pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection, ink: C
     );
     marker(plot, "tip sheave".into(), &s.tip, MarkerShape::Circle, 3.5, ROPE);
     marker(plot, "hook and load".into(), &d.hook, MarkerShape::Square, 7.0, HOOK);
-    d.hook
+    Drawn { hook: d.hook, hoist }
 }
 
 /// The colour key of [`draw`] (a legend inside the plots would cover the crane).
@@ -253,9 +262,9 @@ pub struct CraneView {
     pub speed: f64,
     /// Deformation scale factor of the flexible members.
     pub deformation_scale: f64,
-    /// The hook position drawn in the last frame, {0}, m, and the time of
+    /// What the last frame drew (the side elevation's), and the time of
     /// the drawing it came from, s.
-    pub drawn: Option<(f64, Point)>,
+    pub drawn: Option<(f64, Drawn)>,
     last_tick: Option<Instant>,
 }
 
@@ -313,7 +322,10 @@ impl CraneView {
                     }
                     let ink = ui.visuals().strong_text_color();
                     plot.show(ui, |p| {
-                        hook = Some(draw(p, d, self.deformation_scale, proj, ink));
+                        let drawn = draw(p, d, self.deformation_scale, proj, ink);
+                        if proj == Projection::Side {
+                            hook = Some(drawn);
+                        }
                     });
                 });
             }

@@ -4,37 +4,20 @@
 //! and `offcrane paper`) writes for the same scenario.
 
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
 
+mod common;
+
+use common::{example, harness, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use offcrane::RunStatus;
 use offcrane_gui::OffcraneApp;
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
-}
 
 fn temp_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("offcrane-gui-export-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
-}
-
-fn harness(app: OffcraneApp) -> Harness<'static, OffcraneApp> {
-    Harness::builder().with_size([1800.0, 1600.0]).build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app)
-}
-
-/// Steps the window until `done` holds (at most 300 s of wall time).
-fn step_until(h: &mut Harness<'_, OffcraneApp>, what: &str, done: impl Fn(&OffcraneApp) -> bool) {
-    let start = Instant::now();
-    while !done(h.state()) {
-        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for {what}");
-        h.step();
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    h.step();
 }
 
 /// Opens `name`, applies `edit` to the editor, runs it from the Run button

@@ -2,57 +2,14 @@
 //! widgets are found through the accessibility tree, clicked and typed
 //! into, and the results read from the app state and from the shown text.
 
-use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+mod common;
 
+use common::{harness, opened, run_finished, set_field, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use offcrane::RunStatus;
 use offcrane_gui::runs::summary_rows;
 use offcrane_gui::OffcraneApp;
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
-}
-
-fn harness(app: OffcraneApp) -> Harness<'static, OffcraneApp> {
-    Harness::builder().with_size([1800.0, 1600.0]).build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app)
-}
-
-fn opened(name: &str) -> Harness<'static, OffcraneApp> {
-    let mut app = OffcraneApp::new();
-    app.open(&example(name)).unwrap();
-    let mut h = harness(app);
-    h.step();
-    h
-}
-
-/// Steps the window until `done` holds (at most 300 s of wall time).
-fn step_until(h: &mut Harness<'_, OffcraneApp>, what: &str, done: impl Fn(&OffcraneApp) -> bool) {
-    let start = Instant::now();
-    while !done(h.state()) {
-        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for {what}");
-        h.step();
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    h.step();
-}
-
-/// Types `text` into the form field of the dotted key `path` (replacing
-/// its text).
-fn set_field(h: &mut Harness<'_, OffcraneApp>, path: &str, text: &str) {
-    let path = path.to_owned();
-    h.get_by(move |n| {
-        n.role() == egui::accesskit::Role::TextInput && n.label().is_some_and(|l| l.lines().next() == Some(&path))
-    })
-    .set_text_value_accesskit(text);
-    h.step();
-    h.step();
-}
-
-fn run_finished(app: &OffcraneApp) -> bool {
-    app.runs.last().is_some_and(|r| !r.is_running())
-}
 
 #[test]
 fn lc2_run_shows_the_peaks_of_the_library() {

@@ -23,7 +23,8 @@ fn scrubbing_draws_the_hook_where_the_time_series_has_it() {
         h.step();
         h.step();
         assert_eq!(h.state().plots.cursor_t, Some(target), "the plots' cursor follows the time line");
-        let (t, hook) = h.state().crane.drawn.expect("the crane is drawn");
+        let (t, drawn) = h.state().crane.drawn.clone().expect("the crane is drawn");
+        let hook = drawn.hook;
         // The nearest drawing: drawings every 0.02 s.
         assert!((t - target).abs() <= 0.01 + 1e-9, "drawn at {t} for {target}");
         let sample = expected.iter().find(|s| s.t == t).unwrap_or_else(|| panic!("a sample at {t}"));
@@ -35,7 +36,14 @@ fn scrubbing_draws_the_hook_where_the_time_series_has_it() {
         if target == 0.0 {
             // LC-2 starts with 1 m of slack in the hoist rope.
             assert!(shows(&h, "slack by 1.000 m"));
-            assert_eq!(h.query_all_by_label("hoist rope (slack)").count(), 2, "side and plan draw it slack");
+            // Drawn sagging from the tip sheave: longer than the chord by the slack.
+            let tip = h.state().runs.last().unwrap().frames[0].structure.tip;
+            let from_tip = drawn.hoist.iter().position(|p| *p == tip).expect("the rope runs over the tip sheave");
+            let span = &drawn.hoist[from_tip..];
+            let d = |a: &[f64; 3], b: &[f64; 3]| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+            let length: f64 = span.windows(2).map(|w| d(&w[0], &w[1])).sum();
+            let chord = d(&tip, &hook);
+            assert!(((length - chord) - 1.0).abs() < 0.05, "drawn {length} m over a {chord} m chord");
         }
     }
     // The events of the summary are on the time line.
