@@ -120,6 +120,20 @@ impl OffcraneApp {
         }
     }
 
+    /// Opens the crane file `path` into the case being edited: its crane
+    /// replaces the case's (validated as any edit; the case keeps its file).
+    pub fn open_crane(&mut self, path: &Path) -> Result<(), String> {
+        let result = (|| {
+            let editor = self.editor.as_mut().ok_or("open a load case first: a crane file goes into a case")?;
+            let crane = offcrane::scenario::load_crane(path).map_err(|e| e.to_string())?;
+            let text = offcrane::scenario::crane_to_toml(&crane);
+            let table: Table = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            editor.apply(Edit::Set("crane".into(), Value::Table(table)));
+            Ok(format!("opened the crane file {} into the case", path.display()))
+        })();
+        self.report(result)
+    }
+
     /// Writes the edited scenario to `path` as one self-contained case
     /// file (crane inline), whole, and makes it the editor's file.
     pub fn save_to(&mut self, path: &Path) -> Result<(), String> {
@@ -290,6 +304,7 @@ impl OffcraneApp {
             if let Some(path) = chosen {
                 let ok = match purpose {
                     Purpose::Open => self.open(&path),
+                    Purpose::OpenCrane => self.open_crane(&path),
                     Purpose::SaveCase => self.save_to(&path),
                     Purpose::SaveCrane => self.save_crane_to(&path),
                     export => self.export_to(export, &path),
@@ -311,6 +326,13 @@ impl OffcraneApp {
             ui.menu_button("File", |ui| {
                 if ui.button("Open…").clicked() {
                     self.dialog = Some(FileDialog::new(Purpose::Open, &self.dialog_start()));
+                }
+                if ui
+                    .add_enabled(self.editor.is_some(), egui::Button::new("Open crane file…"))
+                    .on_hover_text("replace the crane of the case being edited by a crane file's")
+                    .clicked()
+                {
+                    self.dialog = Some(FileDialog::new(Purpose::OpenCrane, &self.dialog_start()));
                 }
                 let valid = self.editor.as_ref().is_some_and(|e| e.scenario().is_some());
                 if ui

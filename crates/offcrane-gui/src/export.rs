@@ -374,7 +374,7 @@ impl Exports {
                 self.job = Some(Job::start("paper figures 8–10", move |p, c| paper_to(&out, p, c), wake));
                 Ok(None)
             }
-            Purpose::Open | Purpose::SaveCase | Purpose::SaveCrane => Err("not an export".into()),
+            Purpose::Open | Purpose::OpenCrane | Purpose::SaveCase | Purpose::SaveCrane => Err("not an export".into()),
         }
     }
 

@@ -11,6 +11,8 @@ use egui::Context;
 pub enum Purpose {
     /// Open a case file.
     Open,
+    /// Open a crane file into the case being edited.
+    OpenCrane,
     /// Save the scenario as one self-contained case file.
     SaveCase,
     /// Save the crane as a crane file.
@@ -29,6 +31,7 @@ impl Purpose {
     fn title(self) -> &'static str {
         match self {
             Purpose::Open => "Open a load case",
+            Purpose::OpenCrane => "Open a crane file (replaces the crane of the case being edited)",
             Purpose::SaveCase => "Save the load case as (crane inline)",
             Purpose::SaveCrane => "Save the crane file as",
             Purpose::ExportCsv => "Export the time series (CSV) as",
@@ -40,7 +43,7 @@ impl Purpose {
 
     fn button(self) -> &'static str {
         match self {
-            Purpose::Open => "Open file",
+            Purpose::Open | Purpose::OpenCrane => "Open file",
             Purpose::SaveCase | Purpose::SaveCrane => "Save file",
             Purpose::ExportCsv | Purpose::ExportSummary | Purpose::ExportPlots => "Export file",
             Purpose::PaperFolder => "Choose folder",
@@ -50,7 +53,7 @@ impl Purpose {
     /// The file endings listed (none for a folder).
     pub fn extensions(self) -> &'static [&'static str] {
         match self {
-            Purpose::Open | Purpose::SaveCase | Purpose::SaveCrane => &["toml"],
+            Purpose::Open | Purpose::OpenCrane | Purpose::SaveCase | Purpose::SaveCrane => &["toml"],
             Purpose::ExportCsv => &["csv"],
             Purpose::ExportSummary => &["json"],
             Purpose::ExportPlots => &["png", "svg"],

@@ -122,6 +122,45 @@ fn save_as_then_reopen_gives_the_same_scenario() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// File > Open crane file… puts a crane file's crane into the case being
+/// edited: the scenario is the case's with that crane, and a crane file
+/// that breaks a rule is refused with the library's message, the case
+/// unchanged.
+#[test]
+fn a_crane_file_opens_into_the_case() {
+    let mut h = opened("lc2.toml");
+    let before = h.state().editor.as_ref().unwrap().scenario().unwrap().clone();
+    let dir = std::env::temp_dir().join(format!("offcrane-gui-crane-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(common::example("reference-crane.toml")).unwrap();
+    let heavier = text.replacen("mass_kg = 22000.0", "mass_kg = 25000.0", 1);
+    assert_ne!(heavier, text, "the reference crane has a member of 22 t");
+    let path = dir.join("heavier-crane.toml");
+    std::fs::write(&path, &heavier).unwrap();
+    h.get_by_label("File").click();
+    h.run();
+    h.get_by_label("Open crane file…").click();
+    h.run();
+    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path"))
+        .set_text_value_accesskit(&path.display().to_string());
+    h.step();
+    h.get_by_label("Open file").click();
+    h.step();
+    h.step();
+    let after = h.state().editor.as_ref().unwrap().scenario().expect("valid").clone();
+    let crane = offcrane::scenario::load_crane(&path).unwrap();
+    assert_eq!(after.crane, crane);
+    assert_ne!(after.crane, before.crane);
+    assert_eq!(after.case, before.case);
+
+    let broken = dir.join("broken-crane.toml");
+    std::fs::write(&broken, text.replacen("mass_kg = 22000.0", "mass_kg = -1.0", 1)).unwrap();
+    let e = h.state_mut().open_crane(&broken).unwrap_err();
+    assert!(e.contains("broken-crane.toml") && e.contains("mass_kg"), "{e}");
+    assert_eq!(h.state().editor.as_ref().unwrap().scenario(), Some(&after));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn quick_toggles_edit_the_scenario() {
     let mut h = opened("lc2.toml");
