@@ -324,6 +324,35 @@ impl Editor {
         set_in(&mut self.table, &parse_path(path), v);
     }
 
+    /// A key that the library's error names and the forms cannot show or
+    /// drop: a missing key (e.g. `load.below_tip_m` once `load.start` is
+    /// "in_air") gets an Add button that puts in its documented default,
+    /// or 0 (or "" for a key without a unit) for the user to edit; a key
+    /// present that is optional (it has a documented default, e.g.
+    /// `load.slack_m`, which only some starts take) gets a Remove button.
+    fn key_fix_ui(&mut self, ui: &mut Ui, docs: &KeyDocs) {
+        let Some(field) = self.error.as_ref().and_then(|e| e.field.clone()) else { return };
+        let doc = docs.lookup(&field);
+        let tip = doc.map(|d| d.tooltip()).unwrap_or_default();
+        if self.get(&field).is_none() {
+            let value = match doc {
+                Some(d) => match d.default.trim().parse::<f64>() {
+                    Ok(v) => Value::Float(v),
+                    Err(_) if d.unit == "–" => Value::String(String::new()),
+                    Err(_) => Value::Float(0.0),
+                },
+                None => Value::Float(0.0),
+            };
+            if ui.button(format!("Add {field}")).on_hover_text(tip).clicked() {
+                self.apply(Edit::Set(field, value));
+            }
+        } else if doc.is_some_and(|d| d.default.trim() != "required")
+            && ui.button(format!("Remove {field}")).on_hover_text(format!("use its default\n{tip}")).clicked()
+        {
+            self.apply(Edit::Remove(field));
+        }
+    }
+
     /// The editor's panel: the library's verdict, then the forms or the
     /// TOML text.
     pub fn ui(&mut self, ui: &mut Ui, docs: &KeyDocs) {
@@ -332,6 +361,7 @@ impl Editor {
         } else {
             ui.label(RichText::new("Scenario valid").color(Color32::DARK_GREEN));
         }
+        self.key_fix_ui(ui, docs);
         for w in &self.warnings {
             ui.label(RichText::new(format!("warning: {w}")).color(Color32::from_rgb(180, 120, 0)));
         }

@@ -22,7 +22,7 @@ pub struct PlotSpec {
 pub const PLOTS: &[PlotSpec] = &[
     PlotSpec { title: "Rope tension (one line)", unit: "N", columns: &["hoist_tension_N", "luffing_tension_N"] },
     PlotSpec { title: "Hook load", unit: "N", columns: &["hook_load_N"] },
-    PlotSpec { title: "Load height in {0}", unit: "m", columns: &["load_z_m"] },
+    PlotSpec { title: "Load and deck height in {0}", unit: "m", columns: &["load_z_m", "deck_z_m"] },
     PlotSpec { title: "Height above deck", unit: "m", columns: &["height_above_deck_m"] },
     PlotSpec { title: "Sheave stroke", unit: "m", columns: &["sa_stroke_m"] },
     PlotSpec { title: "Sheave force", unit: "N", columns: &["sa_force_N"] },

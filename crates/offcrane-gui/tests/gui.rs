@@ -161,6 +161,32 @@ fn a_crane_file_opens_into_the_case() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Switching the load's start to "in_air" in the forms: the library asks
+/// for `load.below_tip_m`, which the forms add, and refuses `slack_m`,
+/// which they remove; the scenario is then the library's.
+#[test]
+fn keys_a_choice_needs_are_added_and_those_it_refuses_removed() {
+    let mut h = opened("lc2.toml");
+    set_field(&mut h, "load.start", "in_air");
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("in_air takes no slack_m");
+    assert_eq!(error.field.as_deref(), Some("load.slack_m"), "{}", error.display);
+    h.get_by_label("Remove load.slack_m").click();
+    h.step();
+    h.step();
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("in_air needs below_tip_m");
+    assert_eq!(error.field.as_deref(), Some("load.below_tip_m"), "{}", error.display);
+    h.get_by_label("Add load.below_tip_m").click();
+    h.step();
+    h.step();
+    set_field(&mut h, "load.below_tip_m", "10");
+    let editor = h.state().editor.as_ref().unwrap();
+    let scenario = editor.scenario().unwrap_or_else(|| panic!("{:?}", editor.error()));
+    assert!(matches!(
+        scenario.case.load.start,
+        offcrane::description::LoadStart::InAir { below_tip, .. } if below_tip == 10.0
+    ));
+}
+
 #[test]
 fn quick_toggles_edit_the_scenario() {
     let mut h = opened("lc2.toml");
