@@ -211,13 +211,7 @@ fn extent(frames: &[Drawing], proj: Projection) -> Option<([f64; 2], [f64; 2])> 
 
 /// The drawing nearest to time `t` (drawings in time order).
 pub fn nearest_frame(frames: &[Drawing], t: f64) -> Option<&Drawing> {
-    let i = frames.partition_point(|d| d.t < t);
-    let after = frames.get(i);
-    let before = i.checked_sub(1).and_then(|j| frames.get(j));
-    match (before, after) {
-        (Some(b), Some(a)) => Some(if (t - b.t) <= (a.t - t) { b } else { a }),
-        (b, a) => b.or(a),
-    }
+    crate::plots::nearest_in_time(frames, t, |d| d.t)
 }
 
 /// One event of a run on the time line.

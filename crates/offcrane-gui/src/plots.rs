@@ -90,11 +90,17 @@ pub fn decimate(points: &[[f64; 2]], x_min: f64, x_max: f64, buckets: usize) -> 
 
 /// The sample nearest to time `t` (samples sorted by time).
 pub fn nearest(samples: &[Sample], t: f64) -> Option<&Sample> {
-    let i = samples.partition_point(|s| s.t < t);
-    let after = samples.get(i);
-    let before = i.checked_sub(1).and_then(|j| samples.get(j));
+    nearest_in_time(samples, t, |s| s.t)
+}
+
+/// The item nearest to time `t` of items sorted by their `time` (s); the
+/// earlier of two equally near.
+pub fn nearest_in_time<T>(items: &[T], t: f64, time: impl Fn(&T) -> f64) -> Option<&T> {
+    let i = items.partition_point(|x| time(x) < t);
+    let after = items.get(i);
+    let before = i.checked_sub(1).and_then(|j| items.get(j));
     match (before, after) {
-        (Some(b), Some(a)) => Some(if (t - b.t) <= (a.t - t) { b } else { a }),
+        (Some(b), Some(a)) => Some(if (t - time(b)) <= (time(a) - t) { b } else { a }),
         (b, a) => b.or(a),
     }
 }

@@ -38,18 +38,7 @@ fn ran(name: &str, edit: impl FnOnce(&mut offcrane_gui::forms::Editor)) -> Harne
 /// Export > `item`, then `path` typed into the file dialog and `button`
 /// pressed.
 fn export_via_menu(h: &mut Harness<'_, OffcraneApp>, item: &str, path: &Path, button: &str) {
-    h.get_by_label("Export").click();
-    h.step();
-    h.step();
-    h.get_by_label(item).click();
-    h.step();
-    h.step();
-    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path"))
-        .set_text_value_accesskit(&path.display().to_string());
-    h.step();
-    h.get_by_label(button).click();
-    h.step();
-    h.step();
+    common::via_file_dialog(h, "Export", item, path, button);
 }
 
 fn message(h: &Harness<'_, OffcraneApp>) -> (String, bool) {

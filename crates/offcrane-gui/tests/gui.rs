@@ -100,16 +100,7 @@ fn save_as_then_reopen_gives_the_same_scenario() {
     let dir = std::env::temp_dir().join(format!("offcrane-gui-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("edited.toml");
-    h.get_by_label("File").click();
-    h.run();
-    h.get_by_label("Save as…").click();
-    h.run();
-    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path"))
-        .set_text_value_accesskit(&path.display().to_string());
-    h.step();
-    h.get_by_label("Save file").click();
-    h.step();
-    h.step();
+    common::via_file_dialog(&mut h, "File", "Save as…", &path, "Save file");
     assert!(path.is_file(), "saved: {:?}", h.state().message);
     assert_eq!(h.state().editor.as_ref().unwrap().file, path);
 
@@ -137,16 +128,7 @@ fn a_crane_file_opens_into_the_case() {
     assert_ne!(heavier, text, "the reference crane has a member of 22 t");
     let path = dir.join("heavier-crane.toml");
     std::fs::write(&path, &heavier).unwrap();
-    h.get_by_label("File").click();
-    h.run();
-    h.get_by_label("Open crane file…").click();
-    h.run();
-    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path"))
-        .set_text_value_accesskit(&path.display().to_string());
-    h.step();
-    h.get_by_label("Open file").click();
-    h.step();
-    h.step();
+    common::via_file_dialog(&mut h, "File", "Open crane file…", &path, "Open file");
     let after = h.state().editor.as_ref().unwrap().scenario().expect("valid").clone();
     let crane = offcrane::scenario::load_crane(&path).unwrap();
     assert_eq!(after.crane, crane);

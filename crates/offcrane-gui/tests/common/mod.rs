@@ -72,3 +72,20 @@ pub fn shows(h: &Harness<'_, OffcraneApp>, part: &str) -> bool {
         .next()
         .is_some()
 }
+
+/// `menu` > `item` (e.g. File > Save as…), then `path` typed into the file
+/// dialog and its `button` pressed.
+pub fn via_file_dialog(h: &mut Harness<'_, OffcraneApp>, menu: &str, item: &str, path: &Path, button: &str) {
+    h.get_by_label(menu).click();
+    h.step();
+    h.step();
+    h.get_by_label(item).click();
+    h.step();
+    h.step();
+    h.get_by(|n| n.role() == egui::accesskit::Role::TextInput && n.label().as_deref() == Some("file path"))
+        .set_text_value_accesskit(&path.display().to_string());
+    h.step();
+    h.get_by_label(button).click();
+    h.step();
+    h.step();
+}
