@@ -15,9 +15,14 @@
 //! `sin_cos` per component instead of one per component and coordinate).
 //! It is an enum so that further kinds of motion (recorded time series) can
 //! be added as variants without changing its users.
+//!
+//! Sea states ([`Spectrum`], [`components`]): the wave spectra of
+//! DNV-RP-C205 and their realisations as wave components.
 
+mod sea;
 mod waves;
 
+pub use sea::{components, default_gamma, Discretisation, Spectrum};
 pub use waves::{Rao, Wave, WaveMotion};
 
 use nalgebra::Vector3;
