@@ -73,6 +73,7 @@ pub mod results;
 pub mod scenario;
 pub mod simulate;
 pub mod statics;
+pub mod statistics;
 pub(crate) mod trace;
 
 #[cfg(test)]
