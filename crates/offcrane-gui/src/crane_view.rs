@@ -191,9 +191,16 @@ pub fn key(ui: &mut Ui) {
     });
 }
 
+/// A view's lower-left and upper-right corners, m.
+type Extent = ([f64; 2], [f64; 2]);
+
+/// The side and plan extents of a run's drawings, with the run's id and
+/// number of drawings they were found from.
+type Extents = ((usize, usize), [Option<Extent>; 2]);
+
 /// The extent of every drawing of a run in a projection, with a margin:
 /// the view keeps it, so that the crane does not jump as it moves.
-fn extent(frames: &[Drawing], proj: Projection) -> Option<([f64; 2], [f64; 2])> {
+fn extent(frames: &[Drawing], proj: Projection) -> Option<Extent> {
     let (i, j) = proj.axes();
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
@@ -260,11 +267,13 @@ pub struct CraneView {
     /// the drawing it came from, s.
     pub drawn: Option<(f64, Drawn)>,
     last_tick: Option<Instant>,
+    /// The views' extents and the run (id, number of drawings) they are of.
+    extents: Option<Extents>,
 }
 
 impl Default for CraneView {
     fn default() -> Self {
-        CraneView { playing: false, speed: 1.0, deformation_scale: 1.0, drawn: None, last_tick: None }
+        CraneView { playing: false, speed: 1.0, deformation_scale: 1.0, drawn: None, last_tick: None, extents: None }
     }
 }
 
@@ -299,10 +308,20 @@ impl CraneView {
             d.hook[2] - d.deck_point[2],
         ));
         key(ui);
+        // The extents of every drawing of the run, again only when it has new ones.
+        let of = (run.id, run.frames.len());
+        let extents = match self.extents {
+            Some((at, e)) if at == of => e,
+            _ => {
+                let e = [extent(&run.frames, Projection::Side), extent(&run.frames, Projection::Plan)];
+                self.extents = Some((of, e));
+                e
+            }
+        };
         let width = ((ui.available_width() - 12.0) / 2.0).max(150.0);
         let mut hook = None;
         ui.horizontal(|ui| {
-            for proj in [Projection::Side, Projection::Plan] {
+            for (proj, extent) in [Projection::Side, Projection::Plan].into_iter().zip(extents) {
                 ui.vertical(|ui| {
                     ui.strong(proj.title());
                     let mut plot = Plot::new(("crane-view", proj.title()))
@@ -311,7 +330,7 @@ impl CraneView {
                         .data_aspect(1.0)
                         .x_axis_label("x (m)")
                         .y_axis_label(proj.y_label());
-                    if let Some((lo, hi)) = extent(&run.frames, proj) {
+                    if let Some((lo, hi)) = extent {
                         plot = plot.include_x(lo[0]).include_x(hi[0]).include_y(lo[1]).include_y(hi[1]);
                     }
                     let ink = ui.visuals().strong_text_color();

@@ -446,17 +446,6 @@ pub struct Extremes {
     pub min_t_s: f64,
 }
 
-impl Extremes {
-    /// Extremes of `value` over `samples` (refined as [`peak`]).
-    pub fn of(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> Self {
-        let mut e = ExtremesTracker::default();
-        for s in samples {
-            e.push(s.t, value(s));
-        }
-        e.extremes()
-    }
-}
-
 /// The [`Extremes`] of a quantity sampled one value at a time.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ExtremesTracker {
@@ -502,17 +491,6 @@ pub struct ConnectionPeaks {
     pub force_max_N: f64,
     /// Largest √(Mx² + My²): overturning moment of a bearing, N·m.
     pub tilting_moment_max_N_m: f64,
-}
-
-impl ConnectionPeaks {
-    /// From the six components picked by `of`.
-    pub fn of(samples: &[Sample], of: impl Fn(&Sample) -> [f64; 6]) -> Self {
-        let mut c = ConnectionTracker::default();
-        for s in samples {
-            c.push(s.t, &of(s));
-        }
-        c.peaks()
-    }
 }
 
 /// The [`ConnectionPeaks`] of the six load components of a connection

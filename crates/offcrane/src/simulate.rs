@@ -617,13 +617,6 @@ impl Simulation {
     }
 }
 
-/// Builds the model of `scenario` and finds its initial state.
-pub fn prepare(scenario: &Scenario) -> Result<(CraneModel, InitialState), Error> {
-    let mut model = CraneModel::new(scenario)?;
-    let init = model.initial_state()?;
-    Ok((model, init))
-}
-
 /// Runs `scenario` to its end keeping every sample; `progress` is called
 /// with the simulated time after every step.
 pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<RunOutput, Error> {
