@@ -106,7 +106,7 @@ impl Failure {
 impl From<offcrane::Error> for Failure {
     fn from(e: offcrane::Error) -> Self {
         let code = match e {
-            offcrane::Error::Scenario(_) => 2,
+            offcrane::Error::Scenario(_) | offcrane::Error::Attempts(_) => 2,
             _ => 1,
         };
         Failure { message: e.to_string(), code }

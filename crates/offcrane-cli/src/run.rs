@@ -58,7 +58,8 @@ pub struct RunArgs {
     #[arg(long)]
     pub no_timeseries: bool,
     /// Run N lift attempts, one per realisation of the case's sea state
-    /// (seeds sea.seed … sea.seed + N − 1), in parallel; writes
+    /// (seeds sea.seed … sea.seed + N − 1; with a wave record, its N
+    /// consecutive windows of t_end_s), in parallel; writes
     /// realisations.csv, statistics.json and the Gumbel plot instead of a
     /// time series.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]

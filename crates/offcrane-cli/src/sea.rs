@@ -110,8 +110,9 @@ pub fn execute(a: SeaArgs) -> Result<(), Failure> {
             let v: Vec<f64> = p.rows.iter().map(f).collect();
             offcrane::statistics::moments(&v).map_or(f64::NAN, |m| m.std_dev)
         };
+        let target = if st.record.is_some() { "the record's" } else { "target" };
         println!(
-            "{} components over {:.3} … {:.3} rad/s: realised Hs = {:.3} m (target {} m)",
+            "{} components over {:.3} … {:.3} rad/s: realised Hs = {:.3} m ({target} {:.3} m)",
             st.components, st.omega_min, st.omega_max, p.realised_hs, st.hs
         );
         println!(
@@ -127,6 +128,35 @@ pub fn execute(a: SeaArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The figure's title of a sea state: the spectrum's settings, or the
+/// record's file and the figures derived from it.
+fn sea_title(st: &offcrane::description::SeaState) -> String {
+    match &st.record {
+        None => format!(
+            "{} Hs = {} m, Tp = {:.2} s, gamma = {:.2}, heading {:.0} deg, {} components, seed {}",
+            match st.spectrum {
+                offcrane::description::SpectrumKind::Jonswap => "JONSWAP",
+                offcrane::description::SpectrumKind::PiersonMoskowitz => "Pierson-Moskowitz",
+            },
+            st.hs,
+            st.tp,
+            st.gamma,
+            st.heading.to_degrees(),
+            st.components,
+            st.seed
+        ),
+        Some(r) => format!(
+            "record {} from {} s, Hs = {:.2} m, Tp = {:.2} s, heading {:.0} deg, {} components",
+            std::path::Path::new(&r.file).file_name().map_or(r.file.clone(), |f| f.to_string_lossy().into_owned()),
+            r.start,
+            st.hs,
+            st.tp,
+            st.heading.to_degrees(),
+            st.components
+        ),
+    }
+}
+
 /// The sea-state figure of `sc` from its preview `p`: the spectrum, the
 /// component amplitudes, the wave elevation, the vessel's heave with the
 /// deck point's vertical motion, its roll and pitch, a floating base's
@@ -137,24 +167,15 @@ pub fn figure(sc: &Scenario, p: &SeaPreview, lift: Option<(&[Sample], Option<f64
     let st = &sea.state;
     let t: Vec<f64> = p.rows.iter().map(|r| r.t).collect();
     let col = |f: &dyn Fn(&MotionRow) -> f64| p.rows.iter().map(f).collect::<Vec<f64>>();
-    let mut fig = Figure::new(format!(
-        "Sea state of {}: {} Hs = {} m, Tp = {:.2} s, gamma = {:.2}, heading {:.0} deg, {} components, seed {}",
-        short_name(&sc.case.name),
-        match st.spectrum {
-            offcrane::description::SpectrumKind::Jonswap => "JONSWAP",
-            offcrane::description::SpectrumKind::PiersonMoskowitz => "Pierson-Moskowitz",
-        },
-        st.hs,
-        st.tp,
-        st.gamma,
-        st.heading.to_degrees(),
-        st.components,
-        st.seed
-    ));
+    let mut fig = Figure::new(format!("Sea state of {}: {}", short_name(&sc.case.name), sea_title(st)));
     fig.columns = 2;
-    let mut spec = Panel::new("Wave spectrum", "omega [rad/s]", "S [m^2 s/rad]");
+    let (title, label) = match st.record {
+        None => ("Wave spectrum", "S(omega)"),
+        Some(_) => ("The record's band-averaged periodogram", "periodogram"),
+    };
+    let mut spec = Panel::new(title, "omega [rad/s]", "S [m^2 s/rad]");
     spec.series.push(Series::new(
-        "S(omega)",
+        label,
         p.spectrum.iter().map(|x| x.0).collect(),
         p.spectrum.iter().map(|x| x.1).collect(),
     ));

@@ -977,3 +977,46 @@ fn sea_previews_a_sea_state() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("has no [sea] table"), "{}", stderr(&o));
 }
+
+#[test]
+fn a_recorded_elevation_is_a_sea_state() {
+    // offcrane sea's own elevation record of LC-5's sea, 10 minutes, as the
+    // sea of a copy of LC-5.
+    let dir = temp("record");
+    let lc5 = examples().join("lc5-sea.toml");
+    let o = run(&["sea", lc5.to_str().unwrap(), "--duration", "600", "--out", dir.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&lc5).unwrap();
+    let ex = examples().canonicalize().unwrap();
+    let sea = text.find("[sea]").unwrap();
+    let load = text.find("[load]").unwrap();
+    let case = format!("{}[sea]\nrecord = \"motion.csv\"\nheading_deg = 150.0\n\n{}", &text[..sea], &text[load..])
+        .replace("\"reference-crane.toml\"", &format!("{:?}", ex.join("reference-crane.toml").display().to_string()))
+        .replace(
+            "\"supply-vessel-80m.rao.csv\"",
+            &format!("{:?}", ex.join("supply-vessel-80m.rao.csv").display().to_string()),
+        );
+    let path = dir.join("recorded.toml");
+    std::fs::write(&path, case).unwrap();
+    let out = dir.join("preview");
+    let o = run(&["sea", path.to_str().unwrap(), "--duration", "30", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("(the record's "), "{}", String::from_utf8_lossy(&o.stdout));
+    // The spectrum is the record's band-averaged periodogram.
+    let spectrum = std::fs::read_to_string(out.join("spectrum.csv")).unwrap();
+    assert!(spectrum.lines().count() <= 101, "{} lines", spectrum.lines().count());
+    assert!(out.join("sea.png").exists());
+    // 600 s of record hold twenty 30 s lifts, not fifty.
+    let o = run(&["run", path.to_str().unwrap(), "--realisations", "50", "--out", dir.join("r").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("holds 20 runs of 30 s") && stderr(&o).contains("motion.csv"), "{}", stderr(&o));
+    // The spectrum's keys are refused beside the record.
+    std::fs::write(
+        &path,
+        std::fs::read_to_string(&path).unwrap().replace("heading_deg = 150.0", "heading_deg = 150.0\nhs_m = 2.5"),
+    )
+    .unwrap();
+    let o = run(&["sea", path.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("sea.hs_m: not allowed with record"), "{}", stderr(&o));
+}

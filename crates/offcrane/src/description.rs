@@ -367,6 +367,34 @@ pub struct SeaState {
     /// Directional spreading: the exponent s of the cos-2s law about
     /// `heading` (`None`: all components travel towards `heading`).
     pub spreading: Option<f64>,
+    /// A recorded wave elevation that gives the components instead of the
+    /// spectrum (`None`: the spectrum's realisation). With a record, `hs`
+    /// and `tp` are the record's (Hm0 = 4·√m₀ and the peak of its
+    /// periodogram), `spectrum` is Pierson–Moskowitz and `gamma` 1 (the
+    /// reference spectrum of the same Hs and Tp, for plots only),
+    /// `components` is the number of the record's components inside the
+    /// frequency range, `discretisation` is equal width (the transform's
+    /// bins), `seed` 0 and `spreading` `None` (a record at one point is
+    /// long-crested).
+    pub record: Option<WaveRecord>,
+}
+
+/// A recorded wave elevation as a sea state: the record, where it was
+/// measured and which part of it the run starts at. Its components are its
+/// discrete Fourier transform ([`crate::excitation::ElevationRecord`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WaveRecord {
+    /// The file it was read from, kept as an absolute path (as
+    /// [`VesselRaos::file`]).
+    pub file: String,
+    /// The samples.
+    pub samples: crate::excitation::ElevationRecord,
+    /// The record time after its first sample at which the run's t = 0
+    /// falls, s.
+    pub start: f64,
+    /// The horizontal position (x, y) in {0} where the elevation was
+    /// recorded, m.
+    pub point: [f64; 2],
 }
 
 impl SeaState {
@@ -383,16 +411,72 @@ impl SeaState {
     }
 
     /// The realisation's wave components, phases referred to the origin of
-    /// {0}, in ascending frequency.
-    pub fn waves(&self) -> Vec<crate::excitation::Wave> {
-        crate::excitation::components(
-            &self.spectrum(),
-            self.components,
-            self.omega_min,
-            self.omega_max,
-            self.discretisation,
-            self.seed,
-        )
+    /// {0}, in ascending frequency. A record's components
+    /// ([`crate::excitation::ElevationRecord::components`]) inside the
+    /// frequency range are referred from the recorded point P to the origin
+    /// by deep-water dispersion, k = ω²/`gravity` (m/s²): φ₀ = φ_P +
+    /// k·(P·d) for the heading's direction d (the inverse of
+    /// [`crate::excitation::through_raos`]'s shift).
+    pub fn waves(&self, gravity: f64) -> Vec<crate::excitation::Wave> {
+        match &self.record {
+            None => crate::excitation::components(
+                &self.spectrum(),
+                self.components,
+                self.omega_min,
+                self.omega_max,
+                self.discretisation,
+                self.seed,
+            ),
+            Some(r) => {
+                let (s, c) = self.heading.sin_cos();
+                let along = r.point[0] * c + r.point[1] * s;
+                r.samples
+                    .components(r.start)
+                    .into_iter()
+                    .filter(|w| self.in_range(w.omega))
+                    .map(|w| {
+                        let phase = (w.phase + w.omega * w.omega / gravity * along).rem_euclid(std::f64::consts::TAU);
+                        crate::excitation::Wave { phase, ..w }
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    /// Whether `omega` (rad/s) is inside the components' frequency range.
+    fn in_range(&self, omega: f64) -> bool {
+        omega >= self.omega_min && omega <= self.omega_max
+    }
+
+    /// The number of components [`SeaState::waves`] gives.
+    pub fn component_count(&self) -> usize {
+        match &self.record {
+            None => self.components,
+            Some(r) => {
+                let dw = r.samples.frequency_spacing();
+                (1..r.samples.len().div_ceil(2)).filter(|&k| self.in_range(k as f64 * dw)).count()
+            }
+        }
+    }
+
+    /// The spectral density over the components' range, (ω rad/s, S(ω)
+    /// m²·s/rad): the spectrum on `points` + 1 equally spaced frequencies,
+    /// or a record's band-averaged periodogram
+    /// ([`crate::excitation::ElevationRecord::periodogram`]).
+    pub fn density(&self, points: usize) -> Vec<(f64, f64)> {
+        let (lo, hi) = (self.omega_min, self.omega_max);
+        match &self.record {
+            None => {
+                let spec = self.spectrum();
+                (0..=points)
+                    .map(|i| {
+                        let w = lo + (hi - lo) * i as f64 / points as f64;
+                        (w, spec.density(w))
+                    })
+                    .collect()
+            }
+            Some(r) => r.samples.periodogram(lo, hi),
+        }
     }
 
     /// The direction each component travels towards, rad: `heading` for
@@ -400,7 +484,7 @@ impl SeaState {
     /// ([`crate::excitation::spread_directions`]).
     pub fn directions(&self) -> Vec<f64> {
         match self.spreading {
-            None => vec![self.heading; self.components],
+            None => vec![self.heading; self.component_count()],
             Some(s) => crate::excitation::spread_directions(self.components, self.heading, s, self.seed),
         }
     }

@@ -25,4 +25,8 @@ pub enum Error {
     /// written ([`crate::output`]).
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// The lift attempts asked for cannot be made as the case stands (e.g.
+    /// a wave record too short to hold them all).
+    #[error("lift attempts: {0}")]
+    Attempts(String),
 }

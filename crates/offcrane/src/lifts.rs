@@ -4,7 +4,10 @@
 //!
 //! Each attempt is a whole run of the case with its sea state's seed
 //! changed, so that the wave components' frequencies and phases, and so
-//! the phase of the sea at which the lift starts, are new. Besides the
+//! the phase of the sea at which the lift starts, are new. A case whose sea
+//! is a wave record has one realisation: its attempts 0, 1, … start at
+//! consecutive windows of the record, attempt i at `record_start_s` + i·t_end
+//! (their `seed` is i). Besides the
 //! run's [`Summary`], an attempt records what a lifting analyst asks of it:
 //!
 //! - the **re-hits**: landings of the load on the deck after lift-off;
@@ -104,11 +107,17 @@ impl SampleSink for AirTracker {
 }
 
 /// One attempt: the run of `scenario`'s case with the sea state's seed
-/// `seed`, on the shared `crane` built for it.
+/// `seed`, on the shared `crane` built for it. With a wave record instead
+/// of a spectrum, attempt `seed` starts `seed` run lengths later in the
+/// record ([`record_attempts`] tells how many fit).
 pub fn attempt(crane: Arc<Crane>, scenario: &Scenario, seed: u64, cancel: &CancelToken) -> Result<Attempt, Error> {
     let mut case = scenario.case.clone();
     if let Some(sea) = case.sea.as_mut() {
-        sea.state.seed = seed;
+        match sea.state.record.as_mut() {
+            None => sea.state.seed = seed,
+            // A record is one realisation: the attempts take its windows in turn.
+            Some(r) => r.start += seed as f64 * case.run.t_end,
+        }
     }
     let sim = Simulation::on_crane(crane, &case)?.with_cancel_token(cancel.clone());
     let static_load = scenario.case.load.mass * scenario.crane.gravity;
@@ -146,8 +155,19 @@ pub fn attempt(crane: Arc<Crane>, scenario: &Scenario, seed: u64, cancel: &Cance
 /// numerical failure does not stop the others).
 pub type Outcome = Result<Attempt, (u64, String)>;
 
+/// How many attempts a case with a wave record can make: the whole runs
+/// that fit, one after another, between its `record_start_s` and the
+/// record's end (`None` without a record).
+pub fn record_attempts(scenario: &Scenario) -> Option<usize> {
+    let r = scenario.case.sea.as_ref()?.state.record.as_ref()?;
+    let room = r.samples.duration() - r.start;
+    Some((room / scenario.case.run.t_end * (1.0 + 1e-12)).floor().max(0.0) as usize)
+}
+
 /// `n` attempts of `scenario` with the seeds `scenario`'s seed, +1, …,
 /// +n − 1, in parallel on rayon's current pool, on one crane built once.
+/// With a wave record they are its consecutive windows ([`attempt`]), and
+/// more than [`record_attempts`] is an error.
 /// `done` is called after each attempt (from the worker threads) with the
 /// number finished so far. Returned in seed order. The error is that of
 /// building the crane; a cancelled set returns the attempts finished.
@@ -157,8 +177,21 @@ pub fn attempts(
     cancel: &CancelToken,
     done: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Outcome>, Error> {
+    if let Some(fit) = record_attempts(scenario) {
+        if n > fit {
+            let r = scenario.case.sea.as_ref().and_then(|s| s.state.record.as_ref()).expect("a record");
+            return Err(Error::Attempts(format!(
+                "the wave record {} holds {fit} runs of {} s after record_start_s = {} s in its {} s; {n} were asked \
+                 for (a record is one realisation: its attempts take its windows in turn)",
+                r.file,
+                scenario.case.run.t_end,
+                r.start,
+                r.samples.duration()
+            )));
+        }
+    }
     let crane = Arc::new(Crane::new(scenario)?);
-    let first = scenario.case.sea.as_ref().map_or(0, |s| s.state.seed);
+    let first = scenario.case.sea.as_ref().map_or(0, |s| if s.state.record.is_some() { 0 } else { s.state.seed });
     let count = AtomicUsize::new(0);
     let outcomes: Vec<Option<Outcome>> = (0..n as u64)
         .into_par_iter()

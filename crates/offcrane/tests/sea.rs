@@ -198,7 +198,7 @@ fn long_records_have_the_spectrums_variances() {
     let sc = load_scenario(&path).unwrap().scenario;
     let sea = sc.case.sea.as_ref().unwrap();
     let st = &sea.state;
-    let waves = st.waves();
+    let waves = st.waves(G);
     // Hs of the discretisation against the target: the default range
     // (0.5…4 ωp) holds all but 0.5 % of the variance.
     let discrete: f64 = waves.iter().map(|w| w.amplitude * w.amplitude / 2.0).sum();
@@ -531,4 +531,200 @@ fn spreading_needs_a_table_of_every_heading() {
     assert!(e.contains("sea.spreading_s: spread waves come from every direction"), "{e}");
     let e = refused("spread-bound", |c| c.replace("seed = 7", "seed = 7\nspreading_s = 0.1"));
     assert!(e.contains("sea.spreading_s: must lie between 0.5 and 100"), "{e}");
+}
+
+/// Three regular waves that repeat within 120 s, as (amplitude m, period s,
+/// phase rad at the record's first sample).
+const RECORDED: [(f64, f64, f64); 3] = [(0.8, 10.0, 0.4), (0.5, 6.0, -1.0), (0.3, 20.0, 2.0)];
+
+/// A frequency range whose ends lie between the record's components.
+const RANGE: &str = "omega_min_rad_s = 0.25\nomega_max_rad_s = 2.0\n";
+
+/// A record of `RECORDED` sampled every 0.25 s for 120 s, plus a still
+/// water level 0.05 m off zero (removed as the record's mean), as the CSV
+/// `offcrane sea` writes (extra columns ignored).
+fn record_csv() -> String {
+    let mut s = String::from("t_s,wave_elevation_m,vessel_heave_m\n");
+    for n in 0..480 {
+        let t = 0.25 * n as f64;
+        let eta: f64 = RECORDED.iter().map(|(a, p, f)| a * (TAU / p * t + f).cos()).sum();
+        s += &format!("{:.2},{},0\n", 100.0 + t, eta + 0.05);
+    }
+    s
+}
+
+/// The test case with its sea from `record.csv`, with the extra `[sea]`
+/// keys `extra`.
+fn record_case(name: &str, extra: &str) -> PathBuf {
+    let sea = "[sea]\nspectrum = \"jonswap\"\nhs_m = 2.5\ntp_s = 8.0\ngamma = 3.3\nheading_deg = 150.0\ncomponents = 200\nseed = 7\n";
+    assert!(CASE.contains(sea));
+    let case = CASE.replace(sea, &format!("[sea]\nrecord = \"record.csv\"\nheading_deg = 150.0\n{extra}"));
+    let path = case_dir(name, &case);
+    std::fs::write(path.with_file_name("record.csv"), record_csv()).unwrap();
+    path
+}
+
+#[test]
+fn a_recorded_sea_moves_the_vessel_as_its_waves_in_closed_form() {
+    // At the record point the record's three waves are the elevation; the
+    // vessel's RAO origin rests at (19, 0), and the waves travel towards
+    // 150°, so there each phase lags by k·(d·(o − P)).
+    let beta = 150f64.to_radians();
+    let start = 7.5;
+    for (name, point, extra) in [
+        ("record-at-vessel", [19.0, 0.0], format!("record_start_s = {start}\n{RANGE}")),
+        ("record-elsewhere", [-4.0, 6.0], format!("record_start_s = {start}\nrecord_point_m = [-4.0, 6.0]\n{RANGE}")),
+    ] {
+        let path = record_case(name, &extra);
+        let loaded = load_scenario(&path).unwrap();
+        let sc = loaded.scenario;
+        let st = &sc.case.sea.as_ref().unwrap().state;
+        let r = st.record.as_ref().unwrap();
+        assert_eq!(r.point, point);
+        assert_eq!((r.samples.len(), r.samples.t0), (480, 100.0));
+        // Hs = 4σ of the three waves; Tp at the largest.
+        let var: f64 = RECORDED.iter().map(|(a, _, _)| a * a / 2.0).sum();
+        assert!((st.hs - 4.0 * var.sqrt()).abs() < 1e-9, "Hs {}", st.hs);
+        assert!((st.tp - 10.0).abs() < 1e-9, "Tp {}", st.tp);
+        // The components of 2π/120 s spacing inside 0.25 … 2 rad/s: k = 5 … 38.
+        assert_eq!(st.components, 34, "components {}", st.components);
+        assert_eq!(st.waves(G).len(), st.components);
+        let along = (19.0 - point[0]) * beta.cos() + (0.0 - point[1]) * beta.sin();
+        let closed = |t: f64, f: &dyn Fn(f64, f64) -> f64| -> f64 {
+            RECORDED
+                .iter()
+                .map(|(a, p, phi)| {
+                    let w = TAU / p;
+                    f(w, a * 1.0) * (w * (t + start) + phi - w * w / G * along).cos()
+                })
+                .sum()
+        };
+        let p = offcrane::excitation::preview(&sc.case, G, 30.0, 0.1).unwrap().unwrap();
+        let total: f64 = RECORDED.iter().map(|(a, _, _)| a).sum();
+        // The interpolation between nodes errs by ≤ 2.5e-10 of the amplitudes.
+        for row in &p.rows {
+            let eta = closed(row.t, &|_, a| a);
+            assert!(
+                (row.elevation - eta).abs() < 1e-9 * total,
+                "{name}: t {} elevation {} vs {eta}",
+                row.t,
+                row.elevation
+            );
+            assert!((row.vessel[2] - eta).abs() < 1e-9 * total, "{name}: t {} heave {} vs {eta}", row.t, row.vessel[2]);
+            // Pitch: k|cos β| rad/m, leading by 90°: −a·k|cos β|·sin θ.
+            let pitch: f64 = RECORDED
+                .iter()
+                .map(|(a, per, phi)| {
+                    let w = TAU / per;
+                    let k = w * w / G;
+                    -a * k * beta.cos().abs() * (w * (row.t + start) + phi - k * along).sin()
+                })
+                .sum();
+            assert!(
+                (row.vessel[4] - pitch).abs() < 1e-6 * total,
+                "{name}: t {} pitch {} vs {pitch}",
+                row.t,
+                row.vessel[4]
+            );
+        }
+        // Written back and read again: the same scenario, the record's
+        // file named absolutely.
+        assert!(Path::new(&r.file).is_absolute());
+        assert!(sc.validate().is_ok());
+        let again = parse_scenario(&to_toml(&sc), &path).unwrap().scenario;
+        assert_eq!(again, sc);
+    }
+}
+
+#[test]
+fn a_record_of_a_spectral_sea_gives_back_its_motion() {
+    // `offcrane sea`'s elevation at the vessel's RAO origin, read back as a
+    // record: the transform reproduces the samples, so the vessel heaves
+    // (|H| = 1) as it did in the spectral sea, up to the components the
+    // record's transform puts outside the table's 3 … 30 s (its leakage:
+    // the record does not repeat after its length).
+    let spectral = load_scenario(&case_dir("record-source", CASE)).unwrap().scenario;
+    let p = offcrane::excitation::preview(&spectral.case, G, 1200.0, 0.2).unwrap().unwrap();
+    let path = record_case("record-of-spectral", "");
+    let mut csv = String::from("t_s,wave_elevation_m\n");
+    for r in &p.rows {
+        csv += &format!("{},{}\n", r.t, r.elevation);
+    }
+    std::fs::write(path.with_file_name("record.csv"), csv).unwrap();
+    let sc = load_scenario(&path).unwrap().scenario;
+    let q = offcrane::excitation::preview(&sc.case, G, 1199.8, 0.2).unwrap().unwrap();
+    let sigma = variance(&p.rows, &|r| r.vessel[2]).sqrt();
+    let diff: Vec<f64> = p.rows.iter().zip(&q.rows).map(|(a, b)| a.vessel[2] - b.vessel[2]).collect();
+    let rms = (diff.iter().map(|d| d * d).sum::<f64>() / diff.len() as f64).sqrt();
+    assert!(rms < 0.03 * sigma, "rms difference {rms} m against σ {sigma} m");
+    // The record's Hs is its own sample's 4σ (over 20 minutes it differs
+    // from the realisation's ensemble Hs by the sampling error).
+    let hs = sc.case.sea.as_ref().unwrap().state.hs;
+    let sample = 4.0 * variance(&p.rows, &|r| r.elevation).sqrt();
+    assert!((hs / sample - 1.0).abs() < 1e-9, "record Hs {hs} vs the sample's {sample}");
+}
+
+#[test]
+fn bad_records_are_refused_with_their_key_and_file() {
+    let cases: Vec<(&str, &str, Option<&str>, &str)> = vec![
+        ("rec-hs", "hs_m = 2.0\n", None, "sea.hs_m: not allowed with record"),
+        ("rec-seed", "seed = 3\n", None, "sea.seed: not allowed with record"),
+        ("rec-spread", "spreading_s = 4.0\n", None, "sea.spreading_s: not allowed with record"),
+        ("rec-start", "record_start_s = 130.0\n", None, "sea.record_start_s: must be within the record's 120 s"),
+        ("rec-point", "record_point_m = [1.0, 2e5]\n", None, "sea.record_point_m[1]"),
+        ("rec-column", "", Some("t_s,elevation_m\n0,0\n"), "line 1: no column `wave_elevation_m`"),
+        ("rec-short", "", Some("t_s,wave_elevation_m\n0,0\n1,0.2\n"), "the record has 2 samples; at least 16"),
+        ("rec-flat", "", Some(FLAT), "sea.record: the record"),
+        ("rec-grid", "", Some(UNEVEN), "line 5: t_s = 3.5 s is off the record's uniform grid"),
+        ("rec-nan", "", Some(NAN), "line 3: wave_elevation_m must be finite"),
+    ];
+    for (name, extra, file, expected) in cases {
+        let path = record_case(name, extra);
+        if let Some(text) = file {
+            std::fs::write(path.with_file_name("record.csv"), text).unwrap();
+        }
+        let err = load_scenario(&path).unwrap_err().to_string();
+        assert!(err.contains(expected), "{name}: {err}");
+        if file.is_some() {
+            assert!(err.contains("record.csv") && err.contains("sea.record"), "{name} names the file and key: {err}");
+        }
+    }
+    // A missing record names the file and the key.
+    let path = record_case("rec-missing", "");
+    std::fs::remove_file(path.with_file_name("record.csv")).unwrap();
+    let err = load_scenario(&path).unwrap_err().to_string();
+    assert!(err.contains("cannot read wave record") && err.contains("`sea.record`"), "{err}");
+    // Without a record its keys are refused, and a spectrum needs its Hs.
+    let err = refused("rec-start-alone", |c| c.replace("seed = 7\n", "seed = 7\nrecord_start_s = 3.0\n"));
+    assert!(err.contains("sea.record_start_s: not allowed without record"), "{err}");
+    let err = refused("no-hs", |c| c.replace("hs_m = 2.5\n", ""));
+    assert!(err.contains("sea.hs_m") && err.contains("significant wave height"), "{err}");
+}
+
+const FLAT: &str =
+    "t_s,wave_elevation_m\n0,1\n1,1\n2,1\n3,1\n4,1\n5,1\n6,1\n7,1\n8,1\n9,1\n10,1\n11,1\n12,1\n13,1\n14,1\n15,1\n";
+const UNEVEN: &str =
+    "t_s,wave_elevation_m\n0,1\n1,1\n2,1\n3.5,1\n4,1\n5,1\n6,1\n7,1\n8,1\n9,1\n10,1\n11,1\n12,1\n13,1\n14,1\n15,1\n";
+const NAN: &str =
+    "t_s,wave_elevation_m\n0,1\n1,NaN\n2,1\n3,1\n4,1\n5,1\n6,1\n7,1\n8,1\n9,1\n10,1\n11,1\n12,1\n13,1\n14,1\n15,1\n";
+
+#[test]
+fn lift_attempts_in_a_record_take_its_windows_in_turn() {
+    let path = record_case("record-attempts", "record_start_s = 7.5\n");
+    let mut sc = load_scenario(&path).unwrap().scenario;
+    sc.case.run.t_end = 4.0;
+    // 120 s − 7.5 s holds 28 runs of 4 s.
+    assert_eq!(offcrane::lifts::record_attempts(&sc), Some(28));
+    let cancel = offcrane::simulate::CancelToken::new();
+    let err = offcrane::lifts::attempts(&sc, 29, &cancel, &|_| {}).unwrap_err().to_string();
+    assert!(err.contains("holds 28 runs of 4 s") && err.contains("29 were asked"), "{err}");
+    let outcomes = offcrane::lifts::attempts(&sc, 2, &cancel, &|_| {}).unwrap();
+    let second = outcomes[1].as_ref().unwrap();
+    assert_eq!(second.seed, 1);
+    // The second attempt is the run that starts one run length later.
+    let mut later = sc.clone();
+    later.case.sea.as_mut().unwrap().state.record.as_mut().unwrap().start = 11.5;
+    let out = offcrane::simulate::run(&later, &mut |_| {}).unwrap();
+    assert_eq!(second.summary.hook_load_max_N, out.summary.hook_load_max_N);
+    assert_ne!(outcomes[0].as_ref().unwrap().summary.hook_load_max_N, out.summary.hook_load_max_N);
 }

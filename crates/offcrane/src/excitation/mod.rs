@@ -17,7 +17,8 @@
 //! be added as variants without changing its users.
 //!
 //! Sea states ([`Spectrum`], [`components`]): the wave spectra of
-//! DNV-RP-C205 and their realisations as wave components.
+//! DNV-RP-C205 and their realisations as wave components, or a recorded
+//! wave elevation's components ([`ElevationRecord`]).
 //!
 //! Vessel RAOs ([`RaoTable`]): read from CSV or WAMIT, or made by the simple
 //! linear seakeeping model of a box-like hull ([`BoxHull`]) that gives the
@@ -26,12 +27,14 @@
 mod hull;
 mod preview;
 mod rao;
+mod record;
 mod sea;
 mod waves;
 
 pub use hull::{BoxHull, HullError, SHIPPED_RAO_FILE};
 pub use preview::{preview, MotionRow, SeaPreview};
 pub use rao::{read_csv, read_wamit4, HeadingConvention, PhaseConvention, RaoError, RaoTable, COORDINATES};
+pub use record::{read_record_csv, ElevationRecord, RecordError, MIN_RECORD_SAMPLES, PERIODOGRAM_BANDS};
 pub use sea::{components, default_gamma, spread_directions, tz_over_tp, Discretisation, Spectrum};
 pub use waves::{Rao, Wave, WaveMotion};
 
@@ -233,7 +236,7 @@ pub fn case_motions(case: &LoadCase, gravity: f64) -> Result<(FrameMotion, Frame
     let Some(sea) = &case.sea else {
         return Ok((FrameMotion::from(&case.base), FrameMotion::from(&case.vessel)));
     };
-    let waves = sea.state.waves();
+    let waves = sea.state.waves(gravity);
     let headings = sea.state.directions();
     let vessel = sea_motion(&case.vessel, &sea.vessel, &waves, &headings, gravity)?;
     let base = match &sea.base {

@@ -27,7 +27,8 @@ pub struct MotionRow {
 /// The preview of a case's sea state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeaPreview {
-    /// (ω rad/s, S(ω) m²·s/rad) on a fine grid over the components' range.
+    /// (ω rad/s, S(ω) m²·s/rad) on a fine grid over the components' range
+    /// ([`crate::description::SeaState::density`]: a record's periodogram).
     pub spectrum: Vec<(f64, f64)>,
     /// The realisation's components, phases at the origin of {0}.
     pub waves: Vec<Wave>,
@@ -45,15 +46,8 @@ const SPECTRUM_POINTS: usize = 400;
 pub fn preview(case: &LoadCase, gravity: f64, duration: f64, interval: f64) -> Result<Option<SeaPreview>, RaoError> {
     let Some(sea) = &case.sea else { return Ok(None) };
     let state = &sea.state;
-    let spec = state.spectrum();
-    let (lo, hi) = (state.omega_min, state.omega_max);
-    let spectrum = (0..=SPECTRUM_POINTS)
-        .map(|i| {
-            let w = lo + (hi - lo) * i as f64 / SPECTRUM_POINTS as f64;
-            (w, spec.density(w))
-        })
-        .collect();
-    let waves = state.waves();
+    let spectrum = state.density(SPECTRUM_POINTS);
+    let waves = state.waves(gravity);
     let realised_hs = 4.0 * (waves.iter().map(|w| w.amplitude * w.amplitude / 2.0).sum::<f64>()).sqrt();
     let (base, vessel) = case_motions(case, gravity)?;
     let origin = case.vessel.rest_position + sea.vessel.origin;

@@ -15,9 +15,11 @@ use super::Loaded;
 use crate::description::{
     AFrame, Boom, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope, IntegratorChoice,
     KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RaoFormat, RigidMotion, RunSettings, Scenario, Sea,
-    SeaState, ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos, WinchMotor,
+    SeaState, ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos, WaveRecord, WinchMotor,
 };
-use crate::excitation::{default_gamma, tz_over_tp, Discretisation, HeadingConvention, PhaseConvention, RaoTable};
+use crate::excitation::{
+    default_gamma, tz_over_tp, Discretisation, ElevationRecord, HeadingConvention, PhaseConvention, RaoTable,
+};
 use crate::forces::shock_absorber::Characteristic;
 
 /// Degrees of a file → radians, for `reference_angle_deg` and `rate_deg_s`
@@ -36,9 +38,15 @@ pub(super) fn period_to_omega(period: f64) -> f64 {
     2.0 * PI / period
 }
 
-/// Reads the RAO table of `[<prefix>.raos]` in its format: the table and
-/// the path to keep for its file.
-pub(super) type RaoReader<'a> = dyn Fn(&str, &RawRaos, &RaoFormat) -> Res<(RaoTable, String)> + 'a;
+/// Reads the data files a case file names.
+pub(super) trait DataFiles {
+    /// The RAO table of `[<prefix>.raos]` in its format: the table and the
+    /// path to keep for its file.
+    fn raos(&self, prefix: &str, r: &RawRaos, format: &RaoFormat) -> Res<(RaoTable, String)>;
+    /// The wave elevation record named by `sea.record`: the record and the
+    /// path to keep for its file.
+    fn record(&self, file: &str) -> Res<(ElevationRecord, String)>;
+}
 
 /// The crane of a crane file (or of a case file's `[crane]`).
 pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescription> {
@@ -272,7 +280,7 @@ fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsor
 
 /// The load case of a case file, against its validated crane, with the
 /// warnings about both.
-pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription, raos: &RaoReader<'_>) -> Res<Loaded> {
+pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription, files: &dyn DataFiles) -> Res<Loaded> {
     let trace = raw.run.formulation == Some(FormulationKind::Trace);
     let structure = convert_structure(raw.structure.as_ref(), ctx, trace)?;
     let run = convert_run(&raw.run, ctx, !structure.is_rigid())?;
@@ -282,7 +290,7 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
     };
     let vessel = convert_motion(&raw.vessel, "vessel", true, ctx)?;
     let mut warnings = Vec::new();
-    let sea = convert_sea(&raw, &base, &vessel, ctx, crane.gravity, raos, &mut warnings)?;
+    let sea = convert_sea(&raw, &base, &vessel, ctx, (crane.gravity, run.t_end), files, &mut warnings)?;
     let load = convert_load(&raw.load, ctx)?;
     let hoist = convert_hoist(&raw.hoist, ctx)?;
     let two_block = match raw.hoist.two_block.unwrap_or(TwoBlockKind::StopHoist) {
@@ -467,7 +475,7 @@ fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_
 /// The RAOs of `[<prefix>.raos]`, the table read by `read`, which also
 /// gives the path to keep for the file (absolute, so that the scenario
 /// written back reads from anywhere).
-fn convert_raos(r: &RawRaos, prefix: &str, ctx: &Ctx<'_>, read: &RaoReader<'_>) -> Res<VesselRaos> {
+fn convert_raos(r: &RawRaos, prefix: &str, ctx: &Ctx<'_>, files: &dyn DataFiles) -> Res<VesselRaos> {
     let p = format!("{prefix}.raos");
     let format = match r.format.unwrap_or(RaoFormatName::Csv) {
         RaoFormatName::Csv => {
@@ -497,7 +505,7 @@ fn convert_raos(r: &RawRaos, prefix: &str, ctx: &Ctx<'_>, read: &RaoReader<'_>) 
         }
     };
     let origin = ctx.vec3_in(&join(&p, "origin_m"), r.origin_m.unwrap_or([0.0; 3]), &COORDINATE)?;
-    let (table, file) = read(prefix, r, &format)?;
+    let (table, file) = files.raos(prefix, r, &format)?;
     Ok(VesselRaos { file, format, origin, table })
 }
 
@@ -509,8 +517,8 @@ fn convert_sea(
     base: &RigidMotion,
     vessel: &RigidMotion,
     ctx: &Ctx<'_>,
-    gravity: f64,
-    read: &RaoReader<'_>,
+    (gravity, t_end): (f64, f64),
+    files: &dyn DataFiles,
     warnings: &mut Vec<String>,
 ) -> Res<Option<Sea>> {
     let vessel_raos = raw.vessel.raos.as_ref();
@@ -546,70 +554,89 @@ fn convert_sea(
             ));
         }
     }
-    let hs = ctx.in_range("sea.hs_m", sea.hs_m, &HS)?;
-    let (spectrum, gamma_given) = match sea.spectrum {
-        SpectrumName::Jonswap => {
-            (SpectrumKind::Jonswap, sea.gamma.map(|g| ctx.in_range("sea.gamma", g, &GAMMA)).transpose()?)
-        }
-        SpectrumName::PiersonMoskowitz => {
+    let heading = deg_to_rad(ctx.in_range("sea.heading_deg", sea.heading_deg, &HEADING)?);
+    let source = match &sea.record {
+        Some(file) => {
+            let why = "with record = \"…\" (the record gives the sea)";
+            ctx.not_allowed("sea.spectrum", &sea.spectrum, why)?;
+            ctx.not_allowed("sea.hs_m", &sea.hs_m, why)?;
+            ctx.not_allowed("sea.tp_s", &sea.tp_s, why)?;
+            ctx.not_allowed("sea.tz_s", &sea.tz_s, why)?;
+            ctx.not_allowed("sea.gamma", &sea.gamma, why)?;
+            ctx.not_allowed("sea.components", &sea.components, why)?;
+            ctx.not_allowed("sea.discretisation", &sea.discretisation, why)?;
+            ctx.not_allowed("sea.seed", &sea.seed, "with record = \"…\" (a record is one realisation)")?;
             ctx.not_allowed(
-                "sea.gamma",
-                &sea.gamma,
-                "with spectrum = \"pierson-moskowitz\" (its γ is 1; use \"jonswap\" for another)",
+                "sea.spreading_s",
+                &sea.spreading_s,
+                "with record = \"…\" (a record at one point is long-crested)",
             )?;
-            (SpectrumKind::PiersonMoskowitz, Some(1.0))
-        }
-    };
-    let gamma_of = |tp: f64| gamma_given.unwrap_or_else(|| default_gamma(hs, tp));
-    let tp = match (sea.tp_s, sea.tz_s) {
-        (Some(tp), None) => ctx.in_range("sea.tp_s", tp, &SEA_PERIOD)?,
-        (None, Some(tz)) => {
-            let tz = ctx.in_range("sea.tz_s", tz, &SEA_PERIOD)?;
-            // Tp = Tz / r(γ(Tp)): a fixed point, γ's dependence on Tp being weak.
-            let mut tp = tz / tz_over_tp(gamma_of(tz / 0.75));
-            for _ in 0..100 {
-                tp = tz / tz_over_tp(gamma_of(tp));
-            }
-            if !SEA_PERIOD.contains(tp) {
+            let (samples, kept) = files.record(file)?;
+            let start = ctx.in_range("sea.record_start_s", sea.record_start_s.unwrap_or(0.0), &DRIVE_TIME)?;
+            if start >= samples.duration() {
                 return Err(ctx.err(
-                    "sea.tz_s",
+                    "sea.record_start_s",
+                    format!("must be within the record's {} s, got {start} s", samples.duration()),
+                ));
+            }
+            let point = match sea.record_point_m {
+                Some(p) => {
+                    for (i, v) in p.iter().enumerate() {
+                        ctx.in_range(&format!("sea.record_point_m[{i}]"), *v, &COORDINATE)?;
+                    }
+                    Some(p)
+                }
+                None => None,
+            };
+            let hs = samples.significant_height();
+            if !HS.contains(hs) {
+                return Err(ctx.err(
+                    "sea.record",
                     format!(
-                        "gives the peak period Tp = Tz/{:.4} = {tp:.3} s, outside the 1 … 40 s of tp_s",
-                        tz_over_tp(gamma_of(tp))
+                        "the record {kept} has Hs = 4·σ = {hs:.4} m; a sea state's Hs must be {} (a record of \
+                         elevations in m about still water is needed)",
+                        HS.rule()
                     ),
                 ));
             }
-            tp
+            let tp = samples.peak_period();
+            if start + t_end > samples.duration() {
+                warnings.push(format!(
+                    "sea.record: the run's {t_end} s from record_start_s = {start} s outlast the record's {} s; \
+                     the record's components repeat it from its start",
+                    samples.duration()
+                ));
+            }
+            SeaSource::Record { samples, file: kept, start, point, hs, tp }
         }
-        (Some(_), Some(_)) => return Err(ctx.err("sea", "give exactly one of tp_s and tz_s, not both")),
-        (None, None) => return Err(ctx.err("sea", "give exactly one of tp_s and tz_s; neither is given")),
+        None => {
+            let why = "without record = \"…\"";
+            ctx.not_allowed("sea.record_start_s", &sea.record_start_s, why)?;
+            ctx.not_allowed("sea.record_point_m", &sea.record_point_m, why)?;
+            let spectrum = ctx.required(
+                "sea.spectrum",
+                sea.spectrum,
+                "without record = \"…\" (\"jonswap\" or \"pierson-moskowitz\")",
+            )?;
+            let hs = ctx.required("sea.hs_m", sea.hs_m, "without record = \"…\" (the significant wave height, m)")?;
+            spectral(sea, spectrum, hs, ctx)?
+        }
     };
-    let gamma = gamma_of(tp);
-    let heading = deg_to_rad(ctx.in_range("sea.heading_deg", sea.heading_deg, &HEADING)?);
-    let components = sea.components.unwrap_or(SeaState::DEFAULT_COMPONENTS as i64);
-    let (lo_n, hi_n) = COMPONENTS;
-    if !(lo_n..=hi_n).contains(&components) {
-        return Err(
-            ctx.err("sea.components", format!("must be a whole number from {lo_n} to {hi_n}, got {components}"))
-        );
-    }
-    let seed = sea.seed.unwrap_or(0);
-    if seed < 0 {
-        return Err(ctx.err("sea.seed", format!("must be a whole number, at least 0, got {seed}")));
-    }
-    let discretisation = match sea.discretisation.unwrap_or(DiscretisationName::EqualEnergy) {
-        DiscretisationName::EqualEnergy => Discretisation::EqualEnergy,
-        DiscretisationName::EqualWidth => Discretisation::EqualWidth,
-    };
-    let spreading = sea.spreading_s.map(|s| ctx.in_range("sea.spreading_s", s, &SPREADING)).transpose()?;
-    let vessel_raos = convert_raos(vessel_raos, "vessel", ctx, read)?;
-    let base_raos = base_raos.map(|r| convert_raos(r, "base", ctx, read)).transpose()?;
+    let vessel_raos = convert_raos(vessel_raos, "vessel", ctx, files)?;
+    let base_raos = base_raos.map(|r| convert_raos(r, "base", ctx, files)).transpose()?;
     // The frequency range: as given, or the default multiples of ωp within
     // every table's range.
-    let wp = std::f64::consts::TAU / tp;
     let tables: Vec<(&str, &RaoTable)> =
         std::iter::once(("vessel", &vessel_raos.table)).chain(base_raos.as_ref().map(|b| ("base", &b.table))).collect();
-    let (mut lo, mut hi) = (SeaState::DEFAULT_OMEGA_MIN_FACTOR * wp, SeaState::DEFAULT_OMEGA_MAX_FACTOR * wp);
+    // A spectrum's default range is a band about its peak, a record's all of
+    // its components (below the Nyquist frequency).
+    let (mut lo, mut hi) = match &source {
+        SeaSource::Spectrum { tp, .. } => {
+            let wp = std::f64::consts::TAU / tp;
+            (SeaState::DEFAULT_OMEGA_MIN_FACTOR * wp, SeaState::DEFAULT_OMEGA_MAX_FACTOR * wp)
+        }
+        SeaSource::Record { samples, .. } => (samples.frequency_spacing(), samples.nyquist() * (1.0 - 1e-9)),
+    };
     for (_, t) in &tables {
         let (a, b) = t.omega_range();
         lo = lo.max(a);
@@ -659,7 +686,7 @@ fn convert_sea(
             return Err(ctx.err("sea.heading_deg", format!("{e} of {file} ([{prefix}.raos])")));
         }
         // Spread components travel in every direction.
-        if spreading.is_some() {
+        if matches!(source, SeaSource::Spectrum { spreading: Some(_), .. }) {
             if let Some(e) = (0..72).find_map(|k| t.at(omega_min, (5.0 * k as f64).to_radians()).err()) {
                 return Err(ctx.err(
                     "sea.spreading_s",
@@ -671,19 +698,42 @@ fn convert_sea(
             }
         }
     }
-    let state = SeaState {
-        spectrum,
-        hs,
-        tp,
-        gamma,
-        heading,
-        components: components as usize,
-        omega_min,
-        omega_max,
-        discretisation,
-        seed: seed as u64,
-        spreading,
+    let rest = |m: &RigidMotion, r: &VesselRaos| m.rest_position + r.origin;
+    let mut state = match source {
+        SeaSource::Spectrum { spectrum, hs, tp, gamma, components, seed, discretisation, spreading } => SeaState {
+            spectrum,
+            hs,
+            tp,
+            gamma,
+            heading,
+            components,
+            omega_min,
+            omega_max,
+            discretisation,
+            seed,
+            spreading,
+            record: None,
+        },
+        SeaSource::Record { samples, file, start, point, hs, tp } => {
+            let at = rest(vessel, &vessel_raos);
+            let point = point.unwrap_or([at.x, at.y]);
+            SeaState {
+                spectrum: SpectrumKind::PiersonMoskowitz,
+                hs,
+                tp,
+                gamma: 1.0,
+                heading,
+                components: 0,
+                omega_min,
+                omega_max,
+                discretisation: Discretisation::EqualWidth,
+                seed: 0,
+                spreading: None,
+                record: Some(WaveRecord { file, samples, start, point }),
+            }
+        }
     };
+    let (hs, tp) = (state.hs, state.tp);
     let steepness = std::f64::consts::TAU * hs / (gravity * tp * tp);
     if steepness > MAX_STEEPNESS {
         warnings.push(format!(
@@ -692,16 +742,141 @@ fn convert_sea(
             1.0 / steepness
         ));
     }
-    let captured = state.spectrum().variance(omega_min, omega_max, 4000) / (hs * hs / 16.0);
-    if captured < 0.98 {
-        warnings.push(format!(
-            "sea: the frequency range {omega_min:.3} … {omega_max:.3} rad/s holds {:.1} % of the spectrum's variance; \
-             the realisation's Hs is {:.3} m, not {hs} m",
-            100.0 * captured,
-            hs * captured.sqrt()
-        ));
+    match &state.record {
+        None => {
+            let captured = state.spectrum().variance(omega_min, omega_max, 4000) / (hs * hs / 16.0);
+            if captured < 0.98 {
+                warnings.push(format!(
+                    "sea: the frequency range {omega_min:.3} … {omega_max:.3} rad/s holds {:.1} % of the spectrum's \
+                     variance; the realisation's Hs is {:.3} m, not {hs} m",
+                    100.0 * captured,
+                    hs * captured.sqrt()
+                ));
+            }
+        }
+        Some(r) => {
+            let count = state.component_count();
+            let (lo_n, hi_n) = COMPONENTS;
+            if !(lo_n as usize..=hi_n as usize).contains(&count) {
+                return Err(ctx.err(
+                    "sea.record",
+                    format!(
+                        "the record {} has {count} components (spaced 2π/{} s = {:.5} rad/s) in the frequency range \
+                         {omega_min:.4} … {omega_max:.4} rad/s; {lo_n} to {hi_n} are allowed (a shorter record or a \
+                         narrower range has fewer)",
+                        r.file,
+                        r.samples.duration(),
+                        r.samples.frequency_spacing()
+                    ),
+                ));
+            }
+            state.components = count;
+            let kept: f64 = state.waves(gravity).iter().map(|w| w.amplitude * w.amplitude / 2.0).sum();
+            let captured = kept / r.samples.variance();
+            if captured < 0.98 {
+                warnings.push(format!(
+                    "sea: the frequency range {omega_min:.3} … {omega_max:.3} rad/s holds {:.1} % of the record's \
+                     variance; its Hs is {:.3} m there, not the record's {hs:.3} m",
+                    100.0 * captured,
+                    hs * captured.sqrt()
+                ));
+            }
+        }
     }
     Ok(Some(Sea { state, vessel: vessel_raos, base: base_raos }))
+}
+
+/// Where a sea state's components come from: a spectrum's realisation or a
+/// record's transform.
+enum SeaSource {
+    Spectrum {
+        spectrum: SpectrumKind,
+        hs: f64,
+        tp: f64,
+        gamma: f64,
+        components: usize,
+        seed: u64,
+        discretisation: Discretisation,
+        spreading: Option<f64>,
+    },
+    Record {
+        samples: ElevationRecord,
+        file: String,
+        start: f64,
+        /// `None`: the vessel's RAO origin at rest.
+        point: Option<[f64; 2]>,
+        hs: f64,
+        tp: f64,
+    },
+}
+
+/// The spectrum's settings of `[sea]`, its significant height `hs` given.
+fn spectral(sea: &RawSea, spectrum: SpectrumName, hs: f64, ctx: &Ctx<'_>) -> Res<SeaSource> {
+    let hs = ctx.in_range("sea.hs_m", hs, &HS)?;
+    let (spectrum, gamma_given) = match spectrum {
+        SpectrumName::Jonswap => {
+            (SpectrumKind::Jonswap, sea.gamma.map(|g| ctx.in_range("sea.gamma", g, &GAMMA)).transpose()?)
+        }
+        SpectrumName::PiersonMoskowitz => {
+            ctx.not_allowed(
+                "sea.gamma",
+                &sea.gamma,
+                "with spectrum = \"pierson-moskowitz\" (its γ is 1; use \"jonswap\" for another)",
+            )?;
+            (SpectrumKind::PiersonMoskowitz, Some(1.0))
+        }
+    };
+    let gamma_of = |tp: f64| gamma_given.unwrap_or_else(|| default_gamma(hs, tp));
+    let tp = match (sea.tp_s, sea.tz_s) {
+        (Some(tp), None) => ctx.in_range("sea.tp_s", tp, &SEA_PERIOD)?,
+        (None, Some(tz)) => {
+            let tz = ctx.in_range("sea.tz_s", tz, &SEA_PERIOD)?;
+            // Tp = Tz / r(γ(Tp)): a fixed point, γ's dependence on Tp being weak.
+            let mut tp = tz / tz_over_tp(gamma_of(tz / 0.75));
+            for _ in 0..100 {
+                tp = tz / tz_over_tp(gamma_of(tp));
+            }
+            if !SEA_PERIOD.contains(tp) {
+                return Err(ctx.err(
+                    "sea.tz_s",
+                    format!(
+                        "gives the peak period Tp = Tz/{:.4} = {tp:.3} s, outside the 1 … 40 s of tp_s",
+                        tz_over_tp(gamma_of(tp))
+                    ),
+                ));
+            }
+            tp
+        }
+        (Some(_), Some(_)) => return Err(ctx.err("sea", "give exactly one of tp_s and tz_s, not both")),
+        (None, None) => return Err(ctx.err("sea", "give exactly one of tp_s and tz_s; neither is given")),
+    };
+    let gamma = gamma_of(tp);
+    let components = sea.components.unwrap_or(SeaState::DEFAULT_COMPONENTS as i64);
+    let (lo_n, hi_n) = COMPONENTS;
+    if !(lo_n..=hi_n).contains(&components) {
+        return Err(
+            ctx.err("sea.components", format!("must be a whole number from {lo_n} to {hi_n}, got {components}"))
+        );
+    }
+    let seed = sea.seed.unwrap_or(0);
+    if seed < 0 {
+        return Err(ctx.err("sea.seed", format!("must be a whole number, at least 0, got {seed}")));
+    }
+    let discretisation = match sea.discretisation.unwrap_or(DiscretisationName::EqualEnergy) {
+        DiscretisationName::EqualEnergy => Discretisation::EqualEnergy,
+        DiscretisationName::EqualWidth => Discretisation::EqualWidth,
+    };
+    let spreading = sea.spreading_s.map(|s| ctx.in_range("sea.spreading_s", s, &SPREADING)).transpose()?;
+    Ok(SeaSource::Spectrum {
+        spectrum,
+        hs,
+        tp,
+        gamma,
+        components: components as usize,
+        seed: seed as u64,
+        discretisation,
+        spreading,
+    })
 }
 
 fn convert_load(l: &RawLoad, ctx: &Ctx<'_>) -> Res<Load> {

@@ -74,7 +74,7 @@ impl Bound {
 
     /// The range with its unit, for messages: `between 1e-3 and 1e10 kg (a
     /// gram to 10⁷ t)`.
-    fn rule(&self) -> String {
+    pub(super) fn rule(&self) -> String {
         let (lo, hi) = (short(self.lo), short(self.hi));
         let space = if self.unit.is_empty() || self.unit.starts_with('°') { "" } else { " " };
         let strictly = if self.lo_open && self.hi_open { "strictly " } else { "" };
@@ -691,6 +691,8 @@ mod tests {
             ("sea", "omega_min_rad_s", SEA_OMEGA.doc()),
             ("sea", "omega_max_rad_s", SEA_OMEGA.doc()),
             ("sea", "spreading_s", SPREADING.doc()),
+            ("sea", "record_start_s", DRIVE_TIME.doc()),
+            ("sea", "record_point_m", vector(&COORDINATE)),
             ("vessel.raos", "ulen_m", ULEN.doc()),
             ("vessel.raos", "origin_m", vector(&COORDINATE)),
             ("load", "mass_kg", LOAD_MASS.doc()),

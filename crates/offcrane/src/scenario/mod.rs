@@ -34,11 +34,11 @@ mod write;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use crate::description::{CraneDescription, RaoFormat, Scenario};
-use crate::excitation::{read_csv, read_wamit4, RaoError, RaoTable};
+use crate::description::{CraneDescription, RaoFormat, Scenario, Sea};
+use crate::excitation::{read_csv, read_record_csv, read_wamit4, ElevationRecord, RaoError, RaoTable, RecordError};
 use crate::message;
 
-use convert::{convert_case, convert_crane};
+use convert::{convert_case, convert_crane, DataFiles};
 use diagnostics::{crane_warnings, Ctx};
 use raw::{RawCase, RawCrane, RawCraneRef, RawRaos};
 use read::{deserialize, read_text};
@@ -140,24 +140,38 @@ pub fn parse_scenario(text: &str, file: &Path) -> Result<Loaded, ScenarioError> 
         }
         RawCraneRef::Inline(crane) => convert_crane(*crane, &Ctx { file, index: Some(&index), prefix: "crane." })?,
     };
-    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &rao_reader(file))
+    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &CaseFiles(file))
 }
 
-/// Reads the RAO file that `[<prefix>.raos]` of the case file `case_file`
-/// names, relative to the case file's folder. Its errors name the RAO
-/// file, the line where one applies, and the key that names the file.
-fn rao_reader(
-    case_file: &Path,
-) -> impl Fn(&str, &RawRaos, &RaoFormat) -> Result<(RaoTable, String), ScenarioError> + '_ {
-    move |prefix, r, format| {
-        let path = case_file.parent().unwrap_or_else(|| Path::new("")).join(&r.file);
-        // Kept absolute: a case written back elsewhere still finds it.
+/// The data files of the case file `.0`, read relative to its folder. Their
+/// errors name the data file, the line where one applies, and the key that
+/// names the file.
+struct CaseFiles<'a>(&'a Path);
+
+impl CaseFiles<'_> {
+    /// The path of `name` relative to the case file's folder, and the
+    /// absolute form that is kept, so a case written back elsewhere still
+    /// finds it.
+    fn paths(&self, name: &str) -> (PathBuf, String) {
+        let path = self.0.parent().unwrap_or_else(|| Path::new("")).join(name);
         let kept = std::path::absolute(&path).unwrap_or_else(|_| path.clone()).display().to_string();
-        let named = format!("(the RAO table named by key `{prefix}.raos.file` in {})", case_file.display());
-        let text = read_text(&path, "RAO file").map_err(|mut e| {
+        (path, kept)
+    }
+
+    /// Reads the text of `path`, named by `key` of the case file.
+    fn text(&self, path: &Path, what: &str, named: &str) -> Result<String, ScenarioError> {
+        read_text(path, what).map_err(|mut e| {
             e.message = format!("{} {named}", e.message);
             e
-        })?;
+        })
+    }
+}
+
+impl DataFiles for CaseFiles<'_> {
+    fn raos(&self, prefix: &str, r: &RawRaos, format: &RaoFormat) -> Result<(RaoTable, String), ScenarioError> {
+        let (path, kept) = self.paths(&r.file);
+        let named = format!("(the RAO table named by key `{prefix}.raos.file` in {})", self.0.display());
+        let text = self.text(&path, "RAO file", &named)?;
         let table = match *format {
             RaoFormat::Csv { phase, heading } => read_csv(&text, phase, heading),
             RaoFormat::Wamit { ulen } => read_wamit4(&text, ulen),
@@ -170,6 +184,38 @@ fn rao_reader(
             ScenarioError { file: path.clone(), field: None, line, message: format!("{message} {named}") }
         })?;
         Ok((table, kept))
+    }
+
+    fn record(&self, file: &str) -> Result<(ElevationRecord, String), ScenarioError> {
+        let (path, kept) = self.paths(file);
+        let named = format!("(the wave record named by key `sea.record` in {})", self.0.display());
+        let text = self.text(&path, "wave record", &named)?;
+        let record = read_record_csv(&text).map_err(|e| {
+            let (line, message) = match e {
+                RecordError::Syntax { line, message } => (Some(line), message),
+                other => (None, other.to_string()),
+            };
+            ScenarioError { file: path.clone(), field: None, line, message: format!("{message} {named}") }
+        })?;
+        Ok((record, kept))
+    }
+}
+
+/// The data of a description written back: its own RAO tables and record,
+/// nothing read.
+struct OwnData<'a>(Option<&'a Sea>);
+
+impl DataFiles for OwnData<'_> {
+    fn raos(&self, prefix: &str, _: &RawRaos, _: &RaoFormat) -> Result<(RaoTable, String), ScenarioError> {
+        let sea = self.0;
+        let raos = if prefix == "vessel" { sea.map(|s| &s.vessel) } else { sea.and_then(|s| s.base.as_ref()) };
+        let raos = raos.expect("written from the description's own sea");
+        Ok((raos.table.clone(), raos.file.clone()))
+    }
+
+    fn record(&self, _: &str) -> Result<(ElevationRecord, String), ScenarioError> {
+        let r = self.0.and_then(|s| s.state.record.as_ref()).expect("written from the description's own record");
+        Ok((r.samples.clone(), r.file.clone()))
     }
 }
 
@@ -209,7 +255,7 @@ pub fn parse_crane(text: &str, file: &Path) -> Result<CraneDescription, Scenario
 /// but is not followed: `crane` is the crane used.
 pub fn parse_case(text: &str, file: &Path, crane: CraneDescription) -> Result<Loaded, ScenarioError> {
     let (raw, index) = deserialize::<RawCase>(text, file)?;
-    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &rao_reader(file))
+    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &CaseFiles(file))
 }
 
 // ---------------------------------------------------------------------------
@@ -267,15 +313,9 @@ impl Scenario {
         convert_crane(write::raw_crane(&self.crane), &crane).map_err(ValidationError::from_scenario_error)?;
         let case = Ctx { file: Path::new(IN_CODE), index: None, prefix: "case." };
         let raw = write::raw_case(&self.case, RawCraneRef::File(String::new()));
-        // The RAO tables are the description's own: nothing is read.
-        let tables = |prefix: &str, _: &RawRaos, _: &RaoFormat| -> Result<(RaoTable, String), ScenarioError> {
-            let sea = self.case.sea.as_ref();
-            let raos = if prefix == "vessel" { sea.map(|s| &s.vessel) } else { sea.and_then(|s| s.base.as_ref()) };
-            let raos = raos.expect("written from the description's own sea");
-            Ok((raos.table.clone(), raos.file.clone()))
-        };
-        let loaded =
-            convert_case(raw, &case, self.crane.clone(), &tables).map_err(ValidationError::from_scenario_error)?;
+        // The RAO tables and the record are the description's own: nothing is read.
+        let loaded = convert_case(raw, &case, self.crane.clone(), &OwnData(self.case.sea.as_ref()))
+            .map_err(ValidationError::from_scenario_error)?;
         Ok(loaded.warnings)
     }
 }

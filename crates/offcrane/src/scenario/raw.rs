@@ -288,8 +288,16 @@ pub(super) enum DiscretisationName {
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawSea {
-    pub(super) spectrum: SpectrumName,
-    pub(super) hs_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) record: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) record_start_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) record_point_m: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) spectrum: Option<SpectrumName>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) hs_m: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) tp_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -174,20 +174,44 @@ fn raw_raos(r: &VesselRaos) -> RawRaos {
 }
 
 fn raw_sea(s: &SeaState) -> RawSea {
+    let range = (Some(s.omega_min), Some(s.omega_max));
+    if let Some(r) = &s.record {
+        // The record gives the sea; its Hs, Tp and components follow from it.
+        return RawSea {
+            record: Some(r.file.clone()),
+            record_start_s: Some(r.start),
+            record_point_m: Some(r.point),
+            spectrum: None,
+            hs_m: None,
+            tp_s: None,
+            tz_s: None,
+            gamma: None,
+            heading_deg: degrees(s.heading),
+            components: None,
+            omega_min_rad_s: range.0,
+            omega_max_rad_s: range.1,
+            discretisation: None,
+            seed: None,
+            spreading_s: None,
+        };
+    }
     let (spectrum, gamma) = match s.spectrum {
         SpectrumKind::Jonswap => (SpectrumName::Jonswap, Some(s.gamma)),
         SpectrumKind::PiersonMoskowitz => (SpectrumName::PiersonMoskowitz, None),
     };
     RawSea {
-        spectrum,
-        hs_m: s.hs,
+        record: None,
+        record_start_s: None,
+        record_point_m: None,
+        spectrum: Some(spectrum),
+        hs_m: Some(s.hs),
         tp_s: Some(s.tp),
         tz_s: None,
         gamma,
         heading_deg: degrees(s.heading),
         components: Some(i64::try_from(s.components).unwrap_or(i64::MAX)),
-        omega_min_rad_s: Some(s.omega_min),
-        omega_max_rad_s: Some(s.omega_max),
+        omega_min_rad_s: range.0,
+        omega_max_rad_s: range.1,
         discretisation: Some(match s.discretisation {
             Discretisation::EqualEnergy => DiscretisationName::EqualEnergy,
             Discretisation::EqualWidth => DiscretisationName::EqualWidth,
