@@ -282,8 +282,8 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
 }
 
 /// The standards' report at the sea state's Hs for a case with a `[sea]`
-/// table (`None` without one); a case the standards do not cover (a
-/// floating crane base) gets a warning instead, unless `quiet`.
+/// table (`None` without one); a case the standards do not cover (a crane
+/// base moved by its own series) gets a warning instead, unless `quiet`.
 pub fn sea_standards(sc: &Scenario, quiet: bool) -> Option<offcrane::standards::StandardsReport> {
     let sea = sc.case.sea.as_ref()?;
     match offcrane::standards::report(sc, sea.state.hs) {

@@ -23,9 +23,10 @@
 //! * [`simulated_dynamic_factor`]: a run's peak hook load over m·g;
 //! * [`report`]: all of it for one scenario and one significant wave height.
 //!
-//! Only cranes on a fixed platform are handled (the crane base {A} without
-//! motion, boom tip velocity V_C = 0): a base that moves is refused with
-//! [`StandardsError::MovingBase`].
+//! A crane on a fixed platform has the boom tip velocity V_C = 0; on a
+//! floating installation moved by the sea through `[base.raos]`, V_C is
+//! computed from those RAOs ([`floating_tip_velocity`]). A base moved by
+//! its own series is refused with [`StandardsError::MovingBase`].
 
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -87,6 +88,7 @@ mod ix {
     pub const API_LARGE_A: usize = 10;
     pub const API_LARGE_B: usize = 11;
     pub const FOOT: usize = 12;
+    pub const TIP_SIGNIFICANT: usize = 13;
 }
 
 const EN: &str = "EN 13852-1:2013 (Cranes – Offshore cranes – Part 1: General-purpose offshore cranes)";
@@ -96,7 +98,7 @@ const CKUNTE: &str = "C. Kunte, \"Offshore crane\" (ckunte.net/2016/crane, Feb 2
 
 /// Every coefficient of the standards' formulas, with its source. The
 /// formulas below read their numbers from here and nowhere else.
-pub const COEFFICIENTS: [Coefficient; 13] = [
+pub const COEFFICIENTS: [Coefficient; 14] = [
     Coefficient {
         key: "en13852_1.deck_velocity_numerator",
         document: EN,
@@ -233,6 +235,18 @@ pub const COEFFICIENTS: [Coefficient; 13] = [
         source: "definition",
         confirmation: Confirmation::Definition,
     },
+    Coefficient {
+        key: "offcrane.tip_velocity_significant_multiple",
+        document: "offcrane (docs/standards.md)",
+        clause: "V_C of a crane on a floating installation moved by its RAOs",
+        formula: "V_C = n·σ(ż_tip): n",
+        value: 2.0,
+        unit: "",
+        source: "offcrane's own reading: the significant amplitude 2σ of a narrow-band Gaussian process, as a \
+                 significant deck velocity is read; EN 13852-1's own V_C for floating installations (Table B.3) \
+                 could not be confirmed",
+        confirmation: Confirmation::Unconfirmed,
+    },
 ];
 
 const fn c(i: usize) -> f64 {
@@ -250,12 +264,16 @@ pub enum StandardsError {
     /// The significant wave height is not a number of metres in range.
     #[error("the significant wave height must be a number of metres from 0 to {max} m, got {0}", max = MAX_HS)]
     WaveHeight(f64),
-    /// The crane base moves: only fixed platforms are handled.
+    /// The crane base moves by its own series: only fixed platforms and
+    /// bases floating on the sea state are handled.
     #[error(
-        "the crane base {{A}} moves ([base] has motion): only cranes on a fixed platform are handled \
-         (boom tip velocity V_C = 0); EN 13852-1's V_C for floating installations is not implemented"
+        "the crane base {{A}} moves by its own series ([base] has motion): the boom tip velocity V_C is \
+         computed for a crane on a fixed platform (V_C = 0) or on a base moved by the sea through [base.raos]"
     )]
     MovingBase,
+    /// The floating base's RAOs do not cover the sea state's components.
+    #[error("the floating base's RAOs: {0}")]
+    Raos(String),
     /// The hanging equilibrium or its linearisation failed.
     #[error("hook stiffness (shock absorber {which}): {error}")]
     Modal {
@@ -387,6 +405,8 @@ pub struct HookStiffness {
     pub bounce_frequency_hz: f64,
     /// That share, 0 … 1.
     pub bounce_vertical_share: f64,
+    /// The hook's position at the hanging equilibrium in {0}, m.
+    pub hook_position_m: [f64; 3],
 }
 
 /// The vertical hook stiffness of `scenario`'s crane with its own shock
@@ -418,11 +438,13 @@ pub fn hook_stiffness(scenario: &Scenario) -> Result<HookStiffness, StandardsErr
         .map(|md| (md, m_load * md.shape[slot].powi(2)))
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .ok_or(StandardsError::Singular(which))?;
+    let l = model.layout().load;
     Ok(HookStiffness {
         stiffness_N_m: 1.0 / compliance,
         below_tip_m: analysis.below_tip,
         bounce_frequency_hz: bounce.0.frequency_hz,
         bounce_vertical_share: bounce.1,
+        hook_position_m: [analysis.y[l], analysis.y[l + 1], analysis.y[l + 2]],
     })
 }
 
@@ -492,9 +514,46 @@ pub struct StandardsReport {
     pub warnings: Vec<String>,
 }
 
+/// The boom tip's vertical velocity V_C, m/s, of a crane whose base floats
+/// (`[base.raos]`), for significant wave height `hs` (m): the case's sea
+/// state scaled to `hs` (amplitudes × hs/Hs), each component through the
+/// base's RAOs at its own frequency and heading, and the tip at `tip` (m,
+/// in {0}, at rest) moved vertically by the linearised rigid motion of the
+/// base, ż = ḣeave + ṙoll·r_y − ṗitch·r_x with r = tip − RAO origin. With
+/// σ² = Σₖ (ωₖ·aₖ·|H_z,k|)²/2, V_C = n·σ
+/// (`offcrane.tip_velocity_significant_multiple`). `None` without a
+/// floating base.
+pub fn floating_tip_velocity(
+    scenario: &Scenario,
+    hs: f64,
+    tip: &nalgebra::Vector3<f64>,
+) -> Result<Option<f64>, StandardsError> {
+    let Some(sea) = scenario.case.sea.as_ref() else { return Ok(None) };
+    let Some(raos) = sea.base.as_ref() else { return Ok(None) };
+    let g = scenario.crane.gravity;
+    let waves = sea.state.waves(g);
+    let headings = sea.state.directions();
+    let origin = scenario.case.base.rest_position + raos.origin;
+    let components = crate::excitation::through_raos(&raos.table, &waves, &headings, &origin, g)
+        .map_err(|e| StandardsError::Raos(e.to_string()))?;
+    let r = tip - origin;
+    let scale = hs / sea.state.hs;
+    let variance: f64 = components
+        .iter()
+        .map(|(w, h)| {
+            let c = |k: usize| nalgebra::Complex::from_polar(h[k].amplitude, h[k].phase);
+            let hz = c(2) + c(3) * r.y - c(4) * r.x;
+            let v = w.omega * w.amplitude * scale * hz.norm();
+            v * v / 2.0
+        })
+        .sum();
+    Ok(Some(c(ix::TIP_SIGNIFICANT) * variance.sqrt()))
+}
+
 /// The standards' factors for `scenario` at the significant wave height
 /// `hs` (m), the hook stiffness from the model with the shock absorber
-/// working and locked. The crane base must be fixed.
+/// working and locked. The crane base must be fixed or float on the sea
+/// (`[base.raos]`).
 pub fn report(scenario: &Scenario, hs: f64) -> Result<StandardsReport, StandardsError> {
     let hs = check_wave_height(hs)?;
     let base = &scenario.case.base;
@@ -515,7 +574,24 @@ pub fn report(scenario: &Scenario, hs: f64) -> Result<StandardsReport, Standards
     let mut warnings = Vec::new();
 
     let vd = en13852_deck_velocity(hs);
-    let vc = c(ix::EN_VC_FIXED);
+    let tip = nalgebra::Vector3::from(k_with.hook_position_m) + nalgebra::Vector3::z() * k_with.below_tip_m;
+    let floating = floating_tip_velocity(scenario, hs, &tip)?;
+    let (vc, vc_note) = match floating {
+        None => (
+            c(ix::EN_VC_FIXED),
+            "V_D for a lift from/to a supply vessel (Table B.2); V_C = 0, crane on a fixed platform (Table B.3)"
+                .to_string(),
+        ),
+        Some(v) => (
+            v,
+            format!(
+                "V_D for a lift from/to a supply vessel (Table B.2); V_C = {v:.3} m/s = {}σ of the boom tip's \
+                 vertical velocity from the floating base's RAOs in the case's sea scaled to Hs (offcrane's \
+                 reading; Table B.3's V_C for floating installations unconfirmed)",
+                c(ix::TIP_SIGNIFICANT)
+            ),
+        ),
+    };
     let en_min = en13852_min_hoisting_speed(falls, vd, vc);
     let vr = en13852_relative_velocity(vh.max(0.0), vd, vc);
     let reeving = if falls <= 1 { "single-fall" } else { "multi-fall" };
@@ -528,8 +604,7 @@ pub fn report(scenario: &Scenario, hs: f64) -> Result<StandardsReport, Standards
         dynamic_coefficient: Some(dynamic_coefficient(vr, k_with.stiffness_N_m, m, g)),
         dynamic_coefficient_no_shock_absorber: Some(dynamic_coefficient(vr, k_without.stiffness_N_m, m, g)),
         notes: vec![
-            "V_D for a lift from/to a supply vessel (Table B.2); V_C = 0, crane on a fixed platform (Table B.3)"
-                .to_string(),
+            vc_note,
             format!("K_H = {} ({reeving} reeving, {falls} falls; value unconfirmed)", en13852_hoisting_factor(falls)),
             "V_R = 0.5·V_H + √(V_D² + V_C²) with V_H the case's steady hoisting speed (secondary sources)".to_string(),
             "limits on ψ not applied: none could be confirmed".to_string(),
@@ -600,6 +675,7 @@ mod tests {
             (ix::API_LARGE_A, "api_2c.hoisting_speed_large_waves_slope"),
             (ix::API_LARGE_B, "api_2c.hoisting_speed_large_waves_offset"),
             (ix::FOOT, "unit.foot"),
+            (ix::TIP_SIGNIFICANT, "offcrane.tip_velocity_significant_multiple"),
         ];
         assert_eq!(expect.len(), COEFFICIENTS.len());
         for (i, key) in expect {

@@ -303,3 +303,38 @@ fn simulated_dynamic_factor_is_the_peak_hook_load_over_m_g() {
     assert!((f - out.summary.dynamic_factor).abs() < 1e-9 * f);
     assert!(f > 1.0);
 }
+
+#[test]
+fn a_floating_base_gives_the_tip_velocity_of_its_motion() {
+    // LC-5 with the crane's base floating on the shipped vessel's RAOs
+    // about a point 30 m aft of the pedestal and 20 m below it.
+    let mut sc = example("lc5-sea.toml");
+    let sea = sc.case.sea.as_mut().unwrap();
+    let mut raos = sea.vessel.clone();
+    raos.origin = nalgebra::Vector3::new(-30.0, 0.0, -20.0);
+    sea.base = Some(raos);
+    let hs = sea.state.hs;
+    let r = report(&sc, hs).unwrap();
+    let vc = r.en13852_1.crane_tip_velocity_m_s.unwrap();
+    assert!(vc > 0.0);
+    // V_H,min and V_R take it in.
+    let vd = r.en13852_1.deck_velocity_m_s.unwrap();
+    assert!(close(r.en13852_1.min_hoisting_speed_m_s.unwrap(), 0.28 * (vd * vd + vc * vc).sqrt()));
+    // Linear in Hs.
+    let half = report(&sc, hs / 2.0).unwrap().en13852_1.crane_tip_velocity_m_s.unwrap();
+    assert!((half / vc - 0.5).abs() < 1e-12, "{half} vs {vc}");
+    // Against three hours of the base's exact (not linearised) motion: the
+    // tip's vertical velocity has σ = V_C/2 within the sampling error of
+    // the variances (3 %, as tests/sea.rs finds for such records).
+    let k = offcrane::standards::hook_stiffness(&sc).unwrap();
+    let tip = nalgebra::Vector3::from(k.hook_position_m) + nalgebra::Vector3::z() * k.below_tip_m;
+    let (base, _) = offcrane::excitation::case_motions(&sc.case, sc.crane.gravity).unwrap();
+    let local = tip - sc.case.base.rest_position;
+    let v: Vec<f64> = (0..43_200).map(|i| base.motion(0.25 * i as f64).point(&local).1.z).collect();
+    let mean = v.iter().sum::<f64>() / v.len() as f64;
+    let sigma = (v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / v.len() as f64).sqrt();
+    assert!((2.0 * sigma / vc - 1.0).abs() < 0.03, "2σ {} vs V_C {vc}", 2.0 * sigma);
+    // The fixed platform of LC-5 itself has V_C = 0.
+    let fixed = report(&example("lc5-sea.toml"), hs).unwrap();
+    assert_eq!(fixed.en13852_1.crane_tip_velocity_m_s, Some(0.0));
+}
