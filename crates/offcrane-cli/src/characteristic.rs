@@ -125,16 +125,8 @@ pub fn execute(a: CharacteristicArgs) -> Result<(), Failure> {
         x_label: "stroke [m]".into(),
         y_label: "force [kN]".into(),
         series: vec![
-            Series {
-                label: "characteristic (3.27)-(3.31)".into(),
-                x: strokes.clone(),
-                y: forces.iter().map(|f| f / 1e3).collect(),
-            },
-            Series {
-                label: "three straight pieces".into(),
-                x: strokes.clone(),
-                y: strokes.iter().map(|&u| poly(u) / 1e3).collect(),
-            },
+            Series::new("characteristic (3.27)-(3.31)", strokes.clone(), forces.iter().map(|f| f / 1e3).collect()),
+            Series::new("three straight pieces", strokes.clone(), strokes.iter().map(|&u| poly(u) / 1e3).collect()),
         ],
         include: vec![],
     }];

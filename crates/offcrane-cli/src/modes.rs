@@ -90,10 +90,8 @@ pub fn execute(a: ModesArgs) -> Result<(), Failure> {
         let displaced = analysis.displaced(i, scale);
         let pts = analysis.model.skeleton(0.0, &displaced);
         for (view, (ix, iy), ylabel) in [("side", (0, 2), "z [m]"), ("top", (0, 1), "y [m]")] {
-            let series = |label: &str, p: &[Vector3<f64>]| Series {
-                label: label.to_string(),
-                x: p.iter().map(|v| v[ix]).collect(),
-                y: p.iter().map(|v| v[iy]).collect(),
+            let series = |label: &str, p: &[Vector3<f64>]| {
+                Series::new(label, p.iter().map(|v| v[ix]).collect(), p.iter().map(|v| v[iy]).collect())
             };
             fig.push_panel(Panel {
                 title: format!("mode {}: {:.3} Hz, zeta = {:.3} ({view} view)", i + 1, m.frequency_hz, m.damping_ratio),

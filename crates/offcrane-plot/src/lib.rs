@@ -1,7 +1,8 @@
-//! Line-plot figures for offcrane results, written as both PNG and SVG.
+//! Line and marker plots of offcrane results, written as both PNG and SVG.
 //!
 //! A [`Figure`] holds a title and a grid of [`Panel`]s; each panel holds one or
-//! more [`Series`] of `(x, y)` samples. [`write_figure`] validates the data
+//! more [`Series`] of `(x, y)` samples, each drawn as a line or as a marker
+//! at each sample ([`Style`]). [`write_figure`] validates the data
 //! (no empty panels, no NaN/∞) and writes `<stem>.png` and `<stem>.svg` with the
 //! same layout.
 //!
@@ -12,7 +13,9 @@
 //! or any labelled one, a legend. The legend goes into a plot corner free of
 //! data; failing that, the y range is extended upwards to make room for it;
 //! a tall legend goes right of the plot. Series colours come from the
-//! Okabe–Ito palette (blue, vermillion, green, …), lines are 2 px wide.
+//! Okabe–Ito palette (blue, vermillion, green, …), lines are 2 px wide,
+//! markers (circles or crosses) 7–8 px across, and a marker series' legend
+//! entry shows its marker.
 //!
 //! Text is rendered with the DejaVu Sans font embedded in the crate (through
 //! plotters' pure-Rust `ab_glyph` path), so no system font libraries are
@@ -49,7 +52,7 @@ use text::{Label, TextMode};
 
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
-use plotters::coord::Shift;
+use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
 use plotters::style::{FontStyle, RGBColor};
@@ -58,7 +61,8 @@ use plotters::style::{FontStyle, RGBColor};
 // Public data types
 // ---------------------------------------------------------------------------
 
-/// One line in a panel: `y` plotted against `x`, point by point.
+/// One series in a panel: `y` plotted against `x`, point by point, as a
+/// line or as markers ([`Style`]).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Series {
     /// Legend text. May be empty; an unlabelled series in a multi-series panel
@@ -68,14 +72,47 @@ pub struct Series {
     pub x: Vec<f64>,
     /// Ordinates; must have the same length as `x` and be finite.
     pub y: Vec<f64>,
+    /// How the samples are drawn: a line through them (the default) or a
+    /// marker at each.
+    pub style: Style,
 }
 
 impl Series {
-    /// Creates a series from a label and its samples.
+    /// Creates a series from a label and its samples, drawn as a line.
     pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
-        Self { label: label.into(), x, y }
+        Self { label: label.into(), x, y, style: Style::Line }
+    }
+
+    /// Creates a series drawn as one `marker` at each sample, without a
+    /// connecting line (observed points, e.g. sorted maxima).
+    pub fn markers(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>, marker: Marker) -> Self {
+        Self { label: label.into(), x, y, style: Style::Markers(marker) }
     }
 }
+
+/// How a [`Series`] is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Style {
+    /// A line 2 px wide through the samples in their order (a lone sample
+    /// gets a dot).
+    #[default]
+    Line,
+    /// A marker at each sample, no line between them.
+    Markers(Marker),
+}
+
+/// The shape of a marker ([`Style::Markers`]), in the series' colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Marker {
+    /// A filled circle, [`MARKER_RADIUS`] px in radius.
+    Circle,
+    /// An upright cross (+) of strokes 2 px wide, 2·[`MARKER_RADIUS`] + 2
+    /// px across.
+    Cross,
+}
+
+/// The size of a marker: a circle's radius and a cross's half arm, px.
+pub const MARKER_RADIUS: u32 = 3;
 
 /// One set of axes with a title, axis labels and any number of series.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -644,14 +681,14 @@ fn draw_panel<DB: DrawingBackend>(
     // Legend: a corner free of data; else room made above the data; else
     // (a tall legend) outside, right of the plot.
     let show_legend = panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty());
-    let legend: Vec<(String, RGBColor)> = if show_legend {
+    let legend: Vec<(String, RGBColor, Style)> = if show_legend {
         panel
             .series
             .iter()
             .enumerate()
             .map(|(i, s)| {
                 let text = if s.label.is_empty() { format!("series {}", i + 1) } else { s.label.clone() };
-                (text, PALETTE[i % PALETTE.len()])
+                (text, PALETTE[i % PALETTE.len()], s.style)
             })
             .collect()
     } else {
@@ -659,7 +696,7 @@ fn draw_panel<DB: DrawingBackend>(
     };
     let legend_row = (LEGEND_FONT * 1.25).round() as u32;
     let legend_w =
-        legend.iter().map(|(t, _)| text_w(t, LEGEND_FONT)).max().unwrap_or(0) + LEGEND_SWATCH + 2 * LEGEND_MARGIN;
+        legend.iter().map(|(t, _, _)| text_w(t, LEGEND_FONT)).max().unwrap_or(0) + LEGEND_SWATCH + 2 * LEGEND_MARGIN;
     let legend_h = legend.len() as u32 * legend_row + 2 * LEGEND_MARGIN;
     let mut place = LegendPlace::Inside { right: true, upper: true };
     if show_legend {
@@ -723,7 +760,11 @@ fn draw_panel<DB: DrawingBackend>(
     for (i, s) in panel.series.iter().enumerate() {
         let colour = PALETTE[i % PALETTE.len()];
         let points = s.x.iter().copied().zip(s.y.iter().copied());
-        if s.x.len() == 1 {
+        if let Style::Markers(marker) = s.style {
+            for p in points {
+                draw_marker(chart.plotting_area(), p, marker, colour)?;
+            }
+        } else if s.x.len() == 1 {
             // A lone sample has no line; mark it.
             chart.draw_series(points.map(|p| Circle::new(p, 4, colour.filled()))).map_err(backend_err)?;
         } else {
@@ -809,7 +850,7 @@ fn draw_panel<DB: DrawingBackend>(
 /// Draws a boxed legend with its top-left corner at `origin` (cell pixels).
 fn draw_legend<DB: DrawingBackend>(
     cell: &DrawingArea<DB, Shift>,
-    entries: &[(String, RGBColor)],
+    entries: &[(String, RGBColor, Style)],
     (x0, y0): (i32, i32),
     (w, h): (i32, i32),
     row: i32,
@@ -819,17 +860,54 @@ fn draw_legend<DB: DrawingBackend>(
     cell.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled())).map_err(backend_err)?;
     cell.draw(&Rectangle::new(corners, RGBColor(170, 170, 170).stroke_width(1))).map_err(backend_err)?;
     let m = LEGEND_MARGIN as i32;
-    for (i, (text, colour)) in entries.iter().enumerate() {
+    for (i, (text, colour, style)) in entries.iter().enumerate() {
         let y = y0 + m + i as i32 * row + row / 2;
-        cell.draw(&PathElement::new(
-            vec![(x0 + m, y), (x0 + m + LEGEND_SWATCH as i32 - 8, y)],
-            colour.stroke_width(LINE_WIDTH + 1),
-        ))
-        .map_err(backend_err)?;
+        match style {
+            Style::Line => {
+                cell.draw(&PathElement::new(
+                    vec![(x0 + m, y), (x0 + m + LEGEND_SWATCH as i32 - 8, y)],
+                    colour.stroke_width(LINE_WIDTH + 1),
+                ))
+                .map_err(backend_err)?;
+            }
+            // The marker itself, in the middle of the swatch.
+            Style::Markers(marker) => {
+                draw_marker(cell, (x0 + m + (LEGEND_SWATCH as i32 - 8) / 2, y), *marker, *colour)?
+            }
+        }
         let l = Label::new(text, LEGEND_FONT, HPos::Left, VPos::Center);
         text::draw(cell, &l, (x0 + m + LEGEND_SWATCH as i32, y), mode)?;
     }
     Ok(())
+}
+
+/// Draws a marker centred on `at` (in the area's coordinates): a filled
+/// circle, or a cross of one-pixel lines side by side (plotters 0.3.7
+/// draws wide vertical lines wrongly, see the line series).
+fn draw_marker<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    at: CT::From,
+    marker: Marker,
+    colour: RGBColor,
+) -> Result<(), PlotError>
+where
+    CT::From: Clone,
+{
+    let r = MARKER_RADIUS as i32;
+    match marker {
+        Marker::Circle => area.draw(&(EmptyElement::at(at) + Circle::new((0, 0), MARKER_RADIUS, colour.filled()))),
+        Marker::Cross => {
+            let s = colour.stroke_width(1);
+            area.draw(
+                &(EmptyElement::at(at)
+                    + PathElement::new(vec![(-r, 0), (r + 1, 0)], s)
+                    + PathElement::new(vec![(-r, 1), (r + 1, 1)], s)
+                    + PathElement::new(vec![(0, -r), (0, r + 1)], s)
+                    + PathElement::new(vec![(1, -r), (1, r + 1)], s)),
+            )
+        }
+    }
+    .map_err(backend_err)
 }
 
 /// Runs a drawing closure, turning a panic inside plotters into an error

@@ -135,11 +135,7 @@ pub fn short_name(name: &str) -> String {
 }
 
 fn series(label: &str, out: &RunOutput, f: impl Fn(&offcrane::results::Sample) -> f64) -> Series {
-    Series {
-        label: label.to_string(),
-        x: out.samples.iter().map(|s| s.t).collect(),
-        y: out.samples.iter().map(f).collect(),
-    }
+    Series::new(label, out.samples.iter().map(|s| s.t).collect(), out.samples.iter().map(f).collect())
 }
 
 /// Three panels as in the paper's Figs. 8 and 9: (a) hoist rope tension,

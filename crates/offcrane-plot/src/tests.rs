@@ -271,3 +271,100 @@ fn symlinks_at_the_image_names_are_replaced_not_followed() {
     let _ = std::fs::remove_dir_all(&dir);
     let _ = std::fs::remove_dir_all(&outside);
 }
+
+/// The pixels of `png` tinted by the palette's first colour, blue (also
+/// where anti-aliasing mixes it with the white; the axes, grid and text are
+/// grey), as a grid.
+fn blue_pixels(png: &Path) -> (Vec<bool>, usize, usize) {
+    assert_eq!(PALETTE[0], RGBColor(0, 114, 178));
+    let img = image::load_from_memory(&std::fs::read(png).unwrap()).unwrap().to_rgb8();
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let hit = img.pixels().map(|p| i32::from(p[2]) - i32::from(p[0]) > 60).collect();
+    (hit, w, h)
+}
+
+/// The 8-connected groups of set pixels and the number of pixels in all.
+fn blobs(hit: &[bool], w: usize, h: usize) -> (usize, usize) {
+    let mut seen = vec![false; hit.len()];
+    let mut groups = 0;
+    for start in 0..hit.len() {
+        if !hit[start] || seen[start] {
+            continue;
+        }
+        groups += 1;
+        seen[start] = true;
+        let mut stack = vec![start];
+        while let Some(i) = stack.pop() {
+            let (x, y) = ((i % w) as i64, (i / w) as i64);
+            for (dx, dy) in [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)] {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                    continue;
+                }
+                let j = ny as usize * w + nx as usize;
+                if hit[j] && !seen[j] {
+                    seen[j] = true;
+                    stack.push(j);
+                }
+            }
+        }
+    }
+    (groups, hit.iter().filter(|&&b| b).count())
+}
+
+/// A marker series is one marker per sample and no line: five samples
+/// spread over the panel give five separate small blobs of the series'
+/// colour (a line through them is one large blob), and in the SVG five
+/// circles (one more for the legend's swatch) and no line of that colour.
+#[test]
+fn markers_are_drawn_without_a_connecting_line() {
+    let dir = scratch("markers");
+    let (x, y) = (vec![0.0, 1.0, 2.0, 3.0, 4.0], vec![0.0, 4.0, 1.0, 3.0, 2.0]);
+    let figure = |style: Style, label: &str| {
+        let mut panel = Panel::new("observed", "x", "y");
+        panel.series.push(Series { style, ..Series::new(label, x.clone(), y.clone()) });
+        let mut fig = Figure::new("markers");
+        fig.push_panel(panel);
+        fig
+    };
+    let blue = PALETTE[0];
+    let mut sizes = Vec::new();
+    for (name, style) in
+        [("line", Style::Line), ("circles", Style::Markers(Marker::Circle)), ("crosses", Style::Markers(Marker::Cross))]
+    {
+        let (png, _) = write_figure(&figure(style, ""), &dir.join(name)).unwrap();
+        let (hit, w, h) = blue_pixels(&png);
+        let (groups, count) = blobs(&hit, w, h);
+        eprintln!("{name}: {groups} blobs, {count} pixels");
+        match style {
+            Style::Line => assert_eq!(groups, 1, "a line joins the samples"),
+            Style::Markers(_) => {
+                assert_eq!(groups, 5, "{name}: one marker per sample, nothing between them");
+                // Each marker about 7 px across: a few tens of pixels.
+                assert!((5 * 15..=5 * 64).contains(&count), "{name}: {count} pixels");
+            }
+        }
+        sizes.push(count);
+    }
+    assert!(sizes[0] > 10 * sizes[1], "the line is much larger than the markers: {sizes:?}");
+
+    // Beside a line series, with a legend: the markers and the legend's
+    // swatch are circles; the only blue line is none.
+    let mut fig = figure(Style::Markers(Marker::Circle), "sorted maxima");
+    fig.panels[0].series.push(Series::new("fit", vec![0.0, 4.0], vec![0.5, 3.5]));
+    let (_, svg) = write_figure(&fig, &dir.join("legend")).unwrap();
+    let svg = std::fs::read_to_string(svg).unwrap();
+    let hex = format!("#{:02X}{:02X}{:02X}", blue.0, blue.1, blue.2);
+    let circles = svg.matches("<circle").count();
+    assert_eq!(circles, 6, "five markers and the legend's swatch");
+    assert!(
+        svg.lines().flat_map(|l| l.split("/>")).filter(|e| e.contains("<circle")).all(|e| e.contains(&hex)),
+        "the circles are the marker series' colour {hex}"
+    );
+    assert!(
+        !svg.split("/>").any(|e| (e.contains("<polyline") || e.contains("<line")) && e.contains(&hex)),
+        "no line in the marker series' colour"
+    );
+    assert!(svg.contains("sorted maxima") && svg.contains("fit"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
