@@ -9,7 +9,7 @@ use offcrane::lifts::{attempts, GumbelFit, LiftStatistics, Outcome, PeakStatisti
 use offcrane::output;
 use offcrane::simulate::CancelToken;
 use offcrane::statistics::Gumbel;
-use offcrane_plot::{Figure, Panel, Series};
+use offcrane_plot::{Figure, Marker, Panel, Series};
 
 use crate::figures::short_name;
 use crate::run::{apply_overrides_keeping, RunArgs};
@@ -96,14 +96,8 @@ fn gumbel_figure(sc: &Scenario, x: &[f64], stats: &PeakStatistics) -> Figure {
     ));
     fig.columns = 2;
     let mut pp = Panel::new("Gumbel probability plot", "peak hook load [kN]", "reduced variate -ln(-ln F)");
-    // The points as short crosses, so that they read as points.
-    let (mut px, mut py) = (Vec::new(), Vec::new());
-    let dx = (sorted[n - 1] - sorted[0]).max(1.0) * 0.004;
-    for (xv, yv) in sorted.iter().zip(&reduced) {
-        px.extend([xv - dx, xv + dx, *xv, *xv, *xv]);
-        py.extend([*yv, *yv, *yv, yv - 0.05, yv + 0.05]);
-    }
-    pp.series.push(Series::new("realisations (F = i/(n+1))", px, py));
+    // The observed maxima as markers; the fits below as lines.
+    pp.series.push(Series::markers("realisations (F = i/(n+1))", sorted.clone(), reduced, Marker::Circle));
     let mut cdf = Panel::new("Distribution of the peaks", "peak hook load [kN]", "probability of non-exceedance F");
     cdf.series.push(Series::new("empirical", sorted.clone(), pos.clone()));
     // The fits of the statistics, not fitted again.
@@ -250,4 +244,39 @@ fn print_statistics(sc: &Scenario, s: &LiftStatistics, dir: &std::path::Path) {
         );
     }
     println!("  written realisations.csv, statistics.json, gumbel.png/.svg in {}", dir.display());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use offcrane_plot::Style;
+
+    /// The Gumbel probability plot draws the observed maxima as markers at
+    /// (sorted peak, reduced variate), and the two fits as lines.
+    #[test]
+    fn the_probability_plot_marks_the_maxima_and_draws_the_fits() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc5-sea.toml");
+        let sc = offcrane::load_scenario(&path).unwrap().scenario;
+        let peaks = [231e3, 212e3, 250e3, 219e3, 240e3];
+        let stats = PeakStatistics::of(&peaks, &PERCENTILES).unwrap();
+        let fig = gumbel_figure(&sc, &peaks, &stats);
+        let pp = &fig.panels[0];
+        let observed = &pp.series[0];
+        assert_eq!(observed.style, Style::Markers(Marker::Circle));
+        assert_eq!(observed.x, [212.0, 219.0, 231.0, 240.0, 250.0]);
+        let reduced: Vec<f64> = (1..=5).map(|i| -(-(i as f64 / 6.0).ln()).ln()).collect();
+        assert_eq!(observed.y, reduced);
+        let fits: Vec<&Series> = pp.series[1..].iter().collect();
+        assert_eq!(fits.len(), 2, "both fits");
+        assert!(fits.iter().all(|s| s.style == Style::Line && s.x.len() > 2));
+        // The fits are the statistics' own: y = (x − μ)/β.
+        let ml = stats.gumbel_max_likelihood.as_ref().unwrap();
+        let (x, y) = (fits[1].x[7], fits[1].y[7]);
+        assert!((y - (x * 1e3 - ml.location) / ml.scale).abs() < 1e-9, "{x} {y}");
+        // The distribution panel's lines are unchanged.
+        assert!(fig.panels[1].series.iter().all(|s| s.style == Style::Line));
+        let dir = std::env::temp_dir().join(format!("offcrane-gumbel-{}", std::process::id()));
+        offcrane_plot::write_figure(&fig, &dir.join("gumbel")).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
