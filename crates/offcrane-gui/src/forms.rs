@@ -391,6 +391,13 @@ impl Editor {
     /// validated at once. Draws nothing if the key is absent.
     pub fn field_ui(&mut self, ui: &mut Ui, docs: &KeyDocs, path: &str, label: &str) {
         let Some(v) = self.get(path).cloned() else { return };
+        self.with_form(docs, |form, _| form.leaf(ui, path, label, &v));
+    }
+
+    /// Draws with a [`Form`] on the editor's field texts, marks and the
+    /// library's error (`draw` gets the edited table too), then applies
+    /// and validates the edits the form collected.
+    fn with_form(&mut self, docs: &KeyDocs, draw: impl FnOnce(&mut Form<'_>, &Table)) {
         let mut form = Form {
             texts: &mut self.texts,
             bad: &self.bad_numbers,
@@ -398,7 +405,7 @@ impl Editor {
             docs,
             edits: Vec::new(),
         };
-        form.leaf(ui, path, label, &v);
+        draw(&mut form, &self.table);
         let edits = form.edits;
         for e in edits {
             self.apply(e);
@@ -443,18 +450,7 @@ impl Editor {
             }
             return;
         }
-        let mut form = Form {
-            texts: &mut self.texts,
-            bad: &self.bad_numbers,
-            error: self.error.as_ref(),
-            docs,
-            edits: Vec::new(),
-        };
-        form.table(ui, "", &self.table);
-        let edits = form.edits;
-        for e in edits {
-            self.apply(e);
-        }
+        self.with_form(docs, |form, table| form.table(ui, "", table));
     }
 }
 
