@@ -5,7 +5,8 @@
 //! N lift attempts over realisations of it on a worker thread
 //! (`lifts::attempts`) with their statistics (`lifts::LiftStatistics`),
 //! and beside them the design standards' figures at the sea state's Hs
-//! (`standards::report`).
+//! (`standards::report`). A checkbox stands the crane on a floating
+//! installation (`[base.raos]`).
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -36,6 +37,9 @@ pub const PREVIEW_INTERVAL: f64 = 0.05;
 
 /// Most rows of a preview.
 pub const MAX_PREVIEW_ROWS: f64 = 2000.0;
+
+/// The label of the checkbox that adds and removes `[base.raos]`.
+pub const FLOATING_BASE: &str = "Crane stands on a floating installation";
 
 /// The shipped supply vessel's RAO table, in `examples/`.
 pub const SHIPPED_RAO_FILE: &str = "supply-vessel-80m.rao.csv";
@@ -102,6 +106,69 @@ pub fn add_sea_edits(editor: &Editor) -> Vec<Edit> {
     edits.push(Edit::Set("vessel.raos".into(), Value::Table(lc5_raos(&editor.file))));
     edits.push(Edit::Set("sea".into(), Value::Table(lc5_sea())));
     edits
+}
+
+/// A number of the edited table (an integer or a float), if present.
+fn number_at(editor: &Editor, path: &str) -> Option<f64> {
+    match editor.get(path)? {
+        Value::Float(f) => Some(*f),
+        Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+/// The height of the RAO origin of a floating crane base below its
+/// frame {A} (the pedestal foot), m, for the case being edited: the base's
+/// RAO origin on the same still waterline as the supply vessel's, that is
+/// `vessel.rest_position_m` z + `vessel.raos.origin_m` z −
+/// `base.rest_position_m` z (22.5 m below in LC-5, whose vessel rests at
+/// z = −20 m with its RAO origin 2.5 m below that); a key left out counts
+/// as 0.
+pub fn floating_base_origin_z(editor: &Editor) -> f64 {
+    let z = |path: &str| number_at(editor, path).unwrap_or(0.0);
+    z("vessel.rest_position_m[2]") + z("vessel.raos.origin_m[2]") - z("base.rest_position_m[2]")
+}
+
+/// The `[base.raos]` table for a crane standing on a floating
+/// installation: the shipped supply vessel's RAO table (named as the case
+/// file's folder needs, [`shipped_rao_file`]) in the library's CSV
+/// conventions, its RAO origin (midships on the waterline) straight below
+/// the pedestal foot, on the supply vessel's still waterline
+/// ([`floating_base_origin_z`]).
+pub fn floating_base_raos(editor: &Editor) -> Table {
+    let mut t = lc5_raos(&editor.file);
+    let origin = [0.0, 0.0, floating_base_origin_z(editor)];
+    t.insert("origin_m".into(), Value::Array(origin.map(Value::Float).to_vec()));
+    t
+}
+
+/// The edits that stand the crane on a floating installation: the base's
+/// own series and a drift velocity other than zero removed (the library
+/// refuses them beside RAOs) and [`floating_base_raos`] put in as
+/// `[base.raos]`.
+pub fn add_base_raos_edits(editor: &Editor) -> Vec<Edit> {
+    let mut edits = Vec::new();
+    for k in excitation::COORDINATES.iter().map(|k| format!("base.{k}")) {
+        if editor.get(&k).is_some() {
+            edits.push(Edit::Remove(k));
+        }
+    }
+    let drifts = (0..3).any(|i| number_at(editor, &format!("base.velocity_m_s[{i}]")).is_some_and(|v| v != 0.0));
+    if drifts {
+        edits.push(Edit::Remove("base.velocity_m_s".into()));
+    }
+    edits.push(Edit::Set("base.raos".into(), Value::Table(floating_base_raos(editor))));
+    edits
+}
+
+/// The edits that stand the crane on a fixed platform again: `[base.raos]`
+/// removed (the base then rests at `base.rest_position_m`).
+pub fn remove_base_raos_edits(editor: &Editor) -> Vec<Edit> {
+    if editor.get("base.raos").is_some() {
+        vec![Edit::Remove("base.raos".into())]
+    } else {
+        Vec::new()
+    }
 }
 
 /// The edits that remove the sea state (and the RAOs that need it).
@@ -529,7 +596,7 @@ impl SeaView {
             ui.heading("The case's sea state");
             if ui
                 .button("Remove the sea state")
-                .on_hover_text("remove [sea] and [vessel.raos]: the vessel then rests")
+                .on_hover_text("remove [sea], [vessel.raos] and [base.raos]: the vessel and the crane base then rest")
                 .clicked()
             {
                 for e in remove_sea_edits(editor) {
@@ -544,40 +611,19 @@ impl SeaView {
         for w in editor.warnings().iter().filter(|w| w.contains("sea") || w.contains("RAO")) {
             ui.label(RichText::new(format!("warning: {w}")).color(Color32::from_rgb(180, 120, 0)));
         }
-        let mut tables = vec![("sea", SEA_KEYS), ("vessel.raos", RAO_KEYS)];
-        if editor.get("base.raos").is_some() {
-            tables.push(("base.raos", RAO_KEYS));
-        }
+        // [sea] on the left; the RAO tables on the right, the supply
+        // vessel's, then the floating base's under its checkbox.
         ui.horizontal_top(|ui| {
-            for (i, (table, keys)) in tables.into_iter().enumerate() {
-                if i > 0 {
-                    ui.add_space(24.0);
+            ui.vertical(|ui| table_form(ui, editor, docs, "sea", SEA_KEYS));
+            ui.add_space(24.0);
+            ui.vertical(|ui| {
+                table_form(ui, editor, docs, "vessel.raos", RAO_KEYS);
+                ui.add_space(8.0);
+                floating_base_ui(ui, editor);
+                if editor.get("base.raos").is_some() {
+                    table_form(ui, editor, docs, "base.raos", RAO_KEYS);
                 }
-                ui.vertical(|ui| {
-                    ui.strong(format!("[{table}]"));
-                    if table == "sea" {
-                        period_choice_ui(ui, editor);
-                    } else if let Some(file) = str_at(editor, &format!("{table}.file")) {
-                        let dir = editor.file.parent().unwrap_or(Path::new(""));
-                        let path = dir.join(file);
-                        let tip = format!("file is relative to the case file's folder: {}", path.display());
-                        if path.is_file() {
-                            ui.label("the RAO file is found").on_hover_text(tip);
-                        } else {
-                            ui.label(RichText::new("no such RAO file").color(Color32::RED)).on_hover_text(tip);
-                        }
-                    }
-                    egui::Grid::new(("sea-form", table)).num_columns(4).striped(true).show(ui, |ui| {
-                        for Key(key, kind, optional) in keys {
-                            if !applies(editor, table, key) {
-                                continue;
-                            }
-                            key_row(ui, editor, docs, table, key, *kind, *optional);
-                            ui.end_row();
-                        }
-                    });
-                });
-            }
+            });
         });
     }
 
@@ -738,6 +784,52 @@ impl SeaView {
     }
 }
 
+/// The form of one table of the tab (`sea`, `vessel.raos`, `base.raos`):
+/// its name, the period choice or whether the RAO file is found, and a
+/// row per key that applies.
+fn table_form(ui: &mut Ui, editor: &mut Editor, docs: &KeyDocs, table: &str, keys: &[Key]) {
+    ui.strong(format!("[{table}]"));
+    if table == "sea" {
+        period_choice_ui(ui, editor);
+    } else if let Some(file) = str_at(editor, &format!("{table}.file")) {
+        let dir = editor.file.parent().unwrap_or(Path::new(""));
+        let path = dir.join(file);
+        let tip = format!("file is relative to the case file's folder: {}", path.display());
+        if path.is_file() {
+            ui.label("the RAO file is found").on_hover_text(tip);
+        } else {
+            ui.label(RichText::new("no such RAO file").color(Color32::RED)).on_hover_text(tip);
+        }
+    }
+    egui::Grid::new(("sea-form", table)).num_columns(4).striped(true).show(ui, |ui| {
+        for Key(key, kind, optional) in keys {
+            if !applies(editor, table, key) {
+                continue;
+            }
+            key_row(ui, editor, docs, table, key, *kind, *optional);
+            ui.end_row();
+        }
+    });
+}
+
+/// The checkbox that stands the crane on a floating installation (adds
+/// `[base.raos]`) or on a fixed platform (removes it).
+fn floating_base_ui(ui: &mut Ui, editor: &mut Editor) {
+    let mut floating = editor.get("base.raos").is_some();
+    let r = ui.checkbox(&mut floating, FLOATING_BASE).on_hover_text(
+        "ticked: the crane base {A} moves with the waves through its RAOs ([base.raos], at first the shipped 80 m \
+         supply vessel's, its RAO origin straight below the pedestal foot on the supply vessel's still waterline; \
+         the base's own series and drift are removed); unticked: [base.raos] is removed and the crane stands on a \
+         fixed platform",
+    );
+    if r.changed() {
+        let edits = if floating { add_base_raos_edits(editor) } else { remove_base_raos_edits(editor) };
+        for e in edits {
+            editor.apply(e);
+        }
+    }
+}
+
 /// The choice between giving Tp and Tz.
 fn period_choice_ui(ui: &mut Ui, editor: &mut Editor) {
     let tz = editor.get("sea.tz_s").is_some();
@@ -825,6 +917,8 @@ const PLOT_HEIGHT: f32 = 190.0;
 
 fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
     let rest_z = case.vessel.rest_position.z + case.load.resting_point.z;
+    // A floating crane base's motion beside the vessel's.
+    let floating = case.sea.as_ref().is_some_and(|s| s.base.is_some());
     let series =
         |f: &dyn Fn(&excitation::MotionRow) -> f64| -> Vec<[f64; 2]> { p.rows.iter().map(|r| [r.t, f(r)]).collect() };
     ui.columns(2, |cols| {
@@ -875,10 +969,17 @@ fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                 "deck point under the hook, z − rest",
                 PlotPoints::from(series(&|r| r.deck_point.z - rest_z)),
             ));
+            if floating {
+                plot.line(Line::new("crane base heave (its RAO origin)", PlotPoints::from(series(&|r| r.base[2]))));
+            }
         });
         timeplot("sea-roll-pitch", "angle (°)").show(&mut cols[1], |plot| {
             plot.line(Line::new("vessel roll", PlotPoints::from(series(&|r| r.vessel[3].to_degrees()))));
             plot.line(Line::new("vessel pitch", PlotPoints::from(series(&|r| r.vessel[4].to_degrees()))));
+            if floating {
+                plot.line(Line::new("crane base roll", PlotPoints::from(series(&|r| r.base[3].to_degrees()))));
+                plot.line(Line::new("crane base pitch", PlotPoints::from(series(&|r| r.base[4].to_degrees()))));
+            }
         });
     });
 }
@@ -1142,6 +1243,65 @@ mod tests {
         let took = started.elapsed();
         eprintln!("preview of {} rows, {} components: {took:?}", p.rows.len(), p.waves.len());
         assert!(took < Duration::from_millis(250), "{took:?}");
+    }
+
+    /// The floating base: `[base.raos]` of the shipped vessel with its RAO
+    /// origin on the supply vessel's waterline below the pedestal foot,
+    /// accepted by the library; removed again, the base is fixed.
+    #[test]
+    fn a_floating_base_is_added_and_removed() {
+        let mut e = lc5();
+        assert_eq!(floating_base_origin_z(&e), -22.5);
+        for edit in add_base_raos_edits(&e) {
+            e.apply(edit);
+        }
+        let s = e.scenario().unwrap_or_else(|| panic!("{:?}", e.problem())).clone();
+        let sea = s.case.sea.as_ref().unwrap();
+        let base = sea.base.as_ref().expect("a floating base");
+        assert_eq!(base.table, sea.vessel.table, "the shipped vessel's table");
+        assert_eq!([base.origin.x, base.origin.y, base.origin.z], [0.0, 0.0, -22.5]);
+        assert_eq!(e.get("base.raos.file"), Some(&Value::String(SHIPPED_RAO_FILE.into())));
+        for edit in remove_base_raos_edits(&e) {
+            e.apply(edit);
+        }
+        let s = e.scenario().unwrap_or_else(|| panic!("{:?}", e.problem()));
+        assert!(s.case.sea.as_ref().unwrap().base.is_none());
+        assert!(e.get("base.raos").is_none());
+        assert!(remove_base_raos_edits(&e).is_empty());
+
+        // A base that moved by its own series (LC-3) given a sea state and
+        // a floating base: its series go, and the library accepts it.
+        let p = crate::app::examples_dir().join("lc3.toml");
+        let mut e = Editor::new(&offcrane::load_scenario(&p).unwrap().scenario, &p);
+        for edit in add_sea_edits(&e) {
+            e.apply(edit);
+        }
+        // LC-3's base heaves, rolls and pitches by its own series; beside
+        // [sea] without [base.raos] the library takes them as they are.
+        assert!(e.scenario().is_some(), "{:?}", e.problem());
+        for edit in add_base_raos_edits(&e) {
+            e.apply(edit);
+        }
+        let s = e.scenario().unwrap_or_else(|| panic!("{:?}", e.problem()));
+        assert!(s.case.base.series.iter().all(Vec::is_empty));
+        assert!(s.case.sea.as_ref().unwrap().base.is_some());
+        // A drifting base stops; one at rest keeps its (zero) velocity key.
+        let mut e = lc5();
+        assert!(add_base_raos_edits(&e).iter().all(|x| !matches!(x, Edit::Remove(_))));
+        e.apply(Edit::Text("base.velocity_m_s[0]".into(), "0.5".into()));
+        assert!(add_base_raos_edits(&e).contains(&Edit::Remove("base.velocity_m_s".into())));
+        for edit in add_base_raos_edits(&e) {
+            e.apply(edit);
+        }
+        let s = e.scenario().unwrap_or_else(|| panic!("{:?}", e.problem()));
+        assert_eq!(s.case.base.velocity.norm(), 0.0);
+
+        // A case file elsewhere names the shipped table by its absolute path.
+        let mut e = lc5();
+        e.file = std::env::temp_dir().join("case.toml");
+        let t = floating_base_raos(&e);
+        let file = t["file"].as_str().unwrap();
+        assert!(Path::new(file).is_absolute() && Path::new(file).is_file(), "{file}");
     }
 
     #[test]

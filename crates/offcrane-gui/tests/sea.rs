@@ -9,7 +9,7 @@ use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use offcrane::lifts::{self, LiftStatistics, PERCENTILES};
 use offcrane::{CancelToken, Scenario};
-use offcrane_gui::sea_view::{format_figure, format_peak, preview_interval};
+use offcrane_gui::sea_view::{format_figure, format_peak, preview_interval, FLOATING_BASE};
 use offcrane_gui::OffcraneApp;
 
 /// LC-5 open on the sea tab.
@@ -183,4 +183,52 @@ fn a_sea_state_is_added_and_removed() {
     let s = scenario(&h);
     assert!(s.case.sea.is_none());
     h.get_by_label("Add a sea state");
+}
+
+/// "Crane stands on a floating installation" adds `[base.raos]` (the
+/// shipped table, found from the case's folder) with its forms, checked by
+/// the library with its messages beside the fields like the others, and
+/// unticked removes it.
+#[test]
+fn a_floating_base_is_added_with_its_forms_and_removed() {
+    let mut h = lc5_sea_tab();
+    assert_eq!(h.query_all_by_label("[base.raos]").count(), 0);
+    assert_eq!(h.query_all_by_label("the RAO file is found").count(), 1);
+    h.get_by_label(FLOATING_BASE).click();
+    h.step();
+    h.step();
+    let s = scenario(&h);
+    let sea = s.case.sea.as_ref().unwrap();
+    let base = sea.base.as_ref().expect("a floating base");
+    assert_eq!(base.table, sea.vessel.table);
+    assert_eq!([base.origin.x, base.origin.y, base.origin.z], [0.0, 0.0, -22.5]);
+    // Its form in the tab, and its (closed) table in the scenario panel.
+    assert_eq!(h.query_all_by_label("[base.raos]").count(), 2);
+    assert_eq!(h.query_all_by_label("the RAO file is found").count(), 2, "both tables' files are found");
+    assert!(h.state().sea.preview().unwrap().rows.iter().any(|r| r.base[2] != 0.0), "the base heaves");
+
+    // An origin out of range: the library's message beside the field, and
+    // no realisations.
+    set_field(&mut h, "base.raos.origin_m[2]", "1e9");
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("refused");
+    assert_eq!(error.field.as_deref(), Some("base.raos.origin_m"), "{}", error.display);
+    h.get_by_label(&error.message);
+    assert!(h.get_by_label("Run 20 realisations").accesskit_node().is_disabled());
+    set_field(&mut h, "base.raos.origin_m[2]", "-22.5");
+    assert!(h.state().editor.as_ref().unwrap().error().is_none());
+
+    // A file that is not there.
+    set_field(&mut h, "base.raos.file", "no-such-vessel.rao.csv");
+    h.get_by_label("no such RAO file");
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("refused");
+    assert!(error.display.contains("no-such-vessel.rao.csv"), "{}", error.display);
+    assert!(shows(&h, &error.display));
+
+    h.get_by_label(FLOATING_BASE).click();
+    h.step();
+    h.step();
+    let s = scenario(&h);
+    assert!(s.case.sea.as_ref().unwrap().base.is_none(), "a fixed platform again");
+    assert_eq!(h.query_all_by_label("[base.raos]").count(), 0);
+    assert!(!shows(&h, "no such RAO file"));
 }
