@@ -2,15 +2,16 @@
 //! being edited in forms (validated by the library like every edit), the
 //! preview of the sea state before the run (`excitation::preview`: the
 //! spectrum with its components, the wave elevation and the deck motion),
-//! N lift attempts over realisations of it on a worker thread
+//! the design standards' figures at the sea state's Hs from the case alone
+//! (`standards::report`, on a worker thread whenever the case changes),
+//! and N lift attempts over realisations of it on a worker thread
 //! (`lifts::attempts`) with their statistics (`lifts::LiftStatistics`),
-//! and beside them the design standards' figures at the sea state's Hs
-//! (`standards::report`). A checkbox stands the crane on a floating
-//! installation (`[base.raos]`).
+//! whose dynamic factor is set beside the standards' figures. A checkbox
+//! stands the crane on a floating installation (`[base.raos]`).
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc::{channel, Receiver};
+use std::sync::mpsc::{channel, Receiver, TryRecvError};
 use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -37,6 +38,17 @@ pub const PREVIEW_INTERVAL: f64 = 0.05;
 
 /// Most rows of a preview.
 pub const MAX_PREVIEW_ROWS: f64 = 2000.0;
+
+/// The header of the standards' section.
+pub const STANDARDS_HEADER: &str = "The standards at the sea state's Hs";
+
+/// The warning above the standards' figures of a crane on a floating base.
+pub const FLOATING_STANDARDS: &str = "warning: the crane base floats ([base.raos]); these are the figures of a \
+     crane on a fixed platform (boom tip velocity V_C = 0): EN 13852-1's V_C for floating installations is not \
+     implemented";
+
+/// The colour of warnings.
+const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
 
 /// The label of the checkbox that adds and removes `[base.raos]`.
 pub const FLOATING_BASE: &str = "Crane stands on a floating installation";
@@ -230,9 +242,6 @@ pub struct Realisations {
     pub cancelled: bool,
     /// Why no attempt could run (the crane could not be built).
     pub error: Option<String>,
-    /// The standards' figures at the sea state's Hs, or the library's
-    /// reason why not.
-    pub standards: Result<StandardsReport, String>,
     /// Wall time, s.
     pub wall_s: f64,
 }
@@ -265,8 +274,7 @@ pub struct Job {
 
 impl Job {
     /// Starts `n` attempts of `scenario` on a new thread (the attempts on
-    /// rayon's pool), then the standards' figures; `wake` is called after
-    /// each attempt and at the end.
+    /// rayon's pool); `wake` is called after each attempt and at the end.
     pub fn start(scenario: Scenario, n: usize, wake: impl Fn() + Send + Sync + 'static) -> Job {
         let (tx, rx) = channel();
         let cancel = CancelToken::new();
@@ -284,17 +292,12 @@ impl Job {
                     Ok(o) => (o, None),
                     Err(e) => (Vec::new(), Some(e.to_string())),
                 };
-                let standards = match &scenario.case.sea {
-                    Some(sea) => standards::report(&scenario, sea.state.hs).map_err(|e| e.to_string()),
-                    None => Err("the case has no sea state".to_owned()),
-                };
                 let _ = tx.send(Realisations {
                     cancelled: token.is_cancelled(),
                     scenario,
                     requested: n,
                     outcomes,
                     error,
-                    standards,
                     wall_s: started.elapsed().as_secs_f64(),
                 });
                 wake();
@@ -328,6 +331,54 @@ impl Drop for Job {
     }
 }
 
+/// The standards' figures of one case at its sea state's Hs
+/// (`standards::report`), computed on a worker thread.
+#[derive(Debug, Clone)]
+pub struct CaseStandards {
+    /// The scenario they are of.
+    pub scenario: Scenario,
+    /// The report, or the library's reason why there is none.
+    pub report: Result<StandardsReport, String>,
+    /// The time the report took on its thread.
+    pub took: Duration,
+}
+
+impl CaseStandards {
+    /// The figures of `scenario` at its sea state's Hs (`standards::report`;
+    /// an error without a sea state).
+    pub fn compute(scenario: &Scenario) -> CaseStandards {
+        let started = Instant::now();
+        let report = match &scenario.case.sea {
+            Some(sea) => standards::report(scenario, sea.state.hs).map_err(|e| e.to_string()),
+            None => Err("the case has no sea state ([sea]), so no significant wave height".to_owned()),
+        };
+        CaseStandards { scenario: scenario.clone(), report, took: started.elapsed() }
+    }
+}
+
+/// The standards' figures being computed on their thread.
+struct StandardsJob {
+    scenario: Scenario,
+    rx: Receiver<CaseStandards>,
+}
+
+impl StandardsJob {
+    /// Computes [`CaseStandards::compute`] of `scenario` on a new thread;
+    /// `wake` is called when it is done.
+    fn start(scenario: Scenario, wake: impl Fn() + Send + 'static) -> Result<StandardsJob, String> {
+        let (tx, rx) = channel();
+        let copy = scenario.clone();
+        std::thread::Builder::new()
+            .name("offcrane-standards".into())
+            .spawn(move || {
+                let _ = tx.send(CaseStandards::compute(&copy));
+                wake();
+            })
+            .map_err(|e| format!("the standards' figures could not be computed: no thread ({e})"))?;
+        Ok(StandardsJob { scenario, rx })
+    }
+}
+
 /// A computed preview and what it was computed for.
 struct PreviewCache {
     case: LoadCase,
@@ -348,6 +399,8 @@ pub struct SeaView {
     /// The last realisations' results.
     pub result: Option<Realisations>,
     statistics: Option<(Option<f64>, LiftStatistics)>,
+    standards: Option<CaseStandards>,
+    standards_job: Option<StandardsJob>,
 }
 
 impl Default for SeaView {
@@ -359,6 +412,8 @@ impl Default for SeaView {
             job: None,
             result: None,
             statistics: None,
+            standards: None,
+            standards_job: None,
         }
     }
 }
@@ -532,6 +587,53 @@ impl SeaView {
         &self.preview.as_ref().expect("just computed").result
     }
 
+    /// The standards' figures of `scenario` at its sea state's Hs, computed
+    /// on a worker thread whenever the case changes (`wake` is called when
+    /// they are ready, so that the window draws them); `None` while they
+    /// are being computed ([`SeaView::standards`] is then the last case's).
+    /// One computation runs at a time: edits made meanwhile are computed
+    /// after it, the last one only.
+    pub fn standards_of(&mut self, scenario: &Scenario, wake: impl Fn() + Send + 'static) -> Option<&CaseStandards> {
+        if let Some(job) = &self.standards_job {
+            match job.rx.try_recv() {
+                Ok(done) => {
+                    self.standards = Some(done);
+                    self.standards_job = None;
+                }
+                Err(TryRecvError::Empty) => {}
+                Err(TryRecvError::Disconnected) => {
+                    self.standards = Some(CaseStandards {
+                        scenario: job.scenario.clone(),
+                        report: Err("the computation of the standards' figures stopped without a result".to_owned()),
+                        took: Duration::ZERO,
+                    });
+                    self.standards_job = None;
+                }
+            }
+        }
+        let current = self.standards.as_ref().is_some_and(|s| s.scenario == *scenario);
+        if !current && self.standards_job.is_none() {
+            match StandardsJob::start(scenario.clone(), wake) {
+                Ok(job) => self.standards_job = Some(job),
+                Err(e) => {
+                    self.standards =
+                        Some(CaseStandards { scenario: scenario.clone(), report: Err(e), took: Duration::ZERO })
+                }
+            }
+        }
+        self.standards.as_ref().filter(|s| s.scenario == *scenario)
+    }
+
+    /// The last standards' figures computed (of the case as it was then).
+    pub fn standards(&self) -> Option<&CaseStandards> {
+        self.standards.as_ref()
+    }
+
+    /// Whether standards' figures are being computed.
+    pub fn standards_pending(&self) -> bool {
+        self.standards_job.is_some()
+    }
+
     /// The last preview computed, if it succeeded.
     pub fn preview(&self) -> Option<&SeaPreview> {
         self.preview.as_ref().and_then(|p| p.result.as_ref().ok()).and_then(Option::as_ref)
@@ -560,6 +662,7 @@ impl SeaView {
             ui.label("No scenario open: File > Open…, or File > Examples (lc5-sea.toml has a sea state).");
             return;
         };
+        let wake = Arc::new(wake);
         egui::ScrollArea::vertical().id_salt("sea-scroll").show(ui, |ui| {
             if editor.get("sea").is_none() {
                 ui.label(
@@ -584,10 +687,21 @@ impl SeaView {
                 .default_open(true)
                 .show(ui, |ui| self.preview_ui(ui, editor.scenario()));
             ui.separator();
+            egui::CollapsingHeader::new(RichText::new(STANDARDS_HEADER).strong())
+                .id_salt("sea-standards")
+                .default_open(true)
+                .show(ui, |ui| {
+                    let wake = wake.clone();
+                    self.standards_ui(ui, editor.scenario(), move || wake())
+                });
+            ui.separator();
             egui::CollapsingHeader::new(RichText::new("Realisations: lift attempts").strong())
                 .id_salt("sea-realisations")
                 .default_open(true)
-                .show(ui, |ui| self.realisations_ui(ui, editor, wake));
+                .show(ui, |ui| {
+                    let wake = wake.clone();
+                    self.realisations_ui(ui, editor, move || wake())
+                });
         });
     }
 
@@ -609,7 +723,7 @@ impl SeaView {
             None => ui.label(RichText::new("Scenario valid").color(Color32::DARK_GREEN)),
         };
         for w in editor.warnings().iter().filter(|w| w.contains("sea") || w.contains("RAO")) {
-            ui.label(RichText::new(format!("warning: {w}")).color(Color32::from_rgb(180, 120, 0)));
+            ui.label(RichText::new(format!("warning: {w}")).color(ORANGE));
         }
         // [sea] on the left; the RAO tables on the right, the supply
         // vessel's, then the floating base's under its checkbox.
@@ -673,6 +787,64 @@ impl SeaView {
                 preview_plots(ui, &p, &scenario.case);
             }
         }
+    }
+
+    /// The standards' figures of the case (computed on their thread) with
+    /// the realisations' simulated dynamic factor beside them.
+    fn standards_ui(&mut self, ui: &mut Ui, scenario: Option<&Scenario>, wake: impl Fn() + Send + 'static) {
+        ui.label(
+            "EN 13852-1's and API 2C's figures at the sea state's Hs, from the case alone (standards::report, \
+             docs/standards.md); the simulated dynamic factor beside them is the realisations' below.",
+        );
+        let simulated = self.simulated_dynamic_factor(scenario);
+        // One status line, as high whatever it says, so that the table and
+        // what follows do not jump while the figures of an edit are
+        // computed.
+        let ready = scenario.map(|sc| self.standards_of(sc, wake).is_some());
+        let (spinning, status, colour) = match ready {
+            None => (
+                false,
+                "The standards' figures need a case the library accepts (see the message above); shown: those of \
+                 the last accepted case.",
+                ui.visuals().text_color(),
+            ),
+            Some(true) => (false, "The figures of the case as it stands.", ui.visuals().weak_text_color()),
+            Some(false) if self.standards.is_some() => (
+                true,
+                "computing the figures of the edited case on a worker thread …; shown meanwhile: those of the case \
+                 before its last edit",
+                ORANGE,
+            ),
+            Some(false) => (
+                true,
+                "computing the standards' figures (the hook stiffness at the hanging equilibrium, shock absorber \
+                 working and locked) on a worker thread …",
+                ui.visuals().text_color(),
+            ),
+        };
+        let took = self.standards.as_ref().map_or(Duration::ZERO, |s| s.took);
+        ui.horizontal(|ui| {
+            if spinning {
+                ui.spinner();
+            }
+            ui.label(RichText::new(status).color(colour)).on_hover_text(format!(
+                "standards::report: the figures shown took {:.0} ms on their worker thread",
+                took.as_secs_f64() * 1e3
+            ));
+        });
+        if let Some(shown) = &self.standards {
+            standards_table(ui, shown, simulated.as_ref());
+        }
+    }
+
+    /// The realisations' simulated dynamic factor, if there are
+    /// realisations, and whether they are of `scenario` as it stands.
+    fn simulated_dynamic_factor(&mut self, scenario: Option<&Scenario>) -> Option<Simulated> {
+        let r = self.result.as_ref()?;
+        let (same_case, shock_absorber) = (Some(&r.scenario) == scenario, r.scenario.case.shock_absorber);
+        let stats = self.statistics()?;
+        let df = &stats.peaks.iter().find(|(k, _)| k == "dynamic_factor")?.1;
+        Some(Simulated { mean: df.mean, max: df.max, attempts: df.count, shock_absorber, same_case })
     }
 
     fn realisations_ui(&mut self, ui: &mut Ui, editor: &Editor, wake: impl Fn() + Send + Sync + 'static) {
@@ -745,7 +917,6 @@ impl SeaView {
         ))
         .on_hover_text(format!("{:.1} s of wall time", r.wall_s));
         let sorted = r.sorted_hook_loads();
-        let standards = r.standards.clone();
         let Some(stats) = self.statistics().cloned() else { return };
         if stats.failed > 0 {
             ui.label(RichText::new(format!("{} attempts failed:", stats.failed)).color(Color32::RED));
@@ -757,19 +928,11 @@ impl SeaView {
             ui.label("No attempt finished.");
             return;
         }
-        ui.horizontal_top(|ui| {
-            ui.vertical(|ui| {
-                ui.strong("Peaks over the attempts");
-                statistics_table(ui, &stats);
-                ui.add_space(8.0);
-                probabilities(ui, &stats);
-            });
-            ui.add_space(24.0);
-            ui.vertical(|ui| {
-                ui.strong("The standards at the sea state's Hs");
-                standards_table(ui, &standards, &stats);
-            });
-        });
+        ui.strong("Peaks over the attempts");
+        statistics_table(ui, &stats);
+        ui.add_space(8.0);
+        ui.strong("Probabilities over the attempts");
+        probabilities(ui, &stats);
         ui.add_space(8.0);
         let hook = stats.peaks.iter().find(|(k, _)| k == "hook_load_max_N").map(|(_, p)| p);
         let fits: Vec<(&str, Gumbel)> = hook
@@ -1039,16 +1202,31 @@ fn probabilities(ui: &mut Ui, stats: &LiftStatistics) {
     });
 }
 
+/// The realisations' simulated dynamic factor (peak hook load / m·g).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Simulated {
+    mean: f64,
+    max: f64,
+    attempts: usize,
+    /// Whether the realised case had its shock absorber working.
+    shock_absorber: bool,
+    /// Whether the realisations are of the case as it stands.
+    same_case: bool,
+}
+
 /// The standards' figures (EN 13852-1, API 2C) beside the simulated
-/// dynamic factor.
-fn standards_table(ui: &mut Ui, report: &Result<StandardsReport, String>, stats: &LiftStatistics) {
-    let r = match report {
+/// dynamic factor, if there are realisations.
+fn standards_table(ui: &mut Ui, shown: &CaseStandards, simulated: Option<&Simulated>) {
+    let r = match &shown.report {
         Ok(r) => r,
         Err(e) => {
             ui.label(RichText::new(format!("not computed: {e}")).color(Color32::RED));
             return;
         }
     };
+    if shown.scenario.case.sea.as_ref().is_some_and(|s| s.base.is_some()) {
+        ui.label(RichText::new(FLOATING_STANDARDS).color(ORANGE));
+    }
     ui.label(format!(
         "Hs = {} m; load {:.0} kg, {} falls; the case's hoisting speed V_H = {:.3} m/s ({})",
         r.hs_m, r.load_mass_kg, r.falls, r.hoisting_speed_m_s, r.hoisting_speed_from
@@ -1086,20 +1264,42 @@ fn standards_table(ui: &mut Ui, report: &Result<StandardsReport, String>, stats:
         ui.label("hook stiffness K, shock absorber locked (kN/m)");
         ui.label(format_figure(Some(r.hook_stiffness_no_shock_absorber_N_m / 1e3), 1));
         ui.end_row();
-        let df = stats.peaks.iter().find(|(k, _)| k == "dynamic_factor").map(|(_, p)| p);
-        let case = if r.case_shock_absorber { "working" } else { "locked" };
-        ui.label(format!("simulated dynamic factor, mean (shock absorber {case})"));
-        ui.label(df.map_or("–".to_owned(), |p| format_peak("dynamic_factor", p.mean)));
-        ui.end_row();
-        ui.label(format!("simulated dynamic factor, max (shock absorber {case})"));
-        ui.label(df.map_or("–".to_owned(), |p| format_peak("dynamic_factor", p.max)));
-        ui.end_row();
+        let case = |sa: bool| if sa { "working" } else { "locked" };
+        match simulated {
+            Some(s) => {
+                for (what, v) in [("mean", s.mean), ("max", s.max)] {
+                    ui.label(format!(
+                        "simulated dynamic factor, {what} of {} attempts (shock absorber {})",
+                        s.attempts,
+                        case(s.shock_absorber)
+                    ));
+                    ui.label(format_peak("dynamic_factor", v));
+                    ui.end_row();
+                }
+            }
+            None => {
+                for what in ["mean", "max"] {
+                    ui.label(format!(
+                        "simulated dynamic factor, {what} (shock absorber {})",
+                        case(r.case_shock_absorber)
+                    ));
+                    ui.label("–").on_hover_text("run the realisations below for the simulated dynamic factor");
+                    ui.end_row();
+                }
+            }
+        }
     });
+    if simulated.is_some_and(|s| !s.same_case) {
+        ui.label(
+            RichText::new("the simulated dynamic factor is that of the realisations of the case before its edits")
+                .color(ORANGE),
+        );
+    }
     for n in r.en13852_1.notes.iter().chain(&r.api_2c.notes) {
         ui.label(RichText::new(n).small());
     }
     for w in &r.warnings {
-        ui.label(RichText::new(format!("warning: {w}")).color(Color32::from_rgb(180, 120, 0)));
+        ui.label(RichText::new(format!("warning: {w}")).color(ORANGE));
     }
 }
 
@@ -1302,6 +1502,76 @@ mod tests {
         let t = floating_base_raos(&e);
         let file = t["file"].as_str().unwrap();
         assert!(Path::new(file).is_absolute() && Path::new(file).is_file(), "{file}");
+    }
+
+    /// standards::report on LC-5, timed: two modal analyses at the hanging
+    /// equilibrium, measured at 18–28 ms on the rigid crane and about
+    /// 40 ms on the flexible one (4/3/7 elements) in the test profile (on
+    /// a busy 2-core machine); more than a frame of 16 ms, so the window
+    /// computes it on a worker thread.
+    #[test]
+    fn the_standards_report_is_timed() {
+        let mut e = lc5();
+        let s = e.scenario().unwrap().clone();
+        let started = Instant::now();
+        let r = standards::report(&s, 2.5).unwrap();
+        eprintln!("standards::report of LC-5, rigid: {:?}", started.elapsed());
+        assert!(r.hook_stiffness_N_m > 0.0 && r.hook_stiffness_no_shock_absorber_N_m > 0.0);
+        for (k, n) in
+            ["pedestal_elements", "a_frame_elements", "boom_elements"].iter().zip(crate::app::FLEXIBLE_ELEMENTS)
+        {
+            e.apply(Edit::Set(format!("structure.{k}"), Value::Integer(n)));
+        }
+        let s = e.scenario().unwrap_or_else(|| panic!("{:?}", e.problem()));
+        let started = Instant::now();
+        let r = standards::report(s, 2.5).unwrap();
+        eprintln!("standards::report of LC-5, flexible 4/3/7: {:?}", started.elapsed());
+        assert!(r.hook_stiffness_N_m > 0.0);
+    }
+
+    /// The standards' figures are computed on their thread: the first call
+    /// returns at once without them, and later ones give the library's
+    /// report; an edit brings new figures, the last case's shown meanwhile.
+    #[test]
+    fn the_standards_are_computed_off_the_window_thread() {
+        let mut e = lc5();
+        let s = e.scenario().unwrap().clone();
+        let mut view = SeaView::default();
+        let woken = Arc::new(AtomicUsize::new(0));
+        let wake = |w: &Arc<AtomicUsize>| {
+            let w = w.clone();
+            move || {
+                w.fetch_add(1, Ordering::Relaxed);
+            }
+        };
+        let started = Instant::now();
+        assert!(view.standards_of(&s, wake(&woken)).is_none(), "not computed on the calling thread");
+        assert!(started.elapsed() < Duration::from_millis(50), "{:?}", started.elapsed());
+        assert!(view.standards_pending());
+        let until_ready = |view: &mut SeaView, s: &Scenario, w: &Arc<AtomicUsize>| {
+            let t = Instant::now();
+            loop {
+                if let Some(done) = view.standards_of(s, wake(w)) {
+                    return done.clone();
+                }
+                assert!(t.elapsed() < Duration::from_secs(120), "timed out");
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        };
+        let done = until_ready(&mut view, &s, &woken);
+        assert!(woken.load(Ordering::Relaxed) >= 1, "the window is woken");
+        assert_eq!(done.report, Ok(standards::report(&s, 2.5).unwrap()));
+        assert_eq!(done.scenario, s);
+        assert!(!view.standards_pending());
+
+        e.apply(Edit::Text("sea.hs_m".into(), "1.5".into()));
+        let edited = e.scenario().unwrap().clone();
+        assert!(view.standards_of(&edited, wake(&woken)).is_none());
+        assert_eq!(view.standards().map(|d| &d.scenario), Some(&s), "the last case's meanwhile");
+        let again = until_ready(&mut view, &edited, &woken);
+        let report = again.report.unwrap();
+        assert_eq!(report, standards::report(&edited, 1.5).unwrap());
+        assert_eq!(report.hs_m, 1.5);
     }
 
     #[test]

@@ -9,15 +9,19 @@ use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use offcrane::lifts::{self, LiftStatistics, PERCENTILES};
 use offcrane::{CancelToken, Scenario};
-use offcrane_gui::sea_view::{format_figure, format_peak, preview_interval, FLOATING_BASE};
+use offcrane_gui::sea_view::{
+    format_figure, format_peak, preview_interval, FLOATING_BASE, FLOATING_STANDARDS, STANDARDS_HEADER,
+};
 use offcrane_gui::OffcraneApp;
 
-/// LC-5 open on the sea tab.
+/// LC-5 open on the sea tab, its standards' figures computed (so that
+/// the tab's layout stands still for the clicks of the tests).
 fn lc5_sea_tab() -> Harness<'static, OffcraneApp> {
     let mut h = opened("lc5-sea.toml");
     h.get_by_label("Sea state").click();
     h.step();
     h.step();
+    step_until(&mut h, "the standards' figures", standards_shown);
     h
 }
 
@@ -76,6 +80,7 @@ fn four_realisations_give_the_library_statistics_and_standards() {
     set_field(&mut h, "realisations N", "4");
     let s = scenario(&h);
     assert_eq!(s.case.run.t_end, 8.0);
+    step_until(&mut h, "the standards' figures", standards_shown);
     h.get_by_label("Run 4 realisations").click();
     h.step();
     assert!(h.state().sea.running(), "the realisations started");
@@ -111,7 +116,8 @@ fn four_realisations_give_the_library_statistics_and_standards() {
 
     let hs = s.case.sea.as_ref().unwrap().state.hs;
     let report = offcrane::standards::report(&s, hs).unwrap();
-    assert_eq!(result.standards.as_ref(), Ok(&report));
+    step_until(&mut h, "the standards' figures", standards_shown);
+    assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&report));
     let en = &report.en13852_1;
     for text in [
         format_figure(en.dynamic_coefficient, 3),
@@ -125,6 +131,117 @@ fn four_realisations_give_the_library_statistics_and_standards() {
     }
     let df = &expected.peaks.iter().find(|(k, _)| k == "dynamic_factor").unwrap().1;
     assert!(shows(&h, &format_peak("dynamic_factor", df.mean)));
+    assert!(shows(&h, "simulated dynamic factor, mean of 4 attempts (shock absorber working)"));
+    assert!(!shows(&h, "before its edits"), "the realisations are of the case as it stands");
+
+    // Edited, the case gets its own figures; the realisations' dynamic
+    // factor stays beside them, marked as that of the case before.
+    set_field(&mut h, "sea.hs_m", "2");
+    step_until(&mut h, "the standards' figures", standards_shown);
+    let edited = scenario(&h);
+    let report = offcrane::standards::report(&edited, 2.0).unwrap();
+    assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&report));
+    assert!(shows(&h, &format_figure(report.en13852_1.min_hoisting_speed_m_s, 3)));
+    assert!(shows(&h, &format_peak("dynamic_factor", df.mean)));
+    assert!(shows(&h, "the simulated dynamic factor is that of the realisations of the case before its edits"));
+}
+
+/// Whether the standards' figures shown are those of the case as it
+/// stands.
+fn standards_shown(app: &OffcraneApp) -> bool {
+    let case = app.editor.as_ref().and_then(|e| e.scenario());
+    app.sea.standards().is_some_and(|d| Some(&d.scenario) == case) && !app.sea.standards_pending()
+}
+
+/// The standards' figures come from the case alone, before any
+/// realisation: `standards::report` at the sea state's Hs, computed off the
+/// window's thread, again when Hs changes; no simulated dynamic factor yet.
+#[test]
+fn the_standards_are_shown_from_the_case_alone() {
+    let mut h = lc5_sea_tab();
+    assert!(shows(&h, STANDARDS_HEADER));
+    step_until(&mut h, "the standards' figures", standards_shown);
+    assert!(h.state().sea.result.is_none(), "no realisations have run");
+    let s = scenario(&h);
+    let report = offcrane::standards::report(&s, 2.5).unwrap();
+    assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&report));
+    let en = &report.en13852_1;
+    for text in [
+        format!("Hs = 2.5 m; load {:.0} kg", report.load_mass_kg),
+        format_figure(en.deck_velocity_m_s, 3),
+        format_figure(en.dynamic_coefficient, 3),
+        format_figure(en.dynamic_coefficient_no_shock_absorber, 3),
+        format_figure(report.api_2c.min_hoisting_speed_m_s, 3),
+        format_figure(Some(report.hook_stiffness_N_m / 1e3), 1),
+    ] {
+        assert!(shows(&h, &text), "standards figure {text} is shown");
+    }
+    assert!(shows(&h, "simulated dynamic factor, mean (shock absorber working)"));
+    assert!(!shows(&h, FLOATING_STANDARDS));
+
+    set_field(&mut h, "sea.hs_m", "1.5");
+    step_until(&mut h, "the standards' figures at 1.5 m", standards_shown);
+    let at = offcrane::standards::report(&scenario(&h), 1.5).unwrap();
+    assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&at));
+    assert_ne!(at.en13852_1.deck_velocity_m_s, en.deck_velocity_m_s);
+    assert!(shows(&h, &format_figure(at.en13852_1.deck_velocity_m_s, 3)));
+    assert!(shows(&h, "Hs = 1.5 m"));
+
+    // A refused case keeps the last figures, saying so.
+    set_field(&mut h, "sea.hs_m", "-1");
+    assert!(shows(&h, "The standards' figures need a case the library accepts"));
+    assert!(shows(&h, "shown: those of the last accepted case."));
+    assert!(shows(&h, "Hs = 1.5 m"));
+}
+
+/// "Crane stands on a floating installation" adds `[base.raos]` (the
+/// shipped table, found from the case's folder) with its forms, checked by
+/// the library with its messages beside the fields like the others, and
+/// unticked removes it.
+#[test]
+fn a_floating_base_is_added_with_its_forms_and_removed() {
+    let mut h = lc5_sea_tab();
+    assert_eq!(h.query_all_by_label("[base.raos]").count(), 0);
+    assert_eq!(h.query_all_by_label("the RAO file is found").count(), 1);
+    h.get_by_label(FLOATING_BASE).click();
+    h.step();
+    h.step();
+    let s = scenario(&h);
+    let sea = s.case.sea.as_ref().unwrap();
+    let base = sea.base.as_ref().expect("a floating base");
+    assert_eq!(base.table, sea.vessel.table);
+    assert_eq!([base.origin.x, base.origin.y, base.origin.z], [0.0, 0.0, -22.5]);
+    // Its form in the tab, and its (closed) table in the scenario panel.
+    assert_eq!(h.query_all_by_label("[base.raos]").count(), 2);
+    assert_eq!(h.query_all_by_label("the RAO file is found").count(), 2, "both tables' files are found");
+    assert!(h.state().sea.preview().unwrap().rows.iter().any(|r| r.base[2] != 0.0), "the base heaves");
+    step_until(&mut h, "the standards' figures", standards_shown);
+    assert!(shows(&h, FLOATING_STANDARDS));
+
+    // An origin out of range: the library's message beside the field, and
+    // no realisations.
+    set_field(&mut h, "base.raos.origin_m[2]", "1e9");
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("refused");
+    assert_eq!(error.field.as_deref(), Some("base.raos.origin_m"), "{}", error.display);
+    h.get_by_label(&error.message);
+    assert!(h.get_by_label("Run 20 realisations").accesskit_node().is_disabled());
+    set_field(&mut h, "base.raos.origin_m[2]", "-22.5");
+    assert!(h.state().editor.as_ref().unwrap().error().is_none());
+
+    // A file that is not there.
+    set_field(&mut h, "base.raos.file", "no-such-vessel.rao.csv");
+    h.get_by_label("no such RAO file");
+    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("refused");
+    assert!(error.display.contains("no-such-vessel.rao.csv"), "{}", error.display);
+    assert!(shows(&h, &error.display));
+
+    h.get_by_label(FLOATING_BASE).click();
+    h.step();
+    h.step();
+    let s = scenario(&h);
+    assert!(s.case.sea.as_ref().unwrap().base.is_none(), "a fixed platform again");
+    assert_eq!(h.query_all_by_label("[base.raos]").count(), 0);
+    assert!(!shows(&h, "no such RAO file"));
 }
 
 /// Cancel stops a long set of realisations: fewer attempts than asked, and
@@ -183,52 +300,4 @@ fn a_sea_state_is_added_and_removed() {
     let s = scenario(&h);
     assert!(s.case.sea.is_none());
     h.get_by_label("Add a sea state");
-}
-
-/// "Crane stands on a floating installation" adds `[base.raos]` (the
-/// shipped table, found from the case's folder) with its forms, checked by
-/// the library with its messages beside the fields like the others, and
-/// unticked removes it.
-#[test]
-fn a_floating_base_is_added_with_its_forms_and_removed() {
-    let mut h = lc5_sea_tab();
-    assert_eq!(h.query_all_by_label("[base.raos]").count(), 0);
-    assert_eq!(h.query_all_by_label("the RAO file is found").count(), 1);
-    h.get_by_label(FLOATING_BASE).click();
-    h.step();
-    h.step();
-    let s = scenario(&h);
-    let sea = s.case.sea.as_ref().unwrap();
-    let base = sea.base.as_ref().expect("a floating base");
-    assert_eq!(base.table, sea.vessel.table);
-    assert_eq!([base.origin.x, base.origin.y, base.origin.z], [0.0, 0.0, -22.5]);
-    // Its form in the tab, and its (closed) table in the scenario panel.
-    assert_eq!(h.query_all_by_label("[base.raos]").count(), 2);
-    assert_eq!(h.query_all_by_label("the RAO file is found").count(), 2, "both tables' files are found");
-    assert!(h.state().sea.preview().unwrap().rows.iter().any(|r| r.base[2] != 0.0), "the base heaves");
-
-    // An origin out of range: the library's message beside the field, and
-    // no realisations.
-    set_field(&mut h, "base.raos.origin_m[2]", "1e9");
-    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("refused");
-    assert_eq!(error.field.as_deref(), Some("base.raos.origin_m"), "{}", error.display);
-    h.get_by_label(&error.message);
-    assert!(h.get_by_label("Run 20 realisations").accesskit_node().is_disabled());
-    set_field(&mut h, "base.raos.origin_m[2]", "-22.5");
-    assert!(h.state().editor.as_ref().unwrap().error().is_none());
-
-    // A file that is not there.
-    set_field(&mut h, "base.raos.file", "no-such-vessel.rao.csv");
-    h.get_by_label("no such RAO file");
-    let error = h.state().editor.as_ref().unwrap().error().cloned().expect("refused");
-    assert!(error.display.contains("no-such-vessel.rao.csv"), "{}", error.display);
-    assert!(shows(&h, &error.display));
-
-    h.get_by_label(FLOATING_BASE).click();
-    h.step();
-    h.step();
-    let s = scenario(&h);
-    assert!(s.case.sea.as_ref().unwrap().base.is_none(), "a fixed platform again");
-    assert_eq!(h.query_all_by_label("[base.raos]").count(), 0);
-    assert!(!shows(&h, "no such RAO file"));
 }

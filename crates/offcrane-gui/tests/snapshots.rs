@@ -191,3 +191,49 @@ fn lc5_sea() {
         h.get_by_label("Sea state").click();
     });
 }
+
+/// Steps the window until the sea tab's standards' figures are those of
+/// the case as it stands (at most 300 s of wall time).
+fn standards_computed(h: &mut Harness<'_, OffcraneApp>) {
+    let start = Instant::now();
+    loop {
+        let app = h.state();
+        let case = app.editor.as_ref().and_then(|e| e.scenario());
+        if app.sea.standards().is_some_and(|d| Some(&d.scenario) == case) && !app.sea.standards_pending() {
+            break;
+        }
+        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the standards' figures");
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    h.step();
+}
+
+#[test]
+fn lc5_sea_floating_base() {
+    snapshot("lc5-sea-floating-base", |h| {
+        open(h, "lc5-sea.toml");
+        h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+        h.get_by_label(offcrane_gui::sea_view::FLOATING_BASE).click();
+        h.step();
+        standards_computed(h);
+    });
+}
+
+/// The standards' figures of LC-5 from the case alone, before any
+/// realisation, the preview folded away.
+#[test]
+fn lc5_sea_standards() {
+    snapshot("lc5-sea-standards", |h| {
+        open(h, "lc5-sea.toml");
+        h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+        h.get_by_label("Preview of the sea state").click();
+        for _ in 0..30 {
+            h.step();
+        }
+    });
+}
