@@ -1303,6 +1303,13 @@ fn standards_table(ui: &mut Ui, shown: &CaseStandards, simulated: Option<&Simula
     }
 }
 
+/// The observed points of the empirical distribution of the ascending
+/// `sorted`: (x_i, i/n) for the i-th (from 1) of n, the top of each step.
+pub fn empirical_cdf(sorted: &[f64]) -> Vec<[f64; 2]> {
+    let n = sorted.len() as f64;
+    sorted.iter().enumerate().map(|(i, x)| [*x, (i + 1) as f64 / n]).collect()
+}
+
 /// The distribution of the peak hook loads: the empirical CDF with both
 /// Gumbel fits, and the Gumbel probability plot with the fits' lines.
 fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gumbel)], capacity: Option<f64>) {
@@ -1331,12 +1338,11 @@ fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gumbel)], capa
             .include_y(0.0)
             .include_y(1.0)
             .show(&mut cols[0], |plot| {
-                plot.line(
-                    Line::new(format!("empirical, {n} attempts"), PlotPoints::from(stairs))
-                        .width(2.0)
-                        .allow_band(false)
-                        .color(ink),
-                );
+                // The staircase and the observations at its steps, under
+                // one legend entry.
+                let empirical = format!("empirical, {n} attempts");
+                plot.line(Line::new(&empirical, PlotPoints::from(stairs)).width(2.0).allow_band(false).color(ink));
+                plot.points(Points::new(&empirical, empirical_cdf(&kn)).radius(3.0).color(ink));
                 for ((name, g), c) in fits.iter().zip(colours) {
                     let pts: Vec<[f64; 2]> = (0..=200)
                         .map(|i| {
@@ -1572,6 +1578,12 @@ mod tests {
         let report = again.report.unwrap();
         assert_eq!(report, standards::report(&edited, 1.5).unwrap());
         assert_eq!(report.hs_m, 1.5);
+    }
+
+    #[test]
+    fn the_empirical_distribution_has_a_point_atop_each_step() {
+        assert_eq!(empirical_cdf(&[1.0, 2.0, 4.0, 5.0]), [[1.0, 0.25], [2.0, 0.5], [4.0, 0.75], [5.0, 1.0]]);
+        assert!(empirical_cdf(&[]).is_empty());
     }
 
     #[test]

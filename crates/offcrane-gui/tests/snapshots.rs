@@ -237,3 +237,45 @@ fn lc5_sea_standards() {
         }
     });
 }
+
+/// Eight realisations of LC-5 shortened to 8 s, the preview folded away:
+/// the standards' figures with the simulated dynamic factor, the
+/// statistics, and the distribution plots (observed points as points).
+#[test]
+fn lc5_sea_realisations() {
+    snapshot("lc5-sea-realisations", |h| {
+        open(h, "lc5-sea.toml");
+        let editor = h.state_mut().editor.as_mut().unwrap();
+        editor.apply(offcrane_gui::forms::Edit::Text("run.t_end_s".into(), "8".into()));
+        h.state_mut().sea.n_text = "8".into();
+        h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+        h.get_by_label("Preview of the sea state").click();
+        // The header folds over a few frames; the button then stands still.
+        for _ in 0..30 {
+            h.step();
+        }
+        h.get_by_label("Run 8 realisations").scroll_to_me();
+        for _ in 0..30 {
+            h.step();
+        }
+        h.get_by_label("Run 8 realisations").click();
+        h.step();
+        assert!(h.state().sea.running(), "the realisations started");
+        let start = Instant::now();
+        while h.state().sea.running() {
+            assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the realisations");
+            h.step();
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        h.step();
+        let result = h.state().sea.result.as_ref().unwrap();
+        assert_eq!(result.outcomes.len(), 8);
+        // Down to the end of the tab: the distribution plots.
+        for _ in 0..30 {
+            h.get_by_label("Probabilities over the attempts").scroll_down();
+            h.step();
+        }
+    });
+}
