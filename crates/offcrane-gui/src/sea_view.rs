@@ -801,6 +801,10 @@ impl SeaView {
         // what follows do not jump while the figures of an edit are
         // computed.
         let ready = scenario.map(|sc| self.standards_of(sc, wake).is_some());
+        if ready.is_none() && self.standards.is_none() {
+            ui.label("The standards' figures need a case the library accepts (see the message above).");
+            return;
+        }
         let (spinning, status, colour) = match ready {
             None => (
                 false,

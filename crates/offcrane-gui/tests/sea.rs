@@ -9,6 +9,7 @@ use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use offcrane::lifts::{self, LiftStatistics, PERCENTILES};
 use offcrane::{CancelToken, Scenario};
+use offcrane_gui::forms::Edit;
 use offcrane_gui::sea_view::{
     format_figure, format_peak, preview_interval, FLOATING_BASE, FLOATING_STANDARDS, STANDARDS_HEADER,
 };
@@ -192,6 +193,16 @@ fn the_standards_are_shown_from_the_case_alone() {
     assert!(shows(&h, "The standards' figures need a case the library accepts"));
     assert!(shows(&h, "shown: those of the last accepted case."));
     assert!(shows(&h, "Hs = 1.5 m"));
+
+    // A case refused before any figures were computed shows none.
+    let mut h = opened("lc5-sea.toml");
+    h.state_mut().editor.as_mut().unwrap().apply(Edit::Text("sea.hs_m".into(), "-1".into()));
+    h.get_by_label("Sea state").click();
+    h.step();
+    h.step();
+    assert!(shows(&h, "The standards' figures need a case the library accepts (see the message above)."));
+    assert!(!shows(&h, "shown: those of the last accepted case."));
+    assert!(h.state().sea.standards().is_none() && !h.state().sea.standards_pending());
 }
 
 /// "Crane stands on a floating installation" adds `[base.raos]` (the
