@@ -674,7 +674,9 @@ fn draw_panel<DB: DrawingBackend>(
     let mut y_axis = plan_axis(ext.2, ext.3, 0.05, y_ticks_for(plot_h))?;
     let x_ticks_for = |w: u32| (w / 80) as usize;
     let plot_w_est = cw.saturating_sub(MARGIN + 20 + y_area_for(&y_axis)).max(40);
-    let mut x_axis = plan_axis(ext.0, ext.1, 0.01, x_ticks_for(plot_w_est))?;
+    // Markers at the ends of the x range stay whole inside the frame.
+    let x_margin = if panel.series.iter().any(|s| matches!(s.style, Style::Markers(_))) { 0.03 } else { 0.01 };
+    let mut x_axis = plan_axis(ext.0, ext.1, x_margin, x_ticks_for(plot_w_est))?;
     let last_x_w = |axis: &Axis| axis.ticks.last().map(|t| text_w(&axis.format.format(*t), TICK_FONT)).unwrap_or(0);
     let mut margin_right = (last_x_w(&x_axis) / 2 + 8).max(18);
 
@@ -718,7 +720,7 @@ fn draw_panel<DB: DrawingBackend>(
             let outside_w = cw.saturating_sub(MARGIN + outside_margin + y_area_for(&y_axis));
             if outside_w >= (plot_w / 2).max(150) {
                 place = LegendPlace::Outside;
-                x_axis = plan_axis(ext.0, ext.1, 0.01, x_ticks_for(outside_w))?;
+                x_axis = plan_axis(ext.0, ext.1, x_margin, x_ticks_for(outside_w))?;
                 margin_right = outside_margin.max(last_x_w(&x_axis) / 2 + 8);
             } else {
                 // No good place: the corner hiding the fewest samples.

@@ -283,18 +283,19 @@ fn blue_pixels(png: &Path) -> (Vec<bool>, usize, usize) {
     (hit, w, h)
 }
 
-/// The 8-connected groups of set pixels and the number of pixels in all.
-fn blobs(hit: &[bool], w: usize, h: usize) -> (usize, usize) {
+/// The sizes (pixels) of the 8-connected groups of set pixels.
+fn blob_sizes(hit: &[bool], w: usize, h: usize) -> Vec<usize> {
     let mut seen = vec![false; hit.len()];
-    let mut groups = 0;
+    let mut sizes = Vec::new();
     for start in 0..hit.len() {
         if !hit[start] || seen[start] {
             continue;
         }
-        groups += 1;
+        sizes.push(0);
         seen[start] = true;
         let mut stack = vec![start];
         while let Some(i) = stack.pop() {
+            *sizes.last_mut().unwrap() += 1;
             let (x, y) = ((i % w) as i64, (i / w) as i64);
             for (dx, dy) in [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)] {
                 let (nx, ny) = (x + dx, y + dy);
@@ -309,7 +310,14 @@ fn blobs(hit: &[bool], w: usize, h: usize) -> (usize, usize) {
             }
         }
     }
-    (groups, hit.iter().filter(|&&b| b).count())
+    sizes
+}
+
+/// The number of 8-connected groups of set pixels and the number of
+/// pixels in all.
+fn blobs(hit: &[bool], w: usize, h: usize) -> (usize, usize) {
+    let sizes = blob_sizes(hit, w, h);
+    (sizes.len(), sizes.iter().sum())
 }
 
 /// A marker series is one marker per sample and no line: five samples
@@ -347,6 +355,23 @@ fn markers_are_drawn_without_a_connecting_line() {
         sizes.push(count);
     }
     assert!(sizes[0] > 10 * sizes[1], "the line is much larger than the markers: {sizes:?}");
+
+    // In a narrow panel too the markers at the ends of the x range lie
+    // inside the plot's frame, clear of it.
+    let mut fig = figure(Style::Markers(Marker::Circle), "");
+    fig.width = 240;
+    let (_, svg) = write_figure(&fig, &dir.join("narrow")).unwrap();
+    let svg = std::fs::read_to_string(svg).unwrap();
+    let attr = |e: &str, name: &str| -> i32 {
+        let at = e.find(&format!(" {name}=\"")).unwrap_or_else(|| panic!("{name} in {e}")) + name.len() + 3;
+        e[at..].split('"').next().unwrap().parse().unwrap()
+    };
+    let frame = svg.split("/>").find(|e| e.contains("<rect") && e.contains("fill=\"none\"")).expect("the frame");
+    let (x0, x1) = (attr(frame, "x"), attr(frame, "x") + attr(frame, "width"));
+    let centres: Vec<i32> = svg.split("/>").filter(|e| e.contains("<circle")).map(|e| attr(e, "cx")).collect();
+    assert_eq!(centres.len(), 5);
+    let r = MARKER_RADIUS as i32;
+    assert!(centres.iter().all(|&cx| cx - r > x0 && cx + r < x1), "frame {x0}..{x1}, markers at {centres:?}");
 
     // Beside a line series, with a legend: the markers and the legend's
     // swatch are circles; the only blue line is none.
