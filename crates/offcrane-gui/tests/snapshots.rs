@@ -184,11 +184,15 @@ fn lc2_modes() {
     });
 }
 
+/// The sea tab of LC-5, its standards' figures computed (below the
+/// window's bottom, but they set the scroll bar's length).
 #[test]
 fn lc5_sea() {
     snapshot("lc5-sea", |h| {
         open(h, "lc5-sea.toml");
         h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
     });
 }
 
