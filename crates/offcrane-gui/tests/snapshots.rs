@@ -184,10 +184,102 @@ fn lc2_modes() {
     });
 }
 
+/// The sea tab of LC-5, its standards' figures computed (below the
+/// window's bottom, but they set the scroll bar's length).
 #[test]
 fn lc5_sea() {
     snapshot("lc5-sea", |h| {
         open(h, "lc5-sea.toml");
         h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+    });
+}
+
+/// Steps the window until the sea tab's standards' figures are those of
+/// the case as it stands (at most 300 s of wall time).
+fn standards_computed(h: &mut Harness<'_, OffcraneApp>) {
+    let start = Instant::now();
+    loop {
+        let app = h.state();
+        let case = app.editor.as_ref().and_then(|e| e.scenario());
+        if app.sea.standards().is_some_and(|d| Some(&d.scenario) == case) && !app.sea.standards_pending() {
+            break;
+        }
+        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the standards' figures");
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    h.step();
+}
+
+#[test]
+fn lc5_sea_floating_base() {
+    snapshot("lc5-sea-floating-base", |h| {
+        open(h, "lc5-sea.toml");
+        h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+        h.get_by_label(offcrane_gui::sea_view::FLOATING_BASE).click();
+        h.step();
+        standards_computed(h);
+    });
+}
+
+/// The standards' figures of LC-5 from the case alone, before any
+/// realisation, the preview folded away.
+#[test]
+fn lc5_sea_standards() {
+    snapshot("lc5-sea-standards", |h| {
+        open(h, "lc5-sea.toml");
+        h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+        h.get_by_label("Preview of the sea state").click();
+        for _ in 0..30 {
+            h.step();
+        }
+    });
+}
+
+/// Eight realisations of LC-5 shortened to 8 s, the preview folded away:
+/// the standards' figures with the simulated dynamic factor, the
+/// statistics, and the distribution plots (observed points as points).
+#[test]
+fn lc5_sea_realisations() {
+    snapshot("lc5-sea-realisations", |h| {
+        open(h, "lc5-sea.toml");
+        let editor = h.state_mut().editor.as_mut().unwrap();
+        editor.apply(offcrane_gui::forms::Edit::Text("run.t_end_s".into(), "8".into()));
+        h.state_mut().sea.n_text = "8".into();
+        h.get_by_label("Sea state").click();
+        h.step();
+        standards_computed(h);
+        h.get_by_label("Preview of the sea state").click();
+        // The header folds over a few frames; the button then stands still.
+        for _ in 0..30 {
+            h.step();
+        }
+        h.get_by_label("Run 8 realisations").scroll_to_me();
+        for _ in 0..30 {
+            h.step();
+        }
+        h.get_by_label("Run 8 realisations").click();
+        h.step();
+        assert!(h.state().sea.running(), "the realisations started");
+        let start = Instant::now();
+        while h.state().sea.running() {
+            assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the realisations");
+            h.step();
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        h.step();
+        let result = h.state().sea.result.as_ref().unwrap();
+        assert_eq!(result.outcomes.len(), 8);
+        // Down to the end of the tab: the distribution plots.
+        for _ in 0..30 {
+            h.get_by_label("Probabilities over the attempts").scroll_down();
+            h.step();
+        }
     });
 }
