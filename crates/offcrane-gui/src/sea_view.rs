@@ -42,10 +42,9 @@ pub const MAX_PREVIEW_ROWS: f64 = 2000.0;
 /// The header of the standards' section.
 pub const STANDARDS_HEADER: &str = "The standards at the sea state's Hs";
 
-/// The warning above the standards' figures of a crane on a floating base.
-pub const FLOATING_STANDARDS: &str = "warning: the crane base floats ([base.raos]); these are the figures of a \
-     crane on a fixed platform (boom tip velocity V_C = 0): EN 13852-1's V_C for floating installations is not \
-     implemented";
+/// The note above the standards' figures of a crane on a floating base.
+pub const FLOATING_STANDARDS: &str = "the crane base floats ([base.raos]): its boom tip velocity V_C is 2σ of the \
+     tip's vertical velocity from the base's RAOs in this sea (offcrane's reading of EN 13852-1, docs/standards.md)";
 
 /// The colour of warnings.
 const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
@@ -432,6 +431,9 @@ enum Kind {
 struct Key(&'static str, Kind, bool);
 
 const SEA_KEYS: &[Key] = &[
+    Key("record", Kind::Text, false),
+    Key("record_start_s", Kind::Text, true),
+    Key("record_point_m", Kind::Text, true),
     Key("spectrum", Kind::Choice(&["jonswap", "pierson-moskowitz"]), false),
     Key("hs_m", Kind::Text, false),
     Key("tp_s", Kind::Text, false),
@@ -458,11 +460,20 @@ fn str_at<'a>(editor: &'a Editor, path: &str) -> Option<&'a str> {
     editor.get(path).and_then(Value::as_str)
 }
 
-/// Whether a key of the forms applies to the case as it stands (γ only
-/// with JONSWAP, one of Tp and Tz, the CSV conventions only with CSV,
-/// ULEN only with WAMIT).
+/// Whether a key of the forms applies to the case as it stands (the
+/// record's keys or the spectrum's, γ only with JONSWAP, one of Tp and Tz,
+/// the CSV conventions only with CSV, ULEN only with WAMIT).
 fn applies(editor: &Editor, table: &str, key: &str) -> bool {
     let wamit = str_at(editor, &format!("{table}.format")) == Some("wamit");
+    let recorded = editor.get("sea.record").is_some();
+    if table == "sea" {
+        match key {
+            "record" | "record_start_s" | "record_point_m" => return recorded,
+            "heading_deg" | "omega_min_rad_s" | "omega_max_rad_s" => return true,
+            _ if recorded => return false,
+            _ => {}
+        }
+    }
     match key {
         "gamma" => str_at(editor, "sea.spectrum") != Some("pierson-moskowitz"),
         "tp_s" => editor.get("sea.tz_s").is_none() || editor.get("sea.tp_s").is_some(),
@@ -485,6 +496,13 @@ fn resolved(scenario: Option<&Scenario>, table: &str, key: &str) -> Option<Value
         _ => {}
     }
     let s = &scenario?.case.sea.as_ref()?.state;
+    if let Some(r) = &s.record {
+        match key {
+            "record_start_s" => return Some(Value::Float(r.start)),
+            "record_point_m" => return Some(Value::Array(r.point.iter().map(|&v| Value::Float(v)).collect())),
+            _ => {}
+        }
+    }
     Some(match key {
         "tp_s" => Value::Float(s.tp),
         "gamma" => Value::Float(s.gamma),
@@ -768,12 +786,18 @@ impl SeaView {
                 let state = &scenario.case.sea.as_ref().expect("a preview has a sea").state;
                 let t_end = scenario.case.run.t_end;
                 ui.label(format!("realised Hs = {:.4} m", p.realised_hs));
+                let source = match &state.record {
+                    None => format!("spectrum Hs = {} m, Tp = {:.3} s, γ = {:.3}", state.hs, state.tp, state.gamma),
+                    Some(r) => format!(
+                        "record of {} s from {} s: Hs = 4σ = {:.3} m, Tp ≈ {:.3} s",
+                        r.samples.duration(),
+                        r.start,
+                        state.hs,
+                        state.tp
+                    ),
+                };
                 ui.label(format!(
-                    "spectrum Hs = {} m, Tp = {:.3} s, γ = {:.3}, {} components in {:.3} … {:.3} rad/s; the run's \
-                     {t_end} s every {} s ({} rows)",
-                    state.hs,
-                    state.tp,
-                    state.gamma,
+                    "{source}, {} components in {:.3} … {:.3} rad/s; the run's {t_end} s every {} s ({} rows)",
                     p.waves.len(),
                     state.omega_min,
                     state.omega_max,
@@ -956,17 +980,24 @@ impl SeaView {
 /// row per key that applies.
 fn table_form(ui: &mut Ui, editor: &mut Editor, docs: &KeyDocs, table: &str, keys: &[Key]) {
     ui.strong(format!("[{table}]"));
-    if table == "sea" {
-        period_choice_ui(ui, editor);
-    } else if let Some(file) = str_at(editor, &format!("{table}.file")) {
-        let dir = editor.file.parent().unwrap_or(Path::new(""));
+    let dir = editor.file.parent().unwrap_or(Path::new("")).to_path_buf();
+    let found = |ui: &mut Ui, file: &str, what: &str| {
         let path = dir.join(file);
         let tip = format!("file is relative to the case file's folder: {}", path.display());
         if path.is_file() {
-            ui.label("the RAO file is found").on_hover_text(tip);
+            ui.label(format!("the {what} is found")).on_hover_text(tip);
         } else {
-            ui.label(RichText::new("no such RAO file").color(Color32::RED)).on_hover_text(tip);
+            ui.label(RichText::new(format!("no such {what}")).color(Color32::RED)).on_hover_text(tip);
         }
+    };
+    if table == "sea" {
+        source_choice_ui(ui, editor);
+        match str_at(editor, "sea.record").map(str::to_owned) {
+            Some(file) => found(ui, &file, "record file"),
+            None => period_choice_ui(ui, editor),
+        }
+    } else if let Some(file) = str_at(editor, &format!("{table}.file")) {
+        found(ui, file, "RAO file");
     }
     egui::Grid::new(("sea-form", table)).num_columns(4).striped(true).show(ui, |ui| {
         for Key(key, kind, optional) in keys {
@@ -998,6 +1029,66 @@ fn floating_base_ui(ui: &mut Ui, editor: &mut Editor) {
 }
 
 /// The choice between giving Tp and Tz.
+/// The label of the choice of a recorded wave elevation as the sea.
+pub const RECORD_SOURCE: &str = "recorded elevation";
+
+/// The record file a case gets when its sea is first made a record (a CSV
+/// of t_s and wave_elevation_m in its folder, e.g. `offcrane sea`'s
+/// `motion.csv`).
+pub const DEFAULT_RECORD_FILE: &str = "wave-record.csv";
+
+/// The edits that make the sea a recorded elevation (`recorded`) or a
+/// spectrum's realisation again: the other source's keys removed, the new
+/// one's required keys put in (the spectrum's as LC-5 has them).
+pub fn source_edits(editor: &Editor, recorded: bool) -> Vec<Edit> {
+    let present = |k: &str| editor.get(&format!("sea.{k}")).is_some();
+    let remove = |keys: &[&str]| -> Vec<Edit> {
+        keys.iter().filter(|k| present(k)).map(|k| Edit::Remove(format!("sea.{k}"))).collect()
+    };
+    if recorded {
+        let mut edits = remove(&[
+            "spectrum",
+            "hs_m",
+            "tp_s",
+            "tz_s",
+            "gamma",
+            "components",
+            "discretisation",
+            "seed",
+            "spreading_s",
+        ]);
+        edits.push(Edit::Set("sea.record".into(), Value::String(DEFAULT_RECORD_FILE.into())));
+        edits
+    } else {
+        let mut edits = remove(&["record", "record_start_s", "record_point_m"]);
+        for (k, v) in lc5_sea() {
+            if k != "heading_deg" && !present(&k) {
+                edits.push(Edit::Set(format!("sea.{k}"), v));
+            }
+        }
+        edits
+    }
+}
+
+/// The choice between a spectrum's realisation and a recorded elevation.
+fn source_choice_ui(ui: &mut Ui, editor: &mut Editor) {
+    let recorded = editor.get("sea.record").is_some();
+    let mut choice = recorded;
+    ui.horizontal(|ui| {
+        ui.label("sea from");
+        ui.radio_value(&mut choice, false, "a spectrum").on_hover_text("a realisation of JONSWAP or Pierson–Moskowitz");
+        ui.radio_value(&mut choice, true, RECORD_SOURCE).on_hover_text(
+            "a CSV of t_s and wave_elevation_m (e.g. offcrane sea's motion.csv), turned into components by its \
+             Fourier transform",
+        );
+    });
+    if choice != recorded {
+        for e in source_edits(editor, choice) {
+            editor.apply(e);
+        }
+    }
+}
+
 fn period_choice_ui(ui: &mut Ui, editor: &mut Editor) {
     let tz = editor.get("sea.tz_s").is_some();
     let mut choice = tz;
@@ -1083,6 +1174,8 @@ fn key_row(ui: &mut Ui, editor: &mut Editor, docs: &KeyDocs, table: &str, key: &
 const PLOT_HEIGHT: f32 = 190.0;
 
 fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
+    let recorded = case.sea.as_ref().is_some_and(|s| s.state.record.is_some());
+    let spectrum_label = if recorded { "the record's band-averaged periodogram" } else { "spectrum S(ω)" };
     let rest_z = case.vessel.rest_position.z + case.load.resting_point.z;
     // A floating crane base's motion beside the vessel's.
     let floating = case.sea.as_ref().is_some_and(|s| s.base.is_some());
@@ -1100,7 +1193,7 @@ fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
             .show(&mut cols[0], |plot| {
                 plot.line(
                     Line::new(
-                        "spectrum S(ω)",
+                        spectrum_label,
                         PlotPoints::from(p.spectrum.iter().map(|&(w, s)| [w, s]).collect::<Vec<_>>()),
                     )
                     .width(2.0),
@@ -1229,7 +1322,7 @@ fn standards_table(ui: &mut Ui, shown: &CaseStandards, simulated: Option<&Simula
         }
     };
     if shown.scenario.case.sea.as_ref().is_some_and(|s| s.base.is_some()) {
-        ui.label(RichText::new(FLOATING_STANDARDS).color(ORANGE));
+        ui.label(FLOATING_STANDARDS);
     }
     ui.label(format!(
         "Hs = {} m; load {:.0} kg, {} falls; the case's hoisting speed V_H = {:.3} m/s ({})",

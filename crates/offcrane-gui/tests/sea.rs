@@ -11,7 +11,8 @@ use offcrane::lifts::{self, LiftStatistics, PERCENTILES};
 use offcrane::{CancelToken, Scenario};
 use offcrane_gui::forms::Edit;
 use offcrane_gui::sea_view::{
-    format_figure, format_peak, preview_interval, FLOATING_BASE, FLOATING_STANDARDS, STANDARDS_HEADER,
+    format_figure, format_peak, preview_interval, DEFAULT_RECORD_FILE, FLOATING_BASE, FLOATING_STANDARDS,
+    RECORD_SOURCE, STANDARDS_HEADER,
 };
 use offcrane_gui::OffcraneApp;
 
@@ -228,6 +229,10 @@ fn a_floating_base_is_added_with_its_forms_and_removed() {
     assert!(h.state().sea.preview().unwrap().rows.iter().any(|r| r.base[2] != 0.0), "the base heaves");
     step_until(&mut h, "the standards' figures", standards_shown);
     assert!(shows(&h, FLOATING_STANDARDS));
+    // The floating base's own boom tip velocity.
+    let vc = offcrane::standards::report(&scenario(&h), 2.5).unwrap().en13852_1.crane_tip_velocity_m_s;
+    assert!(vc.is_some_and(|v| v > 0.0), "{vc:?}");
+    assert!(shows(&h, &format_figure(vc, 3)));
 
     // An origin out of range: the library's message beside the field, and
     // no realisations.
@@ -311,4 +316,58 @@ fn a_sea_state_is_added_and_removed() {
     let s = scenario(&h);
     assert!(s.case.sea.is_none());
     h.get_by_label("Add a sea state");
+}
+
+/// "sea from: recorded elevation" swaps the spectrum's keys for the
+/// record's, the library's message naming the record file until one is
+/// found; with a record (here LC-5's own elevation, as `offcrane sea`
+/// writes it) the preview is the library's; "a spectrum" brings LC-5's
+/// spectrum back.
+#[test]
+fn a_recorded_elevation_replaces_the_spectrum_and_back() {
+    let mut h = lc5_sea_tab();
+    let spectral = scenario(&h);
+    let p = offcrane::excitation::preview(&spectral.case, spectral.crane.gravity, 300.0, 0.1).unwrap().unwrap();
+    let dir = std::env::temp_dir().join(format!("offcrane-gui-record-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("lc5-elevation.csv");
+    let mut csv = String::from("t_s,wave_elevation_m\n");
+    for r in &p.rows {
+        csv += &format!("{},{}\n", r.t, r.elevation);
+    }
+    std::fs::write(&file, csv).unwrap();
+
+    h.get_by_label(RECORD_SOURCE).click();
+    h.step();
+    h.step();
+    let editor = h.state().editor.as_ref().unwrap();
+    assert_eq!(editor.get("sea.record").and_then(|v| v.as_str()), Some(DEFAULT_RECORD_FILE));
+    assert!(editor.get("sea.hs_m").is_none() && editor.get("sea.seed").is_none());
+    let error = editor.error().cloned().expect("no such record file");
+    assert!(
+        error.display.contains("cannot read wave record") && error.display.contains(DEFAULT_RECORD_FILE),
+        "{}",
+        error.display
+    );
+    assert!(shows(&h, "no such record file"));
+    assert_eq!(h.query_all_by_label("hs_m").count(), 0, "the spectrum's keys are gone from the form");
+
+    set_field(&mut h, "sea.record", file.to_str().unwrap());
+    let s = scenario(&h);
+    let st = &s.case.sea.as_ref().unwrap().state;
+    let record = st.record.as_ref().expect("a recorded sea");
+    assert_eq!(record.samples.len(), p.rows.len());
+    assert!(shows(&h, "the record file is found"));
+    let expected =
+        offcrane::excitation::preview(&s.case, s.crane.gravity, s.case.run.t_end, preview_interval(s.case.run.t_end))
+            .unwrap()
+            .unwrap();
+    assert_eq!(h.state().sea.preview(), Some(&expected));
+
+    h.get_by_label("a spectrum").click();
+    h.step();
+    h.step();
+    let back = scenario(&h);
+    assert_eq!(back.case.sea, spectral.case.sea, "LC-5's spectrum is back");
+    let _ = std::fs::remove_dir_all(&dir);
 }
