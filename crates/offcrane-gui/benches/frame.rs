@@ -4,7 +4,7 @@
 //! its shapes (what eframe does each frame before the GPU), in
 //! egui_kittest's harness without a renderer (which also builds the
 //! AccessKit tree each frame; the window does that only for a screen
-//! reader). Run with
+//! reader); and one frame of the sea tab of LC-5. Run with
 //! `cargo bench -p offcrane-gui --bench frame`; figures in BENCHMARKS.md.
 
 use std::hint::black_box;
@@ -122,6 +122,25 @@ fn bench(c: &mut Criterion) {
         })
     });
     assert!(h.state().plots.cursor_t.is_some(), "the pointer was over the plot");
+    // The sea tab of LC-5: its forms, the preview's plots (the run's 30 s
+    // every 0.05 s, 200 components) and the standards' figures, once the
+    // worker has computed them.
+    let mut app = OffcraneApp::new();
+    app.open(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc5-sea.toml")).unwrap();
+    let mut h = harness(app);
+    h.step();
+    h.get_by_label("Sea state").click();
+    let start = std::time::Instant::now();
+    while h.state().sea.standards().is_none() || h.state().sea.standards_pending() {
+        assert!(start.elapsed().as_secs() < 300, "the standards' figures did not arrive");
+        frame(&mut h);
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    for _ in 0..5 {
+        frame(&mut h);
+    }
+    assert!(h.state().sea.preview().is_some(), "the preview is shown");
+    g.bench_function("sea-tab/lc5", |b| b.iter(|| black_box(frame(&mut h))));
     g.finish();
 }
 

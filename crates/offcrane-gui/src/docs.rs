@@ -193,7 +193,8 @@ mod tests {
         assert!(docs.lookup("load.no_such_key").is_none());
         assert_eq!(docs.lookup("vessel.raos.ulen_m").unwrap().unit, "m");
         assert!(docs.lookup("vessel.raos.file").unwrap().rule.contains("relative to the case file"));
-        assert_eq!(docs.lookup("sea.hs_m").unwrap().rule, "1e-3 … 30");
+        assert_eq!(docs.lookup("sea.hs_m").unwrap().rule, "1e-3 … 30; not with `record`");
+        assert!(docs.lookup("sea.record").unwrap().rule.contains("t_s"));
         assert!(docs.table_order("crane.pedestal") < docs.table_order("crane.boom"));
         assert!(docs.table_order("run") < docs.table_order("load"));
     }
