@@ -188,12 +188,15 @@ fn lc2_modes() {
 /// window's bottom, but they set the scroll bar's length).
 #[test]
 fn lc5_sea() {
-    snapshot("lc5-sea", |h| {
-        open(h, "lc5-sea.toml");
-        h.get_by_label("Sea state").click();
-        h.step();
-        standards_computed(h);
-    });
+    snapshot("lc5-sea", lc5_sea_tab);
+}
+
+/// LC-5 open on the sea tab, its standards' figures computed.
+fn lc5_sea_tab(h: &mut Harness<'_, OffcraneApp>) {
+    open(h, "lc5-sea.toml");
+    h.get_by_label("Sea state").click();
+    h.step();
+    standards_computed(h);
 }
 
 /// Steps the window until the sea tab's standards' figures are those of
@@ -216,10 +219,7 @@ fn standards_computed(h: &mut Harness<'_, OffcraneApp>) {
 #[test]
 fn lc5_sea_floating_base() {
     snapshot("lc5-sea-floating-base", |h| {
-        open(h, "lc5-sea.toml");
-        h.get_by_label("Sea state").click();
-        h.step();
-        standards_computed(h);
+        lc5_sea_tab(h);
         h.get_by_label(offcrane_gui::sea_view::FLOATING_BASE).click();
         h.step();
         standards_computed(h);
@@ -231,10 +231,7 @@ fn lc5_sea_floating_base() {
 #[test]
 fn lc5_sea_standards() {
     snapshot("lc5-sea-standards", |h| {
-        open(h, "lc5-sea.toml");
-        h.get_by_label("Sea state").click();
-        h.step();
-        standards_computed(h);
+        lc5_sea_tab(h);
         h.get_by_label("Preview of the sea state").click();
         for _ in 0..30 {
             h.step();

@@ -76,6 +76,7 @@ pub mod simulate;
 pub mod standards;
 pub mod statics;
 pub mod statistics;
+pub mod sweep;
 pub(crate) mod trace;
 
 #[cfg(test)]

@@ -41,7 +41,8 @@ use crate::message;
 use convert::{convert_case, convert_crane, DataFiles};
 use diagnostics::{crane_warnings, Ctx};
 use raw::{RawCase, RawCrane, RawCraneRef, RawRaos};
-use read::{deserialize, read_text};
+use read::deserialize;
+pub(crate) use read::read_text;
 
 pub use convert::{MAX_ELEMENTS, MAX_ELEMENTS_TRACE};
 pub use diagnostics::{
@@ -167,6 +168,12 @@ impl CaseFiles<'_> {
     }
 }
 
+/// The error of the data file `path` (at `line`, if one applies), with
+/// the words `named` saying which key of the case names it.
+fn data_error(path: &Path, line: Option<usize>, message: &str, named: &str) -> ScenarioError {
+    ScenarioError { file: path.to_path_buf(), field: None, line, message: format!("{message} {named}") }
+}
+
 impl DataFiles for CaseFiles<'_> {
     fn raos(&self, prefix: &str, r: &RawRaos, format: &RaoFormat) -> Result<(RaoTable, String), ScenarioError> {
         let (path, kept) = self.paths(&r.file);
@@ -176,12 +183,9 @@ impl DataFiles for CaseFiles<'_> {
             RaoFormat::Csv { phase, heading } => read_csv(&text, phase, heading),
             RaoFormat::Wamit { ulen } => read_wamit4(&text, ulen),
         };
-        let table = table.map_err(|e| {
-            let (line, message) = match e {
-                RaoError::Syntax { line, message } => (Some(line), message),
-                other => (None, other.to_string()),
-            };
-            ScenarioError { file: path.clone(), field: None, line, message: format!("{message} {named}") }
+        let table = table.map_err(|e| match e {
+            RaoError::Syntax { line, message } => data_error(&path, Some(line), &message, &named),
+            other => data_error(&path, None, &other.to_string(), &named),
         })?;
         Ok((table, kept))
     }
@@ -190,12 +194,9 @@ impl DataFiles for CaseFiles<'_> {
         let (path, kept) = self.paths(file);
         let named = format!("(the wave record named by key `sea.record` in {})", self.0.display());
         let text = self.text(&path, "wave record", &named)?;
-        let record = read_record_csv(&text).map_err(|e| {
-            let (line, message) = match e {
-                RecordError::Syntax { line, message } => (Some(line), message),
-                other => (None, other.to_string()),
-            };
-            ScenarioError { file: path.clone(), field: None, line, message: format!("{message} {named}") }
+        let record = read_record_csv(&text).map_err(|e| match e {
+            RecordError::Syntax { line, message } => data_error(&path, Some(line), &message, &named),
+            other => data_error(&path, None, &other.to_string(), &named),
         })?;
         Ok((record, kept))
     }

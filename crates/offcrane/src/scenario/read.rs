@@ -40,7 +40,7 @@ fn file_type_name(meta: &std::fs::Metadata) -> &'static str {
 /// followed) of at most [`MAX_FILE_BYTES`], in UTF-8. A device, pipe,
 /// socket or folder is refused before it is opened, so that neither
 /// `/dev/zero` nor a FIFO is read from.
-pub(super) fn read_text(path: &Path, what: &str) -> Result<String, ScenarioError> {
+pub(crate) fn read_text(path: &Path, what: &str) -> Result<String, ScenarioError> {
     use std::io::Read as _;
     let err = |reason: String| ScenarioError {
         file: path.to_path_buf(),

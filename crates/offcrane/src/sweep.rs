@@ -1,0 +1,204 @@
+//! Parameter grids over a case file: the cartesian product of values of
+//! any of its keys, each key named by its dotted path as in
+//! `docs/scenario.md` (`sea.hs_m`, `load.mass_kg`, `shock_absorber`,
+//! `crane.shock_absorber.s1_N`, …).
+//!
+//! A grid case is the case file's own text with the values set, read by
+//! the same reader as any case file ([`crate::scenario::parse_scenario`],
+//! relative to the case file's folder), so that every rule, default and
+//! message is the reader's, and a grid case is exactly the case a user
+//! would get by editing the file by hand. A key under `crane.` edits the
+//! crane: a crane named by file is read and put inline first. Every case
+//! is validated when the grid is expanded, before anything runs.
+
+use std::path::Path;
+
+use crate::description::Scenario;
+use crate::scenario::{parse_scenario, ScenarioError};
+
+/// One axis of a grid: a dotted key and its values, in order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// The dotted key, e.g. `sea.hs_m`.
+    pub key: String,
+    /// Its values, as TOML values.
+    pub values: Vec<toml::Value>,
+}
+
+/// Why a grid cannot be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    /// A `KEY=V1,V2,…` is malformed.
+    #[error("--grid {spec}: {message}")]
+    Spec {
+        /// The spec as given.
+        spec: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The case file (or its crane file) cannot be read as a TOML table.
+    #[error(transparent)]
+    File(#[from] ScenarioError),
+    /// A key cannot be set in the case file's table.
+    #[error("{file}: grid key `{key}`: {message}")]
+    Key {
+        /// The case file.
+        file: String,
+        /// The dotted key.
+        key: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A grid case breaks a rule of the reader.
+    #[error("grid case {values}: {error}")]
+    Case {
+        /// The case's grid values, `key = value, …`.
+        values: String,
+        /// The reader's error, naming the key.
+        error: ScenarioError,
+    },
+}
+
+/// Parses `KEY=V1,V2,…`: each value a TOML value (a number, `true` or
+/// `false`, a quoted string), or else a bare word taken as a string
+/// (`sea.spectrum=jonswap,pierson-moskowitz`).
+pub fn parse_axis(spec: &str) -> Result<Axis, SweepError> {
+    let err = |message: String| SweepError::Spec { spec: spec.to_owned(), message };
+    let (key, values) = spec.split_once('=').ok_or_else(|| err("expected KEY=V1,V2,…".into()))?;
+    let key = key.trim();
+    if key.is_empty() || key.split('.').any(|p| p.trim().is_empty()) {
+        return Err(err(format!("`{key}` is not a dotted key such as sea.hs_m")));
+    }
+    let values = values
+        .split(',')
+        .map(str::trim)
+        .map(|v| {
+            if v.is_empty() {
+                return Err(err("a value is empty".into()));
+            }
+            let parsed = format!("v = {v}").parse::<toml::Table>().ok().and_then(|mut t| t.remove("v"));
+            Ok(match parsed {
+                Some(value) => value,
+                None if v.chars().all(|c| c.is_alphanumeric() || "-_.".contains(c)) => {
+                    toml::Value::String(v.to_owned())
+                }
+                None => return Err(err(format!("`{v}` is neither a TOML value nor a bare word"))),
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Axis { key: key.to_owned(), values })
+}
+
+/// One case of a grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridCase {
+    /// Position in the grid's order (the last axis varies fastest).
+    pub index: usize,
+    /// The value of each axis, in the axes' order.
+    pub values: Vec<(String, toml::Value)>,
+    /// The case as the reader validated it.
+    pub scenario: Scenario,
+    /// The reader's warnings.
+    pub warnings: Vec<String>,
+}
+
+impl GridCase {
+    /// The values as `key = value, …`.
+    pub fn label(&self) -> String {
+        label(&self.values)
+    }
+}
+
+fn label(values: &[(String, toml::Value)]) -> String {
+    values.iter().map(|(k, v)| format!("{k} = {v}")).collect::<Vec<_>>().join(", ")
+}
+
+/// Sets the dotted `key` in `table` to `value`, creating missing tables;
+/// the error says what stands in the way.
+fn set(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
+    let parts: Vec<&str> = key.split('.').map(str::trim).collect();
+    let (last, path) = parts.split_last().expect("a dotted key has a part");
+    let mut t = table;
+    for (i, p) in path.iter().enumerate() {
+        let entry = t.entry(p.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = match entry {
+            toml::Value::Table(inner) => inner,
+            other => {
+                return Err(format!("`{}` is {}, not a table", parts[..=i].join("."), other.type_str()));
+            }
+        };
+    }
+    t.insert(last.to_string(), value);
+    Ok(())
+}
+
+/// The grid of `axes` over the case file `case_file`: every combination
+/// of their values, the last axis varying fastest, each case read and
+/// validated. No axis gives the one case of the file itself. The first
+/// case the reader refuses stops the expansion with its message.
+pub fn expand(case_file: &Path, axes: &[Axis]) -> Result<Vec<GridCase>, SweepError> {
+    let read = |path: &Path, what: &str| -> Result<toml::Table, SweepError> {
+        let text = crate::scenario::read_text(path, what)?;
+        text.parse::<toml::Table>().map_err(|e| {
+            SweepError::File(ScenarioError {
+                file: path.to_path_buf(),
+                field: None,
+                line: None,
+                message: e.message().to_owned(),
+            })
+        })
+    };
+    let mut base = read(case_file, "case file")?;
+    let file = case_file.display().to_string();
+    for (i, a) in axes.iter().enumerate() {
+        if a.values.is_empty() {
+            return Err(SweepError::Key { file, key: a.key.clone(), message: "has no values".into() });
+        }
+        if axes[..i].iter().any(|b| b.key == a.key) {
+            return Err(SweepError::Key { file, key: a.key.clone(), message: "is given twice".into() });
+        }
+    }
+    // A crane named by file is put inline when a key edits it.
+    if axes.iter().any(|a| a.key.starts_with("crane.")) {
+        if let Some(toml::Value::String(name)) = base.get("crane") {
+            let crane_path = case_file.parent().unwrap_or_else(|| Path::new("")).join(name);
+            let crane = read(&crane_path, "crane file")?;
+            base.insert("crane".into(), toml::Value::Table(crane));
+        }
+    }
+    let total: usize = axes.iter().map(|a| a.values.len()).product();
+    (0..total)
+        .map(|index| {
+            // The mixed-radix digits of the index, the last axis fastest.
+            let mut rest = index;
+            let mut digits = vec![0; axes.len()];
+            for (d, a) in digits.iter_mut().zip(axes).rev() {
+                *d = rest % a.values.len();
+                rest /= a.values.len();
+            }
+            let values: Vec<(String, toml::Value)> =
+                axes.iter().zip(&digits).map(|(a, &d)| (a.key.clone(), a.values[d].clone())).collect();
+            let mut table = base.clone();
+            for (k, v) in &values {
+                set(&mut table, k, v.clone()).map_err(|message| SweepError::Key {
+                    file: file.clone(),
+                    key: k.clone(),
+                    message,
+                })?;
+            }
+            let text = toml::to_string(&table).map_err(|e| SweepError::Key {
+                file: file.clone(),
+                key: label(&values),
+                message: e.to_string(),
+            })?;
+            // In the case file the reader's line would be one of the
+            // generated text: the key names the place instead (a data file's
+            // line is kept).
+            let loaded = parse_scenario(&text, case_file).map_err(|error| {
+                let line = if error.file == case_file { None } else { error.line };
+                SweepError::Case { values: label(&values), error: ScenarioError { line, ..error } }
+            })?;
+            Ok(GridCase { index, values, scenario: loaded.scenario, warnings: loaded.warnings })
+        })
+        .collect()
+}
