@@ -689,6 +689,12 @@ fn bad_records_are_refused_with_their_key_and_file() {
             assert!(err.contains("record.csv") && err.contains("sea.record"), "{name} names the file and key: {err}");
         }
     }
+    // Sampled every 20 s (Nyquist 0.157 rad/s): no component in the table's
+    // 0.209 … 2.09 rad/s, and the message says where the range comes from.
+    let path = record_case("rec-coarse", "");
+    std::fs::write(path.with_file_name("record.csv"), COARSE.as_str()).unwrap();
+    let err = load_scenario(&path).unwrap_err().to_string();
+    assert!(err.contains("sea.omega_min_rad_s") && err.contains("up to its Nyquist frequency 0.1571 rad/s"), "{err}");
     // A missing record names the file and the key.
     let path = record_case("rec-missing", "");
     std::fs::remove_file(path.with_file_name("record.csv")).unwrap();
@@ -701,6 +707,10 @@ fn bad_records_are_refused_with_their_key_and_file() {
     assert!(err.contains("sea.hs_m") && err.contains("significant wave height"), "{err}");
 }
 
+static COARSE: std::sync::LazyLock<String> = std::sync::LazyLock::new(|| {
+    let rows: String = (0..32).map(|n| format!("{},{}\n", 20 * n, (0.3 * n as f64).sin())).collect();
+    format!("t_s,wave_elevation_m\n{rows}")
+});
 const FLAT: &str =
     "t_s,wave_elevation_m\n0,1\n1,1\n2,1\n3,1\n4,1\n5,1\n6,1\n7,1\n8,1\n9,1\n10,1\n11,1\n12,1\n13,1\n14,1\n15,1\n";
 const UNEVEN: &str =

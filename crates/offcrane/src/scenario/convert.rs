@@ -652,13 +652,21 @@ fn convert_sea(
     };
     if omega_max <= omega_min {
         let key = if sea.omega_max_rad_s.is_some() { "sea.omega_max_rad_s" } else { "sea.omega_min_rad_s" };
+        let default = match &source {
+            SeaSource::Spectrum { .. } => {
+                format!("{}·ωp … {}·ωp", SeaState::DEFAULT_OMEGA_MIN_FACTOR, SeaState::DEFAULT_OMEGA_MAX_FACTOR)
+            }
+            SeaSource::Record { samples, .. } => format!(
+                "the record's components, {:.4} rad/s up to its Nyquist frequency {:.4} rad/s,",
+                samples.frequency_spacing(),
+                samples.nyquist()
+            ),
+        };
         return Err(ctx.err(
             key,
             format!(
                 "the frequency range {omega_min:.4} … {omega_max:.4} rad/s is empty (omega_max_rad_s must exceed \
-                 omega_min_rad_s; without them the range is {}·ωp … {}·ωp within the RAO tables' frequencies)",
-                SeaState::DEFAULT_OMEGA_MIN_FACTOR,
-                SeaState::DEFAULT_OMEGA_MAX_FACTOR
+                 omega_min_rad_s; without them the range is {default} within the RAO tables' frequencies)"
             ),
         ));
     }
