@@ -71,6 +71,127 @@ pub struct CraneDescription {
 impl CraneDescription {
     /// Default gravitational acceleration, m/s² (`gravity_m_s2`).
     pub const DEFAULT_GRAVITY: f64 = 9.81;
+
+    /// Least luffing angle ψ a load case may start at, rad (open bound: 0°).
+    pub const MIN_LUFFING_ANGLE: f64 = 0.0;
+    /// Greatest luffing angle ψ a load case may start at, rad (open bound:
+    /// 90°, the boom upright).
+    pub const MAX_LUFFING_ANGLE: f64 = std::f64::consts::FRAC_PI_2;
+
+    /// The tip sheave in {2}, m, with the boom at luffing angle `psi` (rad)
+    /// and the structure undeformed: the foot pin plus Ry(−ψ) applied to the
+    /// tip sheave's point in {4}, whose x axis is then (cos ψ, 0, sin ψ).
+    pub fn tip_in_slewing_frame(&self, psi: f64) -> Vector3<f64> {
+        let t = self.hoist_rope.tip_sheave;
+        let (s, c) = psi.sin_cos();
+        self.boom.foot_pin + Vector3::new(t.x * c - t.z * s, t.y, t.x * s + t.z * c)
+    }
+
+    /// Working radius at luffing angle `psi` (rad), m: the horizontal
+    /// distance from the slew axis (the z axis of {2}) to the tip sheave,
+    /// structure undeformed.
+    pub fn working_radius(&self, psi: f64) -> f64 {
+        let p = self.tip_in_slewing_frame(psi);
+        p.x.hypot(p.y)
+    }
+
+    /// The luffing angle ψ (rad) of a working radius `radius` (m), the
+    /// inverse of [`CraneDescription::working_radius`] in closed form.
+    ///
+    /// With the tip sheave at (tₓ, t_y, t_z) in {4} and the foot pin at
+    /// (fₓ, f_y, f_z) in {2}, the tip's x in {2} is
+    /// X(ψ) = fₓ + tₓ·cos ψ − t_z·sin ψ = fₓ + R·cos(ψ + α) with
+    /// R = √(tₓ² + t_z²) and α = atan2(t_z, tₓ), and its y is the constant
+    /// Y = f_y + t_y. A radius r asks for X = √(r² − Y²) (the tip ahead of
+    /// the slew axis), so ψ = acos((X − fₓ)/R) − α: the branch on which X
+    /// falls as ψ rises. Radii whose ψ would leave (0°, 90°) are refused
+    /// with the range the crane reaches.
+    pub fn luffing_angle_for_radius(&self, radius: f64) -> Result<f64, BoomError> {
+        let t = self.hoist_rope.tip_sheave;
+        let f = self.boom.foot_pin;
+        let (r_len, alpha) = (t.x.hypot(t.z), t.z.atan2(t.x));
+        let y = f.y + t.y;
+        let psi = if radius.is_finite() && radius.abs() >= y.abs() && r_len > 0.0 {
+            let x = (radius * radius - y * y).sqrt();
+            let cos = (x - f.x) / r_len;
+            if cos.abs() <= 1.0 {
+                Some(cos.acos() - alpha)
+            } else {
+                None
+            }
+        } else {
+            None
+        };
+        match psi {
+            Some(psi) if psi > Self::MIN_LUFFING_ANGLE && psi < Self::MAX_LUFFING_ANGLE => Ok(psi),
+            _ => {
+                // X falls on ψ + α ∈ [0, π]: the largest radius is at the
+                // steepest of 0° and −α, the least at 90°.
+                let flattest = Self::MIN_LUFFING_ANGLE.max(-alpha);
+                Err(BoomError::Radius {
+                    radius,
+                    min: self.working_radius(Self::MAX_LUFFING_ANGLE),
+                    max: self.working_radius(flattest),
+                })
+            }
+        }
+    }
+
+    /// The luffing angle ψ₀ (rad) a load case starts at: the luffing rope's
+    /// reference angle, the case's own angle, or the angle of its working
+    /// radius. ψ₀ must lie strictly between 0° and 90°.
+    pub fn start_angle(&self, start: BoomStart) -> Result<f64, BoomError> {
+        let psi = match start {
+            BoomStart::Reference => self.luffing_rope.reference_angle,
+            BoomStart::Angle(psi) => psi,
+            BoomStart::Radius(r) => return self.luffing_angle_for_radius(r),
+        };
+        if psi > Self::MIN_LUFFING_ANGLE && psi < Self::MAX_LUFFING_ANGLE {
+            Ok(psi)
+        } else {
+            Err(BoomError::Angle(psi))
+        }
+    }
+}
+
+/// Where the boom stands at the start of a load case: the luffing angle ψ₀
+/// at which the luffing rope's unstretched length equals its geometric
+/// length with the structure undeformed. The loaded boom settles a little
+/// below it, as the luffing rope stretches and the boom bends.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoomStart {
+    /// The crane's own `luffing_rope.reference_angle`.
+    #[default]
+    Reference,
+    /// A luffing angle ψ₀, rad, above horizontal.
+    Angle(f64),
+    /// A working radius, m: the horizontal distance from the slew axis to
+    /// the tip sheave, structure undeformed
+    /// ([`CraneDescription::working_radius`]).
+    Radius(f64),
+}
+
+/// A boom position the crane cannot start at.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BoomError {
+    /// A luffing angle, rad, outside (0°, 90°).
+    #[error("the luffing angle must lie strictly between 0 and 90°, got {}°", .0.to_degrees())]
+    Angle(f64),
+    /// A working radius, m, outside the range the crane reaches with its
+    /// luffing angle in (0°, 90°).
+    #[error(
+        "the crane reaches working radii from {min:.3} to {max:.3} m with its luffing angle strictly between \
+         0 and 90°, got {radius} m"
+    )]
+    Radius {
+        /// The radius asked for, m.
+        radius: f64,
+        /// The working radius at 90°, m.
+        min: f64,
+        /// The working radius at the flattest angle, m.
+        max: f64,
+    },
 }
 
 /// Vertical tube from the pedestal foot (origin of {A}) to the slew bearing.
@@ -599,7 +720,7 @@ pub enum TwoBlockAction {
 pub enum LoadStart {
     /// Hanging in the air at static equilibrium. The hoist rope is paid out
     /// so that the hook hangs `below_tip` (m) under the tip sheave in the
-    /// undeformed crane at the luffing rope's reference angle; `offset`
+    /// undeformed crane at the case's start angle ψ₀ ([`BoomStart`]); `offset`
     /// (m, in {0}) is added to the load position after the equilibrium is
     /// found, to start a swing.
     InAir {
@@ -798,6 +919,9 @@ pub struct LoadCase {
     pub shock_absorber: bool,
     /// Flexible members: segments per member (all 0: the rigid crane).
     pub structure: Discretization,
+    /// Where the boom stands at the start (its luffing angle ψ₀).
+    #[serde(default)]
+    pub boom: BoomStart,
     /// Run settings.
     pub run: RunSettings,
 }

@@ -25,7 +25,7 @@ impl CraneModel {
             }
             LoadStart::InAir { below_tip, .. } => {
                 // Pay out rope so that the hook hangs `below_tip` under the
-                // tip in the undeformed crane at the reference angle.
+                // tip in the undeformed crane at the start angle ψ₀.
                 self.hoist_engaged = false;
                 self.frozen = true;
                 self.evaluate(0.0, &y);

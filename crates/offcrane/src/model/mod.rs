@@ -255,6 +255,9 @@ pub enum ModelError {
     /// heading outside its table).
     #[error("sea state: {0}")]
     Sea(#[from] crate::excitation::RaoError),
+    /// The case's boom angle or working radius is out of the crane's reach.
+    #[error("boom: {0}")]
+    Boom(#[from] crate::description::BoomError),
 }
 
 fn working(on: bool) -> String {
@@ -286,7 +289,8 @@ struct Workspace {
 /// spring-damping elements, the reeving of the hoist and luffing ropes, the
 /// shock absorber and the winch, built once from a crane description and
 /// the structural choices of a load case (element counts, shock absorber
-/// working or locked, kinematic or force-driven hoist). It is read-only
+/// working or locked, boom start angle, kinematic or force-driven hoist).
+/// It is read-only
 /// and `Send + Sync`: many runs ([`CraneModel`]) on many threads share one
 /// through an [`Arc`].
 #[derive(Debug, Clone)]
@@ -303,15 +307,19 @@ pub struct Crane {
     members: [Member; 3],
     /// The far end of each member: its element and the point in it.
     member_ends: [(usize, Vector3<f64>); 3],
+    /// The luffing angle ψ₀ the crane starts at, rad: its luffing rope is
+    /// unstretched there with the structure undeformed.
     psi_ref: f64,
+    /// The case's setting that gave `psi_ref`.
+    boom_start: crate::description::BoomStart,
     motor: WinchMotor,
     two_block_distance: f64,
     drum_radius: f64,
     hoist_falls: f64,
     hoist_rope: Rope,
     luffing_rope: Rope,
-    /// Unstretched length of the luffing rope: its length at the reference
-    /// angle with the structure undeformed, m.
+    /// Unstretched length of the luffing rope: its length at the start
+    /// angle ψ₀ with the structure undeformed, m.
     luffing_unstretched0: f64,
     shock_absorber: ShockAbsorber,
     /// The element counts it was built with.
@@ -374,12 +382,14 @@ pub struct InitialState {
 
 impl Crane {
     /// Assembles the crane of `scenario`: its crane description with the
-    /// case's element counts, shock absorber (working or locked) and hoist
-    /// kind (kinematic or force-driven); the case's drives, motions and load
+    /// case's element counts, shock absorber (working or locked), boom start
+    /// angle ψ₀ (the luffing rope is unstretched there) and hoist kind
+    /// (kinematic or force-driven); the case's drives, motions and load
     /// are for [`CraneModel::for_case`].
     pub fn new(scenario: &Scenario) -> Result<Self, ModelError> {
         let crane = &scenario.crane;
         let case = &scenario.case;
+        let psi0 = crane.start_angle(case.boom)?;
         let nd = case.structure;
         let tau = crane.structural_damping_time;
         let sa = &crane.shock_absorber;
@@ -546,7 +556,8 @@ impl Crane {
                 boom.locate(&Vector3::new(bm.length, 0.0, 0.0)),
             ],
             members: [pedestal, a_frame, boom],
-            psi_ref: lr.reference_angle,
+            psi_ref: psi0,
+            boom_start: case.boom,
             motor: crane.hoist_winch.clone(),
             two_block_distance: hr.two_block_distance,
             drum_radius: hr.drum_radius,
@@ -557,10 +568,10 @@ impl Crane {
             shock_absorber: sa.clone(),
             structure: nd,
         };
-        // Luffing rope: unstretched at the reference angle, structure undeformed.
+        // Luffing rope: unstretched at the start angle ψ₀, structure undeformed.
         let mut probe = CraneModel::for_case(Arc::new(crane.clone()), case)?;
         let mut y = vec![0.0; 2 * layout.n];
-        y[layout.psi] = lr.reference_angle;
+        y[layout.psi] = psi0;
         probe.frozen = true;
         probe.evaluate(0.0, &y);
         crane.luffing_unstretched0 = probe.last.luffing.length;
@@ -616,6 +627,12 @@ impl Crane {
     pub fn luffing_unstretched(&self) -> f64 {
         self.luffing_unstretched0
     }
+
+    /// The luffing angle ψ₀ it was built to start at, rad
+    /// ([`crate::description::BoomStart`]).
+    pub fn start_angle(&self) -> f64 {
+        self.psi_ref
+    }
 }
 
 impl CraneModel {
@@ -627,8 +644,8 @@ impl CraneModel {
     }
 
     /// A run of `case` on the shared `crane`: the case's motions, drives,
-    /// load and formulation; its element counts, shock absorber setting and
-    /// hoist kind must be those the crane was built with.
+    /// load and formulation; its element counts, shock absorber setting,
+    /// boom start and hoist kind must be those the crane was built with.
     pub fn for_case(crane: Arc<Crane>, case: &LoadCase) -> Result<Self, ModelError> {
         let force_hoist = matches!(case.hoist, HoistDrive::Force);
         let mismatch = |what: &str, built: String, asked: String| {
@@ -639,6 +656,9 @@ impl CraneModel {
         }
         if case.shock_absorber != crane.has_shock_absorber() {
             return mismatch("the shock absorber", working(crane.has_shock_absorber()), working(case.shock_absorber));
+        }
+        if case.boom != crane.boom_start {
+            return mismatch("the boom start", format!("{:?}", crane.boom_start), format!("{:?}", case.boom));
         }
         if force_hoist != crane.has_force_hoist() {
             let kind = |f: bool| if f { "a force-driven hoist" } else { "a kinematic hoist" }.to_string();

@@ -13,9 +13,10 @@ use super::diagnostics::*;
 use super::raw::*;
 use super::Loaded;
 use crate::description::{
-    AFrame, Boom, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope, IntegratorChoice,
-    KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RaoFormat, RigidMotion, RunSettings, Scenario, Sea,
-    SeaState, ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos, WaveRecord, WinchMotor,
+    AFrame, Boom, BoomStart, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope,
+    IntegratorChoice, KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RaoFormat, RigidMotion, RunSettings,
+    Scenario, Sea, SeaState, ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos, WaveRecord,
+    WinchMotor,
 };
 use crate::excitation::{
     default_gamma, tz_over_tp, Discretisation, ElevationRecord, HeadingConvention, PhaseConvention, RaoTable,
@@ -155,7 +156,14 @@ pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescriptio
         no_load_speed,
     };
 
-    check_reeving(&boom, &a_frame, &shock_absorber, &hoist_rope, &luffing_rope, ctx)?;
+    let reeving =
+        Reeving { boom: &boom, a_frame: &a_frame, sa: &shock_absorber, hoist: &hoist_rope, luffing: &luffing_rope };
+    if let Some((key, message)) = reeving.fault(luffing_rope.reference_angle) {
+        return Err(ctx.err(key, format!("{message} (at the reference angle, structure undeformed)")));
+    }
+    if let Some((key, message)) = reeving.sheave_fault() {
+        return Err(ctx.err(key, message));
+    }
 
     Ok(CraneDescription {
         name: raw.name,
@@ -177,62 +185,81 @@ pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescriptio
 /// the points pass each other, and the equations become singular or crawl.
 const MIN_SEGMENT: f64 = 0.1;
 
-/// The ropes' paths in the undeformed crane at the luffing rope's reference
-/// angle, and the shock absorber sheave over every stroke the model admits
-/// (−Δmax … 2Δmax), keep their points at least [`MIN_SEGMENT`] apart.
-fn check_reeving(
-    boom: &Boom,
-    a_frame: &AFrame,
-    sa: &ShockAbsorber,
-    hoist: &HoistRope,
-    luffing: &LuffingRope,
-    ctx: &Ctx<'_>,
-) -> Res<()> {
-    let (s, c) = luffing.reference_angle.sin_cos();
-    // A point of {4} in {2}: the boom turned by Ry(−ψ) about its foot pin.
-    let in_2 = |p: &Vector3<f64>| boom.foot_pin + Vector3::new(p.x * c - p.z * s, p.y, p.x * s + p.z * c);
-    let apex = a_frame.foot + Vector3::new(0.0, 0.0, a_frame.height);
-    let pairs = [
-        ("hoist_rope.guide_sheave_m", "the hoist drum (hoist_rope.drum_m)", hoist.drum, in_2(&hoist.guide_sheave)),
-        (
-            "hoist_rope.tip_sheave_m",
-            "the guide sheave (hoist_rope.guide_sheave_m)",
-            hoist.guide_sheave,
-            hoist.tip_sheave,
-        ),
-        ("luffing_rope.drum_m", "the A-frame apex", luffing.drum, apex),
-        ("luffing_rope.bridle_m", "the A-frame apex", apex, in_2(&luffing.bridle)),
-    ];
-    for (key, other, a, b) in pairs {
-        let d = (a - b).norm();
+/// The parts of a crane whose geometry the ropes' paths depend on.
+struct Reeving<'a> {
+    boom: &'a Boom,
+    a_frame: &'a AFrame,
+    sa: &'a ShockAbsorber,
+    hoist: &'a HoistRope,
+    luffing: &'a LuffingRope,
+}
+
+impl<'a> Reeving<'a> {
+    fn of(c: &'a CraneDescription) -> Self {
+        Reeving {
+            boom: &c.boom,
+            a_frame: &c.a_frame,
+            sa: &c.shock_absorber,
+            hoist: &c.hoist_rope,
+            luffing: &c.luffing_rope,
+        }
+    }
+
+    /// The first rope segment shorter than [`MIN_SEGMENT`] in the
+    /// undeformed crane at luffing angle `psi` (rad): the key to blame and
+    /// the message (without where it was checked).
+    fn fault(&self, psi: f64) -> Option<(&'static str, String)> {
+        let (boom, hoist, luffing) = (self.boom, self.hoist, self.luffing);
+        let (s, c) = psi.sin_cos();
+        // A point of {4} in {2}: the boom turned by Ry(−ψ) about its foot pin.
+        let in_2 = |p: &Vector3<f64>| boom.foot_pin + Vector3::new(p.x * c - p.z * s, p.y, p.x * s + p.z * c);
+        let apex = self.a_frame.foot + Vector3::new(0.0, 0.0, self.a_frame.height);
+        let pairs = [
+            ("hoist_rope.guide_sheave_m", "the hoist drum (hoist_rope.drum_m)", hoist.drum, in_2(&hoist.guide_sheave)),
+            (
+                "hoist_rope.tip_sheave_m",
+                "the guide sheave (hoist_rope.guide_sheave_m)",
+                hoist.guide_sheave,
+                hoist.tip_sheave,
+            ),
+            ("luffing_rope.drum_m", "the A-frame apex", luffing.drum, apex),
+            ("luffing_rope.bridle_m", "the A-frame apex", apex, in_2(&luffing.bridle)),
+        ];
+        for (key, other, a, b) in pairs {
+            let d = (a - b).norm();
+            if d.is_nan() || d < MIN_SEGMENT {
+                return Some((
+                    key,
+                    format!("lies {d:.3} m from {other}; the rope between them must be at least {MIN_SEGMENT} m long"),
+                ));
+            }
+        }
+        None
+    }
+
+    /// The shock absorber sheave coming within [`MIN_SEGMENT`] of the guide
+    /// sheave over every stroke the model admits (−Δmax … 2Δmax), both in
+    /// {4}: the key to blame and the message.
+    fn sheave_fault(&self) -> Option<(&'static str, String)> {
+        // The sheave slides along −x of {4}: p(u) = rest − u·x̂, u in −Δmax … 2Δmax.
+        let (g, sa) = (self.hoist.guide_sheave, self.sa);
+        let from = sa.rest_position + Vector3::new(sa.max_stroke, 0.0, 0.0);
+        let to = sa.rest_position - Vector3::new(2.0 * sa.max_stroke, 0.0, 0.0);
+        let along = to - from;
+        let f = ((g - from).dot(&along) / along.norm_squared()).clamp(0.0, 1.0);
+        let d = (from + f * along - g).norm();
         if d.is_nan() || d < MIN_SEGMENT {
-            return Err(ctx.err(
-                key,
+            return Some((
+                "shock_absorber.rest_position_m",
                 format!(
-                    "lies {d:.3} m from {other} (at the reference angle, structure undeformed); the rope between \
-                     them must be at least {MIN_SEGMENT} m long"
+                    "puts the sheave within {d:.3} m of the guide sheave hoist_rope.guide_sheave_m somewhere in its \
+                     stroke range −max_stroke_m … 2·max_stroke_m; the rope loop between them must stay at least \
+                     {MIN_SEGMENT} m long"
                 ),
             ));
         }
+        None
     }
-    // The sheave slides along −x of {4}: p(u) = rest − u·x̂, u in −Δmax … 2Δmax.
-    let g = hoist.guide_sheave;
-    let from = sa.rest_position + Vector3::new(sa.max_stroke, 0.0, 0.0);
-    let to = sa.rest_position - Vector3::new(2.0 * sa.max_stroke, 0.0, 0.0);
-    let along = to - from;
-    let f = ((g - from).dot(&along) / along.norm_squared()).clamp(0.0, 1.0);
-    let d = (from + f * along - g).norm();
-    if d.is_nan() || d < MIN_SEGMENT {
-        return Err(ctx.err(
-            "shock_absorber.rest_position_m",
-            format!(
-                "puts the sheave within {d:.3} m of the guide sheave hoist_rope.guide_sheave_m somewhere in its \
-                 stroke range −max_stroke_m … 2·max_stroke_m; the rope loop between them must stay at least \
-                 {MIN_SEGMENT} m long"
-            ),
-        ));
-    }
-    Ok(())
 }
 
 fn convert_shock_absorber(s: &RawShockAbsorber, ctx: &Ctx<'_>) -> Res<ShockAbsorber> {
@@ -285,13 +312,21 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
     let structure = convert_structure(raw.structure.as_ref(), ctx, trace)?;
     let run = convert_run(&raw.run, ctx, !structure.is_rigid())?;
     let base = match &raw.base {
-        Some(m) => convert_motion(m, "base", false, ctx)?,
+        Some(m) => convert_motion(m, "base", false, ctx)?.0,
         None => RigidMotion::default(),
     };
-    let vessel = convert_motion(&raw.vessel, "vessel", true, ctx)?;
-    let mut warnings = Vec::new();
-    let sea = convert_sea(&raw, &base, &vessel, ctx, (crane.gravity, run.t_end), files, &mut warnings)?;
+    let (mut vessel, under_tip) = convert_motion(&raw.vessel, "vessel", true, ctx)?;
+    let (boom, psi0) = convert_boom_start(raw.boom.as_ref(), &crane, ctx)?;
     let load = convert_load(&raw.load, ctx)?;
+    let tip = base.rest_position + Vector3::new(0.0, 0.0, crane.pedestal.height) + crane.tip_in_slewing_frame(psi0);
+    if under_tip {
+        place_under_tip(&mut vessel, &load, &tip);
+    }
+    let mut warnings = Vec::new();
+    if let Some(w) = off_lead(&vessel, &load, &tip, under_tip) {
+        warnings.push(w);
+    }
+    let sea = convert_sea(&raw, &base, &vessel, ctx, (crane.gravity, run.t_end), files, &mut warnings)?;
     let hoist = convert_hoist(&raw.hoist, ctx)?;
     let two_block = match raw.hoist.two_block.unwrap_or(TwoBlockKind::StopHoist) {
         TwoBlockKind::StopHoist => TwoBlockAction::StopHoist,
@@ -330,9 +365,71 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
         luffing,
         shock_absorber,
         structure,
+        boom,
         run,
     };
     Ok(Loaded { scenario: Scenario { crane, case }, warnings })
+}
+
+/// `[boom]` of a case: where the boom starts, and its angle ψ₀ (rad),
+/// whose undeformed rope paths are checked as the crane's are at its
+/// reference angle.
+fn convert_boom_start(r: Option<&RawBoomStart>, crane: &CraneDescription, ctx: &Ctx<'_>) -> Res<(BoomStart, f64)> {
+    let (start, key) = match r.map(|r| (r.angle_deg, r.radius_m)) {
+        None | Some((None, None)) => return Ok((BoomStart::Reference, crane.luffing_rope.reference_angle)),
+        Some((Some(_), Some(_))) => {
+            return Err(ctx.err("boom", "give either angle_deg or radius_m, not both"));
+        }
+        Some((Some(a), None)) => {
+            (BoomStart::Angle(deg_to_rad(ctx.in_range("boom.angle_deg", a, &REFERENCE_ANGLE)?)), "boom.angle_deg")
+        }
+        Some((None, Some(r))) => (BoomStart::Radius(ctx.in_range("boom.radius_m", r, &LENGTH)?), "boom.radius_m"),
+    };
+    let psi = crane.start_angle(start).map_err(|e| ctx.err(key, e.to_string()))?;
+    if let Some((crane_key, message)) = Reeving::of(crane).fault(psi) {
+        return Err(ctx.err(
+            key,
+            format!(
+                "puts the boom at {:.2}°, where the crane's {crane_key} {message} (structure undeformed)",
+                psi.to_degrees()
+            ),
+        ));
+    }
+    Ok((start, psi))
+}
+
+/// Moves the vessel's rest position in x and y so that the load's resting
+/// point on its deck lies straight under `tip` (m, in {0}): the tip sheave
+/// at the start, structure undeformed, the base and the vessel at rest (no
+/// rotation) and the slew angle 0.
+fn place_under_tip(vessel: &mut RigidMotion, load: &Load, tip: &Vector3<f64>) {
+    vessel.rest_position.x = tip.x - load.resting_point.x;
+    vessel.rest_position.y = tip.y - load.resting_point.y;
+}
+
+/// Angle of the hoist rope from the vertical beyond which a load on the deck
+/// is said to be pulled off-lead at the start, rad (1°).
+const OFF_LEAD_WARNING: f64 = std::f64::consts::PI / 180.0;
+
+/// A warning when the load resting on (or fixed to) the deck does not lie
+/// under the tip sheave at the start (base and vessel at rest): the hoist
+/// rope would then pull it sideways as it lifts.
+fn off_lead(vessel: &RigidMotion, load: &Load, tip: &Vector3<f64>, under_tip: bool) -> Option<String> {
+    if matches!(load.start, LoadStart::InAir { .. }) || under_tip {
+        return None;
+    }
+    let hook = vessel.rest_position + load.resting_point;
+    let d = tip - hook;
+    let angle = d.xy().norm().atan2(d.z);
+    (angle > OFF_LEAD_WARNING).then(|| {
+        format!(
+            "the load's resting point lies {:.2} m across from under the tip sheave (the hoist rope {:.1}° off the \
+             vertical at the start, structure undeformed): vessel.rest_position_m stays where it is given; give \
+             vessel.rest_height_m instead to put the deck under the hook at the boom's radius",
+            d.xy().norm(),
+            angle.to_degrees()
+        )
+    })
 }
 
 /// Most segments a member may have with the recursive formulation. The
@@ -438,17 +535,37 @@ fn harmonic(
     Ok(Harmonic { amplitude, omega, phase })
 }
 
-fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_>) -> Res<RigidMotion> {
+/// The rigid motion of `[<prefix>]` and whether its rest position is to be
+/// placed under the hook (`vessel.rest_height_m` given: only its z is set
+/// here, [`place_under_tip`] sets x and y). `vessel`: the supply vessel,
+/// which must say where it rests; the base rests at the origin of {0}
+/// unless it says otherwise.
+fn convert_motion(m: &RawMotion, prefix: &str, vessel: bool, ctx: &Ctx<'_>) -> Res<(RigidMotion, bool)> {
     let rest_key = join(prefix, "rest_position_m");
-    let rest_position = match m.rest_position_m {
-        Some(p) => ctx.vec3_in(&rest_key, p, &COORDINATE)?,
-        None if rest_required => {
+    let height_key = join(prefix, "rest_height_m");
+    if !vessel {
+        ctx.not_allowed(&height_key, &m.rest_height_m, "for the crane base (only for [vessel])")?;
+    }
+    let (rest_position, under_tip) = match (m.rest_position_m, m.rest_height_m) {
+        (Some(_), Some(_)) => {
             return Err(ctx.err(
-                &rest_key,
-                format!("missing required key (the position of the origin of [{prefix}] in {{0}} at rest, e.g. [22.0, 0.0, -20.0])"),
+                &height_key,
+                "give either rest_position_m (the deck stays there) or rest_height_m (the deck's landing spot \
+                 follows the boom's radius), not both",
             ));
         }
-        None => Vector3::zeros(),
+        (Some(p), None) => (ctx.vec3_in(&rest_key, p, &COORDINATE)?, false),
+        (None, Some(z)) => (Vector3::new(0.0, 0.0, ctx.in_range(&height_key, z, &COORDINATE)?), true),
+        (None, None) if vessel => {
+            return Err(ctx.err(
+                &rest_key,
+                format!(
+                    "missing required key (the position of the origin of [{prefix}] in {{0}} at rest, e.g. [22.0, \
+                     0.0, -20.0]; or give rest_height_m to put the deck under the hook)"
+                ),
+            ));
+        }
+        (None, None) => (Vector3::zeros(), false),
     };
     let velocity = match m.velocity_m_s {
         Some(v) => ctx.vec3_in(&join(prefix, "velocity_m_s"), v, &DRIFT_VELOCITY)?,
@@ -469,7 +586,7 @@ fn convert_motion(m: &RawMotion, prefix: &str, rest_required: bool, ctx: &Ctx<'_
             slot.push(harmonic(ctx, &term, "amplitude_deg", &ANGULAR_AMPLITUDE, amplitude_deg_to_rad, t)?);
         }
     }
-    Ok(RigidMotion { rest_position, velocity, series })
+    Ok((RigidMotion { rest_position, velocity, series }, under_tip))
 }
 
 /// The RAOs of `[<prefix>.raos]`, the table read by `read`, which also

@@ -187,6 +187,8 @@ pub(super) struct RawCase {
     pub(super) shock_absorber: Option<bool>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) structure: Option<RawStructure>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) boom: Option<RawBoomStart>,
     pub(super) run: RawRun,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) base: Option<RawMotion>,
@@ -202,6 +204,16 @@ pub(super) struct RawCase {
     /// Last, so that a case written with its crane inline shows the case
     /// first.
     pub(super) crane: RawCraneRef,
+}
+
+/// `[boom]` of a case file: where the boom stands at the start.
+#[derive(Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawBoomStart {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) angle_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) radius_m: Option<f64>,
 }
 
 #[derive(Serialize, Deserialize, Default)]
@@ -253,6 +265,8 @@ pub(super) struct RawRun {
 pub(super) struct RawMotion {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) rest_position_m: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) rest_height_m: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) velocity_m_s: Option<[f64; 3]>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

@@ -18,8 +18,8 @@ use super::convert::{amplitude_deg_to_rad, deg_to_rad, period_to_omega};
 use super::diagnostics::PERIOD;
 use super::raw::*;
 use crate::description::{
-    CraneDescription, Formulation, Harmonic, HoistDrive, IntegratorChoice, LoadCase, LoadStart, RaoFormat, RigidMotion,
-    Scenario, SeaState, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos,
+    BoomStart, CraneDescription, Formulation, Harmonic, HoistDrive, IntegratorChoice, LoadCase, LoadStart, RaoFormat,
+    RigidMotion, Scenario, SeaState, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos,
 };
 use crate::excitation::{Discretisation, HeadingConvention, PhaseConvention};
 
@@ -226,6 +226,7 @@ fn raw_motion(m: &RigidMotion, raos: Option<&VesselRaos>) -> RawMotion {
     let angular = |i: usize| m.series[i].iter().map(angular_term).collect();
     RawMotion {
         rest_position_m: Some(arr(&m.rest_position)),
+        rest_height_m: None,
         velocity_m_s: Some(arr(&m.velocity)),
         surge: linear(0),
         sway: linear(1),
@@ -294,6 +295,11 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
             a_frame_elements: count(c.structure.a_frame),
             boom_elements: count(c.structure.boom),
         }),
+        boom: match c.boom {
+            BoomStart::Reference => None,
+            BoomStart::Angle(psi) => Some(RawBoomStart { angle_deg: Some(degrees(psi)), radius_m: None }),
+            BoomStart::Radius(r) => Some(RawBoomStart { angle_deg: None, radius_m: Some(r) }),
+        },
         run: RawRun {
             t_end_s: run.t_end,
             integrator: Some(integrator),
