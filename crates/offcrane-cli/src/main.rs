@@ -13,6 +13,7 @@ mod realisations;
 mod run;
 mod sea;
 mod standards;
+mod sweep;
 mod vessel_raos;
 
 use std::process::ExitCode;
@@ -62,6 +63,14 @@ enum Command {
     /// without dimension flags the shipped examples/supply-vessel-80m.rao.csv.
     #[command(allow_negative_numbers = true)]
     VesselRaos(vessel_raos::VesselRaosArgs),
+    /// A grid of a case's keys (and realisations of its sea) run in
+    /// parallel: sweep.csv with one row per run, statistics.csv per case;
+    /// --resume continues, --shard I/N runs one part of it.
+    #[command(allow_negative_numbers = true)]
+    Sweep(sweep::SweepArgs),
+    /// Merges the folders of a sweep's shards into the table one machine
+    /// would have written.
+    Merge(sweep::MergeArgs),
 }
 
 /// An error for the user: one message, and the exit code it gets.
@@ -184,6 +193,8 @@ fn main() -> ExitCode {
         Command::Check(a) => check::execute(a),
         Command::Standards(a) => standards::execute(a),
         Command::VesselRaos(a) => vessel_raos::execute(a),
+        Command::Sweep(a) => sweep::execute(a, interrupt::token()),
+        Command::Merge(a) => sweep::execute_merge(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

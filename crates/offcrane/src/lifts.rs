@@ -111,6 +111,13 @@ impl SampleSink for AirTracker {
 /// of a spectrum, attempt `seed` starts `seed` run lengths later in the
 /// record ([`record_attempts`] tells how many fit).
 pub fn attempt(crane: Arc<Crane>, scenario: &Scenario, seed: u64, cancel: &CancelToken) -> Result<Attempt, Error> {
+    attempt_into(crane, scenario, seed, cancel, &mut crate::simulate::NoSamples)
+}
+
+/// The load case of attempt `seed` of `scenario`: the case with its sea
+/// state's seed set to `seed`, or with a wave record, started `seed` run
+/// lengths later in the record. A case without a sea is returned as it is.
+pub fn realisation_case(scenario: &Scenario, seed: u64) -> crate::description::LoadCase {
     let mut case = scenario.case.clone();
     if let Some(sea) = case.sea.as_mut() {
         match sea.state.record.as_mut() {
@@ -119,10 +126,23 @@ pub fn attempt(crane: Arc<Crane>, scenario: &Scenario, seed: u64, cancel: &Cance
             Some(r) => r.start += seed as f64 * case.run.t_end,
         }
     }
+    case
+}
+
+/// [`attempt`], with the run's samples also given to `sink` (e.g. a
+/// [`crate::simulate::CsvSink`] that keeps the time series).
+pub fn attempt_into(
+    crane: Arc<Crane>,
+    scenario: &Scenario,
+    seed: u64,
+    cancel: &CancelToken,
+    sink: &mut dyn SampleSink,
+) -> Result<Attempt, Error> {
+    let case = realisation_case(scenario, seed);
     let sim = Simulation::on_crane(crane, &case)?.with_cancel_token(cancel.clone());
     let static_load = scenario.case.load.mass * scenario.crane.gravity;
     let mut air = AirTracker { static_load, ..Default::default() };
-    let out = sim.run_to_end(&mut air, &mut |_| {})?;
+    let out = sim.run_to_end(&mut (&mut air, sink), &mut |_| {})?;
     let summary = out.summary;
     if cancel.is_cancelled() {
         return Err(Error::Integration(crate::integrators::IntegrationError::Cancelled { t: summary.t_end_s }));

@@ -10,8 +10,23 @@
 //! would get by editing the file by hand. A key under `crane.` edits the
 //! crane: a crane named by file is read and put inline first. Every case
 //! is validated when the grid is expanded, before anything runs.
+//!
+//! A [`Sweep`] runs the grid's cases, each in one or more realisations of
+//! its sea state, in parallel on shared cranes ([`Cranes`]), and records
+//! one row per case and realisation in its folder's table ([`table`]) the
+//! moment the run is complete, so that an interrupted sweep can be resumed
+//! ([`Sweep::prepare`]); [`Shard`]s split a sweep between machines and
+//! [`merge`] puts their folders together again.
 
 use std::path::Path;
+
+mod run;
+pub mod table;
+
+pub use run::{
+    case_id, jobs, merge, value_text, Cranes, Job, JobOutcome, Manifest, MergeReport, Shard, Sweep, MANIFEST_FILE,
+    STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+};
 
 use crate::description::Scenario;
 use crate::scenario::{parse_scenario, ScenarioError};
@@ -57,6 +72,12 @@ pub enum SweepError {
         /// The reader's error, naming the key.
         error: ScenarioError,
     },
+    /// The realisations asked for cannot be made.
+    #[error("--realisations: {0}")]
+    Realisations(String),
+    /// The sweep's folder cannot be prepared, read or written.
+    #[error("{0}")]
+    Output(String),
 }
 
 /// Parses `KEY=V1,V2,…`: each value a TOML value (a number, `true` or

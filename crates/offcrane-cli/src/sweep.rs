@@ -1,0 +1,211 @@
+//! `offcrane sweep`: a grid of cases (and realisations) run in parallel
+//! into one table; `offcrane merge`: shards of a sweep put together.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use offcrane::simulate::CancelToken;
+use offcrane::sweep::{merge, parse_axis, Shard, Sweep, STATISTICS_FILE, TABLE_FILE};
+
+use crate::Failure;
+
+/// Most realisations per case.
+const MAX_REALISATIONS: i64 = 1_000_000;
+
+/// `offcrane sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The case file whose keys the grid varies.
+    pub scenario: PathBuf,
+    /// One axis of the grid: a key of the case file by its dotted path
+    /// (as in docs/scenario.md) and its values, e.g. sea.hs_m=1,1.5,2 or
+    /// crane.shock_absorber.s1_N=8e4,9.75e4. Give it once per axis; the
+    /// grid is their cartesian product, the last axis varying fastest.
+    #[arg(long = "grid", value_name = "KEY=V1,V2,…")]
+    pub grid: Vec<String>,
+    /// Realisations of each case's sea state (seeds from the case's own
+    /// seed upwards); per-case statistics go to statistics.csv.
+    #[arg(long, value_name = "N", default_value_t = 1, allow_hyphen_values = true)]
+    pub realisations: i64,
+    /// The folder of sweep.csv, sweep.json, statistics.csv (and
+    /// timeseries/).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub threads: Option<i64>,
+    /// Continue the sweep in --out: the cases with a row are skipped.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run shard I of N (I from 0): every N-th run from the I-th, for one
+    /// task of a job array; `offcrane merge` puts the shards together.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Keep each run's time series in DIR/timeseries/case-CCCCC-rRRRR.csv.
+    #[arg(long)]
+    pub keep_timeseries: bool,
+    /// No progress bar and no report.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// `offcrane merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The sweep folders (shards) to merge.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// The folder of the merged sweep.csv, sweep.json and statistics.csv.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+/// The thread count of `--threads` (0: rayon's default, all cores).
+pub fn threads(t: Option<i64>) -> Result<usize, Failure> {
+    match t {
+        Some(t) if !(1..=1024).contains(&t) => {
+            Err(Failure::input(format!("--threads: must be a whole number from 1 to 1024, got {t}")))
+        }
+        Some(t) => Ok(t as usize),
+        None => Ok(0),
+    }
+}
+
+/// `offcrane sweep SCENARIO --grid … --out DIR`.
+pub fn execute(a: SweepArgs, cancel: &CancelToken) -> Result<(), Failure> {
+    if !(1..=MAX_REALISATIONS).contains(&a.realisations) {
+        return Err(Failure::input(format!(
+            "--realisations: must be a whole number from 1 to {MAX_REALISATIONS}, got {}",
+            a.realisations
+        )));
+    }
+    let threads = threads(a.threads)?;
+    let shard =
+        a.shard.as_deref().map(Shard::parse).transpose().map_err(|e| Failure::input(format!("--shard: {e}")))?;
+    let axes = a.grid.iter().map(|g| parse_axis(g)).collect::<Result<Vec<_>, _>>().map_err(input)?;
+    let started = Instant::now();
+    let sweep = Sweep::new(&a.scenario, axes, a.realisations as usize).map_err(input)?;
+    if !a.quiet {
+        print_warnings(&sweep);
+    }
+    let pending = sweep.prepare(&a.out, shard, a.resume).map_err(input)?;
+    let mine = sweep.jobs.iter().filter(|j| shard.is_none_or(|s| s.holds(j))).count();
+    if !a.quiet {
+        let shard_text = shard.map(|s| format!(", shard {s}: {mine} of them")).unwrap_or_default();
+        let earlier = mine - pending.len();
+        let resumed =
+            if earlier > 0 { format!("; {earlier} done earlier, {} to run", pending.len()) } else { String::new() };
+        println!(
+            "{}: {} cases × {} realisations = {} runs{shard_text}{resumed}",
+            a.scenario.display(),
+            sweep.cases.len(),
+            sweep.realisations,
+            sweep.jobs.len(),
+        );
+    }
+    let bar = (!a.quiet).then(|| {
+        let b = ProgressBar::with_draw_target(Some(pending.len() as u64), ProgressDrawTarget::stderr());
+        b.set_style(
+            ProgressStyle::with_template("sweep [{bar:40}] {pos}/{len} runs, {msg} failed ({elapsed}, ETA {eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        b.set_message("0");
+        b
+    });
+    let failed = AtomicUsize::new(0);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
+    let workers = pool.current_num_threads();
+    let written = pool
+        .install(|| {
+            sweep.run(&a.out, &pending, a.keep_timeseries, cancel, &|_, f| {
+                let k = if f { failed.fetch_add(1, Ordering::Relaxed) + 1 } else { failed.load(Ordering::Relaxed) };
+                if let Some(b) = &bar {
+                    b.set_message(k.to_string());
+                    b.inc(1);
+                }
+            })
+        })
+        .map_err(|e| Failure { message: e.to_string(), code: 1 })?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let table = sweep.finish(&a.out).map_err(|e| Failure { message: e.to_string(), code: 1 })?;
+    let failed = failed.into_inner();
+    if cancel.is_cancelled() {
+        return Err(Failure {
+            message: format!(
+                "interrupted after {written} of {} runs; {} holds the {} complete rows: --resume continues",
+                pending.len(),
+                a.out.join(TABLE_FILE).display(),
+                table.rows.len()
+            ),
+            code: 130,
+        });
+    }
+    if !a.quiet {
+        let stats = if sweep.realisations > 1 { format!(", {STATISTICS_FILE}") } else { String::new() };
+        println!(
+            "{written} runs in {:.1} s on {workers} threads ({failed} failed; {} cranes assembled); wrote {TABLE_FILE}{stats} \
+             in {}",
+            started.elapsed().as_secs_f64(),
+            sweep.cranes.built(),
+            a.out.display()
+        );
+        if failed > 0 {
+            println!("the failed runs' messages are in the error column of {TABLE_FILE}");
+        }
+    }
+    Ok(())
+}
+
+/// The grid cases' warnings, each distinct message once with the number
+/// of cases that give it.
+fn print_warnings(sweep: &Sweep) {
+    let mut seen: BTreeMap<&str, (usize, usize)> = BTreeMap::new();
+    for c in &sweep.cases {
+        for w in &c.warnings {
+            seen.entry(w.as_str()).or_insert((c.index, 0)).1 += 1;
+        }
+    }
+    for (w, (first, n)) in seen {
+        let cases = if n == 1 { format!("grid case {first}") } else { format!("{n} grid cases, the first {first}") };
+        eprintln!("warning: {cases}: {}", offcrane::message::one_line(w));
+    }
+}
+
+fn input(e: offcrane::sweep::SweepError) -> Failure {
+    Failure::input(e.to_string())
+}
+
+/// `offcrane merge DIR… --out DIR`: exit code 1 if runs of the sweep have
+/// no row in any folder (the merged table is written all the same).
+pub fn execute_merge(a: MergeArgs) -> Result<(), Failure> {
+    let r = merge(&a.dirs, &a.out).map_err(input)?;
+    println!(
+        "merged {} folders: {} rows of {} runs{}; wrote {TABLE_FILE} in {}",
+        a.dirs.len(),
+        r.rows,
+        r.jobs,
+        if r.duplicates > 0 { format!(" ({} found twice)", r.duplicates) } else { String::new() },
+        a.out.display()
+    );
+    if r.missing() > 0 {
+        return Err(Failure {
+            message: format!(
+                "{} of {} runs have no row (a shard missing or unfinished: run it, with --resume, and merge again)",
+                r.missing(),
+                r.jobs
+            ),
+            code: 1,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,548 @@
+//! The sweep's table, `sweep.csv`: one row per case and realisation, with
+//! the grid values, the seed, the case's identity and every key of the
+//! run's summary (as in `summary.json`) and of its lift attempt
+//! ([`crate::lifts::Attempt`]); and the per-case statistics computed from
+//! it (`statistics.csv`).
+//!
+//! The table is the sweep's record: rows are appended one whole line at a
+//! time as their cases finish, so an interrupted sweep leaves only complete
+//! rows (a torn last line is dropped when the file is read back), and the
+//! file is rewritten sorted by case and realisation when the sweep ends.
+//! Merged shards and resumed sweeps are read back from it, and the
+//! statistics are computed from it, so that one machine, many shards and a
+//! resumed sweep give the same files.
+//!
+//! Each cell is the value's shortest round-trip decimal (`f64`'s
+//! `Display`), `true`/`false`, a string, or empty for a missing value
+//! (a peak the run does not have, a failed case's results). The wall-clock
+//! time of the solver (`solver_wall_s`) is left out: it is the one summary
+//! key that differs between two runs of the same case.
+
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+
+use serde_json::Value;
+
+use crate::lifts::{Attempt, PeakStatistics, PERCENTILES};
+
+/// The columns that come before the grid's keys.
+pub const LEAD_COLUMNS: [&str; 3] = ["grid_case", "realisation", "seed"];
+
+/// The columns between the grid's keys and the results.
+pub const ID_COLUMNS: [&str; 3] = ["id", "status", "error"];
+
+/// `status` of a case that ran to its end.
+pub const OK: &str = "ok";
+/// `status` of a case whose run failed (its message is in `error`).
+pub const FAILED: &str = "failed";
+
+/// The result columns: each the name of a summary key (a dotted path for
+/// the nested ones, as `summary.json` nests them) or of an attempt's key,
+/// and where its value is in the JSON of an [`Attempt`]. A list's column
+/// is its length (`.count`) or the largest of one of its items' fields
+/// (`.max`).
+pub const RESULT_COLUMNS: &[(&str, &str)] = &[
+    ("case", "summary.case"),
+    ("crane", "summary.crane"),
+    ("shock_absorber", "summary.shock_absorber"),
+    ("integrator", "summary.integrator"),
+    ("t_end_s", "summary.t_end_s"),
+    ("hoist_tension_max_N", "summary.hoist_tension_max_N"),
+    ("hoist_tension_max_t_s", "summary.hoist_tension_max_t_s"),
+    ("luffing_tension_max_N", "summary.luffing_tension_max_N"),
+    ("luffing_tension_max_t_s", "summary.luffing_tension_max_t_s"),
+    ("hook_load_max_N", "summary.hook_load_max_N"),
+    ("static_hook_load_N", "summary.static_hook_load_N"),
+    ("dynamic_factor", "summary.dynamic_factor"),
+    ("first_taut_t_s", "summary.first_taut_t_s"),
+    ("slack_t_s.count", "summary.slack_t_s.count"),
+    ("lift_off_t_s", "summary.lift_off_t_s"),
+    ("landings.count", "summary.landings.count"),
+    ("landings.relative_speed_m_s.max", "summary.landings.relative_speed_m_s.max"),
+    ("sa_stroke_max_m", "summary.sa_stroke_max_m"),
+    ("sa_stroke_max_t_s", "summary.sa_stroke_max_t_s"),
+    ("sa_stroke_margin_m", "summary.sa_stroke_margin_m"),
+    ("sa_bottoming_t_s.count", "summary.sa_bottoming_t_s.count"),
+    ("events_not_listed", "summary.events_not_listed"),
+    ("two_block.t_s", "summary.two_block.t_s"),
+    ("two_block.distance_m", "summary.two_block.distance_m"),
+    ("two_block.action", "summary.two_block.action"),
+    ("load_z_end_m", "summary.load_z_end_m"),
+    ("slew_bearing.Fx_N.max", "summary.slew_bearing.Fx_N.max"),
+    ("slew_bearing.Fx_N.max_t_s", "summary.slew_bearing.Fx_N.max_t_s"),
+    ("slew_bearing.Fx_N.min", "summary.slew_bearing.Fx_N.min"),
+    ("slew_bearing.Fx_N.min_t_s", "summary.slew_bearing.Fx_N.min_t_s"),
+    ("slew_bearing.Fy_N.max", "summary.slew_bearing.Fy_N.max"),
+    ("slew_bearing.Fy_N.max_t_s", "summary.slew_bearing.Fy_N.max_t_s"),
+    ("slew_bearing.Fy_N.min", "summary.slew_bearing.Fy_N.min"),
+    ("slew_bearing.Fy_N.min_t_s", "summary.slew_bearing.Fy_N.min_t_s"),
+    ("slew_bearing.Fz_N.max", "summary.slew_bearing.Fz_N.max"),
+    ("slew_bearing.Fz_N.max_t_s", "summary.slew_bearing.Fz_N.max_t_s"),
+    ("slew_bearing.Fz_N.min", "summary.slew_bearing.Fz_N.min"),
+    ("slew_bearing.Fz_N.min_t_s", "summary.slew_bearing.Fz_N.min_t_s"),
+    ("slew_bearing.Mx_N_m.max", "summary.slew_bearing.Mx_N_m.max"),
+    ("slew_bearing.Mx_N_m.max_t_s", "summary.slew_bearing.Mx_N_m.max_t_s"),
+    ("slew_bearing.Mx_N_m.min", "summary.slew_bearing.Mx_N_m.min"),
+    ("slew_bearing.Mx_N_m.min_t_s", "summary.slew_bearing.Mx_N_m.min_t_s"),
+    ("slew_bearing.My_N_m.max", "summary.slew_bearing.My_N_m.max"),
+    ("slew_bearing.My_N_m.max_t_s", "summary.slew_bearing.My_N_m.max_t_s"),
+    ("slew_bearing.My_N_m.min", "summary.slew_bearing.My_N_m.min"),
+    ("slew_bearing.My_N_m.min_t_s", "summary.slew_bearing.My_N_m.min_t_s"),
+    ("slew_bearing.Mz_N_m.max", "summary.slew_bearing.Mz_N_m.max"),
+    ("slew_bearing.Mz_N_m.max_t_s", "summary.slew_bearing.Mz_N_m.max_t_s"),
+    ("slew_bearing.Mz_N_m.min", "summary.slew_bearing.Mz_N_m.min"),
+    ("slew_bearing.Mz_N_m.min_t_s", "summary.slew_bearing.Mz_N_m.min_t_s"),
+    ("slew_bearing.radial_force_max_N", "summary.slew_bearing.radial_force_max_N"),
+    ("slew_bearing.force_max_N", "summary.slew_bearing.force_max_N"),
+    ("slew_bearing.tilting_moment_max_N_m", "summary.slew_bearing.tilting_moment_max_N_m"),
+    ("foot_pin.Fx_N.max", "summary.foot_pin.Fx_N.max"),
+    ("foot_pin.Fx_N.max_t_s", "summary.foot_pin.Fx_N.max_t_s"),
+    ("foot_pin.Fx_N.min", "summary.foot_pin.Fx_N.min"),
+    ("foot_pin.Fx_N.min_t_s", "summary.foot_pin.Fx_N.min_t_s"),
+    ("foot_pin.Fy_N.max", "summary.foot_pin.Fy_N.max"),
+    ("foot_pin.Fy_N.max_t_s", "summary.foot_pin.Fy_N.max_t_s"),
+    ("foot_pin.Fy_N.min", "summary.foot_pin.Fy_N.min"),
+    ("foot_pin.Fy_N.min_t_s", "summary.foot_pin.Fy_N.min_t_s"),
+    ("foot_pin.Fz_N.max", "summary.foot_pin.Fz_N.max"),
+    ("foot_pin.Fz_N.max_t_s", "summary.foot_pin.Fz_N.max_t_s"),
+    ("foot_pin.Fz_N.min", "summary.foot_pin.Fz_N.min"),
+    ("foot_pin.Fz_N.min_t_s", "summary.foot_pin.Fz_N.min_t_s"),
+    ("foot_pin.Mx_N_m.max", "summary.foot_pin.Mx_N_m.max"),
+    ("foot_pin.Mx_N_m.max_t_s", "summary.foot_pin.Mx_N_m.max_t_s"),
+    ("foot_pin.Mx_N_m.min", "summary.foot_pin.Mx_N_m.min"),
+    ("foot_pin.Mx_N_m.min_t_s", "summary.foot_pin.Mx_N_m.min_t_s"),
+    ("foot_pin.My_N_m.max", "summary.foot_pin.My_N_m.max"),
+    ("foot_pin.My_N_m.max_t_s", "summary.foot_pin.My_N_m.max_t_s"),
+    ("foot_pin.My_N_m.min", "summary.foot_pin.My_N_m.min"),
+    ("foot_pin.My_N_m.min_t_s", "summary.foot_pin.My_N_m.min_t_s"),
+    ("foot_pin.Mz_N_m.max", "summary.foot_pin.Mz_N_m.max"),
+    ("foot_pin.Mz_N_m.max_t_s", "summary.foot_pin.Mz_N_m.max_t_s"),
+    ("foot_pin.Mz_N_m.min", "summary.foot_pin.Mz_N_m.min"),
+    ("foot_pin.Mz_N_m.min_t_s", "summary.foot_pin.Mz_N_m.min_t_s"),
+    ("foot_pin.radial_force_max_N", "summary.foot_pin.radial_force_max_N"),
+    ("foot_pin.force_max_N", "summary.foot_pin.force_max_N"),
+    ("foot_pin.tilting_moment_max_N_m", "summary.foot_pin.tilting_moment_max_N_m"),
+    ("elements.pedestal", "summary.elements.0"),
+    ("elements.a_frame", "summary.elements.1"),
+    ("elements.boom", "summary.elements.2"),
+    ("steps", "summary.steps"),
+    ("rejected_steps", "summary.rejected_steps"),
+    ("rhs_evaluations", "summary.rhs_evaluations"),
+    ("events", "summary.events"),
+    ("newton_iterations", "summary.newton_iterations"),
+    ("re_hits", "re_hits"),
+    ("min_hook_load_after_lift_off_N", "min_hook_load_after_lift_off_N"),
+    ("slack_after_lift_off", "slack_after_lift_off"),
+    ("hook_load_air_mean_N", "hook_load_air_mean_N"),
+    ("hook_load_air_std_N", "hook_load_air_std_N"),
+    ("hook_load_air_upcrossings", "hook_load_air_upcrossings"),
+    ("hook_load_mpm_N", "hook_load_mpm_N"),
+];
+
+/// The summary keys left out of the table: the solver's wall-clock time
+/// (it differs between two runs of one case) and the standards' report
+/// (a case's, not a run's; `offcrane standards` gives it).
+pub const LEFT_OUT: [&str; 2] = ["summary.solver_wall_s", "summary.standards"];
+
+/// The peaks whose statistics over a case's realisations `statistics.csv`
+/// gives: the columns of [`crate::lifts::peaks`].
+pub const STATISTIC_COLUMNS: [&str; 8] = [
+    "hook_load_max_N",
+    "dynamic_factor",
+    "hoist_tension_max_N",
+    "luffing_tension_max_N",
+    "sa_stroke_max_m",
+    "slew_bearing.tilting_moment_max_N_m",
+    "foot_pin.force_max_N",
+    "hook_load_mpm_N",
+];
+
+/// The result columns of a grid over `keys`: [`RESULT_COLUMNS`] but for
+/// a summary key that is also a grid key (`shock_absorber`), whose value
+/// is the grid's column.
+pub fn result_columns(keys: &[String]) -> impl Iterator<Item = &'static (&'static str, &'static str)> + '_ {
+    RESULT_COLUMNS.iter().filter(move |(name, _)| !keys.iter().any(|k| k == name))
+}
+
+/// The header of `sweep.csv` for a grid over `keys`.
+pub fn header(keys: &[String]) -> Vec<String> {
+    let mut h: Vec<String> = LEAD_COLUMNS.iter().map(|s| s.to_string()).collect();
+    h.extend(keys.iter().cloned());
+    h.extend(ID_COLUMNS.iter().map(|s| s.to_string()));
+    h.extend(result_columns(keys).map(|(name, _)| name.to_string()));
+    h
+}
+
+/// The value at a dotted `path` of a JSON value, as a cell: `.count` of a
+/// list is its length, `.<field>.max` of a list of objects the largest
+/// of that field; a missing or null value is empty.
+fn cell_at(v: &Value, path: &str) -> String {
+    let mut cur = v;
+    let parts: Vec<&str> = path.split('.').collect();
+    let mut i = 0;
+    while i < parts.len() {
+        let p = parts[i];
+        match cur {
+            Value::Array(items) if p == "count" => return items.len().to_string(),
+            Value::Array(items) if i + 2 == parts.len() && parts[i + 1] == "max" => {
+                let max = items
+                    .iter()
+                    .filter_map(|it| it.get(p).and_then(Value::as_f64))
+                    .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+                return max.map(number).unwrap_or_default();
+            }
+            Value::Array(items) => match p.parse::<usize>().ok().and_then(|k| items.get(k)) {
+                Some(x) => cur = x,
+                None => return String::new(),
+            },
+            Value::Object(map) => match map.get(p) {
+                Some(x) => cur = x,
+                None => return String::new(),
+            },
+            _ => return String::new(),
+        }
+        i += 1;
+    }
+    match cur {
+        Value::Null => String::new(),
+        Value::Bool(b) => b.to_string(),
+        Value::Number(n) => n.as_f64().map(number).unwrap_or_else(|| n.to_string()),
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+/// A number's cell: its shortest round-trip decimal; whole numbers within
+/// 2⁵³ as integers; not finite: empty.
+fn number(x: f64) -> String {
+    if !x.is_finite() {
+        String::new()
+    } else if x.fract() == 0.0 && x.abs() < 9.007_199_254_740_992e15 {
+        format!("{}", x as i64)
+    } else {
+        format!("{x}")
+    }
+}
+
+/// The result cells of an attempt in a grid over `keys`, in
+/// [`result_columns`]' order.
+pub fn result_cells(a: &Attempt, keys: &[String]) -> Vec<String> {
+    let v = serde_json::to_value(a).expect("an attempt is plain data");
+    result_columns(keys).map(|(_, path)| cell_at(&v, path)).collect()
+}
+
+/// Every leaf of the JSON of an attempt as a dotted path (lists as
+/// `<path>.count`), for checking that [`RESULT_COLUMNS`] covers them.
+pub fn attempt_paths(a: &Attempt) -> Vec<String> {
+    fn walk(v: &Value, at: &str, out: &mut Vec<String>) {
+        match v {
+            Value::Object(map) => {
+                for (k, x) in map {
+                    let p = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
+                    walk(x, &p, out);
+                }
+            }
+            Value::Array(_) => out.push(format!("{at}.count")),
+            _ => out.push(at.to_string()),
+        }
+    }
+    let mut out = Vec::new();
+    walk(&serde_json::to_value(a).expect("an attempt is plain data"), "", &mut out);
+    out
+}
+
+/// One row of `sweep.csv` as its cells, in [`header`]'s order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// The cells.
+    pub cells: Vec<String>,
+}
+
+impl Row {
+    /// The row of realisation `realisation` (seed `seed`, `None` without a
+    /// sea) of grid case `case` with the grid's `keys` and the case's
+    /// `values` (as TOML text), identity `id`, and its outcome: the
+    /// attempt, or the failed run's message (put on one line).
+    pub fn new(
+        (case, realisation, seed): (usize, usize, Option<u64>),
+        keys: &[String],
+        values: &[String],
+        id: &str,
+        outcome: &Result<Attempt, String>,
+    ) -> Row {
+        let mut cells =
+            vec![case.to_string(), realisation.to_string(), seed.map(|s| s.to_string()).unwrap_or_default()];
+        cells.extend(values.iter().cloned());
+        cells.push(id.to_owned());
+        match outcome {
+            Ok(a) => {
+                cells.push(OK.into());
+                cells.push(String::new());
+                cells.extend(result_cells(a, keys));
+            }
+            Err(e) => {
+                cells.push(FAILED.into());
+                cells.push(e.split_whitespace().collect::<Vec<_>>().join(" "));
+                cells.extend(std::iter::repeat_n(String::new(), result_columns(keys).count()));
+            }
+        }
+        Row { cells }
+    }
+
+    /// The row as one CSV line, with its newline (cells quoted as needed).
+    pub fn line(&self) -> String {
+        line(&self.cells)
+    }
+}
+
+/// Cells as one CSV line with its newline.
+fn line(cells: &[String]) -> String {
+    let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
+    w.write_record(cells).expect("writing to memory does not fail");
+    String::from_utf8(w.into_inner().expect("writing to memory does not fail")).expect("cells are UTF-8")
+}
+
+/// A sweep table read back: its header and its complete rows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// The header's column names.
+    pub header: Vec<String>,
+    /// The rows, each as many cells as the header.
+    pub rows: Vec<Row>,
+}
+
+/// Why a sweep table cannot be read.
+#[derive(Debug, thiserror::Error)]
+pub enum TableError {
+    /// The file cannot be read.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The file is not a sweep table.
+    #[error("{file}: line {line}: {message}")]
+    Format {
+        /// The file.
+        file: String,
+        /// The line, from 1.
+        line: u64,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl Table {
+    /// Reads `path`. A last line without its newline (a row torn by a
+    /// killed process) is dropped; a row with a wrong number of cells
+    /// elsewhere is an error naming its line.
+    pub fn read(path: &Path) -> Result<Table, TableError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| TableError::Io { file: file.clone(), source })?;
+        // Rows are one line each (messages are put on one line): a torn
+        // row is what follows the last newline.
+        let whole = match text.rfind('\n') {
+            Some(i) => &text[..=i],
+            None => "",
+        };
+        let mut r = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(whole.as_bytes());
+        let format = |line: u64, message: String| TableError::Format { file: file.clone(), line, message };
+        let header: Vec<String> = match r.headers() {
+            Ok(h) => h.iter().map(str::to_owned).collect(),
+            Err(e) => return Err(format(1, e.to_string())),
+        };
+        if header.is_empty() || header.first().map(String::as_str) != Some(LEAD_COLUMNS[0]) {
+            return Err(format(1, format!("not a sweep table (its header does not start with {})", LEAD_COLUMNS[0])));
+        }
+        let mut rows = Vec::new();
+        for rec in r.records() {
+            let rec = rec.map_err(|e| format(e.position().map_or(0, |p| p.line()), e.to_string()))?;
+            let line = rec.position().map_or(0, |p| p.line());
+            if rec.len() != header.len() {
+                return Err(format(line, format!("{} cells, the header has {}", rec.len(), header.len())));
+            }
+            rows.push(Row { cells: rec.iter().map(str::to_owned).collect() });
+        }
+        Ok(Table { header, rows })
+    }
+
+    /// The index of column `name`.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.header.iter().position(|h| h == name)
+    }
+
+    /// Sorts the rows by grid case, then realisation.
+    pub fn sort(&mut self) {
+        let key = |r: &Row| {
+            (
+                r.cells.first().and_then(|c| c.parse::<usize>().ok()).unwrap_or(usize::MAX),
+                r.cells.get(1).and_then(|c| c.parse::<usize>().ok()).unwrap_or(usize::MAX),
+            )
+        };
+        self.rows.sort_by_key(key);
+    }
+
+    /// The table as CSV text: the header, then the rows.
+    pub fn to_csv(&self) -> String {
+        let mut s = line(&self.header);
+        for r in &self.rows {
+            s.push_str(&r.line());
+        }
+        s
+    }
+
+    /// The per-case statistics over the realisations (`statistics.csv`):
+    /// one row per grid case, its grid values, the attempts run and failed,
+    /// the fractions with a re-hit, a slack hoist rope after lift-off and
+    /// no lift-off, and for each of [`STATISTIC_COLUMNS`] the count, mean,
+    /// standard deviation, least and largest value, the percentiles of
+    /// [`PERCENTILES`] and the maximum-likelihood Gumbel fit's location
+    /// (its mode: the most probable largest peak) and scale.
+    pub fn statistics(&self, keys: &[String]) -> String {
+        let col = |name: &str| self.column(name);
+        let (status, case) = (col("status"), col("grid_case"));
+        let mut header: Vec<String> = vec!["grid_case".into()];
+        header.extend(keys.iter().cloned());
+        header.extend(
+            ["attempts", "failed", "re_hit_probability", "slack_after_lift_off_probability", "no_lift_off_probability"]
+                .map(String::from),
+        );
+        for c in STATISTIC_COLUMNS {
+            for s in ["count", "mean", "std_dev", "min", "max"] {
+                header.push(format!("{c}.{s}"));
+            }
+            for p in PERCENTILES {
+                header.push(format!("{c}.{}", crate::lifts::percentile_name(p)));
+            }
+            header.push(format!("{c}.gumbel_location"));
+            header.push(format!("{c}.gumbel_scale"));
+        }
+        let mut out = line(&header);
+        let (Some(status), Some(case)) = (status, case) else { return out };
+        let mut by_case: BTreeMap<usize, Vec<&Row>> = BTreeMap::new();
+        for r in &self.rows {
+            if let Ok(c) = r.cells[case].parse::<usize>() {
+                by_case.entry(c).or_default().push(r);
+            }
+        }
+        let key_cols: Vec<Option<usize>> = keys.iter().map(|k| col(k)).collect();
+        for (c, rows) in by_case {
+            let ok: Vec<&&Row> = rows.iter().filter(|r| r.cells[status] == OK).collect();
+            let mut cells = vec![c.to_string()];
+            cells.extend(key_cols.iter().map(|k| k.map(|k| rows[0].cells[k].clone()).unwrap_or_default()));
+            cells.push(rows.len().to_string());
+            cells.push((rows.len() - ok.len()).to_string());
+            let frac = |name: &str, test: &dyn Fn(&str) -> bool| {
+                let Some(k) = col(name) else { return String::new() };
+                if ok.is_empty() {
+                    return String::new();
+                }
+                number(ok.iter().filter(|r| test(&r.cells[k])).count() as f64 / ok.len() as f64)
+            };
+            cells.push(frac("re_hits", &|v| v.parse::<u64>().is_ok_and(|n| n > 0)));
+            cells.push(frac("slack_after_lift_off", &|v| v == "true"));
+            cells.push(frac("lift_off_t_s", &|v| v.is_empty()));
+            for name in STATISTIC_COLUMNS {
+                let x: Vec<f64> = match col(name) {
+                    Some(k) => ok.iter().filter_map(|r| r.cells[k].parse::<f64>().ok()).collect(),
+                    None => Vec::new(),
+                };
+                let n_cells = 5 + PERCENTILES.len() + 2;
+                match PeakStatistics::of(&x, &PERCENTILES) {
+                    Some(s) => {
+                        cells.push(s.count.to_string());
+                        for v in [s.mean, s.std_dev, s.min, s.max] {
+                            cells.push(number(v));
+                        }
+                        cells.extend(s.percentiles.iter().map(|(_, v)| number(*v)));
+                        match &s.gumbel_max_likelihood {
+                            Some(g) => {
+                                cells.push(number(g.location));
+                                cells.push(number(g.scale));
+                            }
+                            None => cells.extend([String::new(), String::new()]),
+                        }
+                    }
+                    None => {
+                        cells.push("0".into());
+                        cells.extend(std::iter::repeat_n(String::new(), n_cells - 1));
+                    }
+                }
+            }
+            out.push_str(&line(&cells));
+        }
+        out
+    }
+}
+
+/// Appends rows to a sweep table one whole line at a time (one write and
+/// flush per row), creating it with its header if it does not exist.
+#[derive(Debug)]
+pub struct Appender {
+    file: std::fs::File,
+}
+
+impl Appender {
+    /// Opens `path` for appending; writes `header` first if the file is new
+    /// or empty.
+    pub fn open(path: &Path, header: &[String]) -> std::io::Result<Appender> {
+        let mut file = std::fs::OpenOptions::new().create(true).append(true).open(path)?;
+        if file.metadata()?.len() == 0 {
+            file.write_all(line(header).as_bytes())?;
+            file.flush()?;
+        }
+        Ok(Appender { file })
+    }
+
+    /// Appends `row` and flushes it.
+    pub fn push(&mut self, row: &Row) -> std::io::Result<()> {
+        self.file.write_all(row.line().as_bytes())?;
+        self.file.flush()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_of_paths_counts_and_maxima() {
+        let v: Value = serde_json::json!({
+            "a": 1.5, "b": null, "c": [1, 2, 3], "d": [{"s": 1.0}, {"s": 4.5}], "e": {"f": true}, "g": [7.0, 8.0],
+            "h": 3.0, "i": "x, \"y\""
+        });
+        assert_eq!(cell_at(&v, "a"), "1.5");
+        assert_eq!(cell_at(&v, "b"), "");
+        assert_eq!(cell_at(&v, "missing"), "");
+        assert_eq!(cell_at(&v, "c.count"), "3");
+        assert_eq!(cell_at(&v, "d.s.max"), "4.5");
+        assert_eq!(cell_at(&v, "e.f"), "true");
+        assert_eq!(cell_at(&v, "g.1"), "8");
+        assert_eq!(cell_at(&v, "h"), "3");
+        let row = Row { cells: vec!["0".into(), cell_at(&v, "i")] };
+        assert_eq!(row.line(), "0,\"x, \"\"y\"\"\"\n");
+        assert_eq!(number(f64::NAN), "");
+        assert_eq!(number(0.1 + 0.2), "0.30000000000000004");
+        assert_eq!(number(-2.0), "-2");
+    }
+
+    #[test]
+    fn a_torn_last_line_is_dropped_and_a_short_row_is_refused() {
+        let dir = std::env::temp_dir().join(format!("offcrane-table-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("sweep.csv");
+        std::fs::write(&path, "grid_case,realisation,x\n0,0,\"a,b\"\n1,0,c\n2,0,\"d").unwrap();
+        let t = Table::read(&path).unwrap();
+        assert_eq!(t.rows.len(), 2);
+        assert_eq!(t.rows[0].cells[2], "a,b");
+        std::fs::write(&path, "grid_case,realisation,x\n0,0\n1,0,c\n").unwrap();
+        let e = Table::read(&path).unwrap_err().to_string();
+        assert!(e.contains("line 2") && e.contains("2 cells"), "{e}");
+        std::fs::write(&path, "a,b\n").unwrap();
+        assert!(Table::read(&path).unwrap_err().to_string().contains("not a sweep table"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
