@@ -99,12 +99,13 @@ pub fn execute(a: SweepArgs, cancel: &CancelToken) -> Result<(), Failure> {
         let earlier = mine - pending.len();
         let resumed =
             if earlier > 0 { format!("; {earlier} done earlier, {} to run", pending.len()) } else { String::new() };
+        let plural = |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
         println!(
-            "{}: {} cases × {} realisations = {} runs{shard_text}{resumed}",
+            "{}: {} × {} = {}{shard_text}{resumed}",
             a.scenario.display(),
-            sweep.cases.len(),
-            sweep.realisations,
-            sweep.jobs.len(),
+            plural(sweep.cases.len(), "case", "cases"),
+            plural(sweep.realisations, "realisation", "realisations"),
+            plural(sweep.jobs.len(), "run", "runs"),
         );
     }
     let bar = (!a.quiet).then(|| {

@@ -1,0 +1,218 @@
+//! `offcrane sweep` and `offcrane merge` as a user runs them: a row equal
+//! to a single `offcrane run`, a sweep killed at a random point and
+//! resumed, shards merged, and input refused before any run.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+use offcrane::sweep::table::{Table, RESULT_COLUMNS};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_offcrane"))
+}
+
+fn examples() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("offcrane-cli-sweep-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("runs")
+}
+
+fn ok(o: &Output) {
+    assert!(o.status.success(), "{}\n{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A copy of an example case in `dir`, its files found by absolute paths,
+/// with `edits` (old, new) applied to its text.
+fn copy(name: &str, dir: &Path, edits: &[(&str, &str)]) -> PathBuf {
+    let mut text = std::fs::read_to_string(examples().join(name)).unwrap();
+    for f in ["reference-crane.toml", "supply-vessel-80m.rao.csv"] {
+        text = text.replace(&format!("\"{f}\""), &format!("{:?}", examples().join(f)));
+    }
+    for (from, to) in edits {
+        assert!(text.contains(from), "{name} lacks {from:?}");
+        text = text.replacen(from, to, 1);
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_sweep_row_is_the_summary_of_a_single_run_of_its_case() {
+    let dir = temp("row");
+    let out = dir.join("sweep");
+    ok(&run(&[
+        "sweep",
+        s(&examples().join("lc2.toml")),
+        "--grid",
+        "load.mass_kg=12000,24000",
+        "--grid",
+        "crane.shock_absorber.s1_N=8e4,9.75e4",
+        "--out",
+        s(&out),
+        "--quiet",
+    ]));
+    let t = Table::read(&out.join("sweep.csv")).unwrap();
+    assert_eq!(t.rows.len(), 4);
+    // Grid case 2 is (24000 kg, 8e4 N): the files edited by hand.
+    let crane = std::fs::read_to_string(examples().join("reference-crane.toml")).unwrap();
+    assert!(crane.contains("s1_N = 97500.0"));
+    std::fs::write(dir.join("crane.toml"), crane.replacen("s1_N = 97500.0", "s1_N = 80000.0", 1)).unwrap();
+    let case = copy(
+        "lc2.toml",
+        &dir,
+        &[
+            ("mass_kg = 18000.0", "mass_kg = 24000.0"),
+            (&format!("{:?}", examples().join("reference-crane.toml")), "\"crane.toml\""),
+        ],
+    );
+    let single = dir.join("single");
+    ok(&run(&["run", s(&case), "--out", s(&single), "--no-plots", "--quiet"]));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(single.join("summary.json")).unwrap()).unwrap();
+    let row = &t.rows[2];
+    assert_eq!(&row.cells[..5], ["2", "0", "", "24000", "80000.0"]);
+    let mut compared = 0;
+    for (name, path) in RESULT_COLUMNS {
+        let Some(key) = path.strip_prefix("summary.") else { continue };
+        let cell = &row.cells[t.column(name).unwrap()];
+        let mut v = &summary;
+        let mut count = None;
+        for part in key.split('.') {
+            match (v, part) {
+                (serde_json::Value::Array(a), "count") => count = Some(a.len()),
+                (serde_json::Value::Array(a), p) if p.parse::<usize>().is_ok() => v = &a[p.parse::<usize>().unwrap()],
+                (serde_json::Value::Array(_), _) => {
+                    count = Some(usize::MAX);
+                    break;
+                }
+                _ => v = v.get(part).unwrap_or(&serde_json::Value::Null),
+            }
+        }
+        match (count, v) {
+            (Some(usize::MAX), _) => continue, // a list's largest field: the lists are compared by count
+            (Some(n), _) => assert_eq!(cell, &n.to_string(), "{name}"),
+            (None, serde_json::Value::Number(x)) => {
+                assert_eq!(cell.parse::<f64>().unwrap(), x.as_f64().unwrap(), "{name}: the sweep's {cell} vs run's {x}")
+            }
+            (None, serde_json::Value::Null) => assert_eq!(cell, "", "{name}"),
+            (None, serde_json::Value::Bool(b)) => assert_eq!(cell, &b.to_string(), "{name}"),
+            (None, serde_json::Value::String(x)) => assert_eq!(cell, x, "{name}"),
+            (None, other) => panic!("{name}: {other}"),
+        }
+        compared += 1;
+    }
+    assert!(compared > 80, "{compared} columns compared");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_sweep_killed_at_a_random_point_resumes_to_the_same_table() {
+    let dir = temp("kill");
+    let case = copy("lc5-sea.toml", &dir, &[]);
+    let grid = ["--grid", "sea.hs_m=1.5,2.5", "--grid", "shock_absorber=true,false", "--realisations", "6"];
+    let args = |out: &Path| {
+        let mut a: Vec<String> = vec!["sweep".into(), s(&case).into()];
+        a.extend(grid.iter().map(|x| x.to_string()));
+        a.extend(["--out".into(), s(out).into(), "--quiet".into()]);
+        a
+    };
+    let whole = dir.join("whole");
+    ok(&bin().args(args(&whole)).output().unwrap());
+    let reference = std::fs::read_to_string(whole.join("sweep.csv")).unwrap();
+    let n = reference.lines().count() - 1;
+    assert_eq!(n, 24);
+
+    // Killed (SIGKILL: no clean-up) once k rows are written, k at random.
+    let k = 2
+        + (std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap().subsec_nanos() as usize)
+            % (n - 6);
+    let part = dir.join("part");
+    let mut child = bin().args(args(&part)).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let started = Instant::now();
+    loop {
+        let rows =
+            std::fs::read_to_string(part.join("sweep.csv")).map(|t| t.lines().count().saturating_sub(1)).unwrap_or(0);
+        if rows >= k || started.elapsed() > Duration::from_secs(120) {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let torn = Table::read(&part.join("sweep.csv")).unwrap();
+    assert!(torn.rows.len() >= k && torn.rows.len() < n, "killed after {} of {n} rows (asked {k})", torn.rows.len());
+    assert!(torn.rows.iter().all(|r| r.cells.len() == torn.header.len()), "no partial rows");
+    // Without --resume the folder is refused; with it the sweep ends.
+    let again = bin().args(args(&part)).output().unwrap();
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--resume"));
+    let mut resume = args(&part);
+    resume.push("--resume".into());
+    ok(&bin().args(&resume).output().unwrap());
+    assert_eq!(std::fs::read_to_string(part.join("sweep.csv")).unwrap(), reference, "killed after {k} rows");
+    assert_eq!(
+        std::fs::read_to_string(part.join("statistics.csv")).unwrap(),
+        std::fs::read_to_string(whole.join("statistics.csv")).unwrap()
+    );
+
+    // The same sweep in two shards, merged by the command.
+    let mut shards = Vec::new();
+    for i in 0..2 {
+        let d = dir.join(format!("shard{i}"));
+        let mut a = args(&d);
+        a.extend(["--shard".into(), format!("{i}/2"), "--threads".into(), "1".into()]);
+        ok(&bin().args(&a).output().unwrap());
+        shards.push(d);
+    }
+    let merged = dir.join("merged");
+    let m = run(&["merge", s(&shards[0]), "--out", s(&merged)]);
+    assert_eq!(m.status.code(), Some(1), "a shard is missing");
+    assert!(String::from_utf8_lossy(&m.stderr).contains("12 of 24 runs have no row"));
+    ok(&run(&["merge", s(&shards[0]), s(&shards[1]), "--out", s(&merged)]));
+    assert_eq!(std::fs::read_to_string(merged.join("sweep.csv")).unwrap(), reference);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_grids_and_flags_are_refused_before_any_run() {
+    let dir = temp("bad");
+    let lc2 = examples().join("lc2.toml");
+    for (flags, expect) in [
+        (vec!["--grid", "load.mass_kg=12000,-5"], "grid case load.mass_kg = -5: "),
+        (vec!["--grid", "load.mass_kilos=1"], "load.mass_kilos"),
+        (vec!["--grid", "sea.hs_m"], "--grid sea.hs_m: expected KEY=V1,V2"),
+        (vec!["--grid", "load.mass_kg=1", "--realisations", "3"], "no [sea]"),
+        (vec!["--shard", "2/2"], "--shard: I/N needs"),
+        (vec!["--threads", "0"], "--threads: must be"),
+        (vec!["--realisations", "0"], "--realisations: must be"),
+    ] {
+        let out = dir.join("out");
+        let mut a = vec!["sweep", s(&lc2), "--out", s(&out)];
+        a.extend(flags.iter().copied());
+        let o = run(&a);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flags:?}: {err}");
+        assert!(
+            err.starts_with("error: ") && err.contains(expect) && err.trim_end().lines().count() == 1,
+            "{flags:?}: {err}"
+        );
+        assert!(!out.join("sweep.csv").exists(), "{flags:?}: nothing runs");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
