@@ -66,6 +66,11 @@ pub struct CraneDescription {
     pub luffing_rope: LuffingRope,
     /// The hoist winch when it is force-driven.
     pub hoist_winch: WinchMotor,
+    /// What the crane is rated for (`[capacity]` of the crane file);
+    /// `None` for a crane without a rating. JSON written before the key
+    /// existed reads as `None`.
+    #[serde(default)]
+    pub capacity: Option<Capacity>,
 }
 
 impl CraneDescription {
@@ -418,6 +423,120 @@ pub struct WinchMotor {
     pub rated_speed: f64,
     /// Speed at which the torque has fallen to zero, rad/s.
     pub no_load_speed: f64,
+}
+
+/// The crane's rating (`[capacity]` of a crane file): the static safe
+/// working load against the working radius, the hoist rope's allowed line
+/// tension, and the allowed loads of the slew bearing and the boom foot
+/// pin, to be set beside a run's peaks ([`crate::results::Summary`]).
+///
+/// Plain data: the reader and [`Scenario::validate`] check its rules (the
+/// radii strictly increasing, one positive load per radius, a safety
+/// factor above 1, the bounds of docs/scenario.md). The methods here only
+/// interpolate and divide, and on a table that breaks those rules they
+/// still do not panic.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Capacity {
+    /// Working radii of the SWL table, m (horizontal distance from the
+    /// slew axis to the tip sheave, as [`CraneDescription::working_radius`]
+    /// measures it), strictly increasing, at least two.
+    pub swl_radius: Vec<f64>,
+    /// Static safe working load at each radius of `swl_radius`, kg: the
+    /// mass at the hook, hook block included (as `load.mass_kg`), with no
+    /// dynamic factor.
+    pub swl: Vec<f64>,
+    /// The hoist rope's rating; `None` when the file gives none.
+    #[serde(default)]
+    pub hoist_rope: Option<RopeRating>,
+    /// Allowed tilting moment of the slew bearing, N·m: the limit of
+    /// √(Mx² + My²) of the bearing's reaction
+    /// ([`crate::results::ConnectionPeaks::tilting_moment_max_N_m`] of
+    /// `slew_bearing`); `None` when the file gives none.
+    #[serde(default)]
+    pub slew_bearing_tilting_moment: Option<f64>,
+    /// Allowed force of the boom foot pin, N: the limit of |F| of the pin's
+    /// reaction ([`crate::results::ConnectionPeaks::force_max_N`] of
+    /// `foot_pin`); `None` when the file gives none.
+    #[serde(default)]
+    pub foot_pin_force: Option<f64>,
+}
+
+/// The rating of one line of the hoist rope: its minimum breaking load and
+/// the safety factor against it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RopeRating {
+    /// Minimum breaking load of one line, N.
+    pub minimum_breaking_load: f64,
+    /// Safety factor (coefficient of utilisation) against the minimum
+    /// breaking load, greater than 1.
+    pub safety_factor: f64,
+}
+
+impl RopeRating {
+    /// Allowed tension of one line, N: minimum breaking load over safety
+    /// factor.
+    pub fn allowed_tension(&self) -> f64 {
+        self.minimum_breaking_load / self.safety_factor
+    }
+}
+
+impl Capacity {
+    /// The radii the SWL table covers, m: its first and last radius
+    /// (`None` for an empty table).
+    pub fn radius_range(&self) -> Option<(f64, f64)> {
+        Some((*self.swl_radius.first()?, *self.swl_radius.last()?))
+    }
+
+    /// Static safe working load at `radius` (m), kg: linear between the
+    /// table's neighbouring points, the table's value at one of its radii.
+    /// `None` outside the table's radii (the crane has no rating there) and
+    /// for a radius that is not a number.
+    pub fn swl_at(&self, radius: f64) -> Option<f64> {
+        let points = || self.swl_radius.iter().zip(&self.swl);
+        let (&r0, &w0) = points().next()?;
+        if radius == r0 {
+            return Some(w0);
+        }
+        points().zip(points().skip(1)).find_map(|((&ra, &wa), (&rb, &wb))| {
+            (ra < radius && radius <= rb).then(|| {
+                if radius == rb {
+                    wb
+                } else {
+                    wa + (wb - wa) * (radius - ra) / (rb - ra)
+                }
+            })
+        })
+    }
+
+    /// [`Capacity::swl_at`], or the error naming the table's range.
+    pub fn rated_swl(&self, radius: f64) -> Result<f64, CapacityError> {
+        self.swl_at(radius).ok_or_else(|| {
+            let (min, max) = self.radius_range().unwrap_or((f64::NAN, f64::NAN));
+            CapacityError::NoRating { radius, min, max }
+        })
+    }
+
+    /// Allowed tension of one line of the hoist rope, N: minimum breaking
+    /// load over safety factor ([`RopeRating::allowed_tension`]); `None`
+    /// when the crane gives no rope rating.
+    pub fn allowed_line_tension(&self) -> Option<f64> {
+        self.hoist_rope.as_ref().map(RopeRating::allowed_tension)
+    }
+}
+
+/// A question the crane's [`Capacity`] has no answer to.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CapacityError {
+    /// A working radius, m, outside the SWL table's radii.
+    #[error("the crane has no rating at a working radius of {radius} m: its SWL table covers {min} … {max} m")]
+    NoRating {
+        /// The radius asked for, m.
+        radius: f64,
+        /// The table's first radius, m.
+        min: f64,
+        /// The table's last radius, m.
+        max: f64,
+    },
 }
 
 /// One term A·sin(ω·t + φ) of a pseudo-harmonic series (3.2).

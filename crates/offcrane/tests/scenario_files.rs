@@ -1151,6 +1151,12 @@ const BAD_INPUTS: &[BadInput] = &[
     ("lc1.toml", "crane.hoist_winch.stall_torque_N_m", "1e9", &["between 1 and 1e8 N·m"]),
     ("lc1.toml", "crane.hoist_winch.rated_speed_rad_s", "1e4", &["between 1e-3 and 1e3 rad/s"]),
     ("lc1.toml", "crane.hoist_winch.no_load_speed_rad_s", "2.9", &["rated_speed"]),
+    ("lc1.toml", "crane.capacity.swl_radius_m", "[8.0, 8.0]", &["must increase strictly", "element 2 (8 m)"]),
+    ("lc1.toml", "crane.capacity.swl_kg", "[30000.0, 20000.0]", &["it has 2 values, swl_radius_m has 18"]),
+    ("lc1.toml", "crane.capacity.hoist_rope_mbl_N", "50.0", &["between 100 and 1e9 N"]),
+    ("lc1.toml", "crane.capacity.hoist_rope_safety_factor", "1.0", &["between 1 and 100 (1 excluded)"]),
+    ("lc1.toml", "crane.capacity.slew_bearing_tilting_moment_N_m", "1e13", &["between 1 and 1e12 N·m"]),
+    ("lc1.toml", "crane.capacity.foot_pin_force_N", "0.0", &["must be positive"]),
     ("lc2.toml", "case.run.t_end_s", "1e6", &["between 1e-3 and 1e5 s"]),
     ("lc2.toml", "case.run.rtol", "0.1", &["0.1 excluded"]),
     ("lc2.toml", "case.run.atol", "1e-300", &["between 1e-14 and 1"]),
@@ -1213,7 +1219,9 @@ fn set_in_scenario(sc: &mut Scenario, key: &str, value: &str) {
         let c: Vec<f64> = a.iter().map(|c| c.as_float().unwrap()).collect();
         nalgebra::Vector3::new(c[0], c[1], c[2])
     };
+    let values = || -> Vec<f64> { v.as_array().unwrap().iter().map(|c| c.as_float().unwrap()).collect() };
     let (c, k) = (&mut sc.crane, &mut sc.case);
+    let capacity = c.capacity.as_mut();
     let ch = c.shock_absorber.characteristic.parameters();
     let characteristic = Characteristic::from_parameters;
     let kinematic = |k: &mut offcrane::description::LoadCase| match &mut k.hoist {
@@ -1264,6 +1272,12 @@ fn set_in_scenario(sc: &mut Scenario, key: &str, value: &str) {
         "crane.hoist_winch.stall_torque_N_m" => c.hoist_winch.stall_torque = x,
         "crane.hoist_winch.rated_speed_rad_s" => c.hoist_winch.rated_speed = x,
         "crane.hoist_winch.no_load_speed_rad_s" => c.hoist_winch.no_load_speed = x,
+        "crane.capacity.swl_radius_m" => capacity.unwrap().swl_radius = values(),
+        "crane.capacity.swl_kg" => capacity.unwrap().swl = values(),
+        "crane.capacity.hoist_rope_mbl_N" => capacity.unwrap().hoist_rope.as_mut().unwrap().minimum_breaking_load = x,
+        "crane.capacity.hoist_rope_safety_factor" => capacity.unwrap().hoist_rope.as_mut().unwrap().safety_factor = x,
+        "crane.capacity.slew_bearing_tilting_moment_N_m" => capacity.unwrap().slew_bearing_tilting_moment = Some(x),
+        "crane.capacity.foot_pin_force_N" => capacity.unwrap().foot_pin_force = Some(x),
         "case.run.t_end_s" => k.run.t_end = x,
         "case.run.rtol" => match &mut k.run.integrator {
             IntegratorChoice::Adaptive { rtol, .. } | IntegratorChoice::Stiff { rtol, .. } => *rtol = x,

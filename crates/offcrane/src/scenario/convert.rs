@@ -13,10 +13,10 @@ use super::diagnostics::*;
 use super::raw::*;
 use super::Loaded;
 use crate::description::{
-    AFrame, Boom, BoomStart, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope,
-    IntegratorChoice, KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RaoFormat, RigidMotion, RunSettings,
-    Scenario, Sea, SeaState, ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos, WaveRecord,
-    WinchMotor,
+    AFrame, Boom, BoomStart, Capacity, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope,
+    IntegratorChoice, KingFrame, Load, LoadCase, LoadStart, LuffingRope, Pedestal, RaoFormat, RigidMotion, RopeRating,
+    RunSettings, Scenario, Sea, SeaState, ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos,
+    WaveRecord, WinchMotor,
 };
 use crate::excitation::{
     default_gamma, tz_over_tp, Discretisation, ElevationRecord, HeadingConvention, PhaseConvention, RaoTable,
@@ -164,6 +164,7 @@ pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescriptio
     if let Some((key, message)) = reeving.sheave_fault() {
         return Err(ctx.err(key, message));
     }
+    let capacity = raw.capacity.as_ref().map(|c| convert_capacity(c, ctx)).transpose()?;
 
     Ok(CraneDescription {
         name: raw.name,
@@ -177,6 +178,73 @@ pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescriptio
         hoist_rope,
         luffing_rope,
         hoist_winch,
+        capacity,
+    })
+}
+
+/// `[capacity]`: the SWL table (radii strictly increasing, one positive
+/// load per radius), the hoist rope's rating (both keys or neither) and the
+/// structural limits, each within its bound.
+fn convert_capacity(c: &RawCapacity, ctx: &Ctx<'_>) -> Res<Capacity> {
+    const RADIUS: &str = "capacity.swl_radius_m";
+    const SWL: &str = "capacity.swl_kg";
+    let (lo, hi) = SWL_POINTS;
+    let n = c.swl_radius_m.len();
+    if !(lo..=hi).contains(&n) {
+        return Err(
+            ctx.err(RADIUS, format!("must hold {lo} to {hi} working radii (a table to interpolate in), got {n}"))
+        );
+    }
+    ctx.each_in(RADIUS, &c.swl_radius_m, &LENGTH)?;
+    for (i, pair) in c.swl_radius_m.windows(2).enumerate() {
+        if pair[1] <= pair[0] {
+            return Err(ctx.err(
+                RADIUS,
+                format!(
+                    "must increase strictly: element {} ({} m) is not greater than element {} ({} m)",
+                    i + 2,
+                    shown(pair[1]),
+                    i + 1,
+                    shown(pair[0])
+                ),
+            ));
+        }
+    }
+    if c.swl_kg.len() != n {
+        return Err(ctx.err(
+            SWL,
+            format!(
+                "must hold one safe working load per radius of swl_radius_m: it has {} values, swl_radius_m has {n}",
+                c.swl_kg.len()
+            ),
+        ));
+    }
+    ctx.each_in(SWL, &c.swl_kg, &LOAD_MASS)?;
+    let why = "(the allowed line tension is hoist_rope_mbl_N / hoist_rope_safety_factor)";
+    let hoist_rope = match (c.hoist_rope_mbl, c.hoist_rope_safety_factor) {
+        (None, None) => None,
+        (mbl, sf) => {
+            let mbl =
+                ctx.required("capacity.hoist_rope_mbl_N", mbl, &format!("with hoist_rope_safety_factor {why}"))?;
+            let sf = ctx.required("capacity.hoist_rope_safety_factor", sf, &format!("with hoist_rope_mbl_N {why}"))?;
+            Some(RopeRating {
+                minimum_breaking_load: ctx.in_range("capacity.hoist_rope_mbl_N", mbl, &ROPE_BREAKING_LOAD)?,
+                safety_factor: ctx.in_range("capacity.hoist_rope_safety_factor", sf, &SAFETY_FACTOR)?,
+            })
+        }
+    };
+    let slew_bearing_tilting_moment = c
+        .slew_bearing_tilting_moment
+        .map(|m| ctx.in_range("capacity.slew_bearing_tilting_moment_N_m", m, &TILTING_MOMENT))
+        .transpose()?;
+    let foot_pin_force =
+        c.foot_pin_force.map(|f| ctx.in_range("capacity.foot_pin_force_N", f, &STRUCTURAL_FORCE)).transpose()?;
+    Ok(Capacity {
+        swl_radius: c.swl_radius_m.clone(),
+        swl: c.swl_kg.clone(),
+        hoist_rope,
+        slew_bearing_tilting_moment,
+        foot_pin_force,
     })
 }
 
@@ -349,9 +417,7 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
         None => SpeedProfile::STILL,
     };
     let shock_absorber = raw.shock_absorber.unwrap_or(true);
-    if shock_absorber {
-        warnings.splice(0..0, crane_warnings(&crane));
-    }
+    warnings.splice(0..0, crane_warnings(&crane, shock_absorber));
     let case = LoadCase {
         name: raw.name,
         description: raw.description.unwrap_or_default(),

@@ -17,7 +17,7 @@ use nalgebra::Vector3;
 
 use super::read::Index;
 use super::ScenarioError;
-use crate::description::{CraneDescription, IntegratorChoice, RunSettings};
+use crate::description::{BoomError, CraneDescription, IntegratorChoice, RunSettings};
 use crate::message;
 
 /// The admissible range of one kind of value, in the unit of the file.
@@ -206,6 +206,22 @@ pub const MAX_RK4_STEPS: f64 = 1e8;
 /// Interval between rows of the time series (also at most `t_end_s`, and
 /// within [`MAX_TIME_SERIES_ROWS`]).
 pub(super) const OUTPUT_INTERVAL: Bound = Bound::new(1e-6, 1e5, "s", "");
+
+/// Number of points of the SWL table of `[capacity]`: a line needs two;
+/// a chart has tens.
+pub(super) const SWL_POINTS: (usize, usize) = (2, 1000);
+/// Minimum breaking load of one line of the hoist rope: a steel wire rope
+/// a metre thick breaks at about 6e8 N; 100 N is a cord.
+pub(super) const ROPE_BREAKING_LOAD: Bound = Bound::new(1e2, 1e9, "N", "");
+/// Safety factor of the hoist rope against its breaking load: above 1 (at
+/// 1 the rope is allowed to break); crane standards ask for about 3 to 5.
+pub(super) const SAFETY_FACTOR: Bound = Bound::new(1.0, 100.0, "", "").open_below();
+/// Allowed tilting moment of the slew bearing (the reference crane's is
+/// about 1e7 N·m; 1e12 N·m is 10⁵ t at 1 km).
+pub(super) const TILTING_MOMENT: Bound = Bound::new(1.0, 1e12, "N·m", "");
+/// Allowed force of a connection such as the boom foot pin: up to the
+/// weight of 10⁶ t.
+pub(super) const STRUCTURAL_FORCE: Bound = Bound::new(1.0, 1e10, "N", "");
 
 /// Significant wave height of a sea state: beyond 30 m no sea has been
 /// measured.
@@ -460,6 +476,15 @@ impl Ctx<'_> {
         Ok(Vector3::new(v[0], v[1], v[2]))
     }
 
+    /// Every element of an array within `bound`; the message names the
+    /// first one outside by its place (1-based).
+    pub(super) fn each_in(&self, key: &str, values: &[f64], bound: &Bound) -> Res<()> {
+        for (i, &v) in values.iter().enumerate() {
+            bound.check(v).map_err(|m| self.err(key, format!("element {} {m}", i + 1)))?;
+        }
+        Ok(())
+    }
+
     pub(super) fn falls(&self, key: &str, n: u32) -> Res<u32> {
         let (lo, hi) = FALLS;
         if (lo..=hi).contains(&n) {
@@ -487,13 +512,14 @@ pub(super) fn join(prefix: &str, key: &str) -> String {
     format!("{prefix}.{key}")
 }
 
-/// Doubts about a valid crane, one line each.
-pub(super) fn crane_warnings(crane: &CraneDescription) -> Vec<String> {
+/// Doubts about a valid crane, one line each: those about its shock
+/// absorber only when the case uses it (`shock_absorber`).
+pub(super) fn crane_warnings(crane: &CraneDescription, shock_absorber: bool) -> Vec<String> {
     let mut out = Vec::new();
     let sa = &crane.shock_absorber;
     let admissible = sa.max_stroke - sa.safe_stroke;
     let delta2 = sa.characteristic.delta2();
-    if delta2 > admissible {
+    if shock_absorber && delta2 > admissible {
         out.push(format!(
             "crane \"{}\": shock_absorber.delta2_m = {delta2} m is longer than max_stroke_m − safe_stroke_m = {} m \
              − {} m = {admissible} m; the paper (§2) keeps the working stroke Δ2 below Δmax − Δsafe so that the \
@@ -502,6 +528,26 @@ pub(super) fn crane_warnings(crane: &CraneDescription) -> Vec<String> {
             sa.max_stroke,
             sa.safe_stroke
         ));
+    }
+    if let Some(cap) = &crane.capacity {
+        // A rating where the boom cannot stand is never used.
+        let beyond: Vec<f64> =
+            cap.swl_radius.iter().copied().filter(|&r| crane.luffing_angle_for_radius(r).is_err()).collect();
+        if let (false, Err(BoomError::Radius { min, max, .. })) =
+            (beyond.is_empty(), crane.luffing_angle_for_radius(f64::NAN))
+        {
+            let mut listed: Vec<String> = beyond.iter().take(5).map(|&r| format!("{} m", shown(r))).collect();
+            if beyond.len() > 5 {
+                listed.push(format!("… ({} in all)", beyond.len()));
+            }
+            out.push(format!(
+                "crane \"{}\": capacity.swl_radius_m: the radii {} of the SWL table lie outside the crane's reach \
+                 (working radii from {min:.3} to {max:.3} m, with the luffing angle strictly between 0 and 90°); \
+                 their rating is never used",
+                message::one_line(&message::cut(&crane.name, message::MAX_QUOTED, 40)),
+                listed.join(", ")
+            ));
+        }
     }
     out
 }
@@ -670,6 +716,13 @@ mod tests {
             ("hoist_winch", "stall_torque_N_m", WINCH_TORQUE.doc()),
             ("hoist_winch", "rated_speed_rad_s", WINCH_SPEED.doc()),
             ("hoist_winch", "no_load_speed_rad_s", WINCH_SPEED.doc()),
+            ("capacity", "swl_radius_m", each(&LENGTH)),
+            ("capacity", "swl_radius_m", format!("{} to {} values", SWL_POINTS.0, SWL_POINTS.1)),
+            ("capacity", "swl_kg", each(&LOAD_MASS)),
+            ("capacity", "hoist_rope_mbl_N", ROPE_BREAKING_LOAD.doc()),
+            ("capacity", "hoist_rope_safety_factor", SAFETY_FACTOR.doc()),
+            ("capacity", "slew_bearing_tilting_moment_N_m", TILTING_MOMENT.doc()),
+            ("capacity", "foot_pin_force_N", STRUCTURAL_FORCE.doc()),
             ("run", "t_end_s", T_END.doc()),
             ("run", "rtol", RTOL.doc()),
             ("run", "atol", ATOL.doc()),

@@ -292,11 +292,12 @@ impl CraneDescription {
     /// characteristic's order, the reeving, …), by writing it as the file
     /// would hold it and reading that with the file reader's own rules.
     /// Returns the warnings of [`Scenario::validate`] for a case that uses
-    /// the shock absorber; the error names the key as `crane.<key path>`.
+    /// the shock absorber (those about the crane alone); the error names
+    /// the key as `crane.<key path>`.
     pub fn validate(&self) -> Result<Vec<String>, ValidationError> {
         let ctx = Ctx { file: Path::new(IN_CODE), index: None, prefix: "crane." };
         convert_crane(write::raw_crane(self), &ctx).map_err(ValidationError::from_scenario_error)?;
-        Ok(crane_warnings(self))
+        Ok(crane_warnings(self, true))
     }
 }
 

@@ -26,6 +26,8 @@ pub(super) struct RawCrane {
     pub(super) hoist_rope: RawHoistRope,
     pub(super) luffing_rope: RawLuffingRope,
     pub(super) hoist_winch: RawWinch,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) capacity: Option<RawCapacity>,
 }
 
 /// The crane of a case file: the path of its crane file (`crane =
@@ -171,6 +173,22 @@ pub(super) struct RawWinch {
     pub(super) stall_torque: f64,
     pub(super) rated_speed_rad_s: f64,
     pub(super) no_load_speed_rad_s: f64,
+}
+
+/// `[capacity]` of a crane file: the rating.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawCapacity {
+    pub(super) swl_radius_m: Vec<f64>,
+    pub(super) swl_kg: Vec<f64>,
+    #[serde(rename = "hoist_rope_mbl_N", skip_serializing_if = "Option::is_none")]
+    pub(super) hoist_rope_mbl: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) hoist_rope_safety_factor: Option<f64>,
+    #[serde(rename = "slew_bearing_tilting_moment_N_m", skip_serializing_if = "Option::is_none")]
+    pub(super) slew_bearing_tilting_moment: Option<f64>,
+    #[serde(rename = "foot_pin_force_N", skip_serializing_if = "Option::is_none")]
+    pub(super) foot_pin_force: Option<f64>,
 }
 
 // ---------------------------------------------------------------------------

@@ -128,6 +128,14 @@ pub(super) fn raw_crane(c: &CraneDescription) -> RawCrane {
             rated_speed_rad_s: w.rated_speed,
             no_load_speed_rad_s: w.no_load_speed,
         },
+        capacity: c.capacity.as_ref().map(|cap| RawCapacity {
+            swl_radius_m: cap.swl_radius.clone(),
+            swl_kg: cap.swl.clone(),
+            hoist_rope_mbl: cap.hoist_rope.map(|r| r.minimum_breaking_load),
+            hoist_rope_safety_factor: cap.hoist_rope.map(|r| r.safety_factor),
+            slew_bearing_tilting_moment: cap.slew_bearing_tilting_moment,
+            foot_pin_force: cap.foot_pin_force,
+        }),
     }
 }
 
