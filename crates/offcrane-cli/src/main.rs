@@ -6,12 +6,15 @@ mod characteristic;
 mod check;
 mod figures;
 mod interrupt;
+mod loadchart;
 mod modes;
+mod operability;
 mod paper;
 mod progress;
 mod realisations;
 mod run;
 mod sea;
+mod size_absorber;
 mod standards;
 mod sweep;
 mod vessel_raos;
@@ -71,6 +74,19 @@ enum Command {
     /// Merges the folders of a sweep's shards into the table one machine
     /// would have written.
     Merge(sweep::MergeArgs),
+    /// The load chart: per working radius and sea state, the largest load
+    /// whose lift stays within the crane's capacity, with the shock
+    /// absorber working and locked, beside EN 13852-1's SWL/ψ.
+    #[command(allow_negative_numbers = true)]
+    Loadchart(loadchart::LoadchartArgs),
+    /// Pass or fail of one lift (load and radius) over Hs × Tp, with the
+    /// margin of each criterion, as CSV and a heat map.
+    #[command(allow_negative_numbers = true)]
+    Operability(operability::OperabilityArgs),
+    /// Searches the shock absorber's S₁, Δ₂ and damping for the least hoist
+    /// rope peak with the stroke within its margin.
+    #[command(allow_negative_numbers = true)]
+    SizeAbsorber(size_absorber::SizeAbsorberArgs),
 }
 
 /// An error for the user: one message, and the exit code it gets.
@@ -195,6 +211,9 @@ fn main() -> ExitCode {
         Command::VesselRaos(a) => vessel_raos::execute(a),
         Command::Sweep(a) => sweep::execute(a, interrupt::token()),
         Command::Merge(a) => sweep::execute_merge(a),
+        Command::Loadchart(a) => loadchart::execute(a, interrupt::token()),
+        Command::Operability(a) => operability::execute(a, interrupt::token()),
+        Command::SizeAbsorber(a) => size_absorber::execute(a, interrupt::token()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -55,6 +55,7 @@
 
 pub mod bodies;
 pub mod description;
+pub mod design;
 pub mod drives;
 pub mod error;
 pub mod excitation;

@@ -1,0 +1,198 @@
+//! Load charts, operability and shock absorber sizing: the bisection's
+//! bracket, the chart's monotonicity in Hs, the static SWL where nothing
+//! moves, and the optimiser against a fine scan.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicUsize;
+
+use offcrane::description::{BoomStart, HoistDrive, LoadStart, Scenario, SpeedProfile};
+use offcrane::design::sizing::{evaluate, parse_ranges, size_absorber, Parameter};
+use offcrane::design::{assess, chart_point, load_chart, mass_tolerance, operability, Statistic};
+use offcrane::scenario::load_scenario;
+use offcrane::simulate::CancelToken;
+use offcrane::sweep::Cranes;
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
+}
+
+fn scenario(name: &str) -> Scenario {
+    load_scenario(&example(name)).unwrap_or_else(|e| panic!("{e}")).scenario
+}
+
+/// examples/loadchart.toml cut to `t_end` s, written beside the examples'
+/// files (absolute paths) in a temporary folder.
+fn short_chart_case(tag: &str, t_end: f64) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("offcrane-design-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut text = std::fs::read_to_string(example("loadchart.toml")).unwrap();
+    for f in ["reference-crane.toml", "supply-vessel-80m.rao.csv"] {
+        text = text.replace(&format!("\"{f}\""), &format!("{:?}", example(f)));
+    }
+    text = text.replace("t_end_s = 20.0", &format!("t_end_s = {t_end}"));
+    let path = dir.join("chart.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn statistics_parse_and_reduce() {
+    assert_eq!(Statistic::parse("max").unwrap(), Statistic::Max);
+    assert_eq!(Statistic::parse("p90").unwrap(), Statistic::Percentile(90.0));
+    assert_eq!(Statistic::parse("gumbel").unwrap(), Statistic::Gumbel);
+    for bad in ["p0", "p100", "mean", "p"] {
+        assert!(Statistic::parse(bad).is_err(), "{bad}");
+    }
+    let x = [1.0, 4.0, 2.0, 3.0];
+    assert_eq!(Statistic::Max.of(&x), Some(4.0));
+    assert_eq!(Statistic::Percentile(50.0).of(&x), Some(2.5));
+    assert_eq!(Statistic::Percentile(90.0).event_allowance(), 0.09999999999999998);
+    assert_eq!(Statistic::Max.event_allowance(), 0.0);
+}
+
+#[test]
+fn where_nothing_moves_the_chart_is_the_static_swl() {
+    // Hs = 0, a fixed deck, the load hanging still: the hook load is m·g
+    // to the equilibrium's precision, so the static SWL passes as it is,
+    // at the chart's long and short radii, with the absorber working (its
+    // static stroke within Δmax − Δsafe: 0.04 m at 40 m, 0.50 m at 22 m)
+    // and locked.
+    let mut sc = scenario("lc1.toml");
+    sc.case.load.start = LoadStart::InAir { below_tip: 20.0, offset: Default::default() };
+    sc.case.hoist = HoistDrive::Kinematic(SpeedProfile::STILL);
+    sc.case.run.t_end = 2.0;
+    sc.case.run.output_interval = 0.01;
+    let cranes = Cranes::default();
+    let counter = AtomicUsize::new(0);
+    let cancel = CancelToken::new();
+    for (radius, sa, static_swl) in
+        [(40.0, true, 16_500.0), (40.0, false, 16_500.0), (22.0, true, 30_000.0), (22.0, false, 30_000.0)]
+    {
+        let mut s = sc.clone();
+        s.case.boom = BoomStart::Radius(radius);
+        s.case.shock_absorber = sa;
+        let p = chart_point(&s, 1, Statistic::Max, &cranes, &cancel, &counter).unwrap();
+        assert_eq!(p.swl_kg, static_swl, "{radius} m, absorber {sa}: {p:?}");
+        assert_eq!(p.fails_at_kg, None);
+        let hook = p.at_swl.as_ref().unwrap().criteria.iter().find(|c| c.name == "hook_load").unwrap();
+        assert!((hook.value / hook.limit - 1.0).abs() < 1e-6, "{radius} m: DF {}", hook.value / hook.limit);
+    }
+}
+
+#[test]
+fn the_bisection_brackets_the_largest_passing_load() {
+    let file = short_chart_case("bracket", 12.0);
+    let rows =
+        load_chart(&file, &[22.0], &[2.5], None, 4, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    assert_eq!(rows.len(), 2, "both absorber states");
+    let cranes = Cranes::default();
+    for r in rows {
+        let r = r.unwrap();
+        let (pass_at, fail_at) = (r.point.swl_kg, r.point.fails_at_kg.expect("Hs 2.5 m does not pass the static SWL"));
+        assert!(fail_at - pass_at <= mass_tolerance(fail_at), "{pass_at} … {fail_at}");
+        // Judged again from the case: the load at the result passes, the one
+        // just above fails.
+        let sc = load_scenario(&file).unwrap().scenario;
+        let mut at = sc.clone();
+        at.case.shock_absorber = r.shock_absorber;
+        for (mass, pass) in [(pass_at, true), (fail_at, false)] {
+            at.case.load.mass = mass;
+            let a = assess(&at, 4, Statistic::Max, &cranes, &CancelToken::new()).unwrap();
+            assert_eq!(a.pass(), pass, "absorber {}: {mass} kg: {a:?}", r.shock_absorber);
+        }
+        // The standard's chart: m·ψ(m) = static SWL.
+        let m = r.standard_swl_kg.unwrap();
+        let mut s = sc.clone();
+        s.case.shock_absorber = r.shock_absorber;
+        s.case.load.mass = m;
+        let rep = offcrane::standards::report(&s, 2.5).unwrap();
+        let psi = if r.shock_absorber {
+            rep.en13852_1.dynamic_coefficient
+        } else {
+            rep.en13852_1.dynamic_coefficient_no_shock_absorber
+        }
+        .unwrap();
+        assert!((m * psi - r.static_swl_kg).abs() < 2.0 * psi, "{m} kg × ψ {psi} vs {}", r.static_swl_kg);
+    }
+}
+
+#[test]
+fn the_chart_falls_with_hs_on_the_reference_crane_with_its_absorber() {
+    let file = short_chart_case("monotone", 12.0);
+    let hs = [0.5, 1.5, 2.5, 3.5];
+    let rows =
+        load_chart(&file, &[26.0], &hs, None, 4, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    let working: Vec<_> = rows.iter().map(|r| r.as_ref().unwrap()).filter(|r| r.shock_absorber).collect();
+    assert_eq!(working.len(), hs.len());
+    for w in working.windows(2) {
+        // Non-increasing to within the bisection's resolution.
+        let (a, b) = (w[0].point.swl_kg, w[1].point.swl_kg);
+        assert!(b <= a + mass_tolerance(a), "Hs {} m: {a} kg, Hs {} m: {b} kg", w[0].hs_m, w[1].hs_m);
+    }
+    assert!(working[3].point.swl_kg < working[0].point.swl_kg, "the waves cost capacity");
+    // The absorber is worth capacity in waves.
+    let locked = rows.iter().map(|r| r.as_ref().unwrap()).find(|r| !r.shock_absorber && r.hs_m == 2.5).unwrap();
+    let with = working.iter().find(|r| r.hs_m == 2.5).unwrap();
+    assert!(with.point.swl_kg > locked.point.swl_kg, "{} vs {}", with.point.swl_kg, locked.point.swl_kg);
+}
+
+#[test]
+fn operability_cells_pass_when_every_criterion_does() {
+    let file = short_chart_case("operability", 12.0);
+    let cells =
+        operability(&file, &[1.0, 3.5], &[6.0, 9.0], 2, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0))
+            .unwrap();
+    assert_eq!(cells.len(), 4);
+    for c in &cells {
+        let a = &c.as_ref().unwrap().assessment;
+        assert_eq!(a.pass(), a.criteria.iter().all(|k| k.pass) && a.failure.is_none());
+        for k in &a.criteria {
+            assert_eq!(k.pass, k.margin >= -offcrane::design::LIMIT_TOLERANCE, "{k:?}");
+        }
+        let g = a.governing().unwrap();
+        assert!(a.criteria.iter().all(|k| k.margin >= g.margin));
+    }
+    // The higher sea leaves less hook load margin at each period.
+    let hook = |hs: f64, tp: f64| {
+        let c = cells.iter().map(|c| c.as_ref().unwrap()).find(|c| c.hs_m == hs && c.tp_s == tp).unwrap();
+        c.assessment.criteria.iter().find(|k| k.name == "hook_load").unwrap().margin
+    };
+    for tp in [6.0, 9.0] {
+        assert!(hook(3.5, tp) < hook(1.0, tp), "Tp {tp} s");
+    }
+}
+
+#[test]
+fn the_optimiser_finds_the_optimum_of_a_fine_scan() {
+    // LC-1 (no sea: one run per parameter set) over S₁: too soft, the
+    // stroke passes its limit and the penalty rises; too stiff, the peak
+    // rises. The optimum lies between, where a scan of 41 points finds it.
+    let sc = scenario("lc1.toml");
+    let ranges = parse_ranges("s1_N=4e4..1.6e5").unwrap();
+    assert_eq!(ranges[0].parameter, Parameter::S1);
+    let cancel = CancelToken::new();
+    let cranes = Cranes::default();
+    let step = (1.6e5 - 4e4) / 40.0;
+    let scan: Vec<_> = (0..=40)
+        .map(|i| evaluate(&sc, &ranges, &[4e4 + step * i as f64], 1, Statistic::Max, &cranes, &cancel))
+        .collect();
+    let best = scan.iter().min_by(|a, b| a.objective.total_cmp(&b.objective)).unwrap();
+    assert!(best.x[0] > 4e4 + step && best.x[0] < 1.6e5 - step, "an inner optimum: {:?}", best.x);
+    let found = size_absorber(&sc, &ranges, 1, Statistic::Max, 60, &cancel).unwrap();
+    let opt = &found.optimum;
+    assert!((opt.x[0] - best.x[0]).abs() <= 2.0 * step, "Brent {} vs scan {}", opt.x[0], best.x[0]);
+    assert!(opt.objective <= best.objective * (1.0 + 1e-3), "{} vs {}", opt.objective, best.objective);
+    assert!(opt.stroke_m.unwrap() <= opt.stroke_limit_m * 1.001, "the stroke fits: {:?}", opt.stroke_m);
+    assert!(opt.objective < found.original.objective, "better than the shipped absorber on LC-1");
+
+    // Two parameters: Nelder–Mead stays in its bounds and improves on the start.
+    let ranges = parse_ranges("s1_N=6e4..1.4e5,damping=0..1e5").unwrap();
+    let two = size_absorber(&sc, &ranges, 1, Statistic::Max, 30, &cancel).unwrap();
+    assert!(two.optimum.objective <= two.original.objective);
+    for (r, v) in ranges.iter().zip(&two.optimum.x) {
+        assert!(*v >= r.lo && *v <= r.hi, "{v} outside {r:?}");
+    }
+    for bad in ["s1_N=1..0", "x=1..2", "s1_N=1e5", "s1_N=1..2,s1_N=3..4", "d2_m=-1..1"] {
+        assert!(parse_ranges(bad).is_err(), "{bad}");
+    }
+}
