@@ -2,7 +2,10 @@
 //!
 //! A [`Figure`] holds a title and a grid of [`Panel`]s; each panel holds one or
 //! more [`Series`] of `(x, y)` samples, each drawn as a line or as a marker
-//! at each sample ([`Style`]). [`write_figure`] validates the data
+//! at each sample ([`Style`]). A figure can also hold [`Heatmap`]s: tables of
+//! cells coloured by value ([`ColourScale`]), with optional text in each cell
+//! and a colour bar, e.g. operability over Hs and Tp; they follow the line
+//! panels in the grid. [`write_figure`] validates the data
 //! (no empty panels, no NaN/∞) and writes `<stem>.png` and `<stem>.svg` with the
 //! same layout.
 //!
@@ -45,8 +48,11 @@ use std::sync::OnceLock;
 use image::ImageEncoder as _;
 use offcrane::output::Staged;
 
+mod heatmap;
 pub mod paper;
 mod text;
+
+pub use heatmap::{ColourScale, Heatmap};
 
 use text::{Label, TextMode};
 
@@ -148,8 +154,10 @@ impl Panel {
 pub struct Figure {
     /// Title drawn centred across the top of the figure.
     pub title: String,
-    /// The panels, laid out row-major in a grid of `columns` columns.
+    /// The line panels, laid out row-major in a grid of `columns` columns.
     pub panels: Vec<Panel>,
+    /// The heat-map panels, in the same grid after the line panels.
+    pub heatmaps: Vec<Heatmap>,
     /// Number of grid columns; 1 stacks the panels vertically. 0 is treated as 1.
     pub columns: usize,
     /// Image width in pixels (PNG pixels and SVG user units).
@@ -175,6 +183,7 @@ impl Figure {
         Self {
             title: title.into(),
             panels: Vec::new(),
+            heatmaps: Vec::new(),
             columns: 1,
             width: DEFAULT_WIDTH,
             height: Self::default_height(1),
@@ -188,9 +197,10 @@ impl Figure {
         TITLE_BAND.saturating_add(ROW_HEIGHT.saturating_mul(rows))
     }
 
-    /// Number of panel rows in the grid (`ceil(panels / columns)`).
+    /// Number of panel rows in the grid (`ceil((panels + heatmaps) /
+    /// columns)`).
     pub fn rows(&self) -> usize {
-        self.panels.len().div_ceil(self.columns.max(1))
+        (self.panels.len() + self.heatmaps.len()).div_ceil(self.columns.max(1))
     }
 
     /// Appends a panel. If `height` still has its default value for the
@@ -204,12 +214,23 @@ impl Figure {
         }
         self
     }
+
+    /// Appends a heat-map panel (after the line panels in the grid); the
+    /// height follows as in [`Figure::push_panel`].
+    pub fn push_heatmap(&mut self, heatmap: Heatmap) -> &mut Self {
+        let was_default = self.height == Self::default_height(self.rows());
+        self.heatmaps.push(heatmap);
+        if was_default {
+            self.height = Self::default_height(self.rows());
+        }
+        self
+    }
 }
 
 /// Why a figure could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {
-    /// The figure has no panels.
+    /// The figure has no panels and no heat maps.
     #[error("figure has no panels")]
     NoPanels,
     /// A panel has no series, or all its series are empty.
@@ -237,6 +258,18 @@ pub enum PlotError {
         x_len: usize,
         /// Number of y values.
         y_len: usize,
+    },
+    /// A heat map's data do not make a table: centres missing, not finite or
+    /// not strictly increasing, values or text of another shape than the
+    /// centres, an infinite value, no value at all (all NaN), or an invalid
+    /// [`ColourScale`].
+    #[error("heat map {panel}: {reason}")]
+    InvalidHeatmap {
+        /// The heat map: its title in quotes, or `#N` (1-based position in
+        /// the figure's grid) if untitled.
+        panel: String,
+        /// What is wrong, naming the offending index.
+        reason: String,
     },
     /// The image or a panel cell is too small to draw into.
     #[error("figure size {width}x{height} is too small: {reason}")]
@@ -341,8 +374,19 @@ fn series_name(index: usize, series: &Series) -> String {
 /// Data extent of one panel: `(x_min, x_max, y_min, y_max)`.
 type Extent = (f64, f64, f64, f64);
 
+/// The name of the heat map at `index` in `fig.heatmaps`: its title in
+/// quotes, or `#N`, its 1-based position in the grid.
+fn heatmap_name(fig: &Figure, index: usize) -> String {
+    let map = &fig.heatmaps[index];
+    if map.title.trim().is_empty() {
+        format!("#{}", fig.panels.len() + index + 1)
+    } else {
+        format!("'{}'", map.title)
+    }
+}
+
 fn validate(fig: &Figure) -> Result<Vec<Extent>, PlotError> {
-    if fig.panels.is_empty() {
+    if fig.panels.is_empty() && fig.heatmaps.is_empty() {
         return Err(PlotError::NoPanels);
     }
     fig.panels
@@ -573,6 +617,7 @@ fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &Figure,
     extents: &[Extent],
+    heatmaps: &[heatmap::Prepared],
     mode: TextMode,
 ) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(backend_err)?;
@@ -581,10 +626,11 @@ fn draw_figure<DB: DrawingBackend>(
     let size = fit_size(&fig.title, TITLE_FONT, w.saturating_sub(8));
     let title = Label::new(&fig.title, size, HPos::Center, VPos::Center);
     text::draw(&title_area, &title, (w as i32 / 2, TITLE_BAND as i32 / 2 + 1), mode)?;
-    let cols = fig.columns.max(1).min(fig.panels.len());
-    let rows = fig.panels.len().div_ceil(cols);
+    let count = fig.panels.len() + fig.heatmaps.len();
+    let cols = fig.columns.max(1).min(count);
+    let rows = count.div_ceil(cols);
     let cells = body.split_evenly((rows, cols));
-    for ((panel, ext), cell) in fig.panels.iter().zip(extents).zip(&cells) {
+    for (i, cell) in cells.iter().enumerate().take(count) {
         let (cw, ch) = cell.dim_in_pixel();
         if cw < MIN_PANEL.0 || ch < MIN_PANEL.1 {
             return Err(PlotError::InvalidSize {
@@ -596,7 +642,11 @@ fn draw_figure<DB: DrawingBackend>(
                 ),
             });
         }
-        draw_panel(cell, panel, ext, mode)?;
+        if let (Some(panel), Some(ext)) = (fig.panels.get(i), extents.get(i)) {
+            draw_panel(cell, panel, ext, mode)?;
+        } else if let Some(map) = heatmaps.get(i - fig.panels.len()) {
+            heatmap::draw(cell, map, &heatmap_name(fig, i - fig.panels.len()), (w, h), mode)?;
+        }
     }
     Ok(())
 }
@@ -801,10 +851,46 @@ fn draw_panel<DB: DrawingBackend>(
         let (u, v) = chart.backend_coord(&(x, y));
         (u - bx, v - by)
     };
+    draw_axis_text(
+        cell,
+        (&panel.title, &panel.x_label, &panel.y_label),
+        (&x_axis, &y_axis),
+        (px0, px1, py0, py1),
+        &to_cell,
+        mode,
+    )?;
 
-    let size = fit_size(&panel.title, CAPTION_FONT, cw.saturating_sub(8));
-    let centre = clamp_centre(&panel.title, size, (px0 + px1) / 2, cw);
-    let caption = Label::new(&panel.title, size, HPos::Center, VPos::Top);
+    if show_legend {
+        let (lw, lh) = (legend_w as i32, legend_h as i32);
+        let (x0, y0) = match place {
+            LegendPlace::Inside { right, upper } => (
+                if right { px1 - LEGEND_INSET - lw } else { px0 + LEGEND_INSET },
+                if upper { py0 + LEGEND_INSET } else { py1 - LEGEND_INSET - lh },
+            ),
+            LegendPlace::Outside => (px1 + LEGEND_INSET + 4, py0),
+        };
+        draw_legend(cell, &legend, (x0, y0), (lw, lh), legend_row as i32, mode)?;
+    }
+    Ok(())
+}
+
+/// Draws a panel's caption (`title`), tick labels and axis labels around
+/// the plot `frame` `(x0, x1, y0, y1)` (cell pixels); `to_cell` maps data
+/// to cell pixels.
+fn draw_axis_text<DB: DrawingBackend>(
+    cell: &DrawingArea<DB, Shift>,
+    (title, x_label, y_label): (&str, &str, &str),
+    (x_axis, y_axis): (&Axis, &Axis),
+    (px0, px1, py0, py1): (i32, i32, i32, i32),
+    to_cell: &dyn Fn(f64, f64) -> (i32, i32),
+    mode: TextMode,
+) -> Result<(), PlotError> {
+    let (cw, _) = cell.dim_in_pixel();
+    let tick_h = text_h(TICK_FONT);
+    let desc_h = text_h(AXIS_LABEL_FONT);
+    let size = fit_size(title, CAPTION_FONT, cw.saturating_sub(8));
+    let centre = clamp_centre(title, size, (px0 + px1) / 2, cw);
+    let caption = Label::new(title, size, HPos::Center, VPos::Top);
     text::draw(cell, &caption, (centre, MARGIN as i32 + 2), mode)?;
 
     let gap = (TICK_MARK + TICK_GAP) as i32;
@@ -821,31 +907,20 @@ fn draw_panel<DB: DrawingBackend>(
         text::draw(cell, &l, (px0 - gap, v), mode)?;
     }
 
-    let size = fit_size(&panel.x_label, AXIS_LABEL_FONT, cw.saturating_sub(8));
-    let centre = clamp_centre(&panel.x_label, size, (px0 + px1) / 2, cw);
-    let x_desc = Label::new(&panel.x_label, size, HPos::Center, VPos::Bottom);
+    let size = fit_size(x_label, AXIS_LABEL_FONT, cw.saturating_sub(8));
+    let centre = clamp_centre(x_label, size, (px0 + px1) / 2, cw);
+    let x_desc = Label::new(x_label, size, HPos::Center, VPos::Bottom);
     let x_desc_y = py1 + gap + tick_h as i32 + 8 + desc_h as i32;
     text::draw(cell, &x_desc, (centre, x_desc_y), mode)?;
 
     // A long y-axis label is shrunk to fit along the plot.
-    if !panel.y_label.is_empty() {
+    if !y_label.is_empty() {
         let avail = (py1 - py0).max(1) as u32;
-        let size = fit_size(&panel.y_label, AXIS_LABEL_FONT, avail);
-        let l = Label::new(&panel.y_label, size, HPos::Center, VPos::Top).vertical();
+        let size = fit_size(y_label, AXIS_LABEL_FONT, avail);
+        let l = Label::new(y_label, size, HPos::Center, VPos::Top).vertical();
         text::draw(cell, &l, (MARGIN as i32, (py0 + py1) / 2), mode)?;
     }
 
-    if show_legend {
-        let (lw, lh) = (legend_w as i32, legend_h as i32);
-        let (x0, y0) = match place {
-            LegendPlace::Inside { right, upper } => (
-                if right { px1 - LEGEND_INSET - lw } else { px0 + LEGEND_INSET },
-                if upper { py0 + LEGEND_INSET } else { py1 - LEGEND_INSET - lh },
-            ),
-            LegendPlace::Outside => (px1 + LEGEND_INSET + 4, py0),
-        };
-        draw_legend(cell, &legend, (x0, y0), (lw, lh), legend_row as i32, mode)?;
-    }
     Ok(())
 }
 
@@ -942,7 +1017,9 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
 /// figure is validated before anything is written: a figure without panels
 /// gives [`PlotError::NoPanels`], a panel without points
 /// [`PlotError::NoData`], a NaN or infinite sample [`PlotError::NonFinite`],
-/// and x/y vectors of different lengths [`PlotError::LengthMismatch`].
+/// and x/y vectors of different lengths [`PlotError::LengthMismatch`]; a
+/// heat map that is not a table of the centres' shape, or has no number at
+/// all, gives [`PlotError::InvalidHeatmap`].
 /// A folder that cannot be created is reported as [`PlotError::Io`], a file
 /// that cannot be written as [`PlotError::Output`], both naming the path.
 ///
@@ -952,6 +1029,9 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
 /// followed, and on any error neither file is left half written.
 pub fn write_figure(fig: &Figure, stem: &Path) -> Result<(PathBuf, PathBuf), PlotError> {
     let extents = validate(fig)?;
+    let heatmaps = (0..fig.heatmaps.len())
+        .map(|i| heatmap::prepare(&heatmap_name(fig, i), &fig.heatmaps[i]))
+        .collect::<Result<Vec<_>, _>>()?;
     if fig.width < MIN_PANEL.0 || fig.height < TITLE_BAND + MIN_PANEL.1 {
         return Err(PlotError::InvalidSize {
             width: fig.width,
@@ -982,7 +1062,7 @@ pub fn write_figure(fig: &Figure, stem: &Path) -> Result<(PathBuf, PathBuf), Plo
     let mut svg_text = String::new();
     guarded(|| {
         let root = SVGBackend::with_string(&mut svg_text, size).into_drawing_area();
-        draw_figure(&root, fig, &extents, TextMode::Native)?;
+        draw_figure(&root, fig, &extents, &heatmaps, TextMode::Native)?;
         root.present().map_err(backend_err)
     })?;
 
@@ -990,7 +1070,7 @@ pub fn write_figure(fig: &Figure, stem: &Path) -> Result<(PathBuf, PathBuf), Plo
     guarded(|| {
         let root = BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area();
         let mode = if text::per_glyph_available() { TextMode::PerGlyph } else { TextMode::Native };
-        draw_figure(&root, fig, &extents, mode)?;
+        draw_figure(&root, fig, &extents, &heatmaps, mode)?;
         root.present().map_err(backend_err)
     })?;
     let mut png_bytes = Vec::new();
