@@ -9,7 +9,7 @@ use clap::Args;
 use offcrane::design::{operability, DesignError, OperabilityCell, Statistic};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane_plot::{Figure, Marker, Panel, Series};
+use offcrane_plot::{ColourScale, Figure, Heatmap};
 
 use crate::loadchart::{positive, run_with_bar, statistic};
 use crate::Failure;
@@ -96,24 +96,55 @@ pub fn operability_csv(cells: &[Result<OperabilityCell, DesignError>], stat: Sta
     s
 }
 
-/// The table over Tp (x) and Hs (y): the cells that pass and those that
-/// fail.
-pub fn operability_figure(cells: &[OperabilityCell], case: &str, stat: Statistic, n: usize) -> Figure {
-    let mut fig = Figure::new(format!("Operability of {case}: {} of {n} lift attempts within capacity", stat.name()));
-    let mut p = Panel::new("pass / fail", "peak period Tp [s]", "significant wave height Hs [m]");
-    for (pass, label, marker) in [(true, "pass", Marker::Circle), (false, "fail", Marker::Cross)] {
-        let pts: Vec<&OperabilityCell> = cells.iter().filter(|c| c.assessment.pass() == pass).collect();
-        if !pts.is_empty() {
-            p.series.push(Series::markers(
-                label,
-                pts.iter().map(|c| c.tp_s).collect(),
-                pts.iter().map(|c| c.hs_m).collect(),
-                marker,
-            ));
+/// The heat map over Tp (x) and Hs (y): each cell coloured by its least
+/// margin (red: fails, green: passes) and labelled with the verdict, the
+/// margin and the criterion that governs.
+pub fn operability_figure(cells: &[OperabilityCell], case: &str, stat: Statistic, n: usize) -> Result<Figure, Failure> {
+    let mut tp: Vec<f64> = cells.iter().map(|c| c.tp_s).collect();
+    let mut hs: Vec<f64> = cells.iter().map(|c| c.hs_m).collect();
+    for v in [&mut tp, &mut hs] {
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+    }
+    let mut values = vec![vec![f64::NAN; tp.len()]; hs.len()];
+    let mut text = vec![vec![String::new(); tp.len()]; hs.len()];
+    for c in cells {
+        let (Some(ix), Some(iy)) = (tp.iter().position(|&t| t == c.tp_s), hs.iter().position(|&h| h == c.hs_m)) else {
+            continue;
+        };
+        let a = &c.assessment;
+        if let Some(g) = a.governing() {
+            values[iy][ix] = g.margin.clamp(-1.0, 1.0);
+            let verdict = if a.pass() { "pass" } else { "fail" };
+            text[iy][ix] = format!("{verdict} {:+.0}%\n{}", 100.0 * g.margin, g.name);
+        } else if let Some((seed, _)) = &a.failure {
+            text[iy][ix] = format!("run failed\nseed {seed}");
         }
     }
-    fig.push_panel(p);
-    fig
+    let mut fig = Figure::new(format!("Operability of {case}: {} of {n} lift attempts within capacity", stat.name()));
+    let mut map = Heatmap::new(
+        "least margin of the criteria (the one that governs named)",
+        "peak period Tp [s]",
+        "significant wave height Hs [m]",
+        tp,
+        hs,
+        values,
+    );
+    map.label = "least margin [-] (< 0: fails)".into();
+    map.scale = ColourScale::Diverging { pivot: 0.0, limit: Some(1.0) };
+    map.text = Some(text);
+    fig.push_heatmap(map);
+    // Room for two lines of text in each cell.
+    fig.height = fig.height.max(120 + 60 * fig_rows(cells));
+    Ok(fig)
+}
+
+/// The number of wave heights in `cells`.
+fn fig_rows(cells: &[OperabilityCell]) -> u32 {
+    let mut hs: Vec<f64> = cells.iter().map(|c| c.hs_m).collect();
+    hs.sort_by(f64::total_cmp);
+    hs.dedup();
+    hs.len() as u32
 }
 
 /// `offcrane operability SCENARIO --hs … --tp …`.
@@ -146,7 +177,7 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
     }
     let ok: Vec<OperabilityCell> = cells.iter().filter_map(|c| c.as_ref().ok().cloned()).collect();
     let name = a.scenario.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    offcrane_plot::write_figure(&operability_figure(&ok, &name, stat, n), &a.out.join("operability"))?;
+    offcrane_plot::write_figure(&operability_figure(&ok, &name, stat, n)?, &a.out.join("operability"))?;
     output::write_file(&a.out.join(OPERABILITY_OUTPUTS[0]), operability_csv(&cells, stat).as_bytes())
         .map_err(offcrane::Error::from)?;
     if !a.quiet {

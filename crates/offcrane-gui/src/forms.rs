@@ -554,6 +554,23 @@ impl Form<'_> {
         if let Some(tip) = &tip {
             label.clone().on_hover_text(tip.as_str());
         }
+        // A long array (a load chart's table) wraps three fields to a row,
+        // so that it does not widen the panel.
+        if let Value::Array(a) = v.clone() {
+            if a.len() > 3 {
+                ui.scope(|ui| {
+                    ui.set_max_width(3.0 * 78.0);
+                    ui.horizontal_wrapped(|ui| {
+                        for (i, e) in a.iter().enumerate() {
+                            let ipath = format!("{path}[{i}]");
+                            self.text_field(ui, &ipath, e, 70.0, tip.as_deref());
+                        }
+                    });
+                });
+                self.leaf_messages(ui, path, v);
+                return;
+            }
+        }
         ui.horizontal(|ui| match v {
             Value::Boolean(b) => {
                 let mut b = *b;
@@ -576,6 +593,12 @@ impl Form<'_> {
                 ui.label(other.to_string());
             }
         });
+        self.leaf_messages(ui, path, v);
+    }
+
+    /// The messages of a leaf's key and of an array's elements, in the
+    /// grid's last column.
+    fn leaf_messages(&mut self, ui: &mut Ui, path: &str, v: &Value) {
         let mut msgs: Vec<String> = self.message(path).into_iter().collect();
         if let Value::Array(a) = v {
             msgs.extend((0..a.len()).filter_map(|i| self.message(&format!("{path}[{i}]"))));

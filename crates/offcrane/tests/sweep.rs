@@ -279,6 +279,20 @@ fn cranes_are_built_once_per_structure_and_start_and_realisations_need_a_sea() {
     let t = run_all(&sweep, &dir.join("out"), None, 2);
     assert_eq!(t.rows.len(), 8);
     assert_eq!(sweep.cranes.built(), 4, "two radii × two shock absorber states; Hs changes no crane");
+    assert_eq!(sweep.cranes.equilibria(), 4, "one static equilibrium per crane, whatever the sea");
+    // The shared equilibrium gives the numbers a crane of its own gives.
+    let lone = sweep.cases[3].scenario.clone();
+    let a = offcrane::lifts::attempt(
+        std::sync::Arc::new(offcrane::model::Crane::new(&lone).unwrap()),
+        &lone,
+        lone.case.sea.as_ref().unwrap().state.seed,
+        &CancelToken::new(),
+    )
+    .unwrap();
+    let row = t.rows.iter().find(|r| r.cells[0] == "3").unwrap();
+    let cells = table::result_cells(&a, &sweep.keys());
+    let first = t.column("case").unwrap();
+    assert_eq!(&row.cells[first..], &cells[..], "grid case 3 run alone");
     let e = Sweep::new(&example("lc2.toml"), axes(&["load.mass_kg=1,2"]), 3).unwrap_err().to_string();
     assert!(e.contains("--realisations") && e.contains("no [sea]"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);

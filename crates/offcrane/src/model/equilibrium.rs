@@ -43,11 +43,29 @@ impl CraneModel {
                 free.extend(lay.load..lay.load + 3);
             }
         }
+        // With the hoist rope disengaged the structure's equilibrium depends
+        // on the crane, the base's pose and the formulation alone (the load
+        // hangs on nothing, the drives stand at their t = 0 positions): the
+        // first run on this crane finds it, the others take it, the same
+        // numbers whatever the order of the runs.
+        let on_deck = !matches!(self.load_start, LoadStart::InAir { .. });
+        let pose_key: [u64; 16] = std::array::from_fn(|k| base0.pose.as_slice()[k].to_bits());
+        let shared = self.crane.deck_equilibria.clone();
+        let cached = on_deck
+            .then(|| {
+                let list = shared.lock().unwrap_or_else(|p| p.into_inner());
+                list.iter()
+                    .find(|e| e.base_pose == pose_key && e.formulation == self.formulation)
+                    .map(|e| (e.x.clone(), e.iterations))
+            })
+            .flatten();
         let x0: Vec<f64> = free.iter().map(|&i| y[i]).collect();
         let scale: Vec<f64> = free.iter().map(|&i| if i == lay.psi { 1.0 } else { 0.1 }).collect();
         let names = self.state_names_for(&free);
         self.frozen = true;
-        let result = {
+        let result = if let Some((x, iterations)) = cached {
+            Ok(statics::NewtonReport { x, iterations, residual: 0.0 })
+        } else {
             let mut work = y.clone();
             statics::newton(
                 |x, r| {
@@ -65,6 +83,17 @@ impl CraneModel {
         };
         self.frozen = false;
         let report = result?;
+        if on_deck {
+            let mut list = shared.lock().unwrap_or_else(|p| p.into_inner());
+            if !list.iter().any(|e| e.base_pose == pose_key && e.formulation == self.formulation) {
+                list.push(DeckEquilibrium {
+                    base_pose: pose_key,
+                    formulation: self.formulation,
+                    x: report.x.clone(),
+                    iterations: report.iterations,
+                });
+            }
+        }
         for (slot, &i) in free.iter().enumerate() {
             y[i] = report.x[slot];
         }

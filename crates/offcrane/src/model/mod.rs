@@ -324,6 +324,24 @@ pub struct Crane {
     shock_absorber: ShockAbsorber,
     /// The element counts it was built with.
     structure: Discretization,
+    /// The static equilibria of the structure with the hoist rope
+    /// disengaged (a load starting on the deck), by the base's pose at
+    /// t = 0 and the formulation: found once and shared by every run on
+    /// this crane, since they depend on nothing else
+    /// ([`CraneModel::initial_state`]).
+    deck_equilibria: Arc<std::sync::Mutex<Vec<DeckEquilibrium>>>,
+}
+
+/// A static equilibrium of the structure with the hoist rope disengaged:
+/// the base's pose at t = 0 (its matrix's bits) and the formulation it
+/// holds for, the free coordinates and the Newton iterations that found
+/// them.
+#[derive(Debug, Clone)]
+struct DeckEquilibrium {
+    base_pose: [u64; 16],
+    formulation: Formulation,
+    x: Vec<f64>,
+    iterations: usize,
 }
 
 /// A crane in one run: the shared [`Crane`], what the run imposes on it
@@ -567,6 +585,7 @@ impl Crane {
             luffing_unstretched0: f64::INFINITY,
             shock_absorber: sa.clone(),
             structure: nd,
+            deck_equilibria: Arc::default(),
         };
         // Luffing rope: unstretched at the start angle ψ₀, structure undeformed.
         let mut probe = CraneModel::for_case(Arc::new(crane.clone()), case)?;
@@ -626,6 +645,13 @@ impl Crane {
     /// Unstretched length of the luffing rope, m.
     pub fn luffing_unstretched(&self) -> f64 {
         self.luffing_unstretched0
+    }
+
+    /// How many static equilibria with the hoist rope disengaged (a load
+    /// starting on the deck) runs on this crane have found and shared: one
+    /// per base pose at t = 0 and formulation.
+    pub fn deck_equilibria(&self) -> usize {
+        self.deck_equilibria.lock().map_or(0, |l| l.len())
     }
 
     /// The luffing angle ψ₀ it was built to start at, rad

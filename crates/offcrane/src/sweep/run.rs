@@ -167,6 +167,14 @@ impl Cranes {
     pub fn built(&self) -> usize {
         self.built.load(Ordering::Relaxed)
     }
+
+    /// How many static equilibria of a load on the deck the cranes' runs
+    /// have found (each shared by every later run on its crane and base
+    /// pose).
+    pub fn equilibria(&self) -> usize {
+        let map = self.map.lock().unwrap_or_else(|p| p.into_inner());
+        map.values().filter_map(|c| c.get()).filter_map(|c| c.as_ref().ok()).map(|c| c.deck_equilibria()).sum()
+    }
 }
 
 /// A sweep: its grid cases, their jobs, and where its folder's files come
