@@ -164,10 +164,11 @@ pub fn chart_figure(rows: &[ChartRow], case: &str, statistic: Statistic, realisa
     radii.sort_by(f64::total_cmp);
     radii.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     let mut fig = Figure::new(format!(
-        "Load chart of {case}: {} of {realisations} lift attempts within capacity",
+        "{case}: the largest load with the {} of {realisations} lift attempts within capacity",
         statistic.name()
     ));
-    fig.columns = radii.len().min(3);
+    // One radius a row, its legend beside it.
+    fig.columns = 1;
     for &r in &radii {
         let mut p =
             Panel::new(format!("working radius {r} m"), "significant wave height Hs [m]", "safe working load [t]");
@@ -260,7 +261,7 @@ fn write(
     file: &Path,
 ) -> Result<(), Failure> {
     let ok: Vec<ChartRow> = rows.iter().filter_map(|r| r.as_ref().ok().cloned()).collect();
-    let name = file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = offcrane::load_scenario(file).map(|l| l.scenario.case.name).unwrap_or_else(|_| file.display().to_string());
     offcrane_plot::write_figure(&chart_figure(&ok, &name, stat, n), &out.join("loadchart"))?;
     output::write_file(&out.join(LOADCHART_OUTPUTS[0]), chart_csv(rows, stat).as_bytes())
         .map_err(offcrane::Error::from)?;

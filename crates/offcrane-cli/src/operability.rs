@@ -176,7 +176,15 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
         return Err(Failure::input(format!("{}: {e}", a.scenario.display())));
     }
     let ok: Vec<OperabilityCell> = cells.iter().filter_map(|c| c.as_ref().ok().cloned()).collect();
-    let name = a.scenario.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    // The lift named by its case, load and radius.
+    let name = match offcrane::load_scenario(&a.scenario) {
+        Ok(l) => {
+            let sc = &l.scenario;
+            let r = offcrane::design::start_radius(sc).map(|r| format!(" at {r} m")).unwrap_or_default();
+            format!("{} ({:.1} t{r}, shock absorber {})", sc.case.name, sc.case.load.mass / 1e3, if sc.case.shock_absorber { "working" } else { "locked" })
+        }
+        Err(_) => a.scenario.display().to_string(),
+    };
     offcrane_plot::write_figure(&operability_figure(&ok, &name, stat, n)?, &a.out.join("operability"))?;
     output::write_file(&a.out.join(OPERABILITY_OUTPUTS[0]), operability_csv(&cells, stat).as_bytes())
         .map_err(offcrane::Error::from)?;

@@ -100,19 +100,14 @@ fn the_bisection_brackets_the_largest_passing_load() {
             let a = assess(&at, 4, Statistic::Max, &cranes, &CancelToken::new()).unwrap();
             assert_eq!(a.pass(), pass, "absorber {}: {mass} kg: {a:?}", r.shock_absorber);
         }
-        // The standard's chart: m·ψ(m) = static SWL.
+        // The standard's chart: m·ψ(m) ≤ static SWL, and just above it not.
         let m = r.standard_swl_kg.unwrap();
         let mut s = sc.clone();
         s.case.shock_absorber = r.shock_absorber;
-        s.case.load.mass = m;
-        let rep = offcrane::standards::report(&s, 2.5).unwrap();
-        let psi = if r.shock_absorber {
-            rep.en13852_1.dynamic_coefficient
-        } else {
-            rep.en13852_1.dynamic_coefficient_no_shock_absorber
-        }
-        .unwrap();
-        assert!((m * psi - r.static_swl_kg).abs() < 2.0 * psi, "{m} kg × ψ {psi} vs {}", r.static_swl_kg);
+        let psi = |mass: f64| offcrane::design::standard_psi(&s, 2.5, mass).unwrap();
+        assert!(m * psi(m) <= r.static_swl_kg, "{m} kg × ψ {}", psi(m));
+        let up = m + mass_tolerance(m);
+        assert!(up * psi(up) > r.static_swl_kg, "{up} kg × ψ {}", psi(up));
     }
 }
 

@@ -384,35 +384,51 @@ pub struct ChartRow {
     pub static_swl_kg: f64,
     /// The simulated chart's point.
     pub point: ChartPoint,
-    /// EN 13852-1's chart: the mass m with m·ψ(m) = static SWL, ψ the
-    /// standard's dynamic coefficient for this shock absorber state at Hs
-    /// from the model's hook stiffness (`None` if the standards cannot be
-    /// applied to the case: a base moved by its own series).
+    /// EN 13852-1's chart: the largest mass m found with m·ψ(m) ≤ static
+    /// SWL, ψ the standard's dynamic coefficient for this shock absorber
+    /// state at Hs from the model's hook stiffness ([`standard_swl`];
+    /// `None` if the standards cannot be applied to the case: a base moved
+    /// by its own series).
     pub standard_swl_kg: Option<f64>,
 }
 
-/// The standard's chart point: the mass m with m·ψ(m) = `swl` (kg), ψ
-/// EN 13852-1's dynamic coefficient of `scenario` at Hs `hs` with its
-/// shock absorber setting, by fixed-point iteration m ← swl/ψ(m) (ψ falls
-/// as m grows, so the iteration converges monotonically); to 1 kg.
-pub fn standard_swl(scenario: &Scenario, hs: f64, swl: f64) -> Option<f64> {
-    let mut m = swl;
-    for _ in 0..50 {
-        let mut sc = scenario.clone();
-        sc.case.load.mass = m;
-        let r = crate::standards::report(&sc, hs).ok()?;
-        let psi = if scenario.case.shock_absorber {
-            r.en13852_1.dynamic_coefficient
-        } else {
-            r.en13852_1.dynamic_coefficient_no_shock_absorber
-        }?;
-        let next = swl / psi;
-        if (next - m).abs() < 1.0 {
-            return Some(next);
-        }
-        m = next;
+/// EN 13852-1's dynamic coefficient ψ of `scenario` with its load of
+/// `mass` kg at Hs `hs` (m), for its shock absorber setting (`None` if the
+/// standards cannot be applied to the case).
+pub fn standard_psi(scenario: &Scenario, hs: f64, mass: f64) -> Option<f64> {
+    let mut sc = scenario.clone();
+    sc.case.load.mass = mass;
+    let r = crate::standards::report(&sc, hs).ok()?;
+    if scenario.case.shock_absorber {
+        r.en13852_1.dynamic_coefficient
+    } else {
+        r.en13852_1.dynamic_coefficient_no_shock_absorber
     }
-    Some(m)
+}
+
+/// The standard's chart point: the largest mass m ≤ `swl` (kg) found with
+/// m·ψ(m) ≤ `swl`, ψ EN 13852-1's dynamic coefficient of `scenario` at
+/// Hs `hs` with its shock absorber setting ([`standard_psi`]), by
+/// bisection on m to [`mass_tolerance`] as the simulated chart. ψ depends
+/// on m through √(K/m) and through the hook stiffness K, which the shock
+/// absorber's nonlinear characteristic makes depend on the load, so m·ψ(m)
+/// need not rise monotonically with m: the bisection finds a crossing, as
+/// the simulated chart's does.
+pub fn standard_swl(scenario: &Scenario, hs: f64, swl: f64) -> Option<f64> {
+    let over = |m: f64| standard_psi(scenario, hs, m).map(|psi| m * psi > swl);
+    if !over(swl)? {
+        return Some(swl);
+    }
+    let (mut lo, mut hi) = (0.0, swl);
+    while hi - lo > mass_tolerance(hi) {
+        let mid = 0.5 * (lo + hi);
+        if over(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(lo)
 }
 
 /// The load chart of the case file `case_file` over working radii
