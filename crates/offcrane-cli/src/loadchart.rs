@@ -32,7 +32,19 @@ pub struct LoadchartArgs {
     /// Peak periods, s (sea.tp_s; default: the case's own).
     #[arg(long, value_name = "S,S,…", value_delimiter = ',', allow_hyphen_values = true)]
     pub tp: Option<Vec<f64>>,
-    /// Lift attempts per load (seeds of the sea state from the case's seed).
+    /// How each lift is judged and run.
+    #[command(flatten)]
+    pub judge: JudgeArgs,
+    /// The folder of loadchart.csv and loadchart.png/.svg.
+    #[arg(long, value_name = "DIR", default_value = "out/loadchart")]
+    pub out: PathBuf,
+}
+
+/// The flags of a command that judges lifts over their attempts.
+#[derive(Debug, Args)]
+pub struct JudgeArgs {
+    /// Lift attempts per lift judged (seeds of the sea state from the
+    /// case's seed).
     #[arg(long, value_name = "N", default_value_t = 20, allow_hyphen_values = true)]
     pub realisations: i64,
     /// The statistic of the peaks over the attempts: max, pNN (e.g. p90) or
@@ -42,12 +54,21 @@ pub struct LoadchartArgs {
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub threads: Option<i64>,
-    /// The folder of loadchart.csv and loadchart.png/.svg.
-    #[arg(long, value_name = "DIR", default_value = "out/loadchart")]
-    pub out: PathBuf,
     /// No progress bar and no table.
     #[arg(long, short)]
     pub quiet: bool,
+}
+
+impl JudgeArgs {
+    /// The realisations and statistic checked, and a pool of the threads.
+    pub fn checked(&self) -> Result<(usize, Statistic, rayon::ThreadPool), Failure> {
+        let (n, stat) = statistic(self.realisations, &self.statistic)?;
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(crate::sweep::threads(self.threads)?)
+            .build()
+            .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
+        Ok((n, stat, pool))
+    }
 }
 
 /// Checks a list of positive values of `flag`.
@@ -214,18 +235,13 @@ pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
     if let Some(tp) = &a.tp {
         positive("--tp", tp)?;
     }
-    let (n, stat) = statistic(a.realisations, &a.statistic)?;
-    let threads = crate::sweep::threads(a.threads)?;
+    let (n, stat, pool) = a.judge.checked()?;
     output::prepare_folder(&a.out, &LOADCHART_OUTPUTS).map_err(Failure::output_folder)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
     let counter = AtomicUsize::new(0);
     let points = a.radius.len() * a.hs.len() * a.tp.as_ref().map_or(1, Vec::len) * 2;
     let started = Instant::now();
     // About eight bisection steps a point (0.5 % of a few tens of tonnes).
-    let rows = run_with_bar(points * n * 8, a.quiet, &counter, || {
+    let rows = run_with_bar(points * n * 8, a.judge.quiet, &counter, || {
         pool.install(|| load_chart(&a.scenario, &a.radius, &a.hs, a.tp.as_deref(), n, stat, cancel, &counter))
     })
     .map_err(|e| Failure::input(e.to_string()))?;
@@ -240,7 +256,7 @@ pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
         return Err(Failure::input(format!("{}: {e}", a.scenario.display())));
     }
     write(&a.out, &rows, stat, n, &a.scenario)?;
-    if !a.quiet {
+    if !a.judge.quiet {
         print_chart(&rows);
         println!(
             "{} lift attempts in {:.1} s; wrote {} in {}",
@@ -261,7 +277,8 @@ fn write(
     file: &Path,
 ) -> Result<(), Failure> {
     let ok: Vec<ChartRow> = rows.iter().filter_map(|r| r.as_ref().ok().cloned()).collect();
-    let name = offcrane::load_scenario(file).map(|l| l.scenario.case.name).unwrap_or_else(|_| file.display().to_string());
+    let name =
+        offcrane::load_scenario(file).map(|l| l.scenario.case.name).unwrap_or_else(|_| file.display().to_string());
     offcrane_plot::write_figure(&chart_figure(&ok, &name, stat, n), &out.join("loadchart"))?;
     output::write_file(&out.join(LOADCHART_OUTPUTS[0]), chart_csv(rows, stat).as_bytes())
         .map_err(offcrane::Error::from)?;

@@ -11,7 +11,7 @@ use offcrane::output;
 use offcrane::simulate::CancelToken;
 use offcrane_plot::{ColourScale, Figure, Heatmap};
 
-use crate::loadchart::{positive, run_with_bar, statistic};
+use crate::loadchart::{positive, run_with_bar, JudgeArgs};
 use crate::Failure;
 
 /// The files written into `--out`.
@@ -29,21 +29,12 @@ pub struct OperabilityArgs {
     /// Peak periods, s (sea.tp_s).
     #[arg(long, value_name = "S,S,…", value_delimiter = ',', required = true, allow_hyphen_values = true)]
     pub tp: Vec<f64>,
-    /// Lift attempts per cell (seeds of the sea state from the case's seed).
-    #[arg(long, value_name = "N", default_value_t = 20, allow_hyphen_values = true)]
-    pub realisations: i64,
-    /// The statistic of the peaks over the attempts: max, pNN or gumbel.
-    #[arg(long, value_name = "STAT", default_value = "max")]
-    pub statistic: String,
-    /// Worker threads (default: all cores).
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub threads: Option<i64>,
+    /// How each cell's lift is judged and run.
+    #[command(flatten)]
+    pub judge: JudgeArgs,
     /// The folder of operability.csv and operability.png/.svg.
     #[arg(long, value_name = "DIR", default_value = "out/operability")]
     pub out: PathBuf,
-    /// No progress bar and no table.
-    #[arg(long, short)]
-    pub quiet: bool,
 }
 
 /// The criteria's names in a table's cells, in the first judged cell's order.
@@ -153,16 +144,11 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
         return Err(Failure::input("--hs: each value must be a number ≥ 0 (m)"));
     }
     positive("--tp", &a.tp)?;
-    let (n, stat) = statistic(a.realisations, &a.statistic)?;
-    let threads = crate::sweep::threads(a.threads)?;
+    let (n, stat, pool) = a.judge.checked()?;
     output::prepare_folder(&a.out, &OPERABILITY_OUTPUTS).map_err(Failure::output_folder)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
     let counter = AtomicUsize::new(0);
     let started = Instant::now();
-    let cells = run_with_bar(a.hs.len() * a.tp.len() * n, a.quiet, &counter, || {
+    let cells = run_with_bar(a.hs.len() * a.tp.len() * n, a.judge.quiet, &counter, || {
         pool.install(|| operability(&a.scenario, &a.hs, &a.tp, n, stat, cancel, &counter))
     })
     .map_err(|e| Failure::input(e.to_string()))?;
@@ -181,14 +167,19 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
         Ok(l) => {
             let sc = &l.scenario;
             let r = offcrane::design::start_radius(sc).map(|r| format!(" at {r} m")).unwrap_or_default();
-            format!("{} ({:.1} t{r}, shock absorber {})", sc.case.name, sc.case.load.mass / 1e3, if sc.case.shock_absorber { "working" } else { "locked" })
+            format!(
+                "{} ({:.1} t{r}, shock absorber {})",
+                sc.case.name,
+                sc.case.load.mass / 1e3,
+                if sc.case.shock_absorber { "working" } else { "locked" }
+            )
         }
         Err(_) => a.scenario.display().to_string(),
     };
     offcrane_plot::write_figure(&operability_figure(&ok, &name, stat, n)?, &a.out.join("operability"))?;
     output::write_file(&a.out.join(OPERABILITY_OUTPUTS[0]), operability_csv(&cells, stat).as_bytes())
         .map_err(offcrane::Error::from)?;
-    if !a.quiet {
+    if !a.judge.quiet {
         println!("{:>6} {:>6}  {:<5} {:<13} margin", "Hs", "Tp", "lift", "governs");
         for c in &ok {
             let g = c.assessment.governing();

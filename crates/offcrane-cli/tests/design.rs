@@ -58,7 +58,19 @@ fn a_load_chart_and_an_operability_table_are_written_with_their_figures() {
         assert!(std::fs::metadata(out.join(f)).unwrap().len() > 1000, "{f}");
     }
     let out = dir.join("operability");
-    let o = run(&["operability", s(&case), "--hs", "1,3", "--tp", "7,9", "--realisations", "2", "--out", s(&out), "--quiet"]);
+    let o = run(&[
+        "operability",
+        s(&case),
+        "--hs",
+        "1,3",
+        "--tp",
+        "7,9",
+        "--realisations",
+        "2",
+        "--out",
+        s(&out),
+        "--quiet",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let rows = csv(&out.join("operability.csv"));
     assert_eq!(rows.len(), 5, "2 Hs × 2 Tp");
@@ -79,7 +91,8 @@ fn sizing_writes_the_optimum_and_the_trade_off() {
     let lc1 = examples().join("lc1.toml");
     let o = run(&["size-absorber", s(&lc1), "--vary", "s1_N=6e4..1.4e5", "--trade-off-points", "5", "--out", s(&out)]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("sizing.json")).unwrap()).unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sizing.json")).unwrap()).unwrap();
     let opt = j["optimum"]["hoist_peak_N"].as_f64().unwrap();
     let own = j["original"]["hoist_peak_N"].as_f64().unwrap();
     assert!(opt <= own, "{opt} vs {own}");
@@ -108,7 +121,10 @@ fn bad_input_is_one_line_and_exit_code_2() {
         (vec!["loadchart", s(&case), "--radius", "0", "--hs", "1"], "--radius"),
         (vec!["loadchart", s(&case), "--radius", "50", "--hs", "1"], "boom.radius_m"),
         (vec!["loadchart", s(&case), "--radius", "22", "--hs", "1", "--statistic", "mean"], "--statistic"),
-        (vec!["loadchart", s(&case), "--radius", "22", "--hs", "1", "--statistic", "gumbel", "--realisations", "1"], "gumbel"),
+        (
+            vec!["loadchart", s(&case), "--radius", "22", "--hs", "1", "--statistic", "gumbel", "--realisations", "1"],
+            "gumbel",
+        ),
         (vec!["loadchart", s(&no_capacity), "--radius", "22", "--hs", "1", "--realisations", "1"], "[capacity]"),
         (vec!["loadchart", s(&lc2), "--radius", "22", "--hs", "1"], "sea"),
         (vec!["operability", s(&case), "--hs", "1", "--tp", "0"], "--tp"),

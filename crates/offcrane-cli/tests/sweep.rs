@@ -216,3 +216,27 @@ fn bad_grids_and_flags_are_refused_before_any_run() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn kept_time_series_are_those_of_single_runs() {
+    let dir = temp("series");
+    let out = dir.join("sweep");
+    ok(&run(&[
+        "sweep",
+        s(&examples().join("lc1.toml")),
+        "--grid",
+        "load.mass_kg=12000,18000",
+        "--keep-timeseries",
+        "--out",
+        s(&out),
+        "--quiet",
+    ]));
+    let single = dir.join("single");
+    ok(&run(&["run", s(&examples().join("lc1.toml")), "--out", s(&single), "--no-plots", "--quiet"]));
+    let kept = std::fs::read_to_string(out.join("timeseries/case-00001-r0000.csv")).unwrap();
+    let alone = std::fs::read_to_string(single.join("timeseries.csv")).unwrap();
+    assert!(kept.lines().count() > 1000, "{} rows", kept.lines().count());
+    assert_eq!(kept, alone, "grid case 1 (18 t) is LC-1 itself");
+    assert!(out.join("timeseries/case-00000-r0000.csv").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
