@@ -42,8 +42,14 @@ fn summary(sc: &Scenario) -> String {
     } else {
         format!("flexible {}/{}/{} elements", s.pedestal, s.a_frame, s.boom)
     };
+    // The boom's start: angle and working radius (the reader has checked it).
+    let boom = sc
+        .crane
+        .start_angle(sc.case.boom)
+        .map(|psi| format!(", boom at {:.2}°, radius {:.2} m", psi.to_degrees(), sc.crane.working_radius(psi)))
+        .unwrap_or_default();
     format!(
-        "case {} on {} ({crane}, shock absorber {}, t_end {} s, {})",
+        "case {} on {} ({crane}, shock absorber {}{boom}, t_end {} s, {})",
         short_name(&sc.case.name),
         short_name(&sc.crane.name),
         if sc.case.shock_absorber { "working" } else { "locked" },
