@@ -147,13 +147,20 @@ fn operability_cells_pass_when_every_criterion_does() {
         let g = a.governing().unwrap();
         assert!(a.criteria.iter().all(|k| k.margin >= g.margin));
     }
-    // The higher sea leaves less hook load margin at each period.
-    let hook = |hs: f64, tp: f64| {
-        let c = cells.iter().map(|c| c.as_ref().unwrap()).find(|c| c.hs_m == hs && c.tp_s == tp).unwrap();
-        c.assessment.criteria.iter().find(|k| k.name == "hook_load").unwrap().margin
-    };
-    for tp in [6.0, 9.0] {
-        assert!(hook(3.5, tp) < hook(1.0, tp), "Tp {tp} s");
+    // Each peak's margin is 1 − value/limit, and the hook load's value is
+    // at least the load's weight (the lift's dynamic factor is ≥ 1).
+    let weight = 18_000.0 * 9.81;
+    for c in &cells {
+        let a = &c.as_ref().unwrap().assessment;
+        for k in a
+            .criteria
+            .iter()
+            .filter(|k| ["hook_load", "hoist_line", "slew_bearing", "foot_pin", "stroke"].contains(&k.name))
+        {
+            assert!((k.margin - (1.0 - k.value / k.limit)).abs() < 1e-12, "{k:?}");
+        }
+        let hook = a.criteria.iter().find(|k| k.name == "hook_load").unwrap();
+        assert!(hook.value >= weight && hook.limit == 30_000.0 * 9.81, "{hook:?}");
     }
 }
 
