@@ -18,6 +18,7 @@ use crate::modes_view::ModesView;
 use crate::plots::Plots;
 use crate::runs::Runs;
 use crate::sea_view::SeaView;
+use crate::sweep_view::{SweepAction, SweepView};
 
 /// The folder of the shipped examples.
 pub fn examples_dir() -> PathBuf {
@@ -49,6 +50,9 @@ pub enum View {
     /// The sea state: its forms, its preview, realisations and their
     /// statistics beside the standards.
     Sea,
+    /// A grid of cases over the case file's keys (`offcrane::sweep`): the
+    /// grid, the runs on a worker thread, the table.
+    Sweep,
 }
 
 /// The structure of the quick toggle "flexible": pedestal, A-frame, boom
@@ -73,6 +77,8 @@ pub struct OffcraneApp {
     pub modes: ModesView,
     /// The sea tab's state (the realisations running on their thread).
     pub sea: SeaView,
+    /// The sweep tab's state (the sweep running on its thread).
+    pub sweep: SweepView,
     /// The last file message (saved, or why opening failed).
     pub message: Option<(String, bool)>,
     /// The view of the main area.
@@ -101,6 +107,7 @@ impl OffcraneApp {
             crane: CraneView::default(),
             modes: ModesView::default(),
             sea: SeaView::default(),
+            sweep: SweepView::default(),
             message: None,
             view: View::Results,
             export: Exports::default(),
@@ -115,7 +122,9 @@ impl OffcraneApp {
     pub fn open(&mut self, path: &Path) -> Result<(), String> {
         match offcrane::load_scenario(path) {
             Ok(loaded) => {
-                self.editor = Some(Editor::new(&loaded.scenario, path));
+                let editor = Editor::new(&loaded.scenario, path);
+                self.sweep.case_saved(&editor);
+                self.editor = Some(editor);
                 self.message = Some((format!("opened {}", path.display()), false));
                 Ok(())
             }
@@ -152,6 +161,7 @@ impl OffcraneApp {
             let text = offcrane::scenario::to_toml(scenario);
             offcrane::output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())?;
             editor.file = path.to_owned();
+            self.sweep.case_saved(editor);
             Ok(format!("saved {}", path.display()))
         })();
         self.report(result)
@@ -232,6 +242,7 @@ impl OffcraneApp {
         self.ctx = Some(ctx.clone());
         self.runs.poll();
         self.sea.poll();
+        self.sweep.poll();
         if self.runs.running().is_some() {
             ctx.request_repaint_after(Duration::from_millis(50));
         }
@@ -261,6 +272,7 @@ impl OffcraneApp {
                 ui.selectable_value(&mut self.view, View::ShockAbsorber, "Shock absorber");
                 ui.selectable_value(&mut self.view, View::Modes, "Modes");
                 ui.selectable_value(&mut self.view, View::Sea, "Sea state");
+                ui.selectable_value(&mut self.view, View::Sweep, "Sweep");
             });
             ui.separator();
             match self.view {
@@ -312,6 +324,19 @@ impl OffcraneApp {
                         }
                     };
                     self.sea.ui(ui, self.editor.as_mut(), &self.docs, wake);
+                }
+                View::Sweep => {
+                    let ctx = self.ctx.clone();
+                    let wake = move || {
+                        if let Some(ctx) = &ctx {
+                            ctx.request_repaint();
+                        }
+                    };
+                    if self.sweep.ui(ui, self.editor.as_ref(), wake) == Some(SweepAction::SaveCase) {
+                        if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
+                            let _ = self.save_to(&path);
+                        }
+                    }
                 }
             }
         });

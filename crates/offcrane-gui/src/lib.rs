@@ -15,5 +15,6 @@ pub mod runner;
 pub mod runs;
 pub mod screenshot;
 pub mod sea_view;
+pub mod sweep_view;
 
 pub use app::OffcraneApp;

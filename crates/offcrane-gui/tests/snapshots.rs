@@ -280,3 +280,38 @@ fn lc5_sea_realisations() {
         }
     });
 }
+
+/// A finished sweep of LC-2 over its load and the shock absorber, its
+/// runs shortened to 5 s by a third axis: the grid, the count, the table
+/// and the plot of the peak hook load. The folder is named relative to
+/// the crate, so that the image does not depend on where the checkout is.
+#[test]
+fn lc2_sweep() {
+    use offcrane_gui::sweep_view::{AxisText, RUN_SWEEP};
+    snapshot("lc2-sweep", |h| {
+        open(h, "lc2.toml");
+        h.get_by_label("Sweep").click();
+        h.step();
+        let folder = Path::new("../../target/gui-sweep-snapshot");
+        let _ = std::fs::remove_dir_all(folder);
+        let sweep = &mut h.state_mut().sweep;
+        sweep.axes = [("load.mass_kg", "12000, 18000"), ("shock_absorber", "true, false"), ("run.t_end_s", "5")]
+            .map(|(key, values)| AxisText { key: key.into(), values: values.into() })
+            .to_vec();
+        sweep.folder_text = folder.display().to_string();
+        h.step();
+        h.step();
+        h.get_by_label(RUN_SWEEP).click();
+        h.step();
+        assert!(h.state().sweep.running(), "the sweep started: {:?}", h.state().sweep.start_error);
+        let start = Instant::now();
+        while h.state().sweep.running() {
+            assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the sweep");
+            h.step();
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        h.step();
+        let table = h.state().sweep.table().expect("the table");
+        assert_eq!(table.rows.len(), 4);
+    });
+}

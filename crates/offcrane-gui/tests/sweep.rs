@@ -1,0 +1,273 @@
+//! The sweep tab (headless, no renderer): a grid typed into its fields,
+//! checked by the library as it is typed, run on its worker thread into a
+//! folder whose table the tab shows as the library reads it back; Cancel
+//! leaves complete rows, and a resumed run completes the table as an
+//! uninterrupted sweep writes it.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::{example, opened, set_field, shows, step_until};
+use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::Harness;
+use offcrane::sweep::table::Table;
+use offcrane::sweep::{parse_axis, Sweep, STATISTICS_FILE, TABLE_FILE};
+use offcrane::CancelToken;
+use offcrane_gui::sweep_view::{cell_text, ADD_AXIS, KEY_COLUMNS, RESUME, RUN_SWEEP};
+use offcrane_gui::OffcraneApp;
+
+/// A fresh temporary folder for test `name`.
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("offcrane-gui-sweep-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// `name` open on the sweep tab.
+fn sweep_tab(name: &str) -> Harness<'static, OffcraneApp> {
+    let mut h = opened(name);
+    h.get_by_label("Sweep").click();
+    h.step();
+    h.step();
+    h
+}
+
+/// Types the axes `specs` (`KEY=V1,V2,…`) into the tab, adding their rows.
+fn type_axes(h: &mut Harness<'_, OffcraneApp>, specs: &[&str]) {
+    for (i, spec) in specs.iter().enumerate() {
+        let (key, values) = spec.split_once('=').unwrap();
+        h.get_by_label(ADD_AXIS).click();
+        h.step();
+        h.step();
+        set_field(h, &format!("axis {} key", i + 1), key);
+        set_field(h, &format!("axis {} values", i + 1), values);
+    }
+}
+
+fn run_disabled(h: &Harness<'_, OffcraneApp>) -> bool {
+    h.get_by_label(RUN_SWEEP).accesskit_node().is_disabled()
+}
+
+/// Presses Run the sweep and waits for the sweep's end.
+fn run_sweep(h: &mut Harness<'_, OffcraneApp>) {
+    let app = h.state_mut();
+    let problem = app.sweep.run_problem(app.editor.as_ref());
+    assert!(!run_disabled(h), "Run the sweep is disabled: {problem:?}");
+    h.get_by_label(RUN_SWEEP).click();
+    h.step();
+    assert!(h.state().sweep.running(), "the sweep started: {:?}", h.state().sweep.start_error);
+    step_until(h, "the sweep", |app| !app.sweep.running());
+    h.step();
+}
+
+/// The uninterrupted sweep of `specs` over `case` into `dir`, by the
+/// library alone; its table's text.
+fn library_sweep(case: &Path, specs: &[&str], dir: &Path) -> String {
+    let axes = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
+    let sweep = Sweep::new(case, axes, 1).unwrap();
+    let jobs = sweep.prepare(dir, None, false).unwrap();
+    sweep.run(dir, &jobs, false, &CancelToken::new(), &|_, _| {}).unwrap();
+    sweep.finish(dir).unwrap();
+    std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap()
+}
+
+/// Every cell of the table's grid and key columns is shown as the tab
+/// formats it, as often as the table has it.
+fn assert_cells_shown(h: &Harness<'_, OffcraneApp>, table: &Table, columns: &[&str]) {
+    let mut expected: std::collections::BTreeMap<String, usize> = Default::default();
+    for c in columns {
+        let i = table.column(c).unwrap_or_else(|| panic!("column {c}"));
+        for r in &table.rows {
+            *expected.entry(cell_text(c, &r.cells[i])).or_default() += 1;
+        }
+    }
+    for (text, n) in expected {
+        let shown = h.query_all_by_label(&text).count();
+        assert!(shown >= n, "{text} shown {shown} times, the table has it {n} times");
+    }
+}
+
+/// LC-2 over its load and the shock absorber: the tab counts the runs, and
+/// after the sweep shows the table the library reads back from the folder
+/// (`Table::read`), which is the one `Sweep::finish` wrote.
+#[test]
+fn a_grid_runs_into_the_table_the_library_reads_back() {
+    let mut h = sweep_tab("lc2.toml");
+    let dir = temp("grid");
+    let specs = ["load.mass_kg=12000,18000", "shock_absorber=true,false", "run.t_end_s=5"];
+    type_axes(&mut h, &specs);
+    set_field(&mut h, "output folder", dir.to_str().unwrap());
+    h.get_by_label("4 cases × 1 realisation = 4 runs");
+    assert!(shows(&h, "One run per grid case: the case has no [sea]"));
+    run_sweep(&mut h);
+
+    let r = h.state().sweep.result.clone().expect("a result");
+    assert!(!r.cancelled && r.error.is_none(), "{:?}", r.error);
+    assert_eq!((r.written, r.failed, r.jobs, r.kept), (4, 0, 4, 0));
+    let read = Table::read(&dir.join(TABLE_FILE)).unwrap();
+    assert_eq!(h.state().sweep.table(), Some(&read));
+    assert_eq!(read.rows.len(), 4);
+    assert!(h.state().sweep.statistics().is_none(), "one realisation: no statistics");
+    assert!(!dir.join(STATISTICS_FILE).exists());
+    // The grid's order: the last axis fastest.
+    let col = |name: &str| read.column(name).unwrap();
+    let grid: Vec<(&str, &str)> = read
+        .rows
+        .iter()
+        .map(|r| (r.cells[col("load.mass_kg")].as_str(), r.cells[col("shock_absorber")].as_str()))
+        .collect();
+    assert_eq!(grid, [("12000", "true"), ("12000", "false"), ("18000", "true"), ("18000", "false")]);
+    assert!(read.rows.iter().all(|r| r.cells[col("status")] == "ok"));
+    let mut columns = vec!["load.mass_kg", "shock_absorber", "run.t_end_s"];
+    columns.extend(KEY_COLUMNS);
+    assert_cells_shown(&h, &read, &columns);
+    for c in ["hook_load_max_N (kN)", "hoist_tension_max_N (kN)", "sa_stroke_max_m (m)", "dynamic_factor"] {
+        h.get_by_label(c);
+    }
+    assert!(shows(&h, "4 runs (0 failed): 4 rows in "));
+    // The table is the library's: an uninterrupted sweep gives the same file.
+    let again = temp("grid-library");
+    assert_eq!(
+        library_sweep(&example("lc2.toml"), &specs, &again),
+        std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap()
+    );
+
+    // The folder holds a table now: Run again is refused until "resume"
+    // is ticked, which runs nothing more and shows the same table.
+    assert!(run_disabled(&h));
+    assert!(shows(&h, &format!("tick \"{RESUME}\" to continue that sweep")));
+    h.get_by_label(RESUME).click();
+    h.step();
+    run_sweep(&mut h);
+    let r = h.state().sweep.result.clone().unwrap();
+    assert_eq!((r.written, r.kept), (0, 4));
+    assert_eq!(h.state().sweep.table(), Some(&read));
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&again);
+}
+
+/// A key the reader refuses and a value that breaks a rule show the
+/// library's message beside their axis and disable Run; a text that is
+/// not an axis shows `parse_axis`'s; a case with unsaved edits is not
+/// swept until it is saved ("Save the case", as File > Save).
+#[test]
+fn bad_keys_and_unsaved_edits_disable_run() {
+    let mut h = sweep_tab("lc2.toml");
+    let dir = temp("bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    // A copy of LC-2 (self-contained) to edit and save.
+    let case = dir.join("lc2.toml");
+    h.state_mut().save_to(&case).unwrap();
+    h.step();
+    set_field(&mut h, "output folder", dir.join("out").to_str().unwrap());
+    assert!(!run_disabled(&h), "no axis: the case itself, one run");
+    h.get_by_label("1 case × 1 realisation = 1 run");
+
+    type_axes(&mut h, &["load.mass_kgg=12000,18000"]);
+    let expected = Sweep::new(&case, vec![parse_axis("load.mass_kgg=12000,18000").unwrap()], 1).unwrap_err();
+    let message = expected.to_string();
+    assert!(message.contains("mass_kgg"), "{message}");
+    assert!(shows(&h, &message), "the library's message: {message}");
+    assert!(run_disabled(&h));
+
+    set_field(&mut h, "axis 1 key", "load.mass_kg");
+    set_field(&mut h, "axis 1 values", "12000,-5");
+    let message = Sweep::new(&case, vec![parse_axis("load.mass_kg=12000,-5").unwrap()], 1).unwrap_err().to_string();
+    assert!(message.contains("load.mass_kg") && message.contains("-5"), "{message}");
+    h.get_by_label(&message);
+    assert!(run_disabled(&h));
+
+    set_field(&mut h, "axis 1 values", "12000,");
+    let message = parse_axis("load.mass_kg=12000,").unwrap_err().to_string();
+    h.get_by_label(&message);
+    assert!(run_disabled(&h));
+
+    set_field(&mut h, "axis 1 values", "12000,18000");
+    h.get_by_label("2 cases × 1 realisation = 2 runs");
+    assert!(!run_disabled(&h));
+
+    // An edit of the case: the file is not the case edited any more.
+    set_field(&mut h, "run.t_end_s", "5");
+    assert!(shows(&h, "the case has unsaved edits: the sweep reads the case file"));
+    assert!(run_disabled(&h));
+    h.get_by_label("Save the case").click();
+    h.step();
+    h.step();
+    assert_eq!(offcrane::load_scenario(&case).unwrap().scenario.case.run.t_end, 5.0);
+    assert!(!shows(&h, "unsaved edits"));
+    assert!(!run_disabled(&h));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Cancel part way leaves only complete rows in the folder and says that
+/// resume continues; the resumed run completes the table, byte for byte
+/// the table of an uninterrupted sweep.
+#[test]
+fn cancel_leaves_complete_rows_and_resume_completes_the_table() {
+    let mut h = sweep_tab("lc2.toml");
+    let dir = temp("cancel");
+    let specs = ["load.mass_kg=10000,11000,12000,13000,14000,15000,16000,17000,18000,19000,20000,21000"];
+    type_axes(&mut h, &specs);
+    set_field(&mut h, "output folder", dir.to_str().unwrap());
+    h.get_by_label("12 cases × 1 realisation = 12 runs");
+    h.get_by_label(RUN_SWEEP).click();
+    h.step();
+    assert!(h.state().sweep.running());
+    step_until(&mut h, "the first row", |app| app.sweep.job.as_ref().is_none_or(|j| j.done() >= 1));
+    assert!(h.state().sweep.running(), "the sweep was over before it could be cancelled");
+    assert!(shows(&h, " / 12 runs done"), "the progress bar");
+    h.get_by_label("Cancel").click();
+    h.step();
+    step_until(&mut h, "the cancel", |app| !app.sweep.running());
+    h.step();
+    let r = h.state().sweep.result.clone().unwrap();
+    assert!(r.cancelled);
+    let read = Table::read(&dir.join(TABLE_FILE)).unwrap();
+    let rows = read.rows.len();
+    assert!((1..12).contains(&rows), "{rows} rows");
+    assert_eq!(r.written, rows);
+    assert!(read.rows.iter().all(|row| row.cells[read.column("status").unwrap()] == "ok"), "complete rows");
+    let text = std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap();
+    assert!(text.ends_with('\n') && text.lines().count() == rows + 1, "whole lines only");
+    assert_eq!(h.state().sweep.table(), Some(&read));
+    assert!(shows(&h, "--resume continues"));
+    assert!(h.state().sweep.resume, "resume is ticked");
+
+    run_sweep(&mut h);
+    let r = h.state().sweep.result.clone().unwrap();
+    assert!(!r.cancelled && r.error.is_none(), "{:?}", r.error);
+    assert_eq!((r.kept, r.written), (rows, 12 - rows));
+    let reference = temp("cancel-reference");
+    let uninterrupted = library_sweep(&example("lc2.toml"), &specs, &reference);
+    assert_eq!(std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap(), uninterrupted);
+    assert_eq!(h.state().sweep.table(), Some(&Table::read(&dir.join(TABLE_FILE)).unwrap()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&reference);
+}
+
+/// With a sea state and two realisations per case, the tab shows the
+/// library's per-case statistics (`statistics.csv` read back).
+#[test]
+fn realisations_give_the_statistics_of_the_library() {
+    let mut h = sweep_tab("lc5-sea.toml");
+    let dir = temp("statistics");
+    type_axes(&mut h, &["sea.hs_m=1.5,2.5", "run.t_end_s=4"]);
+    set_field(&mut h, "realisations per case", "2");
+    set_field(&mut h, "output folder", dir.to_str().unwrap());
+    h.get_by_label("2 cases × 2 realisations = 4 runs");
+    run_sweep(&mut h);
+    let r = h.state().sweep.result.clone().unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    let stats = Table::read(&dir.join(STATISTICS_FILE)).unwrap();
+    assert_eq!(h.state().sweep.statistics(), Some(&stats));
+    assert_eq!(stats.rows.len(), 2);
+    let table = Table::read(&dir.join(TABLE_FILE)).unwrap();
+    let text = std::fs::read_to_string(dir.join(STATISTICS_FILE)).unwrap();
+    assert_eq!(text, table.statistics(&["sea.hs_m".into(), "run.t_end_s".into()]));
+    let columns: Vec<String> = KEY_COLUMNS.iter().flat_map(|c| [format!("{c}.mean"), format!("{c}.max")]).collect();
+    let columns: Vec<&str> = columns.iter().map(String::as_str).collect();
+    assert_cells_shown(&h, &stats, &columns);
+    h.get_by_label("hook_load_max_N.mean (kN)");
+    let _ = std::fs::remove_dir_all(&dir);
+}
