@@ -495,7 +495,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
         if t.header != manifest.header {
             return Err(err(format!("{}: its header is not the sweep's", d.join(TABLE_FILE).display())));
         }
-        let id_col = t.column("id").expect("the sweep's header has an id");
+        let id_col = t
+            .column("id")
+            .ok_or_else(|| err(format!("{}: the header has no id column", d.join(MANIFEST_FILE).display())))?;
         for r in t.rows {
             let id = r.cells[id_col].clone();
             match seen.get(&id) {
