@@ -38,16 +38,10 @@ pub const SHOWN_STATISTICS: [&str; 4] = ["mean", "p90", "max", "gumbel_location"
 pub const PROBABILITIES: [&str; 3] =
     ["re_hit_probability", "slack_after_lift_off_probability", "no_lift_off_probability"];
 
-/// The result columns the plot offers.
-pub const PLOT_COLUMNS: [&str; 7] = [
-    "hook_load_max_N",
-    "dynamic_factor",
-    "hoist_tension_max_N",
-    "luffing_tension_max_N",
-    "sa_stroke_max_m",
-    "slew_bearing.tilting_moment_max_N_m",
-    "foot_pin.force_max_N",
-];
+/// The result columns the plot offers: the peaks whose statistics
+/// `statistics.csv` gives, but for the most probable maximum (empty for a
+/// run with fewer than two up-crossings).
+pub const PLOT_COLUMNS: &[&str] = offcrane::sweep::table::STATISTIC_COLUMNS.split_at(7).0;
 
 /// Most realisations per case the tab takes: the grid is expanded and
 /// its runs' identities computed on the window's thread as it is typed
@@ -892,7 +886,7 @@ fn plot_ui(ui: &mut Ui, plot_column: &mut String, table: &Table, keys: &[String]
     ui.horizontal(|ui| {
         ui.strong("Plot");
         egui::ComboBox::from_id_salt("sweep-plot-column").selected_text(&*plot_column).show_ui(ui, |ui| {
-            for c in PLOT_COLUMNS {
+            for &c in PLOT_COLUMNS {
                 ui.selectable_value(&mut *plot_column, c.to_owned(), c);
             }
         });
