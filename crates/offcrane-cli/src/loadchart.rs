@@ -1,7 +1,7 @@
 //! `offcrane loadchart`: the largest load per radius and sea state, with
 //! and without the shock absorber, beside the standard's chart.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
@@ -10,12 +10,9 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::design::{load_chart, ChartRow, DesignError, Statistic};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane_plot::{Figure, Marker, Panel, Series};
+use offcrane_plot::design::LOADCHART_OUTPUTS;
 
 use crate::Failure;
-
-/// The files written into `--out`.
-pub const LOADCHART_OUTPUTS: [&str; 3] = ["loadchart.csv", "loadchart.png", "loadchart.svg"];
 
 /// `offcrane loadchart`.
 #[derive(Debug, Args)]
@@ -73,27 +70,12 @@ impl JudgeArgs {
 
 /// Checks a list of positive values of `flag`.
 pub fn positive(flag: &str, v: &[f64]) -> Result<(), Failure> {
-    if v.is_empty() {
-        return Err(Failure::input(format!("{flag}: give at least one value")));
-    }
-    if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
-        return Err(Failure::input(format!("{flag}: each value must be a positive number, got {x}")));
-    }
-    Ok(())
+    offcrane::design::check_values(flag, v, false).map_err(Failure::input)
 }
 
 /// Checks `--realisations` and `--statistic`.
 pub fn statistic(realisations: i64, stat: &str) -> Result<(usize, Statistic), Failure> {
-    if !(1..=100_000).contains(&realisations) {
-        return Err(Failure::input(format!(
-            "--realisations: must be a whole number from 1 to 100000, got {realisations}"
-        )));
-    }
-    let s = Statistic::parse(stat).map_err(|e| Failure::input(format!("--statistic: {e}")))?;
-    if s == Statistic::Gumbel && realisations < 2 {
-        return Err(Failure::input("--statistic gumbel: needs --realisations 2 or more"));
-    }
-    Ok((realisations as usize, s))
+    offcrane::design::check_judging("--realisations", realisations, "--statistic", stat).map_err(Failure::input)
 }
 
 /// A bar over `total` runs, shown on stderr unless `quiet`, fed from
@@ -129,109 +111,10 @@ pub fn run_with_bar<T: Send>(total: usize, quiet: bool, counter: &AtomicUsize, w
     })
 }
 
-fn cell(x: Option<f64>) -> String {
-    x.filter(|v| v.is_finite()).map(|v| format!("{v}")).unwrap_or_default()
-}
-
-/// loadchart.csv: one row per radius, Hs, Tp and shock absorber state.
-pub fn chart_csv(rows: &[Result<ChartRow, DesignError>], statistic: Statistic) -> String {
-    let mut s = String::from(
-        "radius_m,hs_m,tp_s,shock_absorber,static_swl_kg,swl_kg,fails_at_kg,governing,governing_margin,\
-         en13852_swl_kg,statistic,evaluations,error\n",
-    );
-    for r in rows {
-        match r {
-            Ok(r) => {
-                let gov = r.point.above.as_ref().or(r.point.at_swl.as_ref()).and_then(|a| {
-                    // The criterion that stops the load from rising: the one
-                    // that fails just above, or the least margin at the top.
-                    let failing = a.criteria.iter().filter(|c| !c.pass).min_by(|x, y| x.margin.total_cmp(&y.margin));
-                    failing.or_else(|| a.governing()).map(|c| (c.name, c.margin))
-                });
-                let failure = r
-                    .point
-                    .above
-                    .as_ref()
-                    .and_then(|a| a.failure.as_ref())
-                    .map(|(seed, m)| format!("seed {seed}: {m}"));
-                s.push_str(&format!(
-                    "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                    r.radius_m,
-                    r.hs_m,
-                    cell(Some(r.tp_s)),
-                    r.shock_absorber,
-                    r.static_swl_kg,
-                    r.point.swl_kg,
-                    cell(r.point.fails_at_kg),
-                    gov.map(|g| g.0).unwrap_or_default(),
-                    cell(gov.map(|g| g.1)),
-                    cell(r.standard_swl_kg),
-                    statistic.name(),
-                    r.point.evaluations,
-                    failure.map(|f| format!("\"{}\"", f.replace('"', "'"))).unwrap_or_default(),
-                ));
-            }
-            Err(e) => s.push_str(&format!(",,,,,,,,,,{},,\"{}\"\n", statistic.name(), e.to_string().replace('"', "'"))),
-        }
-    }
-    s
-}
-
-/// SWL against Hs per radius: the simulated chart with the shock absorber
-/// working and locked (lines), EN 13852-1's static SWL/ψ for both (markers)
-/// and the static SWL.
-pub fn chart_figure(rows: &[ChartRow], case: &str, statistic: Statistic, realisations: usize) -> Figure {
-    let mut radii: Vec<f64> = rows.iter().map(|r| r.radius_m).collect();
-    radii.sort_by(f64::total_cmp);
-    radii.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    let mut fig = Figure::new(format!(
-        "{case}: the largest load with the {} of {realisations} lift attempts within capacity",
-        statistic.name()
-    ));
-    // One radius a row, its legend beside it.
-    fig.columns = 1;
-    for &r in &radii {
-        let mut p =
-            Panel::new(format!("working radius {r} m"), "significant wave height Hs [m]", "safe working load [t]");
-        for (sa, label, std_label) in [
-            (true, "simulated, shock absorber working", "EN 13852-1 SWL/ψ, working"),
-            (false, "simulated, shock absorber locked", "EN 13852-1 SWL/ψ, locked"),
-        ] {
-            let mut pts: Vec<&ChartRow> =
-                rows.iter().filter(|x| (x.radius_m - r).abs() < 1e-9 && x.shock_absorber == sa).collect();
-            pts.sort_by(|a, b| a.hs_m.total_cmp(&b.hs_m));
-            let hs: Vec<f64> = pts.iter().map(|x| x.hs_m).collect();
-            p.series.push(Series::new(label, hs.clone(), pts.iter().map(|x| x.point.swl_kg / 1e3).collect()));
-            let std: Vec<(f64, f64)> =
-                pts.iter().filter_map(|x| x.standard_swl_kg.map(|m| (x.hs_m, m / 1e3))).collect();
-            if !std.is_empty() {
-                p.series.push(Series::markers(
-                    std_label,
-                    std.iter().map(|v| v.0).collect(),
-                    std.iter().map(|v| v.1).collect(),
-                    if sa { Marker::Circle } else { Marker::Cross },
-                ));
-            }
-            if sa {
-                if let (Some(first), Some(last)) = (hs.first(), hs.last()) {
-                    let swl = pts[0].static_swl_kg / 1e3;
-                    p.series.push(Series::new("static SWL", vec![*first, *last], vec![swl, swl]));
-                }
-            }
-        }
-        fig.push_panel(p);
-    }
-    fig.height = Figure::default_height(fig.rows());
-    fig
-}
-
 /// `offcrane loadchart SCENARIO --radius … --hs … [--tp …]`.
 pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
     positive("--radius", &a.radius)?;
-    let hs_ok = a.hs.iter().all(|h| h.is_finite() && *h >= 0.0) && !a.hs.is_empty();
-    if !hs_ok {
-        return Err(Failure::input("--hs: each value must be a number ≥ 0 (m)"));
-    }
+    offcrane::design::check_values("--hs", &a.hs, true).map_err(Failure::input)?;
     if let Some(tp) = &a.tp {
         positive("--tp", tp)?;
     }
@@ -255,7 +138,10 @@ pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
     if let Some(Err(e @ (DesignError::NoCapacity(_) | DesignError::Radius(_)))) = rows.iter().find(|r| r.is_err()) {
         return Err(Failure::input(format!("{}: {e}", a.scenario.display())));
     }
-    write(&a.out, &rows, stat, n, &a.scenario)?;
+    let name = offcrane::load_scenario(&a.scenario)
+        .map(|l| l.scenario.case.name)
+        .unwrap_or_else(|_| a.scenario.display().to_string());
+    offcrane_plot::design::write_load_chart(&a.out, &rows, &name, stat, n)?;
     if !a.judge.quiet {
         print_chart(&rows);
         println!(
@@ -266,22 +152,6 @@ pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
             a.out.display()
         );
     }
-    Ok(())
-}
-
-fn write(
-    out: &Path,
-    rows: &[Result<ChartRow, DesignError>],
-    stat: Statistic,
-    n: usize,
-    file: &Path,
-) -> Result<(), Failure> {
-    let ok: Vec<ChartRow> = rows.iter().filter_map(|r| r.as_ref().ok().cloned()).collect();
-    let name =
-        offcrane::load_scenario(file).map(|l| l.scenario.case.name).unwrap_or_else(|_| file.display().to_string());
-    offcrane_plot::write_figure(&chart_figure(&ok, &name, stat, n), &out.join("loadchart"))?;
-    output::write_file(&out.join(LOADCHART_OUTPUTS[0]), chart_csv(rows, stat).as_bytes())
-        .map_err(offcrane::Error::from)?;
     Ok(())
 }
 

@@ -6,21 +6,13 @@ use std::sync::atomic::AtomicUsize;
 use std::time::Instant;
 
 use clap::Args;
-use offcrane::design::sizing::{
-    parse_ranges, size_absorber, trade_off, with_parameters, Evaluation, Parameter, Sizing,
-};
-use offcrane::design::{chart_point, Statistic};
+use offcrane::design::sizing::{case_at, check_bounds, parse_ranges, study, Evaluation};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane::sweep::{expand, Axis, Cranes};
-use offcrane_plot::{Figure, Marker, Panel, Series};
+use offcrane_plot::design::SIZING_OUTPUTS;
 
 use crate::loadchart::statistic;
 use crate::Failure;
-
-/// The files written into `--out`.
-pub const SIZING_OUTPUTS: [&str; 5] =
-    ["sizing.json", "evaluations.csv", "trade-off.csv", "trade-off.png", "trade-off.svg"];
 
 /// `offcrane size-absorber`.
 #[derive(Debug, Args)]
@@ -62,76 +54,6 @@ pub struct SizeAbsorberArgs {
     pub quiet: bool,
 }
 
-fn unit_scale(p: Parameter) -> (f64, &'static str) {
-    match p {
-        Parameter::S1 => (1e-3, "kN"),
-        Parameter::Delta2 => (1.0, "m"),
-        Parameter::Damping => (1e-3, "kN·s/m"),
-    }
-}
-
-fn evaluations_csv(s: &Sizing) -> String {
-    let mut out: String = s.ranges.iter().map(|r| format!("{},", r.parameter.name())).collect();
-    out.push_str("hoist_peak_N,stroke_m,stroke_limit_m,objective_N,error\n");
-    for e in &s.evaluations {
-        out.push_str(&row(e));
-    }
-    out
-}
-
-fn row(e: &Evaluation) -> String {
-    let c = |v: Option<f64>| v.map(|v| v.to_string()).unwrap_or_default();
-    let mut out: String = e.x.iter().map(|v| format!("{v},")).collect();
-    out.push_str(&format!(
-        "{},{},{},{},{}\n",
-        c(e.hoist_peak_N),
-        c(e.stroke_m),
-        e.stroke_limit_m,
-        c(Some(e.objective).filter(|v| v.is_finite())),
-        e.error.as_ref().map(|m| format!("\"{}\"", m.replace('"', "'"))).unwrap_or_default()
-    ));
-    out
-}
-
-/// Peak and stroke against the first parameter, the optimum and the
-/// scenario's own absorber marked.
-fn trade_off_figure(s: &Sizing, line: &[Evaluation], stat: Statistic) -> Figure {
-    let p0 = s.ranges[0].parameter;
-    let (scale, unit) = unit_scale(p0);
-    let xlabel = format!("{} [{unit}]", p0.name());
-    let mut fig = Figure::new(format!(
-        "Shock absorber trade-off along {} ({} of the attempts; others at the optimum)",
-        p0.name(),
-        stat.name()
-    ));
-    fig.columns = 2;
-    let ok: Vec<&Evaluation> = line.iter().filter(|e| e.hoist_peak_N.is_some()).collect();
-    let xs: Vec<f64> = ok.iter().map(|e| e.x[0] * scale).collect();
-    let mut peak = Panel::new("Hoist rope peak tension", xlabel.clone(), "hoist rope peak [kN]");
-    peak.series.push(Series::new(
-        "scan",
-        xs.clone(),
-        ok.iter().map(|e| e.hoist_peak_N.unwrap_or(f64::NAN) / 1e3).collect(),
-    ));
-    let mut stroke = Panel::new("Shock absorber peak stroke", xlabel, "peak stroke [m]");
-    stroke.series.push(Series::new("scan", xs.clone(), ok.iter().map(|e| e.stroke_m.unwrap_or(f64::NAN)).collect()));
-    if let (Some(a), Some(b)) = (xs.first(), xs.last()) {
-        let limit = s.optimum.stroke_limit_m;
-        stroke.series.push(Series::new("limit Δmax − Δsafe", vec![*a, *b], vec![limit, limit]));
-    }
-    for (label, e, m) in [("optimum", &s.optimum, Marker::Circle), ("scenario's absorber", &s.original, Marker::Cross)]
-    {
-        if let (Some(h), Some(st)) = (e.hoist_peak_N, e.stroke_m) {
-            peak.series.push(Series::markers(label, vec![e.x[0] * scale], vec![h / 1e3], m));
-            stroke.series.push(Series::markers(label, vec![e.x[0] * scale], vec![st], m));
-        }
-    }
-    fig.push_panel(peak);
-    fig.push_panel(stroke);
-    fig.height = Figure::default_height(fig.rows());
-    fig
-}
-
 /// `offcrane size-absorber SCENARIO --vary …`.
 pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure> {
     let ranges = parse_ranges(&a.vary).map_err(|e| Failure::input(format!("--vary: {e}")))?;
@@ -152,29 +74,14 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
             return Err(Failure::input(format!("{flag}: must be a number ≥ 0, got {v}")));
         }
     }
-    let mut axes = Vec::new();
-    for (key, v) in [("sea.hs_m", a.hs), ("sea.tp_s", a.tp)] {
-        if let Some(v) = v {
-            axes.push(Axis { key: key.into(), values: vec![toml::Value::Float(v)] });
-        }
-    }
-    let case = expand(&a.scenario, &axes).map_err(|e| Failure::input(e.to_string()))?.remove(0);
-    let sc = case.scenario;
+    let sc = case_at(&a.scenario, a.hs, a.tp).map_err(|e| Failure::input(e.to_string()))?;
     let default_n = if sc.case.sea.is_some() { 20 } else { 1 };
     let (n, stat) = statistic(a.realisations.unwrap_or(default_n), &a.statistic)?;
     if sc.case.sea.is_none() && n > 1 {
         return Err(Failure::input("--realisations: the case has no [sea]: its realisations would all be one run"));
     }
     // Every bound must make a valid absorber: refused before the search.
-    let own: Vec<f64> = ranges.iter().map(|r| r.parameter.get(&sc)).collect();
-    for (i, r) in ranges.iter().enumerate() {
-        for v in [r.lo, r.hi] {
-            let mut x = own.clone();
-            x[i] = v;
-            with_parameters(&sc, &ranges, &x)
-                .map_err(|e| Failure::input(format!("--vary {}={v}: {e}", r.parameter.name())))?;
-        }
-    }
+    check_bounds(&sc, &ranges).map_err(|e| Failure::input(format!("--vary {e}")))?;
     let threads = crate::sweep::threads(a.threads)?;
     output::prepare_folder(&a.out, &SIZING_OUTPUTS).map_err(Failure::output_folder)?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -182,50 +89,18 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
         .build()
         .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
     let started = Instant::now();
-    let sizing = pool
-        .install(|| size_absorber(&sc, &ranges, n, stat, a.max_iterations as u64, cancel))
-        .map_err(|e| Failure { message: format!("{}: {e}", a.scenario.display()), code: 1 })?;
-    let line =
-        pool.install(|| trade_off(&sc, &ranges, &sizing.optimum.x, a.trade_off_points as usize, n, stat, cancel));
-    // The SWL at the case's radius and sea with each absorber, if the crane
-    // has a capacity.
-    let swl = |x: &[f64]| -> Option<f64> {
-        let s = with_parameters(&sc, &ranges, x).ok()?;
-        let cranes = Cranes::default();
-        pool.install(|| chart_point(&s, n, stat, &cranes, cancel, &AtomicUsize::new(0))).ok().map(|p| p.swl_kg)
-    };
-    let (swl_own, swl_opt) =
-        if sc.crane.capacity.is_some() { (swl(&sizing.original.x), swl(&sizing.optimum.x)) } else { (None, None) };
+    let counter = AtomicUsize::new(0);
+    let points = a.trade_off_points as usize;
+    let found = pool.install(|| study(&sc, &ranges, n, stat, a.max_iterations as u64, points, cancel, &counter));
     if cancel.is_cancelled() {
         return Err(Failure {
             message: format!("{}: interrupted; no result files written", a.scenario.display()),
             code: 130,
         });
     }
-    offcrane_plot::write_figure(&trade_off_figure(&sizing, &line, stat), &a.out.join("trade-off"))?;
-    let mut tl: String = sizing.ranges.iter().map(|r| format!("{},", r.parameter.name())).collect();
-    tl.push_str("hoist_peak_N,stroke_m,stroke_limit_m,objective_N,error\n");
-    for e in &line {
-        tl.push_str(&row(e));
-    }
-    output::write_file(&a.out.join(SIZING_OUTPUTS[2]), tl.as_bytes()).map_err(offcrane::Error::from)?;
-    output::write_file(&a.out.join(SIZING_OUTPUTS[1]), evaluations_csv(&sizing).as_bytes())
-        .map_err(offcrane::Error::from)?;
-    let json = serde_json::json!({
-        "scenario": a.scenario.display().to_string(),
-        "statistic": stat.name(),
-        "realisations": n,
-        "method": sizing.method,
-        "ranges": sizing.ranges,
-        "original": sizing.original,
-        "optimum": sizing.optimum,
-        "evaluations": sizing.evaluations.len(),
-        "swl_original_kg": swl_own,
-        "swl_optimum_kg": swl_opt,
-        "swl_gained_kg": swl_own.zip(swl_opt).map(|(a, b)| b - a),
-    });
-    let text = serde_json::to_string_pretty(&json).map_err(|e| Failure { message: e.to_string(), code: 1 })?;
-    output::write_file(&a.out.join(SIZING_OUTPUTS[0]), (text + "\n").as_bytes()).map_err(offcrane::Error::from)?;
+    let study = found.map_err(|e| Failure { message: format!("{}: {e}", a.scenario.display()), code: 1 })?;
+    let sizing = &study.sizing;
+    offcrane_plot::design::write_sizing(&a.out, &study, &a.scenario.display().to_string())?;
     if !a.quiet {
         let show = |label: &str, e: &Evaluation| {
             let params: Vec<String> = sizing
@@ -233,7 +108,7 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
                 .iter()
                 .zip(&e.x)
                 .map(|(r, v)| {
-                    let (s, u) = unit_scale(r.parameter);
+                    let (s, u) = r.parameter.shown_in();
                     format!("{} = {:.4} {u}", r.parameter.name(), v * s)
                 })
                 .collect();
@@ -247,7 +122,7 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
         };
         show("scenario's absorber", &sizing.original);
         show("optimum", &sizing.optimum);
-        if let (Some(o), Some(p)) = (swl_own, swl_opt) {
+        if let (Some(o), Some(p)) = (study.swl_original_kg, study.swl_optimum_kg) {
             println!("SWL at the case's radius and sea: {:.1} t → {:.1} t ({:+.1} t)", o / 1e3, p / 1e3, (p - o) / 1e3);
         }
         println!(

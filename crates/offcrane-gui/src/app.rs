@@ -10,6 +10,7 @@ use egui::{Color32, RichText, Ui};
 use toml::{Table, Value};
 
 use crate::crane_view::CraneView;
+use crate::design_view::DesignView;
 use crate::docs::KeyDocs;
 use crate::export::Exports;
 use crate::filedialog::{FileDialog, Purpose};
@@ -53,6 +54,9 @@ pub enum View {
     /// A grid of cases over the case file's keys (`offcrane::sweep`): the
     /// grid, the runs on a worker thread, the table.
     Sweep,
+    /// Load charts, operability and shock absorber sizing
+    /// (`offcrane::design`), each on a worker thread.
+    Design,
 }
 
 /// The structure of the quick toggle "flexible": pedestal, A-frame, boom
@@ -79,6 +83,8 @@ pub struct OffcraneApp {
     pub sea: SeaView,
     /// The sweep tab's state (the sweep running on its thread).
     pub sweep: SweepView,
+    /// The design tab's state (the study running on its thread).
+    pub design: DesignView,
     /// The last file message (saved, or why opening failed).
     pub message: Option<(String, bool)>,
     /// The view of the main area.
@@ -108,6 +114,7 @@ impl OffcraneApp {
             modes: ModesView::default(),
             sea: SeaView::default(),
             sweep: SweepView::default(),
+            design: DesignView::default(),
             message: None,
             view: View::Results,
             export: Exports::default(),
@@ -243,6 +250,7 @@ impl OffcraneApp {
         self.runs.poll();
         self.sea.poll();
         self.sweep.poll();
+        self.design.poll();
         if self.runs.running().is_some() {
             ctx.request_repaint_after(Duration::from_millis(50));
         }
@@ -273,6 +281,7 @@ impl OffcraneApp {
                 ui.selectable_value(&mut self.view, View::Modes, "Modes");
                 ui.selectable_value(&mut self.view, View::Sea, "Sea state");
                 ui.selectable_value(&mut self.view, View::Sweep, "Sweep");
+                ui.selectable_value(&mut self.view, View::Design, "Design");
             });
             ui.separator();
             match self.view {
@@ -333,6 +342,20 @@ impl OffcraneApp {
                         }
                     };
                     if self.sweep.ui(ui, self.editor.as_ref(), wake) == Some(SweepAction::SaveCase) {
+                        if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
+                            let _ = self.save_to(&path);
+                        }
+                    }
+                }
+                View::Design => {
+                    let ctx = self.ctx.clone();
+                    let wake = move || {
+                        if let Some(ctx) = &ctx {
+                            ctx.request_repaint();
+                        }
+                    };
+                    let problem = self.editor.as_ref().and_then(|e| self.sweep.case_problem(e));
+                    if self.design.ui(ui, self.editor.as_ref(), problem, wake) == Some(SweepAction::SaveCase) {
                         if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
                             let _ = self.save_to(&path);
                         }

@@ -5,6 +5,7 @@
 pub mod app;
 pub mod characteristic_view;
 pub mod crane_view;
+pub mod design_view;
 pub mod docs;
 pub mod export;
 pub mod filedialog;

@@ -251,11 +251,20 @@ impl Prepared<'_> {
     /// The colour of a value: NaN is [`NO_VALUE`]; numbers follow the scale,
     /// clamped to the bar's range.
     pub fn colour(&self, v: f64) -> RGBColor {
+        self.map.scale.colour(v, self.range)
+    }
+}
+
+impl ColourScale {
+    /// The colour of `v` on a bar over `range` (`lo < hi`; for a diverging
+    /// scale `hi` is `pivot + limit`): NaN is the no-value grey; numbers
+    /// follow the scale, clamped to the range.
+    fn colour(&self, v: f64, range: (f64, f64)) -> RGBColor {
         if v.is_nan() {
             return NO_VALUE;
         }
-        let (lo, hi) = self.range;
-        match self.map.scale {
+        let (lo, hi) = range;
+        match *self {
             ColourScale::Diverging { pivot, .. } => {
                 let limit = hi - pivot;
                 let t = (v - pivot) / limit;
@@ -267,6 +276,14 @@ impl Prepared<'_> {
             }
             ColourScale::Sequential { .. } => ramp(&VIRIDIS, (v - lo) / (hi - lo)),
         }
+    }
+
+    /// The colour of `v` (red, green, blue) as a figure with this scale
+    /// over `range` draws it, for a front end
+    /// that draws the same table itself.
+    pub fn rgb(&self, v: f64, range: (f64, f64)) -> [u8; 3] {
+        let c = self.colour(v, range);
+        [c.0, c.1, c.2]
     }
 }
 

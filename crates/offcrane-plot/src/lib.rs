@@ -48,6 +48,7 @@ use std::sync::OnceLock;
 use image::ImageEncoder as _;
 use offcrane::output::Staged;
 
+pub mod design;
 mod heatmap;
 pub mod paper;
 mod text;

@@ -180,7 +180,9 @@ fn the_optimiser_finds_the_optimum_of_a_fine_scan() {
         .collect();
     let best = scan.iter().min_by(|a, b| a.objective.total_cmp(&b.objective)).unwrap();
     assert!(best.x[0] > 4e4 + step && best.x[0] < 1.6e5 - step, "an inner optimum: {:?}", best.x);
-    let found = size_absorber(&sc, &ranges, 1, Statistic::Max, 60, &cancel).unwrap();
+    let runs = AtomicUsize::new(0);
+    let found = size_absorber(&sc, &ranges, 1, Statistic::Max, 60, &cancel, &runs).unwrap();
+    assert_eq!(runs.into_inner(), found.evaluations.len(), "one run counted per parameter set judged");
     let opt = &found.optimum;
     assert!((opt.x[0] - best.x[0]).abs() <= 2.0 * step, "Brent {} vs scan {}", opt.x[0], best.x[0]);
     assert!(opt.objective <= best.objective * (1.0 + 1e-3), "{} vs {}", opt.objective, best.objective);
@@ -189,7 +191,7 @@ fn the_optimiser_finds_the_optimum_of_a_fine_scan() {
 
     // Two parameters: Nelder–Mead stays in its bounds and improves on the start.
     let ranges = parse_ranges("s1_N=6e4..1.4e5,damping=0..1e5").unwrap();
-    let two = size_absorber(&sc, &ranges, 1, Statistic::Max, 30, &cancel).unwrap();
+    let two = size_absorber(&sc, &ranges, 1, Statistic::Max, 30, &cancel, &AtomicUsize::new(0)).unwrap();
     assert!(two.optimum.objective <= two.original.objective);
     for (r, v) in ranges.iter().zip(&two.optimum.x) {
         assert!(*v >= r.lo && *v <= r.hi, "{v} outside {r:?}");

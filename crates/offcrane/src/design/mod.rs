@@ -31,6 +31,7 @@
 //! failed run fails the lift.
 
 pub mod sizing;
+pub mod tables;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
@@ -158,6 +159,58 @@ pub enum DesignError {
     /// Cancelled.
     #[error("cancelled")]
     Cancelled,
+}
+
+/// Checks a list of values given for `field` (a flag or a form's field):
+/// at least one, each a finite number above zero, or at or above zero
+/// with `zero` (wave heights); the message names the field and the rule.
+pub fn check_values(field: &str, values: &[f64], zero: bool) -> Result<(), String> {
+    if values.is_empty() {
+        return Err(format!("{field}: give at least one value"));
+    }
+    let bad = |x: &f64| !(x.is_finite() && (*x > 0.0 || (zero && *x == 0.0)));
+    match values.iter().find(|x| bad(x)) {
+        Some(x) if zero => Err(format!("{field}: each value must be a number ≥ 0, got {x}")),
+        Some(x) => Err(format!("{field}: each value must be a positive number, got {x}")),
+        None => Ok(()),
+    }
+}
+
+/// Most lift attempts per lift a study takes.
+pub const MAX_REALISATIONS: i64 = 100_000;
+
+/// Checks a study's realisations (1 to [`MAX_REALISATIONS`]) and
+/// statistic ([`Statistic::parse`]; the Gumbel fit needs two or more);
+/// the messages name `realisations_field` and `statistic_field`.
+pub fn check_judging(
+    realisations_field: &str,
+    realisations: i64,
+    statistic_field: &str,
+    statistic: &str,
+) -> Result<(usize, Statistic), String> {
+    if !(1..=MAX_REALISATIONS).contains(&realisations) {
+        return Err(format!(
+            "{realisations_field}: must be a whole number from 1 to {MAX_REALISATIONS}, got {realisations}"
+        ));
+    }
+    let s = Statistic::parse(statistic).map_err(|e| format!("{statistic_field}: {e}"))?;
+    if s == Statistic::Gumbel && realisations < 2 {
+        return Err(format!("{statistic_field} gumbel: needs {realisations_field} 2 or more"));
+    }
+    Ok((realisations as usize, s))
+}
+
+/// The lift of `scenario` in words, for a figure's title: its case name,
+/// load, radius and shock absorber state, e.g. `LC-5 (18.0 t at 22 m,
+/// shock absorber working)`.
+pub fn lift_label(scenario: &Scenario) -> String {
+    let r = start_radius(scenario).map(|r| format!(" at {r} m")).unwrap_or_default();
+    format!(
+        "{} ({:.1} t{r}, shock absorber {})",
+        scenario.case.name,
+        scenario.case.load.mass / 1e3,
+        if scenario.case.shock_absorber { "working" } else { "locked" }
+    )
 }
 
 /// The working radius of `scenario`'s start, m.

@@ -14,6 +14,8 @@
 //! Nelder–Mead on the bounds mapped to the unit cube (both from `argmin`),
 //! every evaluation on the same seeds (common random numbers).
 
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use argmin::core::{CostFunction, Executor};
@@ -44,6 +46,16 @@ impl Parameter {
             Parameter::S1 => "s1_N",
             Parameter::Delta2 => "d2_m",
             Parameter::Damping => "damping",
+        }
+    }
+
+    /// The unit it is shown in and the factor from its own unit: S₁ and
+    /// the damping in kN and kN·s/m, Δ₂ in m.
+    pub fn shown_in(&self) -> (f64, &'static str) {
+        match self {
+            Parameter::S1 => (1e-3, "kN"),
+            Parameter::Delta2 => (1.0, "m"),
+            Parameter::Damping => (1e-3, "kN·s/m"),
         }
     }
 
@@ -147,6 +159,7 @@ struct Problem<'a> {
     statistic: Statistic,
     cranes: &'a Cranes,
     cancel: &'a CancelToken,
+    counter: &'a AtomicUsize,
     log: Mutex<Vec<Evaluation>>,
     /// Whether the search's coordinates are the unit cube (Nelder–Mead).
     unit: bool,
@@ -158,6 +171,7 @@ impl Problem<'_> {
             return e.clone();
         }
         let e = evaluate(self.scenario, self.ranges, x, self.realisations, self.statistic, self.cranes, self.cancel);
+        self.counter.fetch_add(self.realisations, Ordering::Relaxed);
         self.log.lock().unwrap_or_else(|p| p.into_inner()).push(e.clone());
         e
     }
@@ -263,7 +277,8 @@ pub struct Sizing {
 
 /// Searches `ranges` of `scenario`'s shock absorber for the least
 /// objective (module documentation), with at most `max_evaluations`
-/// parameter sets judged (each `realisations` runs).
+/// optimiser iterations (each parameter set judged is `realisations`
+/// runs, counted in `counter`).
 pub fn size_absorber(
     scenario: &Scenario,
     ranges: &[Range],
@@ -271,6 +286,7 @@ pub fn size_absorber(
     statistic: Statistic,
     max_evaluations: u64,
     cancel: &CancelToken,
+    counter: &AtomicUsize,
 ) -> Result<Sizing, DesignError> {
     if !scenario.case.shock_absorber {
         return Err(DesignError::Crane(
@@ -285,6 +301,7 @@ pub fn size_absorber(
         statistic,
         cranes: &cranes,
         cancel,
+        counter,
         log: Mutex::new(Vec::new()),
         unit: ranges.len() > 1,
     };
@@ -339,7 +356,7 @@ pub fn size_absorber(
 
 /// The trade-off along the first range: `points` evenly spaced values of
 /// it, the other parameters at `at`, each evaluated (for the plot of peak
-/// and stroke against S₁).
+/// and stroke against S₁); `counter` counts the runs.
 #[allow(clippy::too_many_arguments)]
 pub fn trade_off(
     scenario: &Scenario,
@@ -349,6 +366,7 @@ pub fn trade_off(
     realisations: usize,
     statistic: Statistic,
     cancel: &CancelToken,
+    counter: &AtomicUsize,
 ) -> Vec<Evaluation> {
     use rayon::prelude::*;
     let cranes = Cranes::default();
@@ -358,7 +376,120 @@ pub fn trade_off(
         .map(|i| {
             let mut x = at.to_vec();
             x[0] = r.lo + (r.hi - r.lo) * i as f64 / (points.max(2) - 1) as f64;
-            evaluate(scenario, ranges, &x, realisations, statistic, &cranes, cancel)
+            let e = evaluate(scenario, ranges, &x, realisations, statistic, &cranes, cancel);
+            counter.fetch_add(realisations, Ordering::Relaxed);
+            e
         })
         .collect()
+}
+
+/// The case of the file `case_file` at the wave height `hs` (m) and peak
+/// period `tp` (s) where given (`sea.hs_m`, `sea.tp_s` set as a sweep's
+/// grid would, so that the case reader checks them).
+pub fn case_at(case_file: &Path, hs: Option<f64>, tp: Option<f64>) -> Result<Scenario, crate::sweep::SweepError> {
+    let mut axes = Vec::new();
+    for (key, v) in [("sea.hs_m", hs), ("sea.tp_s", tp)] {
+        if let Some(v) = v {
+            axes.push(crate::sweep::Axis { key: key.into(), values: vec![toml::Value::Float(v)] });
+        }
+    }
+    let mut cases = crate::sweep::expand(case_file, &axes)?;
+    Ok(cases.remove(0).scenario)
+}
+
+/// Checks that every bound of `ranges` makes a valid shock absorber of
+/// `scenario` (each bound with the other parameters at the scenario's
+/// values), before a search: the message names the parameter and the
+/// bound, e.g. `d2_m=0.001: …`.
+pub fn check_bounds(scenario: &Scenario, ranges: &[Range]) -> Result<(), String> {
+    if !scenario.case.shock_absorber {
+        return Err("the case locks the shock absorber (shock_absorber = false): nothing to size".into());
+    }
+    let own: Vec<f64> = ranges.iter().map(|r| r.parameter.get(scenario)).collect();
+    for (i, r) in ranges.iter().enumerate() {
+        for v in [r.lo, r.hi] {
+            let mut x = own.clone();
+            x[i] = v;
+            with_parameters(scenario, ranges, &x).map_err(|e| format!("{}={v}: {e}", r.parameter.name()))?;
+        }
+    }
+    Ok(())
+}
+
+/// A sizing study: the search ([`size_absorber`]), the trade-off line
+/// through its optimum ([`trade_off`]) and the load chart's point at the
+/// case's radius and sea with the scenario's absorber and with the
+/// optimum (the SWL gained).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Study {
+    /// The search.
+    pub sizing: Sizing,
+    /// The trade-off along the first parameter, the others at the optimum.
+    pub trade_off: Vec<Evaluation>,
+    /// Lift attempts per parameter set.
+    pub realisations: usize,
+    /// The statistic of the peaks.
+    pub statistic: Statistic,
+    /// The SWL at the case's radius and sea with the scenario's absorber,
+    /// kg (`None` without a `[capacity]`).
+    pub swl_original_kg: Option<f64>,
+    /// The SWL with the optimum, kg.
+    pub swl_optimum_kg: Option<f64>,
+}
+
+impl Study {
+    /// The SWL the optimum gains over the scenario's absorber, kg.
+    pub fn swl_gained_kg(&self) -> Option<f64> {
+        self.swl_original_kg.zip(self.swl_optimum_kg).map(|(a, b)| b - a)
+    }
+
+    /// `sizing.json`: the study of the case file `scenario` (as named).
+    pub fn json(&self, scenario: &str) -> serde_json::Value {
+        let s = &self.sizing;
+        serde_json::json!({
+            "scenario": scenario,
+            "statistic": self.statistic.name(),
+            "realisations": self.realisations,
+            "method": s.method,
+            "ranges": s.ranges,
+            "original": s.original,
+            "optimum": s.optimum,
+            "evaluations": s.evaluations.len(),
+            "swl_original_kg": self.swl_original_kg,
+            "swl_optimum_kg": self.swl_optimum_kg,
+            "swl_gained_kg": self.swl_gained_kg(),
+        })
+    }
+}
+
+/// The sizing study of `scenario` over `ranges` ([`Study`]): at most
+/// `max_evaluations` optimiser iterations, a trade-off line of `points`
+/// values, `realisations` attempts per parameter set judged by
+/// `statistic`, runs counted in `counter`, on rayon's current pool.
+#[allow(clippy::too_many_arguments)]
+pub fn study(
+    scenario: &Scenario,
+    ranges: &[Range],
+    realisations: usize,
+    statistic: Statistic,
+    max_evaluations: u64,
+    points: usize,
+    cancel: &CancelToken,
+    counter: &AtomicUsize,
+) -> Result<Study, DesignError> {
+    let sizing = size_absorber(scenario, ranges, realisations, statistic, max_evaluations, cancel, counter)?;
+    let line = trade_off(scenario, ranges, &sizing.optimum.x, points, realisations, statistic, cancel, counter);
+    let swl = |x: &[f64]| -> Option<f64> {
+        let s = with_parameters(scenario, ranges, x).ok()?;
+        super::chart_point(&s, realisations, statistic, &Cranes::default(), cancel, counter).ok().map(|p| p.swl_kg)
+    };
+    let (swl_original_kg, swl_optimum_kg) = if scenario.crane.capacity.is_some() {
+        (swl(&sizing.original.x), swl(&sizing.optimum.x))
+    } else {
+        (None, None)
+    };
+    if cancel.is_cancelled() {
+        return Err(DesignError::Cancelled);
+    }
+    Ok(Study { sizing, trade_off: line, realisations, statistic, swl_original_kg, swl_optimum_kg })
 }
