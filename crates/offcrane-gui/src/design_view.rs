@@ -28,7 +28,7 @@ use std::thread::JoinHandle;
 use std::time::Instant;
 
 use egui::{Color32, RichText, Ui};
-use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
+use egui_plot::{Corner, HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
 use offcrane::design::sizing::{self, Evaluation, Range, Study};
 use offcrane::design::{self, ChartRow, DesignError, OperabilityCell, Statistic};
 use offcrane::{CancelToken, Scenario};
@@ -50,7 +50,7 @@ const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
 /// static SWL.
 const WORKING: Color32 = Color32::from_rgb(0, 114, 178);
 const LOCKED: Color32 = Color32::from_rgb(213, 94, 0);
-const STATIC: Color32 = Color32::from_rgb(120, 120, 120);
+const STATIC: Color32 = Color32::from_rgb(200, 200, 200);
 
 /// A plot's height, points.
 const PLOT_HEIGHT: f32 = 240.0;
@@ -104,7 +104,9 @@ impl Kind {
         case_file.with_file_name(format!("{stem}-{tail}"))
     }
 
-    fn index(self) -> usize {
+    /// Its place in [`Kind::ALL`] (and in [`DesignView::folders`] and
+    /// `outcomes`).
+    pub fn index(self) -> usize {
         Kind::ALL.iter().position(|k| *k == self).unwrap_or(0)
     }
 }
@@ -860,14 +862,14 @@ fn outcome_ui(ui: &mut Ui, o: &Outcome) {
     }
     if o.found.is_some() && o.error.is_none() {
         ui.label(format!(
-            "{} lift attempts in {:.1} s, judged by the {} of {}; wrote {} in {}",
+            "{} lift attempts, each lift judged by the {} of {}; wrote {} in {}",
             o.runs,
-            o.wall_s,
             o.statistic.name(),
             o.realisations,
             o.kind.outputs().join(", "),
             o.dir.display()
-        ));
+        ))
+        .on_hover_text(format!("{:.1} s of wall time", o.wall_s));
     }
     match &o.found {
         Some(Found::LoadChart(rows)) => chart_ui(ui, rows),
@@ -891,12 +893,15 @@ fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
     radii.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     for (k, &r) in radii.iter().enumerate() {
         ui.strong(format!("working radius {r} m"));
+        let static_t = ok.iter().find(|x| (x.radius_m - r).abs() < 1e-9).map_or(0.0, |x| x.static_swl_kg / 1e3);
+        // Room above the static SWL for the legend.
         Plot::new(("design-chart", k))
             .height(PLOT_HEIGHT)
             .x_axis_label("significant wave height Hs (m)")
             .y_axis_label("safe working load (t)")
-            .legend(Legend::default())
+            .legend(Legend::default().position(Corner::RightTop))
             .include_y(0.0)
+            .include_y(1.6 * static_t)
             .show(ui, |plot| {
                 for (sa, colour, label, std_label, shape) in [
                     (
@@ -920,9 +925,9 @@ fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
                         plot.points(Points::new(std_label, std).shape(shape).radius(5.0).filled(false).color(colour));
                     }
                 }
-                if let Some(first) = ok.iter().find(|x| (x.radius_m - r).abs() < 1e-9) {
-                    plot.hline(HLine::new("static SWL", first.static_swl_kg / 1e3).color(STATIC));
-                }
+                plot.hline(
+                    HLine::new("static SWL", static_t).color(STATIC).width(2.0).style(LineStyle::dashed_loose()),
+                );
             });
     }
     ui.add_space(4.0);
@@ -952,7 +957,7 @@ fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
                     ui.label(tonnes(r.standard_swl_kg));
                     match r.governing() {
                         Some((name, margin)) if r.point.fails_at_kg.is_some() => {
-                            ui.label(format!("{name} ({:+.1} % just above)", 100.0 * margin))
+                            ui.label(format!("{name} ({:+.2} % just above)", 100.0 * margin))
                         }
                         _ => ui.label("the static SWL"),
                     };
@@ -1084,7 +1089,7 @@ fn sizing_ui(ui: &mut Ui, study: &Study) {
             .height(PLOT_HEIGHT)
             .x_axis_label(x_label.clone())
             .y_axis_label("hoist rope peak (kN)")
-            .legend(Legend::default())
+            .legend(Legend::default().position(Corner::RightBottom))
             .show(&mut cols[0], |plot| {
                 let pts: Vec<[f64; 2]> =
                     ok.iter().map(|e| [e.x[0] * f, e.hoist_peak_N.unwrap_or(f64::NAN) / 1e3]).collect();
@@ -1101,11 +1106,18 @@ fn sizing_ui(ui: &mut Ui, study: &Study) {
             .height(PLOT_HEIGHT)
             .x_axis_label(x_label)
             .y_axis_label("peak stroke (m)")
-            .legend(Legend::default())
+            .legend(Legend::default().position(Corner::RightTop))
+            .include_y(0.0)
+            .include_y(1.6 * s.optimum.stroke_limit_m)
             .show(&mut cols[1], |plot| {
                 let pts: Vec<[f64; 2]> = ok.iter().filter_map(|e| e.stroke_m.map(|v| [e.x[0] * f, v])).collect();
                 plot.line(Line::new("scan", PlotPoints::from(pts)).color(WORKING));
-                plot.hline(HLine::new("limit Δmax − Δsafe", s.optimum.stroke_limit_m).color(STATIC));
+                plot.hline(
+                    HLine::new("limit Δmax − Δsafe", s.optimum.stroke_limit_m)
+                        .color(STATIC)
+                        .width(2.0)
+                        .style(LineStyle::dashed_loose()),
+                );
                 for (label, e, shape) in marks {
                     if let Some(v) = e.stroke_m {
                         plot.points(Points::new(label, vec![[e.x[0] * f, v]]).shape(shape).radius(5.0).color(LOCKED));

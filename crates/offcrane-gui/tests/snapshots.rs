@@ -315,3 +315,81 @@ fn lc2_sweep() {
         assert_eq!(table.rows.len(), 4);
     });
 }
+
+/// Runs the design tab's study `kind` on the case `name` with the fields
+/// `set` (a few attempts, so that the image comes in seconds) into a
+/// folder named relative to the crate, and waits for its end.
+fn design_study(
+    h: &mut Harness<'static, OffcraneApp>,
+    name: &str,
+    kind: offcrane_gui::design_view::Kind,
+    set: impl FnOnce(&mut offcrane_gui::design_view::DesignView),
+) {
+    use offcrane_gui::design_view::RUN_STUDY;
+    open(h, name);
+    h.get_by_label("Design").click();
+    h.step();
+    h.get_by_label(kind.title()).click();
+    h.step();
+    let design = &mut h.state_mut().design;
+    set(design);
+    let folder = Path::new("../../target/gui-design-snapshot").join(kind.title().replace(' ', "-"));
+    let _ = std::fs::remove_dir_all(&folder);
+    design.folders[kind.index()] = folder.display().to_string();
+    h.step();
+    h.step();
+    h.get_by_label(RUN_STUDY).click();
+    h.step();
+    assert!(h.state().design.running(), "the study started: {:?}", h.state().design.start_error);
+    let start = Instant::now();
+    while h.state().design.running() {
+        assert!(start.elapsed() < Duration::from_secs(300), "timed out waiting for the study");
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    h.step();
+    let o = h.state().design.outcome(kind).expect("an outcome");
+    assert!(o.error.is_none() && o.found.is_some(), "{:?}", o.error);
+}
+
+/// The load chart of the shipped example at 22 m over three wave heights,
+/// four attempts a lift: the plot (working, locked, the standard's
+/// markers, the static SWL) and the table.
+#[test]
+fn loadchart_design_chart() {
+    use offcrane_gui::design_view::Kind;
+    snapshot("loadchart-design-chart", |h| {
+        design_study(h, "loadchart.toml", Kind::LoadChart, |d| {
+            d.radii_text = "22".into();
+            d.chart_hs_text = "1, 2, 3".into();
+            d.realisations_text = "4".into();
+        });
+    });
+}
+
+/// The operability heat map of the shipped example's lift over three
+/// wave heights and two periods, four attempts a cell.
+#[test]
+fn loadchart_design_operability() {
+    use offcrane_gui::design_view::Kind;
+    snapshot("loadchart-design-operability", |h| {
+        design_study(h, "loadchart.toml", Kind::Operability, |d| {
+            d.operability_hs_text = "1, 2, 3".into();
+            d.operability_tp_text = "6, 9".into();
+            d.realisations_text = "4".into();
+        });
+    });
+}
+
+/// The sizing of LC-1's precharge: the optimum, the SWL gained and the
+/// trade-off of peak and stroke against S₁.
+#[test]
+fn lc1_design_sizing() {
+    use offcrane_gui::design_view::Kind;
+    snapshot("lc1-design-sizing", |h| {
+        design_study(h, "lc1.toml", Kind::Sizing, |d| {
+            d.vary_text = "s1_N=6e4..1.4e5".into();
+            d.points_text = "9".into();
+        });
+    });
+}
