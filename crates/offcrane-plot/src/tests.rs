@@ -467,6 +467,11 @@ fn diverging_colours_pivot_neutral_red_below_green_above() {
     assert_eq!(hm.colour(0.3), RGBColor(0, 68, 27));
     assert_eq!(hm.colour(f64::NAN), NO_VALUE);
     assert_ne!(NO_VALUE, NEUTRAL);
+    // A front end that draws the table itself gets the figure's colours.
+    for v in [-7.0, -0.3, -0.1, 0.0, 0.2, 0.3, f64::NAN] {
+        let c = hm.colour(v);
+        assert_eq!(map.scale.rgb(v, hm.range), [c.0, c.1, c.2], "{v}");
+    }
 
     // A given limit and another pivot.
     map.scale = ColourScale::Diverging { pivot: 1.0, limit: Some(0.5) };

@@ -200,3 +200,54 @@ fn the_optimiser_finds_the_optimum_of_a_fine_scan() {
         assert!(parse_ranges(bad).is_err(), "{bad}");
     }
 }
+
+#[test]
+fn the_tables_have_one_cell_per_column_in_every_row() {
+    // A judged row, a failed point and a refused one: every line of
+    // loadchart.csv and operability.csv has the header's column count
+    // (commas inside a quoted message not counted).
+    use offcrane::design::tables::{chart_csv, evaluations_csv, operability_csv, CHART_HEADER};
+    use offcrane::design::DesignError;
+    let file = short_chart_case("tables", 6.0);
+    let mut rows =
+        load_chart(&file, &[22.0], &[1.0], None, 1, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    rows.push(Err(DesignError::Radius("boom.radius_m: 50, out of reach".into())));
+    let columns = |line: &str| {
+        let mut n = 1;
+        let mut quoted = false;
+        for c in line.chars() {
+            match c {
+                '"' => quoted = !quoted,
+                ',' if !quoted => n += 1,
+                _ => {}
+            }
+        }
+        n
+    };
+    let text = chart_csv(&rows, Statistic::Max);
+    let header = CHART_HEADER.split(',').count();
+    assert_eq!(text.lines().next(), Some(CHART_HEADER));
+    assert_eq!(text.lines().count(), rows.len() + 1);
+    for line in text.lines() {
+        assert_eq!(columns(line), header, "{line}");
+    }
+    let mut cells =
+        operability(&file, &[1.0], &[6.0], 1, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    cells.push(Err(DesignError::Crane("no crane".into())));
+    let text = operability_csv(&cells, Statistic::Max);
+    let n = columns(text.lines().next().unwrap());
+    assert!(n > 7, "the criteria's columns: {text}");
+    for line in text.lines() {
+        assert_eq!(columns(line), n, "{line}");
+    }
+    let sc = scenario("lc1.toml");
+    let ranges = parse_ranges("s1_N=6e4..1.4e5,damping=0..1e5").unwrap();
+    let e = evaluate(&sc, &ranges, &[8e4, 2e4], 1, Statistic::Max, &Cranes::default(), &CancelToken::new());
+    let bad = evaluate(&sc, &ranges, &[-1.0, 2e4], 1, Statistic::Max, &Cranes::default(), &CancelToken::new());
+    assert!(bad.error.is_some() && e.error.is_none(), "{bad:?}");
+    let text = evaluations_csv(&ranges, &[e, bad]);
+    assert_eq!(text.lines().next(), Some("s1_N,damping,hoist_peak_N,stroke_m,stroke_limit_m,objective_N,error"));
+    for line in text.lines() {
+        assert_eq!(columns(line), 7, "{line}");
+    }
+}
