@@ -22,7 +22,9 @@ use std::time::{Duration, Instant, SystemTime};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 use offcrane::sweep::table::{Table, FAILED};
-use offcrane::sweep::{parse_axis, Axis, Sweep, SweepError, STATISTICS_FILE, TABLE_FILE};
+use offcrane::sweep::{
+    parse_axis, Axis, MergeReport, Sweep, SweepError, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+};
 use offcrane::{CancelToken, Scenario};
 
 use crate::forms::Editor;
@@ -56,6 +58,15 @@ pub const ADD_AXIS: &str = "Add an axis";
 
 /// The label of the resume checkbox.
 pub const RESUME: &str = "resume";
+
+/// The label of the keep-time-series checkbox.
+pub const KEEP_TIMESERIES: &str = "keep time series";
+
+/// The label of the button that shows a folder's sweep without running it.
+pub const OPEN_FOLDER: &str = "Show the folder's sweep";
+
+/// The label of the button that merges shard folders into the output folder.
+pub const MERGE: &str = "Merge the shards into the output folder";
 
 /// The colour of warnings.
 const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
@@ -258,6 +269,43 @@ pub struct SweepResult {
     pub wall_s: f64,
     /// Cranes assembled.
     pub cranes: usize,
+    /// Whether the folder was read, not run here (Show the folder's sweep,
+    /// or a merge).
+    pub opened: bool,
+    /// The merge that made the folder, if one did.
+    pub merged: Option<MergeReport>,
+    /// Whether each run's time series was kept (in `timeseries/`).
+    pub kept_timeseries: bool,
+}
+
+impl SweepResult {
+    /// The folder `dir` as written, read without running
+    /// (`offcrane::sweep::open`), as a result to show; `merged`: the merge
+    /// that wrote it.
+    pub fn opened(dir: &Path, merged: Option<MergeReport>) -> Result<SweepResult, String> {
+        let f = offcrane::sweep::open(dir).map_err(|e| e.to_string())?;
+        let rows = f.table.rows.len();
+        Ok(SweepResult {
+            dir: dir.to_path_buf(),
+            keys: f.keys(),
+            realisations: f.manifest.realisations,
+            cases: f.manifest.cases,
+            jobs: f.manifest.jobs,
+            kept: rows,
+            to_run: 0,
+            written: 0,
+            failed: f.failed(),
+            cancelled: false,
+            error: None,
+            statistics: f.statistics.clone(),
+            table: Some(f.table),
+            wall_s: 0.0,
+            cranes: 0,
+            opened: true,
+            merged,
+            kept_timeseries: dir.join(TIMESERIES_DIR).is_dir(),
+        })
+    }
 }
 
 /// A sweep running on its thread.
@@ -286,6 +334,7 @@ impl SweepJob {
         sweep: Arc<Sweep>,
         dir: &Path,
         resume: bool,
+        keep_timeseries: bool,
         wake: impl Fn() + Send + Sync + 'static,
     ) -> Result<SweepJob, String> {
         let pending: Vec<usize> =
@@ -302,7 +351,7 @@ impl SweepJob {
             .spawn(move || {
                 let started = Instant::now();
                 let jobs: Vec<&offcrane::sweep::Job> = pending.iter().map(|&i| &sweep.jobs[i]).collect();
-                let ran = sweep.run(&folder, &jobs, false, &token, &|_, f| {
+                let ran = sweep.run(&folder, &jobs, keep_timeseries, &token, &|_, f| {
                     if f {
                         failures.fetch_add(1, Ordering::Relaxed);
                     }
@@ -337,6 +386,9 @@ impl SweepJob {
                     statistics,
                     wall_s: started.elapsed().as_secs_f64(),
                     cranes: sweep.cranes.built(),
+                    opened: false,
+                    merged: None,
+                    kept_timeseries: keep_timeseries,
                 });
                 wake();
             })
@@ -409,6 +461,12 @@ pub struct SweepView {
     pub folder_text: String,
     /// Continue the sweep in the folder.
     pub resume: bool,
+    /// Keep each run's time series (`--keep-timeseries`).
+    pub keep_timeseries: bool,
+    /// The shard folders to merge, one a line.
+    pub shards_text: String,
+    /// Why the last Show or Merge failed (the library's message).
+    pub folder_error: Option<String>,
     /// The sweep running.
     pub job: Option<SweepJob>,
     /// The last sweep's results.
@@ -433,6 +491,9 @@ impl Default for SweepView {
             realisations_text: "1".into(),
             folder_text: String::new(),
             resume: false,
+            keep_timeseries: false,
+            shards_text: String::new(),
+            folder_error: None,
             job: None,
             result: None,
             start_error: None,
@@ -600,7 +661,7 @@ impl SweepView {
         }
         let Some(editor) = editor else { return false };
         let Ok(sweep) = self.sweep(editor) else { return false };
-        match SweepJob::start(sweep, &self.folder(), self.resume, wake) {
+        match SweepJob::start(sweep, &self.folder(), self.resume, self.keep_timeseries, wake) {
             Ok(job) => {
                 self.job = Some(job);
                 self.start_error = None;
@@ -608,6 +669,63 @@ impl SweepView {
             }
             Err(e) => {
                 self.start_error = Some(e);
+                false
+            }
+        }
+    }
+
+    /// Shows the sweep in the output folder without running it (a sweep
+    /// run elsewhere, on a cluster, or cancelled); the library's message
+    /// if the folder holds none.
+    pub fn open_folder(&mut self) -> bool {
+        if self.job.is_some() {
+            return false;
+        }
+        match SweepResult::opened(&self.folder(), None) {
+            Ok(r) => {
+                self.result = Some(r);
+                self.folder_error = None;
+                true
+            }
+            Err(e) => {
+                self.folder_error = Some(e);
+                false
+            }
+        }
+    }
+
+    /// The shard folders typed, one a line (blank lines skipped).
+    pub fn shards(&self) -> Vec<PathBuf> {
+        self.shards_text.lines().map(str::trim).filter(|l| !l.is_empty()).map(PathBuf::from).collect()
+    }
+
+    /// Merges the shard folders into the output folder
+    /// (`offcrane::sweep::merge`, as `offcrane merge`) and shows the
+    /// merged sweep; the library's message if they are not one sweep.
+    pub fn merge_shards(&mut self) -> bool {
+        if self.job.is_some() {
+            return false;
+        }
+        let shards = self.shards();
+        if shards.is_empty() {
+            self.folder_error = Some("give the shard folders to merge, one a line".into());
+            return false;
+        }
+        let out = self.folder();
+        match offcrane::sweep::merge(&shards, &out).map_err(|e| e.to_string()) {
+            Ok(report) => match SweepResult::opened(&out, Some(report)) {
+                Ok(r) => {
+                    self.result = Some(r);
+                    self.folder_error = None;
+                    true
+                }
+                Err(e) => {
+                    self.folder_error = Some(e);
+                    false
+                }
+            },
+            Err(e) => {
+                self.folder_error = Some(e);
                 false
             }
         }
@@ -746,7 +864,38 @@ impl SweepView {
                 "continue the sweep in the folder: its complete rows are kept and only the runs without a row run \
                  (the folder's sweep.json must describe the same sweep)",
             );
+            ui.checkbox(&mut self.keep_timeseries, KEEP_TIMESERIES).on_hover_text(format!(
+                "write each run's time series into the folder's {TIMESERIES_DIR}/ (case-CCCCC-rRRRR.csv), as \
+                 offcrane run writes timeseries.csv; without it only the summaries are kept"
+            ));
         });
+        ui.horizontal(|ui| {
+            let has = self.folder().join(MANIFEST_FILE).exists();
+            let r = ui.add_enabled(has && self.job.is_none(), egui::Button::new(OPEN_FOLDER));
+            let r = if has {
+                r.on_hover_text("read the folder's sweep.csv (and statistics.csv) without running anything")
+            } else {
+                r.on_disabled_hover_text(format!("the output folder holds no {MANIFEST_FILE}"))
+            };
+            if r.clicked() {
+                self.open_folder();
+            }
+        });
+        egui::CollapsingHeader::new("Merge shards").id_salt("sweep-merge").show(ui, |ui| {
+            ui.label(
+                "Folders of one sweep run in shards (offcrane sweep --shard I/N, e.g. a Slurm job array), one a \
+                 line: merged into the output folder as one machine would have written it (offcrane merge).",
+            );
+            ui.add(egui::TextEdit::multiline(&mut self.shards_text).desired_rows(3).desired_width(480.0))
+                .on_hover_text("shard folders\none folder a line");
+            let r = ui.add_enabled(self.job.is_none(), egui::Button::new(MERGE));
+            if r.on_hover_text("offcrane merge SHARDS… --out the output folder, then show it").clicked() {
+                self.merge_shards();
+            }
+        });
+        if let Some(e) = &self.folder_error {
+            ui.label(RichText::new(e).color(Color32::RED));
+        }
         let took = self.check.as_ref().map_or(Duration::ZERO, |c| c.took);
         match self.sweep(editor) {
             Ok(s) => {
@@ -842,9 +991,31 @@ impl SweepView {
                 ))
                 .color(ORANGE),
             );
+        } else if r.opened {
+            let merged = match &r.merged {
+                Some(m) => format!(
+                    "Merged {} rows ({} taken twice, {} runs of the sweep without a row) into {dir}. ",
+                    m.rows,
+                    m.duplicates,
+                    m.missing()
+                ),
+                None => String::new(),
+            };
+            let series = if r.kept_timeseries { format!(", time series in {TIMESERIES_DIR}/") } else { String::new() };
+            let missing = r.jobs.saturating_sub(rows);
+            let text = format!(
+                "{merged}Read from {dir}/{TABLE_FILE}, not run here: {rows} rows of the sweep's {} runs ({} failed){series}",
+                r.jobs, r.failed
+            );
+            ui.label(if missing > 0 {
+                RichText::new(format!("{text}; {missing} runs have no row yet (\"{RESUME}\" runs them)")).color(ORANGE)
+            } else {
+                RichText::new(text)
+            });
         } else if r.error.is_none() {
             let kept = if r.kept > 0 { format!(", {} kept from the folder", r.kept) } else { String::new() };
             let stats = if r.statistics.is_some() { format!(" and {STATISTICS_FILE}") } else { String::new() };
+            let stats = if r.kept_timeseries { format!("{stats}, time series in {TIMESERIES_DIR}/") } else { stats };
             ui.label(format!(
                 "{} runs ({} failed{kept}): {rows} rows in {dir}/{TABLE_FILE}{stats}",
                 r.written, r.failed

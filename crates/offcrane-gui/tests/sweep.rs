@@ -271,3 +271,89 @@ fn realisations_give_the_statistics_of_the_library() {
     h.get_by_label("hook_load_max_N.mean (kN)");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A sweep run in three shards by the library (as a Slurm array would)
+/// merged in the tab gives the one-machine table, shown as read; the
+/// output folder is shown again without running ("Show the folder's
+/// sweep"); "keep time series" writes each run's series beside the table,
+/// as the library's sweep with them kept.
+#[test]
+fn shards_merge_folders_open_and_series_are_kept() {
+    use offcrane::sweep::{Shard, TIMESERIES_DIR};
+    use offcrane_gui::sweep_view::{KEEP_TIMESERIES, MERGE, OPEN_FOLDER};
+    let specs = ["load.mass_kg=12000,15000,18000", "run.t_end_s=4"];
+    let case = example("lc2.toml");
+    let root = temp("shards");
+    let axes: Vec<_> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
+    let sweep = Sweep::new(&case, axes, 1).unwrap();
+    let mut shards = Vec::new();
+    for i in 0..3 {
+        let d = root.join(format!("shard-{i}"));
+        let jobs = sweep.prepare(&d, Some(Shard::parse(&format!("{i}/3")).unwrap()), false).unwrap();
+        sweep.run(&d, &jobs, false, &CancelToken::new(), &|_, _| {}).unwrap();
+        sweep.finish(&d).unwrap();
+        shards.push(d);
+    }
+    let one = library_sweep(&case, &specs, &root.join("one"));
+
+    let mut h = sweep_tab("lc2.toml");
+    let merged = root.join("merged");
+    set_field(&mut h, "output folder", merged.to_str().unwrap());
+    assert!(h.get_by_label(OPEN_FOLDER).accesskit_node().is_disabled(), "no sweep.json in the folder yet");
+    h.get_by_label("Merge shards").click();
+    for _ in 0..10 {
+        h.step();
+    }
+    let text = shards.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join("\n");
+    h.get_by(|n| n.role() == egui::accesskit::Role::MultilineTextInput).set_text_value_accesskit(&text);
+    h.step();
+    h.step();
+    assert_eq!(h.state().sweep.shards(), shards);
+    h.get_by_label(MERGE).click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().sweep.folder_error, None);
+    assert_eq!(std::fs::read_to_string(merged.join(TABLE_FILE)).unwrap(), one, "the one-machine table");
+    let read = Table::read(&merged.join(TABLE_FILE)).unwrap();
+    assert_eq!(h.state().sweep.table(), Some(&read));
+    assert!(shows(&h, "Merged 3 rows (0 taken twice, 0 runs of the sweep without a row)"));
+    assert_cells_shown(&h, &read, &KEY_COLUMNS);
+
+    // Shown again from the folder alone: the same table, nothing run.
+    h.state_mut().sweep.result = None;
+    h.step();
+    h.get_by_label(OPEN_FOLDER).click();
+    h.step();
+    h.step();
+    let r = h.state().sweep.result.clone().expect("the folder's sweep");
+    assert!(r.opened && r.written == 0 && r.table.as_ref() == Some(&read));
+    assert!(shows(&h, "not run here: 3 rows of the sweep's 3 runs (0 failed)"));
+    // A folder with no sweep: the library's message.
+    set_field(&mut h, "output folder", root.to_str().unwrap());
+    h.state_mut().sweep.open_folder();
+    h.step();
+    assert!(h.state().sweep.folder_error.as_deref().is_some_and(|e| e.contains("sweep.json")));
+
+    // Time series kept: the files of the library's sweep with them kept.
+    let kept = root.join("kept");
+    set_field(&mut h, "output folder", kept.to_str().unwrap());
+    type_axes(&mut h, &specs);
+    h.get_by_label(KEEP_TIMESERIES).click();
+    h.step();
+    run_sweep(&mut h);
+    let reference = root.join("kept-library");
+    let axes: Vec<_> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
+    let sweep = Sweep::new(&case, axes, 1).unwrap();
+    let jobs = sweep.prepare(&reference, None, false).unwrap();
+    sweep.run(&reference, &jobs, true, &CancelToken::new(), &|_, _| {}).unwrap();
+    let mut names: Vec<_> =
+        std::fs::read_dir(reference.join(TIMESERIES_DIR)).unwrap().map(|e| e.unwrap().file_name()).collect();
+    names.sort();
+    assert_eq!(names.len(), 3);
+    for n in &names {
+        let ours = std::fs::read(kept.join(TIMESERIES_DIR).join(n)).unwrap();
+        assert_eq!(ours, std::fs::read(reference.join(TIMESERIES_DIR).join(n)).unwrap(), "{n:?}");
+    }
+    assert!(shows(&h, &format!("time series in {TIMESERIES_DIR}/")));
+    let _ = std::fs::remove_dir_all(&root);
+}

@@ -204,6 +204,17 @@ fn threads_shards_and_merging_give_one_table() {
     assert_eq!((report.rows, report.missing(), report.duplicates), (12, 0, 0));
     assert_eq!(text("merged", TABLE_FILE), text("one", TABLE_FILE), "the shards merged are the one-machine table");
     assert_eq!(text("merged", STATISTICS_FILE), text("one", STATISTICS_FILE));
+    // A folder read back without running: its manifest, table and
+    // statistics, as written.
+    let opened = offcrane::sweep::open(&dir.join("merged")).unwrap();
+    assert_eq!(opened.table, one);
+    assert_eq!(opened.keys(), ["sea.hs_m", "shock_absorber"]);
+    assert_eq!((opened.manifest.jobs, opened.manifest.shard.as_deref(), opened.failed()), (12, None, 0));
+    assert_eq!(opened.statistics.unwrap().to_csv(), text("one", STATISTICS_FILE));
+    let shard = offcrane::sweep::open(&dirs[1]).unwrap();
+    assert_eq!((shard.table.rows.len(), shard.manifest.shard.as_deref()), (4, Some("1/3")));
+    let e = offcrane::sweep::open(&dir).unwrap_err().to_string();
+    assert!(e.contains("sweep.json"), "not a sweep's folder: {e}");
     // A folder merged twice counts its rows once; another sweep is refused.
     let again = merge(&[dirs[0].clone(), dirs[0].clone(), dirs[1].clone(), dirs[2].clone()], &dir.join("m2")).unwrap();
     assert_eq!((again.rows, again.duplicates), (12, 4));

@@ -24,8 +24,8 @@ mod run;
 pub mod table;
 
 pub use run::{
-    case_id, jobs, merge, value_text, Cranes, Job, JobOutcome, Manifest, MergeReport, Shard, Sweep, MANIFEST_FILE,
-    STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+    case_id, jobs, merge, open, value_text, Cranes, Folder, Job, JobOutcome, Manifest, MergeReport, Shard, Sweep,
+    MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
 };
 
 use crate::description::Scenario;

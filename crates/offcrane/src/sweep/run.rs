@@ -441,6 +441,52 @@ fn read_manifest(path: &Path) -> Result<Manifest, SweepError> {
         .map_err(|e| SweepError::Output(format!("{}: not a sweep's manifest: {e}", path.display())))
 }
 
+/// A sweep's folder as written: its manifest, its table and, with two or
+/// more realisations, its statistics (if written: a sweep cancelled before
+/// its end has none yet).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Folder {
+    /// `sweep.json`.
+    pub manifest: Manifest,
+    /// `sweep.csv` (a torn last line dropped).
+    pub table: Table,
+    /// `statistics.csv`, if there is one.
+    pub statistics: Option<Table>,
+}
+
+impl Folder {
+    /// The grid's keys, in the grid's order.
+    pub fn keys(&self) -> Vec<String> {
+        self.manifest.grid.iter().map(|(k, _)| k.clone()).collect()
+    }
+
+    /// Rows whose run failed numerically.
+    pub fn failed(&self) -> usize {
+        let Some(c) = self.table.column("status") else { return 0 };
+        self.table.rows.iter().filter(|r| r.cells[c] == table::FAILED).count()
+    }
+}
+
+/// Reads the sweep folder `dir` (a sweep run here, a shard, or a merge's
+/// output) without running anything: its manifest, and its table, whose
+/// header must be the manifest's.
+pub fn open(dir: &Path) -> Result<Folder, SweepError> {
+    let err = SweepError::Output;
+    let manifest = read_manifest(&dir.join(MANIFEST_FILE))?;
+    let table_path = dir.join(TABLE_FILE);
+    let table = Table::read(&table_path).map_err(|e| err(e.to_string()))?;
+    if table.header != manifest.header {
+        return Err(err(format!("{}: its header is not the sweep's ({MANIFEST_FILE})", table_path.display())));
+    }
+    let stats_path = dir.join(STATISTICS_FILE);
+    let statistics = if manifest.realisations > 1 && stats_path.exists() {
+        Some(Table::read(&stats_path).map_err(|e| err(e.to_string()))?)
+    } else {
+        None
+    };
+    Ok(Folder { manifest, table, statistics })
+}
+
 /// Writes `text` to `path` through a temporary file beside it and a
 /// rename, so that the file is either the old one or the new one whole.
 fn write_atomic(path: &Path, text: &str) -> std::io::Result<()> {
