@@ -197,20 +197,20 @@ pub fn attempts(
     cancel: &CancelToken,
     done: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Outcome>, Error> {
-    if let Some(fit) = record_attempts(scenario) {
-        if n > fit {
-            let r = scenario.case.sea.as_ref().and_then(|s| s.state.record.as_ref()).expect("a record");
-            return Err(Error::Attempts(format!(
-                "the wave record {} holds {fit} runs of {} s after record_start_s = {} s in its {} s; {n} were asked \
-                 for (a record is one realisation: its attempts take its windows in turn)",
-                r.file,
-                scenario.case.run.t_end,
-                r.start,
-                r.samples.duration()
-            )));
-        }
-    }
-    let crane = Arc::new(Crane::new(scenario)?);
+    attempts_on(Arc::new(Crane::new(scenario)?), scenario, n, cancel, done)
+}
+
+/// [`attempts`] on `crane`, a crane assembled for `scenario` and shared
+/// with other sets of attempts (a sweep's or a load chart's,
+/// `sweep::Cranes`). The error is a record too short for `n` attempts.
+pub fn attempts_on(
+    crane: Arc<Crane>,
+    scenario: &Scenario,
+    n: usize,
+    cancel: &CancelToken,
+    done: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<Outcome>, Error> {
+    check_record(scenario, n)?;
     let first = scenario.case.sea.as_ref().map_or(0, |s| if s.state.record.is_some() { 0 } else { s.state.seed });
     let count = AtomicUsize::new(0);
     let outcomes: Vec<Option<Outcome>> = (0..n as u64)
@@ -229,6 +229,24 @@ pub fn attempts(
         })
         .collect();
     Ok(outcomes.into_iter().flatten().collect())
+}
+
+/// Refuses `n` attempts of a wave record that holds fewer windows.
+fn check_record(scenario: &Scenario, n: usize) -> Result<(), Error> {
+    if let Some(fit) = record_attempts(scenario) {
+        if n > fit {
+            let r = scenario.case.sea.as_ref().and_then(|s| s.state.record.as_ref()).expect("a record");
+            return Err(Error::Attempts(format!(
+                "the wave record {} holds {fit} runs of {} s after record_start_s = {} s in its {} s; {n} were asked \
+                 for (a record is one realisation: its attempts take its windows in turn)",
+                r.file,
+                scenario.case.run.t_end,
+                r.start,
+                r.samples.duration()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Statistics of one peak across the attempts.

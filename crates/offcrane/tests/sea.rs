@@ -728,6 +728,10 @@ fn lift_attempts_in_a_record_take_its_windows_in_turn() {
     let cancel = offcrane::simulate::CancelToken::new();
     let err = offcrane::lifts::attempts(&sc, 29, &cancel, &|_| {}).unwrap_err().to_string();
     assert!(err.contains("holds 28 runs of 4 s") && err.contains("29 were asked"), "{err}");
+    // The design studies' attempts share a crane and refuse alike.
+    let cranes = offcrane::sweep::Cranes::default();
+    let err = offcrane::design::attempts(&sc, 29, &cranes, &cancel).unwrap_err().to_string();
+    assert!(err.contains("holds 28 runs of 4 s"), "{err}");
     let outcomes = offcrane::lifts::attempts(&sc, 2, &cancel, &|_| {}).unwrap();
     let second = outcomes[1].as_ref().unwrap();
     assert_eq!(second.seed, 1);

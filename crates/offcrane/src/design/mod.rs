@@ -248,8 +248,9 @@ pub fn limits(scenario: &Scenario) -> Result<Vec<(&'static str, f64)>, DesignErr
 }
 
 /// `realisations` attempts of `scenario` (seeds from its sea's seed, or a
-/// record's windows) on its crane from `cranes`, in parallel on rayon's
-/// current pool, in seed order.
+/// record's windows: more than the record holds is an error) on its crane
+/// from `cranes`, in parallel on rayon's current pool, in seed order
+/// ([`lifts::attempts_on`]).
 pub fn attempts(
     scenario: &Scenario,
     realisations: usize,
@@ -257,14 +258,8 @@ pub fn attempts(
     cancel: &CancelToken,
 ) -> Result<Vec<lifts::Outcome>, DesignError> {
     let crane: Arc<_> = cranes.get(scenario).map_err(DesignError::Crane)?;
-    let first = scenario.case.sea.as_ref().map_or(0, |s| if s.state.record.is_some() { 0 } else { s.state.seed });
-    let out: Vec<_> = (0..realisations as u64)
-        .into_par_iter()
-        .map(|i| {
-            let seed = first.wrapping_add(i);
-            lifts::attempt(crane.clone(), scenario, seed, cancel).map_err(|e| (seed, e.to_string()))
-        })
-        .collect();
+    let out = lifts::attempts_on(crane, scenario, realisations, cancel, &|_| {})
+        .map_err(|e| DesignError::Crane(e.to_string()))?;
     if cancel.is_cancelled() {
         return Err(DesignError::Cancelled);
     }
