@@ -1,8 +1,10 @@
 //! The sweep tab: a front end of `offcrane::sweep` (`docs/sweeps.md`).
 //! The grid is a list of axes, each a dotted key of the case file and its
 //! values (`sweep::parse_axis`), checked by the library as they are typed
-//! (`Sweep::new`: every grid case read by the case reader), with the
-//! realisations per case and an output folder. The sweep reads the case
+//! (`Sweep::new`: every grid case read by the case reader, on a thread of
+//! its own so that a large grid does not hold the window; the tab waits
+//! for it a moment, and shows "checking the grid" if it takes longer),
+//! with the realisations per case and an output folder. The sweep reads the case
 //! file as saved, so a case with unsaved edits is not run until it is
 //! saved. Run prepares the folder (`Sweep::prepare`, fresh or resumed),
 //! runs the jobs on a worker thread (`Sweep::run`, in parallel on rayon's
@@ -46,8 +48,8 @@ pub const PROBABILITIES: [&str; 3] =
 pub const PLOT_COLUMNS: &[&str] = offcrane::sweep::table::STATISTIC_COLUMNS.split_at(7).0;
 
 /// Most realisations per case the tab takes: the grid is expanded and
-/// its runs' identities computed on the window's thread as it is typed
-/// (`offcrane sweep --realisations` takes more).
+/// its runs' identities computed (on a thread of their own) as it is
+/// typed, and kept in memory (`offcrane sweep --realisations` takes more).
 pub const MAX_REALISATIONS: usize = 10_000;
 
 /// The label of the button that starts the sweep.
@@ -234,6 +236,44 @@ struct Check {
     /// The sweep, or why there is none.
     sweep: Result<Arc<Sweep>, Refusal>,
     took: Duration,
+}
+
+/// How long the window waits for the grid's check before it shows the
+/// grid as being checked and goes on.
+const CHECK_WAIT: Duration = Duration::from_millis(300);
+
+/// The library's verdict on the grid `inputs` (`realisations_text`: the
+/// realisations as typed, for the message).
+fn check(inputs: Inputs, realisations_text: &str) -> Check {
+    let started = Instant::now();
+    let parsed: Vec<Result<Axis, String>> =
+        inputs.specs.iter().map(|s| parse_axis(s).map_err(|e| e.to_string())).collect();
+    let axis_errors: Vec<Option<String>> = parsed.iter().map(|p| p.as_ref().err().cloned()).collect();
+    let sweep = match (parsed.into_iter().collect::<Result<Vec<Axis>, String>>(), inputs.realisations) {
+        (Err(_), _) => Err(Refusal {
+            axis: axis_errors.iter().position(Option::is_some),
+            realisations: false,
+            message: "an axis is not KEY = V1, V2, …: see its message".into(),
+        }),
+        (Ok(_), None) => Err(Refusal {
+            axis: None,
+            realisations: true,
+            message: format!("realisations: not a whole number: {realisations_text:?}"),
+        }),
+        (Ok(_), Some(r)) if r > MAX_REALISATIONS => Err(Refusal {
+            axis: None,
+            realisations: true,
+            message: format!(
+                "realisations: at most {MAX_REALISATIONS} per case here (offcrane sweep --realisations takes more), \
+                 got {r}"
+            ),
+        }),
+        (Ok(axes), Some(r)) => {
+            let copy = axes.clone();
+            Sweep::new(&inputs.file, axes, r).map(Arc::new).map_err(|e| Refusal::of(&e, &copy))
+        }
+    };
+    Check { inputs, axis_errors, sweep, took: started.elapsed() }
 }
 
 /// A finished (or cancelled) sweep.
@@ -481,6 +521,8 @@ pub struct SweepView {
     /// The case file whose default folder `folder_text` was given.
     folder_for: Option<PathBuf>,
     check: Option<Check>,
+    /// A check still running on its thread (a large grid), with its inputs.
+    pending: Option<(Inputs, Receiver<Check>)>,
     keys: Option<(Scenario, Vec<String>)>,
 }
 
@@ -501,6 +543,7 @@ impl Default for SweepView {
             saved: None,
             folder_for: None,
             check: None,
+            pending: None,
             keys: None,
         }
     }
@@ -587,6 +630,11 @@ impl SweepView {
         self.checked(editor).axis_errors.clone()
     }
 
+    /// Whether the grid's check is still running on its thread.
+    pub fn checking(&self) -> bool {
+        self.pending.is_some()
+    }
+
     fn checked(&mut self, editor: &Editor) -> &Check {
         let inputs = Inputs {
             file: editor.file.clone(),
@@ -594,36 +642,40 @@ impl SweepView {
             specs: self.axes.iter().map(AxisText::spec).collect(),
             realisations: self.realisations(editor),
         };
-        if self.check.as_ref().is_none_or(|c| c.inputs != inputs) {
-            let started = Instant::now();
-            let parsed: Vec<Result<Axis, String>> =
-                inputs.specs.iter().map(|s| parse_axis(s).map_err(|e| e.to_string())).collect();
-            let axis_errors: Vec<Option<String>> = parsed.iter().map(|p| p.as_ref().err().cloned()).collect();
-            let sweep = match (parsed.into_iter().collect::<Result<Vec<Axis>, String>>(), inputs.realisations) {
-                (Err(_), _) => Err(Refusal {
-                    axis: axis_errors.iter().position(Option::is_some),
-                    realisations: false,
-                    message: "an axis is not KEY = V1, V2, …: see its message".into(),
-                }),
-                (Ok(_), None) => Err(Refusal {
-                    axis: None,
-                    realisations: true,
-                    message: format!("realisations: not a whole number: {:?}", self.realisations_text.trim()),
-                }),
-                (Ok(_), Some(r)) if r > MAX_REALISATIONS => Err(Refusal {
-                    axis: None,
-                    realisations: true,
-                    message: format!(
-                        "realisations: at most {MAX_REALISATIONS} per case here (offcrane sweep --realisations takes \
-                         more), got {r}"
-                    ),
-                }),
-                (Ok(axes), Some(r)) => {
-                    let copy = axes.clone();
-                    Sweep::new(&inputs.file, axes, r).map(Arc::new).map_err(|e| Refusal::of(&e, &copy))
-                }
-            };
-            self.check = Some(Check { inputs, axis_errors, sweep, took: started.elapsed() });
+        // A check that was running has ended.
+        if let Some((of, rx)) = &self.pending {
+            if *of != inputs {
+                self.pending = None;
+            } else if let Ok(c) = rx.try_recv() {
+                self.check = Some(c);
+                self.pending = None;
+            }
+        }
+        if self.check.as_ref().is_none_or(|c| c.inputs != inputs) && self.pending.is_none() {
+            // Sweep::new reads every grid case and hashes every run: on its
+            // own thread, waited for a moment (a small grid is checked by
+            // then, as if in line), else shown as being checked.
+            let (tx, rx) = channel();
+            let text = self.realisations_text.trim().to_owned();
+            let job = inputs.clone();
+            let spawned = std::thread::Builder::new().name("offcrane-sweep-check".into()).spawn(move || {
+                let _ = tx.send(check(job, &text));
+            });
+            match spawned {
+                Ok(_) => match rx.recv_timeout(CHECK_WAIT) {
+                    Ok(c) => self.check = Some(c),
+                    Err(_) => {
+                        let axis_errors =
+                            inputs.specs.iter().map(|s| parse_axis(s).err().map(|e| e.to_string())).collect();
+                        let message = "checking the grid: every grid case is being read…".to_owned();
+                        let refusal = Refusal { axis: None, realisations: false, message };
+                        self.check =
+                            Some(Check { inputs: inputs.clone(), axis_errors, sweep: Err(refusal), took: CHECK_WAIT });
+                        self.pending = Some((inputs, rx));
+                    }
+                },
+                Err(_) => self.check = Some(check(inputs, self.realisations_text.trim())),
+            }
         }
         self.check.as_ref().expect("just checked")
     }
@@ -794,6 +846,10 @@ impl SweepView {
             ui.separator();
             self.result_ui(ui);
         });
+        if self.checking() {
+            // The check's end is seen at a later frame.
+            ui.ctx().request_repaint_after(Duration::from_millis(100));
+        }
         action
     }
 

@@ -357,3 +357,31 @@ fn shards_merge_folders_open_and_series_are_kept() {
     assert!(shows(&h, &format!("time series in {TIMESERIES_DIR}/")));
     let _ = std::fs::remove_dir_all(&root);
 }
+
+/// A large grid is checked on a thread of its own: the tab says so, stays
+/// responsive, and shows the count when the check ends.
+#[test]
+fn a_large_grid_is_checked_off_the_window_thread() {
+    let mut h = sweep_tab("lc2.toml");
+    let values: Vec<String> = (0..3000).map(|i| (10_000 + i).to_string()).collect();
+    h.get_by_label(ADD_AXIS).click();
+    h.step();
+    h.step();
+    set_field(&mut h, "axis 1 key", "load.mass_kg");
+    let started = std::time::Instant::now();
+    set_field(&mut h, "axis 1 values", &values.join(","));
+    let frame = started.elapsed();
+    let checking = h.state().sweep.checking();
+    if checking {
+        assert!(shows(&h, "checking the grid"), "the tab says the grid is being checked");
+        assert!(run_disabled(&h));
+    }
+    step_until(&mut h, "the grid's check", |app| !app.sweep.checking());
+    h.step();
+    h.get_by_label("3000 cases × 1 realisation = 3000 runs");
+    let took = started.elapsed();
+    // Whether the check outlasted the wait depends on the machine; when it
+    // did, the frames went on meanwhile.
+    assert!(checking || took < std::time::Duration::from_secs(1), "{frame:?} of {took:?}");
+    eprintln!("3000 grid cases checked in {took:?}, the typing's frames took {frame:?}, checking shown: {checking}");
+}
