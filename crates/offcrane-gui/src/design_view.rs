@@ -21,11 +21,9 @@
 //! they hold.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc::{channel, Receiver};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
-use std::thread::JoinHandle;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Corner, HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
@@ -37,6 +35,7 @@ use offcrane_plot::design::{
     OPERABILITY_SCALE, SIZING_OUTPUTS,
 };
 
+use crate::background::Background;
 use crate::forms::Editor;
 use crate::sweep_view::SweepAction;
 
@@ -218,10 +217,7 @@ pub struct DesignJob {
     /// Roughly how many runs it makes ([`Checked::runs_estimate`]).
     pub estimate: usize,
     counter: Arc<AtomicUsize>,
-    cancel: CancelToken,
-    started: Instant,
-    rx: Receiver<Outcome>,
-    handle: Option<JoinHandle<()>>,
+    work: Background<Outcome>,
 }
 
 impl DesignJob {
@@ -242,37 +238,36 @@ impl DesignJob {
             Request::Sizing { .. } => Kind::Sizing,
         };
         offcrane::output::prepare_folder(&checked.folder, kind.outputs()).map_err(|e| e.to_string())?;
-        let (tx, rx) = channel();
-        let cancel = CancelToken::new();
         let counter = Arc::new(AtomicUsize::new(0));
         let estimate = checked.runs_estimate();
-        let (token, count, file, scenario) =
-            (cancel.clone(), counter.clone(), case_file.to_path_buf(), scenario.clone());
-        let handle = std::thread::Builder::new()
-            .name("offcrane-design".into())
-            .spawn(move || {
+        let (count, file, scenario) = (counter.clone(), case_file.to_path_buf(), scenario.clone());
+        let wake = Arc::new(wake);
+        let at_end = wake.clone();
+        let work = Background::spawn(
+            "offcrane-design",
+            move |token: &CancelToken| {
                 let started = Instant::now();
                 // The progress bar moves with the counter: a waker thread
                 // asks for a frame ten times a second while the study runs.
-                let running = Arc::new(std::sync::atomic::AtomicBool::new(true));
-                let wake = Arc::new(wake);
+                let running = Arc::new(AtomicBool::new(true));
                 let ticker = {
-                    let (running, wake) = (running.clone(), wake.clone());
+                    let running = running.clone();
                     std::thread::spawn(move || {
                         while running.load(Ordering::Relaxed) {
                             wake();
-                            std::thread::sleep(std::time::Duration::from_millis(100));
+                            std::thread::sleep(Duration::from_millis(100));
                         }
                     })
                 };
-                let outcome = run(kind, &checked, &file, &scenario, &token, &count);
+                let outcome = run(kind, &checked, &file, &scenario, token, &count);
                 running.store(false, Ordering::Relaxed);
                 let _ = ticker.join();
-                let _ = tx.send(Outcome { wall_s: started.elapsed().as_secs_f64(), ..outcome });
-                wake();
-            })
-            .map_err(|e| format!("the study could not start: no thread ({e})"))?;
-        Ok(DesignJob { kind, estimate, counter, cancel, started: Instant::now(), rx, handle: Some(handle) })
+                Outcome { wall_s: started.elapsed().as_secs_f64(), ..outcome }
+            },
+            move || at_end(),
+        )
+        .map_err(|e| format!("the study: {e}"))?;
+        Ok(DesignJob { kind, estimate, counter, work })
     }
 
     /// Runs finished so far.
@@ -283,26 +278,17 @@ impl DesignJob {
     /// Asks the runs to stop (each within one integration step); nothing
     /// is written.
     pub fn cancel(&self) {
-        self.cancel.cancel();
+        self.work.cancel();
     }
 
     /// Whether Cancel was pressed.
     pub fn is_cancelled(&self) -> bool {
-        self.cancel.is_cancelled()
+        self.work.is_cancelled()
     }
 
     /// Seconds since it started.
     pub fn elapsed_s(&self) -> f64 {
-        self.started.elapsed().as_secs_f64()
-    }
-}
-
-impl Drop for DesignJob {
-    fn drop(&mut self) {
-        self.cancel.cancel();
-        if let Some(h) = self.handle.take() {
-            let _ = h.join();
-        }
+        self.work.elapsed_s()
     }
 }
 
@@ -481,7 +467,7 @@ impl DesignView {
     /// Takes the study's outcome if it has arrived.
     pub fn poll(&mut self) {
         let Some(job) = &self.job else { return };
-        if let Ok(o) = job.rx.try_recv() {
+        if let Some(o) = job.work.try_take() {
             let i = o.kind.index();
             self.outcomes[i] = Some(o);
             self.job = None;

@@ -3,6 +3,7 @@
 //! through the `offcrane` library API; this crate only shows it.
 
 pub mod app;
+pub mod background;
 pub mod characteristic_view;
 pub mod crane_view;
 pub mod design_view;

@@ -18,7 +18,6 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{channel, Receiver};
 use std::sync::Arc;
-use std::thread::JoinHandle;
 use std::time::{Duration, Instant, SystemTime};
 
 use egui::{Color32, RichText, Ui};
@@ -29,6 +28,7 @@ use offcrane::sweep::{
 };
 use offcrane::{CancelToken, Scenario};
 
+use crate::background::Background;
 use crate::forms::Editor;
 use crate::sea_view::{format_peak, peak_unit};
 
@@ -358,18 +358,16 @@ pub struct SweepJob {
     pub kept: usize,
     done: Arc<AtomicUsize>,
     failed: Arc<AtomicUsize>,
-    cancel: CancelToken,
-    started: Instant,
-    rx: Receiver<SweepResult>,
-    handle: Option<JoinHandle<()>>,
+    work: Background<SweepResult>,
 }
 
 impl SweepJob {
     /// Prepares `dir` for `sweep` (`Sweep::prepare`: fresh, or with
     /// `resume` the folder's complete rows kept) and runs the jobs left on
-    /// a new thread (`Sweep::run` on rayon's pool, then `Sweep::finish`);
-    /// `wake` is called after each run and at the end. The error is the
-    /// library's, if the folder cannot be prepared.
+    /// a new thread (`Sweep::run` on rayon's pool, each run's time series
+    /// kept with `keep_timeseries`, then `Sweep::finish`); `wake` is
+    /// called after each run and at the end. The error is the library's,
+    /// if the folder cannot be prepared.
     pub fn start(
         sweep: Arc<Sweep>,
         dir: &Path,
@@ -379,19 +377,19 @@ impl SweepJob {
     ) -> Result<SweepJob, String> {
         let pending: Vec<usize> =
             sweep.prepare(dir, None, resume).map_err(|e| e.to_string())?.iter().map(|j| j.index).collect();
-        let (tx, rx) = channel();
-        let cancel = CancelToken::new();
         let done = Arc::new(AtomicUsize::new(0));
         let failed = Arc::new(AtomicUsize::new(0));
         let to_run = pending.len();
         let kept = sweep.jobs.len() - to_run;
-        let (token, count, failures, folder) = (cancel.clone(), done.clone(), failed.clone(), dir.to_path_buf());
-        let handle = std::thread::Builder::new()
-            .name("offcrane-sweep".into())
-            .spawn(move || {
+        let (count, failures, folder) = (done.clone(), failed.clone(), dir.to_path_buf());
+        let wake = Arc::new(wake);
+        let at_end = wake.clone();
+        let work = Background::spawn(
+            "offcrane-sweep",
+            move |token: &CancelToken| {
                 let started = Instant::now();
                 let jobs: Vec<&offcrane::sweep::Job> = pending.iter().map(|&i| &sweep.jobs[i]).collect();
-                let ran = sweep.run(&folder, &jobs, keep_timeseries, &token, &|_, f| {
+                let ran = sweep.run(&folder, &jobs, keep_timeseries, token, &|_, f| {
                     if f {
                         failures.fetch_add(1, Ordering::Relaxed);
                     }
@@ -410,7 +408,7 @@ impl SweepJob {
                 let statistics = (table.is_some() && sweep.realisations > 1)
                     .then(|| Table::read(&folder.join(STATISTICS_FILE)).ok())
                     .flatten();
-                let _ = tx.send(SweepResult {
+                SweepResult {
                     dir: folder,
                     keys: sweep.keys(),
                     realisations: sweep.realisations,
@@ -429,21 +427,12 @@ impl SweepJob {
                     opened: false,
                     merged: None,
                     kept_timeseries: keep_timeseries,
-                });
-                wake();
-            })
-            .map_err(|e| format!("the sweep could not start: no thread ({e})"))?;
-        Ok(SweepJob {
-            dir: dir.to_path_buf(),
-            to_run,
-            kept,
-            done,
-            failed,
-            cancel,
-            started: Instant::now(),
-            rx,
-            handle: Some(handle),
-        })
+                }
+            },
+            move || at_end(),
+        )
+        .map_err(|e| format!("the sweep: {e}"))?;
+        Ok(SweepJob { dir: dir.to_path_buf(), to_run, kept, done, failed, work })
     }
 
     /// Runs finished so far.
@@ -459,28 +448,19 @@ impl SweepJob {
     /// Asks the runs to stop (each within one integration step); the
     /// folder keeps the rows of the runs finished.
     pub fn cancel(&self) {
-        self.cancel.cancel();
+        self.work.cancel();
     }
 
     /// Whether Cancel was pressed.
     pub fn is_cancelled(&self) -> bool {
-        self.cancel.is_cancelled()
+        self.work.is_cancelled()
     }
 
     /// The estimated time left, s: the mean time per finished run so far
     /// times the runs left (over the threads the runs share).
     pub fn eta_s(&self) -> Option<f64> {
         let done = self.done();
-        (done > 0).then(|| self.started.elapsed().as_secs_f64() / done as f64 * (self.to_run - done) as f64)
-    }
-}
-
-impl Drop for SweepJob {
-    fn drop(&mut self) {
-        self.cancel.cancel();
-        if let Some(h) = self.handle.take() {
-            let _ = h.join();
-        }
+        (done > 0).then(|| self.work.elapsed_s() / done as f64 * (self.to_run - done) as f64)
     }
 }
 
@@ -576,7 +556,7 @@ impl SweepView {
     /// "resume" is ticked, so that Run continues the sweep.
     pub fn poll(&mut self) {
         let Some(job) = &self.job else { return };
-        if let Ok(r) = job.rx.try_recv() {
+        if let Some(r) = job.work.try_take() {
             if r.cancelled {
                 self.resume = true;
             }
