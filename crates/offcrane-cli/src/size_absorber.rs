@@ -102,24 +102,7 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
     let sizing = &study.sizing;
     offcrane_plot::design::write_sizing(&a.out, &study, &a.scenario.display().to_string())?;
     if !a.quiet {
-        let show = |label: &str, e: &Evaluation| {
-            let params: Vec<String> = sizing
-                .ranges
-                .iter()
-                .zip(&e.x)
-                .map(|(r, v)| {
-                    let (s, u) = r.parameter.shown_in();
-                    format!("{} = {:.4} {u}", r.parameter.name(), v * s)
-                })
-                .collect();
-            println!(
-                "{label:<22} {}: hoist rope peak {} kN, stroke {} m (limit {} m)",
-                params.join(", "),
-                e.hoist_peak_N.map(|h| format!("{:.2}", h / 1e3)).unwrap_or_else(|| "–".into()),
-                e.stroke_m.map(|s| format!("{s:.3}")).unwrap_or_else(|| "–".into()),
-                e.stroke_limit_m
-            );
-        };
+        let show = |label: &str, e: &Evaluation| println!("{label:<22} {}", e.describe(&sizing.ranges));
         show("scenario's absorber", &sizing.original);
         show("optimum", &sizing.optimum);
         if let (Some(o), Some(p)) = (study.swl_original_kg, study.swl_optimum_kg) {

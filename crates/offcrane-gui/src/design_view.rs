@@ -1027,24 +1027,7 @@ fn operability_ui(ui: &mut Ui, cells: &[Result<OperabilityCell, DesignError>]) {
 /// parameter.
 fn sizing_ui(ui: &mut Ui, study: &Study) {
     let s = &study.sizing;
-    let show = |e: &Evaluation| -> String {
-        let params: Vec<String> = s
-            .ranges
-            .iter()
-            .zip(&e.x)
-            .map(|(r, v)| {
-                let (f, u) = r.parameter.shown_in();
-                format!("{} = {:.4} {u}", r.parameter.name(), v * f)
-            })
-            .collect();
-        format!(
-            "{}: hoist rope peak {} kN, stroke {} m (limit {:.3} m)",
-            params.join(", "),
-            e.hoist_peak_N.map(|h| format!("{:.2}", h / 1e3)).unwrap_or_else(|| "–".into()),
-            e.stroke_m.map(|v| format!("{v:.3}")).unwrap_or_else(|| "–".into()),
-            e.stroke_limit_m
-        )
-    };
+    let show = |e: &Evaluation| e.describe(&s.ranges);
     egui::Grid::new("design-sizing").num_columns(2).show(ui, |ui| {
         ui.strong("scenario's absorber");
         ui.label(show(&s.original));

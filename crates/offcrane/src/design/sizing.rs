@@ -150,6 +150,30 @@ pub struct Evaluation {
     pub error: Option<String>,
 }
 
+impl Evaluation {
+    /// The set in words, its parameters in the units they are shown in
+    /// ([`Parameter::shown_in`]), e.g. `s1_N = 77.0626 kN: hoist rope peak
+    /// 47.47 kN, stroke 0.374 m (limit 0.600 m)`; `ranges` are the
+    /// search's.
+    pub fn describe(&self, ranges: &[Range]) -> String {
+        let params: Vec<String> = ranges
+            .iter()
+            .zip(&self.x)
+            .map(|(r, v)| {
+                let (f, u) = r.parameter.shown_in();
+                format!("{} = {:.4} {u}", r.parameter.name(), v * f)
+            })
+            .collect();
+        format!(
+            "{}: hoist rope peak {} kN, stroke {} m (limit {:.3} m)",
+            params.join(", "),
+            self.hoist_peak_N.map(|h| format!("{:.2}", h / 1e3)).unwrap_or_else(|| "–".into()),
+            self.stroke_m.map(|v| format!("{v:.3}")).unwrap_or_else(|| "–".into()),
+            self.stroke_limit_m
+        )
+    }
+}
+
 /// The search's problem: the objective of a parameter set, every
 /// evaluation kept.
 struct Problem<'a> {
