@@ -1018,6 +1018,13 @@ pub struct LoadCase {
     /// Motion of the supply vessel {D} (its rest position is the landing
     /// spot's frame origin).
     pub vessel: RigidMotion,
+    /// Whether the vessel's rest position was placed with the load's
+    /// resting point under the tip sheave at the boom's start (the case
+    /// file's `vessel.rest_height_m`): its x and y follow the radius, and
+    /// the case written back gives `rest_height_m` again, so that a new
+    /// radius moves the deck. `false`: the rest position is as given.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub vessel_under_tip: bool,
     /// The sea state that moves the vessel (and a floating base) through
     /// RAOs, about the rest positions of `vessel` and `base`, whose series
     /// are then empty.

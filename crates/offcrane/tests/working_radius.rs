@@ -128,6 +128,8 @@ fn a_radius_puts_the_boom_there_and_the_deck_under_the_hook() {
     let lc2 = example("lc2.toml");
     assert!((reference.case.vessel.rest_position - lc2.case.vessel.rest_position).norm() < 1e-12);
     reference.case.vessel.rest_position = lc2.case.vessel.rest_position;
+    assert!(reference.case.vessel_under_tip && !lc2.case.vessel_under_tip);
+    reference.case.vessel_under_tip = false;
     assert_eq!(reference, lc2);
 
     // The same start as an angle, with the deck given by hand, is the same run.
@@ -200,6 +202,37 @@ fn boom_keys_are_checked_and_written_back() {
         err.contains("case.boom.angle_deg") && err.contains("luffing_rope.bridle_m") && err.contains("70.00°"),
         "{err}"
     );
+
+    // A deck placed under the tip is written back as its height, so that
+    // the case read again at another radius moves the deck there (a case
+    // saved from the desktop application, a sweep over boom.radius_m of
+    // it); JSON keeps the rule too.
+    let placed = lc2_with(&[
+        ("[vessel]", "[boom]\nradius_m = 30.0\n\n[vessel]"),
+        ("rest_position_m = [22.0, 0.0, -20.0]", "rest_height_m = -20.0"),
+    ])
+    .unwrap()
+    .scenario;
+    let text = offcrane::scenario::to_toml(&placed);
+    let vessel = &text[text.find("[vessel]").unwrap()..];
+    let vessel = &vessel[..vessel[1..].find("\n[").map_or(vessel.len(), |i| i + 1)];
+    assert!(vessel.contains("rest_height_m = -20") && !vessel.contains("rest_position_m"), "{vessel}");
+    let back = parse_scenario(&text, &examples().join("written.toml")).unwrap().scenario;
+    assert_eq!(back, placed);
+    let json: Scenario = serde_json::from_str(&serde_json::to_string(&placed).unwrap()).unwrap();
+    assert_eq!(json, placed);
+    let moved = parse_scenario(&text.replace("radius_m = 30.0", "radius_m = 14.0"), &examples().join("w.toml"))
+        .unwrap()
+        .scenario;
+    assert!(
+        (moved.case.vessel.rest_position - Vector3::new(14.0, 0.0, -20.0)).norm() < 1e-9,
+        "{:?}",
+        moved.case.vessel
+    );
+    // A deck given by position stays one, without the rule in its JSON.
+    let lc2 = example("lc2.toml");
+    assert!(!serde_json::to_string(&lc2).unwrap().contains("vessel_under_tip"));
+    assert!(offcrane::scenario::to_toml(&lc2).contains("rest_position_m = [22.0"));
 
     // Written back and read again: the same scenario, radius or angle.
     for start in [BoomStart::Radius(30.0), BoomStart::Angle(0.9)] {

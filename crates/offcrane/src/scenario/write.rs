@@ -318,7 +318,16 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
             formulation: Some(formulation),
         },
         base: Some(raw_motion(&c.base, c.sea.as_ref().and_then(|s| s.base.as_ref()))),
-        vessel: raw_motion(&c.vessel, c.sea.as_ref().map(|s| &s.vessel)),
+        vessel: {
+            let mut v = raw_motion(&c.vessel, c.sea.as_ref().map(|s| &s.vessel));
+            // A deck placed under the tip sheave: its height alone, so that
+            // the reader places it again at the boom's (new) radius.
+            if c.vessel_under_tip {
+                v.rest_height_m = Some(c.vessel.rest_position.z);
+                v.rest_position_m = None;
+            }
+            v
+        },
         sea: c.sea.as_ref().map(|s| raw_sea(&s.state)),
         load: RawLoad {
             mass_kg: load.mass,
