@@ -131,7 +131,7 @@ pub fn operability_figure(cells: &[OperabilityCell], lift: &str, statistic: Stat
         hs,
         values,
     );
-    map.label = "least margin [-] (< 0: fails)".into();
+    map.label = "least margin [-] (< 0: fails; colours end at ±1)".into();
     map.scale = OPERABILITY_SCALE;
     map.text = Some(text);
     fig.push_heatmap(map);
