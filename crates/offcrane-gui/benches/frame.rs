@@ -4,7 +4,8 @@
 //! its shapes (what eframe does each frame before the GPU), in
 //! egui_kittest's harness without a renderer (which also builds the
 //! AccessKit tree each frame; the window does that only for a screen
-//! reader); and one frame of the sea tab of LC-5. Run with
+//! reader); one frame of the sea tab of LC-5; and of the design tab's
+//! load chart and sizing forms (fields checked each frame). Run with
 //! `cargo bench -p offcrane-gui --bench frame`; figures in BENCHMARKS.md.
 
 use std::hint::black_box;
@@ -114,14 +115,17 @@ fn bench(c: &mut Criterion) {
     // The pointer over the first plot, moving: the cursor line and the
     // read-outs of every curve at its time.
     let mut x = 0.0f32;
+    let mut hovered = false;
     g.bench_function("four-runs/hover", |b| {
         b.iter(|| {
+            hovered = true;
             x = (x + 7.0) % 600.0;
             h.hover_at(Pos2::new(title.left() + 100.0 + x, title.bottom() + 90.0));
             black_box(frame(&mut h))
         })
     });
-    assert!(h.state().plots.cursor_t.is_some(), "the pointer was over the plot");
+    // (Unless a filter left the hover out.)
+    assert!(!hovered || h.state().plots.cursor_t.is_some(), "the pointer was over the plot");
     // The sea tab of LC-5: its forms, the preview's plots (the run's 30 s
     // every 0.05 s, 200 components) and the standards' figures, once the
     // worker has computed them.
@@ -141,6 +145,26 @@ fn bench(c: &mut Criterion) {
     }
     assert!(h.state().sea.preview().is_some(), "the preview is shown");
     g.bench_function("sea-tab/lc5", |b| b.iter(|| black_box(frame(&mut h))));
+    // The design tab of examples/loadchart.toml before a run: its fields
+    // checked by the library each frame; sizing checks every bound of two
+    // parameters by Scenario::validate.
+    let mut app = OffcraneApp::new();
+    app.open(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/loadchart.toml")).unwrap();
+    let mut h = harness(app);
+    h.step();
+    h.get_by_label("Design").click();
+    for _ in 0..5 {
+        frame(&mut h);
+    }
+    g.bench_function("design-tab/load-chart", |b| b.iter(|| black_box(frame(&mut h))));
+    h.get_by_label(offcrane_gui::design_view::Kind::Sizing.title()).click();
+    h.state_mut().design.vary_text = "s1_N=5e4..1.6e5,d2_m=0.4..0.6".into();
+    for _ in 0..5 {
+        frame(&mut h);
+    }
+    let app = h.state();
+    assert_eq!(app.design.run_problem(app.editor.as_ref(), None), None, "the sizing study can run");
+    g.bench_function("design-tab/sizing", |b| b.iter(|| black_box(frame(&mut h))));
     g.finish();
 }
 
