@@ -236,6 +236,20 @@ struct Check {
     /// The sweep, or why there is none.
     sweep: Result<Arc<Sweep>, Refusal>,
     took: Duration,
+    /// Whether this is only "being checked", while the library's check
+    /// runs on its thread.
+    provisional: bool,
+}
+
+impl Check {
+    /// "Being checked" for `inputs`: each axis's own message, and no sweep
+    /// yet.
+    fn provisional(inputs: Inputs) -> Check {
+        let axis_errors = inputs.specs.iter().map(|s| parse_axis(s).err().map(|e| e.to_string())).collect();
+        let message = "checking the grid: every grid case is being read…".to_owned();
+        let refusal = Refusal { axis: None, realisations: false, message };
+        Check { inputs, axis_errors, sweep: Err(refusal), took: CHECK_WAIT, provisional: true }
+    }
 }
 
 /// How long the window waits for the grid's check before it shows the
@@ -273,7 +287,7 @@ fn check(inputs: Inputs, realisations_text: &str) -> Check {
             Sweep::new(&inputs.file, axes, r).map(Arc::new).map_err(|e| Refusal::of(&e, &copy))
         }
     };
-    Check { inputs, axis_errors, sweep, took: started.elapsed() }
+    Check { inputs, axis_errors, sweep, took: started.elapsed(), provisional: false }
 }
 
 /// A finished (or cancelled) sweep.
@@ -622,16 +636,27 @@ impl SweepView {
             specs: self.axes.iter().map(AxisText::spec).collect(),
             realisations: self.realisations(editor),
         };
-        // A check that was running has ended.
+        // The check on its thread: its verdict once it has ended (kept if it
+        // is of the inputs as typed now); while it runs, a check of newer
+        // inputs waits for its end, so that typing into a large grid runs
+        // one check at a time.
+        let mut busy = false;
         if let Some((of, rx)) = &self.pending {
-            if *of != inputs {
-                self.pending = None;
-            } else if let Ok(c) = rx.try_recv() {
-                self.check = Some(c);
-                self.pending = None;
+            match rx.try_recv() {
+                Ok(c) => {
+                    if *of == inputs {
+                        self.check = Some(c);
+                    }
+                    self.pending = None;
+                }
+                Err(std::sync::mpsc::TryRecvError::Empty) => busy = true,
+                Err(std::sync::mpsc::TryRecvError::Disconnected) => self.pending = None,
             }
         }
-        if self.check.as_ref().is_none_or(|c| c.inputs != inputs) && self.pending.is_none() {
+        let stale = self.check.as_ref().is_none_or(|c| c.inputs != inputs || c.provisional);
+        if stale && busy {
+            self.check = Some(Check::provisional(inputs));
+        } else if stale {
             // Sweep::new reads every grid case and hashes every run: on its
             // own thread, waited for a moment (a small grid is checked by
             // then, as if in line), else shown as being checked.
@@ -644,14 +669,13 @@ impl SweepView {
             match spawned {
                 Ok(_) => match rx.recv_timeout(CHECK_WAIT) {
                     Ok(c) => self.check = Some(c),
-                    Err(_) => {
-                        let axis_errors =
-                            inputs.specs.iter().map(|s| parse_axis(s).err().map(|e| e.to_string())).collect();
-                        let message = "checking the grid: every grid case is being read…".to_owned();
-                        let refusal = Refusal { axis: None, realisations: false, message };
-                        self.check =
-                            Some(Check { inputs: inputs.clone(), axis_errors, sweep: Err(refusal), took: CHECK_WAIT });
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                        self.check = Some(Check::provisional(inputs.clone()));
                         self.pending = Some((inputs, rx));
+                    }
+                    // The thread ended without a verdict: checked here.
+                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                        self.check = Some(check(inputs, self.realisations_text.trim()))
                     }
                 },
                 Err(_) => self.check = Some(check(inputs, self.realisations_text.trim())),

@@ -380,6 +380,14 @@ fn a_large_grid_is_checked_off_the_window_thread() {
     h.step();
     h.get_by_label("3000 cases × 1 realisation = 3000 runs");
     let took = started.elapsed();
+    // Typed again before a check ends, twice: the checks run one at a time
+    // and the count is the last grid's.
+    set_field(&mut h, "axis 1 values", &values[..2000].join(","));
+    set_field(&mut h, "axis 1 values", &values[..2500].join(","));
+    step_until(&mut h, "the last grid's check", |app| !app.sweep.checking());
+    h.step();
+    h.step();
+    h.get_by_label("2500 cases × 1 realisation = 2500 runs");
     // Whether the check outlasted the wait depends on the machine; when it
     // did, the frames went on meanwhile.
     assert!(checking || took < std::time::Duration::from_secs(1), "{frame:?} of {took:?}");
