@@ -15,7 +15,8 @@ use crate::figures::short_name;
 use crate::run::{apply_overrides_keeping, RunArgs};
 use crate::Failure;
 
-/// The files written into `--out`, removed before the attempts start.
+/// The files written into `--out`; these and `offcrane run`'s own are
+/// removed before the attempts start ([`crate::run::run_folder_files`]).
 pub const REALISATION_OUTPUTS: [&str; 4] = ["realisations.csv", "statistics.json", "gumbel.png", "gumbel.svg"];
 
 /// Most attempts in one command.
@@ -158,7 +159,7 @@ pub fn execute(mut sc: Scenario, a: &RunArgs, cancel: &CancelToken) -> Result<()
     };
     // Realisations keep no time series: --no-timeseries changes nothing.
     apply_overrides_keeping(&mut sc, a, false)?;
-    output::prepare_folder(&a.out, &REALISATION_OUTPUTS).map_err(Failure::output_folder)?;
+    output::prepare_folder(&a.out, &crate::run::run_folder_files()).map_err(Failure::output_folder)?;
     let n = n as usize;
     let bar = (!a.quiet).then(|| {
         let b = ProgressBar::with_draw_target(Some(n as u64), ProgressDrawTarget::stderr());

@@ -13,6 +13,7 @@ use offcrane::simulate::{self, CancelToken, NoSamples, RunOutput, RunStatus, Sim
 use crate::figures;
 use crate::interrupt;
 use crate::progress::Progress;
+use crate::realisations::REALISATION_OUTPUTS;
 use crate::Failure;
 
 /// Which integrator.
@@ -226,10 +227,18 @@ pub fn run_with_progress(
     Ok(out)
 }
 
-/// The files `offcrane run` writes into `--out`; all of them are removed
-/// before a run, so that `--no-plots` leaves no earlier plots and a failed
-/// or interrupted run no earlier results.
+/// The files `offcrane run` writes into `--out`.
 pub const RUN_OUTPUTS: [&str; 6] = ["timeseries.csv", "summary.json", "plots.png", "plots.svg", "sea.png", "sea.svg"];
+
+/// The files of `offcrane run` with and without `--realisations`
+/// ([`RUN_OUTPUTS`] and [`REALISATION_OUTPUTS`]): either removes all of
+/// them from `--out` before it starts, so that `--no-plots` leaves no
+/// earlier plots, a failed or interrupted run no earlier results, and a
+/// run's `summary.json` never stands beside another run's
+/// `statistics.json`.
+pub fn run_folder_files() -> Vec<&'static str> {
+    RUN_OUTPUTS.iter().chain(&REALISATION_OUTPUTS).copied().collect()
+}
 
 /// `offcrane run`.
 pub fn execute(a: RunArgs) -> Result<(), Failure> {
@@ -248,7 +257,7 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
     let keep = !a.no_timeseries;
     // Before the run, so that a failed or interrupted run leaves none of
     // the earlier run's files to be taken for its own.
-    output::prepare_folder(&a.out, &RUN_OUTPUTS).map_err(Failure::output_folder)?;
+    output::prepare_folder(&a.out, &run_folder_files()).map_err(Failure::output_folder)?;
     let mut out = run_with_progress(&sc, a.quiet, keep, cancel).map_err(|e| Failure::of_case(&a.scenario, e))?;
     // A case in a sea state: the standards' factors beside the simulation.
     if let Some(rep) = sea_standards(&sc, a.quiet) {

@@ -13,8 +13,8 @@ use offcrane::sweep::{merge, parse_axis, Shard, Sweep, STATISTICS_FILE, TABLE_FI
 
 use crate::Failure;
 
-/// Most realisations per case.
-const MAX_REALISATIONS: i64 = 1_000_000;
+/// Most realisations per case: the most runs of a sweep.
+const MAX_REALISATIONS: i64 = offcrane::sweep::MAX_RUNS as i64;
 
 /// `offcrane sweep`.
 #[derive(Debug, Args)]
@@ -43,7 +43,7 @@ pub struct SweepArgs {
     pub resume: bool,
     /// Run shard I of N (I from 0): every N-th run from the I-th, for one
     /// task of a job array; `offcrane merge` puts the shards together.
-    #[arg(long, value_name = "I/N")]
+    #[arg(long, value_name = "I/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
     /// Keep each run's time series in DIR/timeseries/case-CCCCC-rRRRR.csv.
     #[arg(long)]
@@ -88,17 +88,44 @@ pub fn execute(a: SweepArgs, cancel: &CancelToken) -> Result<(), Failure> {
         a.shard.as_deref().map(Shard::parse).transpose().map_err(|e| Failure::input(format!("--shard: {e}")))?;
     let axes = a.grid.iter().map(|g| parse_axis(g)).collect::<Result<Vec<_>, _>>().map_err(input)?;
     let started = Instant::now();
-    let sweep = Sweep::new(&a.scenario, axes, a.realisations as usize).map_err(input)?;
+    // Reading a large grid takes a while: a bar after the first second.
+    let reading = (!a.quiet).then(|| {
+        let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
+        b.set_style(
+            ProgressStyle::with_template("reading the grid [{bar:40}] {pos}/{len} cases ({elapsed}, ETA {eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        b
+    });
+    let sweep = Sweep::new_with(&a.scenario, axes, a.realisations as usize, &|done, total| {
+        if let Some(b) = &reading {
+            if started.elapsed().as_secs_f64() > 1.0 || done == total {
+                b.set_length(total as u64);
+                b.set_position(done as u64);
+            }
+        }
+    });
+    if let Some(b) = &reading {
+        b.finish_and_clear();
+    }
+    let sweep = sweep.map_err(input)?;
     if !a.quiet {
         print_warnings(&sweep);
     }
-    let pending = sweep.prepare(&a.out, shard, a.resume).map_err(input)?;
+    let prepared = sweep.prepare(&a.out, shard, a.resume, a.keep_timeseries).map_err(input)?;
+    if !a.quiet {
+        for n in &prepared.notes {
+            eprintln!("note: {}", offcrane::message::one_line(n));
+        }
+    }
+    let pending = prepared.pending;
     let mine = sweep.jobs.iter().filter(|j| shard.is_none_or(|s| s.holds(j))).count();
     if !a.quiet {
         let shard_text = shard.map(|s| format!(", shard {s}: {mine} of them")).unwrap_or_default();
-        let earlier = mine - pending.len();
+        let earlier = prepared.kept;
         let resumed =
-            if earlier > 0 { format!("; {earlier} done earlier, {} to run", pending.len()) } else { String::new() };
+            if a.resume { format!("; {earlier} done earlier, {} to run", pending.len()) } else { String::new() };
         let plural = |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
         println!(
             "{}: {} × {} = {}{shard_text}{resumed}",

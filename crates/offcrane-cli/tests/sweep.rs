@@ -199,6 +199,7 @@ fn bad_grids_and_flags_are_refused_before_any_run() {
         (vec!["--grid", "sea.hs_m"], "--grid sea.hs_m: expected KEY=V1,V2"),
         (vec!["--grid", "load.mass_kg=1", "--realisations", "3"], "no [sea]"),
         (vec!["--shard", "2/2"], "--shard: I/N needs"),
+        (vec!["--shard", "-1/2"], "--shard: I `-1` is not a whole number"),
         (vec!["--threads", "0"], "--threads: must be"),
         (vec!["--realisations", "0"], "--realisations: must be"),
     ] {
@@ -238,5 +239,188 @@ fn kept_time_series_are_those_of_single_runs() {
     assert!(kept.lines().count() > 1000, "{} rows", kept.lines().count());
     assert_eq!(kept, alone, "grid case 1 (18 t) is LC-1 itself");
     assert!(out.join("timeseries/case-00000-r0000.csv").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The kill-and-resume of `a_sweep_killed_at_a_random_point_resumes_to_the_same_table`
+/// for a grid whose runs coincide: seeds 1–3 of case 0 and 2–4 of case 1.
+#[cfg(unix)]
+#[test]
+fn a_sweep_of_coinciding_runs_killed_at_random_resumes_every_row() {
+    let dir = temp("kill-seeds");
+    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 6.0")]);
+    let args = |out: &Path| -> Vec<String> {
+        ["sweep", s(&case), "--grid", "sea.seed=1,2", "--realisations", "3", "--threads", "1", "--quiet", "--out", s(out)]
+            .map(String::from)
+            .to_vec()
+    };
+    let whole = dir.join("whole");
+    ok(&bin().args(args(&whole)).output().unwrap());
+    let reference = std::fs::read_to_string(whole.join("sweep.csv")).unwrap();
+    assert_eq!(reference.lines().count(), 7);
+    let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap().subsec_nanos() as usize;
+    for trial in 0..3 {
+        let k = 1 + (nanos / (trial + 1)) % 4;
+        let part = dir.join(format!("part{trial}"));
+        let mut child = bin().args(args(&part)).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        let started = Instant::now();
+        loop {
+            let rows = std::fs::read_to_string(part.join("sweep.csv"))
+                .map(|t| t.lines().count().saturating_sub(1))
+                .unwrap_or(0);
+            if rows >= k || started.elapsed() > Duration::from_secs(120) {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        child.kill().unwrap();
+        child.wait().unwrap();
+        // Resumed (and killed again at once, the second time).
+        let mut resume = args(&part);
+        resume.push("--resume".into());
+        if trial == 1 {
+            let mut c = bin().args(&resume).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+            std::thread::sleep(Duration::from_millis(30));
+            c.kill().unwrap();
+            c.wait().unwrap();
+        }
+        ok(&bin().args(&resume).output().unwrap());
+        assert_eq!(std::fs::read_to_string(part.join("sweep.csv")).unwrap(), reference, "trial {trial}, killed after {k}");
+        assert_eq!(
+            std::fs::read_to_string(part.join("statistics.csv")).unwrap(),
+            std::fs::read_to_string(whole.join("statistics.csv")).unwrap()
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_sweep_keeps_only_whole_series_of_its_rows() {
+    let dir = temp("sigint");
+    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 6.0")]);
+    let args = |out: &Path| -> Vec<String> {
+        ["sweep", s(&case), "--grid", "sea.hs_m=1.5,2.5", "--realisations", "4", "--keep-timeseries", "--quiet", "--out", s(out)]
+            .map(String::from)
+            .to_vec()
+    };
+    let whole = dir.join("whole");
+    ok(&bin().args(args(&whole)).output().unwrap());
+    let series = |d: &Path| -> Vec<(String, Vec<u8>)> {
+        let mut v: Vec<_> = std::fs::read_dir(d.join("timeseries"))
+            .unwrap()
+            .map(|e| e.unwrap())
+            .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap()))
+            .collect();
+        v.sort();
+        v
+    };
+    let reference = series(&whole);
+    assert_eq!(reference.len(), 8);
+    let part = dir.join("part");
+    let child = bin().args(args(&part)).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    let started = Instant::now();
+    while !std::fs::read_to_string(part.join("sweep.csv")).is_ok_and(|t| t.lines().count() >= 2)
+        && started.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(1));
+    }
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let o = child.wait_with_output().unwrap();
+    let t = Table::read(&part.join("sweep.csv")).unwrap();
+    if o.status.code() == Some(130) {
+        assert!(String::from_utf8_lossy(&o.stderr).contains("--resume continues"));
+    }
+    let rows: std::collections::HashSet<String> = t
+        .rows
+        .iter()
+        .map(|r| format!("case-{:05}-r{:04}.csv", r.cells[0].parse::<usize>().unwrap(), r.cells[1].parse::<usize>().unwrap()))
+        .collect();
+    for (name, bytes) in series(&part) {
+        assert!(rows.contains(&name), "{name} has no row");
+        assert!(reference.contains(&(name.clone(), bytes)), "{name} is whole");
+    }
+    let mut resume = args(&part);
+    resume.push("--resume".into());
+    ok(&bin().args(&resume).output().unwrap());
+    assert_eq!(series(&part), reference);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn kept_series_over_the_rows_limit_are_refused_before_any_run() {
+    let dir = temp("rows-limit");
+    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 12000.0\noutput_interval_s = 0.002")]);
+    let out = dir.join("out");
+    let o = run(&["sweep", s(&case), "--keep-timeseries", "--out", s(&out)]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: --keep-timeseries: the case file: run.output_interval_s:") && err.contains("6000001 rows"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1);
+    assert!(!out.exists(), "nothing written");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn each_command_clears_its_own_and_its_siblings_earlier_results() {
+    let dir = temp("stale");
+    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 2.0")]);
+    let out = dir.join("out");
+    let listing = |d: &Path| -> Vec<String> {
+        let mut v: Vec<String> =
+            std::fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        v.sort();
+        v
+    };
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    ok(&run(&["run", s(&case), "--out", s(&out), "--quiet", "--no-plots"]));
+    assert_eq!(listing(&out), ["notes.txt", "summary.json", "timeseries.csv"]);
+    ok(&run(&["run", s(&case), "--realisations", "2", "--out", s(&out), "--quiet"]));
+    assert_eq!(listing(&out), ["gumbel.png", "gumbel.svg", "notes.txt", "realisations.csv", "statistics.json"]);
+    ok(&run(&["run", s(&case), "--out", s(&out), "--quiet", "--no-plots"]));
+    assert_eq!(listing(&out), ["notes.txt", "summary.json", "timeseries.csv"]);
+    // A fresh sweep into an earlier sweep's folder (its table removed by
+    // hand): the earlier statistics and series go.
+    let sweep = dir.join("sweep");
+    ok(&run(&["sweep", s(&case), "--realisations", "2", "--keep-timeseries", "--quiet", "--out", s(&sweep)]));
+    assert_eq!(listing(&sweep), ["statistics.csv", "sweep.csv", "sweep.json", "timeseries"]);
+    std::fs::remove_file(sweep.join("sweep.csv")).unwrap();
+    std::fs::write(sweep.join("notes.txt"), "mine").unwrap();
+    ok(&run(&["sweep", s(&case), "--quiet", "--out", s(&sweep)]));
+    assert_eq!(listing(&sweep), ["notes.txt", "sweep.csv", "sweep.json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn huge_grids_and_rows_of_no_run_are_refused_in_one_line() {
+    let dir = temp("huge");
+    let lc2 = examples().join("lc2.toml");
+    let mut a: Vec<String> = vec!["sweep".into(), s(&lc2).into(), "--out".into(), s(&dir.join("out")).into()];
+    for i in 0..64 {
+        a.extend(["--grid".into(), format!("bogus{i}=1,2")]);
+    }
+    let o = bin().args(&a).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("bogus0") && err.trim_end().lines().count() == 1, "{err}");
+    let o = run(&["sweep", s(&examples().join("lc5-sea.toml")), "--realisations", "1000000", "--out", s(&dir.join("out"))]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--realisations: must be a whole number from 1 to 100000"), "{err}");
+    // A merge of a shard with a row of no run: refused, the line named.
+    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 2.0")]);
+    let shard = dir.join("shard");
+    ok(&run(&["sweep", s(&case), "--grid", "sea.hs_m=1.5,2.5", "--quiet", "--out", s(&shard)]));
+    let text = std::fs::read_to_string(shard.join("sweep.csv")).unwrap();
+    let row = text.lines().nth(1).unwrap();
+    let id = row.split(',').nth(4).unwrap();
+    std::fs::write(shard.join("sweep.csv"), format!("{text}{}\n", row.replacen(id, &"0".repeat(32), 1))).unwrap();
+    let merged = dir.join("merged");
+    let o = run(&["merge", s(&shard), "--out", s(&merged)]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("sweep.csv: line 4: the row of id") && err.contains("is no run of this sweep"), "{err}");
+    assert!(!merged.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -390,7 +390,13 @@ impl SweepJob {
         wake: impl Fn() + Send + Sync + 'static,
     ) -> Result<SweepJob, String> {
         let pending: Vec<usize> =
-            sweep.prepare(dir, None, resume).map_err(|e| e.to_string())?.iter().map(|j| j.index).collect();
+            sweep
+                .prepare(dir, None, resume, keep_timeseries)
+                .map_err(|e| e.to_string())?
+                .pending
+                .iter()
+                .map(|j| j.index)
+                .collect();
         let done = Arc::new(AtomicUsize::new(0));
         let failed = Arc::new(AtomicUsize::new(0));
         let to_run = pending.len();

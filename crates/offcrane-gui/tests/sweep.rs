@@ -66,7 +66,7 @@ fn run_sweep(h: &mut Harness<'_, OffcraneApp>) {
 fn library_sweep(case: &Path, specs: &[&str], dir: &Path) -> String {
     let axes = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
     let sweep = Sweep::new(case, axes, 1).unwrap();
-    let jobs = sweep.prepare(dir, None, false).unwrap();
+    let jobs = sweep.prepare(dir, None, false, false).unwrap().pending;
     sweep.run(dir, &jobs, false, &CancelToken::new(), &|_, _| {}).unwrap();
     sweep.finish(dir).unwrap();
     std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap()
@@ -289,7 +289,7 @@ fn shards_merge_folders_open_and_series_are_kept() {
     let mut shards = Vec::new();
     for i in 0..3 {
         let d = root.join(format!("shard-{i}"));
-        let jobs = sweep.prepare(&d, Some(Shard::parse(&format!("{i}/3")).unwrap()), false).unwrap();
+        let jobs = sweep.prepare(&d, Some(Shard::parse(&format!("{i}/3")).unwrap()), false, false).unwrap().pending;
         sweep.run(&d, &jobs, false, &CancelToken::new(), &|_, _| {}).unwrap();
         sweep.finish(&d).unwrap();
         shards.push(d);
@@ -344,7 +344,7 @@ fn shards_merge_folders_open_and_series_are_kept() {
     let reference = root.join("kept-library");
     let axes: Vec<_> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
     let sweep = Sweep::new(&case, axes, 1).unwrap();
-    let jobs = sweep.prepare(&reference, None, false).unwrap();
+    let jobs = sweep.prepare(&reference, None, false, true).unwrap().pending;
     sweep.run(&reference, &jobs, true, &CancelToken::new(), &|_, _| {}).unwrap();
     let mut names: Vec<_> =
         std::fs::read_dir(reference.join(TIMESERIES_DIR)).unwrap().map(|e| e.unwrap().file_name()).collect();

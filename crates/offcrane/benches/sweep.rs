@@ -44,7 +44,7 @@ fn sweep(c: &mut Criterion) {
                     (Sweep::new(&file, axes(), 12).unwrap(), out)
                 },
                 |(s, out)| {
-                    let jobs = s.prepare(&out, None, false).unwrap();
+                    let jobs = s.prepare(&out, None, false, false).unwrap().pending;
                     pool.install(|| s.run(&out, &jobs, false, &CancelToken::new(), &|_, _| {})).unwrap();
                     s.finish(&out).unwrap();
                     let _ = std::fs::remove_dir_all(&out);

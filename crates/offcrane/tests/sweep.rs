@@ -105,6 +105,12 @@ fn temp(name: &str) -> PathBuf {
 /// LC-5 cut to 8 s (its lift-off happens at about 2 s), written beside
 /// the examples so that its crane and RAO files are found.
 fn short_lc5(dir: &Path) -> PathBuf {
+    lc5_cut(dir, 8.0)
+}
+
+/// LC-5 cut to `t_end` s, in `dir`, its crane and RAO files named by
+/// absolute paths.
+fn lc5_cut(dir: &Path, t_end: f64) -> PathBuf {
     std::fs::create_dir_all(dir).unwrap();
     let text = std::fs::read_to_string(example("lc5-sea.toml")).unwrap();
     let ex = example("");
@@ -112,14 +118,14 @@ fn short_lc5(dir: &Path) -> PathBuf {
         .replace("crane = \"reference-crane.toml\"", &format!("crane = {:?}", ex.join("reference-crane.toml")))
         .replace("file = \"supply-vessel-80m.rao.csv\"", &format!("file = {:?}", ex.join("supply-vessel-80m.rao.csv")));
     let mut table: toml::Table = text.parse().unwrap();
-    table["run"].as_table_mut().unwrap().insert("t_end_s".into(), toml::Value::Float(8.0));
+    table["run"].as_table_mut().unwrap().insert("t_end_s".into(), toml::Value::Float(t_end));
     let path = dir.join("lc5-short.toml");
     std::fs::write(&path, toml::to_string(&table).unwrap()).unwrap();
     path
 }
 
 fn run_all(sweep: &Sweep, dir: &Path, shard: Option<Shard>, threads: usize) -> Table {
-    let jobs = sweep.prepare(dir, shard, false).unwrap();
+    let jobs = sweep.prepare(dir, shard, false, false).unwrap().pending;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
     pool.install(|| sweep.run(dir, &jobs, false, &CancelToken::new(), &|_, _| {})).unwrap();
     sweep.finish(dir).unwrap()
@@ -246,7 +252,7 @@ fn a_resumed_sweep_gives_the_same_table_and_a_failed_case_gets_its_row() {
     // Cancel after two rows, then resume; then tear the last line and resume.
     let part = dir.join("part");
     let sweep = grid(&lc2, &specs, 1);
-    let jobs = sweep.prepare(&part, None, false).unwrap();
+    let jobs = sweep.prepare(&part, None, false, false).unwrap().pending;
     let cancel = CancelToken::new();
     let count = std::sync::atomic::AtomicUsize::new(0);
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
@@ -259,10 +265,10 @@ fn a_resumed_sweep_gives_the_same_table_and_a_failed_case_gets_its_row() {
     })
     .unwrap();
     assert_eq!(Table::read(&part.join(TABLE_FILE)).unwrap().rows.len(), 2);
-    let e = sweep.prepare(&part, None, false).unwrap_err().to_string();
+    let e = sweep.prepare(&part, None, false, false).unwrap_err().to_string();
     assert!(e.contains("--resume"), "{e}");
     let sweep = grid(&lc2, &specs, 1);
-    let rest = sweep.prepare(&part, None, true).unwrap();
+    let rest = sweep.prepare(&part, None, true, false).unwrap().pending;
     assert_eq!(rest.len(), 4);
     // Run one more, then tear a line onto the end as a killed process would.
     sweep.run(&part, &rest[..1], false, &CancelToken::new(), &|_, _| {}).unwrap();
@@ -270,14 +276,14 @@ fn a_resumed_sweep_gives_the_same_table_and_a_failed_case_gets_its_row() {
     text.push_str("4,0,,6e7,deadbeef,ok,,LC-2,Refer");
     std::fs::write(part.join(TABLE_FILE), text).unwrap();
     let sweep = grid(&lc2, &specs, 1);
-    let rest = sweep.prepare(&part, None, true).unwrap();
+    let rest = sweep.prepare(&part, None, true, false).unwrap().pending;
     assert_eq!(rest.len(), 3, "the torn row is not a row");
     sweep.run(&part, &rest, false, &CancelToken::new(), &|_, _| {}).unwrap();
     sweep.finish(&part).unwrap();
     let a = std::fs::read_to_string(part.join(TABLE_FILE)).unwrap();
     assert_eq!(a, std::fs::read_to_string(dir.join("full").join(TABLE_FILE)).unwrap());
     // Resuming with another grid is refused.
-    let e = grid(&lc2, &["load.mass_kg=12000"], 1).prepare(&part, None, true).unwrap_err().to_string();
+    let e = grid(&lc2, &["load.mass_kg=12000"], 1).prepare(&part, None, true, false).unwrap_err().to_string();
     assert!(e.contains("another sweep"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -307,4 +313,280 @@ fn cranes_are_built_once_per_structure_and_start_and_realisations_need_a_sea() {
     let e = Sweep::new(&example("lc2.toml"), axes(&["load.mass_kg=1,2"]), 3).unwrap_err().to_string();
     assert!(e.contains("--realisations") && e.contains("no [sea]"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- Integrity: identities, resume, merge, links, bounds (issue 20) ----
+
+/// Runs `jobs` of `sweep` into `dir` on `threads` threads (prepared as
+/// asked) and ends the sweep; the table's text.
+fn sweep_into(sweep: &Sweep, dir: &Path, resume: bool, keep: bool) -> String {
+    let prepared = sweep.prepare(dir, None, resume, keep).unwrap();
+    sweep.run(dir, &prepared.pending, keep, &CancelToken::new(), &|_, _| {}).unwrap();
+    sweep.finish(dir).unwrap();
+    std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap()
+}
+
+/// The table's text without the row of grid case `case`, realisation `r`.
+fn without_row(text: &str, case: usize, r: usize) -> String {
+    let prefix = format!("{case},{r},");
+    let kept: Vec<&str> = text.lines().filter(|l| !l.starts_with(&prefix)).collect();
+    assert_eq!(kept.len() + 1, text.lines().count(), "one row removed");
+    kept.join("\n") + "\n"
+}
+
+#[test]
+fn runs_whose_case_and_seed_coincide_keep_their_own_identities_and_rows() {
+    let dir = temp("identity");
+    let file = lc5_cut(&dir, 2.0);
+    // Seeds 1, 2 of case 0 and 2, 3 of case 1: (0, 1) and (1, 0) are the
+    // same run, and each keeps its own row.
+    let sweep = grid(&file, &["sea.seed=1,2"], 2);
+    assert_eq!(sweep.jobs[1].seed, sweep.jobs[2].seed);
+    let ids: std::collections::HashSet<&str> = sweep.jobs.iter().map(|j| j.id.as_str()).collect();
+    assert_eq!(ids.len(), 4, "one identity per run");
+    let whole = sweep_into(&sweep, &dir.join("whole"), false, false);
+    assert_eq!(whole.lines().count(), 5);
+    let stats = std::fs::read_to_string(dir.join("whole").join(STATISTICS_FILE)).unwrap();
+    // A kill before the row of (0, 1) was appended: resume runs it again.
+    for (case, r) in [(0, 1), (1, 0)] {
+        let part = dir.join(format!("part-{case}-{r}"));
+        sweep_into(&sweep, &part, false, false);
+        std::fs::write(part.join(TABLE_FILE), without_row(&whole, case, r)).unwrap();
+        std::fs::remove_file(part.join(STATISTICS_FILE)).unwrap();
+        let sweep = grid(&file, &["sea.seed=1,2"], 2);
+        let prepared = sweep.prepare(&part, None, true, false).unwrap();
+        assert_eq!(prepared.kept, 3);
+        let pending: Vec<(usize, usize)> = prepared.pending.iter().map(|j| (j.case, j.realisation)).collect();
+        assert_eq!(pending, [(case, r)]);
+        assert_eq!(sweep_into(&sweep, &part, true, false), whole, "every row restored");
+        assert_eq!(std::fs::read_to_string(part.join(STATISTICS_FILE)).unwrap(), stats);
+    }
+    // Shards of it merge into the one-machine table.
+    let shards: Vec<PathBuf> = (0..2)
+        .map(|i| {
+            let d = dir.join(format!("shard{i}"));
+            run_all(&sweep, &d, Some(Shard { index: i, count: 2 }), 1);
+            d
+        })
+        .collect();
+    let report = merge(&shards, &dir.join("merged")).unwrap();
+    assert_eq!((report.rows, report.jobs, report.missing()), (4, 4, 0));
+    assert_eq!(std::fs::read_to_string(dir.join("merged").join(TABLE_FILE)).unwrap(), whole);
+    // A value given twice is one case twice: refused.
+    let e = Sweep::new(&file, axes(&["load.mass_kg=18000,18000.0"]), 1).unwrap_err();
+    assert!(matches!(e, SweepError::Duplicate(_)), "{e}");
+    let e = e.to_string();
+    assert!(e.contains("grid cases 0 (load.mass_kg = 18000) and 1 (load.mass_kg = 18000.0) are the same case"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_row_found_twice_is_kept_once_if_equal_and_refused_if_not() {
+    let dir = temp("twice");
+    let file = lc5_cut(&dir, 2.0);
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 2);
+    let whole = sweep_into(&sweep, &dir.join("whole"), false, false);
+    let stats = std::fs::read_to_string(dir.join("whole").join(STATISTICS_FILE)).unwrap();
+    let second_row = whole.lines().nth(2).unwrap();
+    let part = dir.join("part");
+    sweep_into(&sweep, &part, false, false);
+    // The same row appended again: kept once, said, and the statistics
+    // count it once.
+    std::fs::write(part.join(TABLE_FILE), format!("{whole}{second_row}\n")).unwrap();
+    let prepared = sweep.prepare(&part, None, true, false).unwrap();
+    assert!(prepared.pending.is_empty());
+    assert_eq!(prepared.kept, 4);
+    assert_eq!(prepared.notes.len(), 1, "{:?}", prepared.notes);
+    assert!(prepared.notes[0].contains("line 6 repeats the row of line 3"), "{:?}", prepared.notes);
+    assert_eq!(sweep_into(&sweep, &part, true, false), whole);
+    assert_eq!(std::fs::read_to_string(part.join(STATISTICS_FILE)).unwrap(), stats);
+    // Appended with other cells: refused, naming both lines, the table kept.
+    let other = second_row.replacen(",ok,", ",failed,", 1);
+    assert_ne!(other, second_row);
+    let tampered = format!("{whole}{other}\n");
+    std::fs::write(part.join(TABLE_FILE), &tampered).unwrap();
+    let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
+    assert!(e.contains("sweep.csv: line 6: a second row of grid case 0, realisation 1 (the first is on line 3)"), "{e}");
+    assert_eq!(std::fs::read_to_string(part.join(TABLE_FILE)).unwrap(), tampered);
+    // A row of a run this sweep does not have, or with another run's cells.
+    let unknown = second_row.replacen(&sweep.jobs[1].id, "0123456789abcdef0123456789abcdef", 1);
+    std::fs::write(part.join(TABLE_FILE), format!("{whole}{unknown}\n")).unwrap();
+    let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
+    assert!(e.contains("line 6: the row of id `0123456789abcdef0123456789abcdef` is no run of this sweep"), "{e}");
+    let moved = second_row.replacen("0,1,", "1,1,", 1);
+    std::fs::write(part.join(TABLE_FILE), format!("{}\n{moved}\n", whole.lines().take(2).collect::<Vec<_>>().join("\n")))
+        .unwrap();
+    let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
+    assert!(e.contains("line 3: the row of id") && e.contains("says grid case 1 realisation 1"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_merge_refuses_a_row_of_no_run_and_writes_nothing() {
+    let dir = temp("merge-check");
+    let file = lc5_cut(&dir, 2.0);
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 2);
+    let shards: Vec<PathBuf> = (0..2)
+        .map(|i| {
+            let d = dir.join(format!("shard{i}"));
+            run_all(&sweep, &d, Some(Shard { index: i, count: 2 }), 1);
+            d
+        })
+        .collect();
+    let table0 = std::fs::read_to_string(shards[0].join(TABLE_FILE)).unwrap();
+    let row = table0.lines().nth(1).unwrap();
+    let stray = row.replacen(&sweep.jobs[0].id, "ffffffffffffffffffffffffffffffff", 1);
+    std::fs::write(shards[0].join(TABLE_FILE), format!("{table0}{stray}\n")).unwrap();
+    let out = dir.join("merged");
+    let e = merge(&shards, &out).unwrap_err().to_string();
+    let at = format!("{}: line 4: the row of id `ffffffffffffffffffffffffffffffff` is no run", shards[0].join(TABLE_FILE).display());
+    assert!(e.contains(&at), "{e}");
+    assert!(!out.exists(), "nothing written");
+    // Correct shards: all rows; one shard alone: the others missing.
+    std::fs::write(shards[0].join(TABLE_FILE), &table0).unwrap();
+    assert_eq!(merge(&shards, &out).unwrap().missing(), 0);
+    let r = merge(&shards[1..], &dir.join("half")).unwrap();
+    assert_eq!((r.rows, r.jobs, r.missing()), (2, 4, 2));
+    // The output folder may not be one of the inputs.
+    let e = merge(&shards, &shards[1]).unwrap_err().to_string();
+    assert!(e.contains("is one of the folders to merge"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_sweep_and_a_merge_replace_links_and_never_write_through_them() {
+    use std::os::unix::fs::symlink;
+    let dir = temp("links");
+    let file = lc5_cut(&dir, 2.0);
+    let outside = dir.join("outside");
+    std::fs::create_dir_all(&outside).unwrap();
+    for f in ["series.csv", "stats.csv", "manifest.json"] {
+        std::fs::write(outside.join(f), "precious\n").unwrap();
+    }
+    let listing = |d: &Path| {
+        let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap())
+            .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap()))
+            .collect();
+        v.sort();
+        v
+    };
+    let before = listing(&outside);
+    let out = dir.join("out");
+    std::fs::create_dir_all(out.join("timeseries")).unwrap();
+    symlink(outside.join("series.csv"), out.join("timeseries/case-00000-r0000.csv")).unwrap();
+    symlink(outside.join("new-table.csv"), out.join(TABLE_FILE)).unwrap(); // dangling
+    symlink(outside.join("stats.csv"), out.join(STATISTICS_FILE)).unwrap();
+    symlink(outside.join("manifest.json"), out.join("sweep.json")).unwrap();
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 2);
+    let whole = sweep_into(&sweep, &dir.join("whole"), false, true);
+    assert_eq!(sweep_into(&sweep, &out, false, true), whole);
+    assert_eq!(listing(&outside), before, "no file outside --out written or created");
+    for f in [TABLE_FILE, STATISTICS_FILE, "sweep.json", "timeseries/case-00000-r0000.csv"] {
+        let m = std::fs::symlink_metadata(out.join(f)).unwrap();
+        assert!(m.is_file() && !m.file_type().is_symlink(), "{f} is the sweep's own file");
+    }
+    // Resumed through a link at the table (read, then replaced).
+    let again = dir.join("again");
+    sweep_into(&sweep, &again, false, false);
+    std::fs::rename(again.join(TABLE_FILE), outside.join("table.csv")).unwrap();
+    symlink(outside.join("table.csv"), again.join(TABLE_FILE)).unwrap();
+    let before = listing(&outside);
+    assert_eq!(sweep_into(&sweep, &again, true, false), whole);
+    assert_eq!(listing(&outside), before);
+    // A merge into a folder of links.
+    let merged = dir.join("merged");
+    std::fs::create_dir_all(&merged).unwrap();
+    symlink(outside.join("stats.csv"), merged.join(STATISTICS_FILE)).unwrap();
+    symlink(outside.join("merged-table.csv"), merged.join(TABLE_FILE)).unwrap();
+    merge(&[dir.join("whole")], &merged).unwrap();
+    assert_eq!(listing(&outside), before);
+    assert_eq!(std::fs::read_to_string(merged.join(TABLE_FILE)).unwrap(), whole);
+    // The folder of series itself a link: refused, nothing written there.
+    let linked = dir.join("linked");
+    std::fs::create_dir_all(&linked).unwrap();
+    symlink(&outside, linked.join("timeseries")).unwrap();
+    let e = sweep.prepare(&linked, None, false, true).unwrap_err().to_string();
+    assert!(e.contains("timeseries: is a symbolic link"), "{e}");
+    assert_eq!(listing(&outside), before);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_cancelled_sweep_keeps_only_whole_series_of_its_rows_and_resume_clears_stale_ones() {
+    let dir = temp("series-cut");
+    let file = lc5_cut(&dir, 2.0);
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 3);
+    let whole = dir.join("whole");
+    sweep_into(&sweep, &whole, false, true);
+    let series = |d: &Path| {
+        let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(d.join("timeseries"))
+            .unwrap()
+            .map(|e| e.unwrap())
+            .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap()))
+            .collect();
+        v.sort();
+        v
+    };
+    let reference = series(&whole);
+    assert_eq!(reference.len(), 6);
+    // Cancelled after the first row, with two threads: the run in flight
+    // on the other thread keeps no series.
+    let part = dir.join("part");
+    let prepared = sweep.prepare(&part, None, false, true).unwrap();
+    let cancel = CancelToken::new();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    pool.install(|| sweep.run(&part, &prepared.pending, true, &cancel, &|_, _| cancel.cancel())).unwrap();
+    let t = Table::read(&part.join(TABLE_FILE)).unwrap();
+    let rows: std::collections::HashSet<String> =
+        t.rows.iter().map(|r| format!("case-{:05}-r{:04}.csv", r.cells[0].parse::<usize>().unwrap(), r.cells[1].parse::<usize>().unwrap())).collect();
+    let kept = series(&part);
+    assert!(kept.iter().all(|(name, _)| rows.contains(name)), "{:?} vs rows {rows:?}", kept.iter().map(|k| &k.0).collect::<Vec<_>>());
+    assert!(kept.iter().all(|k| reference.contains(k)), "every kept series whole");
+    // A killed sweep leaves a temporary file and a series whose row was
+    // never appended: resume removes both and ends with the whole set.
+    std::fs::write(part.join("timeseries/.case-00001-r0002.csv.offcrane-tmp-999-0"), "t_s\n0").unwrap();
+    let orphan = reference.iter().find(|(name, _)| !rows.contains(name)).unwrap();
+    std::fs::write(part.join("timeseries").join(&orphan.0), "t_s,hoist\n0,1\n").unwrap();
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 3);
+    sweep_into(&sweep, &part, true, true);
+    assert_eq!(series(&part), reference);
+    // A fresh sweep without series removes an earlier sweep's.
+    std::fs::remove_file(part.join(TABLE_FILE)).unwrap();
+    sweep_into(&sweep, &part, false, false);
+    assert!(!part.join("timeseries").exists(), "the earlier sweep's series are gone");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn grids_are_bounded_and_their_keys_checked_before_they_are_made() {
+    let lc2 = example("lc2.toml");
+    // 2^64 cases: the first unknown key is named, nothing is counted.
+    let specs: Vec<String> = (0..64).map(|i| format!("bogus{i}=1,2")).collect();
+    let many: Vec<offcrane::sweep::Axis> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
+    assert_eq!(offcrane::sweep::case_count(&many), None, "the count overflows");
+    let e = Sweep::new(&lc2, many, 1).unwrap_err().to_string();
+    assert!(e.contains("bogus0") && e.contains("unknown field"), "{e}");
+    // 10^6 good cases: refused before they are made.
+    let values: String = (0..100).map(|i| format!("{}", 10_000 + 10 * i)).collect::<Vec<_>>().join(",");
+    let big = [format!("load.mass_kg={values}"), format!("crane.hoist_rope.ea_N={values}"), "shock_absorber=true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false".to_string()];
+    let big: Vec<offcrane::sweep::Axis> = big.iter().map(|s| parse_axis(s).unwrap()).collect();
+    let started = std::time::Instant::now();
+    let e = Sweep::new(&lc2, big, 1).unwrap_err();
+    assert!(matches!(e, SweepError::TooLarge(_)), "{e}");
+    assert!(e.to_string().contains("100 × 100 × 100 = 1000000 grid cases, more than the 100000 runs"), "{e}");
+    assert!(started.elapsed().as_secs_f64() < 60.0, "refused before the cases are made");
+    // Runs: cases × realisations.
+    let e = Sweep::new(&example("lc5-sea.toml"), axes(&["sea.hs_m=1,2"]), 60_000).unwrap_err().to_string();
+    assert!(e.contains("2 grid cases × 60000 realisations = 120000 runs, more than the 100000"), "{e}");
+}
+
+#[test]
+fn a_long_grid_value_is_cut_in_the_message() {
+    let long = "x".repeat(1000);
+    let e = Sweep::new(&example("lc2.toml"), axes(&[&format!("load.mass_kg={long}")]), 1).unwrap_err().to_string();
+    assert!(e.chars().count() < 700 && !e.contains(&"x".repeat(200)), "{} characters: {e}", e.chars().count());
+    assert!(e.contains("load.mass_kg"), "{e}");
 }

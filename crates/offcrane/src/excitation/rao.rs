@@ -87,15 +87,18 @@ pub enum HeadingConvention {
 pub const COORDINATES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
 /// A vessel's motion RAOs on a grid of frequencies and headings.
+///
+/// The grid is immutable and shared: a clone (every case of a parameter
+/// grid holds its vessel's table) costs three reference counts, not a copy.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RaoTable {
     /// Circular frequencies ω, rad/s, ascending.
-    omegas: Vec<f64>,
+    omegas: std::sync::Arc<[f64]>,
     /// Headings β, rad in [0, 2π), ascending (going-to convention).
-    headings: Vec<f64>,
+    headings: std::sync::Arc<[f64]>,
     /// The six RAOs at (frequency i, heading j), at i·headings.len() + j;
     /// rotations in rad/m, phase lead in rad.
-    values: Vec<[Rao; 6]>,
+    values: std::sync::Arc<[[Rao; 6]]>,
 }
 
 /// Coordinates whose sign reverses in the mirror image about the vessel's
@@ -181,7 +184,7 @@ impl RaoTable {
                 return Err(RaoError::Grid(format!("heading {:.4}° appears twice", wrapped[w[0]].to_degrees())));
             }
         }
-        let values =
+        let values: std::sync::Arc<[[Rao; 6]]> =
             fo.iter().flat_map(|&i| ho.iter().map(move |&j| (i, j))).map(|(i, j)| values[i * nh + j]).collect();
         Ok(RaoTable {
             omegas: fo.iter().map(|&i| omegas[i]).collect(),

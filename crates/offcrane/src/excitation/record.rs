@@ -44,8 +44,9 @@ pub struct ElevationRecord {
     pub t0: f64,
     /// Sampling interval Δt, s.
     pub dt: f64,
-    /// The elevations ηₙ, m, the n-th at t₀ + n·Δt.
-    pub elevation: Vec<f64>,
+    /// The elevations ηₙ, m, the n-th at t₀ + n·Δt (shared, not copied,
+    /// by a clone: every case of a parameter grid holds its record).
+    pub elevation: std::sync::Arc<[f64]>,
 }
 
 /// What is wrong with a record file.
@@ -138,7 +139,7 @@ pub fn read_record_csv(text: &str) -> Result<ElevationRecord, RecordError> {
             });
         }
     }
-    Ok(ElevationRecord { t0, dt, elevation })
+    Ok(ElevationRecord { t0, dt, elevation: elevation.into() })
 }
 
 impl ElevationRecord {
@@ -254,13 +255,13 @@ mod tests {
     /// sequence), `n` samples every 0.3 s.
     fn noise(n: usize) -> ElevationRecord {
         let mut x: u64 = 12345;
-        let elevation = (0..n)
+        let elevation: Vec<f64> = (0..n)
             .map(|_| {
                 x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
                 (x >> 11) as f64 / (1u64 << 53) as f64 - 0.3
             })
             .collect();
-        ElevationRecord { t0: 0.0, dt: 0.3, elevation }
+        ElevationRecord { t0: 0.0, dt: 0.3, elevation: elevation.into() }
     }
 
     #[test]

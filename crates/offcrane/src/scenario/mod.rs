@@ -128,33 +128,78 @@ pub fn load_scenario(case_path: &Path) -> Result<Loaded, ScenarioError> {
 /// the folder of `file`. `file` is used for messages and to find that
 /// folder.
 pub fn parse_scenario(text: &str, file: &Path) -> Result<Loaded, ScenarioError> {
+    parse_scenario_cached(text, file, None)
+}
+
+/// [`parse_scenario`] for many cases that name the same files (the cases of
+/// a parameter grid): the crane file, RAO tables and wave records are read
+/// and validated once and shared from `cache`, which must only be used
+/// while those files do not change. `None` reads every file.
+pub fn parse_scenario_cached(text: &str, file: &Path, cache: Option<&FileCache>) -> Result<Loaded, ScenarioError> {
     let (mut raw, index) = deserialize::<RawCase>(text, file)?;
     let crane_ref = std::mem::replace(&mut raw.crane, RawCraneRef::File(String::new()));
     let crane = match crane_ref {
         RawCraneRef::File(name) => {
             let crane_path = file.parent().unwrap_or_else(|| Path::new("")).join(name);
-            let crane_text = read_text(&crane_path, "crane file").map_err(|mut e| {
-                e.message = format!("{} (named by key `crane` in {})", e.message, file.display());
-                e
-            })?;
-            parse_crane(&crane_text, &crane_path)?
+            let read = || {
+                let crane_text = read_text(&crane_path, "crane file").map_err(|mut e| {
+                    e.message = format!("{} (named by key `crane` in {})", e.message, file.display());
+                    e
+                })?;
+                parse_crane(&crane_text, &crane_path)
+            };
+            match cache {
+                Some(c) => c.get(&c.cranes, crane_path.clone(), read)?,
+                None => read()?,
+            }
         }
         RawCraneRef::Inline(crane) => convert_crane(*crane, &Ctx { file, index: Some(&index), prefix: "crane." })?,
     };
-    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &CaseFiles(file))
+    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &CaseFiles { case: file, cache })
 }
 
-/// The data files of the case file `.0`, read relative to its folder. Their
-/// errors name the data file, the line where one applies, and the key that
-/// names the file.
-struct CaseFiles<'a>(&'a Path);
+/// The data files that the cases of a grid share, each read and validated
+/// once ([`parse_scenario_cached`]): crane files by path, RAO tables by
+/// path and format, wave records by path. Only successful reads are kept,
+/// so a file that fails gives its error for every case that names it.
+#[derive(Debug, Default)]
+pub struct FileCache {
+    cranes: std::sync::Mutex<std::collections::HashMap<PathBuf, CraneDescription>>,
+    raos: std::sync::Mutex<std::collections::HashMap<PathBuf, (RaoTable, String)>>,
+    records: std::sync::Mutex<std::collections::HashMap<PathBuf, (ElevationRecord, String)>>,
+}
+
+impl FileCache {
+    /// The value of `key` in `map`, made by `read` on first use.
+    fn get<K: std::hash::Hash + Eq, V: Clone>(
+        &self,
+        map: &std::sync::Mutex<std::collections::HashMap<K, V>>,
+        key: K,
+        read: impl FnOnce() -> Result<V, ScenarioError>,
+    ) -> Result<V, ScenarioError> {
+        if let Some(v) = map.lock().unwrap_or_else(|p| p.into_inner()).get(&key) {
+            return Ok(v.clone());
+        }
+        let v = read()?;
+        map.lock().unwrap_or_else(|p| p.into_inner()).insert(key, v.clone());
+        Ok(v)
+    }
+}
+
+/// The data files of the case file `case`, read relative to its folder
+/// (from `cache` when one is given). Their errors name the data file, the
+/// line where one applies, and the key that names the file.
+struct CaseFiles<'a> {
+    case: &'a Path,
+    cache: Option<&'a FileCache>,
+}
 
 impl CaseFiles<'_> {
     /// The path of `name` relative to the case file's folder, and the
     /// absolute form that is kept, so a case written back elsewhere still
     /// finds it.
     fn paths(&self, name: &str) -> (PathBuf, String) {
-        let path = self.0.parent().unwrap_or_else(|| Path::new("")).join(name);
+        let path = self.case.parent().unwrap_or_else(|| Path::new("")).join(name);
         let kept = std::path::absolute(&path).unwrap_or_else(|_| path.clone()).display().to_string();
         (path, kept)
     }
@@ -177,28 +222,41 @@ fn data_error(path: &Path, line: Option<usize>, message: &str, named: &str) -> S
 impl DataFiles for CaseFiles<'_> {
     fn raos(&self, prefix: &str, r: &RawRaos, format: &RaoFormat) -> Result<(RaoTable, String), ScenarioError> {
         let (path, kept) = self.paths(&r.file);
-        let named = format!("(the RAO table named by key `{prefix}.raos.file` in {})", self.0.display());
-        let text = self.text(&path, "RAO file", &named)?;
-        let table = match *format {
-            RaoFormat::Csv { phase, heading } => read_csv(&text, phase, heading),
-            RaoFormat::Wamit { ulen } => read_wamit4(&text, ulen),
+        let named = format!("(the RAO table named by key `{prefix}.raos.file` in {})", self.case.display());
+        let read = || {
+            let text = self.text(&path, "RAO file", &named)?;
+            let table = match *format {
+                RaoFormat::Csv { phase, heading } => read_csv(&text, phase, heading),
+                RaoFormat::Wamit { ulen } => read_wamit4(&text, ulen),
+            };
+            let table = table.map_err(|e| match e {
+                RaoError::Syntax { line, message } => data_error(&path, Some(line), &message, &named),
+                other => data_error(&path, None, &other.to_string(), &named),
+            })?;
+            Ok((table, kept.clone()))
         };
-        let table = table.map_err(|e| match e {
-            RaoError::Syntax { line, message } => data_error(&path, Some(line), &message, &named),
-            other => data_error(&path, None, &other.to_string(), &named),
-        })?;
-        Ok((table, kept))
+        match self.cache {
+            // The same file in another format is another table.
+            Some(c) => c.get(&c.raos, path.join(format!("{format:?}")), read),
+            None => read(),
+        }
     }
 
     fn record(&self, file: &str) -> Result<(ElevationRecord, String), ScenarioError> {
         let (path, kept) = self.paths(file);
-        let named = format!("(the wave record named by key `sea.record` in {})", self.0.display());
-        let text = self.text(&path, "wave record", &named)?;
-        let record = read_record_csv(&text).map_err(|e| match e {
-            RecordError::Syntax { line, message } => data_error(&path, Some(line), &message, &named),
-            other => data_error(&path, None, &other.to_string(), &named),
-        })?;
-        Ok((record, kept))
+        let named = format!("(the wave record named by key `sea.record` in {})", self.case.display());
+        let read = || {
+            let text = self.text(&path, "wave record", &named)?;
+            let record = read_record_csv(&text).map_err(|e| match e {
+                RecordError::Syntax { line, message } => data_error(&path, Some(line), &message, &named),
+                other => data_error(&path, None, &other.to_string(), &named),
+            })?;
+            Ok((record, kept.clone()))
+        };
+        match self.cache {
+            Some(c) => c.get(&c.records, path.clone(), read),
+            None => read(),
+        }
     }
 }
 
@@ -256,7 +314,7 @@ pub fn parse_crane(text: &str, file: &Path) -> Result<CraneDescription, Scenario
 /// but is not followed: `crane` is the crane used.
 pub fn parse_case(text: &str, file: &Path, crane: CraneDescription) -> Result<Loaded, ScenarioError> {
     let (raw, index) = deserialize::<RawCase>(text, file)?;
-    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &CaseFiles(file))
+    convert_case(raw, &Ctx { file, index: Some(&index), prefix: "" }, crane, &CaseFiles { case: file, cache: None })
 }
 
 // ---------------------------------------------------------------------------

@@ -24,12 +24,26 @@ mod run;
 pub mod table;
 
 pub use run::{
-    case_id, jobs, merge, open, value_text, Cranes, Folder, Job, JobOutcome, Manifest, MergeReport, Shard, Sweep,
-    MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+    case_hash, job_id, jobs, merge, open, value_text, Cranes, Folder, Job, JobOutcome, Manifest, MergeReport,
+    Prepared, Shard, Sweep, MANIFEST_FILE, MANIFEST_FORMAT, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
 };
 
 use crate::description::Scenario;
-use crate::scenario::{parse_scenario, ScenarioError};
+use crate::message;
+use crate::scenario::{parse_scenario_cached, FileCache, ScenarioError};
+
+/// The most runs (grid cases × realisations) one sweep may hold, and so the
+/// most grid cases of any grid. The sweep's table is read back whole to
+/// resume, merge, sort and compute the statistics: 10⁵ rows of its 113
+/// columns take about 0.5 GB in memory and 0.15 GB on disk, and the grid's
+/// cases are held in memory while it runs. A larger study is several
+/// sweeps (e.g. one per wave height); 10⁵ is, for example, 10 radii × 10
+/// wave heights × 10 periods × 2 shock absorber states × 50 realisations.
+pub const MAX_RUNS: usize = 100_000;
+
+/// Longest grid-case label (`key = value, …`) quoted in a message, in
+/// characters; a longer one keeps its head and its tail.
+const MAX_LABEL: usize = 160;
 
 /// One axis of a grid: a dotted key and its values, in order.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,13 +79,21 @@ pub enum SweepError {
         message: String,
     },
     /// A grid case breaks a rule of the reader.
-    #[error("grid case {values}: {error}")]
+    #[error("grid case {}: {error}", message::one_line(&message::cut_middle(values, MAX_LABEL)))]
     Case {
-        /// The case's grid values, `key = value, …`.
+        /// The case's grid values, `key = value, …` (cut when displayed).
         values: String,
         /// The reader's error, naming the key.
         error: ScenarioError,
     },
+    /// The grid has more cases, or the sweep more runs, than
+    /// [`MAX_RUNS`].
+    #[error("{0}")]
+    TooLarge(String),
+    /// Two grid cases are the same case (e.g. a value given twice, as
+    /// `18000` and `18000.0`): their runs would be the same runs.
+    #[error("{0}")]
+    Duplicate(String),
     /// The realisations asked for cannot be made.
     #[error("--realisations: {0}")]
     Realisations(String),
@@ -153,11 +175,33 @@ fn set(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), Str
     Ok(())
 }
 
+/// The number of cases of a grid over `axes`: the product of their value
+/// counts, or `None` when it overflows.
+pub fn case_count(axes: &[Axis]) -> Option<usize> {
+    axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.values.len()))
+}
+
 /// The grid of `axes` over the case file `case_file`: every combination
 /// of their values, the last axis varying fastest, each case read and
 /// validated. No axis gives the one case of the file itself. The first
 /// case the reader refuses stops the expansion with its message.
 pub fn expand(case_file: &Path, axes: &[Axis]) -> Result<Vec<GridCase>, SweepError> {
+    expand_with(case_file, axes, &|_, _| {})
+}
+
+/// [`expand`], calling `progress(done, total)` after each case read.
+///
+/// Before any case but the first is made, the axes are checked (no key
+/// twice, no axis without values), the first grid case is read (so that
+/// a key the reader does not know is named at once, whatever the grid's
+/// size) and the grid is counted, without overflow, against
+/// [`MAX_RUNS`]. The crane file, RAO tables and wave records the cases
+/// name are read once and shared ([`FileCache`]).
+pub fn expand_with(
+    case_file: &Path,
+    axes: &[Axis],
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Vec<GridCase>, SweepError> {
     let read = |path: &Path, what: &str| -> Result<toml::Table, SweepError> {
         let text = crate::scenario::read_text(path, what)?;
         text.parse::<toml::Table>().map_err(|e| {
@@ -187,39 +231,57 @@ pub fn expand(case_file: &Path, axes: &[Axis]) -> Result<Vec<GridCase>, SweepErr
             base.insert("crane".into(), toml::Value::Table(crane));
         }
     }
-    let total: usize = axes.iter().map(|a| a.values.len()).product();
-    (0..total)
-        .map(|index| {
-            // The mixed-radix digits of the index, the last axis fastest.
-            let mut rest = index;
-            let mut digits = vec![0; axes.len()];
-            for (d, a) in digits.iter_mut().zip(axes).rev() {
-                *d = rest % a.values.len();
-                rest /= a.values.len();
-            }
-            let values: Vec<(String, toml::Value)> =
-                axes.iter().zip(&digits).map(|(a, &d)| (a.key.clone(), a.values[d].clone())).collect();
-            let mut table = base.clone();
-            for (k, v) in &values {
-                set(&mut table, k, v.clone()).map_err(|message| SweepError::Key {
-                    file: file.clone(),
-                    key: k.clone(),
-                    message,
-                })?;
-            }
-            let text = toml::to_string(&table).map_err(|e| SweepError::Key {
+    let cache = FileCache::default();
+    let make = |index: usize| -> Result<GridCase, SweepError> {
+        // The mixed-radix digits of the index, the last axis fastest.
+        let mut rest = index;
+        let mut digits = vec![0; axes.len()];
+        for (d, a) in digits.iter_mut().zip(axes).rev() {
+            *d = rest % a.values.len();
+            rest /= a.values.len();
+        }
+        let values: Vec<(String, toml::Value)> =
+            axes.iter().zip(&digits).map(|(a, &d)| (a.key.clone(), a.values[d].clone())).collect();
+        let mut table = base.clone();
+        for (k, v) in &values {
+            set(&mut table, k, v.clone()).map_err(|message| SweepError::Key {
                 file: file.clone(),
-                key: label(&values),
-                message: e.to_string(),
+                key: k.clone(),
+                message,
             })?;
-            // In the case file the reader's line would be one of the
-            // generated text: the key names the place instead (a data file's
-            // line is kept).
-            let loaded = parse_scenario(&text, case_file).map_err(|error| {
-                let line = if error.file == case_file { None } else { error.line };
-                SweepError::Case { values: label(&values), error: ScenarioError { line, ..error } }
-            })?;
-            Ok(GridCase { index, values, scenario: loaded.scenario, warnings: loaded.warnings })
-        })
-        .collect()
+        }
+        let text = toml::to_string(&table).map_err(|e| SweepError::Key {
+            file: file.clone(),
+            key: label(&values),
+            message: e.to_string(),
+        })?;
+        // In the case file the reader's line would be one of the
+        // generated text: the key names the place instead (a data file's
+        // line is kept).
+        let loaded = parse_scenario_cached(&text, case_file, Some(&cache)).map_err(|error| {
+            let line = if error.file == case_file { None } else { error.line };
+            SweepError::Case { values: label(&values), error: ScenarioError { line, ..error } }
+        })?;
+        Ok(GridCase { index, values, scenario: loaded.scenario, warnings: loaded.warnings })
+    };
+    // The first case names a key the reader does not know before the grid
+    // is counted or made.
+    let first = make(0)?;
+    let total = case_count(axes).filter(|&n| n <= MAX_RUNS).ok_or_else(|| {
+        let counts: Vec<String> = axes.iter().map(|a| a.values.len().to_string()).collect();
+        let cut = message::cut(&counts.join(" × "), 120, 100).into_owned();
+        SweepError::TooLarge(format!(
+            "--grid: {cut} = {} grid cases, more than the {MAX_RUNS} runs a sweep may hold (its table is read back \
+             whole): split the study into several sweeps",
+            case_count(axes).map_or("more than 2^64".to_string(), |n| n.to_string())
+        ))
+    })?;
+    let mut cases = Vec::with_capacity(total);
+    cases.push(first);
+    progress(1, total);
+    for index in 1..total {
+        cases.push(make(index)?);
+        progress(index + 1, total);
+    }
+    Ok(cases)
 }

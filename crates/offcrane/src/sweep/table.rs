@@ -335,19 +335,65 @@ pub enum TableError {
     },
 }
 
+/// The largest table read back, in bytes: far above the table of
+/// [`crate::sweep::MAX_RUNS`] runs (about 0.15 GB), and a bound on what a
+/// file put in a sweep's folder can make offcrane read.
+pub const MAX_TABLE_BYTES: u64 = 1 << 30;
+
+/// The text of the table at `path`: a regular file (through a link, which
+/// is read, never written) of at most [`MAX_TABLE_BYTES`], in UTF-8.
+fn read_table_text(path: &Path) -> std::io::Result<String> {
+    use std::io::Read as _;
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        return Err(std::io::Error::other("not a regular file"));
+    }
+    let too_large = || std::io::Error::other(format!("larger than the limit of {MAX_TABLE_BYTES} bytes for a sweep table"));
+    if meta.len() > MAX_TABLE_BYTES {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    std::fs::File::open(path)?.take(MAX_TABLE_BYTES + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > MAX_TABLE_BYTES {
+        return Err(too_large());
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        std::io::Error::other(format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+    })
+}
+
+/// The whole records of CSV `text`: up to the last newline that is not
+/// inside a quoted cell. What follows is a record cut off by a killed
+/// process (a torn row), possibly after a newline inside a quoted cell.
+fn whole_records(text: &str) -> &str {
+    let mut quoted = false;
+    let mut end = 0;
+    for (i, b) in text.bytes().enumerate() {
+        match b {
+            // A doubled quote inside a quoted cell toggles twice.
+            b'"' => quoted = !quoted,
+            b'\n' if !quoted => end = i + 1,
+            _ => {}
+        }
+    }
+    &text[..end]
+}
+
 impl Table {
-    /// Reads `path`. A last line without its newline (a row torn by a
-    /// killed process) is dropped; a row with a wrong number of cells
-    /// elsewhere is an error naming its line.
+    /// Reads `path`. A last record without its newline (a row torn by a
+    /// killed process, possibly inside a quoted cell) is dropped; a row
+    /// with a wrong number of cells elsewhere is an error naming its line.
     pub fn read(path: &Path) -> Result<Table, TableError> {
+        Table::read_numbered(path).map(|(t, _, _)| t)
+    }
+
+    /// [`Table::read`], with the line each row starts on (from 1, the
+    /// header being line 1) and whether a torn last row was dropped.
+    pub fn read_numbered(path: &Path) -> Result<(Table, Vec<u64>, bool), TableError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| TableError::Io { file: file.clone(), source })?;
-        // Rows are one line each (messages are put on one line): a torn
-        // row is what follows the last newline.
-        let whole = match text.rfind('\n') {
-            Some(i) => &text[..=i],
-            None => "",
-        };
+        let text = read_table_text(path).map_err(|source| TableError::Io { file: file.clone(), source })?;
+        let whole = whole_records(&text);
+        let torn = whole.len() < text.len();
         let mut r = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(whole.as_bytes());
         let format = |line: u64, message: String| TableError::Format { file: file.clone(), line, message };
         let header: Vec<String> = match r.headers() {
@@ -358,6 +404,7 @@ impl Table {
             return Err(format(1, format!("not a sweep table (its header does not start with {})", LEAD_COLUMNS[0])));
         }
         let mut rows = Vec::new();
+        let mut lines = Vec::new();
         for rec in r.records() {
             let rec = rec.map_err(|e| format(e.position().map_or(0, |p| p.line()), e.to_string()))?;
             let line = rec.position().map_or(0, |p| p.line());
@@ -365,8 +412,9 @@ impl Table {
                 return Err(format(line, format!("{} cells, the header has {}", rec.len(), header.len())));
             }
             rows.push(Row { cells: rec.iter().map(str::to_owned).collect() });
+            lines.push(line);
         }
-        Ok(Table { header, rows })
+        Ok((Table { header, rows }, lines, torn))
     }
 
     /// The index of column `name`.
@@ -487,9 +535,31 @@ pub struct Appender {
 
 impl Appender {
     /// Opens `path` for appending; writes `header` first if the file is new
-    /// or empty.
+    /// or empty. A symbolic link at `path` is refused, never followed (on
+    /// Unix, by `O_NOFOLLOW`), so that rows go only into the sweep's own
+    /// folder.
     pub fn open(path: &Path, header: &[String]) -> std::io::Result<Appender> {
-        let mut file = std::fs::OpenOptions::new().create(true).append(true).open(path)?;
+        let mut options = std::fs::OpenOptions::new();
+        options.create(true).append(true);
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::OpenOptionsExt as _;
+            options.custom_flags(libc::O_NOFOLLOW);
+        }
+        #[cfg(not(unix))]
+        if std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
+            return Err(std::io::Error::other("is a symbolic link: a sweep writes its table only in its own folder"));
+        }
+        let mut file = options.open(path).map_err(|e| {
+            if std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
+                std::io::Error::other("is a symbolic link: a sweep writes its table only in its own folder")
+            } else {
+                e
+            }
+        })?;
+        if !file.metadata()?.is_file() {
+            return Err(std::io::Error::other("is not a regular file"));
+        }
         if file.metadata()?.len() == 0 {
             file.write_all(line(header).as_bytes())?;
             file.flush()?;
@@ -543,6 +613,18 @@ mod tests {
         assert!(e.contains("line 2") && e.contains("2 cells"), "{e}");
         std::fs::write(&path, "a,b\n").unwrap();
         assert!(Table::read(&path).unwrap_err().to_string().contains("not a sweep table"));
+        // Torn after a newline inside a quoted cell: the whole rows stay.
+        std::fs::write(&path, "grid_case,realisation,x\n0,0,\"a\nb\"\n1,0,\"c \"\"d\"\"\ne").unwrap();
+        let (t, lines, torn) = Table::read_numbered(&path).unwrap();
+        assert!(torn);
+        assert_eq!(t.rows.len(), 1);
+        assert_eq!(t.rows[0].cells[2], "a\nb");
+        assert_eq!(lines, [2]);
+        std::fs::write(&path, "grid_case,realisation,x\n0,0,\"a\nb\"\n1,0,\"\"\"\"\n").unwrap();
+        let (t, lines, torn) = Table::read_numbered(&path).unwrap();
+        assert!(!torn);
+        assert_eq!(t.rows[1].cells[2], "\"");
+        assert_eq!(lines, [2, 4]);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
