@@ -68,6 +68,24 @@ impl JudgeArgs {
     }
 }
 
+/// The flags of the design studies and the case keys they set.
+pub const STUDY_FLAGS: [(&str, &str); 3] = [("--radius", "boom.radius_m"), ("--hs", "sea.hs_m"), ("--tp", "sea.tp_s")];
+
+/// A design study's error, a value the case refuses named by the flag
+/// that gave it ([`STUDY_FLAGS`]): `--hs 0.0: lc5.toml: sea.hs_m: …`, or
+/// `--hs: lc2.toml has no [sea] table …`.
+pub fn study_error(e: offcrane::sweep::SweepError) -> Failure {
+    if let offcrane::sweep::SweepError::Value { key, value, message } = &e {
+        if let Some((flag, _)) = STUDY_FLAGS.iter().find(|(_, k)| k == key) {
+            return Failure::input(match value {
+                Some(v) => format!("{flag} {v}: {message}"),
+                None => format!("{flag}: {message}"),
+            });
+        }
+    }
+    Failure::input(e.to_string())
+}
+
 /// Checks a list of positive values of `flag`.
 pub fn positive(flag: &str, v: &[f64]) -> Result<(), Failure> {
     offcrane::design::check_values(flag, v, false).map_err(Failure::input)
@@ -114,7 +132,7 @@ pub fn run_with_bar<T: Send>(total: usize, quiet: bool, counter: &AtomicUsize, w
 /// `offcrane loadchart SCENARIO --radius … --hs … [--tp …]`.
 pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
     positive("--radius", &a.radius)?;
-    offcrane::design::check_values("--hs", &a.hs, true).map_err(Failure::input)?;
+    positive("--hs", &a.hs)?;
     if let Some(tp) = &a.tp {
         positive("--tp", tp)?;
     }
@@ -127,7 +145,7 @@ pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
     let rows = run_with_bar(points * n * 8, a.judge.quiet, &counter, || {
         pool.install(|| load_chart(&a.scenario, &a.radius, &a.hs, a.tp.as_deref(), n, stat, cancel, &counter))
     })
-    .map_err(|e| Failure::input(e.to_string()))?;
+    .map_err(study_error)?;
     if cancel.is_cancelled() {
         return Err(Failure {
             message: format!("{}: interrupted; no result files written", a.scenario.display()),

@@ -11,7 +11,7 @@ use offcrane::output;
 use offcrane::simulate::CancelToken;
 use offcrane_plot::design::OPERABILITY_OUTPUTS;
 
-use crate::loadchart::{positive, run_with_bar, JudgeArgs};
+use crate::loadchart::{positive, run_with_bar, study_error, JudgeArgs};
 use crate::Failure;
 
 /// `offcrane operability`.
@@ -36,7 +36,7 @@ pub struct OperabilityArgs {
 
 /// `offcrane operability SCENARIO --hs … --tp …`.
 pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> {
-    offcrane::design::check_values("--hs", &a.hs, true).map_err(Failure::input)?;
+    positive("--hs", &a.hs)?;
     positive("--tp", &a.tp)?;
     let (n, stat, pool) = a.judge.checked()?;
     output::prepare_folder(&a.out, &OPERABILITY_OUTPUTS).map_err(Failure::output_folder)?;
@@ -45,7 +45,7 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
     let cells = run_with_bar(a.hs.len() * a.tp.len() * n, a.judge.quiet, &counter, || {
         pool.install(|| operability(&a.scenario, &a.hs, &a.tp, n, stat, cancel, &counter))
     })
-    .map_err(|e| Failure::input(e.to_string()))?;
+    .map_err(study_error)?;
     if cancel.is_cancelled() {
         return Err(Failure {
             message: format!("{}: interrupted; no result files written", a.scenario.display()),

@@ -99,7 +99,7 @@ fn positive(flag: &str, v: f64) -> Result<f64, Failure> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(Failure::input(format!("{flag}: must be a positive number, got {v}")))
+        Err(Failure::input(format!("{flag}: must be a positive number, got {}", offcrane::message::number(v))))
     }
 }
 

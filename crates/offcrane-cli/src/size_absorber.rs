@@ -11,7 +11,7 @@ use offcrane::output;
 use offcrane::simulate::CancelToken;
 use offcrane_plot::design::SIZING_OUTPUTS;
 
-use crate::loadchart::statistic;
+use crate::loadchart::{statistic, study_error};
 use crate::Failure;
 
 /// `offcrane size-absorber`.
@@ -70,11 +70,14 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
         )));
     }
     for (flag, v) in [("--hs", a.hs), ("--tp", a.tp)] {
-        if let Some(v) = v.filter(|v| !(v.is_finite() && *v >= 0.0)) {
-            return Err(Failure::input(format!("{flag}: must be a number ≥ 0, got {v}")));
+        if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(Failure::input(format!(
+                "{flag}: must be a positive number, got {}",
+                offcrane::message::number(v)
+            )));
         }
     }
-    let sc = case_at(&a.scenario, a.hs, a.tp).map_err(|e| Failure::input(e.to_string()))?;
+    let sc = case_at(&a.scenario, a.hs, a.tp).map_err(study_error)?;
     let default_n = if sc.case.sea.is_some() { 20 } else { 1 };
     let (n, stat) = statistic(a.realisations.unwrap_or(default_n), &a.statistic)?;
     if sc.case.sea.is_none() && n > 1 {

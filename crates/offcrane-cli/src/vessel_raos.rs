@@ -6,7 +6,9 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use offcrane::excitation::{BoxHull, SHIPPED_RAO_FILE};
+use offcrane::excitation::{
+    BoxHull, HullError, BEAM_RANGE_M, DRAUGHT_RANGE_M, GM_T_RANGE_M, LENGTH_RANGE_M, SHIPPED_RAO_FILE,
+};
 use offcrane::output;
 
 use crate::Failure;
@@ -18,16 +20,16 @@ pub struct VesselRaosArgs {
     /// deg/m, phase lead).
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
-    /// Length L, m (default 80: the shipped supply vessel).
+    /// Length L, 5 to 500 m (default 80: the shipped supply vessel).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub length_m: Option<f64>,
-    /// Beam B, m (default 18).
+    /// Beam B, 1 to 100 m (default 18).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub beam_m: Option<f64>,
-    /// Draught T, m (default 6).
+    /// Draught T, 0.1 to 40 m (default 6).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub draught_m: Option<f64>,
-    /// Transverse metacentric height GM_T, m (default 2).
+    /// Transverse metacentric height GM_T, 0.01 to 100 m (default 2).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub gm_m: Option<f64>,
     /// Print nothing.
@@ -35,24 +37,37 @@ pub struct VesselRaosArgs {
     pub quiet: bool,
 }
 
-/// The flag's value if given (positive and finite), else the default.
-fn dimension(flag: &str, value: Option<f64>, default: f64) -> Result<f64, Failure> {
+/// The flag's value if given (within `range`, m: the box-hull model's),
+/// else the default.
+fn dimension(flag: &str, value: Option<f64>, default: f64, (lo, hi): (f64, f64)) -> Result<f64, Failure> {
     match value {
         None => Ok(default),
-        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
-        Some(v) => Err(Failure::input(format!("{flag}: must be a positive number of metres, got {v}"))),
+        Some(v) if v.is_finite() && v >= lo && v <= hi => Ok(v),
+        Some(v) => Err(Failure::input(format!(
+            "{flag}: must be a number of metres from {lo} to {hi} (the box-hull model's range, docs/sea.md), got {}",
+            offcrane::message::number(v)
+        ))),
     }
 }
 
 /// `offcrane vessel-raos`.
 pub fn execute(a: VesselRaosArgs) -> Result<(), Failure> {
     let base = BoxHull::supply_vessel_80m();
-    let l = dimension("--length-m", a.length_m, base.length_m)?;
-    let b = dimension("--beam-m", a.beam_m, base.beam_m)?;
-    let t = dimension("--draught-m", a.draught_m, base.draught_m)?;
-    let gm = dimension("--gm-m", a.gm_m, base.gm_t_m)?;
+    let l = dimension("--length-m", a.length_m, base.length_m, LENGTH_RANGE_M)?;
+    let b = dimension("--beam-m", a.beam_m, base.beam_m, BEAM_RANGE_M)?;
+    let t = dimension("--draught-m", a.draught_m, base.draught_m, DRAUGHT_RANGE_M)?;
+    let gm = dimension("--gm-m", a.gm_m, base.gm_t_m, GM_T_RANGE_M)?;
     let hull = BoxHull::supply_vessel(l, b, t, gm);
-    hull.check().map_err(|e| Failure::input(format!("the vessel: {e}")))?;
+    hull.check().map_err(|e| match e {
+        // Within the flags' ranges only GM_L can fail: a hull too short for
+        // its beam, or too small a GM_T.
+        HullError::Parameter { name: "gm_t_m", .. } => Failure::input(format!(
+            "--gm-m {gm}: with --length-m {l}, --beam-m {b} and --draught-m {t} it leaves the longitudinal \
+             metacentric height GM_L = {:.3} m not positive (a longer hull, a narrower beam or a larger --gm-m)",
+            hull.gm_l_m()
+        )),
+        e => Failure::input(format!("the vessel: {e}")),
+    })?;
     // The command in the file's comment: the shipped one for the shipped
     // vessel, so that the file does not depend on where it is written.
     let regenerate = if hull == base {

@@ -832,7 +832,7 @@ fn vessel_raos_refuses_bad_dimensions_in_one_line() {
         let o = run(&["vessel-raos", "--out", csv.to_str().unwrap(), flag, value]);
         let err = one_error_line(&o);
         assert_eq!(o.status.code(), Some(2), "{err}");
-        assert!(err.contains(&format!("{flag}: must be a positive number of metres")), "{err}");
+        assert!(err.contains(&format!("{flag}: must be a number of metres from")), "{err}");
         assert!(!csv.exists());
     }
     let o = run(&["vessel-raos", "--out", csv.to_str().unwrap(), "--beam-m", "wide"]);
@@ -1019,4 +1019,199 @@ fn a_recorded_elevation_is_a_sea_state() {
     let o = run(&["sea", path.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("sea.hs_m: not allowed with record"), "{}", stderr(&o));
+}
+
+/// `offcrane` with `args`, its address space limited to `bytes` (as the
+/// fuzzer limits it): an allocation beyond fails, and the program aborts.
+#[cfg(unix)]
+fn run_in_memory(args: &[&str], bytes: u64) -> Output {
+    use std::os::unix::process::CommandExt as _;
+    let mut cmd = bin();
+    cmd.args(args);
+    // SAFETY: only setrlimit, async-signal-safe, between fork and exec.
+    unsafe {
+        cmd.pre_exec(move || {
+            let lim = libc::rlimit { rlim_cur: bytes as libc::rlim_t, rlim_max: bytes as libc::rlim_t };
+            if libc::setrlimit(libc::RLIMIT_AS, &lim) == 0 {
+                Ok(())
+            } else {
+                Err(std::io::Error::last_os_error())
+            }
+        });
+    }
+    cmd.output().expect("runs")
+}
+
+/// A copy of LC-5 in `dir` whose vessel RAOs are `raos` (the lines of its
+/// `[vessel.raos]` table after `file = …`), named `name`.
+fn lc5_with_raos(dir: &Path, name: &str, raos: &str) -> PathBuf {
+    let ex = examples().canonicalize().unwrap();
+    let text = std::fs::read_to_string(ex.join("lc5-sea.toml")).unwrap();
+    let case = text
+        .replace("\"reference-crane.toml\"", &format!("{:?}", ex.join("reference-crane.toml").display().to_string()))
+        .replace(
+            "file = \"supply-vessel-80m.rao.csv\"\nformat = \"csv\"\nphase = \"lead\"\nheading = \"going_to\"\n",
+            raos,
+        );
+    assert!(case.contains(raos), "the [vessel.raos] table of lc5-sea.toml changed");
+    let path = dir.join(name);
+    std::fs::write(&path, case).unwrap();
+    path
+}
+
+#[cfg(unix)]
+#[test]
+fn rao_files_of_rows_each_with_its_own_period_and_heading_are_refused_in_bounded_memory() {
+    // 20 000 rows of 390 kB: the grid they span has 4·10⁸ cells (41.6 GB);
+    // the readers refuse it from the distinct values, within 1 GiB.
+    let dir = temp("rao-distinct");
+    let (mut csv, mut wamit) = (String::from("period_s,heading_deg,heave_amp_m_m,heave_phase_deg\n"), String::new());
+    for i in 0..20_000 {
+        let (period, heading) = (2.0 + 0.001 * i as f64, 0.01 * i as f64);
+        csv += &format!("{period},{heading},1,0\n");
+        wamit += &format!("{period} {heading} 3 1.0 0.0 1.0 0.0\n");
+    }
+    std::fs::write(dir.join("distinct.csv"), csv).unwrap();
+    std::fs::write(dir.join("distinct.4"), wamit).unwrap();
+    let cases = [
+        (lc5_with_raos(&dir, "csv.toml", "file = \"distinct.csv\"\n"), "distinct.csv"),
+        (lc5_with_raos(&dir, "wamit.toml", "file = \"distinct.4\"\nformat = \"wamit\"\nulen_m = 1.0\n"), "distinct.4"),
+    ];
+    for (case, file) in cases {
+        let o = run_in_memory(&["check", case.to_str().unwrap()], 1 << 30);
+        let err = one_error_line(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(file) && err.contains("`vessel.raos.file`"), "{err}");
+        assert!(err.contains("the table has no row for period 2.0000 s at heading 0.01°"), "{err}");
+    }
+}
+
+#[test]
+fn an_rao_table_and_a_record_may_start_with_a_byte_order_mark() {
+    let dir = temp("rao-bom");
+    let shipped = std::fs::read_to_string(examples().join("supply-vessel-80m.rao.csv")).unwrap();
+    std::fs::write(dir.join("bom.rao.csv"), format!("\u{feff}{shipped}")).unwrap();
+    let case = lc5_with_raos(&dir, "bom.toml", "file = \"bom.rao.csv\"\n");
+    let o = run(&["check", case.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // A record with a byte-order mark, as a spreadsheet may save it.
+    let mut record = String::from("\u{feff}t_s,wave_elevation_m\n");
+    for n in 0..2000 {
+        record += &format!("{},{}\n", 0.5 * n as f64, (0.7 * n as f64).sin());
+    }
+    std::fs::write(dir.join("record.csv"), record).unwrap();
+    let text = std::fs::read_to_string(&case).unwrap();
+    let (sea, load) = (text.find("[sea]").unwrap(), text.find("[load]").unwrap());
+    let recorded = dir.join("recorded.toml");
+    std::fs::write(
+        &recorded,
+        format!("{}[sea]\nrecord = \"record.csv\"\nheading_deg = 150.0\n\n{}", &text[..sea], &text[load..]),
+    )
+    .unwrap();
+    let o = run(&["check", recorded.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn a_backquote_in_a_record_cell_gives_a_clean_line() {
+    let dir = temp("record-backquote");
+    let case = lc5_with_raos(
+        &dir,
+        "lc5.toml",
+        &format!(
+            "file = {:?}\n",
+            examples().canonicalize().unwrap().join("supply-vessel-80m.rao.csv").display().to_string()
+        ),
+    );
+    let text = std::fs::read_to_string(&case).unwrap();
+    let (sea, load) = (text.find("[sea]").unwrap(), text.find("[load]").unwrap());
+    let recorded = dir.join("recorded.toml");
+    std::fs::write(
+        &recorded,
+        format!("{}[sea]\nrecord = \"record.csv\"\nheading_deg = 150.0\n\n{}", &text[..sea], &text[load..]),
+    )
+    .unwrap();
+    let cell = format!("0.1`{}", "x".repeat(5000));
+    std::fs::write(dir.join("record.csv"), format!("t_s,wave_elevation_m\n0,0\n0.5,{cell}\n")).unwrap();
+    let o = run(&["check", recorded.to_str().unwrap()]);
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.len() < 400, "{err}");
+    assert!(
+        err.contains(&format!(
+            "line 3: \"0.1`{}…\" (4964 more characters) in column wave_elevation_m is not a number (the wave record \
+             named by key `sea.record` in",
+            "x".repeat(36)
+        )),
+        "{err}"
+    );
+}
+
+#[test]
+fn sea_bounds_its_duration_and_interval_by_the_flag() {
+    let case = examples().join("lc5-sea.toml");
+    let out = temp("sea-bounds");
+    let o = out.to_str().unwrap();
+    let c = case.to_str().unwrap();
+    for (flags, expected) in [
+        (
+            vec!["--duration", "5e-324", "--interval", "5e-324"],
+            "--duration: must be a number of seconds from 1e-3 to 1e5",
+        ),
+        (vec!["--duration", "1", "--interval", "5e-324"], "--interval: must be a number of seconds from 1e-6 to 1e5"),
+        (vec!["--duration", "1e-4"], "--duration: must be a number of seconds from 1e-3 to 1e5"),
+        (vec!["--duration", "1e308"], "--duration: must be a number of seconds from 1e-3 to 1e5"),
+        (vec!["--duration", "nan"], "--duration: must be"),
+        (vec!["--duration", "-inf"], "--duration: must be"),
+        (vec!["--interval", "0"], "--interval: must be"),
+        (vec!["--interval", "-1"], "--interval: must be"),
+        (vec!["--interval", "inf"], "--interval: must be"),
+        (vec!["--duration", "1e-3", "--interval", "0.01"], "--interval 0.01 s: must not exceed the duration 0.001 s"),
+        (vec!["--duration", "1e5", "--interval", "1e-3"], "makes 1.000e8 rows; at most 2e6"),
+    ] {
+        let mut args = vec!["sea", c, "--out", o, "--quiet"];
+        args.extend(&flags);
+        let r = run(&args);
+        let err = one_error_line(&r);
+        assert_eq!(r.status.code(), Some(2), "{flags:?}: {err}");
+        assert!(err.contains(expected), "{flags:?}: {err}");
+    }
+    // At the bounds the figure's axes are drawn: 1 ms at 1 µs, and 1 ms at
+    // the default interval (then the duration: two rows).
+    for (flags, rows) in [(vec!["--duration", "1e-3", "--interval", "1e-6"], 1001), (vec!["--duration", "1e-3"], 2)] {
+        let mut args = vec!["sea", c, "--out", o, "--quiet"];
+        args.extend(&flags);
+        let r = run(&args);
+        assert!(r.status.success(), "{flags:?}: {}", stderr(&r));
+        let motion = std::fs::read_to_string(out.join("motion.csv")).unwrap();
+        assert_eq!(motion.lines().count(), rows + 1, "{flags:?}");
+        assert!(out.join("sea.png").exists());
+    }
+}
+
+#[test]
+fn vessel_raos_bounds_every_flag_by_the_model_range() {
+    let csv = temp("vessel-raos-bounds").join("v.csv");
+    let v = csv.to_str().unwrap();
+    for (flag, range) in
+        [("--length-m", "5 to 500"), ("--beam-m", "1 to 100"), ("--draught-m", "0.1 to 40"), ("--gm-m", "0.01 to 100")]
+    {
+        for value in ["0", "-1", "1e308", "5e-324", "nan", "inf", "-inf", "1e-300"] {
+            let o = run(&["vessel-raos", "--out", v, flag, value]);
+            let err = one_error_line(&o);
+            assert_eq!(o.status.code(), Some(2), "{flag} {value}: {err}");
+            assert!(err.contains(&format!("{flag}: must be a number of metres from {range}")), "{flag} {value}: {err}");
+            assert!(!csv.exists());
+        }
+    }
+    // Within the ranges, a hull far too short for its beam has no positive
+    // GM_L: named by the flags.
+    let o = run(&["vessel-raos", "--out", v, "--length-m", "5", "--beam-m", "100", "--gm-m", "0.01"]);
+    let err = one_error_line(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--gm-m 0.01: with --length-m 5, --beam-m 100 and --draught-m 6"), "{err}");
+    // The extremes that have a positive GM_L make a table.
+    let o =
+        run(&["vessel-raos", "--out", v, "--length-m", "500", "--beam-m", "1", "--draught-m", "40", "--gm-m", "100"]);
+    assert!(o.status.success(), "{}", stderr(&o));
 }

@@ -143,3 +143,42 @@ fn bad_input_is_one_line_and_exit_code_2() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A value a study sets in the case, refused by the case reader, is named
+/// by its flag, and a case without the table a flag sets says so: once
+/// these were reported as a grid case (`grid case boom.radius_m = 22.0,
+/// …: lc2.toml: sea.heading_deg: missing field`), and `--hs 0` passed the
+/// flag's check to fail as a grid case (issue 20).
+#[test]
+fn a_value_the_case_refuses_is_named_by_its_flag() {
+    let dir = temp("flags");
+    let case = short(&dir);
+    let lc2 = examples().join("lc2.toml");
+    let out = dir.join("out");
+    let no_sea = "has no [sea] table to set sea.hs_m in";
+    for (args, start, expect) in [
+        (vec!["loadchart", s(&lc2), "--radius", "22", "--hs", "1"], "--hs: ", no_sea),
+        (vec!["operability", s(&lc2), "--hs", "1", "--tp", "8"], "--hs: ", no_sea),
+        (vec!["size-absorber", s(&lc2), "--vary", "s1_N=1e5..4e5", "--hs", "1"], "--hs: ", no_sea),
+        (vec!["loadchart", s(&case), "--radius", "22", "--hs", "0"], "--hs: ", "must be a positive number, got 0"),
+        (vec!["operability", s(&case), "--hs", "0", "--tp", "8"], "--hs: ", "must be a positive number, got 0"),
+        (vec!["size-absorber", s(&case), "--vary", "s1_N=1e5..4e5", "--hs", "0"], "--hs: ", "positive number"),
+        (vec!["loadchart", s(&case), "--radius", "22", "--hs", "1,50"], "--hs 50.0: ", "sea.hs_m"),
+        (vec!["loadchart", s(&case), "--radius", "22", "--hs", "1", "--tp", "8,100"], "--tp 100.0: ", "sea.tp_s"),
+        (vec!["operability", s(&case), "--hs", "1", "--tp", "0.5"], "--tp 0.5: ", "sea.tp_s"),
+        (vec!["size-absorber", s(&case), "--vary", "s1_N=1e5..4e5", "--tp", "100"], "--tp 100.0: ", "sea.tp_s"),
+        (vec!["loadchart", s(&case), "--radius", "22,50", "--hs", "1"], "--radius 50.0: ", "boom.radius_m"),
+        (vec!["loadchart", s(&case), "--radius", "22", "--hs", "1", "--statistic", "p1e1"], "--statistic: ", "`p1e1`"),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out", s(&out)]);
+        let o = run(&a);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.starts_with(&format!("error: {start}")) && err.contains(expect) && err.trim_end().lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

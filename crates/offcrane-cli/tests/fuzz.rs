@@ -36,6 +36,12 @@ use std::time::{Duration, Instant};
 
 use toml_edit::{DocumentMut, Item, Table, Value};
 
+/// The families of the studies: sea tables, RAO and record files, the
+/// studies' commands and flags, sweeps tampered with, killed and resumed
+/// (docs/robustness.md, "The studies' families").
+#[path = "fuzz/studies.rs"]
+mod studies;
+
 // ---------------------------------------------------------------------------
 // Configuration
 // ---------------------------------------------------------------------------
@@ -91,6 +97,15 @@ fn parse_seed(v: &str) -> u64 {
         None => v.parse(),
     }
     .unwrap_or_else(|_| panic!("OFFCRANE_FUZZ_SEED={v:?} is not a number"))
+}
+
+/// The `offcrane` the cases run: this build's, or `OFFCRANE_FUZZ_BIN` (an
+/// earlier build, to show that the families find what it got wrong).
+fn binary() -> PathBuf {
+    match std::env::var_os("OFFCRANE_FUZZ_BIN").filter(|v| !v.is_empty()) {
+        Some(b) => PathBuf::from(b),
+        None => PathBuf::from(env!("CARGO_BIN_EXE_offcrane")),
+    }
 }
 
 /// The target folder, from the binary's path (`target/<profile>/offcrane`).
@@ -217,6 +232,37 @@ enum Setup {
     Dir(String),
 }
 
+/// What a case runs.
+#[derive(Debug, Clone)]
+enum Plan {
+    /// `offcrane run` of the scenario with the case's flags ([`Case::args`]).
+    Run,
+    /// A case of the studies' families: its commands and checks
+    /// ([`studies::Study`]).
+    Study(studies::Study),
+}
+
+/// What the input of a case must give, beyond the classes every case is
+/// held to.
+#[derive(Debug, Clone, Default)]
+struct Expect {
+    /// The input breaks a documented rule: exit 0 is ACCEPTED_INVALID.
+    refuse: Option<String>,
+    /// The input is valid (a change that keeps its meaning, a folder a
+    /// kill leaves): an error is REFUSED_VALID.
+    accept: Option<String>,
+    /// An error must name one of these (the flag, file or key at fault):
+    /// else UNNAMED_ERROR.
+    blame: Vec<String>,
+    /// An error must name none of these (what is not at fault): else
+    /// UNNAMED_ERROR.
+    not_blame: Vec<String>,
+    /// Nothing in the input is long: an error line cut with `… (N more
+    /// characters)` is GARBLED_ERROR (a quote in a value taken for the
+    /// end of a quoted part).
+    uncut: bool,
+}
+
 #[derive(Debug, Clone)]
 struct Case {
     index: usize,
@@ -231,6 +277,13 @@ struct Case {
     quiet: bool,
     plots: bool,
     out: OutKind,
+    plan: Plan,
+    expect: Expect,
+    /// The `RLIMIT_FSIZE` of the case's processes, bytes.
+    fsize_bytes: u64,
+    /// The peak resident memory budget of this case, if tighter than the
+    /// configuration's.
+    rss_bytes: Option<u64>,
 }
 
 impl Case {
@@ -268,16 +321,28 @@ impl Case {
         a
     }
 
-    /// The command line as a shell would take it, long arguments shortened.
+    /// The command line as a shell would take it, long arguments shortened
+    /// (a study's commands, in order).
     fn command_line(&self) -> String {
-        let mut s = "offcrane".to_string();
-        for a in self.args() {
-            s.push(' ');
-            s.push_str(&shell_word(&a));
+        match &self.plan {
+            Plan::Run => command_line(&self.args()),
+            Plan::Study(s) => s.describe(),
         }
-        s
     }
 }
+
+/// `offcrane ARGS` as a shell would take it, long arguments shortened.
+fn command_line(args: &[String]) -> String {
+    let mut s = "offcrane".to_string();
+    for a in args {
+        s.push(' ');
+        s.push_str(&shell_word(a));
+    }
+    s
+}
+
+/// The `RLIMIT_FSIZE` of a case: a runaway CSV is stopped by SIGXFSZ.
+const FSIZE_BYTES: u64 = 1 << 30;
 
 fn shell_word(a: &str) -> String {
     let short = abbreviate(a, 60);
@@ -355,6 +420,10 @@ fn make_case(index: usize, seed: u64, originals: &BTreeMap<String, Vec<u8>>) -> 
         quiet: !rng.chance(5),
         plots: rng.chance(12),
         out: OutKind::Fresh,
+        plan: Plan::Run,
+        expect: Expect::default(),
+        fsize_bytes: FSIZE_BYTES,
+        rss_bytes: None,
     };
     match rng.weighted(&[4, 1, 1, 10, 84]) {
         0 => special_crane(&mut case, &mut rng),
@@ -892,8 +961,18 @@ fn mutate(bytes: &[u8], file: &str, rng: &mut Rng) -> (Vec<u8>, Mutation) {
     byte_mutation(bytes, file, rng)
 }
 
-fn value_mutation(mut doc: DocumentMut, file: &str, rng: &mut Rng) -> Option<(Vec<u8>, Mutation)> {
-    let vals = values(&doc);
+fn value_mutation(doc: DocumentMut, file: &str, rng: &mut Rng) -> Option<(Vec<u8>, Mutation)> {
+    value_mutation_where(doc, file, rng, &|_| true)
+}
+
+/// A value mutation of one of the values whose path `under` accepts.
+fn value_mutation_where(
+    mut doc: DocumentMut,
+    file: &str,
+    rng: &mut Rng,
+    under: &dyn Fn(&[Seg]) -> bool,
+) -> Option<(Vec<u8>, Mutation)> {
+    let vals: Vec<(Vec<Seg>, Value)> = values(&doc).into_iter().filter(|(p, _)| under(p)).collect();
     if vals.is_empty() {
         return None;
     }
@@ -1194,6 +1273,38 @@ enum Class {
     MalformedError,
     /// Any other exit code.
     OtherExit,
+    /// Exit 0 on an input that breaks a documented rule (a point of four
+    /// elements, an RAO cell that is not a number, a bogus grid key, a flag
+    /// value out of its range).
+    AcceptedInvalid,
+    /// An error on a valid input: a change that keeps the file's meaning (a
+    /// byte-order mark, CRLF, rows or columns in another order), correct
+    /// shards, or a sweep folder as a kill leaves it.
+    RefusedValid,
+    /// An error line that does not name the flag, file or key at fault, or
+    /// blames one that is not.
+    UnnamedError,
+    /// An error line with a garbled content: a count wrapped around below
+    /// zero.
+    GarbledError,
+    /// A sweep's table without a row of one of its runs.
+    LostRow,
+    /// A sweep's table with a run's row twice, or a row of no run.
+    ExtraRow,
+    /// A file outside the output folder created or changed (through a
+    /// symbolic link, or an input folder merged from).
+    WroteOutside,
+    /// An earlier run's result left in the output folder beside the new
+    /// ones.
+    StaleOutput,
+    /// A result file under its final name that is incomplete (a time series
+    /// cut by a kill).
+    TornOutput,
+    /// A resumed or merged sweep whose table or statistics differ from an
+    /// uninterrupted sweep's, byte for byte.
+    ResumeDiffers,
+    /// A change that keeps the input's meaning gave other results.
+    ResultDiffers,
 }
 
 impl Class {
@@ -1214,6 +1325,17 @@ impl Class {
             Class::LongError => "LONG_ERROR",
             Class::MalformedError => "MALFORMED_ERROR",
             Class::OtherExit => "OTHER_EXIT",
+            Class::AcceptedInvalid => "ACCEPTED_INVALID",
+            Class::RefusedValid => "REFUSED_VALID",
+            Class::UnnamedError => "UNNAMED_ERROR",
+            Class::GarbledError => "GARBLED_ERROR",
+            Class::LostRow => "LOST_ROW",
+            Class::ExtraRow => "EXTRA_ROW",
+            Class::WroteOutside => "WROTE_OUTSIDE",
+            Class::StaleOutput => "STALE_OUTPUT",
+            Class::TornOutput => "TORN_OUTPUT",
+            Class::ResumeDiffers => "RESUME_DIFFERS",
+            Class::ResultDiffers => "RESULT_DIFFERS",
         }
     }
 
@@ -1298,26 +1420,81 @@ fn vm_hwm_kb(pid: libc::pid_t) -> u64 {
         .unwrap_or(0)
 }
 
-/// Runs a case in `dir` under the budgets and classifies the outcome.
-fn run_case(case: &Case, cfg: &Config) -> Outcome {
-    let dir = base_dir(cfg).join(format!("case-{}", case.index));
-    write_case(case, &dir);
-    let stdout = std::fs::File::create(dir.join("stdout.txt")).unwrap();
-    let stderr = std::fs::File::create(dir.join("stderr.txt")).unwrap();
-    let mem = cfg.mem_bytes;
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_offcrane"));
-    cmd.current_dir(&dir)
-        .args(case.args())
+/// The budgets of one child process.
+#[derive(Debug, Clone, Copy)]
+struct Limits {
+    timeout: Duration,
+    mem_bytes: u64,
+    rss_bytes: u64,
+    fsize_bytes: u64,
+}
+
+impl Limits {
+    fn of(case: &Case, cfg: &Config) -> Limits {
+        Limits {
+            timeout: cfg.timeout,
+            mem_bytes: cfg.mem_bytes,
+            rss_bytes: case.rss_bytes.map_or(cfg.rss_bytes, |r| r.min(cfg.rss_bytes)),
+            fsize_bytes: case.fsize_bytes,
+        }
+    }
+}
+
+/// When the harness sends a child a signal of its own (a kill during a
+/// sweep, to be resumed).
+#[derive(Debug, Clone, PartialEq)]
+enum KillWhen {
+    /// After this long.
+    After(Duration),
+    /// Once the file (a sweep's table) holds this many complete lines
+    /// after its header, or after the duration, whichever comes first.
+    Rows { table: PathBuf, rows: usize, or_after: Duration },
+}
+
+/// How a child ended.
+#[derive(Debug)]
+struct Child {
+    status: std::process::ExitStatus,
+    /// Killed at the wall-time budget.
+    timed_out: bool,
+    /// Sent our own signal (a [`KillWhen`]) before it ended.
+    signalled: bool,
+    wall: Duration,
+    /// Largest VmHWM seen while polling, KiB.
+    peak_kb: u64,
+}
+
+/// Complete lines after the first of `path` (0 if unreadable).
+fn table_rows(path: &Path) -> usize {
+    std::fs::read(path).map(|b| b.iter().filter(|&&c| c == b'\n').count().saturating_sub(1)).unwrap_or(0)
+}
+
+/// Runs `offcrane ARGS` in `dir` under `limits`, its output to `stdout`
+/// and `stderr` (files in `dir`), sending `signal` when `kill` says.
+fn spawn_limited(
+    dir: &Path,
+    args: &[String],
+    limits: Limits,
+    kill: Option<(&KillWhen, i32)>,
+    stdout: &str,
+    stderr: &str,
+) -> Child {
+    let out = std::fs::File::create(dir.join(stdout)).unwrap();
+    let err = std::fs::File::create(dir.join(stderr)).unwrap();
+    let (mem, fsize) = (limits.mem_bytes, limits.fsize_bytes);
+    let mut cmd = Command::new(binary());
+    cmd.current_dir(dir)
+        .args(args)
         .stdin(Stdio::null())
-        .stdout(stdout)
-        .stderr(stderr)
+        .stdout(out)
+        .stderr(err)
         .env_remove("RUST_BACKTRACE")
         .env_remove("RUST_LIB_BACKTRACE");
     // SAFETY: only async-signal-safe calls (setrlimit) between fork and exec.
     unsafe {
         cmd.pre_exec(move || {
             set_limit(libc::RLIMIT_AS, mem)?;
-            set_limit(libc::RLIMIT_FSIZE, 1 << 30)?;
+            set_limit(libc::RLIMIT_FSIZE, fsize)?;
             set_limit(libc::RLIMIT_CORE, 0)
         });
     }
@@ -1331,6 +1508,7 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
     // child's ru_maxrss would count the pages of this (forking) process.
     let mut peak_kb = 0u64;
     let mut timed_out = false;
+    let mut signalled = false;
     let mut pause = Duration::from_millis(2);
     loop {
         // SAFETY: waiting on our own child; reaps it exactly once.
@@ -1340,9 +1518,22 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
         }
         assert!(r == 0, "wait4: {}", std::io::Error::last_os_error());
         peak_kb = peak_kb.max(vm_hwm_kb(pid));
-        if start.elapsed() > cfg.timeout {
+        if let Some((when, signal)) = kill.filter(|_| !signalled) {
+            let due = match when {
+                KillWhen::After(d) => start.elapsed() >= *d,
+                KillWhen::Rows { table, rows, or_after } => {
+                    start.elapsed() >= *or_after || table_rows(&dir.join(table)) >= *rows
+                }
+            };
+            if due {
+                // SAFETY: the child is not reaped yet, so the pid is still ours.
+                unsafe { libc::kill(pid, signal) };
+                signalled = true;
+            }
+        }
+        if start.elapsed() > limits.timeout {
             timed_out = true;
-            // SAFETY: the child is not reaped yet, so the pid is still ours.
+            // SAFETY: as above.
             unsafe { libc::kill(pid, libc::SIGKILL) };
             // SAFETY: as above, blocking.
             let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
@@ -1350,27 +1541,53 @@ fn run_case(case: &Case, cfg: &Config) -> Outcome {
             break;
         }
         std::thread::sleep(pause);
-        pause = (pause * 2).min(Duration::from_millis(20));
+        // Kills are timed to the millisecond; the budgets need less.
+        pause = (pause * 2).min(Duration::from_millis(if kill.is_some() { 2 } else { 20 }));
     }
     drop(child); // Already reaped; dropping a Child neither waits nor kills.
-    let wall = start.elapsed();
-    let status = std::process::ExitStatus::from_raw(status);
-    let err_bytes = std::fs::read(dir.join("stderr.txt")).unwrap_or_default();
+    Child { status: std::process::ExitStatus::from_raw(status), timed_out, signalled, wall: start.elapsed(), peak_kb }
+}
+
+/// How a child's end reads in a report.
+fn exit_text(c: &Child, limits: Limits) -> String {
+    if c.timed_out {
+        format!("killed after {:.1} s", limits.timeout.as_secs_f64())
+    } else if let Some(code) = c.status.code() {
+        format!("exit {code}")
+    } else {
+        signal_name(c.status.signal().unwrap_or(0))
+    }
+}
+
+/// The class of a child that ran past its memory budget, if it did.
+fn over_memory(c: &Child, err: &str, limits: Limits) -> Option<(Class, String)> {
+    let peak = c.peak_kb * 1024;
+    (!c.timed_out && peak > limits.rss_bytes && !err.contains("memory allocation of")).then(|| {
+        let how = c.status.code().map_or_else(|| signal_name(c.status.signal().unwrap_or(0)), |k| format!("exit {k}"));
+        (Class::Oom, format!("peak memory {} MiB over the {} MiB budget ({how})", peak >> 20, limits.rss_bytes >> 20))
+    })
+}
+
+/// Runs a case in `dir` under the budgets and classifies the outcome.
+fn run_case(case: &Case, cfg: &Config) -> Outcome {
+    let dir = base_dir(cfg).join(format!("case-{}", case.index));
+    write_case(case, &dir);
+    let limits = Limits::of(case, cfg);
+    let (class, detail, exit, wall, peak_kb, err_bytes) = match &case.plan {
+        Plan::Run => {
+            let child = spawn_limited(&dir, &case.args(), limits, None, "stdout.txt", "stderr.txt");
+            let err_bytes = std::fs::read(dir.join("stderr.txt")).unwrap_or_default();
+            let err = String::from_utf8_lossy(&err_bytes).into_owned();
+            let (class, detail) = over_memory(&child, &err, limits)
+                .unwrap_or_else(|| classify(case, &dir, child.status, child.timed_out, &err, cfg.timeout));
+            (class, detail, exit_text(&child, limits), child.wall, child.peak_kb, err_bytes)
+        }
+        Plan::Study(study) => {
+            let r = studies::run(case, study, &dir, cfg, limits);
+            (r.class, r.detail, r.exit, r.wall, r.peak_kb, r.stderr)
+        }
+    };
     let err = String::from_utf8_lossy(&err_bytes).into_owned();
-    let peak = peak_kb * 1024;
-    let (class, detail) = if !timed_out && peak > cfg.rss_bytes && !err.contains("memory allocation of") {
-        let how = status.code().map_or_else(|| signal_name(status.signal().unwrap_or(0)), |c| format!("exit {c}"));
-        (Class::Oom, format!("peak memory {} MiB over the {} MiB budget ({how})", peak >> 20, cfg.rss_bytes >> 20))
-    } else {
-        classify(case, &dir, status, timed_out, &err, cfg.timeout)
-    };
-    let exit = if timed_out {
-        format!("killed after {:.1} s", cfg.timeout.as_secs_f64())
-    } else if let Some(c) = status.code() {
-        format!("exit {c}")
-    } else {
-        signal_name(status.signal().unwrap_or(0))
-    };
     let lines: Vec<&str> = err.lines().collect();
     let stderr_head = lines.iter().take(3).map(|l| abbreviate(l, 300)).collect();
     let keep = cfg.keep && (cfg.only.is_some() || class.failed());
@@ -1417,14 +1634,72 @@ fn classify(
         return (Class::Abort, format!("{}{why}", signal_name(s)));
     }
     match status.code() {
-        Some(0) => check_outputs(case, dir),
+        Some(0) => {
+            if let Some(why) = refusal_expected(case) {
+                return (Class::AcceptedInvalid, format!("exit 0, but {why}"));
+            }
+            match &case.plan {
+                Plan::Run => check_outputs(case, dir),
+                Plan::Study(s) => studies::check_outputs(case, s, dir),
+            }
+        }
         Some(1 | 2) => check_error(case, err),
         Some(c) => (Class::OtherExit, format!("exit code {c}")),
         None => (Class::OtherExit, "no exit code".into()),
     }
 }
 
-fn check_error(case: &Case, err: &str) -> (Class, String) {
+/// The point keys of the scenario files, by name, and the number of
+/// components each has: a point is `[x, y, z]` (docs/scenario.md),
+/// `record_point_m` the horizontal `[x, y]`.
+const POINT_KEYS: [(&str, usize); 13] = [
+    ("centre_of_mass_m", 3),
+    ("foot_m", 3),
+    ("foot_pin_m", 3),
+    ("rest_position_m", 3),
+    ("drum_m", 3),
+    ("guide_sheave_m", 3),
+    ("tip_sheave_m", 3),
+    ("bridle_m", 3),
+    ("velocity_m_s", 3),
+    ("origin_m", 3),
+    ("resting_point_m", 3),
+    ("offset_m", 3),
+    ("record_point_m", 2),
+];
+
+/// Why the case's input must be refused, if it must: the case's own
+/// expectation, or a point key of the case or crane file (as written,
+/// when it parses) that is an array of another length than its point's.
+fn refusal_expected(case: &Case) -> Option<String> {
+    if let Some(r) = &case.expect.refuse {
+        return Some(r.clone());
+    }
+    for file in [case.case_file.as_str(), CRANE_FILE] {
+        let Some(doc) = case.files.get(file).and_then(|b| std::str::from_utf8(b).ok()?.parse::<DocumentMut>().ok())
+        else {
+            continue;
+        };
+        for (path, v) in values(&doc) {
+            let Some(Seg::Key(k)) = path.last() else { continue };
+            let Some(&(_, n)) = POINT_KEYS.iter().find(|(p, _)| p == k) else { continue };
+            if let Value::Array(a) = &v {
+                if a.len() != n {
+                    return Some(format!(
+                        "{file}: {} = {} has {} elements, a point {n}",
+                        path_str(&path),
+                        abbreviate(v.to_string().trim(), 60),
+                        a.len()
+                    ));
+                }
+            }
+        }
+    }
+    None
+}
+
+/// The error line of an error exit, or the class of a malformed one.
+fn error_line<'a>(case: &Case, err: &'a str) -> Result<&'a str, (Class, String)> {
     let lines: Vec<&str> = err.lines().collect();
     let rest: Vec<&str> = if case.quiet {
         lines.clone()
@@ -1432,17 +1707,46 @@ fn check_error(case: &Case, err: &str) -> (Class, String) {
         lines.iter().copied().skip_while(|l| l.starts_with("warning: ")).collect()
     };
     if rest.is_empty() || !rest[0].starts_with("error: ") {
-        return (Class::MalformedError, format!("stderr has no leading `error: ` line ({} lines)", lines.len()));
+        return Err((Class::MalformedError, format!("stderr has no leading `error: ` line ({} lines)", lines.len())));
     }
     if rest.len() > 1 {
-        return (Class::MultiLineError, format!("{} lines on stderr", lines.len()));
+        return Err((Class::MultiLineError, format!("{} lines on stderr", lines.len())));
     }
     let n = rest[0].chars().count();
     if n > MAX_ERROR_CHARS {
-        return (Class::LongError, format!("error line of {n} characters"));
+        return Err((Class::LongError, format!("error line of {n} characters")));
     }
     if err.contains("backtrace") {
-        return (Class::MultiLineError, "mentions a backtrace".into());
+        return Err((Class::MultiLineError, "mentions a backtrace".into()));
+    }
+    Ok(rest[0])
+}
+
+fn check_error(case: &Case, err: &str) -> (Class, String) {
+    let line = match error_line(case, err) {
+        Ok(l) => l,
+        Err(f) => return f,
+    };
+    let rest = [line];
+    // A count that wrapped around below zero: 2^64 − k.
+    if let Some(w) = rest[0]
+        .split(|c: char| !c.is_ascii_digit())
+        .find(|w| w.len() == 20 && w.starts_with("1844674407") && !case.command_line().contains(*w))
+    {
+        return (Class::GarbledError, format!("the count {w} wrapped around below zero"));
+    }
+    let e = &case.expect;
+    if e.uncut && rest[0].contains("more characters)") {
+        return (Class::GarbledError, "the line is cut although nothing in the input is long".into());
+    }
+    if let Some(why) = &e.accept {
+        return (Class::RefusedValid, format!("refused, but {why}"));
+    }
+    if !e.blame.is_empty() && !e.blame.iter().any(|b| rest[0].contains(b.as_str())) {
+        return (Class::UnnamedError, format!("the error names none of {}", e.blame.join(", ")));
+    }
+    if let Some(b) = e.not_blame.iter().find(|b| rest[0].contains(b.as_str())) {
+        return (Class::UnnamedError, format!("the error blames `{b}`, which is not at fault"));
     }
     (Class::CleanError, String::new())
 }
@@ -1450,6 +1754,18 @@ fn check_error(case: &Case, err: &str) -> (Class, String) {
 /// Summary fields that are legitimately null (`Option` in `Summary`).
 const OPTIONAL_SUMMARY_FIELDS: [&str; 6] =
     ["first_taut_t_s", "lift_off_t_s", "sa_stroke_max_m", "sa_stroke_max_t_s", "sa_stroke_margin_m", "two_block"];
+
+/// Fields of the standards' report (`summary.json`'s `standards`) that
+/// are `Option`s.
+const OPTIONAL_STANDARDS_FIELDS: [&str; 7] = [
+    "deck_velocity_m_s",
+    "crane_tip_velocity_m_s",
+    "min_hoisting_speed_m_s",
+    "relative_velocity_m_s",
+    "dynamic_coefficient",
+    "dynamic_coefficient_no_shock_absorber",
+    "simulated_dynamic_factor",
+];
 
 fn null_paths(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
     match v {
@@ -1463,6 +1779,12 @@ fn null_paths(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
             for (k, e) in m {
                 let p = if path.is_empty() { k.clone() } else { format!("{path}.{k}") };
                 if path.is_empty() && OPTIONAL_SUMMARY_FIELDS.contains(&k.as_str()) {
+                    continue;
+                }
+                // The standards' report of a case with a sea state: `None`
+                // where a standard does not define a quantity
+                // (`offcrane::standards::StandardFactors`).
+                if path.starts_with("standards") && OPTIONAL_STANDARDS_FIELDS.contains(&k.as_str()) {
                     continue;
                 }
                 null_paths(e, &p, out);
@@ -1699,8 +2021,18 @@ fn reproduce_command(case: &Case, cfg: &Config) -> String {
         "OFFCRANE_FUZZ_SEED={} OFFCRANE_FUZZ_ONLY={} OFFCRANE_FUZZ_KEEP=1 cargo test -p offcrane-cli --release --test fuzz -- {} --nocapture",
         cfg.seed,
         case.index,
-        if cfg.test_name == "fuzz_pinned" { "fuzz_pinned" } else { "fuzz_ci" }
+        rerun_test(cfg.test_name)
     )
+}
+
+/// The test that reruns one case of `test`: a long run's cases are the CI
+/// subset's, by index.
+fn rerun_test(test: &str) -> &str {
+    match test {
+        "fuzz_long" => "fuzz_ci",
+        "fuzz_studies_long" => "fuzz_studies_ci",
+        other => other,
+    }
 }
 
 fn case_report(case: &Case, o: &Outcome, cfg: &Config) -> String {
@@ -1739,6 +2071,19 @@ fn signature(r: &Result1) -> String {
         }
         Class::Hang => format!("after {}", r.case.mutations.first().map_or("", |m| m.kind.as_str())),
         Class::Panic => o.detail.clone(),
+        Class::AcceptedInvalid
+        | Class::LostRow
+        | Class::ExtraRow
+        | Class::WroteOutside
+        | Class::StaleOutput
+        | Class::TornOutput
+        | Class::ResumeDiffers
+        | Class::ResultDiffers
+        | Class::RefusedValid => format!(
+            "{} after {}",
+            o.detail.split(':').next().unwrap_or(""),
+            r.case.mutations.first().map_or("", |m| m.kind.as_str())
+        ),
         _ => o.stderr_head.iter().find(|l| !l.trim().is_empty()).cloned().unwrap_or_else(|| o.detail.clone()),
     };
     let mut s = String::new();
@@ -1911,7 +2256,7 @@ fn fuzz(cfg: Config, make: &(dyn Fn(usize) -> Case + Sync)) {
         Err(e) => eprintln!("fuzz: cannot write {}: {e}", cfg.report.display()),
     }
     let failures: Vec<&Result1> = results.iter().filter(|r| r.outcome.class.failed()).collect();
-    if cfg.test_name == "fuzz_long" || !failures.is_empty() {
+    if cfg.test_name.ends_with("_long") || !failures.is_empty() {
         println!("{text}");
     }
     let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
@@ -2100,6 +2445,10 @@ fn make_pinned(index: usize, originals: &BTreeMap<String, Vec<u8>>) -> Case {
         quiet: true,
         plots: false,
         out: OutKind::Fresh,
+        plan: Plan::Run,
+        expect: Expect::default(),
+        fsize_bytes: FSIZE_BYTES,
+        rss_bytes: None,
     };
     let mut what = format!("pinned: {}", p.name);
     if let Some((file, path, raw)) = p.edit {
@@ -2172,4 +2521,55 @@ fn fuzz_mutations_are_deterministic_and_change_the_file() {
     let mut doc: DocumentMut = text.parse().unwrap();
     let out = String::from_utf8(replace_raw(&mut doc, &path, "nan").unwrap()).unwrap();
     assert!(out.contains("drum_m = [-3.5, nan, 1.5]"), "{out}");
+}
+
+// ---------------------------------------------------------------------------
+// The studies' families (tests/fuzz/studies.rs)
+// ---------------------------------------------------------------------------
+
+/// The studies' CI subset: 120 seeded cases of the studies' families.
+#[test]
+fn fuzz_studies_ci() {
+    let files = studies::study_files(&originals());
+    let cfg = config(studies::CI_CASES, "fuzz_studies_ci", "fuzz-studies-ci-report.md");
+    let seed = cfg.seed;
+    fuzz(cfg, &|i| studies::make_case(i, seed, &files));
+}
+
+/// The studies' long run: `cargo test --release -p offcrane-cli --test fuzz -- --ignored fuzz_studies_long --nocapture`.
+#[test]
+#[ignore = "long: 10 000 cases of the studies' families; see docs/robustness.md"]
+fn fuzz_studies_long() {
+    let files = studies::study_files(&originals());
+    let cfg = config(studies::LONG_CASES, "fuzz_studies_long", "fuzz-studies-report.md");
+    let seed = cfg.seed;
+    fuzz(cfg, &|i| studies::make_case(i, seed, &files));
+}
+
+/// The studies' mutators: deterministic per seed and index.
+#[test]
+fn fuzz_studies_are_deterministic() {
+    let files = studies::study_files(&originals());
+    for index in 0..300 {
+        let a = studies::make_case(index, 7, &files);
+        let b = studies::make_case(index, 7, &files);
+        assert_eq!(a.files, b.files, "case {index}");
+        assert_eq!(a.command_line(), b.command_line(), "case {index}");
+        assert_eq!(a.describe(), b.describe(), "case {index}");
+    }
+}
+
+/// Issue 20's reproductions, one case each (`studies::PINNED`): they must
+/// all be fixed. The slow ones run only when `OFFCRANE_FUZZ_ONLY` names
+/// them.
+#[test]
+fn fuzz_studies_pinned() {
+    let files = studies::study_files(&originals());
+    let mut cfg = config(studies::pinned_count(), "fuzz_studies_pinned", "fuzz-studies-pinned-report.md");
+    cfg.cases = cfg.cases.min(studies::pinned_count());
+    if cfg.only.is_none() {
+        cfg.only = Some((0..cfg.cases).filter(|&i| !studies::pinned_slow(i)).collect());
+        cfg.keep = false;
+    }
+    fuzz(cfg, &|i| studies::make_pinned(i, &files));
 }

@@ -250,9 +250,21 @@ fn a_sweep_of_coinciding_runs_killed_at_random_resumes_every_row() {
     let dir = temp("kill-seeds");
     let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 6.0")]);
     let args = |out: &Path| -> Vec<String> {
-        ["sweep", s(&case), "--grid", "sea.seed=1,2", "--realisations", "3", "--threads", "1", "--quiet", "--out", s(out)]
-            .map(String::from)
-            .to_vec()
+        [
+            "sweep",
+            s(&case),
+            "--grid",
+            "sea.seed=1,2",
+            "--realisations",
+            "3",
+            "--threads",
+            "1",
+            "--quiet",
+            "--out",
+            s(out),
+        ]
+        .map(String::from)
+        .to_vec()
     };
     let whole = dir.join("whole");
     ok(&bin().args(args(&whole)).output().unwrap());
@@ -285,7 +297,11 @@ fn a_sweep_of_coinciding_runs_killed_at_random_resumes_every_row() {
             c.wait().unwrap();
         }
         ok(&bin().args(&resume).output().unwrap());
-        assert_eq!(std::fs::read_to_string(part.join("sweep.csv")).unwrap(), reference, "trial {trial}, killed after {k}");
+        assert_eq!(
+            std::fs::read_to_string(part.join("sweep.csv")).unwrap(),
+            reference,
+            "trial {trial}, killed after {k}"
+        );
         assert_eq!(
             std::fs::read_to_string(part.join("statistics.csv")).unwrap(),
             std::fs::read_to_string(whole.join("statistics.csv")).unwrap()
@@ -300,9 +316,20 @@ fn an_interrupted_sweep_keeps_only_whole_series_of_its_rows() {
     let dir = temp("sigint");
     let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 6.0")]);
     let args = |out: &Path| -> Vec<String> {
-        ["sweep", s(&case), "--grid", "sea.hs_m=1.5,2.5", "--realisations", "4", "--keep-timeseries", "--quiet", "--out", s(out)]
-            .map(String::from)
-            .to_vec()
+        [
+            "sweep",
+            s(&case),
+            "--grid",
+            "sea.hs_m=1.5,2.5",
+            "--realisations",
+            "4",
+            "--keep-timeseries",
+            "--quiet",
+            "--out",
+            s(out),
+        ]
+        .map(String::from)
+        .to_vec()
     };
     let whole = dir.join("whole");
     ok(&bin().args(args(&whole)).output().unwrap());
@@ -334,7 +361,9 @@ fn an_interrupted_sweep_keeps_only_whole_series_of_its_rows() {
     let rows: std::collections::HashSet<String> = t
         .rows
         .iter()
-        .map(|r| format!("case-{:05}-r{:04}.csv", r.cells[0].parse::<usize>().unwrap(), r.cells[1].parse::<usize>().unwrap()))
+        .map(|r| {
+            format!("case-{:05}-r{:04}.csv", r.cells[0].parse::<usize>().unwrap(), r.cells[1].parse::<usize>().unwrap())
+        })
         .collect();
     for (name, bytes) in series(&part) {
         assert!(rows.contains(&name), "{name} has no row");
@@ -350,12 +379,16 @@ fn an_interrupted_sweep_keeps_only_whole_series_of_its_rows() {
 #[test]
 fn kept_series_over_the_rows_limit_are_refused_before_any_run() {
     let dir = temp("rows-limit");
-    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 12000.0\noutput_interval_s = 0.002")]);
+    let case = copy("lc5-sea.toml", &dir, &[("t_end_s = 30.0", "t_end_s = 12000.0")]);
     let out = dir.join("out");
     let o = run(&["sweep", s(&case), "--keep-timeseries", "--out", s(&out)]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.starts_with("error: --keep-timeseries: the case file: run.output_interval_s:") && err.contains("6000001 rows"), "{err}");
+    assert!(
+        err.starts_with("error: --keep-timeseries: the case file: run.output_interval_s:")
+            && err.contains("6000001 rows"),
+        "{err}"
+    );
     assert_eq!(err.trim_end().lines().count(), 1);
     assert!(!out.exists(), "nothing written");
     let _ = std::fs::remove_dir_all(&dir);
@@ -404,7 +437,8 @@ fn huge_grids_and_rows_of_no_run_are_refused_in_one_line() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("bogus0") && err.trim_end().lines().count() == 1, "{err}");
-    let o = run(&["sweep", s(&examples().join("lc5-sea.toml")), "--realisations", "1000000", "--out", s(&dir.join("out"))]);
+    let o =
+        run(&["sweep", s(&examples().join("lc5-sea.toml")), "--realisations", "1000000", "--out", s(&dir.join("out"))]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("--realisations: must be a whole number from 1 to 100000"), "{err}");

@@ -319,17 +319,15 @@ fn run(
             out.label = scenario.case.name.clone();
             design::load_chart(file, radii, hs, tp.as_deref(), n, stat, cancel, counter)
                 .map(Found::LoadChart)
-                .map_err(|e| e.to_string())
+                .map_err(field_error)
         }
         Request::Operability { hs, tp } => {
             out.label = design::lift_label(scenario);
-            design::operability(file, hs, tp, n, stat, cancel, counter)
-                .map(Found::Operability)
-                .map_err(|e| e.to_string())
+            design::operability(file, hs, tp, n, stat, cancel, counter).map(Found::Operability).map_err(field_error)
         }
         Request::Sizing { ranges, hs, tp, iterations, points } => {
             out.label = file.display().to_string();
-            sizing::case_at(file, *hs, *tp).map_err(|e| e.to_string()).and_then(|sc| {
+            sizing::case_at(file, *hs, *tp).map_err(field_error).and_then(|sc| {
                 sizing::study(&sc, ranges, n, stat, *iterations, *points, cancel, counter)
                     .map(|s| Found::Sizing(Box::new(s)))
                     .map_err(|e| e.to_string())
@@ -366,6 +364,24 @@ fn run(
     out
 }
 
+/// The form's fields of the design studies and the case keys they set.
+const STUDY_FIELDS: [(&str, &str); 3] =
+    [("radii", "boom.radius_m"), ("wave heights", "sea.hs_m"), ("peak periods", "sea.tp_s")];
+
+/// A design study's error, a value the case refuses named by the form's
+/// field that gave it ([`STUDY_FIELDS`]): `wave heights 0.0005: …`.
+fn field_error(e: offcrane::sweep::SweepError) -> String {
+    if let offcrane::sweep::SweepError::Value { key, value, message } = &e {
+        if let Some((field, _)) = STUDY_FIELDS.iter().find(|(_, k)| k == key) {
+            return match value {
+                Some(v) => format!("{field} {v}: {message}"),
+                None => format!("{field}: {message}"),
+            };
+        }
+    }
+    e.to_string()
+}
+
 /// Parses a comma-separated list of numbers typed into `field`, checked by
 /// [`design::check_values`] (`zero`: 0 allowed).
 pub fn parse_list(field: &str, text: &str, zero: bool) -> Result<Vec<f64>, String> {
@@ -386,8 +402,8 @@ fn parse_optional(field: &str, text: &str) -> Result<Option<f64>, String> {
         return Ok(None);
     }
     match t.parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(Some(v)),
-        _ => Err(format!("{field}: must be a number ≥ 0 or empty (the case's), got `{t}`")),
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(Some(v)),
+        _ => Err(format!("{field}: must be a positive number or empty (the case's), got `{t}`")),
     }
 }
 
@@ -515,7 +531,7 @@ impl DesignView {
                 };
                 Request::LoadChart {
                     radii: parse_list("radii", &self.radii_text, false)?,
-                    hs: parse_list("wave heights", &self.chart_hs_text, true)?,
+                    hs: parse_list("wave heights", &self.chart_hs_text, false)?,
                     tp,
                 }
             }
@@ -523,7 +539,7 @@ impl DesignView {
                 need_sea("an operability table")?;
                 need_capacity()?;
                 Request::Operability {
-                    hs: parse_list("wave heights", &self.operability_hs_text, true)?,
+                    hs: parse_list("wave heights", &self.operability_hs_text, false)?,
                     tp: parse_list("peak periods", &self.operability_tp_text, false)?,
                 }
             }

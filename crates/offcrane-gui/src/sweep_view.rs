@@ -389,14 +389,13 @@ impl SweepJob {
         keep_timeseries: bool,
         wake: impl Fn() + Send + Sync + 'static,
     ) -> Result<SweepJob, String> {
-        let pending: Vec<usize> =
-            sweep
-                .prepare(dir, None, resume, keep_timeseries)
-                .map_err(|e| e.to_string())?
-                .pending
-                .iter()
-                .map(|j| j.index)
-                .collect();
+        let pending: Vec<usize> = sweep
+            .prepare(dir, None, resume, keep_timeseries)
+            .map_err(|e| e.to_string())?
+            .pending
+            .iter()
+            .map(|j| j.index)
+            .collect();
         let done = Arc::new(AtomicUsize::new(0));
         let failed = Arc::new(AtomicUsize::new(0));
         let to_run = pending.len();

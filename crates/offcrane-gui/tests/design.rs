@@ -181,7 +181,8 @@ fn bad_fields_disable_run_with_the_librarys_message() {
     for (field, text, message) in [
         ("radii", "0, 22", "radii: each value must be a positive number, got 0"),
         ("radii", "22, x", "radii: `x` is not a number"),
-        ("wave heights", "-1", "wave heights: each value must be a number ≥ 0, got -1"),
+        ("wave heights", "-1", "wave heights: each value must be a positive number, got -1"),
+        ("wave heights", "0", "wave heights: each value must be a positive number, got 0"),
         ("statistic", "mean", "statistic: expected max, gumbel or pNN"),
         ("realisations", "0", "realisations: must be a whole number from 1 to 100000"),
     ] {

@@ -27,6 +27,43 @@ const KEEP: usize = 40;
 /// Characters kept at each end of a cut path.
 const KEEP_PATH: usize = 60;
 
+/// A number for a message, exact and short: as Rust writes it from 1e-4
+/// to 1e6 (and 0), else in exponent form, so that `1e-300` or `1e308`
+/// read from a file is not written out as 300 digits: `-22000`, `0.5`,
+/// `1e308`, `5e-324`.
+pub fn number(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e6).contains(&a) || !a.is_finite() {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// A number for a message with `decimals` decimals, as `{:.N}` writes it
+/// from 1e-4 to 1e6 (and 0), else in exponent form with `decimals`
+/// decimals (`1.0000e308`).
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e6).contains(&a) || !a.is_finite() {
+        format!("{v:.decimals$}")
+    } else {
+        format!("{v:.decimals$e}")
+    }
+}
+
+/// `s` quoted for a message: between backquotes, or, when it holds a
+/// backquote itself, between double quotes with `"` and `\` escaped as
+/// Rust writes a string literal, so that [`one_line`] finds where the
+/// quoted value ends (and cuts it if long) whatever it holds.
+pub fn quote(s: &str) -> String {
+    if s.contains('`') {
+        format!("{s:?}")
+    } else {
+        format!("`{s}`")
+    }
+}
+
 /// `s` cut to its first `keep` characters followed by `… (N more
 /// characters)` when it has more than `max` characters; else `s`.
 pub fn cut(s: &str, max: usize, keep: usize) -> Cow<'_, str> {
@@ -150,6 +187,41 @@ mod tests {
         assert!(m.len() < 180 && m.ends_with("reference-crane.toml)") && m.starts_with("in /tmp/ddd"), "{m}");
         let kept = format!("/tmp/{}/lc1.toml", "d".repeat(150));
         assert_eq!(one_line(&kept), kept);
+    }
+
+    #[test]
+    fn numbers_are_short_at_any_magnitude() {
+        assert_eq!(number(-22000.0), "-22000");
+        assert_eq!(number(0.5), "0.5");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(1e308), "1e308");
+        assert_eq!(number(5e-324), "5e-324");
+        assert_eq!(number(1e-300), "1e-300");
+        assert_eq!(number(f64::NAN), "NaN");
+        assert_eq!(fixed(8.0, 4), "8.0000");
+        assert_eq!(fixed(1e308, 4), "1.0000e308");
+        assert_eq!(fixed(-2.5e-7, 2), "-2.50e-7");
+        // Each exact: read back, the same double.
+        for v in [1e308, 5e-324, 1e-300, 0.1 + 0.2, 123456.789] {
+            assert_eq!(number(v).parse::<f64>().unwrap(), v);
+        }
+    }
+
+    #[test]
+    fn a_quoted_value_with_backquotes_is_cut_cleanly() {
+        assert_eq!(quote("x1"), "`x1`");
+        assert_eq!(quote("a`b\"c"), "\"a`b\\\"c\"");
+        // A long value with a backquote, in a message with more quoted parts
+        // after it: the value is cut, the rest kept whole.
+        let v = format!("1`{}", "9".repeat(500));
+        let m = one_line(&format!("line 3: {} in column t_s is not a number (named by key `sea.record`)", quote(&v)));
+        assert_eq!(
+            m,
+            format!(
+                "line 3: \"1`{}…\" (462 more characters) in column t_s is not a number (named by key `sea.record`)",
+                "9".repeat(38)
+            )
+        );
     }
 
     #[test]

@@ -40,8 +40,13 @@ fn statistics_parse_and_reduce() {
     assert_eq!(Statistic::parse("max").unwrap(), Statistic::Max);
     assert_eq!(Statistic::parse("p90").unwrap(), Statistic::Percentile(90.0));
     assert_eq!(Statistic::parse("gumbel").unwrap(), Statistic::Gumbel);
-    for bad in ["p0", "p100", "mean", "p"] {
-        assert!(Statistic::parse(bad).is_err(), "{bad}");
+    assert_eq!(Statistic::parse("p99.5").unwrap(), Statistic::Percentile(99.5));
+    assert_eq!(Statistic::parse("p09").unwrap(), Statistic::Percentile(9.0));
+    // Only decimal digits: `p1e1` once read as p10 (issue 20), and Rust's
+    // float syntax takes `+90`, `90.`, `.5` and `inf` too.
+    for bad in ["p0", "p100", "mean", "p", "p1e1", "p+90", "p90.", "p.5", "pinf", "p 90", "p-5", "p0x10"] {
+        let e = Statistic::parse(bad).unwrap_err();
+        assert!(e.ends_with(&format!("got `{bad}`")), "{bad}: {e}");
     }
     let x = [1.0, 4.0, 2.0, 3.0];
     assert_eq!(Statistic::Max.of(&x), Some(4.0));

@@ -431,12 +431,25 @@ fn other_rules() {
         ("damping_N_s_m", "damping_N_s_m = -1", "shock_absorber.damping_N_s_m", &["negative"]),
         ("s2_N", "s2_N = 90000", "shock_absorber.s2_N", &["greater than S1"]),
         ("reference_angle_deg", "reference_angle_deg = 90", "luffing_rope.reference_angle_deg", &["between 0 and 90"]),
+        // Within (0, 90) in degrees but 0 in radians: once blamed on the
+        // case's `boom` (issue 20).
+        (
+            "reference_angle_deg",
+            "reference_angle_deg = 5e-324",
+            "luffing_rope.reference_angle_deg",
+            &["5e-324° is 0 rad as a double"],
+        ),
         ("no_load_speed_rad_s", "no_load_speed_rad_s = 2.9", "hoist_winch.no_load_speed_rad_s", &["rated_speed"]),
         ("falls = 4", "falls = 0", "hoist_rope.falls", &["whole number from 1 to 100", "got 0"]),
         ("falls = 8", "falls = -1", "luffing_rope.falls", &["expected u32"]),
         ("gravity_m_s2", "gravity_m_s2 = 0", "gravity_m_s2", &["positive"]),
         ("inertia_kg_m2", "inertia_kg_m2 = [4.0e5, 0.0, 6.0e5]", "king.inertia_kg_m2", &["positive"]),
-        ("centre_of_mass_m", "centre_of_mass_m = [1.0, 2.0]", "king.centre_of_mass_m", &["length 3"]),
+        (
+            "centre_of_mass_m",
+            "centre_of_mass_m = [1.0, 2.0]",
+            "king.centre_of_mass_m",
+            &["must be 3 numbers [x, y, z], got 2 elements"],
+        ),
         ("height_m = 16.0", "height_m = \"16\"", "a_frame.height_m", &["invalid type"]),
     ] {
         let (e, path) = crane_error(&edit(&crane, old, new));
@@ -463,6 +476,7 @@ fn other_rules() {
         ("pitch", "pitch = [{ amplitude_deg = 0.8, period_s = 0.0 }]", "base.pitch[0].period_s", &["positive"]),
         ("sway", "sway = [{ period_s = 9.0 }]", "vessel.sway[0].amplitude_m", &["missing field"]),
         ("crane =", "", "crane", &["missing field"]),
+        ("[slew]", "[boom]\nangle_deg = 5e-324\n\n[slew]", "boom.angle_deg", &["5e-324° is 0 rad as a double"]),
     ] {
         let (e, path) = case_error(&edit(&lc3, old, new));
         assert_names(&e, &path, field, words);
@@ -1345,5 +1359,151 @@ fn the_docs_quote_validate() {
         set_in_scenario(&mut sc, key, value);
         let e = sc.validate().unwrap_err();
         assert!(doc.contains(&format!("\n{e}\n")), "{e}");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Keys of a fixed number of numbers
+// ---------------------------------------------------------------------------
+
+/// Every key that holds a fixed number of numbers (a point or vector), with
+/// that number: the crane file's (`crane.` …) and the case file's (`case.`
+/// …). [`every_fixed_length_key_is_listed`] holds the list to the reader's
+/// declarations and to docs/scenario.md.
+const FIXED_LENGTH_KEYS: &[(&str, usize)] = &[
+    ("crane.king.centre_of_mass_m", 3),
+    ("crane.king.inertia_kg_m2", 3),
+    ("crane.a_frame.foot_m", 3),
+    ("crane.boom.foot_pin_m", 3),
+    ("crane.shock_absorber.rest_position_m", 3),
+    ("crane.hoist_rope.drum_m", 3),
+    ("crane.hoist_rope.guide_sheave_m", 3),
+    ("crane.hoist_rope.tip_sheave_m", 3),
+    ("crane.luffing_rope.drum_m", 3),
+    ("crane.luffing_rope.bridle_m", 3),
+    ("case.base.rest_position_m", 3),
+    ("case.base.velocity_m_s", 3),
+    ("case.base.raos.origin_m", 3),
+    ("case.vessel.rest_position_m", 3),
+    ("case.vessel.velocity_m_s", 3),
+    ("case.vessel.raos.origin_m", 3),
+    ("case.sea.record_point_m", 2),
+    ("case.load.resting_point_m", 3),
+    ("case.load.offset_m", 3),
+];
+
+/// The list above is complete: every field the reader declares as an
+/// array of N numbers (`[f64; N]`, in src/scenario/raw.rs) is in it with
+/// its N, and every key whose rule in docs/scenario.md is "each component"
+/// (a vector's) is in it; so that a new point key cannot go untested.
+#[test]
+fn every_fixed_length_key_is_listed() {
+    let raw = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/src/scenario/raw.rs")).unwrap();
+    let mut declared = 0;
+    for line in raw.lines().map(str::trim) {
+        let Some(rest) = line.strip_prefix("pub(super) ") else { continue };
+        let Some((name, ty)) = rest.split_once(": ") else { continue };
+        if !(ty.ends_with(',') && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')) {
+            continue;
+        }
+        let Some(n) = ty.split("[f64; ").nth(1).and_then(|t| t.split(']').next()) else { continue };
+        let n: usize = n.parse().unwrap();
+        declared += 1;
+        assert!(
+            FIXED_LENGTH_KEYS.iter().any(|(k, m)| k.ends_with(&format!(".{name}")) && *m == n),
+            "raw.rs declares `{name}: {ty}`: add its keys to FIXED_LENGTH_KEYS"
+        );
+    }
+    assert!(declared >= 15, "{declared} fields of [f64; N] found in raw.rs");
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/scenario.md")).unwrap();
+    let mut vectors = 0;
+    for line in doc.lines().filter(|l| l.starts_with("| `") && l.contains("| each component ")) {
+        let key = line.split('`').nth(1).unwrap();
+        vectors += 1;
+        assert!(FIXED_LENGTH_KEYS.iter().any(|(k, _)| k.ends_with(&format!(".{key}"))), "docs: {line}");
+    }
+    assert!(vectors >= 15, "{vectors} vector rows in docs/scenario.md");
+}
+
+/// lc5-sea.toml (a case with every table a key of the list needs, or none
+/// in its way) with the reference crane and its RAO file, in a fresh
+/// folder, `edit` applied to the crane or the case text: the case's path
+/// and the edited file's.
+fn write_lc5(in_crane: bool, edit: impl Fn(&str) -> String) -> (PathBuf, PathBuf) {
+    let dir = temp_dir();
+    let (mut crane, mut case) = (example_text("reference-crane.toml"), example_text("lc5-sea.toml"));
+    if in_crane {
+        crane = edit(&crane);
+    } else {
+        case = edit(&case);
+    }
+    std::fs::write(dir.join("reference-crane.toml"), crane).unwrap();
+    std::fs::write(dir.join("case.toml"), case).unwrap();
+    std::fs::copy(example("supply-vessel-80m.rao.csv"), dir.join("supply-vessel-80m.rao.csv")).unwrap();
+    let edited = dir.join(if in_crane { "reference-crane.toml" } else { "case.toml" });
+    (dir.join("case.toml"), edited)
+}
+
+/// A point key with fewer or more elements than it holds is refused naming
+/// the key, in the crane or case file and with the crane inline, where
+/// the reader once took the first N of a longer array and dropped the
+/// rest (`[22.0, 0.0, -20.0, 99.0, "junk", true, nan]` read as the first
+/// three); N numbers read as before.
+#[test]
+fn a_point_key_of_the_wrong_length_is_refused_naming_it() {
+    let original = load("lc5-sea.toml").scenario;
+    let inline = to_toml(&original);
+    for &(key, n) in FIXED_LENGTH_KEYS {
+        let (in_crane, file_key) = file_key(key);
+        // The key's own values where the example has them, else zeros.
+        let text = if in_crane { example_text("reference-crane.toml") } else { example_text("lc5-sea.toml") };
+        let doc: toml_edit::DocumentMut = text.parse().unwrap();
+        let mut item = doc.as_item();
+        for part in file_key.split('.') {
+            item = item.get(part).unwrap_or(&toml_edit::Item::None);
+        }
+        let given: Option<Vec<String>> =
+            item.as_array().map(|a| a.iter().map(|v| v.to_string().trim().to_string()).collect());
+        let own = given.clone().unwrap_or_else(|| vec!["0.0".to_string(); n]);
+        assert_eq!(own.len(), n, "{key}");
+        let list = |v: &[String]| format!("[{}]", v.join(", "));
+        let junk: Vec<String> = ["99.0", "\"junk\"", "true", "nan"].map(String::from).to_vec();
+        let too_few = own[..n - 1].to_vec();
+        let one_more = [own.clone(), vec!["0.0".into()]].concat();
+        let seven = [own.clone(), vec!["1.0".into(); 3 - n], junk].concat();
+        assert_eq!(seven.len(), 7);
+        for (value, count) in [(list(&too_few), n - 1), (list(&one_more), n + 1), (list(&seven), 7)] {
+            let plural = if count == 1 { "" } else { "s" };
+            let words = [format!("must be {n} numbers ["), format!("got {count} element{plural}")];
+            let words: Vec<&str> = words.iter().map(String::as_str).collect();
+            let (case, edited) = write_lc5(in_crane, |t| set_in_toml(t, file_key, &value));
+            let e = load_scenario(&case).expect_err(key);
+            let _ = std::fs::remove_dir_all(case.parent().unwrap());
+            assert_names(&e, &edited, file_key, &words);
+            assert!(e.line.is_some(), "{e}");
+            let one_key = if in_crane { key } else { file_key };
+            let e = parse_scenario(&set_in_toml(&inline, one_key, &value), Path::new("one.toml")).unwrap_err();
+            assert_names(&e, Path::new("one.toml"), one_key, &words);
+        }
+        // N numbers: the key's own values read as the example does; a key
+        // the example lacks set to zeros is its default, or refused by
+        // another rule (offset_m on the deck, record_point_m without a
+        // record, [base.raos] without its file), never by its length.
+        let (case, _) = write_lc5(in_crane, |t| set_in_toml(t, file_key, &list(&own)));
+        let read = load_scenario(&case);
+        let _ = std::fs::remove_dir_all(case.parent().unwrap());
+        match read {
+            Ok(mut l) => {
+                // The RAO table is read from the fresh folder: its path is
+                // the only difference the folder makes.
+                if let (Some(sea), Some(own)) = (l.scenario.case.sea.as_mut(), original.case.sea.as_ref()) {
+                    sea.vessel.file = own.vessel.file.clone();
+                }
+                assert_same(&l.scenario, &original, key)
+            }
+            Err(e) => {
+                assert!(given.is_none() && !e.message.contains("numbers ["), "{key}: {e}");
+            }
+        }
     }
 }

@@ -401,12 +401,15 @@ fn a_row_found_twice_is_kept_once_if_equal_and_refused_if_not() {
     assert_eq!(sweep_into(&sweep, &part, true, false), whole);
     assert_eq!(std::fs::read_to_string(part.join(STATISTICS_FILE)).unwrap(), stats);
     // Appended with other cells: refused, naming both lines, the table kept.
-    let other = second_row.replacen(",ok,", ",failed,", 1);
+    let other = second_row.replacen(",ok,,", ",failed,a failed run,", 1);
     assert_ne!(other, second_row);
     let tampered = format!("{whole}{other}\n");
     std::fs::write(part.join(TABLE_FILE), &tampered).unwrap();
     let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
-    assert!(e.contains("sweep.csv: line 6: a second row of grid case 0, realisation 1 (the first is on line 3)"), "{e}");
+    assert!(
+        e.contains("sweep.csv: line 6: a second row of grid case 0, realisation 1 (the first is on line 3)"),
+        "{e}"
+    );
     assert_eq!(std::fs::read_to_string(part.join(TABLE_FILE)).unwrap(), tampered);
     // A row of a run this sweep does not have, or with another run's cells.
     let unknown = second_row.replacen(&sweep.jobs[1].id, "0123456789abcdef0123456789abcdef", 1);
@@ -414,10 +417,88 @@ fn a_row_found_twice_is_kept_once_if_equal_and_refused_if_not() {
     let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
     assert!(e.contains("line 6: the row of id `0123456789abcdef0123456789abcdef` is no run of this sweep"), "{e}");
     let moved = second_row.replacen("0,1,", "1,1,", 1);
-    std::fs::write(part.join(TABLE_FILE), format!("{}\n{moved}\n", whole.lines().take(2).collect::<Vec<_>>().join("\n")))
-        .unwrap();
+    std::fs::write(
+        part.join(TABLE_FILE),
+        format!("{}\n{moved}\n", whole.lines().take(2).collect::<Vec<_>>().join("\n")),
+    )
+    .unwrap();
     let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
     assert!(e.contains("line 3: the row of id") && e.contains("says grid case 1 realisation 1"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A row whose seed is not its run's, or whose status is neither `ok`
+/// with no error nor `failed` with one, is refused by `--resume` and by a
+/// merge, naming the file and line: once such a row was kept, and the
+/// resumed table differed from an uninterrupted sweep's (found by the
+/// fuzzer's tampered folders).
+#[test]
+fn a_row_with_another_seed_or_a_bad_status_is_refused() {
+    let dir = temp("seed-status");
+    let file = lc5_cut(&dir, 2.0);
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 2);
+    let whole = sweep_into(&sweep, &dir.join("whole"), false, false);
+    let rows: Vec<&str> = whole.lines().collect();
+    // Row 2 (line 3) is grid case 0, realisation 1: seed 2, status ok.
+    assert!(rows[2].starts_with("0,1,2,1.5,"), "{}", rows[2]);
+    let id = &sweep.jobs[1].id;
+    for (i, (bad, says)) in [
+        (rows[2].replacen("0,1,2,", "0,1,7,", 1), "says seed `7`, but that run's seed is 2"),
+        (rows[2].replacen(&format!("{id},ok,"), &format!("{id},1,"), 1), "has status `1` with no error"),
+        (rows[2].replacen(&format!("{id},ok,"), &format!("{id},failed,"), 1), "has status `failed` with no error"),
+        (rows[2].replacen(&format!("{id},ok,,"), &format!("{id},ok,oops,"), 1), "has status `ok` with an error"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        assert_ne!(bad, rows[2]);
+        let part = dir.join(format!("part{i}"));
+        sweep_into(&sweep, &part, false, false);
+        let tampered = whole.replacen(rows[2], &bad, 1);
+        std::fs::write(part.join(TABLE_FILE), &tampered).unwrap();
+        let e = sweep.prepare(&part, None, true, false).unwrap_err().to_string();
+        assert!(e.contains("sweep.csv: line 3: the row of grid case 0, realisation 1") && e.contains(says), "{e}");
+        assert_eq!(std::fs::read_to_string(part.join(TABLE_FILE)).unwrap(), tampered, "nothing changed");
+        let e = merge(std::slice::from_ref(&part), &dir.join("merged")).unwrap_err().to_string();
+        assert!(e.contains("sweep.csv: line 3:") && e.contains(says), "{e}");
+        assert!(!dir.join("merged").exists());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Shards that kept their runs' time series merge into the folder one
+/// machine would have written: the table and every series, byte for byte.
+#[test]
+fn a_merge_of_shards_keeping_time_series_keeps_them() {
+    let dir = temp("merge-series");
+    let file = lc5_cut(&dir, 1.0);
+    let sweep = grid(&file, &["sea.hs_m=1.5,2.5"], 2);
+    let whole = dir.join("whole");
+    sweep_into(&sweep, &whole, false, true);
+    let shards: Vec<PathBuf> = (0..2)
+        .map(|i| {
+            let d = dir.join(format!("shard{i}"));
+            let prepared = sweep.prepare(&d, Some(Shard { index: i, count: 2 }), false, true).unwrap();
+            sweep.run(&d, &prepared.pending, true, &CancelToken::new(), &|_, _| {}).unwrap();
+            sweep.finish(&d).unwrap();
+            d
+        })
+        .collect();
+    let out = dir.join("merged");
+    assert_eq!(merge(&shards, &out).unwrap().missing(), 0);
+    let files = |d: &Path| -> Vec<(String, Vec<u8>)> {
+        let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(d.join("timeseries"))
+            .unwrap()
+            .map(|e| e.unwrap())
+            .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap()))
+            .collect();
+        v.sort();
+        v
+    };
+    let series = files(&whole);
+    assert_eq!(series.len(), 4);
+    assert_eq!(files(&out), series);
+    assert_eq!(std::fs::read(out.join(TABLE_FILE)).unwrap(), std::fs::read(whole.join(TABLE_FILE)).unwrap());
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -439,7 +520,10 @@ fn a_merge_refuses_a_row_of_no_run_and_writes_nothing() {
     std::fs::write(shards[0].join(TABLE_FILE), format!("{table0}{stray}\n")).unwrap();
     let out = dir.join("merged");
     let e = merge(&shards, &out).unwrap_err().to_string();
-    let at = format!("{}: line 4: the row of id `ffffffffffffffffffffffffffffffff` is no run", shards[0].join(TABLE_FILE).display());
+    let at = format!(
+        "{}: line 4: the row of id `ffffffffffffffffffffffffffffffff` is no run",
+        shards[0].join(TABLE_FILE).display()
+    );
     assert!(e.contains(&at), "{e}");
     assert!(!out.exists(), "nothing written");
     // Correct shards: all rows; one shard alone: the others missing.
@@ -540,10 +624,19 @@ fn a_cancelled_sweep_keeps_only_whole_series_of_its_rows_and_resume_clears_stale
     let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
     pool.install(|| sweep.run(&part, &prepared.pending, true, &cancel, &|_, _| cancel.cancel())).unwrap();
     let t = Table::read(&part.join(TABLE_FILE)).unwrap();
-    let rows: std::collections::HashSet<String> =
-        t.rows.iter().map(|r| format!("case-{:05}-r{:04}.csv", r.cells[0].parse::<usize>().unwrap(), r.cells[1].parse::<usize>().unwrap())).collect();
+    let rows: std::collections::HashSet<String> = t
+        .rows
+        .iter()
+        .map(|r| {
+            format!("case-{:05}-r{:04}.csv", r.cells[0].parse::<usize>().unwrap(), r.cells[1].parse::<usize>().unwrap())
+        })
+        .collect();
     let kept = series(&part);
-    assert!(kept.iter().all(|(name, _)| rows.contains(name)), "{:?} vs rows {rows:?}", kept.iter().map(|k| &k.0).collect::<Vec<_>>());
+    assert!(
+        kept.iter().all(|(name, _)| rows.contains(name)),
+        "{:?} vs rows {rows:?}",
+        kept.iter().map(|k| &k.0).collect::<Vec<_>>()
+    );
     assert!(kept.iter().all(|k| reference.contains(k)), "every kept series whole");
     // A killed sweep leaves a temporary file and a series whose row was
     // never appended: resume removes both and ends with the whole set.

@@ -58,12 +58,19 @@ pub enum Statistic {
 }
 
 impl Statistic {
-    /// Parses `max`, `pNN` (e.g. `p90`, `p99.5`) or `gumbel`.
+    /// Parses `max`, `pNN` (e.g. `p90`, `p99.5`) or `gumbel`. NN is written
+    /// in decimal digits with at most one decimal point between them: `p1e1`,
+    /// `p+90`, `p90.` or `pinf` are refused, not read as a number.
     pub fn parse(s: &str) -> Result<Statistic, String> {
+        let decimal = |p: &str| {
+            let (whole, fraction) = p.split_once('.').unwrap_or((p, "0"));
+            let digits = |d: &str| !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit());
+            digits(whole) && digits(fraction)
+        };
         match s {
             "max" => Ok(Statistic::Max),
             "gumbel" => Ok(Statistic::Gumbel),
-            _ => match s.strip_prefix('p').and_then(|p| p.parse::<f64>().ok()) {
+            _ => match s.strip_prefix('p').filter(|p| decimal(p)).and_then(|p| p.parse::<f64>().ok()) {
                 Some(p) if p > 0.0 && p < 100.0 => Ok(Statistic::Percentile(p)),
                 _ => Err(format!("expected max, gumbel or pNN with 0 < NN < 100 (e.g. p90), got `{s}`")),
             },
@@ -484,9 +491,10 @@ pub fn standard_swl(scenario: &Scenario, hs: f64, swl: f64) -> Option<f64> {
 /// (s), with the shock absorber working and locked: for each combination
 /// the largest load that passes ([`chart_point`]) and the standard's
 /// ([`standard_swl`]). The combinations are grid cases of the file
-/// ([`crate::sweep::expand`] over `boom.radius_m`, `sea.hs_m`, `sea.tp_s`
-/// and `shock_absorber`), so a vessel placed by `rest_height_m` follows
-/// the radius; they run in parallel, each bisection's attempts too.
+/// ([`crate::sweep::expand_study`] over `boom.radius_m`, `sea.hs_m`,
+/// `sea.tp_s` and `shock_absorber`: a value the case refuses is named by
+/// its key, [`crate::sweep::SweepError::Value`]), so a vessel placed by
+/// `rest_height_m` follows the radius; they run in parallel, each bisection's attempts too.
 /// `counter` counts the runs done.
 #[allow(clippy::too_many_arguments)]
 pub fn load_chart(
@@ -507,11 +515,11 @@ pub fn load_chart(
     if let Some(tp) = tp {
         axes.push(axis("sea.tp_s", tp));
     }
-    axes.push(crate::sweep::Axis {
+    let absorber = crate::sweep::Axis {
         key: "shock_absorber".into(),
         values: vec![toml::Value::Boolean(true), toml::Value::Boolean(false)],
-    });
-    let cases = crate::sweep::expand(case_file, &axes)?;
+    };
+    let cases = crate::sweep::expand_study(case_file, &axes, &[absorber])?;
     let cranes = Cranes::default();
     Ok(cases
         .par_iter()
@@ -562,7 +570,7 @@ pub fn operability(
         key: key.into(),
         values: v.iter().map(|&x| toml::Value::Float(x)).collect(),
     };
-    let cases = crate::sweep::expand(case_file, &[axis("sea.hs_m", hs), axis("sea.tp_s", tp)])?;
+    let cases = crate::sweep::expand_study(case_file, &[axis("sea.hs_m", hs), axis("sea.tp_s", tp)], &[])?;
     let cranes = Cranes::default();
     Ok(cases
         .par_iter()

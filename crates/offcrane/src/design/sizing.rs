@@ -409,7 +409,8 @@ pub fn trade_off(
 
 /// The case of the file `case_file` at the wave height `hs` (m) and peak
 /// period `tp` (s) where given (`sea.hs_m`, `sea.tp_s` set as a sweep's
-/// grid would, so that the case reader checks them).
+/// grid would, so that the case reader checks them; a value it refuses is
+/// named by its key, [`crate::sweep::SweepError::Value`]).
 pub fn case_at(case_file: &Path, hs: Option<f64>, tp: Option<f64>) -> Result<Scenario, crate::sweep::SweepError> {
     let mut axes = Vec::new();
     for (key, v) in [("sea.hs_m", hs), ("sea.tp_s", tp)] {
@@ -417,7 +418,7 @@ pub fn case_at(case_file: &Path, hs: Option<f64>, tp: Option<f64>) -> Result<Sce
             axes.push(crate::sweep::Axis { key: key.into(), values: vec![toml::Value::Float(v)] });
         }
     }
-    let mut cases = crate::sweep::expand(case_file, &axes)?;
+    let mut cases = crate::sweep::expand_study(case_file, &axes, &[])?;
     Ok(cases.remove(0).scenario)
 }
 

@@ -146,19 +146,30 @@ pub struct BoxHull {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum HullError {
     /// A parameter outside its range.
-    #[error("{name} = {value}: {rule}")]
+    #[error("{name} = {}: {rule}", crate::message::number(*value))]
     Parameter {
         /// The field's name.
         name: &'static str,
         /// Its value.
         value: f64,
         /// The rule it breaks.
-        rule: &'static str,
+        rule: String,
     },
     /// The frequencies or headings do not form a table.
     #[error(transparent)]
     Table(#[from] RaoError),
 }
+
+/// The range of the hull's length L, m: from a workboat to the largest
+/// ships; the model's loads and responses stay finite over every range
+/// here (tested at their corners).
+pub const LENGTH_RANGE_M: (f64, f64) = (5.0, 500.0);
+/// The range of the beam B, m.
+pub const BEAM_RANGE_M: (f64, f64) = (1.0, 100.0);
+/// The range of the draught T, m.
+pub const DRAUGHT_RANGE_M: (f64, f64) = (0.1, 40.0);
+/// The range of the transverse metacentric height GM_T, m.
+pub const GM_T_RANGE_M: (f64, f64) = (0.01, 100.0);
 
 /// Where the shipped table of [`BoxHull::supply_vessel_80m`] lives, from the
 /// repository's root.
@@ -285,14 +296,27 @@ impl BoxHull {
         }
     }
 
-    /// Checks every parameter's range.
+    /// Checks every parameter's range: the main dimensions within
+    /// [`LENGTH_RANGE_M`], [`BEAM_RANGE_M`], [`DRAUGHT_RANGE_M`] and
+    /// [`GM_T_RANGE_M`], the rest positive or fractions, and GM_L positive.
     pub fn check(&self) -> Result<(), HullError> {
-        let bad = |name, value, rule| Err(HullError::Parameter { name, value, rule });
+        let bad = |name, value, rule: &str| Err(HullError::Parameter { name, value, rule: rule.to_string() });
+        let ranged = [
+            ("length_m", self.length_m, LENGTH_RANGE_M),
+            ("beam_m", self.beam_m, BEAM_RANGE_M),
+            ("draught_m", self.draught_m, DRAUGHT_RANGE_M),
+            ("gm_t_m", self.gm_t_m, GM_T_RANGE_M),
+        ];
+        for (name, v, (lo, hi)) in ranged {
+            if !(v.is_finite() && v >= lo && v <= hi) {
+                return bad(
+                    name,
+                    v,
+                    &format!("must be a number of metres from {lo} to {hi} (the box-hull model's range)"),
+                );
+            }
+        }
         let positive = [
-            ("length_m", self.length_m),
-            ("beam_m", self.beam_m),
-            ("draught_m", self.draught_m),
-            ("gm_t_m", self.gm_t_m),
             ("roll_gyradius_m", self.roll_gyradius_m),
             ("pitch_gyradius_m", self.pitch_gyradius_m),
             ("yaw_gyradius_m", self.yaw_gyradius_m),
@@ -442,7 +466,7 @@ impl BoxHull {
     pub fn rao_at(&self, omega: f64, beta: f64) -> Result<[Rao; 6], HullError> {
         self.check()?;
         if !(omega.is_finite() && omega > 0.0) {
-            return Err(HullError::Parameter { name: "omega", value: omega, rule: "must be a positive number" });
+            return Err(HullError::Parameter { name: "omega", value: omega, rule: "must be a positive number".into() });
         }
         let d = self.derived();
         Ok(Self::complex_raos(&d, self.gravity_m_s2, omega, beta).map(to_rao))
@@ -572,7 +596,10 @@ mod tests {
     fn bad_parameters_are_named() {
         let mut h = BoxHull::supply_vessel_80m();
         h.beam_m = -1.0;
-        assert_eq!(h.check().unwrap_err().to_string(), "beam_m = -1: must be a positive number");
+        assert_eq!(
+            h.check().unwrap_err().to_string(),
+            "beam_m = -1: must be a number of metres from 1 to 100 (the box-hull model's range)"
+        );
         let mut h = BoxHull::supply_vessel_80m();
         h.waterplane_coefficient = 0.6;
         assert!(h.raos(&[1.0], &[0.0]).unwrap_err().to_string().contains("waterplane_coefficient"));

@@ -31,8 +31,8 @@ mod record;
 mod sea;
 mod waves;
 
-pub use hull::{BoxHull, HullError, SHIPPED_RAO_FILE};
-pub use preview::{preview, MotionRow, SeaPreview};
+pub use hull::{BoxHull, HullError, BEAM_RANGE_M, DRAUGHT_RANGE_M, GM_T_RANGE_M, LENGTH_RANGE_M, SHIPPED_RAO_FILE};
+pub use preview::{preview, MotionRow, SeaMotion, SeaPreview};
 pub use rao::{read_csv, read_wamit4, HeadingConvention, PhaseConvention, RaoError, RaoTable, COORDINATES};
 pub use record::{read_record_csv, ElevationRecord, RecordError, MIN_RECORD_SAMPLES, PERIODOGRAM_BANDS};
 pub use sea::{components, default_gamma, spread_directions, tz_over_tp, Discretisation, Spectrum};

@@ -41,43 +41,95 @@ pub struct SeaPreview {
 /// Points of the spectrum in a preview.
 const SPECTRUM_POINTS: usize = 400;
 
+/// A case's sea state ready to be previewed at any time, row by row, in
+/// memory that does not grow with the rows: its spectrum, its components
+/// and the motions they give ([`SeaMotion::row`]). [`preview`] collects
+/// its rows; `offcrane sea` writes them as they are made.
+#[derive(Debug, Clone)]
+pub struct SeaMotion {
+    /// (ω rad/s, S(ω) m²·s/rad) on a fine grid over the components' range
+    /// ([`crate::description::SeaState::density`]: a record's periodogram).
+    pub spectrum: Vec<(f64, f64)>,
+    /// The realisation's components, phases at the origin of {0}.
+    pub waves: Vec<Wave>,
+    /// The realisation's significant height 4·√(Σ aₖ²/2), m.
+    pub realised_hs: f64,
+    /// Each component's distance along its direction to the vessel's RAO
+    /// origin at rest, m.
+    along: Vec<f64>,
+    /// Gravity, m/s².
+    gravity: f64,
+    /// The crane base's motion.
+    base: FrameMotion,
+    /// The vessel's motion.
+    vessel: FrameMotion,
+    /// The deck point under the hook, in the vessel's frame, m.
+    resting_point: Vector3<f64>,
+}
+
+impl SeaMotion {
+    /// The sea state of `case` (`None` without one), with gravity
+    /// `gravity` m/s².
+    pub fn new(case: &LoadCase, gravity: f64) -> Result<Option<Self>, RaoError> {
+        let Some(sea) = &case.sea else { return Ok(None) };
+        let state = &sea.state;
+        let spectrum = state.density(SPECTRUM_POINTS);
+        let waves = state.waves(gravity);
+        let realised_hs = 4.0 * (waves.iter().map(|w| w.amplitude * w.amplitude / 2.0).sum::<f64>()).sqrt();
+        let (base, vessel) = case_motions(case, gravity)?;
+        let origin = case.vessel.rest_position + sea.vessel.origin;
+        // Each component's phase lag per unit of ω²/g at the RAO origin.
+        let along = state
+            .directions()
+            .iter()
+            .map(|h| {
+                let (s, c) = h.sin_cos();
+                origin.x * c + origin.y * s
+            })
+            .collect();
+        Ok(Some(SeaMotion {
+            spectrum,
+            waves,
+            realised_hs,
+            along,
+            gravity,
+            base,
+            vessel,
+            resting_point: case.load.resting_point,
+        }))
+    }
+
+    /// The number of rows from t = 0 to `duration` s every `interval` s:
+    /// ⌊duration/interval⌋ + 1, the i-th at t = i·`interval`.
+    pub fn rows(duration: f64, interval: f64) -> usize {
+        (duration / interval).floor() as usize + 1
+    }
+
+    /// The sea state and the motions at time `t` s.
+    pub fn row(&self, t: f64) -> MotionRow {
+        let g = self.gravity;
+        let elevation = self
+            .waves
+            .iter()
+            .zip(&self.along)
+            .map(|(w, d)| w.amplitude * (w.omega * t + w.phase - w.omega * w.omega / g * d).cos())
+            .sum();
+        let value = |m: &FrameMotion| -> [f64; 6] { m.coordinates(t).map(|(y, _, _)| y) };
+        MotionRow {
+            t,
+            elevation,
+            vessel: value(&self.vessel),
+            base: value(&self.base),
+            deck_point: self.vessel.motion(t).point(&self.resting_point).0,
+        }
+    }
+}
+
 /// The preview of the sea state of `case` (`None` without one) from t = 0
-/// to `duration` s every `interval` s, with gravity `gravity` m/s².
+/// to `duration` s every `interval` s, with gravity `gravity` m/s²: the
+/// rows of [`SeaMotion`] collected ([`SeaMotion::rows`] of them).
 pub fn preview(case: &LoadCase, gravity: f64, duration: f64, interval: f64) -> Result<Option<SeaPreview>, RaoError> {
-    let Some(sea) = &case.sea else { return Ok(None) };
-    let state = &sea.state;
-    let spectrum = state.density(SPECTRUM_POINTS);
-    let waves = state.waves(gravity);
-    let realised_hs = 4.0 * (waves.iter().map(|w| w.amplitude * w.amplitude / 2.0).sum::<f64>()).sqrt();
-    let (base, vessel) = case_motions(case, gravity)?;
-    let origin = case.vessel.rest_position + sea.vessel.origin;
-    // Each component's phase lag per unit of ω²/g at the RAO origin.
-    let along: Vec<f64> = state
-        .directions()
-        .iter()
-        .map(|h| {
-            let (s, c) = h.sin_cos();
-            origin.x * c + origin.y * s
-        })
-        .collect();
-    let value = |m: &FrameMotion, t: f64| -> [f64; 6] { m.coordinates(t).map(|(y, _, _)| y) };
-    let n = (duration / interval).floor() as usize;
-    let rows = (0..=n)
-        .map(|i| {
-            let t = i as f64 * interval;
-            let elevation = waves
-                .iter()
-                .zip(&along)
-                .map(|(w, d)| w.amplitude * (w.omega * t + w.phase - w.omega * w.omega / gravity * d).cos())
-                .sum();
-            MotionRow {
-                t,
-                elevation,
-                vessel: value(&vessel, t),
-                base: value(&base, t),
-                deck_point: vessel.motion(t).point(&case.load.resting_point).0,
-            }
-        })
-        .collect();
-    Ok(Some(SeaPreview { spectrum, waves, realised_hs, rows }))
+    let Some(m) = SeaMotion::new(case, gravity)? else { return Ok(None) };
+    let rows = (0..SeaMotion::rows(duration, interval)).map(|i| m.row(i as f64 * interval)).collect();
+    Ok(Some(SeaPreview { spectrum: m.spectrum, waves: m.waves, realised_hs: m.realised_hs, rows }))
 }

@@ -39,6 +39,7 @@
 use std::f64::consts::{PI, TAU};
 
 use super::Rao;
+use crate::message::{fixed, number, quote};
 
 /// Why an RAO table cannot be read or used. The messages name the line
 /// or column; the scenario reader prefixes the file.
@@ -140,6 +141,10 @@ fn lerp(a: Rao, b: Rao, s: f64) -> Rao {
 /// Tolerance for matching grid values, relative.
 const GRID_TOL: f64 = 1e-9;
 
+/// The UTF-8 byte-order mark, which some editors write at the start of a
+/// file.
+pub(crate) const BOM: char = '\u{feff}';
+
 impl RaoTable {
     /// A table from its grid: `omegas` (rad/s, positive, distinct),
     /// `headings` (rad, going-to, distinct modulo 2π) and, for each
@@ -154,17 +159,19 @@ impl RaoTable {
             return Err(RaoError::Grid(format!("{} values for {nf} frequencies × {nh} headings", values.len())));
         }
         if let Some(w) = omegas.iter().find(|w| !(w.is_finite() && **w > 0.0)) {
-            return Err(RaoError::Grid(format!("frequency {w} rad/s is not a positive number")));
+            return Err(RaoError::Grid(format!("frequency {} rad/s is not a positive number", number(*w))));
         }
         if let Some(h) = headings.iter().find(|h| !h.is_finite()) {
-            return Err(RaoError::Grid(format!("heading {h} is not a number")));
+            return Err(RaoError::Grid(format!("heading {} is not a number", number(*h))));
         }
         for v in &values {
             for (i, r) in v.iter().enumerate() {
                 if !(r.amplitude.is_finite() && r.amplitude >= 0.0 && r.phase.is_finite()) {
                     return Err(RaoError::Grid(format!(
                         "{}: amplitude {} and phase {} must be finite, the amplitude not negative",
-                        COORDINATES[i], r.amplitude, r.phase
+                        COORDINATES[i],
+                        number(r.amplitude),
+                        number(r.phase)
                     )));
                 }
             }
@@ -176,7 +183,7 @@ impl RaoTable {
         ho.sort_by(|&a, &b| wrapped[a].total_cmp(&wrapped[b]));
         for w in fo.windows(2) {
             if omegas[w[1]] - omegas[w[0]] <= GRID_TOL * omegas[w[1]] {
-                return Err(RaoError::Grid(format!("frequency {} rad/s appears twice", omegas[w[0]])));
+                return Err(RaoError::Grid(format!("frequency {} rad/s appears twice", number(omegas[w[0]]))));
             }
         }
         for w in ho.windows(2) {
@@ -269,11 +276,13 @@ impl RaoTable {
         let tol = GRID_TOL * hi;
         if !(omega.is_finite() && omega >= lo - tol && omega <= hi + tol) {
             return Err(RaoError::OutOfRange(format!(
-                "frequency {omega:.4} rad/s (period {:.3} s) is outside the RAO table's {lo:.4}–{hi:.4} rad/s \
-                 (periods {:.3}–{:.3} s)",
-                TAU / omega,
-                TAU / hi,
-                TAU / lo
+                "frequency {} rad/s (period {} s) is outside the RAO table's {}–{} rad/s (periods {}–{} s)",
+                fixed(omega, 4),
+                fixed(TAU / omega, 3),
+                fixed(lo, 4),
+                fixed(hi, 4),
+                fixed(TAU / hi, 3),
+                fixed(TAU / lo, 3)
             )));
         }
         if w.len() == 1 {
@@ -376,8 +385,14 @@ enum FrequencyColumn {
 ///   and `<name>_phase_deg` (or `_phase_rad`).
 ///
 /// A coordinate left out has no response. `phase` and `heading` say the
-/// file's conventions.
+/// file's conventions. A leading UTF-8 byte-order mark is ignored.
+///
+/// The grid's completeness is checked from the distinct frequencies and
+/// headings before the table is made, in memory and time in proportion to
+/// the rows (times log): a file of N rows each with its own period and
+/// heading is refused without making its N × N grid.
 pub fn read_csv(text: &str, phase: PhaseConvention, heading: HeadingConvention) -> Result<RaoTable, RaoError> {
+    let text = text.strip_prefix(BOM).unwrap_or(text);
     let mut lines =
         text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let (header_line, header) = lines.next().ok_or(RaoError::Grid("the file has no header line".into()))?;
@@ -414,9 +429,10 @@ pub fn read_csv(text: &str, phase: PhaseConvention, heading: HeadingConvention) 
                         return Err(syntax(
                             header_line,
                             format!(
-                                "unknown column `{name}` (known: period_s, omega_rad_s or frequency_Hz; heading_deg; \
+                                "unknown column {} (known: period_s, omega_rad_s or frequency_Hz; heading_deg; \
                                  <surge|sway|heave>_amp_m_m; <roll|pitch|yaw>_amp_deg_m or _amp_rad_m; \
-                                 <coordinate>_phase_deg or _phase_rad)"
+                                 <coordinate>_phase_deg or _phase_rad)",
+                                quote(name)
                             ),
                         ))
                     }
@@ -435,7 +451,7 @@ pub fn read_csv(text: &str, phase: PhaseConvention, heading: HeadingConvention) 
             return Err(syntax(header_line, format!("{} needs both an amplitude and a phase column", COORDINATES[k])));
         }
     }
-    let mut rows: Vec<(usize, f64, f64, [Rao; 6])> = Vec::new();
+    let mut grid = Grid::new();
     for (line, l) in lines {
         let cells: Vec<&str> = l.split(',').map(str::trim).collect();
         if cells.len() != names.len() {
@@ -446,7 +462,7 @@ pub fn read_csv(text: &str, phase: PhaseConvention, heading: HeadingConvention) 
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| syntax(line, format!("`{}` in column {} is not a number", cells[c], names[c])))
+                .ok_or_else(|| syntax(line, format!("{} in column {} is not a number", quote(cells[c]), names[c])))
         };
         let f = num(fc)?;
         let omega = match kind {
@@ -455,7 +471,7 @@ pub fn read_csv(text: &str, phase: PhaseConvention, heading: HeadingConvention) 
             FrequencyColumn::Hertz => TAU * f,
         };
         if !(f > 0.0 && omega.is_finite()) {
-            return Err(syntax(line, format!("{} = {f}: must be positive", names[fc])));
+            return Err(syntax(line, format!("{} = {}: must be positive", names[fc], number(f))));
         }
         let mut beta = num(hc)?.to_radians();
         if heading == HeadingConvention::ComingFrom {
@@ -466,60 +482,180 @@ pub fn read_csv(text: &str, phase: PhaseConvention, heading: HeadingConvention) 
             if let (Some((ac, asc)), Some((pc, psc))) = (amp[k], pha[k]) {
                 let a = num(ac)?;
                 if a < 0.0 {
-                    return Err(syntax(line, format!("{} = {a}: an amplitude cannot be negative", names[ac])));
+                    return Err(syntax(
+                        line,
+                        format!("{} = {}: an amplitude cannot be negative", names[ac], number(a)),
+                    ));
                 }
                 let p = num(pc)? * psc;
                 raos[k] = Rao { amplitude: a * asc, phase: if phase == PhaseConvention::Lag { -p } else { p } };
             }
         }
-        rows.push((line, omega, beta, raos));
+        let cell = grid.cell(omega, beta);
+        grid.push(line, omega, beta, cell, raos);
     }
-    grid_from_rows(rows)
+    grid.finish()
 }
 
-/// A table from rows (line, ω, β, RAOs) that must form a complete grid.
-fn grid_from_rows(rows: Vec<(usize, f64, f64, [Rao; 6])>) -> Result<RaoTable, RaoError> {
-    if rows.is_empty() {
-        return Err(RaoError::Grid("the table has no rows".into()));
+/// Tolerance for matching headings, rad on the circle.
+const HEADING_TOL: f64 = 1e-9;
+
+/// A key of `x` whose unsigned order is the numeric order of `x` (−0 taken
+/// as +0).
+fn ordered(x: f64) -> u64 {
+    let b = (x + 0.0).to_bits();
+    if b >> 63 == 0 {
+        b | 1 << 63
+    } else {
+        !b
     }
-    let mut omegas: Vec<f64> = Vec::new();
-    let mut headings: Vec<f64> = Vec::new();
-    let find = |list: &[f64], x: f64, circle: bool| {
-        list.iter()
-            .position(|&y| if circle { wrap_half(x - y).abs() <= 1e-9 } else { (x - y).abs() <= GRID_TOL * x.abs() })
-    };
-    for (_, w, b, _) in &rows {
-        if find(&omegas, *w, false).is_none() {
-            omegas.push(*w);
-        }
-        if find(&headings, *b, true).is_none() {
-            headings.push(*b);
+}
+
+/// The distinct values of one axis of a table's grid, its frequencies or
+/// its headings, in the order of their first appearance: a value read is
+/// the first listed value it matches (ω within [`GRID_TOL`] of it,
+/// relative; β within [`HEADING_TOL`] on the circle), or a new one. The
+/// listed values are indexed in order (of β in [0, 2π) on the circle), so
+/// that a value is matched in O(log n) time: those within the tolerance
+/// are at most a few, as two listed values never match each other.
+struct Axis {
+    /// Whether the values are angles, matched on the circle.
+    circle: bool,
+    /// The distinct values, in the order of their first appearance (ω in
+    /// rad/s, or β in rad as read).
+    values: Vec<f64>,
+    /// ([`ordered`] key of each value, or of its angle in [0, 2π); its
+    /// index in `values`).
+    sorted: std::collections::BTreeSet<(u64, usize)>,
+}
+
+impl Axis {
+    fn new(circle: bool) -> Self {
+        Axis { circle, values: Vec::new(), sorted: std::collections::BTreeSet::new() }
+    }
+
+    /// Whether the value `x` read matches the listed value `y`.
+    fn matches(&self, x: f64, y: f64) -> bool {
+        if self.circle {
+            wrap_half(x - y).abs() <= HEADING_TOL
+        } else {
+            (x - y).abs() <= GRID_TOL * x.abs()
         }
     }
-    let nh = headings.len();
-    let mut values: Vec<Option<[Rao; 6]>> = vec![None; omegas.len() * nh];
-    for (line, w, b, r) in rows {
-        let (i, j) = (find(&omegas, w, false).expect("listed"), find(&headings, b, true).expect("listed"));
-        if values[i * nh + j].replace(r).is_some() {
+
+    /// The index of the value `x` (finite): the first listed value it
+    /// matches, or a new one listed last.
+    fn index(&mut self, x: f64) -> usize {
+        // Every value `x` matches lies within `reach` of its key (twice the
+        // tolerance: a margin for the rounding of the keys).
+        let (key, reach) =
+            if self.circle { (wrap_circle(x), 2.0 * HEADING_TOL) } else { (x, 2.0 * GRID_TOL * x.abs()) };
+        let mut spans = vec![(key - reach, key + reach)];
+        if self.circle && key - reach < 0.0 {
+            spans.push((key - reach + TAU, TAU));
+        }
+        if self.circle && key + reach >= TAU {
+            spans.push((0.0, key + reach - TAU));
+        }
+        let found = spans
+            .iter()
+            .flat_map(|&(lo, hi)| self.sorted.range((ordered(lo), 0)..=(ordered(hi), usize::MAX)))
+            .map(|&(_, i)| i)
+            .filter(|&i| self.matches(x, self.values[i]))
+            .min();
+        found.unwrap_or_else(|| {
+            let i = self.values.len();
+            self.values.push(x);
+            self.sorted.insert((ordered(key), i));
+            i
+        })
+    }
+}
+
+/// One row of a table as read: its line, frequency ω (rad/s) and heading β
+/// (rad, going-to), its cell (the indices of ω and β in the grid's
+/// [`Axis`]es) and its six RAOs.
+struct GridRow {
+    line: usize,
+    omega: f64,
+    beta: f64,
+    cell: (usize, usize),
+    raos: [Rao; 6],
+}
+
+/// A table's rows as they are read, each placed on the grid of the
+/// distinct frequencies and headings read so far. Memory and time are in
+/// proportion to the rows (times log): the full grid is allocated only
+/// once it is known to be complete.
+struct Grid {
+    omegas: Axis,
+    headings: Axis,
+    rows: Vec<GridRow>,
+}
+
+impl Grid {
+    fn new() -> Self {
+        Grid { omegas: Axis::new(false), headings: Axis::new(true), rows: Vec::new() }
+    }
+
+    /// The cell of frequency `omega` (rad/s) and heading `beta` (rad),
+    /// both finite.
+    fn cell(&mut self, omega: f64, beta: f64) -> (usize, usize) {
+        (self.omegas.index(omega), self.headings.index(beta))
+    }
+
+    /// Adds the row of `line` at `omega` and `beta` in its `cell`.
+    fn push(&mut self, line: usize, omega: f64, beta: f64, cell: (usize, usize), raos: [Rao; 6]) {
+        self.rows.push(GridRow { line, omega, beta, cell, raos });
+    }
+
+    /// The table, if the rows form a complete grid: every frequency at
+    /// every heading, once. Else the first row (in the file) of a cell
+    /// given twice, or the first cell missing (by frequency, then heading,
+    /// each in the order of first appearance).
+    fn finish(self) -> Result<RaoTable, RaoError> {
+        let Grid { omegas, headings, rows } = self;
+        if rows.is_empty() {
+            return Err(RaoError::Grid("the table has no rows".into()));
+        }
+        let mut seen = std::collections::HashSet::with_capacity(rows.len());
+        if let Some(r) = rows.iter().find(|r| !seen.insert(r.cell)) {
             return Err(RaoError::Syntax {
-                line,
+                line: r.line,
                 message: format!(
-                    "period {:.4} s and heading {:.2}° appear twice",
-                    TAU / w,
-                    wrap_circle(b).to_degrees()
+                    "period {} s and heading {:.2}° appear twice",
+                    fixed(TAU / r.omega, 4),
+                    wrap_circle(r.beta).to_degrees()
                 ),
             });
         }
+        drop(seen);
+        let (nf, nh) = (omegas.values.len(), headings.values.len());
+        // With no cell twice, the grid is complete when it has as many rows
+        // as cells.
+        if nf.checked_mul(nh) != Some(rows.len()) {
+            let mut per_frequency = vec![0usize; nf];
+            for r in &rows {
+                per_frequency[r.cell.0] += 1;
+            }
+            let i = per_frequency.iter().position(|&n| n < nh).expect("a frequency lacks a heading");
+            let mut has = vec![false; nh];
+            for r in rows.iter().filter(|r| r.cell.0 == i) {
+                has[r.cell.1] = true;
+            }
+            let j = has.iter().position(|h| !h).expect("a heading is missing");
+            return Err(RaoError::Grid(format!(
+                "the table has no row for period {} s at heading {:.2}° (every period needs every heading)",
+                fixed(TAU / omegas.values[i], 4),
+                wrap_circle(headings.values[j]).to_degrees()
+            )));
+        }
+        let mut values = vec![[Rao::ZERO; 6]; rows.len()];
+        for r in rows {
+            values[r.cell.0 * nh + r.cell.1] = r.raos;
+        }
+        RaoTable::new(omegas.values, headings.values, values)
     }
-    if let Some(missing) = values.iter().position(Option::is_none) {
-        let (i, j) = (missing / nh, missing % nh);
-        return Err(RaoError::Grid(format!(
-            "the table has no row for period {:.4} s at heading {:.2}° (every period needs every heading)",
-            TAU / omegas[i],
-            wrap_circle(headings[j]).to_degrees()
-        )));
-    }
-    RaoTable::new(omegas, headings, values.into_iter().map(|v| v.expect("checked")).collect())
 }
 
 /// WAMIT's motion RAO output (the `.4` file): one line per period, heading
@@ -529,12 +665,17 @@ fn grid_from_rows(rows: Vec<(usize, f64, f64, [Rao; 6])>) -> Result<RaoTable, Ra
 /// mode 1–6 (higher, generalised modes are skipped), and ξ
 /// non-dimensionalised as ξ/A for translations and ξ·ULEN/A for rotations;
 /// phases lead. `ulen` is the file's ULEN in m. The response is taken from
-/// Re and Im. A mode missing from the file has no response.
+/// Re and Im. A mode missing from the file has no response. A leading
+/// UTF-8 byte-order mark is ignored; the grid is checked as
+/// [`read_csv`] checks it.
 pub fn read_wamit4(text: &str, ulen: f64) -> Result<RaoTable, RaoError> {
+    let text = text.strip_prefix(BOM).unwrap_or(text);
     if !(ulen.is_finite() && ulen > 0.0) {
-        return Err(RaoError::Grid(format!("ULEN = {ulen}: must be a positive length in m")));
+        return Err(RaoError::Grid(format!("ULEN = {}: must be a positive length in m", number(ulen))));
     }
-    let mut rows: Vec<(usize, f64, f64, [Rao; 6])> = Vec::new();
+    let mut grid = Grid::new();
+    // The row of each cell.
+    let mut row_of: std::collections::HashMap<(usize, usize), usize> = std::collections::HashMap::new();
     for (i, l) in text.lines().enumerate() {
         let line = i + 1;
         let f: Vec<&str> = l.split_whitespace().collect();
@@ -549,14 +690,14 @@ pub fn read_wamit4(text: &str, ulen: f64) -> Result<RaoTable, RaoError> {
         }
         let num = |k: usize| -> Result<f64, RaoError> {
             f[k].replace(['D', 'd'], "E").parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
-                RaoError::Syntax { line, message: format!("field {} `{}` is not a number", k + 1, f[k]) }
+                RaoError::Syntax { line, message: format!("field {} {} is not a number", k + 1, quote(f[k])) }
             })
         };
         let per = num(0)?;
         let beta = num(1)?.to_radians();
         let mode = num(2)?;
         if mode.fract() != 0.0 || mode < 1.0 {
-            return Err(RaoError::Syntax { line, message: format!("mode `{}` is not a mode number", f[2]) });
+            return Err(RaoError::Syntax { line, message: format!("mode {} is not a mode number", quote(f[2])) });
         }
         let (re, im) = (num(5)?, num(6)?);
         if per <= 0.0 || mode > 6.0 {
@@ -565,20 +706,25 @@ pub fn read_wamit4(text: &str, ulen: f64) -> Result<RaoTable, RaoError> {
         let k = mode as usize - 1;
         let scale = if k < 3 { 1.0 } else { 1.0 / ulen };
         let omega = TAU / per;
+        if !omega.is_finite() {
+            return Err(RaoError::Syntax {
+                line,
+                message: format!("PER = {per:e} s is too short: its frequency 2π/PER is not a finite number"),
+            });
+        }
         let rao = Rao { amplitude: re.hypot(im) * scale, phase: im.atan2(re) };
-        let find = rows
-            .iter_mut()
-            .find(|(_, w, b, _)| (w - omega).abs() <= GRID_TOL * omega && wrap_half(b - beta).abs() <= 1e-9);
-        match find {
-            Some((_, _, _, r)) => r[k] = rao,
-            None => {
+        let cell = grid.cell(omega, beta);
+        match row_of.entry(cell) {
+            std::collections::hash_map::Entry::Occupied(e) => grid.rows[*e.get()].raos[k] = rao,
+            std::collections::hash_map::Entry::Vacant(e) => {
+                e.insert(grid.rows.len());
                 let mut r = [Rao::ZERO; 6];
                 r[k] = rao;
-                rows.push((line, omega, beta, r));
+                grid.push(line, omega, beta, cell, r);
             }
         }
     }
-    grid_from_rows(rows)
+    grid.finish()
 }
 
 #[cfg(test)]
@@ -713,6 +859,62 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("line 2: heave_amp_m_m = -1: an amplitude cannot be negative"), "{e}");
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_ignored() {
+        let csv = small().to_csv("a comment");
+        let lead = (PhaseConvention::Lead, HeadingConvention::GoingTo);
+        let with = read_csv(&format!("{BOM}{csv}"), lead.0, lead.1).unwrap();
+        assert_eq!(with, read_csv(&csv, lead.0, lead.1).unwrap());
+        // The header as the first line, without a comment before it.
+        let bare = csv.lines().skip(1).collect::<Vec<_>>().join("\n");
+        assert_eq!(read_csv(&format!("{BOM}{bare}"), lead.0, lead.1).unwrap(), with);
+        let wamit = "8.0 180.0 3 1 0 1 0\n";
+        assert_eq!(read_wamit4(&format!("{BOM}{wamit}"), 1.0).unwrap(), read_wamit4(wamit, 1.0).unwrap());
+    }
+
+    #[test]
+    fn values_within_the_tolerance_are_one_grid_value_the_first_read_kept() {
+        // 8 s and 8·(1 + 5e-10) s are one period; 0° and 360° − 1e-8° one
+        // heading (1.7e-10 rad apart on the circle), 90° and 90° + 1e-8°
+        // another; the values first read are the grid's.
+        let lead = (PhaseConvention::Lead, HeadingConvention::GoingTo);
+        let text = "period_s,heading_deg,heave_amp_m_m,heave_phase_deg\n\
+                    8,359.99999999,1,0\n8.000000004,90,2,0\n9,0.0,3,0\n9,90.00000001,4,0\n";
+        let t = read_csv(text, lead.0, lead.1).unwrap();
+        assert_eq!(t.omegas(), [TAU / 9.0, TAU / 8.0]);
+        // Sorted: 90° before 359.99999999°.
+        assert_eq!(t.headings(), [90f64.to_radians(), 359.99999999f64.to_radians()]);
+        assert_eq!(t.value(1, 0)[2].amplitude, 2.0);
+        assert_eq!(t.value(0, 1)[2].amplitude, 3.0);
+        // A period given twice at a heading: the second row is named.
+        let twice = "period_s,heading_deg,heave_amp_m_m,heave_phase_deg\n8,0,1,0\n8,90,1,0\n8.000000001,360,1,0\n";
+        let e = read_csv(twice, lead.0, lead.1).unwrap_err().to_string();
+        assert_eq!(e, "line 4: period 8.0000 s and heading 0.00° appear twice");
+        // Modes of one row of a .4 file on lines of slightly different
+        // periods and headings are one row.
+        let t = read_wamit4("8.0 180.0 3 1 0 1 0\n8.000000004 -180.0 4 1 0 1 0\n", 1.0).unwrap();
+        assert_eq!((t.omegas().len(), t.headings().len()), (1, 1));
+        assert_eq!((t.value(0, 0)[2].amplitude, t.value(0, 0)[3].amplitude), (1.0, 1.0));
+    }
+
+    #[test]
+    fn a_period_too_short_for_a_finite_frequency_is_refused_by_its_line() {
+        let e = read_wamit4("8.0 180.0 3 1 0 1 0\n5e-324 180.0 3 1 0 1 0\n", 1.0).unwrap_err().to_string();
+        assert!(e.starts_with("line 2: PER = 5e-324 s is too short"), "{e}");
+    }
+
+    #[test]
+    fn a_cell_with_backquotes_is_quoted_so_that_the_message_stays_whole() {
+        let lead = (PhaseConvention::Lead, HeadingConvention::GoingTo);
+        let v = format!("1`{}", "9".repeat(300));
+        let text = format!("period_s,heading_deg,heave_amp_m_m,heave_phase_deg\n8,0,{v},0\n");
+        let e = crate::message::one_line(&read_csv(&text, lead.0, lead.1).unwrap_err().to_string());
+        assert_eq!(
+            e,
+            format!("line 2: \"1`{}…\" (262 more characters) in column heave_amp_m_m is not a number", "9".repeat(38))
+        );
     }
 
     #[test]

@@ -21,6 +21,7 @@
 //! The transform is rustfft's, for any N (mixed radix, Bluestein for
 //! large prime factors), O(N log N).
 
+use crate::message::number;
 use std::f64::consts::TAU;
 
 use rustfft::{num_complex::Complex, FftPlanner};
@@ -70,8 +71,10 @@ pub enum RecordError {
 /// (elevation, m) are used and any others ignored, so the `motion.csv` that
 /// `offcrane sea` writes is itself a record. Blank lines and lines starting
 /// with `#` are skipped. The times must increase uniformly (each within 1 %
-/// of Δt of the grid t₀ + n·Δt); at least [`MIN_RECORD_SAMPLES`] rows.
+/// of Δt of the grid t₀ + n·Δt); at least [`MIN_RECORD_SAMPLES`] rows. A
+/// leading UTF-8 byte-order mark is ignored.
 pub fn read_record_csv(text: &str) -> Result<ElevationRecord, RecordError> {
+    let text = text.strip_prefix(super::rao::BOM).unwrap_or(text);
     let mut lines =
         text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let (header_line, header) = lines.next().ok_or(RecordError::Record("the file has no header line".into()))?;
@@ -104,7 +107,7 @@ pub fn read_record_csv(text: &str) -> Result<ElevationRecord, RecordError> {
         let value = |c: usize| -> Result<f64, RecordError> {
             let v: f64 = cells[c].parse().map_err(|_| RecordError::Syntax {
                 line,
-                message: format!("`{}` in column {} is not a number", cells[c], names[c]),
+                message: format!("{} in column {} is not a number", crate::message::quote(cells[c]), names[c]),
             })?;
             if v.is_finite() {
                 Ok(v)
@@ -133,8 +136,11 @@ pub fn read_record_csv(text: &str) -> Result<ElevationRecord, RecordError> {
             return Err(RecordError::Syntax {
                 line,
                 message: format!(
-                    "t_s = {t} s is off the record's uniform grid t₀ + n·Δt = {grid} s (Δt = {dt} s from the first \
-                     and last times); a record must be sampled at a constant interval"
+                    "t_s = {} s is off the record's uniform grid t₀ + n·Δt = {} s (Δt = {} s from the first \
+                     and last times); a record must be sampled at a constant interval",
+                    number(t),
+                    number(grid),
+                    number(dt)
                 ),
             });
         }
@@ -329,6 +335,18 @@ mod tests {
         assert!(err("t_s,t_s,wave_elevation_m\n").contains("two columns are named `t_s`"));
         assert!(err("t_s,wave_elevation_m\n0,1,2\n").starts_with("line 2: 3 values"));
         assert!(err("t_s,wave_elevation_m\n0,x\n").contains("`x` in column wave_elevation_m is not a number"));
+        // A byte-order mark before the header is ignored.
+        assert_eq!(read_record_csv(&format!("\u{feff}{}", &text["# a comment\n".len()..])).unwrap(), r);
+        // A long cell with a backquote: one clean line, the value cut.
+        let v = format!("0`{}", "7".repeat(200));
+        let m = crate::message::one_line(&err(&format!("t_s,wave_elevation_m\n0,{v}\n")));
+        assert_eq!(
+            m,
+            format!(
+                "line 2: \"0`{}…\" (162 more characters) in column wave_elevation_m is not a number",
+                "7".repeat(38)
+            )
+        );
         let backwards: String = std::iter::once("t_s,wave_elevation_m\n".to_string())
             .chain((0..16).map(|n| format!("{},0\n", -n)))
             .collect();

@@ -29,6 +29,23 @@ pub(super) fn deg_to_rad(deg: f64) -> f64 {
     deg.to_radians()
 }
 
+/// A luffing angle given in degrees under `key`, in radians: within
+/// [`REFERENCE_ANGLE`] (strictly between 0 and 90°) in degrees and still
+/// so once in radians (`5e-324` degrees is 0 rad as a double, which the
+/// crane's geometry would refuse under another name).
+fn luffing_angle(ctx: &Ctx<'_>, key: &str, deg: f64) -> Res<f64> {
+    let deg = ctx.in_range(key, deg, &REFERENCE_ANGLE)?;
+    let rad = deg_to_rad(deg);
+    if rad > 0.0 && rad < std::f64::consts::FRAC_PI_2 {
+        Ok(rad)
+    } else {
+        Err(ctx.err(
+            key,
+            format!("{deg:e}° is {rad} rad as a double: it must lie strictly between 0 and 90° in radians too"),
+        ))
+    }
+}
+
 /// Degrees of a series amplitude (`amplitude_deg`) → radians.
 pub(super) fn amplitude_deg_to_rad(deg: f64) -> f64 {
     deg * (PI / 180.0)
@@ -127,14 +144,14 @@ pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescriptio
     };
 
     let l = &raw.luffing_rope;
-    let angle = ctx.in_range("luffing_rope.reference_angle_deg", l.reference_angle_deg, &REFERENCE_ANGLE)?;
+    let angle = luffing_angle(ctx, "luffing_rope.reference_angle_deg", l.reference_angle_deg)?;
     let luffing_rope = LuffingRope {
         ea: ctx.in_range("luffing_rope.ea_N", l.ea, &ROPE_EA)?,
         damping_time: ctx.in_range("luffing_rope.damping_time_s", l.damping_time_s, &DAMPING_TIME)?,
         drum: ctx.vec3_in("luffing_rope.drum_m", l.drum_m, &COORDINATE)?,
         bridle: ctx.vec3_in("luffing_rope.bridle_m", l.bridle_m, &COORDINATE)?,
         falls: ctx.falls("luffing_rope.falls", l.falls)?,
-        reference_angle: deg_to_rad(angle),
+        reference_angle: angle,
     };
 
     let w = &raw.hoist_winch;
@@ -447,9 +464,7 @@ fn convert_boom_start(r: Option<&RawBoomStart>, crane: &CraneDescription, ctx: &
         Some((Some(_), Some(_))) => {
             return Err(ctx.err("boom", "give either angle_deg or radius_m, not both"));
         }
-        Some((Some(a), None)) => {
-            (BoomStart::Angle(deg_to_rad(ctx.in_range("boom.angle_deg", a, &REFERENCE_ANGLE)?)), "boom.angle_deg")
-        }
+        Some((Some(a), None)) => (BoomStart::Angle(luffing_angle(ctx, "boom.angle_deg", a)?), "boom.angle_deg"),
         Some((None, Some(r))) => (BoomStart::Radius(ctx.in_range("boom.radius_m", r, &LENGTH)?), "boom.radius_m"),
     };
     let psi = crane.start_angle(start).map_err(|e| ctx.err(key, e.to_string()))?;

@@ -273,12 +273,7 @@ pub(super) fn short(x: f64) -> String {
 /// An offending value, exact, in exponent form when very large or small:
 /// `-22000`, `1e308`, `5e-324`.
 pub(super) fn shown(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 || (1e-4..1e6).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    crate::message::number(v)
 }
 
 /// `x` rounded up (`up`) or down to three significant digits.

@@ -7,6 +7,102 @@
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+/// Serde for the keys that hold a fixed number of numbers (points and
+/// vectors `[x, y, z]`, `sea.record_point_m = [x, y]`): exactly that many,
+/// each a number (an integer is taken as its float). serde's own arrays
+/// take the first N elements of a longer TOML array and drop the rest
+/// unread; here a longer or shorter array is refused, naming the key (the
+/// error's span is the array's), e.g. `must be 3 numbers [x, y, z], got 7
+/// elements`.
+mod numbers {
+    use std::fmt;
+
+    use serde::de::{self, IgnoredAny, SeqAccess, Visitor};
+    use serde::Deserializer;
+
+    /// `3 numbers [x, y, z]`: what a key of `n` numbers holds.
+    fn shape(n: usize) -> String {
+        let axes = ["x", "y", "z"];
+        match axes.get(..n) {
+            Some(a) => format!("{n} numbers [{}]", a.join(", ")),
+            None => format!("{n} numbers"),
+        }
+    }
+
+    /// One element: a number.
+    struct Number;
+
+    impl Visitor<'_> for Number {
+        type Value = f64;
+
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str("a number")
+        }
+
+        fn visit_f64<E: de::Error>(self, v: f64) -> Result<f64, E> {
+            Ok(v)
+        }
+
+        fn visit_i64<E: de::Error>(self, v: i64) -> Result<f64, E> {
+            Ok(v as f64)
+        }
+
+        fn visit_u64<E: de::Error>(self, v: u64) -> Result<f64, E> {
+            Ok(v as f64)
+        }
+    }
+
+    impl<'de> de::Deserialize<'de> for NumberElement {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            d.deserialize_f64(Number).map(NumberElement)
+        }
+    }
+
+    struct NumberElement(f64);
+
+    /// The array of exactly `N` numbers.
+    struct Exact<const N: usize>;
+
+    impl<'de, const N: usize> Visitor<'de> for Exact<N> {
+        type Value = [f64; N];
+
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&shape(N))
+        }
+
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[f64; N], A::Error> {
+            let mut out = [0.0; N];
+            let mut count = 0;
+            while count < N {
+                match seq.next_element::<NumberElement>()? {
+                    Some(NumberElement(v)) => out[count] = v,
+                    None => break,
+                }
+                count += 1;
+            }
+            // The rest, of whatever type, only counted.
+            while count >= N && seq.next_element::<IgnoredAny>()?.is_some() {
+                count += 1;
+            }
+            if count != N {
+                let s = if count == 1 { "" } else { "s" };
+                return Err(de::Error::custom(format!("must be {}, got {count} element{s}", shape(N))));
+            }
+            Ok(out)
+        }
+    }
+
+    /// A required key of `N` numbers.
+    pub(super) fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+        d.deserialize_seq(Exact::<N>)
+    }
+
+    /// An optional key of `N` numbers (called only when the key is given).
+    pub(super) fn optional<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<Option<[f64; N]>, D::Error> {
+        exact(d).map(Some)
+    }
+}
+
 // ---------------------------------------------------------------------------
 // Crane file
 // ---------------------------------------------------------------------------
@@ -87,13 +183,16 @@ pub(super) struct RawPedestal {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawKing {
     pub(super) mass_kg: f64,
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) centre_of_mass_m: [f64; 3],
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) inertia_kg_m2: [f64; 3],
 }
 
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawAFrame {
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) foot_m: [f64; 3],
     pub(super) height_m: f64,
     pub(super) mass_kg: f64,
@@ -105,6 +204,7 @@ pub(super) struct RawAFrame {
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawBoom {
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) foot_pin_m: [f64; 3],
     pub(super) length_m: f64,
     pub(super) mass_kg: f64,
@@ -121,6 +221,7 @@ pub(super) struct RawBoom {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawShockAbsorber {
     pub(super) sheave_mass_kg: f64,
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) rest_position_m: [f64; 3],
     #[serde(rename = "s1_N")]
     pub(super) s1: f64,
@@ -144,9 +245,12 @@ pub(super) struct RawHoistRope {
     #[serde(rename = "ea_N")]
     pub(super) ea: f64,
     pub(super) damping_time_s: f64,
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) drum_m: [f64; 3],
     pub(super) drum_radius_m: f64,
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) guide_sheave_m: [f64; 3],
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) tip_sheave_m: [f64; 3],
     pub(super) falls: u32,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -159,7 +263,9 @@ pub(super) struct RawLuffingRope {
     #[serde(rename = "ea_N")]
     pub(super) ea: f64,
     pub(super) damping_time_s: f64,
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) drum_m: [f64; 3],
+    #[serde(deserialize_with = "numbers::exact")]
     pub(super) bridle_m: [f64; 3],
     pub(super) falls: u32,
     pub(super) reference_angle_deg: f64,
@@ -281,11 +387,11 @@ pub(super) struct RawRun {
 #[derive(Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawMotion {
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
     pub(super) rest_position_m: Option<[f64; 3]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) rest_height_m: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
     pub(super) velocity_m_s: Option<[f64; 3]>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub(super) surge: Vec<RawLinearTerm>,
@@ -324,7 +430,7 @@ pub(super) struct RawSea {
     pub(super) record: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) record_start_s: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
     pub(super) record_point_m: Option<[f64; 2]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) spectrum: Option<SpectrumName>,
@@ -384,7 +490,7 @@ pub(super) struct RawRaos {
     pub(super) heading: Option<HeadingName>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) ulen_m: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
     pub(super) origin_m: Option<[f64; 3]>,
 }
 
@@ -424,14 +530,14 @@ pub(super) enum StartKind {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawLoad {
     pub(super) mass_kg: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
     pub(super) resting_point_m: Option<[f64; 3]>,
     pub(super) start: StartKind,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) slack_m: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) below_tip_m: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
     pub(super) offset_m: Option<[f64; 3]>,
 }
 

@@ -24,8 +24,8 @@ mod run;
 pub mod table;
 
 pub use run::{
-    case_hash, job_id, jobs, merge, open, value_text, Cranes, Folder, Job, JobOutcome, Manifest, MergeReport,
-    Prepared, Shard, Sweep, MANIFEST_FILE, MANIFEST_FORMAT, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+    case_hash, job_id, jobs, merge, open, value_text, Cranes, Folder, Job, JobOutcome, Manifest, MergeReport, Prepared,
+    Shard, Sweep, MANIFEST_FILE, MANIFEST_FORMAT, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
 };
 
 use crate::description::Scenario;
@@ -85,6 +85,20 @@ pub enum SweepError {
         values: String,
         /// The reader's error, naming the key.
         error: ScenarioError,
+    },
+    /// A value a study sets (a flag's or a form field's, e.g. a load
+    /// chart's wave height), read in the case alone, breaks a rule of the
+    /// reader, or the case has no table for its key ([`expand_study`]).
+    /// The front end names the flag or field that set `key`.
+    #[error("{key}{}: {message}", value.as_ref().map(|v| format!(" = {v}")).unwrap_or_default())]
+    Value {
+        /// The dotted key the study sets, e.g. `sea.hs_m`.
+        key: String,
+        /// The value, as TOML writes it (`None`: the key cannot be set at
+        /// all, e.g. no `[sea]` in the case).
+        value: Option<String>,
+        /// What is wrong, naming the file.
+        message: String,
     },
     /// The grid has more cases, or the sweep more runs, than
     /// [`MAX_RUNS`].
@@ -189,6 +203,74 @@ pub fn expand(case_file: &Path, axes: &[Axis]) -> Result<Vec<GridCase>, SweepErr
     expand_with(case_file, axes, &|_, _| {})
 }
 
+/// [`expand`] over the axes `set` a study's flags or form fields give
+/// (e.g. `sea.hs_m` from a load chart's wave heights) and then the axes
+/// `fixed` of the study itself. Before the grid is made, each value of
+/// `set` is read in the case alone (every other key at the case's own
+/// value), so that a value the reader refuses is reported as that key's
+/// value ([`SweepError::Value`]) and not as one grid case among many; a key
+/// under a table the case does not have (`sea.hs_m` in a case without
+/// `[sea]`) is reported as such, not as the table's first missing field.
+pub fn expand_study(case_file: &Path, set: &[Axis], fixed: &[Axis]) -> Result<Vec<GridCase>, SweepError> {
+    let base = read_table(case_file, "case file")?;
+    let file = case_file.display();
+    for a in set {
+        let mut checked: Vec<&toml::Value> = Vec::new();
+        for v in &a.values {
+            if checked.contains(&v) {
+                continue;
+            }
+            checked.push(v);
+            let alone = Axis { key: a.key.clone(), values: vec![v.clone()] };
+            match expand(case_file, std::slice::from_ref(&alone)) {
+                Ok(_) => {}
+                Err(SweepError::Case { error, .. }) => {
+                    // The first table on the key's path the case lacks.
+                    let parts: Vec<&str> = a.key.split('.').collect();
+                    let mut at = Some(&base);
+                    let missing = (1..parts.len()).find(|&n| {
+                        at = at.and_then(|t| t.get(parts[n - 1])).and_then(toml::Value::as_table);
+                        at.is_none()
+                    });
+                    return Err(match missing {
+                        Some(n) => SweepError::Value {
+                            key: a.key.clone(),
+                            value: None,
+                            message: format!(
+                                "{file} has no [{}] table to set {} in (the study needs a case with it; \
+                                 docs/scenario.md)",
+                                parts[..n].join("."),
+                                a.key
+                            ),
+                        },
+                        None => SweepError::Value {
+                            key: a.key.clone(),
+                            value: Some(v.to_string()),
+                            message: error.to_string(),
+                        },
+                    });
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+    let axes: Vec<Axis> = set.iter().chain(fixed).cloned().collect();
+    expand(case_file, &axes)
+}
+
+/// The TOML table of the file at `path` (`what` it is, for the message).
+fn read_table(path: &Path, what: &str) -> Result<toml::Table, SweepError> {
+    let text = crate::scenario::read_text(path, what)?;
+    text.parse::<toml::Table>().map_err(|e| {
+        SweepError::File(ScenarioError {
+            file: path.to_path_buf(),
+            field: None,
+            line: None,
+            message: e.message().to_owned(),
+        })
+    })
+}
+
 /// [`expand`], calling `progress(done, total)` after each case read.
 ///
 /// Before any case but the first is made, the axes are checked (no key
@@ -202,17 +284,7 @@ pub fn expand_with(
     axes: &[Axis],
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<GridCase>, SweepError> {
-    let read = |path: &Path, what: &str| -> Result<toml::Table, SweepError> {
-        let text = crate::scenario::read_text(path, what)?;
-        text.parse::<toml::Table>().map_err(|e| {
-            SweepError::File(ScenarioError {
-                file: path.to_path_buf(),
-                field: None,
-                line: None,
-                message: e.message().to_owned(),
-            })
-        })
-    };
+    let read = read_table;
     let mut base = read(case_file, "case file")?;
     let file = case_file.display().to_string();
     for (i, a) in axes.iter().enumerate() {

@@ -269,6 +269,15 @@ pub struct Manifest {
     /// another sweep.
     #[serde(default)]
     pub case_hashes: Vec<String>,
+    /// Each grid case's seed of its realisation 0 (`None` without a sea),
+    /// from which every run's seed cell follows ([`Manifest::seed_cell`]).
+    #[serde(default)]
+    pub first_seeds: Vec<Option<u64>>,
+}
+
+/// A seed as the table writes it (empty for none).
+fn seed_text(seed: Option<u64>) -> String {
+    seed.map(|s| s.to_string()).unwrap_or_default()
 }
 
 fn format_1() -> u32 {
@@ -286,6 +295,13 @@ impl Manifest {
     pub fn job_id(&self, case: usize, realisation: usize) -> Option<String> {
         let hash = self.case_hashes.get(case)?;
         (realisation < self.realisations).then(|| job_id(hash, case, realisation))
+    }
+
+    /// The seed cell of realisation `realisation` of grid case `case`, as
+    /// its row writes it (the jobs' rule: the case's first seed plus the
+    /// realisation).
+    pub fn seed_cell(&self, case: usize, realisation: usize) -> String {
+        seed_text(self.first_seeds.get(case).copied().flatten().map(|f| f.wrapping_add(realisation as u64)))
     }
 
     /// The grid values of case `case` as the table writes them, in the
@@ -308,7 +324,10 @@ impl Manifest {
 
     /// Refuses a manifest whose runs' identities cannot be checked.
     fn check_format(&self, path: &Path) -> Result<(), SweepError> {
-        if self.format != MANIFEST_FORMAT || self.case_hashes.len() != self.cases {
+        if self.format != MANIFEST_FORMAT
+            || self.case_hashes.len() != self.cases
+            || self.first_seeds.len() != self.cases
+        {
             return Err(SweepError::Output(format!(
                 "{}: written by an earlier offcrane (manifest format {}, this one writes {MANIFEST_FORMAT}), whose \
                  runs had other identities: run the sweep again into a new folder",
@@ -338,14 +357,21 @@ pub struct Prepared<'a> {
 
 /// The name of a kept time series in `timeseries/`.
 fn series_name(job: &Job) -> String {
-    format!("case-{:05}-r{:04}.csv", job.case, job.realisation)
+    series_file_name(job.case, job.realisation)
+}
+
+/// The name of the kept time series of realisation `realisation` of grid
+/// case `case`.
+fn series_file_name(case: usize, realisation: usize) -> String {
+    format!("case-{case:05}-r{realisation:04}.csv")
 }
 
 /// Whether `name` has the form of a kept time series' name.
 fn is_series_name(name: &str) -> bool {
     name.strip_prefix("case-").and_then(|r| r.strip_suffix(".csv")).is_some_and(|r| {
-        r.split_once("-r")
-            .is_some_and(|(c, k)| !c.is_empty() && !k.is_empty() && (c.chars().chain(k.chars())).all(|x| x.is_ascii_digit()))
+        r.split_once("-r").is_some_and(|(c, k)| {
+            !c.is_empty() && !k.is_empty() && (c.chars().chain(k.chars())).all(|x| x.is_ascii_digit())
+        })
     })
 }
 
@@ -434,6 +460,9 @@ impl Sweep {
             shard: shard.map(|s| s.to_string()),
             header: self.header(),
             case_hashes: self.case_hashes.clone(),
+            first_seeds: (0..self.cases.len())
+                .map(|c| self.jobs.iter().find(|j| j.case == c && j.realisation == 0).and_then(|j| j.seed))
+                .collect(),
         }
     }
 
@@ -453,7 +482,8 @@ impl Sweep {
                 continue;
             }
             let c = &self.cases[j.case];
-            if let Err(e) = crate::scenario::check_time_series(c.scenario.case.run.t_end, c.scenario.case.run.output_interval)
+            if let Err(e) =
+                crate::scenario::check_time_series(c.scenario.case.run.t_end, c.scenario.case.run.output_interval)
             {
                 let what = if c.values.is_empty() {
                     "the case file".to_string()
@@ -535,12 +565,20 @@ impl Sweep {
                 return Err(err(format!("{}: its header is not this sweep's", table_path.display())));
             }
             if torn {
-                notes.push(format!("{}: dropped a torn last row (a run cut off while its row was written)", table_path.display()));
+                notes.push(format!(
+                    "{}: dropped a torn last row (a run cut off while its row was written)",
+                    table_path.display()
+                ));
             }
             let ids: HashMap<&str, &Job> = mine.iter().map(|j| (j.id.as_str(), *j)).collect();
             let values = |case: usize| self.cases[case].values.iter().map(|(_, v)| value_text(v)).collect();
-            let (rows, dup) =
-                check_rows(&t, &lines, &table_path, &|id| ids.get(id).map(|j| (j.case, j.realisation)), &values)?;
+            let (rows, dup) = check_rows(
+                &t,
+                &lines,
+                &table_path,
+                &|id| ids.get(id).map(|j| (j.case, j.realisation, seed_text(j.seed))),
+                &values,
+            )?;
             notes.extend(dup);
             let id_col = t.column("id").expect("this sweep's header");
             for (_, r) in &rows {
@@ -734,6 +772,11 @@ fn clear_series(dir: &Path, keep: &HashSet<String>) -> Result<(), SweepError> {
     Ok(())
 }
 
+/// Finds the run of a row's id: its grid case, realisation and seed cell.
+type RunOf<'a> = &'a dyn Fn(&str) -> Option<(usize, usize, String)>;
+/// The rows kept by [`check_rows`], each with its line, and the notes.
+type CheckedRows = (Vec<(u64, Row)>, Vec<String>);
+
 /// Checks the rows of table `t` (read from `path`, row k on line
 /// `lines[k]`): each must be a run that `run_of(id)` knows, with that run's
 /// grid case and realisation and its grid case's values (`values_of`), and
@@ -743,14 +786,15 @@ fn check_rows(
     t: &Table,
     lines: &[u64],
     path: &Path,
-    run_of: &dyn Fn(&str) -> Option<(usize, usize)>,
+    run_of: RunOf<'_>,
     values_of: &dyn Fn(usize) -> Vec<String>,
-) -> Result<(Vec<(u64, Row)>, Vec<String>), SweepError> {
+) -> Result<CheckedRows, SweepError> {
     let err = |line: u64, m: String| SweepError::Output(format!("{}: line {line}: {m}", path.display()));
     let col = |name: &str| {
         t.column(name).ok_or_else(|| SweepError::Output(format!("{}: the header has no {name} column", path.display())))
     };
     let (id_col, case_col, r_col) = (col("id")?, col(table::LEAD_COLUMNS[0])?, col(table::LEAD_COLUMNS[1])?);
+    let (seed_col, status_col, error_col) = (col(table::LEAD_COLUMNS[2])?, col("status")?, col("error")?);
     let keys = table::LEAD_COLUMNS.len()..id_col;
     let mut first: HashMap<&str, usize> = HashMap::new();
     let mut rows = Vec::with_capacity(t.rows.len());
@@ -758,7 +802,7 @@ fn check_rows(
     for (k, r) in t.rows.iter().enumerate() {
         let id = r.cells[id_col].as_str();
         let shown = crate::message::cut(id, 40, 32);
-        let Some((case, realisation)) = run_of(id) else {
+        let Some((case, realisation, seed)) = run_of(id) else {
             return Err(err(lines[k], format!("the row of id `{shown}` is no run of this sweep")));
         };
         if r.cells[case_col] != case.to_string() || r.cells[r_col] != realisation.to_string() {
@@ -774,6 +818,30 @@ fn check_rows(
         }
         if r.cells[keys.clone()] != values_of(case)[..] {
             return Err(err(lines[k], format!("the row of grid case {case} holds other grid values than the sweep's")));
+        }
+        if r.cells[seed_col] != seed {
+            return Err(err(
+                lines[k],
+                format!(
+                    "the row of grid case {case}, realisation {realisation} says seed {}, but that run's seed is {}",
+                    crate::message::quote(&crate::message::cut(&r.cells[seed_col], 30, 24)),
+                    if seed.is_empty() { "none (its case has no sea)".to_string() } else { seed }
+                ),
+            ));
+        }
+        let (status, error) = (r.cells[status_col].as_str(), r.cells[error_col].as_str());
+        if !((status == table::OK && error.is_empty()) || (status == table::FAILED && !error.is_empty())) {
+            return Err(err(
+                lines[k],
+                format!(
+                    "the row of grid case {case}, realisation {realisation} has status {} with {} error: a row is `{}` \
+                     with no error or `{}` with its error",
+                    crate::message::quote(&crate::message::cut(status, 30, 24)),
+                    if error.is_empty() { "no" } else { "an" },
+                    table::OK,
+                    table::FAILED
+                ),
+            ));
         }
         match first.get(id) {
             Some(&j) if t.rows[j] == *r => {
@@ -928,6 +996,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
     }
     let mut merged = Table { header: manifest.header.clone(), rows: Vec::new() };
     let mut seen: HashMap<String, (PathBuf, u64, Row)> = HashMap::new();
+    // Each merged run's kept time series (its name, and the file in the
+    // folder its row came from), if that folder has it.
+    let mut series: Vec<(String, PathBuf)> = Vec::new();
     let mut duplicates = 0;
     let values = |case: usize| manifest.values(case).into_iter().map(String::from).collect();
     for d in dirs {
@@ -959,7 +1030,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
                 (manifest.job_id(c, k)? == r.cells[id_col]).then_some((r.cells[id_col].as_str(), (c, k)))
             })
             .collect();
-        let (rows, dup) = check_rows(&t, &lines, &tp, &|id| runs.get(id).copied(), &values)?;
+        let (rows, dup) =
+            check_rows(&t, &lines, &tp, &|id| runs.get(id).map(|&(c, k)| (c, k, manifest.seed_cell(c, k))), &values)?;
         duplicates += dup.len();
         for (line, r) in rows {
             let id = r.cells[id_col].clone();
@@ -975,6 +1047,12 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
                 }
                 Some(_) => duplicates += 1,
                 None => {
+                    let (case, realisation) = runs[id.as_str()];
+                    let name = series_file_name(case, realisation);
+                    let file = d.join(TIMESERIES_DIR).join(&name);
+                    if std::fs::symlink_metadata(&file).is_ok_and(|m| m.is_file()) {
+                        series.push((name, file));
+                    }
                     seen.insert(id, (tp.clone(), line, r.clone()));
                     merged.rows.push(r);
                 }
@@ -986,8 +1064,25 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
     output::prepare_folder(out, &FOLDER_FILES).map_err(o)?;
     clear_series(&out.join(TIMESERIES_DIR), &HashSet::new())?;
     let m = Manifest { shard: None, ..manifest.clone() };
-    output::write_file(&out.join(MANIFEST_FILE), (serde_json::to_string_pretty(&m).expect("plain data") + "\n").as_bytes())
-        .map_err(o)?;
+    output::write_file(
+        &out.join(MANIFEST_FILE),
+        (serde_json::to_string_pretty(&m).expect("plain data") + "\n").as_bytes(),
+    )
+    .map_err(o)?;
+    // The kept time series of the merged runs, each copied under a
+    // temporary name and renamed into place.
+    if !series.is_empty() {
+        output::prepare_subfolder(out, TIMESERIES_DIR, &[]).map_err(o)?;
+        for (name, file) in &series {
+            let dest = out.join(TIMESERIES_DIR).join(name);
+            let staged = output::Staged::write(&dest, |w| {
+                let mut from = std::fs::File::open(file)?;
+                std::io::copy(&mut from, w).map(|_| ())
+            })
+            .map_err(o)?;
+            staged.commit().map_err(o)?;
+        }
+    }
     output::write_file(&out.join(TABLE_FILE), merged.to_csv().as_bytes()).map_err(o)?;
     let keys: Vec<String> = manifest.grid.iter().map(|(k, _)| k.clone()).collect();
     finish_folder(out, &keys, manifest.realisations)?;

@@ -348,7 +348,8 @@ fn read_table_text(path: &Path) -> std::io::Result<String> {
     if !meta.is_file() {
         return Err(std::io::Error::other("not a regular file"));
     }
-    let too_large = || std::io::Error::other(format!("larger than the limit of {MAX_TABLE_BYTES} bytes for a sweep table"));
+    let too_large =
+        || std::io::Error::other(format!("larger than the limit of {MAX_TABLE_BYTES} bytes for a sweep table"));
     if meta.len() > MAX_TABLE_BYTES {
         return Err(too_large());
     }
