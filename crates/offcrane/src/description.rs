@@ -18,7 +18,7 @@
 //! [`IntegratorChoice::DEFAULT_RTOL`]) and `Default` implementations; the
 //! reader and the command line use them.
 //!
-//! Frames follow `reference-crane.md`: {0} inertial with z up; {A} the crane
+//! Frames follow `docs/reference-crane.md`: {0} inertial with z up; {A} the crane
 //! base; {2} the slewing part (origin on the pedestal axis at the slew
 //! bearing); {4} the boom (origin at the foot pin, x along the boom); {D} the
 //! supply vessel. Points are given in the frame named in their doc comment.

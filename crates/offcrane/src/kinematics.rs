@@ -282,7 +282,7 @@ mod tests {
         assert!((apply(&rotation(Axis::Z, q), &x) - y).norm() < 1e-15);
         assert!((apply(&rotation(Axis::X, q), &y) - Vector3::z()).norm() < 1e-15);
         assert!((apply(&rotation(Axis::Y, q), &Vector3::z()) - x).norm() < 1e-15);
-        // Ry(−ψ) puts the boom axis at (cos ψ, 0, sin ψ) (reference-crane.md).
+        // Ry(−ψ) puts the boom axis at (cos ψ, 0, sin ψ) (docs/reference-crane.md).
         let psi = 0.3_f64;
         let b = apply(&rotation(Axis::Y, -psi), &x);
         assert!((b - Vector3::new(psi.cos(), 0.0, psi.sin())).norm() < 1e-15);

@@ -1,4 +1,4 @@
-//! The shipped scenario files load with the numbers of reference-crane.md,
+//! The shipped scenario files load with the numbers of docs/reference-crane.md,
 //! and bad files are refused with messages that name the file, the key and
 //! the rule.
 
@@ -1506,4 +1506,134 @@ fn a_point_key_of_the_wrong_length_is_refused_naming_it() {
             }
         }
     }
+}
+
+/// The numbers written in `text` (`42 000`, `4.875e6`, `0.05`, `−20`),
+/// as absolute values: a table may give a sign in words.
+fn numbers_in(text: &str) -> Vec<f64> {
+    let text = text.replace(['\u{202f}', '\u{2009}', '\u{a0}'], " ");
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        if !b[i].is_ascii_digit() || (i > 0 && (b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'.')) {
+            i += 1;
+            continue;
+        }
+        let mut s = String::new();
+        // Digits, groups of three after a space, a fraction, an exponent.
+        while i < b.len() && b[i].is_ascii_digit() {
+            s.push(b[i] as char);
+            i += 1;
+        }
+        let grouped = s.len() <= 3;
+        while grouped
+            && i + 3 < b.len()
+            && b[i] == b' '
+            && b[i + 1..i + 4].iter().all(u8::is_ascii_digit)
+            && b.get(i + 4).is_none_or(|c| !c.is_ascii_digit())
+        {
+            s.push_str(&text[i + 1..i + 4]);
+            i += 4;
+        }
+        if i + 1 < b.len() && b[i] == b'.' && b[i + 1].is_ascii_digit() {
+            s.push('.');
+            i += 1;
+            while i < b.len() && b[i].is_ascii_digit() {
+                s.push(b[i] as char);
+                i += 1;
+            }
+        }
+        if i + 1 < b.len() && (b[i] == b'e' || b[i] == b'E') {
+            let mut j = i + 1;
+            if j < b.len() && (b[j] == b'-' || b[j] == b'+') {
+                j += 1;
+            }
+            if j < b.len() && b[j].is_ascii_digit() {
+                s.push('e');
+                s.push_str(&text[i + 1..j]);
+                i = j;
+                while i < b.len() && b[i].is_ascii_digit() {
+                    s.push(b[i] as char);
+                    i += 1;
+                }
+            }
+        }
+        if let Ok(x) = s.parse::<f64>() {
+            out.push(x);
+        }
+    }
+    out
+}
+
+/// Every number in a TOML item, with its dotted path.
+fn toml_numbers(item: &toml_edit::Item, path: String, out: &mut Vec<(String, f64)>) {
+    fn value(v: &toml_edit::Value, path: String, out: &mut Vec<(String, f64)>) {
+        match v {
+            toml_edit::Value::Integer(i) => out.push((path, *i.value() as f64)),
+            toml_edit::Value::Float(f) => out.push((path, *f.value())),
+            toml_edit::Value::Array(a) => {
+                for (k, e) in a.iter().enumerate() {
+                    value(e, format!("{path}[{k}]"), out);
+                }
+            }
+            toml_edit::Value::InlineTable(t) => {
+                for (k, e) in t.iter() {
+                    value(e, format!("{path}.{k}"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    match item {
+        toml_edit::Item::Value(v) => value(v, path, out),
+        toml_edit::Item::Table(t) => {
+            for (k, e) in t.iter() {
+                toml_numbers(e, if path.is_empty() { k.to_string() } else { format!("{path}.{k}") }, out);
+            }
+        }
+        toml_edit::Item::ArrayOfTables(a) => {
+            for (n, t) in a.iter().enumerate() {
+                for (k, e) in t.iter() {
+                    toml_numbers(e, format!("{path}[{n}].{k}"), out);
+                }
+            }
+        }
+        toml_edit::Item::None => {}
+    }
+}
+
+/// `docs/reference-crane.md`, the repository's account of the reference
+/// crane and its load cases, gives every number the shipped scenario files
+/// use (each to 1e-9 relative; signs may be given in words).
+#[test]
+fn the_reference_crane_page_gives_every_number_of_the_examples() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let page = std::fs::read_to_string(root.join("docs/reference-crane.md")).unwrap();
+    let written = numbers_in(&page);
+    let mut missing = Vec::new();
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("examples"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 9, "{files:?}");
+    for f in &files {
+        let doc: toml_edit::DocumentMut = std::fs::read_to_string(f).unwrap().parse().unwrap();
+        let mut found = Vec::new();
+        toml_numbers(doc.as_item(), String::new(), &mut found);
+        for (key, v) in found {
+            if !written.iter().any(|w| (w - v.abs()).abs() <= 1e-9 * v.abs().max(1.0)) {
+                missing.push(format!("{}: {key} = {v}", f.file_name().unwrap().to_string_lossy()));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "docs/reference-crane.md does not give: {missing:#?}");
+}
+
+#[test]
+fn numbers_in_text_are_read_as_written() {
+    assert_eq!(numbers_in("42 000 kg, 4.875e6 N/m, −20 m, 0.05 m; n4 = 7"), vec![42000.0, 4.875e6, 20.0, 0.05, 7.0]);
+    assert_eq!(numbers_in("1 2 3"), vec![1.0, 2.0, 3.0]);
 }

@@ -7,7 +7,7 @@
 //!
 //! with exact derivatives ẏᵢ = Σ Aω cos(ωt + φ), ÿᵢ = −Σ Aω² sin(ωt + φ).
 //! The pose is ⁰T = Trans(p₀ + v t + (x, y, z)) · Rz(yaw) · Ry(pitch) ·
-//! Rx(roll) (reference-crane.md), differentiated by the product rule.
+//! Rx(roll) (docs/reference-crane.md), differentiated by the product rule.
 //!
 //! [`FrameMotion`] is the run-time form of a frame's motion: at rest, the
 //! per-coordinate series of a [`RigidMotion`], or wave components mapped

@@ -6,7 +6,7 @@
 //! functions (3.32), V = ½δcΔ², D = ½δbΔ̇², give the generalized force
 //! δ(cΔ + bΔ̇)·∂Δ/∂q, i.e. a line tension δ(cΔ + bΔ̇). That tension turns
 //! negative — a rope that pushes — when a stretched rope shortens fast, so
-//! here, as reference-crane.md states, the tension is
+//! here, as docs/reference-crane.md states, the tension is
 //!
 //! S = max(0, cΔ + bΔ̇) for Δ > 0, else 0.
 //!
