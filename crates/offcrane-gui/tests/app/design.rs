@@ -4,7 +4,7 @@
 //! files the CLI writes; bad fields disable Run with the library's
 //! message; Cancel writes nothing.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicUsize;

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-mod common;
+use crate::common;
 
 use common::{example, harness, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};

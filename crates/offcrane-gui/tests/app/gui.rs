@@ -2,7 +2,7 @@
 //! widgets are found through the accessibility tree, clicked and typed
 //! into, and the results read from the app state and from the shown text.
 
-mod common;
+use crate::common;
 
 use common::{harness, opened, run_finished, set_field, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};

@@ -2,7 +2,7 @@
 //! library, its preview, the realisations on their thread with Cancel,
 //! and their statistics and the standards' figures against the library.
 
-mod common;
+use crate::common;
 
 use common::{opened, set_field, shows, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};

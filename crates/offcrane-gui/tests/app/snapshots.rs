@@ -2,19 +2,20 @@
 //! Linux Mesa's software Vulkan driver, lavapipe) and compared with the
 //! images kept in `tests/snapshots/` within a small tolerance.
 //!
-//! Without a wgpu adapter (a machine without `mesa-vulkan-drivers` and
-//! `libvulkan1`) every test here says so on stderr and passes without
-//! checking anything; `tests/gui.rs` needs no renderer at all.
+//! On a machine without a Vulkan driver (`mesa-vulkan-drivers` and
+//! `libvulkan1` on Debian), found when the crate is built (`build.rs`),
+//! every test here is ignored with the reason, so a test run reports them
+//! as ignored, never as passed; with a driver, a renderer that cannot be
+//! created fails the test. `gui.rs` needs no renderer at all.
 //!
 //! After a wanted change of the look, write the new images with
-//! `UPDATE_SNAPSHOTS=1 cargo test -p offcrane-gui --test snapshots`, look
+//! `UPDATE_SNAPSHOTS=1 cargo test -p offcrane-gui --test app snapshots::`, look
 //! at them, and commit them. A failing comparison leaves
 //! `tests/snapshots/NAME.new.png` and `NAME.diff.png` beside the image.
 //!
 //! A new view is one more `#[test]` calling [`snapshot`] with its name and
 //! a `setup` that brings the window to that view.
 
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -48,13 +49,13 @@ fn example(name: &str) -> PathBuf {
 }
 
 /// A renderer on the first wgpu adapter found (software rasterizers
-/// first), or `None` after saying on stderr what to install.
+/// first); panics, saying what to install, when there is none.
 ///
 /// The backends are Vulkan, Metal and DX12 (`WGPU_BACKEND` overrides):
 /// not GL, which Mesa's EGL would offer on a machine without the Vulkan
 /// driver and which draws a little differently from the lavapipe the
 /// images were made with.
-fn renderer() -> Option<WgpuTestRenderer> {
+fn renderer() -> WgpuTestRenderer {
     let mut setup = egui_kittest::wgpu::default_wgpu_setup();
     if let egui_wgpu::WgpuSetup::CreateNew(new) = &mut setup {
         new.instance_descriptor.backends =
@@ -68,30 +69,20 @@ fn renderer() -> Option<WgpuTestRenderer> {
         None,
         egui_wgpu::RendererOptions::PREDICTABLE,
     ));
-    // Straight to the process's stderr: the test harness captures `eprintln!`.
-    let mut err = std::io::stderr();
     match created {
-        Ok(state) => {
-            let info = state.adapter.get_info();
-            let _ = writeln!(err, "snapshots: rendering with {} ({:?}, {})", info.name, info.backend, info.driver_info);
-            Some(WgpuTestRenderer::from_render_state(state))
-        }
-        Err(e) => {
-            let _ = writeln!(
-                err,
-                "snapshots: SKIPPED, no wgpu adapter ({e}); to run the snapshot tests install a Vulkan driver, \
-                 on Debian/Ubuntu: apt-get install mesa-vulkan-drivers libvulkan1"
-            );
-            None
-        }
+        Ok(state) => WgpuTestRenderer::from_render_state(state),
+        Err(e) => panic!(
+            "snapshots: no wgpu adapter ({e}), although the build found a Vulkan driver; install a working one \
+             (on Debian/Ubuntu: apt-get install mesa-vulkan-drivers libvulkan1) and `cargo clean -p offcrane-gui`"
+        ),
     }
 }
 
 /// Builds the window (a new [`OffcraneApp`] at [`SIZE`], wall times
 /// hidden), lets `setup` bring it to the view, and compares its image
-/// with `tests/snapshots/{name}.png`. Skips when there is no renderer.
+/// with `tests/snapshots/{name}.png`.
 fn snapshot(name: &str, setup: impl FnOnce(&mut Harness<'static, OffcraneApp>)) {
-    let Some(renderer) = renderer() else { return };
+    let renderer = renderer();
     let mut app = OffcraneApp::new();
     app.runs.hide_wall_time = true;
     let mut h = Harness::builder()
@@ -138,11 +129,19 @@ fn run_to_the_end(h: &mut Harness<'_, OffcraneApp>) {
 }
 
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc2_opened() {
     snapshot("lc2-opened", |h| open(h, "lc2.toml"));
 }
 
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc2_run_crane() {
     snapshot("lc2-run-crane", |h| {
         open(h, "lc2.toml");
@@ -153,6 +152,10 @@ fn lc2_run_crane() {
 }
 
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc2_run_plots() {
     snapshot("lc2-run-plots", |h| {
         open(h, "lc2.toml");
@@ -163,6 +166,10 @@ fn lc2_run_plots() {
 }
 
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc2_shock_absorber() {
     snapshot("lc2-shock-absorber", |h| {
         open(h, "lc2.toml");
@@ -172,6 +179,10 @@ fn lc2_shock_absorber() {
 }
 
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc2_modes() {
     snapshot("lc2-modes", |h| {
         open(h, "lc2.toml");
@@ -187,6 +198,10 @@ fn lc2_modes() {
 /// The sea tab of LC-5, its standards' figures computed (below the
 /// window's bottom, but they set the scroll bar's length).
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc5_sea() {
     snapshot("lc5-sea", lc5_sea_tab);
 }
@@ -217,6 +232,10 @@ fn standards_computed(h: &mut Harness<'_, OffcraneApp>) {
 }
 
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc5_sea_floating_base() {
     snapshot("lc5-sea-floating-base", |h| {
         lc5_sea_tab(h);
@@ -229,6 +248,10 @@ fn lc5_sea_floating_base() {
 /// The standards' figures of LC-5 from the case alone, before any
 /// realisation, the preview folded away.
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc5_sea_standards() {
     snapshot("lc5-sea-standards", |h| {
         lc5_sea_tab(h);
@@ -243,6 +266,10 @@ fn lc5_sea_standards() {
 /// the standards' figures with the simulated dynamic factor, the
 /// statistics, and the distribution plots (observed points as points).
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc5_sea_realisations() {
     snapshot("lc5-sea-realisations", |h| {
         open(h, "lc5-sea.toml");
@@ -286,6 +313,10 @@ fn lc5_sea_realisations() {
 /// and the plot of the peak hook load. The folder is named relative to
 /// the crate, so that the image does not depend on where the checkout is.
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc2_sweep() {
     use offcrane_gui::sweep_view::{AxisText, RUN_SWEEP};
     snapshot("lc2-sweep", |h| {
@@ -356,6 +387,10 @@ fn design_study(
 /// four attempts a lift: the plot (working, locked, the standard's
 /// markers, the static SWL) and the table.
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn loadchart_design_chart() {
     use offcrane_gui::design_view::Kind;
     snapshot("loadchart-design-chart", |h| {
@@ -370,6 +405,10 @@ fn loadchart_design_chart() {
 /// The operability heat map of the shipped example's lift over three
 /// wave heights and two periods, four attempts a cell.
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn loadchart_design_operability() {
     use offcrane_gui::design_view::Kind;
     snapshot("loadchart-design-operability", |h| {
@@ -384,6 +423,10 @@ fn loadchart_design_operability() {
 /// The sizing of LC-1's precharge: the optimum, the SWL gained and the
 /// trade-off of peak and stroke against S₁.
 #[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
 fn lc1_design_sizing() {
     use offcrane_gui::design_view::Kind;
     snapshot("lc1-design-sizing", |h| {

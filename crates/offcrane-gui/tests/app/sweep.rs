@@ -4,7 +4,7 @@
 //! leaves complete rows, and a resumed run completes the table as an
 //! uninterrupted sweep writes it.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -1,7 +1,7 @@
 //! The crane view, the shock absorber characteristic and the modes view
 //! (headless, no renderer): what they draw and show against the library.
 
-mod common;
+use crate::common;
 
 use common::{opened, ran, shows};
 use egui_kittest::kittest::Queryable;

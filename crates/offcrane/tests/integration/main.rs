@@ -1,0 +1,22 @@
+//! The library's integration tests, one module per part, in one test
+//! binary (one link instead of seventeen). `no_alloc.rs` and
+//! `rao_memory.rs` stay binaries of their own: each installs a global
+//! allocator that measures the allocations of the test's thread.
+
+mod api;
+mod bounded_reads;
+mod capacity;
+mod design;
+mod drawing;
+mod flexible;
+mod lift_off;
+mod lifts;
+mod physics;
+mod robustness;
+mod scenario_files;
+mod sea;
+mod short_messages;
+mod standards;
+mod sweep;
+mod vessel_raos;
+mod working_radius;
