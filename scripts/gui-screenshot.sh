@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's screenshot of the desktop application: the real window
+# The screenshot of the desktop application in docs/gui.md: the real window
 # (eframe, glow) under a virtual X server, LC-2 run to the end, written as
 # PNG. Usage: scripts/gui-screenshot.sh [CASE [PNG]]
 # (default examples/lc2.toml -> docs/img/gui-lc2.png).

@@ -1,6 +1,7 @@
-//! Writing the time series: the CSV of a rigid LC-2 run (6 001 rows of 28
-//! columns) with the shortest round-trip digits laid out as `{}` does, by
-//! `std::fmt` (as before issue 8) and by the table's writer (zmij digits).
+//! Writing the time series: the CSV of a rigid LC-2 run (6 001 rows of
+//! `results::COLUMN_COUNT` columns) with the shortest round-trip digits
+//! laid out as `{}` does, by `std::fmt` (as before issue 8) and by the
+//! table's writer (zmij digits).
 
 use std::hint::black_box;
 use std::io::Write;

@@ -9,6 +9,7 @@ mod capacity;
 mod design;
 mod drawing;
 mod flexible;
+mod layout;
 mod lift_off;
 mod lifts;
 mod physics;

@@ -1,0 +1,342 @@
+//! The module graph of every crate of the workspace has no cycles beyond
+//! the ones still listed in [`KNOWN_CYCLES`] (issue 21 breaks them; the
+//! list may only shrink). A module refers to another by `crate::other` in
+//! its code, in a `use` line or a full path; test code (`#[cfg(test)]`
+//! items and `*tests.rs` files) is left out, since a test may look at its
+//! module from any side.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+/// The cycles of today's code, each as the crate and its modules in
+/// alphabetical order. A cycle that is broken must be taken off this list
+/// (the test says so); a new one fails the test.
+const KNOWN_CYCLES: &[(&str, &[&str])] = &[
+    ("offcrane", &["description", "excitation"]),
+    ("offcrane", &["results", "standards"]),
+    ("offcrane-cli", &["realisations", "run"]),
+    // app uses every view; sea_view uses app (examples_dir,
+    // FLEXIBLE_ELEMENTS), sweep_view sea_view, design_view sweep_view.
+    ("offcrane-gui", &["app", "design_view", "sea_view", "sweep_view"]),
+];
+
+/// `text` without comments, string and character literals (their insides
+/// become spaces, so that a `crate::x` in a message is not a reference).
+fn code_only(text: &str) -> String {
+    let b = text.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let mut depth = 0;
+                while i < b.len() {
+                    if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
+                        depth += 1;
+                        i += 2;
+                    } else if b[i] == b'*' && b.get(i + 1) == Some(&b'/') {
+                        depth -= 1;
+                        i += 2;
+                        if depth == 0 {
+                            break;
+                        }
+                    } else {
+                        i += 1;
+                    }
+                }
+            }
+            b'r' if matches!(b.get(i + 1), Some(b'"' | b'#')) && (i == 0 || !b[i - 1].is_ascii_alphanumeric()) => {
+                // A raw string: r"…", r#"…"#.
+                let mut j = i + 1;
+                let mut hashes = 0;
+                while b.get(j) == Some(&b'#') {
+                    hashes += 1;
+                    j += 1;
+                }
+                if b.get(j) != Some(&b'"') {
+                    out.push(b[i]);
+                    i += 1;
+                    continue;
+                }
+                j += 1;
+                loop {
+                    if j >= b.len() {
+                        break;
+                    }
+                    if b[j] == b'"' && b[j + 1..].iter().take(hashes).filter(|&&c| c == b'#').count() == hashes {
+                        j += 1 + hashes;
+                        break;
+                    }
+                    j += 1;
+                }
+                out.push(b' ');
+                i = j;
+            }
+            b'"' => {
+                i += 1;
+                while i < b.len() && b[i] != b'"' {
+                    if b[i] == b'\\' {
+                        i += 1;
+                    }
+                    i += 1;
+                }
+                i += 1;
+                out.push(b' ');
+            }
+            b'\'' => {
+                // A character literal ('x', '\n', '\u{..}'), not a lifetime.
+                let end = if b.get(i + 1) == Some(&b'\\') {
+                    b[i + 2..].iter().position(|&c| c == b'\'').map(|p| i + 2 + p)
+                } else if b.get(i + 2) == Some(&b'\'') {
+                    Some(i + 2)
+                } else {
+                    None
+                };
+                match end {
+                    Some(e) => {
+                        out.push(b' ');
+                        i = e + 1;
+                    }
+                    None => {
+                        out.push(b[i]);
+                        i += 1;
+                    }
+                }
+            }
+            c => {
+                out.push(c);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// `code` without the items under `#[cfg(test)]` (the attribute, then the
+/// item up to its closing brace or semicolon).
+fn without_tests(code: &str) -> String {
+    let mut out = String::with_capacity(code.len());
+    let mut rest = code;
+    while let Some(at) = rest.find("#[cfg(test)]") {
+        out.push_str(&rest[..at]);
+        let after = &rest[at..];
+        let b = after.as_bytes();
+        let mut depth = 0usize;
+        let mut end = after.len();
+        for (k, &c) in b.iter().enumerate() {
+            match c {
+                b'{' => depth += 1,
+                b'}' => {
+                    depth = depth.saturating_sub(1);
+                    if depth == 0 {
+                        end = k + 1;
+                        break;
+                    }
+                }
+                b';' if depth == 0 => {
+                    end = k + 1;
+                    break;
+                }
+                _ => {}
+            }
+        }
+        rest = &after[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The top-level modules that `code` names after `crate::`, directly or in
+/// a `crate::{a, b::c}` group.
+fn references(code: &str, modules: &BTreeSet<String>) -> BTreeSet<String> {
+    let mut found = BTreeSet::new();
+    let ident = |s: &str| s.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect::<String>();
+    let mut rest = code;
+    while let Some(at) = rest.find("crate::") {
+        let before = rest[..at].chars().next_back();
+        rest = &rest[at + "crate::".len()..];
+        if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == '$') {
+            continue; // `offcrane_crate::`, `$crate::`
+        }
+        let tail = rest.trim_start();
+        if let Some(group) = tail.strip_prefix('{') {
+            // The group's first-level names.
+            let mut depth = 0usize;
+            let mut name_start = true;
+            for (k, c) in group.char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' if depth == 0 => break,
+                    '}' => depth -= 1,
+                    ',' if depth == 0 => name_start = true,
+                    c if name_start && (c.is_alphanumeric() || c == '_') => {
+                        let name = ident(&group[k..]);
+                        if modules.contains(&name) {
+                            found.insert(name);
+                        }
+                        name_start = false;
+                    }
+                    _ => {}
+                }
+            }
+        } else {
+            let name = ident(tail);
+            if modules.contains(&name) {
+                found.insert(name);
+            }
+        }
+    }
+    found
+}
+
+/// The `.rs` files under `dir`, recursively.
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// A crate's module graph: each top-level module and the top-level
+/// modules its code refers to.
+fn module_graph(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
+    let mut modules = BTreeSet::new();
+    for e in std::fs::read_dir(src).unwrap() {
+        let p = e.unwrap().path();
+        let stem = p.file_stem().unwrap().to_string_lossy().into_owned();
+        if p.is_dir() || (p.extension().is_some_and(|x| x == "rs") && stem != "lib" && stem != "main") {
+            modules.insert(stem);
+        }
+    }
+    let mut graph: BTreeMap<String, BTreeSet<String>> = modules.iter().map(|m| (m.clone(), BTreeSet::new())).collect();
+    let mut files = Vec::new();
+    rust_files(src, &mut files);
+    for f in files {
+        let rel = f.strip_prefix(src).unwrap();
+        let top = rel.components().next().unwrap().as_os_str().to_string_lossy();
+        let module = top.trim_end_matches(".rs").to_string();
+        let name = f.file_name().unwrap().to_string_lossy();
+        if !modules.contains(&module) || name.ends_with("tests.rs") {
+            continue;
+        }
+        let code = without_tests(&code_only(&std::fs::read_to_string(&f).unwrap()));
+        let refs = references(&code, &modules);
+        graph.get_mut(&module).unwrap().extend(refs.into_iter().filter(|r| *r != module));
+    }
+    graph
+}
+
+/// The strongly connected components of more than one module (Tarjan's
+/// algorithm), each sorted.
+fn cycles(graph: &BTreeMap<String, BTreeSet<String>>) -> Vec<Vec<String>> {
+    struct State<'a> {
+        graph: &'a BTreeMap<String, BTreeSet<String>>,
+        index: BTreeMap<&'a str, usize>,
+        low: BTreeMap<&'a str, usize>,
+        stack: Vec<&'a str>,
+        on_stack: BTreeSet<&'a str>,
+        out: Vec<Vec<String>>,
+    }
+    fn visit<'a>(s: &mut State<'a>, v: &'a str) {
+        let n = s.index.len();
+        s.index.insert(v, n);
+        s.low.insert(v, n);
+        s.stack.push(v);
+        s.on_stack.insert(v);
+        for w in &s.graph[v] {
+            let w = w.as_str();
+            if !s.index.contains_key(w) {
+                visit(s, w);
+                let lw = s.low[w];
+                let lv = s.low.get_mut(v).unwrap();
+                *lv = (*lv).min(lw);
+            } else if s.on_stack.contains(w) {
+                let iw = s.index[w];
+                let lv = s.low.get_mut(v).unwrap();
+                *lv = (*lv).min(iw);
+            }
+        }
+        if s.low[v] == s.index[v] {
+            let mut component = Vec::new();
+            while let Some(w) = s.stack.pop() {
+                s.on_stack.remove(w);
+                component.push(w.to_string());
+                if w == v {
+                    break;
+                }
+            }
+            if component.len() > 1 {
+                component.sort();
+                s.out.push(component);
+            }
+        }
+    }
+    let mut s = State {
+        graph,
+        index: BTreeMap::new(),
+        low: BTreeMap::new(),
+        stack: Vec::new(),
+        on_stack: BTreeSet::new(),
+        out: Vec::new(),
+    };
+    for v in graph.keys() {
+        if !s.index.contains_key(v.as_str()) {
+            visit(&mut s, v);
+        }
+    }
+    s.out.sort();
+    s.out
+}
+
+#[test]
+fn the_module_graphs_have_no_cycles_but_the_known_ones() {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut found = BTreeSet::new();
+    let mut names: Vec<String> = std::fs::read_dir(&crates)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| crates.join(n).join("src").is_dir())
+        .collect();
+    names.sort();
+    assert!(names.len() >= 4, "{names:?}");
+    for name in &names {
+        for c in cycles(&module_graph(&crates.join(name).join("src"))) {
+            found.insert((name.clone(), c));
+        }
+    }
+    let known: BTreeSet<(String, Vec<String>)> =
+        KNOWN_CYCLES.iter().map(|(k, ms)| (k.to_string(), ms.iter().map(|m| m.to_string()).collect())).collect();
+    let new: Vec<_> = found.difference(&known).collect();
+    let gone: Vec<_> = known.difference(&found).collect();
+    assert!(new.is_empty(), "new module cycles (crate, modules that refer to each other): {new:?}");
+    assert!(gone.is_empty(), "cycles broken since: take them off KNOWN_CYCLES in this file: {gone:?}");
+}
+
+#[test]
+fn references_are_found_in_code_and_not_in_comments_strings_or_tests() {
+    let modules: BTreeSet<String> = ["a", "b", "c", "d"].iter().map(|s| s.to_string()).collect();
+    let code = r#"
+        use crate::a::X; // crate::b in a comment
+        use crate::{c::Y, Z};
+        let s = "crate::d in a string";
+        #[cfg(test)]
+        mod tests { use crate::d::W; }
+    "#;
+    let refs = references(&without_tests(&code_only(code)), &modules);
+    assert_eq!(refs, ["a", "c"].iter().map(|s| s.to_string()).collect());
+    let mut g = BTreeMap::new();
+    g.insert("a".to_string(), ["b".to_string()].into());
+    g.insert("b".to_string(), ["a".to_string()].into());
+    g.insert("c".to_string(), ["a".to_string()].into());
+    assert_eq!(cycles(&g), vec![vec!["a".to_string(), "b".to_string()]]);
+}
