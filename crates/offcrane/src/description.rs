@@ -956,7 +956,7 @@ pub enum Formulation {
 }
 
 /// Number of segments n of each flexible member (0: rigid), §3.2–3.4.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub struct Discretization {
     /// n₁, pedestal segments (three rotations each).
     pub pedestal: usize,

@@ -85,7 +85,7 @@ mod test_support;
 
 pub use description::Scenario;
 pub use error::Error;
-pub use model::{Crane, CraneModel};
+pub use model::{Crane, CraneBuild, CraneModel, HoistKind};
 pub use results::{Column, Sample, Summary, COLUMNS};
 pub use scenario::load_scenario;
 pub use simulate::{

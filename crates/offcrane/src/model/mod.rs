@@ -285,14 +285,116 @@ struct Workspace {
     w_gradient: DVector<f64>,
 }
 
+/// How the hoist is driven, as far as the crane's build is concerned: a
+/// force-driven hoist has the drum angle as a coordinate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum HoistKind {
+    /// The hook speed follows a profile ([`HoistDrive::Kinematic`]).
+    Kinematic,
+    /// Drum inertia and the winch motor ([`HoistDrive::Force`]).
+    Force,
+}
+
+/// The choices of a load case that a [`Crane`] is built for, beyond its
+/// crane description: the element counts of the flexible members, the
+/// shock absorber working or locked, where the boom starts (its luffing
+/// rope is unstretched there) and the hoist's kind. Two cases with the same
+/// build (and crane description) run on one crane; a case runs on a crane
+/// only if its build is the crane's ([`CraneModel::for_case`]), and a
+/// sweep's crane cache is keyed by it.
+///
+/// Equality and hashing compare the boom start's number by its bits, so
+/// that `Eq` and `Hash` agree (a validated boom start is a positive finite
+/// angle or radius).
+#[derive(Debug, Clone, Copy)]
+pub struct CraneBuild {
+    /// Segments of the pedestal, A-frame and boom (0: rigid).
+    pub structure: Discretization,
+    /// The shock absorber works (its stroke is a coordinate) or is locked.
+    pub shock_absorber: bool,
+    /// Where the boom starts: the crane's reference angle, an angle (rad)
+    /// or a working radius (m).
+    pub boom: crate::description::BoomStart,
+    /// How the hoist is driven.
+    pub hoist: HoistKind,
+}
+
+impl CraneBuild {
+    /// The build that `case` asks for.
+    pub fn of(case: &LoadCase) -> Self {
+        let hoist = match case.hoist {
+            HoistDrive::Force => HoistKind::Force,
+            HoistDrive::Kinematic(_) => HoistKind::Kinematic,
+        };
+        CraneBuild { structure: case.structure, shock_absorber: case.shock_absorber, boom: case.boom, hoist }
+    }
+
+    /// The fields compared by `==` and hashed.
+    fn key(&self) -> (Discretization, bool, (u8, u64), HoistKind) {
+        (self.structure, self.shock_absorber, self.boom_key(), self.hoist)
+    }
+
+    /// The boom start's kind and its number's bits.
+    fn boom_key(&self) -> (u8, u64) {
+        use crate::description::BoomStart;
+        match self.boom {
+            BoomStart::Reference => (0, 0),
+            BoomStart::Angle(a) => (1, a.to_bits()),
+            BoomStart::Radius(r) => (2, r.to_bits()),
+        }
+    }
+
+    /// What differs between this build (the crane's) and `asked` (a
+    /// case's), in words: the first difference found.
+    fn difference(&self, asked: &CraneBuild) -> String {
+        let say = |what: &str, built: String, asked: String| {
+            format!("the crane was built with {what} {built}, the case asks for {asked}")
+        };
+        let kind = |k: HoistKind| match k {
+            HoistKind::Force => "a force-driven hoist".to_string(),
+            HoistKind::Kinematic => "a kinematic hoist".to_string(),
+        };
+        if self.structure != asked.structure {
+            say("elements", format!("{:?}", self.structure), format!("{:?}", asked.structure))
+        } else if self.shock_absorber != asked.shock_absorber {
+            say("the shock absorber", working(self.shock_absorber), working(asked.shock_absorber))
+        } else if self.boom_key() != asked.boom_key() {
+            say("the boom start", format!("{:?}", self.boom), format!("{:?}", asked.boom))
+        } else {
+            format!("the crane was built for {}, the case asks for {}", kind(self.hoist), kind(asked.hoist))
+        }
+    }
+}
+
+impl PartialEq for CraneBuild {
+    fn eq(&self, other: &Self) -> bool {
+        self.key() == other.key()
+    }
+}
+
+impl Eq for CraneBuild {}
+
+impl std::hash::Hash for CraneBuild {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.key().hash(state);
+    }
+}
+
 /// The assembled crane: the kinematic tree of its structure with its
 /// spring-damping elements, the reeving of the hoist and luffing ropes, the
 /// shock absorber and the winch, built once from a crane description and
-/// the structural choices of a load case (element counts, shock absorber
-/// working or locked, boom start angle, kinematic or force-driven hoist).
-/// It is read-only
-/// and `Send + Sync`: many runs ([`CraneModel`]) on many threads share one
-/// through an [`Arc`].
+/// the [`CraneBuild`] of a load case. It is `Send + Sync`: many runs
+/// ([`CraneModel`]) on many threads share one through an [`Arc`].
+///
+/// Its description of the crane is read-only. It also holds one cache,
+/// behind a mutex: the static equilibria of the structure with a load
+/// resting on the deck, by the base's pose at t = 0 and the formulation,
+/// which every run that starts so would otherwise find anew by Newton's
+/// method. A run takes an equilibrium from it bit for bit as it would have
+/// found it, so runs on a shared crane equal runs on fresh ones
+/// (`one_shared_crane_on_many_threads_equals_fresh_models` in
+/// `tests/integration/api.rs` compares their samples, summaries and event
+/// logs).
 #[derive(Debug, Clone)]
 pub struct Crane {
     name: String,
@@ -310,8 +412,6 @@ pub struct Crane {
     /// The luffing angle ψ₀ the crane starts at, rad: its luffing rope is
     /// unstretched there with the structure undeformed.
     psi_ref: f64,
-    /// The case's setting that gave `psi_ref`.
-    boom_start: crate::description::BoomStart,
     motor: WinchMotor,
     two_block_distance: f64,
     drum_radius: f64,
@@ -322,8 +422,8 @@ pub struct Crane {
     /// angle ψ₀ with the structure undeformed, m.
     luffing_unstretched0: f64,
     shock_absorber: ShockAbsorber,
-    /// The element counts it was built with.
-    structure: Discretization,
+    /// The case's choices it was built for.
+    build: CraneBuild,
     /// The static equilibria of the structure with the hoist rope
     /// disengaged (a load starting on the deck), by the base's pose at
     /// t = 0 and the formulation: found once and shared by every run on
@@ -575,7 +675,6 @@ impl Crane {
             ],
             members: [pedestal, a_frame, boom],
             psi_ref: psi0,
-            boom_start: case.boom,
             motor: crane.hoist_winch.clone(),
             two_block_distance: hr.two_block_distance,
             drum_radius: hr.drum_radius,
@@ -584,7 +683,7 @@ impl Crane {
             luffing_rope,
             luffing_unstretched0: f64::INFINITY,
             shock_absorber: sa.clone(),
-            structure: nd,
+            build: CraneBuild::of(case),
             deck_equilibria: Arc::default(),
         };
         // Luffing rope: unstretched at the start angle ψ₀, structure undeformed.
@@ -614,7 +713,12 @@ impl Crane {
 
     /// The element counts of the pedestal, A-frame and boom it was built with.
     pub fn structure(&self) -> Discretization {
-        self.structure
+        self.build.structure
+    }
+
+    /// The case's choices it was built for.
+    pub fn build(&self) -> CraneBuild {
+        self.build
     }
 
     /// Whether the shock absorber works (it has its stroke coordinate).
@@ -673,22 +777,9 @@ impl CraneModel {
     /// load and formulation; its element counts, shock absorber setting,
     /// boom start and hoist kind must be those the crane was built with.
     pub fn for_case(crane: Arc<Crane>, case: &LoadCase) -> Result<Self, ModelError> {
-        let force_hoist = matches!(case.hoist, HoistDrive::Force);
-        let mismatch = |what: &str, built: String, asked: String| {
-            Err(ModelError::Mismatch(format!("the crane was built with {what} {built}, the case asks for {asked}")))
-        };
-        if case.structure != crane.structure {
-            return mismatch("elements", format!("{:?}", crane.structure), format!("{:?}", case.structure));
-        }
-        if case.shock_absorber != crane.has_shock_absorber() {
-            return mismatch("the shock absorber", working(crane.has_shock_absorber()), working(case.shock_absorber));
-        }
-        if case.boom != crane.boom_start {
-            return mismatch("the boom start", format!("{:?}", crane.boom_start), format!("{:?}", case.boom));
-        }
-        if force_hoist != crane.has_force_hoist() {
-            let kind = |f: bool| if f { "a force-driven hoist" } else { "a kinematic hoist" }.to_string();
-            return mismatch("", kind(crane.has_force_hoist()), kind(force_hoist));
+        let asked = CraneBuild::of(case);
+        if asked != crane.build {
+            return Err(ModelError::Mismatch(crane.build.difference(&asked)));
         }
         let layout = crane.layout;
         let tree_n = layout.tree;

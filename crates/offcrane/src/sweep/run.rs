@@ -14,9 +14,14 @@ use sha2::{Digest, Sha256};
 
 use super::table::{self, Appender, Row, Table};
 use super::{Axis, GridCase, SweepError};
-use crate::description::{HoistDrive, Scenario};
+use crate::description::Scenario;
 use crate::lifts::{self, Attempt};
-use crate::model::Crane;
+use crate::model::{Crane, CraneBuild};
+
+/// A sweep's crane: its description's JSON text and the case's build.
+type CraneKey = (String, CraneBuild);
+/// A crane built once, on first use, or why it could not be.
+type CraneCell = Arc<OnceLock<Result<Arc<Crane>, String>>>;
 use crate::output;
 use crate::simulate::{CancelToken, CsvSink};
 
@@ -181,23 +186,22 @@ impl std::fmt::Display for Shard {
 }
 
 /// The assembled cranes of a sweep, one per distinct crane description and
-/// structural choice of the case (element counts, shock absorber working
-/// or locked, boom start, hoist kind), built once when a job first needs it
+/// [`CraneBuild`] of the case (element counts, shock absorber working or
+/// locked, boom start, hoist kind), built once when a job first needs it
 /// and shared by every job that runs on it.
 #[derive(Debug, Default)]
 pub struct Cranes {
-    #[allow(clippy::type_complexity)]
-    map: Mutex<HashMap<String, Arc<OnceLock<Result<Arc<Crane>, String>>>>>,
+    map: Mutex<HashMap<CraneKey, CraneCell>>,
     built: AtomicUsize,
 }
 
 impl Cranes {
     /// The crane of `scenario`, built on first use.
     pub fn get(&self, scenario: &Scenario) -> Result<Arc<Crane>, String> {
-        let c = &scenario.case;
-        let force = matches!(c.hoist, HoistDrive::Force);
-        let key = serde_json::to_string(&(&scenario.crane, c.structure, c.shock_absorber, c.boom, force))
-            .expect("a crane is plain data");
+        // The crane description as its JSON text (its numbers written
+        // exactly, so equal texts are equal descriptions) and the case's build.
+        let description = serde_json::to_string(&scenario.crane).expect("a crane is plain data");
+        let key = (description, CraneBuild::of(&scenario.case));
         let cell = self.map.lock().unwrap_or_else(|p| p.into_inner()).entry(key).or_default().clone();
         cell.get_or_init(|| {
             self.built.fetch_add(1, Ordering::Relaxed);

@@ -310,6 +310,52 @@ fn a_case_that_does_not_fit_the_crane_is_refused() {
     assert!(e.contains("elements"), "{e}");
 }
 
+/// A crane's build is the case's choices that shape it, equal (and hashed
+/// alike) for cases that differ only in what a run is given, and the one
+/// thing `Simulation::on_crane` compares.
+#[test]
+fn a_crane_build_is_the_cases_structural_choices() {
+    use offcrane::description::BoomStart;
+    use offcrane::{CraneBuild, HoistKind};
+    use std::collections::HashSet;
+    let sc = example("lc2.toml");
+    let build = CraneBuild::of(&sc.case);
+    assert_eq!(Crane::new(&sc).unwrap().build(), build);
+    assert_eq!(build.hoist, HoistKind::Kinematic);
+    // What a run is given does not change the build.
+    let mut given = sc.case.clone();
+    given.load.mass *= 0.5;
+    given.run.t_end = 1.0;
+    given.vessel.series[2][0].amplitude *= 2.0;
+    // Each structural choice does.
+    let mut locked = sc.case.clone();
+    locked.shock_absorber = false;
+    let mut flexible = sc.case.clone();
+    flexible.structure.boom = 3;
+    let mut angle = sc.case.clone();
+    angle.boom = BoomStart::Angle(0.9);
+    let mut other_angle = sc.case.clone();
+    other_angle.boom = BoomStart::Angle(0.9_f64.next_up());
+    let mut radius = sc.case.clone();
+    radius.boom = BoomStart::Radius(0.9);
+    let mut force = sc.case.clone();
+    force.hoist = HoistDrive::Force;
+    let builds: HashSet<CraneBuild> = [&sc.case, &given, &locked, &flexible, &angle, &other_angle, &radius, &force]
+        .iter()
+        .map(|c| CraneBuild::of(c))
+        .collect();
+    assert_eq!(builds.len(), 7, "{builds:?}");
+    assert_eq!(CraneBuild::of(&given), build);
+    assert_eq!(CraneBuild::of(&force).hoist, HoistKind::Force);
+    // A case of another build is refused, naming the first difference.
+    let crane = Arc::new(Crane::new(&sc).unwrap());
+    assert!(Simulation::on_crane(Arc::clone(&crane), &given).is_ok());
+    let e = Simulation::on_crane(Arc::clone(&crane), &angle).err().expect("refused").to_string();
+    assert!(e.contains("the boom start"), "{e}");
+    let e = Simulation::on_crane(crane, &force).err().expect("refused").to_string();
+    assert!(e.contains("the crane was built for a kinematic hoist, the case asks for a force-driven hoist"), "{e}");
+}
+
 #[test]
 fn a_failed_run_returns_its_error_and_stays_failed() {
     // RK4 with a step far beyond its stability limit on the stiff ropes.
