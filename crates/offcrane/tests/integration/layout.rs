@@ -340,3 +340,42 @@ fn references_are_found_in_code_and_not_in_comments_strings_or_tests() {
     g.insert("c".to_string(), ["a".to_string()].into());
     assert_eq!(cycles(&g), vec![vec!["a".to_string(), "b".to_string()]]);
 }
+
+/// The repository's root folder.
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The names of the files in `dir` ending in one of `ends`, sorted.
+fn files_ending(dir: &Path, ends: &[&str]) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| ends.iter().any(|e| n.ends_with(e)))
+        .collect();
+    names.sort();
+    names
+}
+
+/// The pages that list the shipped scenario files name every one of them,
+/// so that a new example cannot be left out of their counts and lists.
+#[test]
+fn the_docs_name_every_shipped_scenario_file() {
+    let examples = files_ending(&root().join("examples"), &[".toml", ".csv"]);
+    assert!(examples.len() >= 10, "{examples:?}");
+    for page in ["docs/scenario.md", "docs/reference-crane.md"] {
+        let text = std::fs::read_to_string(root().join(page)).unwrap();
+        let missing: Vec<_> = examples.iter().filter(|f| !text.contains(f.as_str())).collect();
+        assert!(missing.is_empty(), "{page} does not name {missing:?}");
+    }
+}
+
+/// The README, the front page, links every page of `docs/`.
+#[test]
+fn the_readme_links_every_page_of_the_docs() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let pages = files_ending(&root().join("docs"), &[".md"]);
+    assert!(pages.len() >= 10, "{pages:?}");
+    let missing: Vec<_> = pages.iter().filter(|p| !readme.contains(&format!("](docs/{p})"))).collect();
+    assert!(missing.is_empty(), "README.md does not link {missing:?}");
+}
