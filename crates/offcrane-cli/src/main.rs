@@ -13,6 +13,7 @@ mod paper;
 mod progress;
 mod realisations;
 mod run;
+mod run_args;
 mod sea;
 mod size_absorber;
 mod standards;
@@ -38,7 +39,7 @@ struct Cli {
 enum Command {
     /// Simulate one load case: writes timeseries.csv, summary.json and plots.
     #[command(allow_negative_numbers = true)]
-    Run(run::RunArgs),
+    Run(run_args::RunArgs),
     /// The paper's load cases LC-1 and LC-2, with and without the shock
     /// absorber: Figs. 8 and 9 and a table of peaks.
     #[command(allow_negative_numbers = true)]

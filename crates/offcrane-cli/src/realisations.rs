@@ -12,12 +12,8 @@ use offcrane::statistics::Gumbel;
 use offcrane_plot::{Figure, Marker, Panel, Series};
 
 use crate::figures::short_name;
-use crate::run::{apply_overrides_keeping, RunArgs};
+use crate::run_args::{apply_overrides_keeping, run_folder_files, sea_standards, RunArgs, REALISATION_OUTPUTS};
 use crate::Failure;
-
-/// The files written into `--out`; these and `offcrane run`'s own are
-/// removed before the attempts start ([`crate::run::run_folder_files`]).
-pub const REALISATION_OUTPUTS: [&str; 4] = ["realisations.csv", "statistics.json", "gumbel.png", "gumbel.svg"];
 
 /// Most attempts in one command.
 const MAX_REALISATIONS: i64 = 1_000_000;
@@ -159,7 +155,7 @@ pub fn execute(mut sc: Scenario, a: &RunArgs, cancel: &CancelToken) -> Result<()
     };
     // Realisations keep no time series: --no-timeseries changes nothing.
     apply_overrides_keeping(&mut sc, a, false)?;
-    output::prepare_folder(&a.out, &crate::run::run_folder_files()).map_err(Failure::output_folder)?;
+    output::prepare_folder(&a.out, &run_folder_files()).map_err(Failure::output_folder)?;
     let n = n as usize;
     let bar = (!a.quiet).then(|| {
         let b = ProgressBar::with_draw_target(Some(n as u64), ProgressDrawTarget::stderr());
@@ -209,7 +205,7 @@ pub fn execute(mut sc: Scenario, a: &RunArgs, cancel: &CancelToken) -> Result<()
     // with the mean simulated dynamic factor beside them.
     let failed = |e: serde_json::Error| Failure { message: format!("statistics.json: {e}"), code: 1 };
     let mut value = serde_json::to_value(&stats).map_err(failed)?;
-    if let Some(mut rep) = crate::run::sea_standards(&sc, a.quiet) {
+    if let Some(mut rep) = sea_standards(&sc, a.quiet) {
         rep.simulated_dynamic_factor = stats.peaks.iter().find(|p| p.0 == "dynamic_factor").map(|p| p.1.mean);
         if let Some(obj) = value.as_object_mut() {
             obj.insert("standards".into(), serde_json::to_value(&rep).map_err(failed)?);

@@ -1,9 +1,6 @@
 //! `offcrane run`.
 
-use std::path::PathBuf;
-
-use clap::{Args, ValueEnum};
-use offcrane::description::{IntegratorChoice, Scenario};
+use offcrane::description::Scenario;
 use offcrane::integrators::IntegrationError;
 use offcrane::message::one_line;
 use offcrane::output;
@@ -13,190 +10,8 @@ use offcrane::simulate::{self, CancelToken, NoSamples, RunOutput, RunStatus, Sim
 use crate::figures;
 use crate::interrupt;
 use crate::progress::Progress;
-use crate::realisations::REALISATION_OUTPUTS;
+use crate::run_args::{apply_overrides, run_folder_files, sea_standards, RunArgs};
 use crate::Failure;
-
-/// Which integrator.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum IntegratorArg {
-    /// Classical Runge–Kutta, fixed step (--step).
-    Rk4,
-    /// Dormand–Prince 5(4) with error control (--rtol) and event location.
-    Adaptive,
-    /// Rosenbrock-W ROS34PW2 with error control (--rtol): for the flexible crane.
-    Stiff,
-}
-
-/// Arguments of `offcrane run`.
-#[derive(Debug, Args)]
-pub struct RunArgs {
-    /// Load case file (TOML), e.g. examples/lc2.toml.
-    pub scenario: PathBuf,
-    /// Output directory for timeseries.csv, summary.json and the plots.
-    #[arg(long, default_value = "out/run")]
-    pub out: PathBuf,
-    /// Lock the shock absorber (sheave at zero stroke, no coordinate).
-    #[arg(long)]
-    pub no_shock_absorber: bool,
-    /// Integrator (overrides the file's [run] integrator): adaptive for the rigid crane, stiff for the flexible one.
-    #[arg(long, value_enum)]
-    pub integrator: Option<IntegratorArg>,
-    /// RK4 step size, s (default: the file's step_s, or the library's default).
-    #[arg(long, value_name = "H", allow_hyphen_values = true, help = step_help())]
-    pub step: Option<f64>,
-    /// Relative tolerance of the adaptive or stiff integrator (default: the library's).
-    #[arg(long, value_name = "R", allow_hyphen_values = true, help = rtol_help())]
-    pub rtol: Option<f64>,
-    /// End time of the run, s (overrides the file's t_end_s).
-    #[arg(long, value_name = "T", allow_hyphen_values = true)]
-    pub t_end: Option<f64>,
-    /// Do not write plots.
-    #[arg(long)]
-    pub no_plots: bool,
-    /// Keep no time series: write summary.json only (no timeseries.csv, no
-    /// plots). The run's memory then does not grow with its length, and
-    /// the limit on time series rows does not apply.
-    #[arg(long)]
-    pub no_timeseries: bool,
-    /// Run N lift attempts, one per realisation of the case's sea state
-    /// (seeds sea.seed … sea.seed + N − 1; with a wave record, its N
-    /// consecutive windows of t_end_s), in parallel; writes
-    /// realisations.csv, statistics.json and the Gumbel plot instead of a
-    /// time series.
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub realisations: Option<i64>,
-    /// With --realisations: the hook load capacity, N, whose exceedance
-    /// probability statistics.json gives.
-    #[arg(long = "capacity-N", value_name = "N", allow_hyphen_values = true)]
-    pub capacity: Option<f64>,
-    /// With --realisations: the percentiles of each peak in
-    /// statistics.json, comma-separated, each between 0 and 100.
-    #[arg(long, value_name = "P,P,…", value_delimiter = ',', allow_hyphen_values = true)]
-    pub percentiles: Option<Vec<f64>>,
-    /// With --realisations: worker threads (default: all cores).
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub threads: Option<i64>,
-    /// No progress bar and no summary on the terminal.
-    #[arg(long)]
-    pub quiet: bool,
-}
-
-/// Help of `--step`, with the default from the library.
-fn step_help() -> String {
-    format!("RK4 step size, s (default {:e} s, or the file's step_s)", IntegratorChoice::DEFAULT_RK4_STEP)
-}
-
-/// Help of `--rtol`, with the defaults from the library.
-fn rtol_help() -> String {
-    format!(
-        "Relative tolerance of the adaptive or stiff integrator (default {:e} adaptive, {:e} stiff)",
-        IntegratorChoice::DEFAULT_RTOL,
-        IntegratorChoice::DEFAULT_STIFF_RTOL
-    )
-}
-
-fn positive(flag: &str, v: f64) -> Result<f64, Failure> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Failure::input(format!("{flag}: must be a positive number, got {}", offcrane::message::number(v))))
-    }
-}
-
-/// Applies the command-line overrides to a loaded scenario.
-pub fn apply_overrides(sc: &mut Scenario, a: &RunArgs) -> Result<(), Failure> {
-    apply_overrides_keeping(sc, a, !a.no_timeseries)
-}
-
-/// [`apply_overrides`] for a run that keeps its time series if `keep`.
-pub fn apply_overrides_keeping(sc: &mut Scenario, a: &RunArgs, keep: bool) -> Result<(), Failure> {
-    let case = &mut sc.case;
-    if a.no_shock_absorber {
-        case.shock_absorber = false;
-    }
-    if let Some(t) = a.t_end {
-        case.run.t_end = positive("--t-end", t)?;
-        case.run.output_interval = case.run.output_interval.min(case.run.t_end);
-    }
-    let current = case.run.integrator;
-    let kind = a.integrator.unwrap_or(match current {
-        IntegratorChoice::Rk4 { .. } => IntegratorArg::Rk4,
-        IntegratorChoice::Adaptive { .. } => IntegratorArg::Adaptive,
-        IntegratorChoice::Stiff { .. } => IntegratorArg::Stiff,
-    });
-    case.run.integrator = match kind {
-        IntegratorArg::Rk4 => {
-            if a.rtol.is_some() {
-                return Err(Failure::input("--rtol: only for --integrator adaptive"));
-            }
-            let step = match (a.step, current) {
-                (Some(h), _) => positive("--step", h)?,
-                (None, IntegratorChoice::Rk4 { step }) => step,
-                (None, _) => IntegratorChoice::DEFAULT_RK4_STEP,
-            };
-            IntegratorChoice::Rk4 { step }
-        }
-        IntegratorArg::Adaptive | IntegratorArg::Stiff => {
-            if a.step.is_some() {
-                return Err(Failure::input("--step: only for --integrator rk4"));
-            }
-            let switching = !matches!(
-                (kind, current),
-                (IntegratorArg::Adaptive, IntegratorChoice::Adaptive { .. })
-                    | (IntegratorArg::Stiff, IntegratorChoice::Stiff { .. })
-            );
-            let default_rtol = if kind == IntegratorArg::Stiff {
-                IntegratorChoice::DEFAULT_STIFF_RTOL
-            } else {
-                IntegratorChoice::DEFAULT_RTOL
-            };
-            let (rtol0, atol) = match current {
-                IntegratorChoice::Adaptive { atol, .. } | IntegratorChoice::Stiff { atol, .. } if switching => {
-                    (default_rtol, atol)
-                }
-                IntegratorChoice::Adaptive { rtol, atol } | IntegratorChoice::Stiff { rtol, atol } => (rtol, atol),
-                _ => (default_rtol, IntegratorChoice::DEFAULT_ATOL),
-            };
-            let rtol = match a.rtol {
-                Some(r) if r.is_finite() && r > 0.0 && r < 0.1 => r,
-                Some(r) => return Err(Failure::input(format!("--rtol: must lie between 0 and 0.1, got {r}"))),
-                None => rtol0,
-            };
-            if kind == IntegratorArg::Stiff {
-                IntegratorChoice::Stiff { rtol, atol }
-            } else {
-                IntegratorChoice::Adaptive { rtol, atol }
-            }
-        }
-    };
-    // The bounds of [run] (docs/scenario.md), after the overrides: a run's
-    // length, tolerances and step, and, if its time series is kept, the
-    // number of its rows.
-    let flag_of = |key: &'static str| match key {
-        "run.t_end_s" | "run.output_interval_s" if a.t_end.is_some() => "--t-end",
-        "run.rtol" if a.rtol.is_some() => "--rtol",
-        "run.step_s" if a.step.is_some() => "--step",
-        key => key,
-    };
-    // A key the file set is named with the file.
-    let named = |key: &'static str| match flag_of(key) {
-        flag if flag.starts_with("--") => flag.to_string(),
-        key => format!("{}: {key}", a.scenario.display()),
-    };
-    if let Err(e) = offcrane::scenario::check_work(&case.run) {
-        return Err(Failure::input(format!("{}: {}", named(e.key), e.message)));
-    }
-    if keep {
-        if let Err(e) = offcrane::scenario::check_time_series(case.run.t_end, case.run.output_interval) {
-            return Err(Failure::input(format!(
-                "{}: {}; or keep no time series (--no-timeseries)",
-                named(e.key),
-                e.message
-            )));
-        }
-    }
-    Ok(())
-}
 
 /// Runs a scenario with a progress bar, keeping its time series unless
 /// `keep` is false; it stops within one step once `cancel` is set (by
@@ -227,19 +42,6 @@ pub fn run_with_progress(
     Ok(out)
 }
 
-/// The files `offcrane run` writes into `--out`.
-pub const RUN_OUTPUTS: [&str; 6] = ["timeseries.csv", "summary.json", "plots.png", "plots.svg", "sea.png", "sea.svg"];
-
-/// The files of `offcrane run` with and without `--realisations`
-/// ([`RUN_OUTPUTS`] and [`REALISATION_OUTPUTS`]): either removes all of
-/// them from `--out` before it starts, so that `--no-plots` leaves no
-/// earlier plots, a failed or interrupted run no earlier results, and a
-/// run's `summary.json` never stands beside another run's
-/// `statistics.json`.
-pub fn run_folder_files() -> Vec<&'static str> {
-    RUN_OUTPUTS.iter().chain(&REALISATION_OUTPUTS).copied().collect()
-}
-
 /// `offcrane run`.
 pub fn execute(a: RunArgs) -> Result<(), Failure> {
     let cancel = interrupt::token();
@@ -262,7 +64,7 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
     // A case in a sea state: the standards' factors beside the simulation.
     if let Some(rep) = sea_standards(&sc, a.quiet) {
         let f = offcrane::standards::simulated_dynamic_factor(&out.summary, sc.case.load.mass, sc.crane.gravity);
-        out.summary.standards = Some(offcrane::standards::StandardsReport { simulated_dynamic_factor: Some(f), ..rep });
+        out.standards = Some(offcrane::standards::StandardsReport { simulated_dynamic_factor: Some(f), ..rep });
     }
     // Plots first, summary.json last: its presence marks a complete set.
     if keep && !a.no_plots {
@@ -271,7 +73,9 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
         // A case in a sea state: the sea-state figure with the lift.
         if sc.case.sea.is_some() {
             let interval = crate::sea::DEFAULT_INTERVAL.min(sc.case.run.t_end);
-            let p = offcrane::excitation::preview(&sc.case, sc.crane.gravity, sc.case.run.t_end, interval)
+            let p = sc
+                .case
+                .sea_preview(sc.crane.gravity, sc.case.run.t_end, interval)
                 .map_err(|e| Failure { message: format!("{}: sea state: {e}", a.scenario.display()), code: 1 })?
                 .expect("the case has a sea state");
             let fig = crate::sea::figure(&sc, &p, Some((&out.samples, out.summary.lift_off_t_s)));
@@ -282,35 +86,12 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
         simulate::write_outputs(&a.out, &out)?;
     } else {
         let [_, json] = offcrane::output::RUN_FILES;
-        offcrane::results::write_summary(&a.out.join(json), &out.summary).map_err(offcrane::Error::from)?;
+        out.report().write(&a.out.join(json)).map_err(offcrane::Error::from)?;
     }
     if !a.quiet {
         print_summary(&a.out, &out);
     }
     Ok(())
-}
-
-/// The standards' report at the sea state's Hs for a case with a `[sea]`
-/// table (`None` without one); a case the standards do not cover (a crane
-/// base moved by its own series) gets a warning instead, unless `quiet`.
-pub fn sea_standards(sc: &Scenario, quiet: bool) -> Option<offcrane::standards::StandardsReport> {
-    let sea = sc.case.sea.as_ref()?;
-    match offcrane::standards::report(sc, sea.state.hs) {
-        Ok(rep) => {
-            if !quiet {
-                for w in &rep.warnings {
-                    eprintln!("warning: {}", one_line(w));
-                }
-            }
-            Some(rep)
-        }
-        Err(e) => {
-            if !quiet {
-                eprintln!("warning: no standards' factors in the summary: {}", one_line(&e.to_string()));
-            }
-            None
-        }
-    }
 }
 
 /// "with shock absorber" or "without shock absorber".

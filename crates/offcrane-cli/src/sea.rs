@@ -133,7 +133,9 @@ pub fn execute(a: SeaArgs) -> Result<(), Failure> {
         )));
     }
     output::prepare_folder(&a.out, &SEA_OUTPUTS).map_err(Failure::output_folder)?;
-    let m = SeaMotion::new(&sc.case, sc.crane.gravity)
+    let m = sc
+        .case
+        .sea_motion(sc.crane.gravity)
         .map_err(|e| Failure { message: format!("{}: sea state: {e}", a.scenario.display()), code: 1 })?
         .expect("the case has a sea state");
 

@@ -21,23 +21,7 @@ use crate::runs::Runs;
 use crate::sea_view::SeaView;
 use crate::sweep_view::{SweepAction, SweepView};
 
-/// The folder of the shipped examples.
-pub fn examples_dir() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples"))
-}
-
-/// The shipped load cases (`examples/*.toml` that are case files), by name.
-pub fn examples() -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = std::fs::read_dir(examples_dir())
-        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
-        .unwrap_or_default();
-    out.retain(|p| {
-        p.extension().is_some_and(|e| e == "toml")
-            && matches!(offcrane::scenario::file_kind(p), Ok(offcrane::scenario::FileKind::Case))
-    });
-    out.sort();
-    out
-}
+pub use crate::examples::{examples, examples_dir};
 
 /// The main area's views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

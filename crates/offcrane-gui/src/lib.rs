@@ -8,6 +8,7 @@ pub mod characteristic_view;
 pub mod crane_view;
 pub mod design_view;
 pub mod docs;
+pub mod examples;
 pub mod export;
 pub mod filedialog;
 pub mod forms;

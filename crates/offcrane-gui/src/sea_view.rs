@@ -1,6 +1,6 @@
 //! The sea state tab: the `[sea]` and `[vessel.raos]` keys of the case
 //! being edited in forms (validated by the library like every edit), the
-//! preview of the sea state before the run (`excitation::preview`: the
+//! preview of the sea state before the run (`LoadCase::sea_preview`: the
 //! spectrum with its components, the wave elevation and the deck motion),
 //! the design standards' figures at the sea state's Hs from the case alone
 //! (`standards::report`, on a worker thread whenever the case changes),
@@ -78,7 +78,7 @@ pub fn lc5_sea() -> Table {
 /// The shipped RAO table as a case file in the folder of `case_file` names
 /// it: by its name beside the shipped examples, else by its absolute path.
 pub fn shipped_rao_file(case_file: &Path) -> String {
-    let shipped = crate::app::examples_dir().join(SHIPPED_RAO_FILE);
+    let shipped = crate::examples::examples_dir().join(SHIPPED_RAO_FILE);
     let shipped = shipped.canonicalize().unwrap_or(shipped);
     let dir = match case_file.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_owned(),
@@ -598,8 +598,7 @@ impl SeaView {
         if stale {
             let started = Instant::now();
             let t_end = scenario.case.run.t_end;
-            let result =
-                excitation::preview(&scenario.case, gravity, t_end, preview_interval(t_end)).map_err(|e| e.to_string());
+            let result = scenario.case.sea_preview(gravity, t_end, preview_interval(t_end)).map_err(|e| e.to_string());
             self.preview = Some(PreviewCache { case: scenario.case.clone(), gravity, result, took: started.elapsed() });
         }
         &self.preview.as_ref().expect("just computed").result
@@ -805,7 +804,7 @@ impl SeaView {
                     p.rows.len(),
                 ))
                 .on_hover_text(format!(
-                    "excitation::preview, computed on the window's thread in {:.1} ms",
+                    "LoadCase::sea_preview, computed on the window's thread in {:.1} ms",
                     took.as_secs_f64() * 1e3
                 ));
                 preview_plots(ui, &p, &scenario.case);
@@ -1542,7 +1541,7 @@ mod tests {
         let e = lc5();
         let s = e.scenario().unwrap();
         let started = Instant::now();
-        let p = excitation::preview(&s.case, s.crane.gravity, 30.0, preview_interval(30.0)).unwrap().unwrap();
+        let p = s.case.sea_preview(s.crane.gravity, 30.0, preview_interval(30.0)).unwrap().unwrap();
         let took = started.elapsed();
         eprintln!("preview of {} rows, {} components: {took:?}", p.rows.len(), p.waves.len());
         assert!(took < Duration::from_millis(250), "{took:?}");

@@ -40,14 +40,18 @@ fn rhs_flexible(c: &mut Criterion) {
     for n4 in [7, 14, 28, 56] {
         let mut sc = lc2(true);
         sc.case.structure = Discretization { pedestal: 4, a_frame: 3, boom: n4 };
-        let mut model = CraneModel::new(&sc).unwrap();
-        let y = model.initial_state().unwrap().y;
+        let mut first = CraneModel::new(&sc).unwrap();
+        let y = first.initial_state().unwrap().y;
         let mut dy = vec![0.0; y.len()];
         for f in [Formulation::Recursive, Formulation::Trace] {
             if f == Formulation::Trace && n4 > 28 {
                 continue; // minutes per sample set; the trend is clear by 28
             }
-            model.set_formulation(f);
+            // The same crane in a run of formulation f (the case's choice).
+            let mut case = sc.case.clone();
+            case.run.formulation = f;
+            let mut model = CraneModel::for_case(first.crane().clone(), &case).unwrap();
+            model.set_run_state(first.run_state().clone()); // the hoist rope paid out
             let name = format!("{}/n4={n4}", if f == Formulation::Recursive { "recursive" } else { "trace" });
             g.bench_function(name, |b| b.iter(|| model.rhs(black_box(1.0), black_box(&y), &mut dy)));
         }

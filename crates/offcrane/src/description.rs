@@ -26,19 +26,9 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// Serde for a point or vector as an array `[x, y, z]`.
-mod vec3 {
-    use nalgebra::Vector3;
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    pub fn serialize<S: Serializer>(v: &Vector3<f64>, s: S) -> Result<S::Ok, S::Error> {
-        [v.x, v.y, v.z].serialize(s)
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vector3<f64>, D::Error> {
-        <[f64; 3]>::deserialize(d).map(Vector3::from)
-    }
-}
+use crate::kinematics::vec3;
+// The excitation's own data, part of a load case.
+pub use crate::excitation::{Harmonic, RigidMotion};
 
 /// The crane: structure, shock absorber, ropes and hoist winch.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -539,34 +529,6 @@ pub enum CapacityError {
     },
 }
 
-/// One term A·sin(ω·t + φ) of a pseudo-harmonic series (3.2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Harmonic {
-    /// Amplitude A, m for translations, rad for rotations.
-    pub amplitude: f64,
-    /// Circular frequency ω, rad/s.
-    pub omega: f64,
-    /// Phase φ, rad.
-    pub phase: f64,
-}
-
-/// Prescribed motion of a rigid frame ({A} or {D}) in {0}:
-/// ⁰T = Trans(p₀ + v·t + (x, y, z)) · Rz(yaw) · Ry(pitch) · Rx(roll), each of
-/// the six coordinates a series (3.2).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct RigidMotion {
-    /// Position p₀ of the frame's origin at rest, in {0}, m.
-    #[serde(with = "vec3")]
-    pub rest_position: Vector3<f64>,
-    /// Uniform drift velocity v, m/s (a vessel under way). Zero for the
-    /// paper's cases.
-    #[serde(with = "vec3")]
-    pub velocity: Vector3<f64>,
-    /// Series for surge, sway, heave (m) and roll, pitch, yaw (rad), in that
-    /// order. An empty series is a coordinate at rest.
-    pub series: [Vec<Harmonic>; 6],
-}
-
 /// The wave spectrum of a sea state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum SpectrumKind {
@@ -1050,6 +1012,63 @@ pub struct LoadCase {
     pub boom: BoomStart,
     /// Run settings.
     pub run: RunSettings,
+}
+
+impl LoadCase {
+    /// The motions of the crane base {A} and of the supply vessel {D} that
+    /// the case prescribes: their series, or, with a sea state, the waves
+    /// of its realisation through their RAOs (a base without RAOs keeps its
+    /// series, which a fixed platform has none of); gravity `gravity` m/s²
+    /// sets the waves' dispersion.
+    pub fn motions(
+        &self,
+        gravity: f64,
+    ) -> Result<(crate::excitation::FrameMotion, crate::excitation::FrameMotion), crate::excitation::RaoError> {
+        use crate::excitation::{sea_motion, FrameMotion};
+        let Some(sea) = &self.sea else {
+            return Ok((FrameMotion::from(&self.base), FrameMotion::from(&self.vessel)));
+        };
+        let waves = sea.state.waves(gravity);
+        let headings = sea.state.directions();
+        let vessel = sea_motion(&self.vessel, &sea.vessel.table, &sea.vessel.origin, &waves, &headings, gravity)?;
+        let base = match &sea.base {
+            Some(raos) => sea_motion(&self.base, &raos.table, &raos.origin, &waves, &headings, gravity)?,
+            None => FrameMotion::from(&self.base),
+        };
+        Ok((base, vessel))
+    }
+
+    /// The case's sea state ready to be previewed without the crane
+    /// (`None` without one), with gravity `gravity` m/s².
+    pub fn sea_motion(
+        &self,
+        gravity: f64,
+    ) -> Result<Option<crate::excitation::SeaMotion>, crate::excitation::RaoError> {
+        let Some(sea) = &self.sea else { return Ok(None) };
+        let state = &sea.state;
+        let (base, vessel) = self.motions(gravity)?;
+        Ok(Some(crate::excitation::SeaMotion::new(
+            state.density(crate::excitation::SeaMotion::SPECTRUM_POINTS),
+            state.waves(gravity),
+            &state.directions(),
+            base,
+            vessel,
+            self.vessel.rest_position + sea.vessel.origin,
+            self.load.resting_point,
+            gravity,
+        )))
+    }
+
+    /// The preview of the case's sea state (`None` without one) from t = 0
+    /// to `duration` s every `interval` s, with gravity `gravity` m/s².
+    pub fn sea_preview(
+        &self,
+        gravity: f64,
+        duration: f64,
+        interval: f64,
+    ) -> Result<Option<crate::excitation::SeaPreview>, crate::excitation::RaoError> {
+        Ok(self.sea_motion(gravity)?.map(|m| m.preview(duration, interval)))
+    }
 }
 
 /// A crane and a load case together: everything a run needs.

@@ -202,6 +202,22 @@ impl Motion4 {
     }
 }
 
+/// Serde for a point or vector as an array `[x, y, z]`.
+pub(crate) mod vec3 {
+    use nalgebra::Vector3;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    /// `v` as `[x, y, z]`.
+    pub fn serialize<S: Serializer>(v: &Vector3<f64>, s: S) -> Result<S::Ok, S::Error> {
+        [v.x, v.y, v.z].serialize(s)
+    }
+
+    /// `[x, y, z]` as a vector.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vector3<f64>, D::Error> {
+        <[f64; 3]>::deserialize(d).map(Vector3::from)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -89,5 +89,5 @@ pub use model::{Crane, CraneBuild, CraneModel, HoistKind};
 pub use results::{Column, Sample, Summary, COLUMNS};
 pub use scenario::load_scenario;
 pub use simulate::{
-    run, CancelToken, CsvSink, NoSamples, Progress, RunOutput, RunStatus, SampleSink, Simulation, Thinned,
+    run, CancelToken, CsvSink, NoSamples, Progress, RunOutput, RunStatus, SampleSink, Simulation, Snapshot, Thinned,
 };

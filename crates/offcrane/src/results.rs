@@ -567,7 +567,9 @@ impl SummaryPeaks {
     }
 }
 
-/// The summary of a run, as written to `summary.json`.
+/// The summary of a run: `summary.json` holds it, with the standards'
+/// factors beside it for a case in a sea state
+/// ([`crate::simulate::RunReport`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)] // units in field names: N for newton
 pub struct Summary {
@@ -640,11 +642,6 @@ pub struct Summary {
     pub newton_iterations: usize,
     /// Wall-clock time of the integration alone, s.
     pub solver_wall_s: f64,
-    /// The design standards' dynamic factors for the case (set by the
-    /// caller, [`crate::standards::report`], for a case with a sea state;
-    /// `None` otherwise and left out of `summary.json`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub standards: Option<crate::standards::StandardsReport>,
 }
 
 fn is_zero(n: &usize) -> bool {

@@ -20,8 +20,9 @@ use crate::forces::contact::LoadMode;
 use crate::integrators::{
     Dopri5, Integration, IntegrationError, Method, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats, StepOutcome,
 };
-use crate::model::{Crane, CraneModel, Drawing, EventLog, InitialState};
+use crate::model::{Crane, CraneModel, Drawing, EventLog, InitialState, RunState};
 use crate::results::{self, CsvWriter, Sample, Summary, SummaryPeaks};
+use crate::standards::StandardsReport;
 
 /// Asks a [`Simulation`] to stop, from any thread: cheap to clone, all
 /// clones share one flag. The run stops within one integration step of
@@ -227,6 +228,45 @@ pub struct RunOutput {
     pub stats: Stats,
     /// Completed, or cancelled with the time reached.
     pub status: RunStatus,
+    /// The design standards' dynamic factors for the case, beside the
+    /// run's (set by the caller, [`crate::standards::report`], for a case
+    /// with a sea state; `None` otherwise). `summary.json` holds them after
+    /// the summary's keys ([`RunReport`]).
+    pub standards: Option<StandardsReport>,
+}
+
+/// What `summary.json` holds: a run's [`Summary`] and, for a case in a sea
+/// state, the standards' factors beside it under the key `standards`
+/// (left out when there are none).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct RunReport<'a> {
+    /// The run's summary, its keys at the top level.
+    #[serde(flatten)]
+    pub summary: &'a Summary,
+    /// The standards' factors for the case.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub standards: Option<&'a StandardsReport>,
+}
+
+impl RunReport<'_> {
+    /// The report as pretty JSON, with a final newline.
+    pub fn json(&self) -> std::io::Result<String> {
+        let text = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
+        Ok(text + "\n")
+    }
+
+    /// Writes the report to `path`, whole ([`crate::output`]: a temporary
+    /// file, then a rename).
+    pub fn write(&self, path: &Path) -> Result<(), crate::output::OutputError> {
+        crate::output::write_with(path, |w| w.write_all(self.json()?.as_bytes()))
+    }
+}
+
+impl RunOutput {
+    /// Its report, as `summary.json` holds it.
+    pub fn report(&self) -> RunReport<'_> {
+        RunReport { summary: &self.summary, standards: self.standards.as_ref() }
+    }
 }
 
 /// Why a sample cannot be a result: a value that is not finite, or a load
@@ -340,6 +380,30 @@ impl Progress {
     /// Whether the run is over.
     pub fn is_done(&self) -> bool {
         self.status.is_some()
+    }
+}
+
+/// The state of a [`Simulation`] at one instant ([`Simulation::snapshot`]),
+/// to continue it later from there ([`Simulation::restore`]).
+#[derive(Debug, Clone)]
+pub struct Snapshot {
+    run: RunState,
+    integration: Option<Integration<Method>>,
+    method: Option<Method>,
+    init: InitialState,
+    peaks: SummaryPeaks,
+    status: Option<RunStatus>,
+    /// What it may be restored into: the state's dimension, the case's
+    /// name and the crane's build.
+    dim: usize,
+    case: String,
+    build: crate::model::CraneBuild,
+}
+
+impl Snapshot {
+    /// Simulated time of the snapshot, s.
+    pub fn t(&self) -> f64 {
+        self.integration.as_ref().map_or(0.0, |i| i.t())
     }
 }
 
@@ -473,6 +537,56 @@ impl Simulation {
         self.integration.as_ref().map_or(&self.init.y, |i| i.state())
     }
 
+    /// The state of the run, as one value: the model's discrete state
+    /// ([`RunState`]: the load's mode, braking, the drum held, the event log
+    /// so far), the integration's (the continuous state y = [q, q̇], the
+    /// step size, the event functions' signs, the method's own state and
+    /// the counts) and the summary's peaks so far. [`Simulation::restore`]
+    /// puts it back, and the run goes on from there bit for bit as it went
+    /// on from here.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            run: self.model.run_state().clone(),
+            integration: self.integration.clone(),
+            method: self.method.clone(),
+            init: self.init.clone(),
+            peaks: self.peaks,
+            status: self.status,
+            dim: self.model.dim(),
+            case: self.labels.case.clone(),
+            build: self.model.crane().build(),
+        }
+    }
+
+    /// Puts the run back to `snapshot`, taken from this run or from another
+    /// run of the same case on a crane of the same build (e.g. a fresh
+    /// [`Simulation::on_crane`] of it): the next step continues from the
+    /// snapshot's state as the run it was taken from did. A snapshot of
+    /// another case or crane build is refused. The wall-clock time and the
+    /// cancel token are this run's.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error> {
+        let build = self.model.crane().build();
+        if snapshot.case != self.labels.case || snapshot.build != build || snapshot.dim != self.model.dim() {
+            return Err(Error::Model(crate::model::ModelError::Mismatch(format!(
+                "a snapshot of case \"{}\" ({} state components) cannot restore a run of case \"{}\" \
+                 ({} state components){}",
+                snapshot.case,
+                snapshot.dim,
+                self.labels.case,
+                self.model.dim(),
+                if snapshot.build != build { " on a crane of another build" } else { "" }
+            ))));
+        }
+        self.model.set_run_state(snapshot.run.clone());
+        self.integration = snapshot.integration.clone();
+        self.method = snapshot.method.clone();
+        self.init = snapshot.init.clone();
+        self.peaks = snapshot.peaks;
+        self.status = snapshot.status;
+        self.fault = None;
+        Ok(())
+    }
+
     /// Where the run stands.
     pub fn progress(&self) -> Progress {
         Progress { t: self.t(), t_end: self.settings.t_end, status: self.status }
@@ -595,7 +709,6 @@ impl Simulation {
             events: stats.events,
             newton_iterations: init.newton_iterations,
             solver_wall_s: self.wall.as_secs_f64(),
-            standards: None,
         }
     }
 
@@ -614,6 +727,7 @@ impl Simulation {
             log: self.model.log().clone(),
             stats: self.stats(),
             status: self.status.unwrap_or(RunStatus::Cancelled { t_s: self.t() }),
+            standards: None,
         }
     }
 }
@@ -658,6 +772,6 @@ pub fn write_outputs(dir: &Path, output: &RunOutput) -> Result<(), Error> {
     })?;
     let [csv, json] = crate::output::RUN_FILES;
     results::write_csv(&dir.join(csv), &output.samples)?;
-    results::write_summary(&dir.join(json), &output.summary)?;
+    output.report().write(&dir.join(json))?;
     Ok(())
 }

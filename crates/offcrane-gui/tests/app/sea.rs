@@ -39,9 +39,8 @@ fn the_preview_shows_the_library_realised_hs() {
     let h = lc5_sea_tab();
     let s = scenario(&h);
     let t_end = s.case.run.t_end;
-    let expected = offcrane::excitation::preview(&s.case, s.crane.gravity, t_end, preview_interval(t_end))
-        .unwrap()
-        .expect("LC-5 has a sea state");
+    let expected =
+        s.case.sea_preview(s.crane.gravity, t_end, preview_interval(t_end)).unwrap().expect("LC-5 has a sea state");
     assert_eq!(h.state().sea.preview(), Some(&expected));
     assert_eq!(expected.rows.len(), 601, "30 s every 0.05 s");
     assert_eq!(expected.waves.len(), 200);
@@ -327,7 +326,7 @@ fn a_sea_state_is_added_and_removed() {
 fn a_recorded_elevation_replaces_the_spectrum_and_back() {
     let mut h = lc5_sea_tab();
     let spectral = scenario(&h);
-    let p = offcrane::excitation::preview(&spectral.case, spectral.crane.gravity, 300.0, 0.1).unwrap().unwrap();
+    let p = spectral.case.sea_preview(spectral.crane.gravity, 300.0, 0.1).unwrap().unwrap();
     let dir = std::env::temp_dir().join(format!("offcrane-gui-record-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("lc5-elevation.csv");
@@ -359,9 +358,7 @@ fn a_recorded_elevation_replaces_the_spectrum_and_back() {
     assert_eq!(record.samples.len(), p.rows.len());
     assert!(shows(&h, "the record file is found"));
     let expected =
-        offcrane::excitation::preview(&s.case, s.crane.gravity, s.case.run.t_end, preview_interval(s.case.run.t_end))
-            .unwrap()
-            .unwrap();
+        s.case.sea_preview(s.crane.gravity, s.case.run.t_end, preview_interval(s.case.run.t_end)).unwrap().unwrap();
     assert_eq!(h.state().sea.preview(), Some(&expected));
 
     h.get_by_label("a spectrum").click();

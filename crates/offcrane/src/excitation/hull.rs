@@ -171,6 +171,11 @@ pub const DRAUGHT_RANGE_M: (f64, f64) = (0.1, 40.0);
 /// The range of the transverse metacentric height GM_T, m.
 pub const GM_T_RANGE_M: (f64, f64) = (0.01, 100.0);
 
+/// Gravity of a hull built with the defaults, m/s²: the crane
+/// description's default, `CraneDescription::DEFAULT_GRAVITY` (a test
+/// holds them equal; the excitation does not depend on the description).
+pub const DEFAULT_GRAVITY_M_S2: f64 = 9.81;
+
 /// Where the shipped table of [`BoxHull::supply_vessel_80m`] lives, from the
 /// repository's root.
 pub const SHIPPED_RAO_FILE: &str = "examples/supply-vessel-80m.rao.csv";
@@ -291,7 +296,7 @@ impl BoxHull {
             heave_damping_ratio: 0.20,
             roll_damping_ratio: 0.25,
             pitch_damping_ratio: 0.30,
-            gravity_m_s2: crate::description::CraneDescription::DEFAULT_GRAVITY,
+            gravity_m_s2: DEFAULT_GRAVITY_M_S2,
             water_density_kg_m3: 1025.0,
         }
     }
@@ -567,6 +572,11 @@ impl BoxHull {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_default_hull_has_the_crane_descriptions_default_gravity() {
+        assert_eq!(DEFAULT_GRAVITY_M_S2, crate::description::CraneDescription::DEFAULT_GRAVITY);
+    }
 
     #[test]
     fn series_match_the_closed_forms_where_both_hold() {

@@ -32,7 +32,7 @@ mod sea;
 mod waves;
 
 pub use hull::{BoxHull, HullError, BEAM_RANGE_M, DRAUGHT_RANGE_M, GM_T_RANGE_M, LENGTH_RANGE_M, SHIPPED_RAO_FILE};
-pub use preview::{preview, MotionRow, SeaMotion, SeaPreview};
+pub use preview::{MotionRow, SeaMotion, SeaPreview};
 pub use rao::{read_csv, read_wamit4, HeadingConvention, PhaseConvention, RaoError, RaoTable, COORDINATES};
 pub use record::{read_record_csv, ElevationRecord, RecordError, MIN_RECORD_SAMPLES, PERIODOGRAM_BANDS};
 pub use sea::{components, default_gamma, spread_directions, tz_over_tp, Discretisation, Spectrum};
@@ -40,8 +40,9 @@ pub use waves::{Rao, Wave, WaveMotion};
 
 use nalgebra::Vector3;
 
-use crate::description::{Harmonic, LoadCase, RigidMotion, VesselRaos};
-use crate::kinematics::{Axis, Motion4};
+use serde::{Deserialize, Serialize};
+
+use crate::kinematics::{vec3, Axis, Motion4};
 
 /// Value, rate and acceleration of one pseudo-harmonic series at time `t`.
 pub fn series(terms: &[Harmonic], t: f64) -> (f64, f64, f64) {
@@ -79,6 +80,34 @@ fn compose(
             m.then(&Motion4::rotation(axis, y, yd, ydd))
         },
     )
+}
+
+/// One term A·sin(ω·t + φ) of a pseudo-harmonic series (3.2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Harmonic {
+    /// Amplitude A, m for translations, rad for rotations.
+    pub amplitude: f64,
+    /// Circular frequency ω, rad/s.
+    pub omega: f64,
+    /// Phase φ, rad.
+    pub phase: f64,
+}
+
+/// Prescribed motion of a rigid frame ({A} or {D}) in {0}:
+/// ⁰T = Trans(p₀ + v·t + (x, y, z)) · Rz(yaw) · Ry(pitch) · Rx(roll), each of
+/// the six coordinates a series (3.2).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct RigidMotion {
+    /// Position p₀ of the frame's origin at rest, in {0}, m.
+    #[serde(with = "vec3")]
+    pub rest_position: Vector3<f64>,
+    /// Uniform drift velocity v, m/s (a vessel under way). Zero for the
+    /// paper's cases.
+    #[serde(with = "vec3")]
+    pub velocity: Vector3<f64>,
+    /// Series for surge, sway, heave (m) and roll, pitch, yaw (rad), in that
+    /// order. An empty series is a coordinate at rest.
+    pub series: [Vec<Harmonic>; 6],
 }
 
 impl RigidMotion {
@@ -215,35 +244,19 @@ pub fn through_raos(
 }
 
 /// The motion of a vessel resting as `rest` says (its series unused),
-/// moved by `waves` travelling towards `headings` through its RAOs `raos`.
+/// moved by `waves` travelling towards `headings` through the RAOs `table`
+/// about its RAO origin `rao_origin` (m, in the vessel's frame).
 pub fn sea_motion(
     rest: &RigidMotion,
-    raos: &VesselRaos,
+    table: &RaoTable,
+    rao_origin: &Vector3<f64>,
     waves: &[Wave],
     headings: &[f64],
     gravity: f64,
 ) -> Result<FrameMotion, RaoError> {
-    let origin = rest.rest_position + raos.origin;
-    let components = through_raos(&raos.table, waves, headings, &origin, gravity)?;
-    Ok(FrameMotion::Waves(WaveMotion::new(rest.rest_position, rest.velocity, components).with_pivot(raos.origin)))
-}
-
-/// The motions of the crane base {A} and of the supply vessel {D} that a
-/// load case prescribes: their series, or, with a sea state, the waves of
-/// its realisation through their RAOs (a base without RAOs keeps its
-/// series, which a fixed platform has none of).
-pub fn case_motions(case: &LoadCase, gravity: f64) -> Result<(FrameMotion, FrameMotion), RaoError> {
-    let Some(sea) = &case.sea else {
-        return Ok((FrameMotion::from(&case.base), FrameMotion::from(&case.vessel)));
-    };
-    let waves = sea.state.waves(gravity);
-    let headings = sea.state.directions();
-    let vessel = sea_motion(&case.vessel, &sea.vessel, &waves, &headings, gravity)?;
-    let base = match &sea.base {
-        Some(raos) => sea_motion(&case.base, raos, &waves, &headings, gravity)?,
-        None => FrameMotion::from(&case.base),
-    };
-    Ok((base, vessel))
+    let origin = rest.rest_position + rao_origin;
+    let components = through_raos(table, waves, headings, &origin, gravity)?;
+    Ok(FrameMotion::Waves(WaveMotion::new(rest.rest_position, rest.velocity, components).with_pivot(*rao_origin)))
 }
 
 #[cfg(test)]

@@ -4,8 +4,7 @@
 
 use nalgebra::Vector3;
 
-use super::{case_motions, FrameMotion, RaoError, Wave};
-use crate::description::LoadCase;
+use super::{FrameMotion, Wave};
 
 /// One instant of a previewed sea state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,7 +42,7 @@ const SPECTRUM_POINTS: usize = 400;
 
 /// A case's sea state ready to be previewed at any time, row by row, in
 /// memory that does not grow with the rows: its spectrum, its components
-/// and the motions they give ([`SeaMotion::row`]). [`preview`] collects
+/// and the motions they give ([`SeaMotion::row`]). [`SeaMotion::preview`] collects
 /// its rows; `offcrane sea` writes them as they are made.
 #[derive(Debug, Clone)]
 pub struct SeaMotion {
@@ -68,36 +67,37 @@ pub struct SeaMotion {
 }
 
 impl SeaMotion {
-    /// The sea state of `case` (`None` without one), with gravity
-    /// `gravity` m/s².
-    pub fn new(case: &LoadCase, gravity: f64) -> Result<Option<Self>, RaoError> {
-        let Some(sea) = &case.sea else { return Ok(None) };
-        let state = &sea.state;
-        let spectrum = state.density(SPECTRUM_POINTS);
-        let waves = state.waves(gravity);
+    /// A sea state's preview: its spectrum `spectrum` (ω rad/s, S m²·s/rad),
+    /// its components `waves` travelling towards `directions` (rad), the
+    /// motions of the base and the vessel they give, the vessel's RAO origin
+    /// at rest `rao_origin` (m, in {0}), the deck point under the hook
+    /// `resting_point` (m, in the vessel's frame) and gravity `gravity` m/s²
+    /// ([`crate::description::LoadCase::sea_motion`] takes them from a case).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        spectrum: Vec<(f64, f64)>,
+        waves: Vec<Wave>,
+        directions: &[f64],
+        base: FrameMotion,
+        vessel: FrameMotion,
+        rao_origin: Vector3<f64>,
+        resting_point: Vector3<f64>,
+        gravity: f64,
+    ) -> Self {
         let realised_hs = 4.0 * (waves.iter().map(|w| w.amplitude * w.amplitude / 2.0).sum::<f64>()).sqrt();
-        let (base, vessel) = case_motions(case, gravity)?;
-        let origin = case.vessel.rest_position + sea.vessel.origin;
         // Each component's phase lag per unit of ω²/g at the RAO origin.
-        let along = state
-            .directions()
+        let along = directions
             .iter()
             .map(|h| {
                 let (s, c) = h.sin_cos();
-                origin.x * c + origin.y * s
+                rao_origin.x * c + rao_origin.y * s
             })
             .collect();
-        Ok(Some(SeaMotion {
-            spectrum,
-            waves,
-            realised_hs,
-            along,
-            gravity,
-            base,
-            vessel,
-            resting_point: case.load.resting_point,
-        }))
+        SeaMotion { spectrum, waves, realised_hs, along, gravity, base, vessel, resting_point }
     }
+
+    /// The points of the spectrum in a preview.
+    pub const SPECTRUM_POINTS: usize = SPECTRUM_POINTS;
 
     /// The number of rows from t = 0 to `duration` s every `interval` s:
     /// ⌊duration/interval⌋ + 1, the i-th at t = i·`interval`.
@@ -125,11 +125,11 @@ impl SeaMotion {
     }
 }
 
-/// The preview of the sea state of `case` (`None` without one) from t = 0
-/// to `duration` s every `interval` s, with gravity `gravity` m/s²: the
-/// rows of [`SeaMotion`] collected ([`SeaMotion::rows`] of them).
-pub fn preview(case: &LoadCase, gravity: f64, duration: f64, interval: f64) -> Result<Option<SeaPreview>, RaoError> {
-    let Some(m) = SeaMotion::new(case, gravity)? else { return Ok(None) };
-    let rows = (0..SeaMotion::rows(duration, interval)).map(|i| m.row(i as f64 * interval)).collect();
-    Ok(Some(SeaPreview { spectrum: m.spectrum, waves: m.waves, realised_hs: m.realised_hs, rows }))
+impl SeaMotion {
+    /// The rows from t = 0 to `duration` s every `interval` s collected
+    /// ([`SeaMotion::rows`] of them).
+    pub fn preview(self, duration: f64, interval: f64) -> SeaPreview {
+        let rows = (0..SeaMotion::rows(duration, interval)).map(|i| self.row(i as f64 * interval)).collect();
+        SeaPreview { spectrum: self.spectrum, waves: self.waves, realised_hs: self.realised_hs, rows }
+    }
 }

@@ -41,40 +41,31 @@ impl CraneModel {
         let n = self.crane.layout.n;
         let mut qdd = std::mem::take(&mut self.ws.qdd);
         self.accelerations(t, y, &mut qdd);
-        if self.formulation == Formulation::Trace {
+        if self.given.formulation == Formulation::Trace {
             let (q, qd) = y.split_at(n);
-            let base = self.frame_motion(&self.base, t);
-            recursive::forward(&self.crane.tree, &base, self.crane.gravity, q, qd, &self.ws.inputs, &mut self.rcache);
-            self.ws.hoist.apply_point_forces(&self.crane.hoist_rope, self.last.hoist.tension, &mut self.rcache);
-            self.ws.luffing.apply_point_forces(&self.crane.luffing_rope, self.last.luffing.tension, &mut self.rcache);
+            let base = Self::frame_motion(&self.given.base, t, false);
+            let (hoist, luffing) = (self.ws.last.hoist.tension, self.ws.last.luffing.tension);
+            // The tree's kinematics only: the rope forces act along the
+            // directions of the run's own evaluation.
+            let ws = &mut self.ws;
+            recursive::forward(&self.crane.tree, &base, self.crane.gravity, q, qd, &ws.inputs, &mut ws.recursive);
+            self.ws.add_rope_forces(Formulation::Recursive, &self.crane, hoist, luffing);
         }
-        recursive::inverse_dynamics(&self.crane.tree, &mut self.rcache, Some(&qdd), &mut self.ws.e);
+        recursive::inverse_dynamics(&self.crane.tree, &mut self.ws.recursive, Some(&qdd), &mut self.ws.e);
         self.ws.qdd = qdd;
-        self.last_valid = false;
-        let (slew_moment, slew_force) = self.rcache.joint_force(self.crane.king);
-        let (m, f) = self.rcache.joint_force(self.crane.boom_root);
-        let r = self.rcache.joint_rotation(self.crane.boom_root);
+        self.ws.last_valid = false;
+        let (slew_moment, slew_force) = self.ws.recursive.joint_force(self.crane.king);
+        let (m, f) = self.ws.recursive.joint_force(self.crane.boom_root);
+        let r = self.ws.recursive.joint_rotation(self.crane.boom_root);
         Reactions { slew_force, slew_moment, pin_force: r * f, pin_moment: r * m }
     }
 
     /// The generalized-force residual r = Q − e that q̈ = 0 leaves at (t, y),
     /// for the coordinates `free` (tree: Q − e; load and drum: Q).
-    pub(super) fn residual(&mut self, t: f64, y: &[f64], free: &[usize], r: &mut [f64]) {
-        self.evaluate(t, y);
-        match self.formulation {
-            Formulation::Trace => trace::mass_matrix_and_bias(
-                &self.crane.tree,
-                &self.cache,
-                self.crane.gravity,
-                &mut self.ws.a,
-                &mut self.ws.e,
-            ),
-            // e less the ropes' generalized forces.
-            Formulation::Recursive => {
-                recursive::inverse_dynamics(&self.crane.tree, &mut self.rcache, None, &mut self.ws.e)
-            }
-        }
-        self.last_valid = false;
+    pub(super) fn residual(&mut self, pass: Pass, t: f64, y: &[f64], free: &[usize], r: &mut [f64]) {
+        self.evaluate_as(pass, t, y);
+        self.ws.bias(pass.formulation, &self.crane);
+        self.ws.last_valid = false;
         let tree = self.crane.layout.tree;
         for (slot, &i) in free.iter().enumerate() {
             r[slot] = if i < tree { self.ws.q_force[i] - self.ws.e[i] } else { self.ws.q_force[i] };
@@ -90,31 +81,22 @@ impl CraneModel {
         let lay = self.crane.layout;
         let n = lay.n;
         let mut free: Vec<usize> = (0..lay.tree).collect();
-        if self.mode == LoadMode::Air {
+        if self.state.mode == LoadMode::Air {
             free.extend(lay.load..lay.load + 3);
         }
         let nf = free.len();
         let names = self.state_names_for(&free);
-        self.frozen = true;
-        self.evaluate(0.0, y);
+        let pass = self.pass().frozen();
+        self.evaluate_as(pass, 0.0, y);
+        self.ws.mass_matrix(pass.formulation, &self.crane);
         let mut m = DMatrix::zeros(nf, nf);
-        match self.formulation {
-            Formulation::Recursive => recursive::mass_matrix(&self.crane.tree, &mut self.rcache, &mut self.ws.a),
-            Formulation::Trace => trace::mass_matrix_and_bias(
-                &self.crane.tree,
-                &self.cache,
-                self.crane.gravity,
-                &mut self.ws.a,
-                &mut self.ws.e,
-            ),
-        }
         for i in 0..lay.tree {
             for j in 0..lay.tree {
                 m[(i, j)] = self.ws.a[(i, j)];
             }
         }
         for slot in lay.tree..nf {
-            m[(slot, slot)] = self.load_mass;
+            m[(slot, slot)] = self.given.load_mass;
         }
         let mut k = DMatrix::zeros(nf, nf);
         let mut c = DMatrix::zeros(nf, nf);
@@ -124,62 +106,55 @@ impl CraneModel {
             for (target, offset, step) in [(&mut k, 0, 1e-7), (&mut c, n, 1e-6)] {
                 let h = step * if i == lay.psi || i < lay.tree { 1.0 } else { 10.0 };
                 work[offset + i] = y[offset + i] + h;
-                self.residual(0.0, &work, &free, &mut rp);
+                self.residual(pass, 0.0, &work, &free, &mut rp);
                 work[offset + i] = y[offset + i] - h;
-                self.residual(0.0, &work, &free, &mut rm);
+                self.residual(pass, 0.0, &work, &free, &mut rm);
                 work[offset + i] = y[offset + i];
                 for row in 0..nf {
                     target[(row, col)] = -(rp[row] - rm[row]) / (2.0 * h);
                 }
             }
         }
-        self.frozen = false;
-        self.last_valid = false;
+        self.ws.last_valid = false;
         Linearization { m, c, k, coordinates: free, names }
     }
 
     /// Points of the crane's outline in {0} at state y, as one polyline:
     /// pedestal, A-frame, luffing rope falls, boom, hook.
     pub fn skeleton(&mut self, t: f64, y: &[f64]) -> Vec<Vector3<f64>> {
-        let formulation = self.formulation;
-        self.formulation = Formulation::Recursive;
-        self.evaluate(t, y);
-        self.formulation = formulation;
-        self.last_valid = false;
-        let origin = |b: usize| self.rcache.pose(b).1;
+        self.evaluate_as(self.pass().recursive(), t, y);
+        self.ws.last_valid = false;
+        let origin = |b: usize| self.ws.recursive.pose(b).1;
         let mut pts: Vec<Vector3<f64>> = self.crane.members[0].elements.iter().map(|&b| origin(b)).collect();
-        pts.push(self.rcache.point_position(self.crane.king, &Vector3::zeros()));
+        pts.push(self.ws.recursive.point_position(self.crane.king, &Vector3::zeros()));
         pts.extend(self.crane.members[1].elements.iter().map(|&b| origin(b)));
         let lu = &self.ws.luffing.pos;
         pts.push(lu[1]); // apex
         pts.push(lu[2]); // bridle
-        pts.push(self.last.tip);
-        pts.push(self.last.load_position);
-        pts.push(self.last.tip);
+        pts.push(self.ws.last.tip);
+        pts.push(self.ws.last.load_position);
+        pts.push(self.ws.last.tip);
         pts.extend(self.crane.members[2].elements.iter().rev().map(|&b| origin(b)));
-        pts.push(self.rcache.point_position(self.crane.king, &Vector3::zeros()));
+        pts.push(self.ws.recursive.point_position(self.crane.king, &Vector3::zeros()));
         pts
     }
 
     /// Energy at (t, y) (meaningful on a fixed base).
     pub fn energy(&mut self, t: f64, y: &[f64]) -> Energy {
         // The energy functions (3.7), (3.10) live with the trace formulation.
-        let formulation = self.formulation;
-        self.formulation = Formulation::Trace;
-        self.evaluate(t, y);
-        self.formulation = formulation;
-        self.last_valid = false;
+        self.evaluate_as(Pass { formulation: Formulation::Trace, ..self.pass() }, t, y);
+        self.ws.last_valid = false;
         let lay = self.crane.layout;
-        let v = self.last.load_velocity;
+        let v = self.ws.last.load_velocity;
         let mut kinetic =
-            trace::kinetic_energy(&self.crane.tree, &self.cache) + 0.5 * self.load_mass * v.norm_squared();
+            trace::kinetic_energy(&self.crane.tree, &self.ws.trace) + 0.5 * self.given.load_mass * v.norm_squared();
         if let Some(d) = lay.drum {
             kinetic += 0.5 * self.crane.motor.drum_inertia * y[lay.n + d].powi(2);
         }
-        let gravity = trace::potential_energy(&self.crane.tree, &self.cache, self.crane.gravity)
-            + self.load_mass * self.crane.gravity * self.last.load_position.z;
+        let gravity = trace::potential_energy(&self.crane.tree, &self.ws.trace, self.crane.gravity)
+            + self.given.load_mass * self.crane.gravity * self.ws.last.load_position.z;
         let mut elastic =
-            self.crane.hoist_rope.energy(&self.last.hoist) + self.crane.luffing_rope.energy(&self.last.luffing);
+            self.crane.hoist_rope.energy(&self.ws.last.hoist) + self.crane.luffing_rope.energy(&self.ws.last.luffing);
         if let Some(u) = lay.stroke {
             elastic += self.crane.shock_absorber.energy(y[u]);
         }

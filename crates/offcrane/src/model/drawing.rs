@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use crate::forces::rope::{Rope, RopeState};
 use crate::kinematics::{apply, rigid_inverse};
 
-use super::{CraneModel, Formulation};
+use super::CraneModel;
 
 /// A point in {0}, m.
 pub type Point = [f64; 3];
@@ -172,10 +172,9 @@ impl CraneModel {
     /// formulation); afterwards [`CraneModel::last`] is the evaluation at
     /// (t, y), and the next right-hand side evaluates afresh.
     pub fn drawing(&mut self, t: f64, y: &[f64]) -> Drawing {
-        let formulation = self.formulation;
-        self.formulation = Formulation::Recursive;
-        self.evaluate(t, y);
-        let e = self.last;
+        let pass = self.pass().recursive();
+        self.evaluate_as(pass, t, y);
+        let e = self.ws.last;
         let structure = self.structure_points();
         // The same state with every sde rotation (and its rate) zero.
         let lay = self.crane.layout;
@@ -184,16 +183,15 @@ impl CraneModel {
             rest[i] = 0.0;
             rest[lay.n + i] = 0.0;
         }
-        self.evaluate(t, &rest);
+        self.evaluate_as(pass, t, &rest);
         let undeformed = self.structure_points();
-        self.formulation = formulation;
         // `last` is the state's evaluation again; the caches are not.
-        self.last = e;
-        self.last_valid = false;
+        self.ws.last = e;
+        self.ws.last_valid = false;
 
-        let deck = self.frame_motion(&self.vessel, t);
+        let deck = Self::frame_motion(&self.given.vessel, t, false);
         let local = apply(&rigid_inverse(&deck.pose), &e.load_position);
-        let under = apply(&deck.pose, &Vector3::new(local.x, local.y, self.resting_point.z));
+        let under = apply(&deck.pose, &Vector3::new(local.x, local.y, self.given.resting_point.z));
         let axis = |c: usize| point(&deck.pose.fixed_view::<3, 1>(0, c).into_owned());
         Drawing {
             t,
@@ -206,7 +204,7 @@ impl CraneModel {
             deck_point: point(&under),
             deck_axes: [axis(0), axis(1), axis(2)],
             deck_origin: point(&apply(&deck.pose, &Vector3::zeros())),
-            resting_point: point(&self.resting_point),
+            resting_point: point(&self.given.resting_point),
         }
     }
 
@@ -214,8 +212,8 @@ impl CraneModel {
     /// buffers of the last evaluation.
     fn structure_points(&self) -> Structure {
         let crane = &self.crane;
-        let origin = |b: usize| point(&self.rcache.pose(b).1);
-        let at = |(b, local): (usize, Vector3<f64>)| point(&self.rcache.point_position(b, &local));
+        let origin = |b: usize| point(&self.ws.recursive.pose(b).1);
+        let at = |(b, local): (usize, Vector3<f64>)| point(&self.ws.recursive.point_position(b, &local));
         let member = |i: usize| {
             let mut pts: Vec<Point> = crane.members[i].elements.iter().map(|&b| origin(b)).collect();
             pts.push(at(crane.member_ends[i]));

@@ -14,31 +14,31 @@ impl CraneModel {
         let n = lay.n;
         let mut y = vec![0.0; 2 * n];
         y[lay.psi] = self.crane.psi_ref;
-        let deck0 = self.vessel.motion(0.0);
-        let base0 = self.base.motion(0.0);
+        let deck0 = self.given.vessel.motion(0.0);
+        let base0 = self.given.base.motion(0.0);
         let mut free: Vec<usize> = (0..lay.tree).collect();
-        match self.load_start {
+        // The statics: base, deck and drives frozen in their t = 0 pose.
+        let frozen = self.pass().frozen();
+        match self.given.load_start {
             LoadStart::OnDeck { .. } | LoadStart::FixedToDeck { .. } => {
-                self.hoist_engaged = false;
-                let p = deck0.point(&self.resting_point).0;
+                self.state.hoist_engaged = false;
+                let p = deck0.point(&self.given.resting_point).0;
                 y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
             }
             LoadStart::InAir { below_tip, .. } => {
                 // Pay out rope so that the hook hangs `below_tip` under the
                 // tip in the undeformed crane at the start angle ψ₀.
-                self.hoist_engaged = false;
-                self.frozen = true;
-                self.evaluate(0.0, &y);
-                let tip = self.last.tip;
+                self.state.hoist_engaged = false;
+                self.evaluate_as(frozen, 0.0, &y);
+                let tip = self.ws.last.tip;
                 let hook = tip - Vector3::new(0.0, 0.0, below_tip);
                 y[lay.load..lay.load + 3].copy_from_slice(hook.as_slice());
-                self.evaluate(0.0, &y);
-                self.frozen = false;
-                self.hoist_unstretched0 = self.last.hoist.length;
-                self.hoist_engaged = true;
+                self.evaluate_as(frozen, 0.0, &y);
+                self.state.hoist_unstretched0 = self.ws.last.hoist.length;
+                self.state.hoist_engaged = true;
                 // Start from the stretch of the static hook load.
-                let c = self.crane.hoist_rope.stiffness(self.hoist_unstretched0);
-                let stretch = self.load_mass * self.crane.gravity / self.crane.hoist_falls / c;
+                let c = self.crane.hoist_rope.stiffness(self.state.hoist_unstretched0);
+                let stretch = self.given.load_mass * self.crane.gravity / self.crane.hoist_falls / c;
                 y[lay.load + 2] -= stretch / self.crane.hoist_falls;
                 free.extend(lay.load..lay.load + 3);
             }
@@ -48,21 +48,20 @@ impl CraneModel {
         // hangs on nothing, the drives stand at their t = 0 positions): the
         // first run on this crane finds it, the others take it, the same
         // numbers whatever the order of the runs.
-        let on_deck = !matches!(self.load_start, LoadStart::InAir { .. });
+        let on_deck = !matches!(self.given.load_start, LoadStart::InAir { .. });
         let pose_key: [u64; 16] = std::array::from_fn(|k| base0.pose.as_slice()[k].to_bits());
         let shared = self.crane.deck_equilibria.clone();
         let cached = on_deck
             .then(|| {
                 let list = shared.lock().unwrap_or_else(|p| p.into_inner());
                 list.iter()
-                    .find(|e| e.base_pose == pose_key && e.formulation == self.formulation)
+                    .find(|e| e.base_pose == pose_key && e.formulation == self.given.formulation)
                     .map(|e| (e.x.clone(), e.iterations))
             })
             .flatten();
         let x0: Vec<f64> = free.iter().map(|&i| y[i]).collect();
         let scale: Vec<f64> = free.iter().map(|&i| if i == lay.psi { 1.0 } else { 0.1 }).collect();
         let names = self.state_names_for(&free);
-        self.frozen = true;
         let result = if let Some((x, iterations)) = cached {
             Ok(statics::NewtonReport { x, iterations, residual: 0.0 })
         } else {
@@ -73,7 +72,7 @@ impl CraneModel {
                         work[i] = x[slot];
                     }
                     // Residual: the generalized forces that q̈ = 0 leaves unbalanced.
-                    self.residual(0.0, &work, &free, r);
+                    self.residual(frozen, 0.0, &work, &free, r);
                 },
                 &x0,
                 &scale,
@@ -81,14 +80,13 @@ impl CraneModel {
                 &names,
             )
         };
-        self.frozen = false;
         let report = result?;
         if on_deck {
             let mut list = shared.lock().unwrap_or_else(|p| p.into_inner());
-            if !list.iter().any(|e| e.base_pose == pose_key && e.formulation == self.formulation) {
+            if !list.iter().any(|e| e.base_pose == pose_key && e.formulation == self.given.formulation) {
                 list.push(DeckEquilibrium {
                     base_pose: pose_key,
-                    formulation: self.formulation,
+                    formulation: self.given.formulation,
                     x: report.x.clone(),
                     iterations: report.iterations,
                 });
@@ -97,18 +95,18 @@ impl CraneModel {
         for (slot, &i) in free.iter().enumerate() {
             y[i] = report.x[slot];
         }
-        match self.load_start {
+        match self.given.load_start {
             LoadStart::OnDeck { slack } | LoadStart::FixedToDeck { slack } => {
                 self.evaluate(0.0, &y);
-                self.hoist_unstretched0 = self.last.hoist.length + slack;
-                self.hoist_engaged = true;
+                self.state.hoist_unstretched0 = self.ws.last.hoist.length + slack;
+                self.state.hoist_engaged = true;
                 // The load moves with the deck.
-                let (_, v, _) = deck0.point(&self.resting_point);
+                let (_, v, _) = deck0.point(&self.given.resting_point);
                 y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
             }
             LoadStart::InAir { offset, .. } => {
                 self.evaluate(0.0, &y);
-                if self.last.hoist.tension <= 0.0 {
+                if self.ws.last.hoist.tension <= 0.0 {
                     return Err(ModelError::Initial("the hoist rope is slack in the hanging equilibrium".into()));
                 }
                 for j in 0..3 {
@@ -120,20 +118,20 @@ impl CraneModel {
                 y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
             }
         }
-        self.log = EventLog::default();
+        self.state.log = EventLog::default();
         self.evaluate(0.0, &y);
-        if self.last.hook_to_tip() <= self.crane.two_block_distance {
+        if self.ws.last.hook_to_tip() <= self.crane.two_block_distance {
             return Err(ModelError::Initial(format!(
                 "the hook starts {:.3} m from the tip sheave, within the anti-two-block distance of {} m \
                  (hoist_rope.two_block_distance_m)",
-                self.last.hook_to_tip(),
+                self.ws.last.hook_to_tip(),
                 self.crane.two_block_distance
             )));
         }
         Ok(InitialState {
             y,
             newton_iterations: report.iterations,
-            static_hook_load: self.load_mass * self.crane.gravity,
+            static_hook_load: self.given.load_mass * self.crane.gravity,
         })
     }
 

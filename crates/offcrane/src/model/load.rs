@@ -55,18 +55,18 @@ impl CraneModel {
         let position = Vector3::new(q[l], q[l + 1], q[l + 2]);
         let velocity = Vector3::new(qd[l], qd[l + 1], qd[l + 2]);
         let normal = deck_normal(deck);
-        let deck_point = match self.mode {
+        let deck_point = match self.state.mode {
             LoadMode::Resting(at) | LoadMode::Fixed(at) => deck.point(&at),
             LoadMode::Air => {
                 let local = apply(&rigid_inverse(&deck.pose), &position);
-                deck.point(&Vector3::new(local.x, local.y, self.resting_point.z))
+                deck.point(&Vector3::new(local.x, local.y, self.given.resting_point.z))
             }
         };
-        let support = match self.mode {
+        let support = match self.state.mode {
             LoadMode::Air => Vector3::zeros(),
-            _ => support_force(self.load_mass, &deck_point.2, self.crane.gravity, rope_on_load),
+            _ => support_force(self.given.load_mass, &deck_point.2, self.crane.gravity, rope_on_load),
         };
-        let height = height_above_deck(deck, &position, self.resting_point.z);
+        let height = height_above_deck(deck, &position, self.given.resting_point.z);
         Contact { position, velocity, normal, deck_point, support, height }
     }
 
@@ -76,20 +76,19 @@ impl CraneModel {
     pub(super) fn load_and_drum_accelerations(&self, qdd: &mut [f64]) {
         let lay = self.crane.layout;
         let l = lay.load;
-        match self.mode {
+        match self.state.mode {
             LoadMode::Air => {
                 for j in 0..3 {
-                    qdd[l + j] = self.ws.q_force[l + j] / self.load_mass;
+                    qdd[l + j] = self.ws.q_force[l + j] / self.given.load_mass;
                 }
             }
             LoadMode::Resting(_) | LoadMode::Fixed(_) => {
-                let a = self.last.deck_point.2;
+                let a = self.ws.last.deck_point.2;
                 qdd[l..l + 3].copy_from_slice(a.as_slice());
             }
         }
         if let Some(d) = lay.drum {
-            qdd[d] =
-                if self.frozen || self.drum_held { 0.0 } else { self.ws.q_force[d] / self.crane.motor.drum_inertia };
+            qdd[d] = if self.state.drum_held { 0.0 } else { self.ws.q_force[d] / self.crane.motor.drum_inertia };
         }
     }
 
@@ -98,10 +97,10 @@ impl CraneModel {
     pub(super) fn lift_off(&mut self, t: f64, y: &mut [f64], at: &Vector3<f64>) {
         let lay = self.crane.layout;
         let n = lay.n;
-        EventLog::record(&mut self.log.lift_offs, &mut self.log.unlisted, t);
-        self.mode = LoadMode::Air;
-        self.last_valid = false;
-        let (p, v, _) = self.vessel.motion(t).point(at);
+        EventLog::record(&mut self.state.log.lift_offs, &mut self.state.log.unlisted, t);
+        self.state.mode = LoadMode::Air;
+        self.ws.last_valid = false;
+        let (p, v, _) = self.given.vessel.motion(t).point(at);
         y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
         y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
     }
@@ -113,27 +112,27 @@ impl CraneModel {
         let lay = self.crane.layout;
         let n = lay.n;
         self.evaluate(t, y);
-        let e = self.last;
+        let e = self.ws.last;
         let relative = (e.load_velocity - e.deck_point.1).dot(&e.deck_normal);
         if relative < 0.0 {
             let landing = Landing { t_s: t, relative_speed_m_s: -relative };
-            EventLog::record(&mut self.log.landings, &mut self.log.unlisted, landing);
+            EventLog::record(&mut self.state.log.landings, &mut self.state.log.unlisted, landing);
         }
         // Perfectly plastic impact: rest on the deck where it landed.
-        let deck = self.vessel.motion(t);
+        let deck = self.given.vessel.motion(t);
         let mut local = apply(&rigid_inverse(&deck.pose), &e.load_position);
-        local.z = self.resting_point.z;
+        local.z = self.given.resting_point.z;
         let (p, v, _) = deck.point(&local);
         y[lay.load..lay.load + 3].copy_from_slice(p.as_slice());
         y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
-        self.mode = LoadMode::Resting(local);
-        self.last_valid = false;
+        self.state.mode = LoadMode::Resting(local);
+        self.ws.last_valid = false;
         // If the ropes already pull harder than the deck can hold,
         // it leaves again at once with the deck's velocity.
         self.evaluate(t, y);
-        if self.last.support_force.dot(&self.last.deck_normal) <= 0.0 {
-            self.mode = LoadMode::Air;
-            self.last_valid = false;
+        if self.ws.last.support_force.dot(&self.ws.last.deck_normal) <= 0.0 {
+            self.state.mode = LoadMode::Air;
+            self.ws.last_valid = false;
         }
     }
 }

@@ -43,12 +43,14 @@ use crate::trace::{self, TreeCache};
 mod analysis;
 mod drawing;
 mod equilibrium;
+mod formulation;
 mod load;
 mod points;
 mod stiff;
 
 pub use analysis::{Linearization, Reactions};
 pub use drawing::{Drawing, Point, RopeDrawing, Structure};
+use formulation::Pass;
 use points::PointBuffers;
 
 /// Where each coordinate sits in q.
@@ -264,8 +266,17 @@ fn working(on: bool) -> String {
     if on { "working" } else { "locked" }.to_string()
 }
 
+/// The scratch of a run's evaluations: the two formulations' caches, the
+/// buffers of the generalized forces, the rope points and the W-solve, and
+/// the last evaluation with its state (reused when the events are asked
+/// for at the point of the last right-hand side, every step end).
 #[derive(Debug, Clone)]
 struct Workspace {
+    trace: TreeCache,
+    recursive: RecursiveCache,
+    last: Evaluation,
+    last_y: Vec<f64>,
+    last_valid: bool,
     a: DMatrix<f64>,
     b: DVector<f64>,
     e: Vec<f64>,
@@ -444,46 +455,73 @@ struct DeckEquilibrium {
     iterations: usize,
 }
 
-/// A crane in one run: the shared [`Crane`], what the run imposes on it
-/// (base and vessel motion, slewing, luffing and hoist drives, the load,
-/// the anti-two-block action, the formulation) and everything that changes
-/// as the run goes (the load's mode, the event log, the hoist rope's
-/// unstretched length after the initial equilibrium, the braking after a
-/// two-block trip, caches and workspaces). It is the [`OdeSystem`] in the
-/// state y = [q, q̇] that the integrators step.
+/// A crane in one run: the shared, constant [`Crane`], what the run is
+/// given ([`RunInputs`]: motions, drives, load, formulation), the run's
+/// discrete state ([`RunState`]: the load's mode, braking, the drum held,
+/// the event log so far) and the scratch of its evaluations (the two
+/// formulations' caches, the workspaces, the last evaluation). It is the
+/// [`OdeSystem`] in the state y = [q, q̇] that the integrators step: the
+/// continuous state is the integrator's, the discrete state the model's,
+/// and the two together are a run's state ([`crate::Simulation::snapshot`]).
+/// The scratch never carries anything from one step to the next that the
+/// results depend on.
 #[derive(Debug, Clone)]
 pub struct CraneModel {
     crane: Arc<Crane>,
-    formulation: Formulation,
-    cache: TreeCache,
-    rcache: RecursiveCache,
-    /// Motion of the crane base {A} and of the supply vessel {D}.
-    base: FrameMotion,
-    vessel: FrameMotion,
-    slew: SpeedProfile,
-    luffing_drive: SpeedProfile,
-    hoist_drive: HoistDrive,
-    two_block_action: TwoBlockAction,
+    given: RunInputs,
+    state: RunState,
+    ws: Workspace,
+}
+
+/// What a run is given by its load case, constant for the run: the motion
+/// of the base {A} and of the supply vessel {D} (the sea's realisation
+/// included), the slew, luffing and hoist drives, the anti-two-block
+/// action, the load and the formulation of the equations.
+#[derive(Debug, Clone)]
+pub struct RunInputs {
+    /// The formulation of the structure's equations, chosen once for the run.
+    pub formulation: Formulation,
+    /// Motion of the crane base {A}.
+    pub base: FrameMotion,
+    /// Motion of the supply vessel {D}.
+    pub vessel: FrameMotion,
+    /// Slew angle rate profile, rad/s.
+    pub slew: SpeedProfile,
+    /// Luffing winch rope speed profile, m/s.
+    pub luffing: SpeedProfile,
+    /// The hoist drive.
+    pub hoist: HoistDrive,
+    /// What the anti-two-block limit does.
+    pub two_block: TwoBlockAction,
+    /// The load's mass, kg.
+    pub load_mass: f64,
+    /// The load's resting point in {D}, m.
+    pub resting_point: Vector3<f64>,
+    /// How the load starts.
+    pub load_start: LoadStart,
+}
+
+/// The discrete state of a run: what changes at the events (and once at
+/// the start), beside the continuous state y = [q, q̇] that the integrator
+/// holds. Plain data; a copy restores the run's discrete state exactly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunState {
+    /// The load in the air, resting on the deck or fixed to it.
+    pub mode: LoadMode,
     /// After a two-block trip: the kinematic hoist's deceleration.
     braking: Option<Braking>,
     /// After a two-block trip: the force-driven hoist's drum is held.
-    drum_held: bool,
+    pub drum_held: bool,
     /// The run is over (a two-block trip that ends it).
-    finished: bool,
-    hoist_unstretched0: f64,
-    hoist_engaged: bool,
-    load_mass: f64,
-    resting_point: Vector3<f64>,
-    load_start: LoadStart,
-    mode: LoadMode,
-    frozen: bool,
-    ws: Workspace,
-    last: Evaluation,
-    /// The state of `last`, to reuse it when the events are asked for at the
-    /// point of the last right-hand side (every step end).
-    last_y: Vec<f64>,
-    last_valid: bool,
-    log: EventLog,
+    pub finished: bool,
+    /// The hoist rope's unstretched length at t = 0, m (set by the initial
+    /// equilibrium).
+    pub hoist_unstretched0: f64,
+    /// Whether the hoist rope carries load (not while the initial
+    /// equilibrium of a load on the deck is found).
+    pub hoist_engaged: bool,
+    /// What happened so far.
+    pub log: EventLog,
 }
 
 /// The initial state of a run and how it was found.
@@ -690,9 +728,8 @@ impl Crane {
         let mut probe = CraneModel::for_case(Arc::new(crane.clone()), case)?;
         let mut y = vec![0.0; 2 * layout.n];
         y[layout.psi] = psi0;
-        probe.frozen = true;
-        probe.evaluate(0.0, &y);
-        crane.luffing_unstretched0 = probe.last.luffing.length;
+        probe.evaluate_as(probe.pass().frozen(), 0.0, &y);
+        crane.luffing_unstretched0 = probe.ws.last.luffing.length;
         Ok(crane)
     }
 
@@ -783,9 +820,12 @@ impl CraneModel {
         }
         let layout = crane.layout;
         let tree_n = layout.tree;
-        let cache = TreeCache::new(&crane.tree);
-        let rcache = RecursiveCache::new(&crane.tree);
         let ws = Workspace {
+            trace: TreeCache::new(&crane.tree),
+            recursive: RecursiveCache::new(&crane.tree),
+            last: Evaluation::default(),
+            last_y: vec![0.0; 2 * layout.n],
+            last_valid: false,
             a: DMatrix::zeros(tree_n, tree_n),
             b: DVector::zeros(tree_n),
             e: vec![0.0; tree_n],
@@ -802,39 +842,34 @@ impl CraneModel {
             w_rhs: DVector::zeros(layout.n),
             w_gradient: DVector::zeros(layout.n),
         };
-        let (base, vessel) = crate::excitation::case_motions(case, crane.gravity())?;
+        let (base, vessel) = case.motions(crane.gravity())?;
         let mode = match case.load.start {
             LoadStart::InAir { .. } => LoadMode::Air,
             LoadStart::OnDeck { .. } => LoadMode::Resting(case.load.resting_point),
             LoadStart::FixedToDeck { .. } => LoadMode::Fixed(case.load.resting_point),
         };
-        Ok(CraneModel {
-            crane,
+        let given = RunInputs {
             formulation: case.run.formulation,
-            cache,
-            rcache,
             base,
             vessel,
             slew: case.slew,
-            luffing_drive: case.luffing,
-            hoist_drive: case.hoist,
-            two_block_action: case.two_block,
+            luffing: case.luffing,
+            hoist: case.hoist,
+            two_block: case.two_block,
+            load_mass: case.load.mass,
+            resting_point: case.load.resting_point,
+            load_start: case.load.start,
+        };
+        let state = RunState {
+            mode,
             braking: None,
             drum_held: false,
             finished: false,
             hoist_unstretched0: f64::INFINITY,
             hoist_engaged: false,
-            load_mass: case.load.mass,
-            resting_point: case.load.resting_point,
-            load_start: case.load.start,
-            mode,
-            frozen: false,
-            ws,
-            last: Evaluation::default(),
-            last_y: vec![0.0; 2 * layout.n],
-            last_valid: false,
             log: EventLog::default(),
-        })
+        };
+        Ok(CraneModel { crane, given, state, ws })
     }
 
     /// The shared crane of this run.
@@ -844,13 +879,31 @@ impl CraneModel {
 
     /// The formulation in use.
     pub fn formulation(&self) -> Formulation {
-        self.formulation
+        self.given.formulation
     }
 
-    /// Switches the formulation (both give the same equations).
-    pub fn set_formulation(&mut self, f: Formulation) {
-        self.formulation = f;
-        self.last_valid = false;
+    /// What the run is given by its case.
+    pub fn inputs(&self) -> &RunInputs {
+        &self.given
+    }
+
+    /// The run's discrete state (the continuous state is the integrator's).
+    pub fn run_state(&self) -> &RunState {
+        &self.state
+    }
+
+    /// Puts the run's discrete state back to `state` (taken from a run of
+    /// the same case on the same crane), e.g. with the integrator's state
+    /// to continue a run from a snapshot; the next evaluation starts afresh.
+    pub fn set_run_state(&mut self, state: RunState) {
+        self.state = state;
+        self.ws.last_valid = false;
+    }
+
+    /// An evaluation of the run itself (its formulation, nothing frozen).
+    #[inline(always)]
+    fn pass(&self) -> Pass {
+        Pass::run(self.given.formulation)
     }
 
     /// The springs of the structure's spring-damping elements.
@@ -870,39 +923,39 @@ impl CraneModel {
 
     /// The current load mode.
     pub fn load_mode(&self) -> LoadMode {
-        self.mode
+        self.state.mode
     }
 
     /// What happened so far.
     pub fn log(&self) -> &EventLog {
-        &self.log
+        &self.state.log
     }
 
     /// Unstretched lengths of the hoist and luffing ropes at t = 0, m.
     pub fn unstretched_lengths(&self) -> (f64, f64) {
-        (self.hoist_unstretched0, self.crane.luffing_unstretched0)
+        (self.state.hoist_unstretched0, self.crane.luffing_unstretched0)
     }
 
     /// Sets the hoist rope's unstretched length at t = 0, m.
     pub fn set_hoist_unstretched(&mut self, length: f64) {
-        self.hoist_unstretched0 = length;
-        self.hoist_engaged = true;
+        self.state.hoist_unstretched0 = length;
+        self.state.hoist_engaged = true;
     }
 
     /// The quantities of the last evaluation.
     pub fn last(&self) -> &Evaluation {
-        &self.last
+        &self.ws.last
     }
 
     /// Evaluates everything but the accelerations at (t, y) and returns it.
     pub fn observe(&mut self, t: f64, y: &[f64]) -> &Evaluation {
         self.evaluate(t, y);
-        &self.last
+        &self.ws.last
     }
 
-    fn drive_state(&self, profile: &SpeedProfile, t: f64) -> DriveState {
+    fn drive_state(profile: &SpeedProfile, t: f64, frozen: bool) -> DriveState {
         let mut d = profile.evaluate(t);
-        if self.frozen {
+        if frozen {
             d.speed = 0.0;
             d.acceleration = 0.0;
         }
@@ -910,79 +963,68 @@ impl CraneModel {
     }
 
     #[inline(always)]
-    fn frame_motion(&self, m: &FrameMotion, t: f64) -> Motion4 {
+    fn frame_motion(m: &FrameMotion, t: f64, frozen: bool) -> Motion4 {
         if let Some(f) = m.as_fixed() {
             return *f;
         }
         let mo = m.motion(t);
-        if self.frozen {
+        if frozen {
             mo.frozen()
         } else {
             mo
         }
     }
 
-    /// Kinematics and forces at (t, y): fills the workspace's generalized
-    /// forces and `self.last`.
+    /// Kinematics and forces at (t, y) for the run: fills the workspace's
+    /// generalized forces and `self.ws.last`.
+    #[inline(always)]
     fn evaluate(&mut self, t: f64, y: &[f64]) {
+        self.evaluate_as(self.pass(), t, y)
+    }
+
+    /// Kinematics and forces at (t, y) as `pass` says.
+    #[inline(always)]
+    fn evaluate_as(&mut self, pass: Pass, t: f64, y: &[f64]) {
         let lay = self.crane.layout;
         let n = lay.n;
         let (q, qd) = y.split_at(n);
+        let frozen = pass.frozen;
         // Fixed frames by reference: a Motion4 is 384 bytes to copy.
         let (base_now, deck_now);
-        let base = match self.base.as_fixed() {
+        let base = match self.given.base.as_fixed() {
             Some(f) => f,
             None => {
-                base_now = self.frame_motion(&self.base, t);
+                base_now = Self::frame_motion(&self.given.base, t, frozen);
                 &base_now
             }
         };
-        let deck = match self.vessel.as_fixed() {
+        let deck = match self.given.vessel.as_fixed() {
             Some(f) => f,
             None => {
-                deck_now = self.frame_motion(&self.vessel, t);
+                deck_now = Self::frame_motion(&self.given.vessel, t, frozen);
                 &deck_now
             }
         };
-        self.ws.inputs[0] = self.drive_state(&self.slew, t);
-        match self.formulation {
-            Formulation::Trace => {
-                trace::forward_kinematics(&self.crane.tree, base, q, qd, &self.ws.inputs, &mut self.cache);
-                self.ws.hoist.update_trace(&self.crane.hoist_rope, &self.crane.tree, &self.cache, lay, q, qd);
-                self.ws.luffing.update_trace(&self.crane.luffing_rope, &self.crane.tree, &self.cache, lay, q, qd);
-            }
-            Formulation::Recursive => {
-                recursive::forward(
-                    &self.crane.tree,
-                    base,
-                    self.crane.gravity,
-                    q,
-                    qd,
-                    &self.ws.inputs,
-                    &mut self.rcache,
-                );
-                self.ws.hoist.update_recursive(&self.crane.hoist_rope, &self.rcache, lay, q, qd);
-                self.ws.luffing.update_recursive(&self.crane.luffing_rope, &self.rcache, lay, q, qd);
-            }
-        }
+        self.ws.inputs[0] = Self::drive_state(&self.given.slew, t, frozen);
+        self.ws.kinematics(pass.formulation, &self.crane, base, q, qd);
 
         // Hoist rope (3.32)–(3.33).
         let (hl, hld) =
             self.crane.hoist_rope.geometry(&self.ws.hoist.pos, &self.ws.hoist.vel, &mut self.ws.hoist.units);
-        let (paid_in, paid_in_rate, drum_speed) = match (self.hoist_drive, lay.drum) {
+        let (paid_in, paid_in_rate, drum_speed) = match (self.given.hoist, lay.drum) {
             (HoistDrive::Force, Some(d)) => (self.crane.drum_radius * q[d], self.crane.drum_radius * qd[d], qd[d]),
             (HoistDrive::Kinematic(p), _) => {
-                let s = match &self.braking {
+                let s = match &self.state.braking {
                     Some(b) => b.state(t),
-                    None => self.drive_state(&p, t),
+                    None => Self::drive_state(&p, t, frozen),
                 };
                 let f = self.crane.hoist_falls;
                 (f * s.position, f * s.speed, f * s.speed / self.crane.drum_radius)
             }
             _ => (0.0, 0.0, 0.0),
         };
-        let hoist = if self.hoist_engaged {
-            self.crane.hoist_rope.state(hl, hld, self.hoist_unstretched0 - paid_in, -paid_in_rate)
+        let hoist = if self.state.hoist_engaged {
+            self.crane.hoist_rope.state(hl, hld, self.state.hoist_unstretched0 - paid_in, -paid_in_rate)
         } else {
             RopeState {
                 length: hl,
@@ -995,29 +1037,20 @@ impl CraneModel {
         };
         let (ll, lld) =
             self.crane.luffing_rope.geometry(&self.ws.luffing.pos, &self.ws.luffing.vel, &mut self.ws.luffing.units);
-        let lu = self.drive_state(&self.luffing_drive, t);
+        let lu = Self::drive_state(&self.given.luffing, t, frozen);
         let luffing = self.crane.luffing_rope.state(ll, lld, self.crane.luffing_unstretched0 - lu.position, -lu.speed);
 
         // Generalized forces Q (the non-inertial side of Lagrange's equations).
+        self.ws.q_force.iter_mut().for_each(|v| *v = 0.0);
+        self.ws.add_rope_forces(pass.formulation, &self.crane, hoist.tension, luffing.tension);
         let qf = &mut self.ws.q_force;
-        qf.iter_mut().for_each(|v| *v = 0.0);
-        match self.formulation {
-            Formulation::Trace => {
-                self.ws.hoist.add_generalized_forces(&self.crane.hoist_rope, hoist.tension, lay, qf);
-                self.ws.luffing.add_generalized_forces(&self.crane.luffing_rope, luffing.tension, lay, qf);
-            }
-            Formulation::Recursive => {
-                self.ws.hoist.apply_point_forces(&self.crane.hoist_rope, hoist.tension, &mut self.rcache);
-                self.ws.luffing.apply_point_forces(&self.crane.luffing_rope, luffing.tension, &mut self.rcache);
-            }
-        }
         // The falls' pull on the hook (the last path point).
         let last = self.crane.hoist_rope.points.len() - 1;
         let rope_on_load = self.ws.hoist.point_force(&self.crane.hoist_rope, hoist.tension, last);
         for j in 0..3 {
             qf[lay.load + j] = rope_on_load[j];
         }
-        qf[lay.load + 2] -= self.load_mass * self.crane.gravity;
+        qf[lay.load + 2] -= self.given.load_mass * self.crane.gravity;
         // The spring-damping elements (3.14), (3.17).
         for s in &self.crane.springs {
             qf[s.coordinate] -= s.stiffness * q[s.coordinate] + s.damping * qd[s.coordinate];
@@ -1033,18 +1066,15 @@ impl CraneModel {
         let mut motor_torque = 0.0;
         if let Some(d) = lay.drum {
             // A held drum: the brake takes the rope's pull, the motor is cut.
-            if !self.drum_held {
+            if !self.state.drum_held {
                 let (torque, net) = self.crane.drum_torques(qd[d], hoist.tension);
                 motor_torque = torque;
                 qf[d] += net;
             }
         }
         let contact = self.contact(deck, q, qd, &rope_on_load);
-        let tip = match self.formulation {
-            Formulation::Trace => apply(&self.cache.frames[self.crane.tip.0].pose, &self.crane.tip.1),
-            Formulation::Recursive => self.rcache.point_position(self.crane.tip.0, &self.crane.tip.1),
-        };
-        self.last = Evaluation {
+        let tip = self.ws.tip(pass.formulation, &self.crane);
+        self.ws.last = Evaluation {
             t,
             hoist,
             luffing,
@@ -1063,13 +1093,13 @@ impl CraneModel {
             drum_speed,
             motor_torque,
         };
-        self.last_y.copy_from_slice(y);
-        self.last_valid = !self.frozen;
+        self.ws.last_y.copy_from_slice(y);
+        self.ws.last_valid = !frozen;
     }
 
     /// Evaluates at (t, y) unless the last evaluation was there already.
     fn ensure_evaluated(&mut self, t: f64, y: &[f64]) {
-        if !(self.last_valid && self.last.t == t && self.last_y == y) {
+        if !(self.ws.last_valid && self.ws.last.t == t && self.ws.last_y == y) {
             self.evaluate(t, y);
         }
     }
@@ -1077,39 +1107,7 @@ impl CraneModel {
     /// The accelerations q̈ at (t, y), written into `qdd`.
     fn accelerations(&mut self, t: f64, y: &[f64], qdd: &mut [f64]) {
         self.evaluate(t, y);
-        let lay = self.crane.layout;
-        let nt = lay.tree;
-        match self.formulation {
-            Formulation::Trace => {
-                trace::mass_matrix_and_bias(
-                    &self.crane.tree,
-                    &self.cache,
-                    self.crane.gravity,
-                    &mut self.ws.a,
-                    &mut self.ws.e,
-                );
-                for k in 0..nt {
-                    self.ws.b[k] = self.ws.q_force[k] - self.ws.e[k];
-                }
-                let a = std::mem::replace(&mut self.ws.a, DMatrix::zeros(0, 0));
-                match a.cholesky() {
-                    Some(chol) => {
-                        chol.solve_mut(&mut self.ws.b);
-                        self.ws.a = chol.unpack();
-                        qdd[..nt].copy_from_slice(self.ws.b.as_slice());
-                    }
-                    None => {
-                        self.ws.a = DMatrix::zeros(nt, nt);
-                        qdd[..nt].iter_mut().for_each(|v| *v = f64::NAN);
-                    }
-                }
-            }
-            Formulation::Recursive => {
-                // O(n): the articulated-body algorithm under the joint forces
-                // (springs, shock absorber) and the ropes' point forces.
-                recursive::articulated_body(&self.crane.tree, &mut self.rcache, &self.ws.q_force[..nt], &mut qdd[..nt]);
-            }
-        }
+        self.ws.tree_accelerations(self.given.formulation, &self.crane, qdd);
         self.load_and_drum_accelerations(qdd);
     }
 }
@@ -1146,65 +1144,67 @@ impl OdeSystem for CraneModel {
 
     fn events(&mut self, t: f64, y: &[f64], g: &mut [f64]) {
         self.ensure_evaluated(t, y);
-        let e = &self.last;
+        let e = &self.ws.last;
         g[event::HOIST_ROPE] = e.hoist.taut_indicator;
         g[event::LUFFING_ROPE] = e.luffing.taut_indicator;
         g[event::BOTTOMING] = match self.crane.layout.stroke {
             Some(_) => self.crane.shock_absorber.max_stroke - e.stroke,
             None => 1.0,
         };
-        g[event::CONTACT] = match self.mode {
+        g[event::CONTACT] = match self.state.mode {
             LoadMode::Air => e.height_above_deck,
             LoadMode::Resting(_) => e.support_force.dot(&e.deck_normal),
             LoadMode::Fixed(_) => 1.0,
         };
         g[event::MOTOR] = match self.crane.layout.drum {
-            Some(d) if !self.drum_held => self.crane.motor.rated_speed - y[self.crane.layout.n + d],
+            Some(d) if !self.state.drum_held => self.crane.motor.rated_speed - y[self.crane.layout.n + d],
             _ => 1.0,
         };
-        g[event::TWO_BLOCK] = match self.log.two_block {
+        g[event::TWO_BLOCK] = match self.state.log.two_block {
             None => e.hook_to_tip() - self.crane.two_block_distance,
             Some(_) => 1.0,
         };
-        g[event::HOIST_STOPPED] = match &self.braking {
+        g[event::HOIST_STOPPED] = match &self.state.braking {
             Some(b) if b.duration > 0.0 => b.t + b.duration - t,
             _ => 1.0,
         };
     }
 
     fn on_event(&mut self, index: usize, direction: Direction, t: f64, y: &mut [f64]) {
-        self.last_valid = false;
+        self.ws.last_valid = false;
         let lay = self.crane.layout;
         let n = lay.n;
         match (index, direction) {
             (event::HOIST_ROPE, Direction::Rising) => {
-                self.log.first_taut.get_or_insert(t);
+                self.state.log.first_taut.get_or_insert(t);
             }
-            (event::HOIST_ROPE, Direction::Falling) => EventLog::record(&mut self.log.slack, &mut self.log.unlisted, t),
+            (event::HOIST_ROPE, Direction::Falling) => {
+                EventLog::record(&mut self.state.log.slack, &mut self.state.log.unlisted, t)
+            }
             (event::BOTTOMING, Direction::Falling) => {
-                EventLog::record(&mut self.log.bottoming, &mut self.log.unlisted, t)
+                EventLog::record(&mut self.state.log.bottoming, &mut self.state.log.unlisted, t)
             }
-            (event::TWO_BLOCK, Direction::Falling) if self.log.two_block.is_none() => {
+            (event::TWO_BLOCK, Direction::Falling) if self.state.log.two_block.is_none() => {
                 self.evaluate(t, y);
-                self.log.two_block =
-                    Some(TwoBlockTrip { t_s: t, distance_m: self.last.hook_to_tip(), action: self.two_block_action });
-                match (self.two_block_action, self.hoist_drive, lay.drum) {
-                    (TwoBlockAction::EndRun, _, _) => self.finished = true,
+                self.state.log.two_block =
+                    Some(TwoBlockTrip { t_s: t, distance_m: self.ws.last.hook_to_tip(), action: self.given.two_block });
+                match (self.given.two_block, self.given.hoist, lay.drum) {
+                    (TwoBlockAction::EndRun, _, _) => self.state.finished = true,
                     (TwoBlockAction::StopHoist, HoistDrive::Kinematic(p), _) => {
-                        let now = self.drive_state(&p, t);
+                        let now = Self::drive_state(&p, t, false);
                         // Decelerate as the profile's ramp does from its cruise speed.
                         let duration = if p.speed != 0.0 { p.ramp * (now.speed / p.speed).abs() } else { 0.0 };
-                        self.braking = Some(Braking { t, position: now.position, speed: now.speed, duration });
+                        self.state.braking = Some(Braking { t, position: now.position, speed: now.speed, duration });
                     }
                     (TwoBlockAction::StopHoist, HoistDrive::Force, Some(d)) => {
-                        self.drum_held = true;
+                        self.state.drum_held = true;
                         y[n + d] = 0.0;
                     }
                     (TwoBlockAction::StopHoist, HoistDrive::Force, None) => {}
                 }
-                self.last_valid = false;
+                self.ws.last_valid = false;
             }
-            (event::CONTACT, Direction::Falling) => match self.mode {
+            (event::CONTACT, Direction::Falling) => match self.state.mode {
                 LoadMode::Resting(at) => self.lift_off(t, y, &at),
                 LoadMode::Air => self.land(t, y),
                 LoadMode::Fixed(_) => {}
@@ -1214,12 +1214,12 @@ impl OdeSystem for CraneModel {
     }
 
     fn finished(&self) -> bool {
-        self.finished
+        self.state.finished
     }
 
     /// While the load rests on the deck: its lift-off must not be missed.
     fn watch_inside_steps(&self) -> bool {
-        matches!(self.mode, LoadMode::Resting(_))
+        matches!(self.state.mode, LoadMode::Resting(_))
     }
 
     /// The structured W-solve (`model/stiff.rs`).
@@ -1232,9 +1232,9 @@ impl OdeSystem for CraneModel {
     }
 
     fn breakpoints(&self) -> Vec<f64> {
-        let mut b = self.slew.breakpoints();
-        b.extend(self.luffing_drive.breakpoints());
-        if let HoistDrive::Kinematic(p) = self.hoist_drive {
+        let mut b = self.given.slew.breakpoints();
+        b.extend(self.given.luffing.breakpoints());
+        if let HoistDrive::Kinematic(p) = self.given.hoist {
             b.extend(p.breakpoints());
         }
         b

@@ -17,17 +17,14 @@ impl CraneModel {
         let lay = self.crane.layout;
         let nt = lay.tree;
         let nw = lay.n;
-        let formulation = self.formulation;
-        self.formulation = Formulation::Recursive;
-        self.evaluate(t, y);
-        self.formulation = formulation;
-        self.last_valid = false;
+        self.evaluate_as(self.pass().recursive(), t, y);
+        self.ws.last_valid = false;
         let ws = &mut self.ws;
         ws.w_mass.fill(0.0);
-        recursive::mass_matrix(&self.crane.tree, &mut self.rcache, &mut ws.a);
+        recursive::mass_matrix(&self.crane.tree, &mut ws.recursive, &mut ws.a);
         ws.w_mass.view_mut((0, 0), (nt, nt)).copy_from(&ws.a.view((0, 0), (nt, nt)));
         for j in 0..3 {
-            ws.w_mass[(nt + j, nt + j)] = self.load_mass;
+            ws.w_mass[(nt + j, nt + j)] = self.given.load_mass;
         }
         if let Some(d) = lay.drum {
             ws.w_mass[(d, d)] = self.crane.motor.drum_inertia;
@@ -44,7 +41,7 @@ impl CraneModel {
             ws.w_stiffness[(u, u)] = sa.characteristic.stiffness(y[u]) + over;
             ws.w_damping[(u, u)] = sa.damping;
         }
-        if let Some(d) = lay.drum.filter(|_| !self.drum_held) {
+        if let Some(d) = lay.drum.filter(|_| !self.state.drum_held) {
             // −∂M/∂ω: the torque falls with speed above the rated speed.
             let (m, w) = (&self.crane.motor, y[lay.n + d]);
             if w > m.rated_speed {
@@ -52,19 +49,19 @@ impl CraneModel {
             }
         }
         // Ropes: rank-one stiffness and damping along the stretch gradient.
-        let free_load = self.mode == LoadMode::Air;
+        let free_load = self.state.mode == LoadMode::Air;
         for (rope, buf, state) in [
-            (&self.crane.luffing_rope, &ws.luffing, self.last.luffing),
-            (&self.crane.hoist_rope, &ws.hoist, self.last.hoist),
+            (&self.crane.luffing_rope, &ws.luffing, ws.last.luffing),
+            (&self.crane.hoist_rope, &ws.hoist, ws.last.hoist),
         ] {
             if state.tension <= 0.0 {
                 continue;
             }
-            self.rcache.clear_external();
-            buf.apply_point_forces(rope, 1.0, &mut self.rcache);
+            ws.recursive.clear_external();
+            buf.apply_point_forces(rope, 1.0, &mut ws.recursive);
             let g = &mut ws.w_gradient;
             g.fill(0.0);
-            recursive::external_generalized_forces(&self.crane.tree, &mut self.rcache, &mut g.as_mut_slice()[..nt]);
+            recursive::external_generalized_forces(&self.crane.tree, &mut ws.recursive, &mut g.as_mut_slice()[..nt]);
             if free_load && rope.points.last().is_some_and(|p| p.anchor == Anchor::Load) {
                 let last = rope.points.len() - 1;
                 let on_load = buf.point_force(rope, 1.0, last);
@@ -73,7 +70,8 @@ impl CraneModel {
                 }
             }
             // A held drum takes no part (its row of J is zero).
-            if let (Some(d), true) = (lay.drum.filter(|_| !self.drum_held), std::ptr::eq(rope, &self.crane.hoist_rope))
+            if let (Some(d), true) =
+                (lay.drum.filter(|_| !self.state.drum_held), std::ptr::eq(rope, &self.crane.hoist_rope))
             {
                 g[d] = self.crane.drum_radius;
             }

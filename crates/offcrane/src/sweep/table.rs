@@ -141,9 +141,10 @@ pub const RESULT_COLUMNS: &[(&str, &str)] = &[
 ];
 
 /// The summary keys left out of the table: the solver's wall-clock time
-/// (it differs between two runs of one case) and the standards' report
-/// (a case's, not a run's; `offcrane standards` gives it).
-pub const LEFT_OUT: [&str; 2] = ["summary.solver_wall_s", "summary.standards"];
+/// (it differs between two runs of one case). The standards' report is a
+/// case's, not a run's, and not part of the summary (`offcrane standards`
+/// gives it).
+pub const LEFT_OUT: [&str; 1] = ["summary.solver_wall_s"];
 
 /// The peaks whose statistics over a case's realisations `statistics.csv`
 /// gives: the columns of [`crate::lifts::peaks`].

@@ -379,3 +379,70 @@ fn a_failed_run_returns_its_error_and_stays_failed() {
     assert!(sim.step(&mut samples).unwrap().is_done());
     assert_eq!(samples.len(), n);
 }
+
+/// Steps `sim` to its end, its samples as CSV bytes; with the summary's
+/// JSON text (wall-clock time zeroed).
+fn continue_to_end(sim: &mut Simulation) -> (Vec<u8>, String) {
+    let mut csv = CsvSink::new(Vec::new()).unwrap();
+    while !sim.step(&mut csv).unwrap().is_done() {}
+    let summary = serde_json::to_string(&comparable(sim.summary())).unwrap();
+    (csv.finish().unwrap(), summary)
+}
+
+#[test]
+fn a_snapshot_restored_continues_the_run_bit_for_bit() {
+    // LC-2 on the deck (1 s) and after lift-off (5 s); LC-3's force-driven
+    // hoist on a moving base; the flexible crane under the Rosenbrock-W
+    // method; the irregular sea of LC-5.
+    for (file, t_snap, t_end) in [
+        ("lc2.toml", 1.0, 8.0),
+        ("lc2.toml", 5.0, 8.0),
+        ("lc3.toml", 5.0, 8.0),
+        ("lc2-flexible.toml", 5.0, 7.0),
+        ("lc5-sea.toml", 5.0, 8.0),
+    ] {
+        let sc = short(file, t_end);
+        let crane = Arc::new(Crane::new(&sc).unwrap());
+        let mut sim = Simulation::on_crane(crane.clone(), &sc.case).unwrap();
+        sim.advance_to(t_snap, &mut NoSamples).unwrap();
+        let snapshot = sim.snapshot();
+        assert_eq!(snapshot.t(), sim.t());
+        let (csv, summary) = continue_to_end(&mut sim);
+        assert!(csv.len() > 1000 && summary.len() > 100, "{file}: the continuation has samples and a summary");
+
+        // Rewound: the same run put back to the snapshot.
+        sim.restore(&snapshot).unwrap();
+        assert_eq!(sim.t(), snapshot.t());
+        let (csv_again, summary_again) = continue_to_end(&mut sim);
+        assert!(csv_again == csv, "{file} at {t_snap} s: the rewound run's samples differ");
+        assert_eq!(summary_again, summary, "{file} at {t_snap} s: rewound");
+
+        // A fresh run of the same case on the same crane, and on a crane
+        // built anew, restored from the snapshot.
+        for crane in [crane.clone(), Arc::new(Crane::new(&sc).unwrap())] {
+            let mut fresh = Simulation::on_crane(crane, &sc.case).unwrap();
+            fresh.restore(&snapshot).unwrap();
+            let (csv_fresh, summary_fresh) = continue_to_end(&mut fresh);
+            assert!(csv_fresh == csv, "{file} at {t_snap} s: the restored run's samples differ");
+            assert_eq!(summary_fresh, summary, "{file} at {t_snap} s: restored");
+        }
+    }
+}
+
+#[test]
+fn a_snapshot_restores_only_a_run_of_its_case_and_crane_build() {
+    let lc2 = short("lc2.toml", 2.0);
+    let mut sim = Simulation::new(&lc2).unwrap();
+    sim.advance_to(0.5, &mut NoSamples).unwrap();
+    let snapshot = sim.snapshot();
+    let mut other = Simulation::new(&short("lc3.toml", 2.0)).unwrap();
+    let e = other.restore(&snapshot).unwrap_err().to_string();
+    assert!(e.contains("snapshot of case \"LC-2\"") && e.contains("cannot restore a run of case \"LC-3\""), "{e}");
+    let mut locked = lc2.clone();
+    locked.case.shock_absorber = false;
+    let mut other = Simulation::new(&locked).unwrap();
+    let e = other.restore(&snapshot).unwrap_err().to_string();
+    assert!(e.contains("another build"), "{e}");
+    // Refused, the run stands where it stood.
+    assert_eq!(other.t(), 0.0);
+}

@@ -31,8 +31,10 @@ fn recursive_and_trace_formulations_agree_on_random_states() {
     sc.case.slew = SpeedProfile { speed: 0.05, ramp: 1.0, start: 0.0, stop: None };
     sc.case.load.start = LoadStart::InAir { below_tip: 20.0, offset: Vector3::zeros() };
     let mut recursive = CraneModel::new(&sc).unwrap();
-    let mut trace = recursive.clone();
-    trace.set_formulation(Formulation::Trace);
+    // The same crane in a run of the trace formulation (chosen by the case).
+    let mut trace_case = sc.case.clone();
+    trace_case.run.formulation = Formulation::Trace;
+    let mut trace = CraneModel::for_case(recursive.crane().clone(), &trace_case).unwrap();
     let lay = recursive.layout();
     assert_eq!(lay.tree, 12 + 3 + 1 + 21 + 1);
     let (lu, _) = recursive.unstretched_lengths();

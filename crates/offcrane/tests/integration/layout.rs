@@ -1,6 +1,6 @@
-//! The module graph of every crate of the workspace has no cycles beyond
-//! the ones still listed in [`KNOWN_CYCLES`] (issue 21 breaks them; the
-//! list may only shrink). A module refers to another by `crate::other` in
+//! The module graph of every crate of the workspace has no cycles (beyond
+//! any listed in [`KNOWN_CYCLES`], empty since issue 21; the list may only
+//! shrink). A module refers to another by `crate::other` in
 //! its code, in a `use` line or a full path; test code (`#[cfg(test)]`
 //! items and `*tests.rs` files) is left out, since a test may look at its
 //! module from any side.
@@ -9,16 +9,10 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The cycles of today's code, each as the crate and its modules in
-/// alphabetical order. A cycle that is broken must be taken off this list
-/// (the test says so); a new one fails the test.
-const KNOWN_CYCLES: &[(&str, &[&str])] = &[
-    ("offcrane", &["description", "excitation"]),
-    ("offcrane", &["results", "standards"]),
-    ("offcrane-cli", &["realisations", "run"]),
-    // app uses every view; sea_view uses app (examples_dir,
-    // FLEXIBLE_ELEMENTS), sweep_view sea_view, design_view sweep_view.
-    ("offcrane-gui", &["app", "design_view", "sea_view", "sweep_view"]),
-];
+/// alphabetical order: none since issue 21 broke the last four. A cycle
+/// that is broken must be taken off this list (the test says so); a new
+/// one fails the test.
+const KNOWN_CYCLES: &[(&str, &[&str])] = &[];
 
 /// `text` without comments, string and character literals (their insides
 /// become spaces, so that a `crate::x` in a message is not a reference).

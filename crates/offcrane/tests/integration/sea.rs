@@ -205,7 +205,7 @@ fn long_records_have_the_spectrums_variances() {
     assert!((4.0 * discrete.sqrt() / st.hs - 1.0).abs() < 0.01, "Hs {}", 4.0 * discrete.sqrt());
     // Three hours of elevation: the sample variance against Σ a²/2; the
     // cross terms average out as 1/(T·Δω) with Δω ≥ 0.005 rad/s here.
-    let preview = offcrane::excitation::preview(&sc.case, G, 10_800.0, 0.25).unwrap().unwrap();
+    let preview = sc.case.sea_preview(G, 10_800.0, 0.25).unwrap().unwrap();
     let var = |f: &dyn Fn(&MotionRow) -> f64| variance(&preview.rows, f);
     let eta = var(&|r| r.elevation);
     assert!((eta / discrete - 1.0).abs() < 0.03, "elevation variance {eta} vs {discrete}");
@@ -244,14 +244,14 @@ fn a_sea_state_case_reads_writes_back_and_runs() {
     let again = parse_scenario(&text, &path).unwrap().scenario;
     assert_eq!(again, sc);
     // The vessel moves; the base does not.
-    let (base, vessel) = offcrane::excitation::case_motions(&sc.case, G).unwrap();
+    let (base, vessel) = sc.case.motions(G).unwrap();
     assert!(base.is_fixed() && !vessel.is_fixed());
     // Same seed, same motion; another seed, another.
-    let (_, v2) = offcrane::excitation::case_motions(&sc.case, G).unwrap();
+    let (_, v2) = sc.case.motions(G).unwrap();
     assert_eq!(vessel.motion(3.0).pose, v2.motion(3.0).pose);
     let mut other = sc.clone();
     other.case.sea.as_mut().unwrap().state.seed = 8;
-    let (_, v3) = offcrane::excitation::case_motions(&other.case, G).unwrap();
+    let (_, v3) = other.case.motions(G).unwrap();
     assert_ne!(vessel.motion(3.0).pose, v3.motion(3.0).pose);
 }
 
@@ -407,7 +407,7 @@ fn welchs_estimate_of_the_deck_heave_follows_the_rao_squared_times_the_spectrum(
     let sc = load_scenario(&path).unwrap().scenario;
     let sea = sc.case.sea.as_ref().unwrap();
     let dt = 0.25;
-    let p = offcrane::excitation::preview(&sc.case, G, 10_800.0, dt).unwrap().unwrap();
+    let p = sc.case.sea_preview(G, 10_800.0, dt).unwrap().unwrap();
     let heave: Vec<f64> = p.rows.iter().map(|r| r.vessel[2]).collect();
     // Segments of 1024 samples (256 s): frequency steps of 0.0245 rad/s,
     // 83 segments. Bands wide against the Hann window's main lobe (4 steps,
@@ -461,7 +461,7 @@ fn a_floating_base_sees_the_same_waves_at_its_own_place() {
     let sc = load_scenario(&path).unwrap().scenario;
     let sea = sc.case.sea.as_ref().unwrap();
     assert!(sea.base.is_some());
-    let p = offcrane::excitation::preview(&sc.case, G, 60.0, 0.5).unwrap().unwrap();
+    let p = sc.case.sea_preview(G, 60.0, 0.5).unwrap().unwrap();
     let beta = sea.state.heading;
     let elevation = |x: f64, y: f64, t: f64| -> f64 {
         p.waves
@@ -492,7 +492,7 @@ fn spread_waves_pitch_a_vessel_by_their_own_directions() {
     let st = &sc.case.sea.as_ref().unwrap().state;
     assert_eq!(st.spreading, Some(2.0));
     let directions = st.directions();
-    let p = offcrane::excitation::preview(&sc.case, G, 10_800.0, 0.25).unwrap().unwrap();
+    let p = sc.case.sea_preview(G, 10_800.0, 0.25).unwrap().unwrap();
     let var = |f: &dyn Fn(&MotionRow) -> f64| variance(&p.rows, f);
     // Each component pitches the vessel by the table's RAO at its own
     // direction (k·|cos β| at the table's headings, linear between them).
@@ -511,7 +511,7 @@ fn spread_waves_pitch_a_vessel_by_their_own_directions() {
     let total: f64 = p.waves.iter().map(|w| w.amplitude * w.amplitude / 2.0).sum();
     assert!((elevation / total - 1.0).abs() < 0.03, "{elevation} vs {total}");
     let long_crested = load_scenario(&case_dir("unspread", CASE)).unwrap().scenario;
-    let q = offcrane::excitation::preview(&long_crested.case, G, 10_800.0, 0.25).unwrap().unwrap();
+    let q = long_crested.case.sea_preview(G, 10_800.0, 0.25).unwrap().unwrap();
     let unspread = variance(&q.rows, &|r| r.vessel[4]);
     assert!(pitch < 0.9 * unspread, "{pitch} vs {unspread}");
     // Written back and read again.
@@ -599,7 +599,7 @@ fn a_recorded_sea_moves_the_vessel_as_its_waves_in_closed_form() {
                 })
                 .sum()
         };
-        let p = offcrane::excitation::preview(&sc.case, G, 30.0, 0.1).unwrap().unwrap();
+        let p = sc.case.sea_preview(G, 30.0, 0.1).unwrap().unwrap();
         let total: f64 = RECORDED.iter().map(|(a, _, _)| a).sum();
         // The interpolation between nodes errs by ≤ 2.5e-10 of the amplitudes.
         for row in &p.rows {
@@ -644,7 +644,7 @@ fn a_record_of_a_spectral_sea_gives_back_its_motion() {
     // record's transform puts outside the table's 3 … 30 s (its leakage:
     // the record does not repeat after its length).
     let spectral = load_scenario(&case_dir("record-source", CASE)).unwrap().scenario;
-    let p = offcrane::excitation::preview(&spectral.case, G, 1200.0, 0.2).unwrap().unwrap();
+    let p = spectral.case.sea_preview(G, 1200.0, 0.2).unwrap().unwrap();
     let path = record_case("record-of-spectral", "");
     let mut csv = String::from("t_s,wave_elevation_m\n");
     for r in &p.rows {
@@ -652,7 +652,7 @@ fn a_record_of_a_spectral_sea_gives_back_its_motion() {
     }
     std::fs::write(path.with_file_name("record.csv"), csv).unwrap();
     let sc = load_scenario(&path).unwrap().scenario;
-    let q = offcrane::excitation::preview(&sc.case, G, 1199.8, 0.2).unwrap().unwrap();
+    let q = sc.case.sea_preview(G, 1199.8, 0.2).unwrap().unwrap();
     let sigma = variance(&p.rows, &|r| r.vessel[2]).sqrt();
     let diff: Vec<f64> = p.rows.iter().zip(&q.rows).map(|(a, b)| a.vessel[2] - b.vessel[2]).collect();
     let rms = (diff.iter().map(|d| d * d).sum::<f64>() / diff.len() as f64).sqrt();

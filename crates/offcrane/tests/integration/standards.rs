@@ -328,7 +328,7 @@ fn a_floating_base_gives_the_tip_velocity_of_its_motion() {
     // the variances (3 %, as tests/sea.rs finds for such records).
     let k = offcrane::standards::hook_stiffness(&sc).unwrap();
     let tip = nalgebra::Vector3::from(k.hook_position_m) + nalgebra::Vector3::z() * k.below_tip_m;
-    let (base, _) = offcrane::excitation::case_motions(&sc.case, sc.crane.gravity).unwrap();
+    let (base, _) = sc.case.motions(sc.crane.gravity).unwrap();
     let local = tip - sc.case.base.rest_position;
     let v: Vec<f64> = (0..43_200).map(|i| base.motion(0.25 * i as f64).point(&local).1.z).collect();
     let mean = v.iter().sum::<f64>() / v.len() as f64;
