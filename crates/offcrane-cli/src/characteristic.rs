@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use offcrane::forces::shock_absorber::Characteristic;
+use offcrane::model::forces::shock_absorber::Characteristic;
 use offcrane::output;
 use offcrane::scenario::{file_kind, load_crane, FileKind};
 use offcrane_plot::{Figure, Panel, Series};

@@ -7,9 +7,9 @@ use std::time::{Duration, Instant};
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use offcrane::design::{load_chart, ChartRow, DesignError, Statistic};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
+use offcrane::studies::design::{load_chart, ChartRow, DesignError, Statistic};
 use offcrane_plot::design::LOADCHART_OUTPUTS;
 
 use crate::Failure;
@@ -74,8 +74,8 @@ pub const STUDY_FLAGS: [(&str, &str); 3] = [("--radius", "boom.radius_m"), ("--h
 /// A design study's error, a value the case refuses named by the flag
 /// that gave it ([`STUDY_FLAGS`]): `--hs 0.0: lc5.toml: sea.hs_m: …`, or
 /// `--hs: lc2.toml has no [sea] table …`.
-pub fn study_error(e: offcrane::sweep::SweepError) -> Failure {
-    if let offcrane::sweep::SweepError::Value { key, value, message } = &e {
+pub fn study_error(e: offcrane::studies::sweep::SweepError) -> Failure {
+    if let offcrane::studies::sweep::SweepError::Value { key, value, message } = &e {
         if let Some((flag, _)) = STUDY_FLAGS.iter().find(|(_, k)| k == key) {
             return Failure::input(match value {
                 Some(v) => format!("{flag} {v}: {message}"),
@@ -88,12 +88,13 @@ pub fn study_error(e: offcrane::sweep::SweepError) -> Failure {
 
 /// Checks a list of positive values of `flag`.
 pub fn positive(flag: &str, v: &[f64]) -> Result<(), Failure> {
-    offcrane::design::check_values(flag, v, false).map_err(Failure::input)
+    offcrane::studies::design::check_values(flag, v, false).map_err(Failure::input)
 }
 
 /// Checks `--realisations` and `--statistic`.
 pub fn statistic(realisations: i64, stat: &str) -> Result<(usize, Statistic), Failure> {
-    offcrane::design::check_judging("--realisations", realisations, "--statistic", stat).map_err(Failure::input)
+    offcrane::studies::design::check_judging("--realisations", realisations, "--statistic", stat)
+        .map_err(Failure::input)
 }
 
 /// A bar over `total` runs, shown on stderr unless `quiet`, fed from

@@ -6,9 +6,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use clap::Args;
-use offcrane::design::{operability, DesignError, OperabilityCell};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
+use offcrane::studies::design::{operability, DesignError, OperabilityCell};
 use offcrane_plot::design::OPERABILITY_OUTPUTS;
 
 use crate::loadchart::{positive, run_with_bar, study_error, JudgeArgs};
@@ -58,7 +58,7 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
     let ok: Vec<OperabilityCell> = cells.iter().filter_map(|c| c.as_ref().ok().cloned()).collect();
     // The lift named by its case, load and radius.
     let name = match offcrane::load_scenario(&a.scenario) {
-        Ok(l) => offcrane::design::lift_label(&l.scenario),
+        Ok(l) => offcrane::studies::design::lift_label(&l.scenario),
         Err(_) => a.scenario.display().to_string(),
     };
     offcrane_plot::design::write_operability(&a.out, &cells, &name, stat, n)?;

@@ -5,10 +5,10 @@ use std::fmt::Write as _;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::description::Scenario;
-use offcrane::lifts::{attempts, GumbelFit, LiftStatistics, Outcome, PeakStatistics, PERCENTILES};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane::statistics::Gumbel;
+use offcrane::studies::lifts::{attempts, GumbelFit, LiftStatistics, Outcome, PeakStatistics, PERCENTILES};
+use offcrane::studies::statistics::Gumbel;
 use offcrane_plot::{Figure, Marker, Panel, Series};
 
 use crate::figures::short_name;
@@ -20,7 +20,7 @@ const MAX_REALISATIONS: i64 = 1_000_000;
 
 /// The columns of realisations.csv and their values.
 #[allow(clippy::type_complexity)]
-fn columns() -> Vec<(&'static str, fn(&offcrane::lifts::Attempt) -> String)> {
+fn columns() -> Vec<(&'static str, fn(&offcrane::studies::lifts::LiftAttempt) -> String)> {
     vec![
         ("hoist_tension_max_N", |a| a.summary.hoist_tension_max_N.to_string()),
         ("hoist_tension_max_t_s", |a| a.summary.hoist_tension_max_t_s.to_string()),

@@ -60,12 +60,13 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
     // Before the run, so that a failed or interrupted run leaves none of
     // the earlier run's files to be taken for its own.
     output::prepare_folder(&a.out, &run_folder_files()).map_err(Failure::output_folder)?;
-    let mut out = run_with_progress(&sc, a.quiet, keep, cancel).map_err(|e| Failure::of_case(&a.scenario, e))?;
+    let out = run_with_progress(&sc, a.quiet, keep, cancel).map_err(|e| Failure::of_case(&a.scenario, e))?;
     // A case in a sea state: the standards' factors beside the simulation.
-    if let Some(rep) = sea_standards(&sc, a.quiet) {
-        let f = offcrane::standards::simulated_dynamic_factor(&out.summary, sc.case.load.mass, sc.crane.gravity);
-        out.standards = Some(offcrane::standards::StandardsReport { simulated_dynamic_factor: Some(f), ..rep });
-    }
+    let standards = sea_standards(&sc, a.quiet).map(|rep| {
+        let f =
+            offcrane::studies::standards::simulated_dynamic_factor(&out.summary, sc.case.load.mass, sc.crane.gravity);
+        offcrane::studies::standards::StandardsReport { simulated_dynamic_factor: Some(f), ..rep }
+    });
     // Plots first, summary.json last: its presence marks a complete set.
     if keep && !a.no_plots {
         let fig = figures::run_figure(&sc.case.name, &[(variant_label(&sc), &out)]);
@@ -82,12 +83,13 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
             offcrane_plot::write_figure(&fig, &a.out.join("sea"))?;
         }
     }
+    // The time series, then summary.json: its presence marks a complete set.
+    let [csv, json] = offcrane::output::RUN_FILES;
     if keep {
-        simulate::write_outputs(&a.out, &out)?;
-    } else {
-        let [_, json] = offcrane::output::RUN_FILES;
-        out.report().write(&a.out.join(json)).map_err(offcrane::Error::from)?;
+        offcrane::results::write_csv(&a.out.join(csv), &out.samples).map_err(offcrane::Error::from)?;
     }
+    let report = offcrane::studies::standards::RunReport { summary: &out.summary, standards: standards.as_ref() };
+    report.write(&a.out.join(json)).map_err(offcrane::Error::from)?;
     if !a.quiet {
         print_summary(&a.out, &out);
     }

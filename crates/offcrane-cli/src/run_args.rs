@@ -215,9 +215,9 @@ pub fn run_folder_files() -> Vec<&'static str> {
 /// The standards' report at the sea state's Hs for a case with a `[sea]`
 /// table (`None` without one); a case the standards do not cover (a crane
 /// base moved by its own series) gets a warning instead, unless `quiet`.
-pub fn sea_standards(sc: &Scenario, quiet: bool) -> Option<offcrane::standards::StandardsReport> {
+pub fn sea_standards(sc: &Scenario, quiet: bool) -> Option<offcrane::studies::standards::StandardsReport> {
     let sea = sc.case.sea.as_ref()?;
-    match offcrane::standards::report(sc, sea.state.hs) {
+    match offcrane::studies::standards::report(sc, sea.state.hs) {
         Ok(rep) => {
             if !quiet {
                 for w in &rep.warnings {

@@ -6,9 +6,9 @@ use std::sync::atomic::AtomicUsize;
 use std::time::Instant;
 
 use clap::Args;
-use offcrane::design::sizing::{case_at, check_bounds, parse_ranges, study, Evaluation};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
+use offcrane::studies::design::sizing::{case_at, check_bounds, parse_ranges, study, SizingTrial};
 use offcrane_plot::design::SIZING_OUTPUTS;
 
 use crate::loadchart::{statistic, study_error};
@@ -105,7 +105,7 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
     let sizing = &study.sizing;
     offcrane_plot::design::write_sizing(&a.out, &study, &a.scenario.display().to_string())?;
     if !a.quiet {
-        let show = |label: &str, e: &Evaluation| println!("{label:<22} {}", e.describe(&sizing.ranges));
+        let show = |label: &str, e: &SizingTrial| println!("{label:<22} {}", e.describe(&sizing.ranges));
         show("scenario's absorber", &sizing.original);
         show("optimum", &sizing.optimum);
         if let (Some(o), Some(p)) = (study.swl_original_kg, study.swl_optimum_kg) {

@@ -1,13 +1,13 @@
 //! `offcrane standards`: the design standards' deck velocity, minimum
 //! hoisting speed, relative velocity and dynamic coefficient for a case's
 //! crane and load, with the hook stiffness from the model
-//! (`offcrane::standards`, `docs/standards.md`).
+//! (`offcrane::studies::standards`, `docs/standards.md`).
 
 use std::path::PathBuf;
 
 use clap::Args;
 use offcrane::scenario::load_scenario;
-use offcrane::standards::{self, StandardFactors, StandardsReport, MAX_HS};
+use offcrane::studies::standards::{self, StandardFactors, StandardsReport, MAX_HS};
 use offcrane::{NoSamples, Simulation};
 
 use crate::figures::short_name;

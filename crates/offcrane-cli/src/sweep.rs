@@ -9,12 +9,12 @@ use std::time::Instant;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::simulate::CancelToken;
-use offcrane::sweep::{merge, parse_axis, Shard, Sweep, STATISTICS_FILE, TABLE_FILE};
+use offcrane::studies::sweep::{merge, parse_axis, Shard, Sweep, STATISTICS_FILE, TABLE_FILE};
 
 use crate::Failure;
 
 /// Most realisations per case: the most runs of a sweep.
-const MAX_REALISATIONS: i64 = offcrane::sweep::MAX_RUNS as i64;
+const MAX_REALISATIONS: i64 = offcrane::studies::sweep::MAX_RUNS as i64;
 
 /// `offcrane sweep`.
 #[derive(Debug, Args)]
@@ -209,7 +209,7 @@ fn print_warnings(sweep: &Sweep) {
     }
 }
 
-fn input(e: offcrane::sweep::SweepError) -> Failure {
+fn input(e: offcrane::studies::sweep::SweepError) -> Failure {
     Failure::input(e.to_string())
 }
 

@@ -1783,7 +1783,7 @@ fn null_paths(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
                 }
                 // The standards' report of a case with a sea state: `None`
                 // where a standard does not define a quantity
-                // (`offcrane::standards::StandardFactors`).
+                // (`offcrane::studies::standards::StandardFactors`).
                 if path.starts_with("standards") && OPTIONAL_STANDARDS_FIELDS.contains(&k.as_str()) {
                     continue;
                 }

@@ -157,7 +157,7 @@ fn bench(c: &mut Criterion) {
         frame(&mut h);
     }
     g.bench_function("design-tab/load-chart", |b| b.iter(|| black_box(frame(&mut h))));
-    h.get_by_label(offcrane_gui::design_view::Kind::Sizing.title()).click();
+    h.get_by_label(offcrane_gui::design_view::StudyKind::Sizing.title()).click();
     h.state_mut().design.vary_text = "s1_N=5e4..1.6e5,d2_m=0.4..0.6".into();
     for _ in 0..5 {
         frame(&mut h);

@@ -35,11 +35,11 @@ pub enum View {
     /// The sea state: its forms, its preview, realisations and their
     /// statistics beside the standards.
     Sea,
-    /// A grid of cases over the case file's keys (`offcrane::sweep`): the
+    /// A grid of cases over the case file's keys (`offcrane::studies::sweep`): the
     /// grid, the runs on a worker thread, the table.
     Sweep,
     /// Load charts, operability and shock absorber sizing
-    /// (`offcrane::design`), each on a worker thread.
+    /// (`offcrane::studies::design`), each on a worker thread.
     Design,
 }
 

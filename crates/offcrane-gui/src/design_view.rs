@@ -1,4 +1,4 @@
-//! The design tab: a front end of `offcrane::design` (`docs/design.md`)
+//! The design tab: a front end of `offcrane::studies::design` (`docs/design.md`)
 //! for the three studies of many lifts, each run on a worker thread with
 //! progress and Cancel, its files written into a folder as the CLI writes
 //! them, and its result drawn in the window:
@@ -27,8 +27,8 @@ use std::time::{Duration, Instant};
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Corner, HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
-use offcrane::design::sizing::{self, Evaluation, Range, Study};
-use offcrane::design::{self, ChartRow, DesignError, OperabilityCell, Statistic};
+use offcrane::studies::design::sizing::{self, Range, SizingTrial, Study};
+use offcrane::studies::design::{self, ChartRow, DesignError, OperabilityCell, Statistic};
 use offcrane::{CancelToken, Scenario};
 use offcrane_plot::design::{
     operability_cell_text, write_load_chart, write_operability, write_sizing, LOADCHART_OUTPUTS, OPERABILITY_OUTPUTS,
@@ -59,7 +59,7 @@ const CELL: egui::Vec2 = egui::vec2(112.0, 40.0);
 
 /// The three studies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kind {
+pub enum StudyKind {
     /// The load chart.
     LoadChart,
     /// The operability table.
@@ -68,25 +68,25 @@ pub enum Kind {
     Sizing,
 }
 
-impl Kind {
+impl StudyKind {
     /// All three, in the tab's order.
-    pub const ALL: [Kind; 3] = [Kind::LoadChart, Kind::Operability, Kind::Sizing];
+    pub const ALL: [StudyKind; 3] = [StudyKind::LoadChart, StudyKind::Operability, StudyKind::Sizing];
 
     /// Its name in the tab's selector.
     pub fn title(self) -> &'static str {
         match self {
-            Kind::LoadChart => "Load chart",
-            Kind::Operability => "Operability",
-            Kind::Sizing => "Shock absorber sizing",
+            StudyKind::LoadChart => "Load chart",
+            StudyKind::Operability => "Operability",
+            StudyKind::Sizing => "Shock absorber sizing",
         }
     }
 
     /// The files it writes into its folder.
     pub fn outputs(self) -> &'static [&'static str] {
         match self {
-            Kind::LoadChart => &LOADCHART_OUTPUTS,
-            Kind::Operability => &OPERABILITY_OUTPUTS,
-            Kind::Sizing => &SIZING_OUTPUTS,
+            StudyKind::LoadChart => &LOADCHART_OUTPUTS,
+            StudyKind::Operability => &OPERABILITY_OUTPUTS,
+            StudyKind::Sizing => &SIZING_OUTPUTS,
         }
     }
 
@@ -96,17 +96,17 @@ impl Kind {
     pub fn default_folder(self, case_file: &Path) -> PathBuf {
         let stem = case_file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "case".into());
         let tail = match self {
-            Kind::LoadChart => "loadchart",
-            Kind::Operability => "operability",
-            Kind::Sizing => "sizing",
+            StudyKind::LoadChart => "loadchart",
+            StudyKind::Operability => "operability",
+            StudyKind::Sizing => "sizing",
         };
         case_file.with_file_name(format!("{stem}-{tail}"))
     }
 
-    /// Its place in [`Kind::ALL`] (and in [`DesignView::folders`] and
+    /// Its place in [`StudyKind::ALL`] (and in [`DesignView::folders`] and
     /// `outcomes`).
     pub fn index(self) -> usize {
-        Kind::ALL.iter().position(|k| *k == self).unwrap_or(0)
+        StudyKind::ALL.iter().position(|k| *k == self).unwrap_or(0)
     }
 }
 
@@ -189,7 +189,7 @@ pub enum Found {
 #[derive(Debug, Clone)]
 pub struct Outcome {
     /// The study.
-    pub kind: Kind,
+    pub kind: StudyKind,
     /// Its result (`None` if it stopped: see `error`).
     pub found: Option<Found>,
     /// Why it stopped or its files could not be written.
@@ -213,7 +213,7 @@ pub struct Outcome {
 /// A study running on its thread.
 pub struct DesignJob {
     /// The study.
-    pub kind: Kind,
+    pub kind: StudyKind,
     /// Roughly how many runs it makes ([`Checked::runs_estimate`]).
     pub estimate: usize,
     counter: Arc<AtomicUsize>,
@@ -233,9 +233,9 @@ impl DesignJob {
         wake: impl Fn() + Send + Sync + 'static,
     ) -> Result<DesignJob, String> {
         let kind = match checked.request {
-            Request::LoadChart { .. } => Kind::LoadChart,
-            Request::Operability { .. } => Kind::Operability,
-            Request::Sizing { .. } => Kind::Sizing,
+            Request::LoadChart { .. } => StudyKind::LoadChart,
+            Request::Operability { .. } => StudyKind::Operability,
+            Request::Sizing { .. } => StudyKind::Sizing,
         };
         offcrane::output::prepare_folder(&checked.folder, kind.outputs()).map_err(|e| e.to_string())?;
         let counter = Arc::new(AtomicUsize::new(0));
@@ -294,7 +294,7 @@ impl DesignJob {
 
 /// The study on its thread: the library's computation, then the files.
 fn run(
-    kind: Kind,
+    kind: StudyKind,
     checked: &Checked,
     file: &Path,
     scenario: &Scenario,
@@ -370,8 +370,8 @@ const STUDY_FIELDS: [(&str, &str); 3] =
 
 /// A design study's error, a value the case refuses named by the form's
 /// field that gave it ([`STUDY_FIELDS`]): `wave heights 0.0005: …`.
-fn field_error(e: offcrane::sweep::SweepError) -> String {
-    if let offcrane::sweep::SweepError::Value { key, value, message } = &e {
+fn field_error(e: offcrane::studies::sweep::SweepError) -> String {
+    if let offcrane::studies::sweep::SweepError::Value { key, value, message } = &e {
         if let Some((field, _)) = STUDY_FIELDS.iter().find(|(_, k)| k == key) {
             return match value {
                 Some(v) => format!("{field} {v}: {message}"),
@@ -418,7 +418,7 @@ fn parse_whole(field: &str, text: &str, lo: i64, hi: i64) -> Result<i64, String>
 /// What the design tab remembers.
 pub struct DesignView {
     /// The study shown.
-    pub kind: Kind,
+    pub kind: StudyKind,
     /// Load chart: working radii, m.
     pub radii_text: String,
     /// Load chart: wave heights, m.
@@ -457,7 +457,7 @@ pub struct DesignView {
 impl Default for DesignView {
     fn default() -> Self {
         DesignView {
-            kind: Kind::LoadChart,
+            kind: StudyKind::LoadChart,
             radii_text: "14, 22, 30".into(),
             chart_hs_text: "0.5, 1, 1.5, 2, 2.5, 3".into(),
             chart_tp_text: String::new(),
@@ -496,7 +496,7 @@ impl DesignView {
     }
 
     /// The last outcome of `kind`.
-    pub fn outcome(&self, kind: Kind) -> Option<&Outcome> {
+    pub fn outcome(&self, kind: StudyKind) -> Option<&Outcome> {
         self.outcomes[kind.index()].as_ref()
     }
 
@@ -522,7 +522,7 @@ impl DesignView {
             )),
         };
         let request = match self.kind {
-            Kind::LoadChart => {
+            StudyKind::LoadChart => {
                 need_sea("a load chart")?;
                 need_capacity()?;
                 let tp = match self.chart_tp_text.trim() {
@@ -535,7 +535,7 @@ impl DesignView {
                     tp,
                 }
             }
-            Kind::Operability => {
+            StudyKind::Operability => {
                 need_sea("an operability table")?;
                 need_capacity()?;
                 Request::Operability {
@@ -543,7 +543,7 @@ impl DesignView {
                     tp: parse_list("peak periods", &self.operability_tp_text, false)?,
                 }
             }
-            Kind::Sizing => {
+            StudyKind::Sizing => {
                 let ranges = sizing::parse_ranges(&self.vary_text).map_err(|e| format!("parameters: {e}"))?;
                 sizing::check_bounds(scenario, &ranges).map_err(|e| format!("parameters: {e}"))?;
                 let hs = parse_optional("wave height", &self.sizing_hs_text)?;
@@ -620,7 +620,7 @@ impl DesignView {
             return None;
         };
         if self.folder_for.as_deref() != Some(editor.file.as_path()) {
-            for kind in Kind::ALL {
+            for kind in StudyKind::ALL {
                 let f = &mut self.folders[kind.index()];
                 let old = self.folder_for.as_deref().map(|p| kind.default_folder(p));
                 if f.trim().is_empty() || old.is_some_and(|o| Path::new(f.trim()) == o) {
@@ -640,7 +640,7 @@ impl DesignView {
             );
             ui.add_space(4.0);
             ui.horizontal(|ui| {
-                for k in Kind::ALL {
+                for k in StudyKind::ALL {
                     ui.selectable_value(&mut self.kind, k, k.title());
                 }
             });
@@ -690,7 +690,7 @@ impl DesignView {
                 ui.end_row();
             };
             match self.kind {
-                Kind::LoadChart => {
+                StudyKind::LoadChart => {
                     field(ui, "radii", &mut self.radii_text, "M, M, …", "working radii, m (boom.radius_m; --radius)");
                     field(
                         ui,
@@ -707,7 +707,7 @@ impl DesignView {
                         "peak periods Tp, s (sea.tp_s; --tp); empty: the case's",
                     );
                 }
-                Kind::Operability => {
+                StudyKind::Operability => {
                     field(
                         ui,
                         "wave heights",
@@ -723,7 +723,7 @@ impl DesignView {
                         "peak periods Tp, s (sea.tp_s; --tp)",
                     );
                 }
-                Kind::Sizing => {
+                StudyKind::Sizing => {
                     field(
                         ui,
                         "parameters",
@@ -1043,7 +1043,7 @@ fn operability_ui(ui: &mut Ui, cells: &[Result<OperabilityCell, DesignError>]) {
 /// parameter.
 fn sizing_ui(ui: &mut Ui, study: &Study) {
     let s = &study.sizing;
-    let show = |e: &Evaluation| e.describe(&s.ranges);
+    let show = |e: &SizingTrial| e.describe(&s.ranges);
     egui::Grid::new("design-sizing").num_columns(2).show(ui, |ui| {
         ui.strong("scenario's absorber");
         ui.label(show(&s.original));
@@ -1066,7 +1066,7 @@ fn sizing_ui(ui: &mut Ui, study: &Study) {
     let p0 = s.ranges[0].parameter;
     let (f, unit) = p0.shown_in();
     let x_label = format!("{} ({unit})", p0.name());
-    let ok: Vec<&Evaluation> = study.trade_off.iter().filter(|e| e.hoist_peak_N.is_some()).collect();
+    let ok: Vec<&SizingTrial> = study.trade_off.iter().filter(|e| e.hoist_peak_N.is_some()).collect();
     let marks =
         [("optimum", &s.optimum, MarkerShape::Circle), ("scenario's absorber", &s.original, MarkerShape::Cross)];
     ui.columns(2, |cols| {
@@ -1126,9 +1126,9 @@ mod tests {
         assert_eq!(parse_optional("wave height", "").unwrap(), None);
         assert!(parse_optional("wave height", "-1").is_err());
         assert_eq!(
-            Kind::LoadChart.default_folder(Path::new("examples/loadchart.toml")),
+            StudyKind::LoadChart.default_folder(Path::new("examples/loadchart.toml")),
             Path::new("examples/loadchart-loadchart")
         );
-        assert_eq!(Kind::Sizing.default_folder(Path::new("a/lc1.toml")), Path::new("a/lc1-sizing"));
+        assert_eq!(StudyKind::Sizing.default_folder(Path::new("a/lc1.toml")), Path::new("a/lc1-sizing"));
     }
 }

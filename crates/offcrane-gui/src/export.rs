@@ -197,7 +197,7 @@ pub fn paper_to(out: &Path, progress: &dyn Fn(f64), cancel: &CancelToken) -> Res
 }
 
 /// An export on a worker thread, with its progress and a cancel.
-pub struct Job {
+pub struct ExportJob {
     /// What it does, for the window.
     pub what: String,
     fraction: Arc<AtomicU64>,
@@ -206,7 +206,7 @@ pub struct Job {
     handle: Option<JoinHandle<()>>,
 }
 
-impl Job {
+impl ExportJob {
     /// Starts `work` on a new thread; `work` gets a progress callback
     /// (fraction 0 to 1) and the cancel token, and returns the message for
     /// the window. `wake` is called on progress and at the end.
@@ -214,7 +214,7 @@ impl Job {
         what: impl Into<String>,
         work: impl FnOnce(&dyn Fn(f64), &CancelToken) -> Result<String, String> + Send + 'static,
         wake: impl Fn() + Send + 'static,
-    ) -> Job {
+    ) -> ExportJob {
         let (tx, rx) = channel();
         let fraction = Arc::new(AtomicU64::new(0f64.to_bits()));
         let cancel = CancelToken::new();
@@ -236,7 +236,7 @@ impl Job {
                 wake();
             })
             .expect("spawning the export thread");
-        Job { what: what.into(), fraction, cancel, rx, handle: Some(handle) }
+        ExportJob { what: what.into(), fraction, cancel, rx, handle: Some(handle) }
     }
 
     /// The fraction done, 0 to 1.
@@ -259,7 +259,7 @@ impl Job {
     }
 }
 
-impl Drop for Job {
+impl Drop for ExportJob {
     fn drop(&mut self) {
         self.cancel.cancel();
         if let Some(h) = self.handle.take() {
@@ -272,7 +272,7 @@ impl Drop for Job {
 #[derive(Default)]
 pub struct Exports {
     /// The export running on its worker thread.
-    pub job: Option<Job>,
+    pub job: Option<ExportJob>,
 }
 
 impl Exports {
@@ -331,7 +331,7 @@ impl Exports {
         open
     }
 
-    /// Does the export `purpose` to `path`; a long one starts a [`Job`]
+    /// Does the export `purpose` to `path`; a long one starts an [`ExportJob`]
     /// (then `Ok(None)`; refused while one runs), a short one returns its
     /// message.
     pub fn export_to(
@@ -354,7 +354,7 @@ impl Exports {
                         return busy();
                     }
                     let (name, scenario, path) = (run.name.clone(), run.scenario.clone(), path.to_owned());
-                    self.job = Some(Job::start(
+                    self.job = Some(ExportJob::start(
                         format!("time series of {name}, run again for every output row"),
                         move |p, c| csv_by_rerun(&name, &scenario, &path, p, c),
                         wake,
@@ -371,7 +371,7 @@ impl Exports {
                     return busy();
                 }
                 let out: PathBuf = path.to_owned();
-                self.job = Some(Job::start("paper figures 8–10", move |p, c| paper_to(&out, p, c), wake));
+                self.job = Some(ExportJob::start("paper figures 8–10", move |p, c| paper_to(&out, p, c), wake));
                 Ok(None)
             }
             Purpose::Open | Purpose::OpenCrane | Purpose::SaveCase | Purpose::SaveCrane => Err("not an export".into()),

@@ -20,9 +20,9 @@ use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, Points};
 use offcrane::description::LoadCase;
 use offcrane::excitation::{self, SeaPreview};
-use offcrane::lifts::{self, LiftStatistics, Outcome, PERCENTILES};
-use offcrane::standards::{self, StandardsReport};
-use offcrane::statistics::Gumbel;
+use offcrane::studies::lifts::{self, LiftStatistics, Outcome, PERCENTILES};
+use offcrane::studies::standards::{self, StandardsReport};
+use offcrane::studies::statistics::Gumbel;
 use offcrane::{CancelToken, Scenario};
 use toml::{Table, Value};
 
@@ -262,7 +262,7 @@ impl Realisations {
 }
 
 /// Realisations being run on their thread.
-pub struct Job {
+pub struct RealisationsJob {
     /// Attempts asked for.
     pub n: usize,
     done: Arc<AtomicUsize>,
@@ -271,10 +271,10 @@ pub struct Job {
     handle: Option<JoinHandle<()>>,
 }
 
-impl Job {
+impl RealisationsJob {
     /// Starts `n` attempts of `scenario` on a new thread (the attempts on
     /// rayon's pool); `wake` is called after each attempt and at the end.
-    pub fn start(scenario: Scenario, n: usize, wake: impl Fn() + Send + Sync + 'static) -> Job {
+    pub fn start(scenario: Scenario, n: usize, wake: impl Fn() + Send + Sync + 'static) -> RealisationsJob {
         let (tx, rx) = channel();
         let cancel = CancelToken::new();
         let done = Arc::new(AtomicUsize::new(0));
@@ -302,7 +302,7 @@ impl Job {
                 wake();
             })
             .expect("spawning the realisations thread");
-        Job { n, done, cancel, rx, handle: Some(handle) }
+        RealisationsJob { n, done, cancel, rx, handle: Some(handle) }
     }
 
     /// Attempts finished so far.
@@ -321,7 +321,7 @@ impl Job {
     }
 }
 
-impl Drop for Job {
+impl Drop for RealisationsJob {
     fn drop(&mut self) {
         self.cancel.cancel();
         if let Some(h) = self.handle.take() {
@@ -394,7 +394,7 @@ pub struct SeaView {
     /// The text of the optional capacity field, kN.
     pub capacity_text: String,
     /// The realisations running.
-    pub job: Option<Job>,
+    pub job: Option<RealisationsJob>,
     /// The last realisations' results.
     pub result: Option<Realisations>,
     statistics: Option<(Option<f64>, LiftStatistics)>,
@@ -419,7 +419,7 @@ impl Default for SeaView {
 
 /// How a key of the sea forms is edited.
 #[derive(Clone, Copy)]
-enum Kind {
+enum FieldKind {
     /// A number, a string or an array of numbers in a text field.
     Text,
     /// One of these strings.
@@ -428,32 +428,32 @@ enum Kind {
 
 /// A key of the forms: name, how it is edited, whether it has a default
 /// (so it may be left out).
-struct Key(&'static str, Kind, bool);
+struct Key(&'static str, FieldKind, bool);
 
 const SEA_KEYS: &[Key] = &[
-    Key("record", Kind::Text, false),
-    Key("record_start_s", Kind::Text, true),
-    Key("record_point_m", Kind::Text, true),
-    Key("spectrum", Kind::Choice(&["jonswap", "pierson-moskowitz"]), false),
-    Key("hs_m", Kind::Text, false),
-    Key("tp_s", Kind::Text, false),
-    Key("tz_s", Kind::Text, false),
-    Key("gamma", Kind::Text, true),
-    Key("heading_deg", Kind::Text, false),
-    Key("components", Kind::Text, true),
-    Key("omega_min_rad_s", Kind::Text, true),
-    Key("omega_max_rad_s", Kind::Text, true),
-    Key("discretisation", Kind::Choice(&["equal_energy", "equal_width"]), true),
-    Key("seed", Kind::Text, true),
+    Key("record", FieldKind::Text, false),
+    Key("record_start_s", FieldKind::Text, true),
+    Key("record_point_m", FieldKind::Text, true),
+    Key("spectrum", FieldKind::Choice(&["jonswap", "pierson-moskowitz"]), false),
+    Key("hs_m", FieldKind::Text, false),
+    Key("tp_s", FieldKind::Text, false),
+    Key("tz_s", FieldKind::Text, false),
+    Key("gamma", FieldKind::Text, true),
+    Key("heading_deg", FieldKind::Text, false),
+    Key("components", FieldKind::Text, true),
+    Key("omega_min_rad_s", FieldKind::Text, true),
+    Key("omega_max_rad_s", FieldKind::Text, true),
+    Key("discretisation", FieldKind::Choice(&["equal_energy", "equal_width"]), true),
+    Key("seed", FieldKind::Text, true),
 ];
 
 const RAO_KEYS: &[Key] = &[
-    Key("file", Kind::Text, false),
-    Key("format", Kind::Choice(&["csv", "wamit"]), true),
-    Key("phase", Kind::Choice(&["lead", "lag"]), true),
-    Key("heading", Kind::Choice(&["going_to", "coming_from"]), true),
-    Key("ulen_m", Kind::Text, false),
-    Key("origin_m", Kind::Text, true),
+    Key("file", FieldKind::Text, false),
+    Key("format", FieldKind::Choice(&["csv", "wamit"]), true),
+    Key("phase", FieldKind::Choice(&["lead", "lag"]), true),
+    Key("heading", FieldKind::Choice(&["going_to", "coming_from"]), true),
+    Key("ulen_m", FieldKind::Text, false),
+    Key("origin_m", FieldKind::Text, true),
 ];
 
 fn str_at<'a>(editor: &'a Editor, path: &str) -> Option<&'a str> {
@@ -663,7 +663,7 @@ impl SeaView {
         if self.job.is_some() || scenario.case.sea.is_none() {
             return false;
         }
-        self.job = Some(Job::start(scenario.clone(), n, wake));
+        self.job = Some(RealisationsJob::start(scenario.clone(), n, wake));
         true
     }
 
@@ -1112,7 +1112,7 @@ fn period_choice_ui(ui: &mut Ui, editor: &mut Editor) {
 
 /// One row of the sea forms: label, field, message, and "use default" or
 /// "set" for a key with a default.
-fn key_row(ui: &mut Ui, editor: &mut Editor, docs: &KeyDocs, table: &str, key: &str, kind: Kind, optional: bool) {
+fn key_row(ui: &mut Ui, editor: &mut Editor, docs: &KeyDocs, table: &str, key: &str, kind: FieldKind, optional: bool) {
     let path = format!("{table}.{key}");
     let tip = docs.lookup(&path).map(|d| format!("{path}\n{}", d.tooltip())).unwrap_or_else(|| path.clone());
     let present = editor.get(&path).is_some();
@@ -1139,8 +1139,8 @@ fn key_row(ui: &mut Ui, editor: &mut Editor, docs: &KeyDocs, table: &str, key: &
         return;
     }
     match kind {
-        Kind::Text => editor.field_ui(ui, docs, &path, key),
-        Kind::Choice(options) => {
+        FieldKind::Text => editor.field_ui(ui, docs, &path, key),
+        FieldKind::Choice(options) => {
             ui.label(key).on_hover_text(&tip);
             let now = str_at(editor, &path).unwrap_or_default().to_owned();
             let mut choice = now.clone();

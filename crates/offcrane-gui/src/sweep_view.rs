@@ -1,4 +1,4 @@
-//! The sweep tab: a front end of `offcrane::sweep` (`docs/sweeps.md`).
+//! The sweep tab: a front end of `offcrane::studies::sweep` (`docs/sweeps.md`).
 //! The grid is a list of axes, each a dotted key of the case file and its
 //! values (`sweep::parse_axis`), checked by the library as they are typed
 //! (`Sweep::new`: every grid case read by the case reader, on a thread of
@@ -22,9 +22,9 @@ use std::time::{Duration, Instant, SystemTime};
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
-use offcrane::sweep::table::{Table, FAILED};
-use offcrane::sweep::{
-    parse_axis, Axis, MergeReport, Sweep, SweepError, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+use offcrane::studies::sweep::table::{Table, FAILED};
+use offcrane::studies::sweep::{
+    parse_axis, GridAxis, MergeReport, Sweep, SweepError, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
 };
 use offcrane::{CancelToken, Scenario};
 
@@ -45,7 +45,7 @@ pub const PROBABILITIES: [&str; 3] =
 /// The result columns the plot offers: the peaks whose statistics
 /// `statistics.csv` gives, but for the most probable maximum (empty for a
 /// run with fewer than two up-crossings).
-pub const PLOT_COLUMNS: &[&str] = offcrane::sweep::table::STATISTIC_COLUMNS.split_at(7).0;
+pub const PLOT_COLUMNS: &[&str] = offcrane::studies::sweep::table::STATISTIC_COLUMNS.split_at(7).0;
 
 /// Most realisations per case the tab takes: the grid is expanded and
 /// its runs' identities computed (on a thread of their own) as it is
@@ -204,7 +204,7 @@ pub struct Refusal {
 
 impl Refusal {
     /// The refusal of `e` on `axes`: beside the axis whose key it names.
-    fn of(e: &SweepError, axes: &[Axis]) -> Refusal {
+    fn of(e: &SweepError, axes: &[GridAxis]) -> Refusal {
         let find = |key: &str| axes.iter().position(|a| a.key == key);
         let axis = match e {
             SweepError::Spec { spec, .. } => spec.split_once('=').and_then(|(k, _)| find(k.trim())),
@@ -260,10 +260,10 @@ const CHECK_WAIT: Duration = Duration::from_millis(300);
 /// realisations as typed, for the message).
 fn check(inputs: Inputs, realisations_text: &str) -> Check {
     let started = Instant::now();
-    let parsed: Vec<Result<Axis, String>> =
+    let parsed: Vec<Result<GridAxis, String>> =
         inputs.specs.iter().map(|s| parse_axis(s).map_err(|e| e.to_string())).collect();
     let axis_errors: Vec<Option<String>> = parsed.iter().map(|p| p.as_ref().err().cloned()).collect();
-    let sweep = match (parsed.into_iter().collect::<Result<Vec<Axis>, String>>(), inputs.realisations) {
+    let sweep = match (parsed.into_iter().collect::<Result<Vec<GridAxis>, String>>(), inputs.realisations) {
         (Err(_), _) => Err(Refusal {
             axis: axis_errors.iter().position(Option::is_some),
             realisations: false,
@@ -334,10 +334,10 @@ pub struct SweepResult {
 
 impl SweepResult {
     /// The folder `dir` as written, read without running
-    /// (`offcrane::sweep::open`), as a result to show; `merged`: the merge
+    /// (`offcrane::studies::sweep::open`), as a result to show; `merged`: the merge
     /// that wrote it.
     pub fn opened(dir: &Path, merged: Option<MergeReport>) -> Result<SweepResult, String> {
-        let f = offcrane::sweep::open(dir).map_err(|e| e.to_string())?;
+        let f = offcrane::studies::sweep::open(dir).map_err(|e| e.to_string())?;
         let rows = f.table.rows.len();
         Ok(SweepResult {
             dir: dir.to_path_buf(),
@@ -407,7 +407,7 @@ impl SweepJob {
             "offcrane-sweep",
             move |token: &CancelToken| {
                 let started = Instant::now();
-                let jobs: Vec<&offcrane::sweep::Job> = pending.iter().map(|&i| &sweep.jobs[i]).collect();
+                let jobs: Vec<&offcrane::studies::sweep::SweepRun> = pending.iter().map(|&i| &sweep.jobs[i]).collect();
                 let ran = sweep.run(&folder, &jobs, keep_timeseries, token, &|_, f| {
                     if f {
                         failures.fetch_add(1, Ordering::Relaxed);
@@ -761,7 +761,7 @@ impl SweepView {
     }
 
     /// Merges the shard folders into the output folder
-    /// (`offcrane::sweep::merge`, as `offcrane merge`) and shows the
+    /// (`offcrane::studies::sweep::merge`, as `offcrane merge`) and shows the
     /// merged sweep; the library's message if they are not one sweep.
     pub fn merge_shards(&mut self) -> bool {
         if self.job.is_some() {
@@ -773,7 +773,7 @@ impl SweepView {
             return false;
         }
         let out = self.folder();
-        match offcrane::sweep::merge(&shards, &out).map_err(|e| e.to_string()) {
+        match offcrane::studies::sweep::merge(&shards, &out).map_err(|e| e.to_string()) {
             Ok(report) => match SweepResult::opened(&out, Some(report)) {
                 Ok(r) => {
                     self.result = Some(r);
@@ -1339,7 +1339,7 @@ mod tests {
                 ["3", "0", "2", "false", ""],
             ]
             .iter()
-            .map(|r| offcrane::sweep::table::Row { cells: r.map(String::from).to_vec() })
+            .map(|r| offcrane::studies::sweep::table::Row { cells: r.map(String::from).to_vec() })
             .collect(),
         };
         let keys = ["a", "b"].map(String::from);

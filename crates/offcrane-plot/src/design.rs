@@ -1,4 +1,4 @@
-//! The figures and files of the design studies (`offcrane::design`) for
+//! The figures and files of the design studies (`offcrane::studies::design`) for
 //! every front end (`offcrane loadchart`, `operability` and
 //! `size-absorber`, the desktop application's Design tab): the load chart
 //! ([`load_chart_figure`], [`write_load_chart`]), the operability heat
@@ -9,10 +9,10 @@
 
 use std::path::Path;
 
-use offcrane::design::sizing::Study;
-use offcrane::design::tables::{chart_csv, evaluations_csv, operability_csv};
-use offcrane::design::{ChartRow, DesignError, OperabilityCell, Statistic};
 use offcrane::output;
+use offcrane::studies::design::sizing::Study;
+use offcrane::studies::design::tables::{chart_csv, evaluations_csv, operability_csv};
+use offcrane::studies::design::{ChartRow, DesignError, OperabilityCell, Statistic};
 
 use crate::{write_figure, ColourScale, Figure, Heatmap, Marker, Panel, PlotError, Series};
 

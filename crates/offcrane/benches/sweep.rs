@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use offcrane::simulate::CancelToken;
-use offcrane::sweep::{parse_axis, Sweep};
+use offcrane::studies::sweep::{parse_axis, Sweep};
 
 /// examples/loadchart.toml cut to 12 s, its files by absolute paths.
 fn case(dir: &Path) -> PathBuf {

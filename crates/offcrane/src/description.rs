@@ -291,7 +291,7 @@ impl ShockAbsorber {
 /// any parameters by `Characteristic::from_parameters` (checked later by
 /// [`Scenario::validate`], like every other value of a description); the
 /// derivation and the force law (`force`, `stiffness`, `energy`) are in
-/// [`crate::forces::shock_absorber`]. Serde writes and reads it as its
+/// [`crate::model::forces::shock_absorber`]. Serde writes and reads it as its
 /// five parameters ([`CharacteristicParameters`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(from = "CharacteristicParameters", into = "CharacteristicParameters")]
@@ -909,11 +909,11 @@ impl IntegratorChoice {
 #[serde(rename_all = "snake_case")]
 pub enum Formulation {
     /// Composite-rigid-body and recursive Newton–Euler algorithms
-    /// (`crate::recursive`): cost linear in the number of bodies.
+    /// (`crate::model::recursive`): cost linear in the number of bodies.
     #[default]
     Recursive,
     /// The paper's traces of products of transformation matrices
-    /// (`crate::trace`, (3.7)–(3.26)): the reference.
+    /// (`crate::model::trace`, (3.7)–(3.26)): the reference.
     Trace,
 }
 

@@ -262,7 +262,7 @@ mod tests {
 
     #[test]
     fn joint_pose_alone_matches_the_pose_with_derivatives() {
-        use crate::bodies::{Joint, JointKind, Variable};
+        use crate::model::bodies::{Joint, JointKind, Variable};
         for kind in [
             JointKind::Revolute { axis: Axis::Y, sign: -1.0 },
             JointKind::Prismatic { axis: Axis::X, sign: -1.0 },

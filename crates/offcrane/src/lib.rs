@@ -10,7 +10,7 @@
 //!
 //! Data flows one way: scenario file ([`scenario`]) → validated description
 //! ([`description`]) → model ([`model`]) → solver ([`integrators`],
-//! [`statics`]) → results ([`results`]), written whole through a temporary
+//! `model::statics`) → results ([`results`]), written whole through a temporary
 //! name and a rename ([`output`]).
 //! The model's equations of motion come from Featherstone's recursive
 //! algorithms (`recursive`, the default) or from the paper's formulation,
@@ -53,32 +53,27 @@
 // Numerical kernels index several arrays in step; index loops read clearer.
 #![allow(clippy::needless_range_loop)]
 
-pub mod bodies;
+// What is simulated: the validated description and its files.
 pub mod description;
-pub mod design;
-pub mod drives;
-pub mod error;
+pub mod scenario;
+// What moves the crane: the base and the vessel, seas and RAOs (a leaf).
 pub mod excitation;
-pub mod forces;
-pub mod integrators;
+// Transformations and their time derivatives (shared by all the above).
 pub mod kinematics;
-pub mod lifts;
-pub mod message;
+// The crane and its dynamics; its natural modes.
 pub mod model;
 pub mod modes;
-pub mod mrfem;
-pub mod output;
-// Kernels of the two formulations and their caches: the model calls them;
-// they are not part of the API.
-pub(crate) mod recursive;
-pub mod results;
-pub mod scenario;
+// Solvers and runs.
+pub mod integrators;
 pub mod simulate;
-pub mod standards;
-pub mod statics;
-pub mod statistics;
-pub mod sweep;
-pub(crate) mod trace;
+// Results and their files.
+pub mod output;
+pub mod results;
+// Studies over many runs: lifts, sweeps, design, standards, statistics.
+pub mod studies;
+// Errors and their messages.
+pub mod error;
+pub mod message;
 
 #[cfg(test)]
 mod test_support;

@@ -569,7 +569,7 @@ impl SummaryPeaks {
 
 /// The summary of a run: `summary.json` holds it, with the standards'
 /// factors beside it for a case in a sea state
-/// ([`crate::simulate::RunReport`]).
+/// ([`crate::studies::standards::RunReport`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)] // units in field names: N for newton
 pub struct Summary {

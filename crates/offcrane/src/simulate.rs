@@ -16,13 +16,12 @@ use std::time::{Duration, Instant};
 
 use crate::description::{IntegratorChoice, LoadCase, Scenario, ShockAbsorber};
 use crate::error::Error;
-use crate::forces::contact::LoadMode;
 use crate::integrators::{
     Dopri5, Integration, IntegrationError, Method, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats, StepOutcome,
 };
+use crate::model::forces::contact::LoadMode;
 use crate::model::{Crane, CraneModel, Drawing, EventLog, InitialState, RunState};
 use crate::results::{self, CsvWriter, Sample, Summary, SummaryPeaks};
-use crate::standards::StandardsReport;
 
 /// Asks a [`Simulation`] to stop, from any thread: cheap to clone, all
 /// clones share one flag. The run stops within one integration step of
@@ -228,45 +227,6 @@ pub struct RunOutput {
     pub stats: Stats,
     /// Completed, or cancelled with the time reached.
     pub status: RunStatus,
-    /// The design standards' dynamic factors for the case, beside the
-    /// run's (set by the caller, [`crate::standards::report`], for a case
-    /// with a sea state; `None` otherwise). `summary.json` holds them after
-    /// the summary's keys ([`RunReport`]).
-    pub standards: Option<StandardsReport>,
-}
-
-/// What `summary.json` holds: a run's [`Summary`] and, for a case in a sea
-/// state, the standards' factors beside it under the key `standards`
-/// (left out when there are none).
-#[derive(Debug, Clone, Copy, serde::Serialize)]
-pub struct RunReport<'a> {
-    /// The run's summary, its keys at the top level.
-    #[serde(flatten)]
-    pub summary: &'a Summary,
-    /// The standards' factors for the case.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub standards: Option<&'a StandardsReport>,
-}
-
-impl RunReport<'_> {
-    /// The report as pretty JSON, with a final newline.
-    pub fn json(&self) -> std::io::Result<String> {
-        let text = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
-        Ok(text + "\n")
-    }
-
-    /// Writes the report to `path`, whole ([`crate::output`]: a temporary
-    /// file, then a rename).
-    pub fn write(&self, path: &Path) -> Result<(), crate::output::OutputError> {
-        crate::output::write_with(path, |w| w.write_all(self.json()?.as_bytes()))
-    }
-}
-
-impl RunOutput {
-    /// Its report, as `summary.json` holds it.
-    pub fn report(&self) -> RunReport<'_> {
-        RunReport { summary: &self.summary, standards: self.standards.as_ref() }
-    }
 }
 
 /// Why a sample cannot be a result: a value that is not finite, or a load
@@ -727,7 +687,6 @@ impl Simulation {
             log: self.model.log().clone(),
             stats: self.stats(),
             status: self.status.unwrap_or(RunStatus::Cancelled { t_s: self.t() }),
-            standards: None,
         }
     }
 }
@@ -772,6 +731,6 @@ pub fn write_outputs(dir: &Path, output: &RunOutput) -> Result<(), Error> {
     })?;
     let [csv, json] = crate::output::RUN_FILES;
     results::write_csv(&dir.join(csv), &output.samples)?;
-    output.report().write(&dir.join(json))?;
+    results::write_summary(&dir.join(json), &output.summary)?;
     Ok(())
 }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use offcrane::sweep::table::{Table, RESULT_COLUMNS};
+use offcrane::studies::sweep::table::{Table, RESULT_COLUMNS};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_offcrane"))

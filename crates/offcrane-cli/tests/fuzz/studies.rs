@@ -3155,7 +3155,7 @@ fn apply_tamper(d: &Path, t: &Tamper) {
 /// hold: LOST_ROW, EXTRA_ROW (with `only_extra`, missing rows are allowed:
 /// a merge's partial table).
 fn rows_check(d: &Path, runs: &SweepRuns, only_extra: bool) -> Result<(), Failed> {
-    let t = offcrane::sweep::table::Table::read(&d.join("sweep.csv"))
+    let t = offcrane::studies::sweep::table::Table::read(&d.join("sweep.csv"))
         .map_err(|e| (Class::BadOutput, format!("sweep.csv: {e}")))?;
     let (Some(cc), Some(rc)) = (t.column("grid_case"), t.column("realisation")) else {
         return Err((Class::BadOutput, "sweep.csv: no grid_case or realisation column".into()));

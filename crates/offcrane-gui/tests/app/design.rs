@@ -12,11 +12,11 @@ use std::sync::atomic::AtomicUsize;
 use common::{example, harness, opened, set_field, shows, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
-use offcrane::design::sizing::{parse_ranges, study};
-use offcrane::design::tables::{chart_csv, operability_csv};
-use offcrane::design::{load_chart, operability, Statistic};
+use offcrane::studies::design::sizing::{parse_ranges, study};
+use offcrane::studies::design::tables::{chart_csv, operability_csv};
+use offcrane::studies::design::{load_chart, operability, Statistic};
 use offcrane::CancelToken;
-use offcrane_gui::design_view::{Found, Kind, RUN_STUDY};
+use offcrane_gui::design_view::{Found, StudyKind, RUN_STUDY};
 use offcrane_gui::OffcraneApp;
 use offcrane_plot::design::operability_cell_text;
 
@@ -42,7 +42,7 @@ fn short_chart_case(dir: &Path, t_end: f64) -> PathBuf {
 }
 
 /// A window on the case file `file`, on the design tab's study `kind`.
-fn design_tab(file: &Path, kind: Kind) -> Harness<'static, OffcraneApp> {
+fn design_tab(file: &Path, kind: StudyKind) -> Harness<'static, OffcraneApp> {
     let mut app = OffcraneApp::new();
     app.open(file).unwrap();
     let mut h = harness(app);
@@ -76,14 +76,14 @@ fn a_load_chart_is_the_librarys_and_its_csv_the_clis() {
     let dir = temp("chart");
     let file = short_chart_case(&dir, 10.0);
     let out = dir.join("chart-out");
-    let mut h = design_tab(&file, Kind::LoadChart);
+    let mut h = design_tab(&file, StudyKind::LoadChart);
     set_field(&mut h, "radii", "22");
     set_field(&mut h, "wave heights", "0.5, 2.5");
     set_field(&mut h, "realisations", "2");
     set_field(&mut h, "output folder", out.to_str().unwrap());
     run_study(&mut h);
 
-    let o = h.state().design.outcome(Kind::LoadChart).cloned().expect("an outcome");
+    let o = h.state().design.outcome(StudyKind::LoadChart).cloned().expect("an outcome");
     assert!(!o.cancelled && o.error.is_none(), "{:?}", o.error);
     let Some(Found::LoadChart(rows)) = &o.found else { panic!("a chart: {:?}", o.found) };
     let library =
@@ -113,14 +113,14 @@ fn an_operability_table_is_the_librarys_with_its_cells_shown() {
     let dir = temp("operability");
     let file = short_chart_case(&dir, 10.0);
     let out = dir.join("op-out");
-    let mut h = design_tab(&file, Kind::Operability);
+    let mut h = design_tab(&file, StudyKind::Operability);
     set_field(&mut h, "wave heights", "1, 3.5");
     set_field(&mut h, "peak periods", "6, 9");
     set_field(&mut h, "realisations", "2");
     set_field(&mut h, "output folder", out.to_str().unwrap());
     run_study(&mut h);
 
-    let o = h.state().design.outcome(Kind::Operability).cloned().expect("an outcome");
+    let o = h.state().design.outcome(StudyKind::Operability).cloned().expect("an outcome");
     assert!(o.error.is_none(), "{:?}", o.error);
     let Some(Found::Operability(cells)) = &o.found else { panic!("a table: {:?}", o.found) };
     let library =
@@ -145,7 +145,7 @@ fn a_sizing_study_is_the_librarys() {
     let mut h = opened("lc1.toml");
     h.get_by_label("Design").click();
     h.step();
-    h.get_by_label(Kind::Sizing.title()).click();
+    h.get_by_label(StudyKind::Sizing.title()).click();
     h.step();
     h.step();
     assert!(shows(&h, "1: the case has no [sea]"));
@@ -154,7 +154,7 @@ fn a_sizing_study_is_the_librarys() {
     set_field(&mut h, "output folder", out.to_str().unwrap());
     run_study(&mut h);
 
-    let o = h.state().design.outcome(Kind::Sizing).cloned().expect("an outcome");
+    let o = h.state().design.outcome(StudyKind::Sizing).cloned().expect("an outcome");
     assert!(o.error.is_none(), "{:?}", o.error);
     let Some(Found::Sizing(found)) = &o.found else { panic!("a study: {:?}", o.found) };
     let sc = offcrane::load_scenario(&example("lc1.toml")).unwrap().scenario;
@@ -176,7 +176,7 @@ fn a_sizing_study_is_the_librarys() {
 fn bad_fields_disable_run_with_the_librarys_message() {
     let dir = temp("bad");
     let file = short_chart_case(&dir, 10.0);
-    let mut h = design_tab(&file, Kind::LoadChart);
+    let mut h = design_tab(&file, StudyKind::LoadChart);
     assert!(!run_disabled(&h), "the defaults run");
     for (field, text, message) in [
         ("radii", "0, 22", "radii: each value must be a positive number, got 0"),
@@ -213,7 +213,7 @@ fn bad_fields_disable_run_with_the_librarys_message() {
     h.step();
     h.step();
     assert!(run_disabled(&h) && shows(&h, "the case has no [sea]: a load chart varies its sea state"));
-    h.get_by_label(Kind::Sizing.title()).click();
+    h.get_by_label(StudyKind::Sizing.title()).click();
     h.step();
     h.step();
     set_field(&mut h, "parameters", "d2_m=0.001..0.6");
@@ -226,7 +226,7 @@ fn cancel_stops_the_study_and_writes_nothing() {
     let dir = temp("cancel");
     let file = short_chart_case(&dir, 20.0);
     let out = dir.join("cancel-out");
-    let mut h = design_tab(&file, Kind::LoadChart);
+    let mut h = design_tab(&file, StudyKind::LoadChart);
     set_field(&mut h, "radii", "14, 22, 30");
     set_field(&mut h, "realisations", "20");
     set_field(&mut h, "output folder", out.to_str().unwrap());
@@ -237,7 +237,7 @@ fn cancel_stops_the_study_and_writes_nothing() {
     h.get_by_label("Cancel").click();
     h.step();
     step_until(&mut h, "the cancel", |app| !app.design.running());
-    let o = h.state().design.outcome(Kind::LoadChart).cloned().expect("an outcome");
+    let o = h.state().design.outcome(StudyKind::LoadChart).cloned().expect("an outcome");
     assert!(o.cancelled && o.found.is_none(), "{:?}", o.error);
     assert!(!out.join("loadchart.csv").exists(), "nothing written after Cancel");
     assert!(shows(&h, "Cancelled after"));

@@ -7,7 +7,7 @@ use crate::common;
 use common::{opened, set_field, shows, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
-use offcrane::lifts::{self, LiftStatistics, PERCENTILES};
+use offcrane::studies::lifts::{self, LiftStatistics, PERCENTILES};
 use offcrane::{CancelToken, Scenario};
 use offcrane_gui::forms::Edit;
 use offcrane_gui::sea_view::{
@@ -116,7 +116,7 @@ fn four_realisations_give_the_library_statistics_and_standards() {
     assert!(shows(&h, &format!("P(hook load > {capacity_kn:.2} kN), observed")));
 
     let hs = s.case.sea.as_ref().unwrap().state.hs;
-    let report = offcrane::standards::report(&s, hs).unwrap();
+    let report = offcrane::studies::standards::report(&s, hs).unwrap();
     step_until(&mut h, "the standards' figures", standards_shown);
     assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&report));
     let en = &report.en13852_1;
@@ -140,7 +140,7 @@ fn four_realisations_give_the_library_statistics_and_standards() {
     set_field(&mut h, "sea.hs_m", "2");
     step_until(&mut h, "the standards' figures", standards_shown);
     let edited = scenario(&h);
-    let report = offcrane::standards::report(&edited, 2.0).unwrap();
+    let report = offcrane::studies::standards::report(&edited, 2.0).unwrap();
     assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&report));
     assert!(shows(&h, &format_figure(report.en13852_1.min_hoisting_speed_m_s, 3)));
     assert!(shows(&h, &format_peak("dynamic_factor", df.mean)));
@@ -164,7 +164,7 @@ fn the_standards_are_shown_from_the_case_alone() {
     step_until(&mut h, "the standards' figures", standards_shown);
     assert!(h.state().sea.result.is_none(), "no realisations have run");
     let s = scenario(&h);
-    let report = offcrane::standards::report(&s, 2.5).unwrap();
+    let report = offcrane::studies::standards::report(&s, 2.5).unwrap();
     assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&report));
     let en = &report.en13852_1;
     for text in [
@@ -182,7 +182,7 @@ fn the_standards_are_shown_from_the_case_alone() {
 
     set_field(&mut h, "sea.hs_m", "1.5");
     step_until(&mut h, "the standards' figures at 1.5 m", standards_shown);
-    let at = offcrane::standards::report(&scenario(&h), 1.5).unwrap();
+    let at = offcrane::studies::standards::report(&scenario(&h), 1.5).unwrap();
     assert_eq!(h.state().sea.standards().unwrap().report.as_ref(), Ok(&at));
     assert_ne!(at.en13852_1.deck_velocity_m_s, en.deck_velocity_m_s);
     assert!(shows(&h, &format_figure(at.en13852_1.deck_velocity_m_s, 3)));
@@ -229,7 +229,7 @@ fn a_floating_base_is_added_with_its_forms_and_removed() {
     step_until(&mut h, "the standards' figures", standards_shown);
     assert!(shows(&h, FLOATING_STANDARDS));
     // The floating base's own boom tip velocity.
-    let vc = offcrane::standards::report(&scenario(&h), 2.5).unwrap().en13852_1.crane_tip_velocity_m_s;
+    let vc = offcrane::studies::standards::report(&scenario(&h), 2.5).unwrap().en13852_1.crane_tip_velocity_m_s;
     assert!(vc.is_some_and(|v| v > 0.0), "{vc:?}");
     assert!(shows(&h, &format_figure(vc, 3)));
 

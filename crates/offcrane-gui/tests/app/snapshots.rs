@@ -353,7 +353,7 @@ fn lc2_sweep() {
 fn design_study(
     h: &mut Harness<'static, OffcraneApp>,
     name: &str,
-    kind: offcrane_gui::design_view::Kind,
+    kind: offcrane_gui::design_view::StudyKind,
     set: impl FnOnce(&mut offcrane_gui::design_view::DesignView),
 ) {
     use offcrane_gui::design_view::RUN_STUDY;
@@ -392,9 +392,9 @@ fn design_study(
     ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
 )]
 fn loadchart_design_chart() {
-    use offcrane_gui::design_view::Kind;
+    use offcrane_gui::design_view::StudyKind;
     snapshot("loadchart-design-chart", |h| {
-        design_study(h, "loadchart.toml", Kind::LoadChart, |d| {
+        design_study(h, "loadchart.toml", StudyKind::LoadChart, |d| {
             d.radii_text = "22".into();
             d.chart_hs_text = "1, 2, 3".into();
             d.realisations_text = "4".into();
@@ -410,9 +410,9 @@ fn loadchart_design_chart() {
     ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
 )]
 fn loadchart_design_operability() {
-    use offcrane_gui::design_view::Kind;
+    use offcrane_gui::design_view::StudyKind;
     snapshot("loadchart-design-operability", |h| {
-        design_study(h, "loadchart.toml", Kind::Operability, |d| {
+        design_study(h, "loadchart.toml", StudyKind::Operability, |d| {
             d.operability_hs_text = "1, 2, 3".into();
             d.operability_tp_text = "6, 9".into();
             d.realisations_text = "4".into();
@@ -428,9 +428,9 @@ fn loadchart_design_operability() {
     ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
 )]
 fn lc1_design_sizing() {
-    use offcrane_gui::design_view::Kind;
+    use offcrane_gui::design_view::StudyKind;
     snapshot("lc1-design-sizing", |h| {
-        design_study(h, "lc1.toml", Kind::Sizing, |d| {
+        design_study(h, "lc1.toml", StudyKind::Sizing, |d| {
             d.vary_text = "s1_N=6e4..1.4e5".into();
             d.points_text = "9".into();
         });

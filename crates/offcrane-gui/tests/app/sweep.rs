@@ -11,8 +11,8 @@ use std::path::{Path, PathBuf};
 use common::{example, opened, set_field, shows, step_until};
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
-use offcrane::sweep::table::Table;
-use offcrane::sweep::{parse_axis, Sweep, STATISTICS_FILE, TABLE_FILE};
+use offcrane::studies::sweep::table::Table;
+use offcrane::studies::sweep::{parse_axis, Sweep, STATISTICS_FILE, TABLE_FILE};
 use offcrane::CancelToken;
 use offcrane_gui::sweep_view::{cell_text, ADD_AXIS, KEY_COLUMNS, RESUME, RUN_SWEEP};
 use offcrane_gui::OffcraneApp;
@@ -279,7 +279,7 @@ fn realisations_give_the_statistics_of_the_library() {
 /// as the library's sweep with them kept.
 #[test]
 fn shards_merge_folders_open_and_series_are_kept() {
-    use offcrane::sweep::{Shard, TIMESERIES_DIR};
+    use offcrane::studies::sweep::{Shard, TIMESERIES_DIR};
     use offcrane_gui::sweep_view::{KEEP_TIMESERIES, MERGE, OPEN_FOLDER};
     let specs = ["load.mass_kg=12000,15000,18000", "run.t_end_s=4"];
     let case = example("lc2.toml");

@@ -3,7 +3,7 @@
 //! seven stages, the last at the new point (first same as last), the local
 //! error estimated by the embedded fourth-order solution.
 
-use super::{Attempt, OdeSystem, Stepper};
+use super::{OdeSystem, StepAttempt, Stepper};
 
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 const A2: [f64; 1] = [1.0 / 5.0];
@@ -97,7 +97,7 @@ impl Stepper for Dopri5 {
         self.first_step
     }
 
-    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> StepAttempt {
         let n = y.len();
         self.k[0].copy_from_slice(f0);
         self.stage(sys, t, h, y, 1, &A2);
@@ -131,7 +131,7 @@ impl Stepper for Dopri5 {
         let evaluations = 6;
         if !err.is_finite() {
             self.rejected_last = true;
-            return Attempt { accepted: false, next_step: 0.1 * h, evaluations };
+            return StepAttempt { accepted: false, next_step: 0.1 * h, evaluations };
         }
         let fac = (0.9 * err.powf(-0.2)).clamp(0.2, 5.0);
         if err <= 1.0 {
@@ -152,10 +152,10 @@ impl Stepper for Dopri5 {
                 }
                 self.cont[4][i] = h * d;
             }
-            Attempt { accepted: true, next_step: h * grow, evaluations }
+            StepAttempt { accepted: true, next_step: h * grow, evaluations }
         } else {
             self.rejected_last = true;
-            Attempt { accepted: false, next_step: h * fac.min(1.0), evaluations }
+            StepAttempt { accepted: false, next_step: h * fac.min(1.0), evaluations }
         }
     }
 

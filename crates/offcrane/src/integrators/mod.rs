@@ -94,7 +94,7 @@ pub trait OdeSystem {
 
 /// Outcome of one attempted step.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Attempt {
+pub struct StepAttempt {
     /// Whether the step was accepted.
     pub accepted: bool,
     /// Suggested size of the next step (or of the retry), s.
@@ -114,7 +114,7 @@ pub trait Stepper {
     /// Attempts a step of size `h` from (t, y) with f0 = f(t, y). On
     /// acceptance the end state and its derivative are available from
     /// [`Stepper::end`] and the step from [`Stepper::interpolate`].
-    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt;
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> StepAttempt;
     /// End state y₁ and f(t₁, y₁) of the last accepted step.
     fn end(&self) -> (&[f64], &[f64]);
     /// State at fraction θ ∈ [0, 1] of the last accepted step.
@@ -138,7 +138,7 @@ impl<I: Stepper + ?Sized> Stepper for &mut I {
     fn initial_step(&self) -> f64 {
         (**self).initial_step()
     }
-    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> StepAttempt {
         (**self).attempt(sys, t, y, f0, h)
     }
     fn end(&self) -> (&[f64], &[f64]) {
@@ -184,7 +184,7 @@ impl Stepper for Method {
     fn initial_step(&self) -> f64 {
         dispatch!(self, m => m.initial_step())
     }
-    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> StepAttempt {
         dispatch!(self, m => m.attempt(sys, t, y, f0, h))
     }
     fn end(&self) -> (&[f64], &[f64]) {

@@ -3,7 +3,7 @@
 //! output (from y and f at both ends of the step: third order, as accurate
 //! as event location and sampling need at the step sizes RK4 is run with).
 
-use super::{Attempt, OdeSystem, Stepper};
+use super::{OdeSystem, StepAttempt, Stepper};
 
 /// Classical RK4 with fixed step size.
 #[derive(Debug, Clone)]
@@ -55,7 +55,7 @@ impl Stepper for Rk4 {
         self.h
     }
 
-    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> StepAttempt {
         let n = y.len();
         self.y0.copy_from_slice(y);
         self.f0.copy_from_slice(f0);
@@ -77,7 +77,7 @@ impl Stepper for Rk4 {
         }
         sys.rhs(t + h, &self.y1, &mut self.f1);
         self.last_h = h;
-        Attempt { accepted: true, next_step: self.h, evaluations: 4 }
+        StepAttempt { accepted: true, next_step: self.h, evaluations: 4 }
     }
 
     fn end(&self) -> (&[f64], &[f64]) {

@@ -102,7 +102,7 @@
 
 use nalgebra::DMatrix;
 
-use super::{Attempt, OdeSystem, Stepper};
+use super::{OdeSystem, StepAttempt, Stepper};
 
 const STAGES: usize = 4;
 
@@ -242,7 +242,7 @@ pub(super) const T: Transformed = transform();
 /// on acceptance one more, f(t₁, y₁), which the driver reuses as the next
 /// step's f₀ and which completes the cubic Hermite dense output; plus
 /// `dim` per difference Jacobian. All are counted in
-/// [`Attempt::evaluations`]. Error control as in [`super::Dopri5`]: RMS
+/// [`StepAttempt::evaluations`]. Error control as in [`super::Dopri5`]: RMS
 /// norm of y₁ − ŷ₁ scaled by atol + rtol·max(|y₀|, |y₁|), step factor
 /// 0.9·err^(−1/3) within [0.2, 5], no growth right after a rejection.
 #[derive(Debug, Clone)]
@@ -398,10 +398,10 @@ impl Rosenbrock {
         n
     }
 
-    fn reject(&mut self, h: f64, factor: f64, evaluations: usize) -> Attempt {
+    fn reject(&mut self, h: f64, factor: f64, evaluations: usize) -> StepAttempt {
         self.rejected_last = true;
         self.jac_stale = true;
-        Attempt { accepted: false, next_step: factor * h, evaluations }
+        StepAttempt { accepted: false, next_step: factor * h, evaluations }
     }
 }
 
@@ -451,7 +451,7 @@ impl Stepper for Rosenbrock {
         self.fixed_step.unwrap_or(self.first_step)
     }
 
-    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> Attempt {
+    fn attempt<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], f0: &[f64], h: f64) -> StepAttempt {
         let n = y.len();
         let gh = GAMMA * h;
         let mut evaluations = 0;
@@ -584,7 +584,7 @@ impl Stepper for Rosenbrock {
         self.last_h = h;
         self.last_t1 = t + h;
         self.have_last = true;
-        Attempt { accepted: true, next_step, evaluations }
+        StepAttempt { accepted: true, next_step, evaluations }
     }
 
     fn end(&self) -> (&[f64], &[f64]) {

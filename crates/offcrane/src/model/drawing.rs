@@ -4,8 +4,8 @@
 
 use nalgebra::Vector3;
 
-use crate::forces::rope::{Rope, RopeState};
 use crate::kinematics::{apply, rigid_inverse};
+use crate::model::forces::rope::{Rope, RopeState};
 
 use super::CraneModel;
 

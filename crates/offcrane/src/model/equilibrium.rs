@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 
 use super::*;
-use crate::statics::{self, NewtonOptions};
+use crate::model::statics::{self, NewtonOptions};
 
 impl CraneModel {
     /// Static equilibrium at t = 0 (q̇ = q̈ = 0, base and deck frozen in their

@@ -1,6 +1,6 @@
 //! The one place where the formulation matters: each operation of the
-//! structure's dynamics, by the paper's trace formulation (`crate::trace`)
-//! or by Featherstone's recursive algorithms (`crate::recursive`), on the
+//! structure's dynamics, by the paper's trace formulation (`crate::model::trace`)
+//! or by Featherstone's recursive algorithms (`crate::model::recursive`), on the
 //! workspace that holds both caches. A run's formulation is chosen once,
 //! in its [`RunInputs`](super::RunInputs); an analysis that needs the other
 //! one (the drawing and the W-solve need the recursive cache's poses, the
@@ -9,10 +9,10 @@
 
 use nalgebra::{DMatrix, Vector3};
 
+use super::{recursive, trace};
 use super::{Crane, Workspace};
 use crate::description::Formulation;
 use crate::kinematics::{apply, Motion4};
-use crate::{recursive, trace};
 
 /// How one evaluation of the model is made: by which formulation, and
 /// whether the base, the deck and the drives are frozen in their pose at

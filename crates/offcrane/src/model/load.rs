@@ -3,19 +3,19 @@
 //! The load is a material point in {0}. In the air it obeys
 //! m q̈_L = F_rope − m g ẑ (3.35)–(3.36); resting on the deck (or fixed to
 //! it) it moves with the deck point it stands on, and the deck carries the
-//! support force of [`crate::forces::contact`]. The contact event is the
+//! support force of [`crate::model::forces::contact`]. The contact event is the
 //! height above the deck in the air and the normal support force while
 //! resting: lift-off when the support force reaches zero, landing when the
 //! height does (a perfectly plastic impact). A force-driven hoist's drum
 //! obeys J α̈ = M(α̇) − S·r, M the motor characteristic of
-//! [`crate::drives`], S the tension of the rope's line on the drum, r the
+//! [`crate::model::drives`], S the tension of the rope's line on the drum, r the
 //! drum radius; after an anti-two-block trip the brake holds it.
 
 use nalgebra::Vector3;
 
 use super::{Crane, CraneModel, EventLog, Landing};
-use crate::forces::contact::{deck_normal, height_above_deck, support_force, LoadMode};
 use crate::kinematics::{apply, rigid_inverse, Motion4};
+use crate::model::forces::contact::{deck_normal, height_above_deck, support_force, LoadMode};
 
 /// The load and the deck under it at one instant.
 #[derive(Debug, Clone, Copy)]

@@ -15,8 +15,8 @@
 //! | α, hoist drum angle reeled in | rad | force-driven hoist |
 //!
 //! The state is y = [q, q̇]. The tree's coordinates (the structure's) get
-//! their equations from `crate::recursive` (default) or
-//! `crate::trace` (the paper's trace formulation); the load is a material point,
+//! their equations from `crate::model::recursive` (default) or
+//! `crate::model::trace` (the paper's trace formulation); the load is a material point,
 //! m q̈_L = F_rope − m g ẑ (3.35)–(3.36), or follows the deck while it rests
 //! on it; the drum obeys J α̈ = M(α̇) − S·r.
 
@@ -24,21 +24,30 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use crate::bodies::{Body, Joint, JointKind, PseudoInertia, Tree, TreeError, Variable};
 use crate::description::{
     Discretization, Formulation, HoistDrive, LoadCase, LoadStart, Scenario, ShockAbsorber, SpeedProfile,
     TwoBlockAction, WinchMotor,
 };
-use crate::drives::DriveState;
 use crate::excitation::FrameMotion;
-use crate::forces::contact::LoadMode;
-use crate::forces::rope::{Anchor, PathPoint, Rope, RopeState};
 use crate::integrators::{Direction, OdeSystem};
 use crate::kinematics::{apply, rigid_inverse, translation, Axis, Motion4};
-use crate::mrfem::{self, Member, MemberSpec, Section, Spring};
-use crate::recursive::{self, RecursiveCache};
-use crate::statics::StaticsError;
-use crate::trace::{self, TreeCache};
+use forces::contact::LoadMode;
+use forces::rope::{Anchor, PathPoint, Rope, RopeState};
+use mrfem::{Member, MemberSpec, Section};
+use recursive::RecursiveCache;
+use trace::TreeCache;
+
+// The structure as a tree of bodies, its flexible members, drives and
+// force laws, the two formulations' kernels and Newton's method: the
+// model's parts, not part of the API but for the force laws (and the few
+// types the crane's accessors return, re-exported below).
+pub(crate) mod bodies;
+pub(crate) mod drives;
+pub mod forces;
+pub(crate) mod mrfem;
+pub(crate) mod recursive;
+pub(crate) mod statics;
+pub(crate) mod trace;
 
 mod analysis;
 mod drawing;
@@ -49,9 +58,13 @@ mod points;
 mod stiff;
 
 pub use analysis::{Linearization, Reactions};
+pub use bodies::{Body, Joint, JointKind, PseudoInertia, Tree, TreeError, Variable};
 pub use drawing::{Drawing, Point, RopeDrawing, Structure};
+pub use drives::DriveState;
 use formulation::Pass;
+pub use mrfem::Spring;
 use points::PointBuffers;
+pub use statics::StaticsError;
 
 /// Where each coordinate sits in q.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

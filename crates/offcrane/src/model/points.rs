@@ -3,11 +3,11 @@
 
 use nalgebra::Vector3;
 
-use crate::bodies::Tree;
-use crate::forces::rope::{Anchor, Rope};
 use crate::kinematics::apply;
-use crate::recursive::RecursiveCache;
-use crate::trace::TreeCache;
+use crate::model::bodies::Tree;
+use crate::model::forces::rope::{Anchor, Rope};
+use crate::model::recursive::RecursiveCache;
+use crate::model::trace::TreeCache;
 
 use super::Layout;
 

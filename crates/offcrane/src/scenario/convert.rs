@@ -21,7 +21,7 @@ use crate::description::{
 use crate::excitation::{
     default_gamma, tz_over_tp, Discretisation, ElevationRecord, HeadingConvention, PhaseConvention, RaoTable,
 };
-use crate::forces::shock_absorber::Characteristic;
+use crate::model::forces::shock_absorber::Characteristic;
 
 /// Degrees of a file → radians, for `reference_angle_deg` and `rate_deg_s`
 /// ([`super::write`] inverts it exactly).

@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicUsize;
 
 use offcrane::description::{BoomStart, HoistDrive, LoadStart, Scenario, SpeedProfile};
-use offcrane::design::sizing::{evaluate, parse_ranges, size_absorber, Parameter};
-use offcrane::design::{assess, chart_point, load_chart, mass_tolerance, operability, Statistic};
 use offcrane::scenario::load_scenario;
 use offcrane::simulate::CancelToken;
-use offcrane::sweep::Cranes;
+use offcrane::studies::design::sizing::{evaluate, parse_ranges, size_absorber, Parameter};
+use offcrane::studies::design::{assess, chart_point, load_chart, mass_tolerance, operability, Statistic};
+use offcrane::studies::sweep::Cranes;
 
 fn example(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
@@ -109,7 +109,7 @@ fn the_bisection_brackets_the_largest_passing_load() {
         let m = r.standard_swl_kg.unwrap();
         let mut s = sc.clone();
         s.case.shock_absorber = r.shock_absorber;
-        let psi = |mass: f64| offcrane::design::standard_psi(&s, 2.5, mass).unwrap();
+        let psi = |mass: f64| offcrane::studies::design::standard_psi(&s, 2.5, mass).unwrap();
         assert!(m * psi(m) <= r.static_swl_kg, "{m} kg × ψ {}", psi(m));
         let up = m + mass_tolerance(m);
         assert!(up * psi(up) > r.static_swl_kg, "{up} kg × ψ {}", psi(up));
@@ -147,7 +147,7 @@ fn operability_cells_pass_when_every_criterion_does() {
         let a = &c.as_ref().unwrap().assessment;
         assert_eq!(a.pass(), a.criteria.iter().all(|k| k.pass) && a.failure.is_none());
         for k in &a.criteria {
-            assert_eq!(k.pass, k.margin >= -offcrane::design::LIMIT_TOLERANCE, "{k:?}");
+            assert_eq!(k.pass, k.margin >= -offcrane::studies::design::LIMIT_TOLERANCE, "{k:?}");
         }
         let g = a.governing().unwrap();
         assert!(a.criteria.iter().all(|k| k.margin >= g.margin));
@@ -211,8 +211,8 @@ fn the_tables_have_one_cell_per_column_in_every_row() {
     // A judged row, a failed point and a refused one: every line of
     // loadchart.csv and operability.csv has the header's column count
     // (commas inside a quoted message not counted).
-    use offcrane::design::tables::{chart_csv, evaluations_csv, operability_csv, CHART_HEADER};
-    use offcrane::design::DesignError;
+    use offcrane::studies::design::tables::{chart_csv, evaluations_csv, operability_csv, CHART_HEADER};
+    use offcrane::studies::design::DesignError;
     let file = short_chart_case("tables", 6.0);
     let mut rows =
         load_chart(&file, &[22.0], &[1.0], None, 1, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();

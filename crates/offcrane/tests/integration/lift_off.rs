@@ -120,7 +120,7 @@ impl Observer<CraneModel> for LiftOffs {
     fn event(&mut self, sys: &mut CraneModel, index: usize, direction: Direction, t: f64, y: &[f64]) {
         if index == event::CONTACT
             && direction == Direction::Falling
-            && sys.load_mode() == offcrane::forces::contact::LoadMode::Air
+            && sys.load_mode() == offcrane::model::forces::contact::LoadMode::Air
         {
             self.0.push((t, y.to_vec()));
         }

@@ -4,9 +4,9 @@
 
 use std::path::Path;
 
-use offcrane::lifts::{attempts, LiftStatistics, PERCENTILES};
 use offcrane::scenario::load_scenario;
 use offcrane::simulate::{self, CancelToken};
+use offcrane::studies::lifts::{attempts, LiftStatistics, PERCENTILES};
 
 fn lc5() -> offcrane::description::Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc5-sea.toml");
@@ -23,7 +23,7 @@ fn attempts_are_the_same_whatever_the_thread_count() {
         pool.install(|| attempts(&sc, 6, &CancelToken::new(), &|_| {}).unwrap())
     };
     // The solver's wall time is the one figure that may differ.
-    let no_wall = |mut o: Vec<offcrane::lifts::Outcome>| {
+    let no_wall = |mut o: Vec<offcrane::studies::lifts::Outcome>| {
         for a in o.iter_mut().flatten() {
             a.summary.solver_wall_s = 0.0;
         }
@@ -31,7 +31,7 @@ fn attempts_are_the_same_whatever_the_thread_count() {
     };
     let (one, two) = (no_wall(run(1)), no_wall(run(2)));
     assert_eq!(one.len(), 6);
-    let json = |o: &Vec<offcrane::lifts::Outcome>| {
+    let json = |o: &Vec<offcrane::studies::lifts::Outcome>| {
         serde_json::to_string(&LiftStatistics::of(o, &PERCENTILES, Some(2.5e5))).unwrap()
             + &o.iter().map(|a| serde_json::to_string(a.as_ref().unwrap()).unwrap()).collect::<String>()
     };

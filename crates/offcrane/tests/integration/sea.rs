@@ -724,15 +724,15 @@ fn lift_attempts_in_a_record_take_its_windows_in_turn() {
     let mut sc = load_scenario(&path).unwrap().scenario;
     sc.case.run.t_end = 4.0;
     // 120 s − 7.5 s holds 28 runs of 4 s.
-    assert_eq!(offcrane::lifts::record_attempts(&sc), Some(28));
+    assert_eq!(offcrane::studies::lifts::record_attempts(&sc), Some(28));
     let cancel = offcrane::simulate::CancelToken::new();
-    let err = offcrane::lifts::attempts(&sc, 29, &cancel, &|_| {}).unwrap_err().to_string();
+    let err = offcrane::studies::lifts::attempts(&sc, 29, &cancel, &|_| {}).unwrap_err().to_string();
     assert!(err.contains("holds 28 runs of 4 s") && err.contains("29 were asked"), "{err}");
     // The design studies' attempts share a crane and refuse alike.
-    let cranes = offcrane::sweep::Cranes::default();
-    let err = offcrane::design::attempts(&sc, 29, &cranes, &cancel).unwrap_err().to_string();
+    let cranes = offcrane::studies::sweep::Cranes::default();
+    let err = offcrane::studies::design::attempts(&sc, 29, &cranes, &cancel).unwrap_err().to_string();
     assert!(err.contains("holds 28 runs of 4 s"), "{err}");
-    let outcomes = offcrane::lifts::attempts(&sc, 2, &cancel, &|_| {}).unwrap();
+    let outcomes = offcrane::studies::lifts::attempts(&sc, 2, &cancel, &|_| {}).unwrap();
     let second = outcomes[1].as_ref().unwrap();
     assert_eq!(second.seed, 1);
     // The second attempt is the run that starts one run length later.

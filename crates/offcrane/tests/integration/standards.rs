@@ -1,4 +1,4 @@
-//! The design standards' factors (`offcrane::standards`): the formulas
+//! The design standards' factors (`offcrane::studies::standards`): the formulas
 //! against values worked out by hand, and the model's hook stiffness
 //! against the springs-in-series closed form and the bounce mode.
 
@@ -6,7 +6,7 @@ use nalgebra::{DVector, Vector3};
 use offcrane::description::{HoistDrive, Scenario};
 use offcrane::modes::ModalAnalysis;
 use offcrane::scenario::load_scenario;
-use offcrane::standards::*;
+use offcrane::studies::standards::*;
 use offcrane::{NoSamples, Simulation};
 
 fn example(name: &str) -> Scenario {
@@ -326,7 +326,7 @@ fn a_floating_base_gives_the_tip_velocity_of_its_motion() {
     // Against three hours of the base's exact (not linearised) motion: the
     // tip's vertical velocity has σ = V_C/2 within the sampling error of
     // the variances (3 %, as tests/sea.rs finds for such records).
-    let k = offcrane::standards::hook_stiffness(&sc).unwrap();
+    let k = offcrane::studies::standards::hook_stiffness(&sc).unwrap();
     let tip = nalgebra::Vector3::from(k.hook_position_m) + nalgebra::Vector3::z() * k.below_tip_m;
     let (base, _) = sc.case.motions(sc.crane.gravity).unwrap();
     let local = tip - sc.case.base.rest_position;

@@ -5,13 +5,13 @@
 use std::path::{Path, PathBuf};
 
 use offcrane::scenario::load_scenario;
-use offcrane::sweep::{expand, parse_axis, SweepError};
+use offcrane::studies::sweep::{expand, parse_axis, SweepError};
 
 fn example(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)
 }
 
-fn axes(specs: &[&str]) -> Vec<offcrane::sweep::Axis> {
+fn axes(specs: &[&str]) -> Vec<offcrane::studies::sweep::GridAxis> {
     specs.iter().map(|s| parse_axis(s).unwrap()).collect()
 }
 
@@ -93,8 +93,8 @@ fn bad_keys_and_values_stop_the_grid_with_the_readers_message() {
 // ---- Running a sweep -------------------------------------------------
 
 use offcrane::simulate::CancelToken;
-use offcrane::sweep::table::{self, Table, LEFT_OUT, RESULT_COLUMNS};
-use offcrane::sweep::{merge, Shard, Sweep, STATISTICS_FILE, TABLE_FILE};
+use offcrane::studies::sweep::table::{self, Table, LEFT_OUT, RESULT_COLUMNS};
+use offcrane::studies::sweep::{merge, Shard, Sweep, STATISTICS_FILE, TABLE_FILE};
 
 fn temp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("offcrane-sweep-{name}-{}", std::process::id()));
@@ -158,7 +158,7 @@ fn the_table_has_a_column_for_every_summary_key() {
     let mut saw_two_block = false;
     for s in [&sc, &trip] {
         let crane = std::sync::Arc::new(offcrane::model::Crane::new(s).unwrap());
-        let a = offcrane::lifts::attempt(crane, s, 1, &CancelToken::new()).unwrap();
+        let a = offcrane::studies::lifts::attempt(crane, s, 1, &CancelToken::new()).unwrap();
         saw_two_block |= a.summary.two_block.is_some();
         for p in table::attempt_paths(&a) {
             assert!(covered(&p), "summary key {p} has no column in sweep.csv");
@@ -212,14 +212,14 @@ fn threads_shards_and_merging_give_one_table() {
     assert_eq!(text("merged", STATISTICS_FILE), text("one", STATISTICS_FILE));
     // A folder read back without running: its manifest, table and
     // statistics, as written.
-    let opened = offcrane::sweep::open(&dir.join("merged")).unwrap();
+    let opened = offcrane::studies::sweep::open(&dir.join("merged")).unwrap();
     assert_eq!(opened.table, one);
     assert_eq!(opened.keys(), ["sea.hs_m", "shock_absorber"]);
     assert_eq!((opened.manifest.jobs, opened.manifest.shard.as_deref(), opened.failed()), (12, None, 0));
     assert_eq!(opened.statistics.unwrap().to_csv(), text("one", STATISTICS_FILE));
-    let shard = offcrane::sweep::open(&dirs[1]).unwrap();
+    let shard = offcrane::studies::sweep::open(&dirs[1]).unwrap();
     assert_eq!((shard.table.rows.len(), shard.manifest.shard.as_deref()), (4, Some("1/3")));
-    let e = offcrane::sweep::open(&dir).unwrap_err().to_string();
+    let e = offcrane::studies::sweep::open(&dir).unwrap_err().to_string();
     assert!(e.contains("sweep.json"), "not a sweep's folder: {e}");
     // A folder merged twice counts its rows once; another sweep is refused.
     let again = merge(&[dirs[0].clone(), dirs[0].clone(), dirs[1].clone(), dirs[2].clone()], &dir.join("m2")).unwrap();
@@ -299,7 +299,7 @@ fn cranes_are_built_once_per_structure_and_start_and_realisations_need_a_sea() {
     assert_eq!(sweep.cranes.equilibria(), 4, "one static equilibrium per crane, whatever the sea");
     // The shared equilibrium gives the numbers a crane of its own gives.
     let lone = sweep.cases[3].scenario.clone();
-    let a = offcrane::lifts::attempt(
+    let a = offcrane::studies::lifts::attempt(
         std::sync::Arc::new(offcrane::model::Crane::new(&lone).unwrap()),
         &lone,
         lone.case.sea.as_ref().unwrap().state.seed,
@@ -658,14 +658,14 @@ fn grids_are_bounded_and_their_keys_checked_before_they_are_made() {
     let lc2 = example("lc2.toml");
     // 2^64 cases: the first unknown key is named, nothing is counted.
     let specs: Vec<String> = (0..64).map(|i| format!("bogus{i}=1,2")).collect();
-    let many: Vec<offcrane::sweep::Axis> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
-    assert_eq!(offcrane::sweep::case_count(&many), None, "the count overflows");
+    let many: Vec<offcrane::studies::sweep::GridAxis> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
+    assert_eq!(offcrane::studies::sweep::case_count(&many), None, "the count overflows");
     let e = Sweep::new(&lc2, many, 1).unwrap_err().to_string();
     assert!(e.contains("bogus0") && e.contains("unknown field"), "{e}");
     // 10^6 good cases: refused before they are made.
     let values: String = (0..100).map(|i| format!("{}", 10_000 + 10 * i)).collect::<Vec<_>>().join(",");
     let big = [format!("load.mass_kg={values}"), format!("crane.hoist_rope.ea_N={values}"), "shock_absorber=true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false".to_string()];
-    let big: Vec<offcrane::sweep::Axis> = big.iter().map(|s| parse_axis(s).unwrap()).collect();
+    let big: Vec<offcrane::studies::sweep::GridAxis> = big.iter().map(|s| parse_axis(s).unwrap()).collect();
     let started = std::time::Instant::now();
     let e = Sweep::new(&lc2, big, 1).unwrap_err();
     assert!(matches!(e, SweepError::TooLarge(_)), "{e}");

@@ -351,6 +351,35 @@ pub fn dynamic_coefficient(vr: f64, stiffness: f64, mass: f64, g: f64) -> f64 {
     c(ix::EN_PSI_STATIC) + vr * (stiffness / (g * weight)).sqrt()
 }
 
+/// A run's report as `summary.json` holds it: the run's [`Summary`] and,
+/// for a case in a sea state, the standards' factors for the case beside
+/// it under the key `standards` (left out when there are none). The
+/// summary knows nothing of the standards; this puts the two side by side.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct RunReport<'a> {
+    /// The run's summary, its keys at the top level.
+    #[serde(flatten)]
+    pub summary: &'a Summary,
+    /// The standards' factors for the case.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub standards: Option<&'a StandardsReport>,
+}
+
+impl RunReport<'_> {
+    /// The report as pretty JSON, with a final newline (without standards,
+    /// the bytes of [`crate::results::summary_json`]).
+    pub fn json(&self) -> std::io::Result<String> {
+        let text = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
+        Ok(text + "\n")
+    }
+
+    /// Writes the report to `path`, whole ([`crate::output`]: a temporary
+    /// file, then a rename).
+    pub fn write(&self, path: &std::path::Path) -> Result<(), crate::output::OutputError> {
+        crate::output::write_with(path, |w| w.write_all(self.json()?.as_bytes()))
+    }
+}
+
 /// The simulated dynamic factor of a run: its peak hook load over the
 /// static one, `summary.hook_load_max_N / (mass·g)` (–), for a load of
 /// `mass` kg under gravity `g` m/s².

@@ -1,11 +1,11 @@
 //! The trace formulation's A and e against Lagrange's equations applied by
 //! finite differences to the kinetic and potential energy alone.
 
-use crate::drives::DriveState;
 use crate::kinematics::Motion4;
+use crate::model::drives::DriveState;
+use crate::model::trace::{self, TreeCache};
 use crate::model::CraneModel;
 use crate::test_support::example;
-use crate::trace::{self, TreeCache};
 
 /// Kinetic and potential energy as functions of (q, q̇, t).
 type Energies<'a> = dyn FnMut(&[f64], &[f64], f64) -> (f64, f64) + 'a;

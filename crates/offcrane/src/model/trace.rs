@@ -1,5 +1,5 @@
 //! Lagrange's equations by traces of pseudo-inertia products: the paper's
-//! formulation (3.7)–(3.26), kept as the reference for `crate::recursive`.
+//! formulation (3.7)–(3.26), kept as the reference for `crate::model::recursive`.
 //!
 //! For a body with pose T = ⁰T_A(t)·T̄(q, t) and pseudo-inertia H, the kinetic
 //! energy is E = ½ tr(Ṫ H Ṫᵀ) (3.7). With Tₖ = ∂T/∂qₖ, Ṫ = Σₖ Tₖ q̇ₖ + ∂T/∂t
@@ -24,9 +24,9 @@
 
 use nalgebra::{DMatrix, Matrix4, Vector3};
 
-use crate::bodies::{Tree, Variable};
-use crate::drives::DriveState;
 use crate::kinematics::{apply, Motion4};
+use crate::model::bodies::{Tree, Variable};
+use crate::model::drives::DriveState;
 
 /// Per-body kinematic quantities of one evaluation, reused between calls.
 #[derive(Debug, Clone)]

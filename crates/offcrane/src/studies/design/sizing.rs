@@ -26,7 +26,7 @@ use serde::Serialize;
 use super::{DesignError, Statistic};
 use crate::description::Scenario;
 use crate::simulate::CancelToken;
-use crate::sweep::Cranes;
+use crate::studies::sweep::Cranes;
 
 /// A parameter of the shock absorber the search varies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -126,7 +126,7 @@ pub fn with_parameters(scenario: &Scenario, ranges: &[Range], x: &[f64]) -> Resu
             Parameter::Damping => sa.damping = v,
         }
     }
-    sa.characteristic = crate::forces::shock_absorber::Characteristic::new(s1, s2, p.delta1, d2, p.a)
+    sa.characteristic = crate::model::forces::shock_absorber::Characteristic::new(s1, s2, p.delta1, d2, p.a)
         .map_err(|e| format!("{}: {}", e.field, e.rule))?;
     sc.validate().map_err(|e| e.to_string())?;
     Ok(sc)
@@ -135,7 +135,7 @@ pub fn with_parameters(scenario: &Scenario, ranges: &[Range], x: &[f64]) -> Resu
 /// One evaluated parameter set.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)] // unit suffixes, as the summary's keys
-pub struct Evaluation {
+pub struct SizingTrial {
     /// The parameters, in the ranges' order and units.
     pub x: Vec<f64>,
     /// The statistic of the hoist rope peak, N (`None`: refused or failed).
@@ -150,7 +150,7 @@ pub struct Evaluation {
     pub error: Option<String>,
 }
 
-impl Evaluation {
+impl SizingTrial {
     /// The set in words, its parameters in the units they are shown in
     /// ([`Parameter::shown_in`]), e.g. `s1_N = 77.0626 kN: hoist rope peak
     /// 47.47 kN, stroke 0.374 m (limit 0.600 m)`; `ranges` are the
@@ -184,13 +184,13 @@ struct Problem<'a> {
     cranes: &'a Cranes,
     cancel: &'a CancelToken,
     counter: &'a AtomicUsize,
-    log: Mutex<Vec<Evaluation>>,
+    log: Mutex<Vec<SizingTrial>>,
     /// Whether the search's coordinates are the unit cube (Nelder–Mead).
     unit: bool,
 }
 
 impl Problem<'_> {
-    fn evaluate(&self, x: &[f64]) -> Evaluation {
+    fn evaluate(&self, x: &[f64]) -> SizingTrial {
         if let Some(e) = self.log.lock().unwrap_or_else(|p| p.into_inner()).iter().find(|e| e.x == x) {
             return e.clone();
         }
@@ -220,10 +220,10 @@ pub fn evaluate(
     statistic: Statistic,
     cranes: &Cranes,
     cancel: &CancelToken,
-) -> Evaluation {
+) -> SizingTrial {
     let sa = &scenario.crane.shock_absorber;
     let limit = sa.max_stroke - sa.safe_stroke;
-    let failed = |error: String| Evaluation {
+    let failed = |error: String| SizingTrial {
         x: x.to_vec(),
         hoist_peak_N: None,
         stroke_m: None,
@@ -249,7 +249,7 @@ pub fn evaluate(
         return failed("no peaks".into());
     };
     let excess = (s / limit - 1.0).max(0.0);
-    Evaluation {
+    SizingTrial {
         x: x.to_vec(),
         hoist_peak_N: Some(h),
         stroke_m: Some(s),
@@ -290,11 +290,11 @@ pub struct Sizing {
     /// The ranges searched.
     pub ranges: Vec<Range>,
     /// The scenario's own absorber.
-    pub original: Evaluation,
+    pub original: SizingTrial,
     /// The best parameter set found.
-    pub optimum: Evaluation,
+    pub optimum: SizingTrial,
     /// Every evaluation, in order.
-    pub evaluations: Vec<Evaluation>,
+    pub evaluations: Vec<SizingTrial>,
     /// The optimiser used.
     pub method: String,
 }
@@ -391,7 +391,7 @@ pub fn trade_off(
     statistic: Statistic,
     cancel: &CancelToken,
     counter: &AtomicUsize,
-) -> Vec<Evaluation> {
+) -> Vec<SizingTrial> {
     use rayon::prelude::*;
     let cranes = Cranes::default();
     let r = ranges[0];
@@ -410,15 +410,19 @@ pub fn trade_off(
 /// The case of the file `case_file` at the wave height `hs` (m) and peak
 /// period `tp` (s) where given (`sea.hs_m`, `sea.tp_s` set as a sweep's
 /// grid would, so that the case reader checks them; a value it refuses is
-/// named by its key, [`crate::sweep::SweepError::Value`]).
-pub fn case_at(case_file: &Path, hs: Option<f64>, tp: Option<f64>) -> Result<Scenario, crate::sweep::SweepError> {
+/// named by its key, [`crate::studies::sweep::SweepError::Value`]).
+pub fn case_at(
+    case_file: &Path,
+    hs: Option<f64>,
+    tp: Option<f64>,
+) -> Result<Scenario, crate::studies::sweep::SweepError> {
     let mut axes = Vec::new();
     for (key, v) in [("sea.hs_m", hs), ("sea.tp_s", tp)] {
         if let Some(v) = v {
-            axes.push(crate::sweep::Axis { key: key.into(), values: vec![toml::Value::Float(v)] });
+            axes.push(crate::studies::sweep::GridAxis { key: key.into(), values: vec![toml::Value::Float(v)] });
         }
     }
-    let mut cases = crate::sweep::expand_study(case_file, &axes, &[])?;
+    let mut cases = crate::studies::sweep::expand_study(case_file, &axes, &[])?;
     Ok(cases.remove(0).scenario)
 }
 
@@ -450,7 +454,7 @@ pub struct Study {
     /// The search.
     pub sizing: Sizing,
     /// The trade-off along the first parameter, the others at the optimum.
-    pub trade_off: Vec<Evaluation>,
+    pub trade_off: Vec<SizingTrial>,
     /// Lift attempts per parameter set.
     pub realisations: usize,
     /// The statistic of the peaks.

@@ -5,7 +5,7 @@
 //! pass on the external forces). Velocities and poses come from
 //! [`forward`](super::forward).
 
-use crate::bodies::{Tree, Variable};
+use crate::model::bodies::{Tree, Variable};
 
 use super::spatial::{force_to_parent, motion_to_child, Force};
 use super::RecursiveCache;

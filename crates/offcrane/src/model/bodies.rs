@@ -7,10 +7,10 @@
 //! prescribed input (slew angle, a load slaved to the deck …). Joints with
 //! several degrees of freedom (the three rotations Rx·Ry·Rz of a
 //! spring-damping element) are chains of one-variable joints through
-//! massless bodies (the articulated-body algorithm of `crate::recursive`
+//! massless bodies (the articulated-body algorithm of `crate::model::recursive`
 //! takes each such triple as one spherical step). The tree is plain data;
-//! the algorithms that evaluate it live in `crate::trace` and
-//! `crate::recursive`.
+//! the algorithms that evaluate it live in `crate::model::trace` and
+//! `crate::model::recursive`.
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 

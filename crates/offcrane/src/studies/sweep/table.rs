@@ -1,7 +1,7 @@
 //! The sweep's table, `sweep.csv`: one row per case and realisation, with
 //! the grid values, the seed, the case's identity and every key of the
 //! run's summary (as in `summary.json`) and of its lift attempt
-//! ([`crate::lifts::Attempt`]); and the per-case statistics computed from
+//! ([`crate::studies::lifts::LiftAttempt`]); and the per-case statistics computed from
 //! it (`statistics.csv`).
 //!
 //! The table is the sweep's record: rows are appended one whole line at a
@@ -24,7 +24,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use crate::lifts::{Attempt, PeakStatistics, PERCENTILES};
+use crate::studies::lifts::{LiftAttempt, PeakStatistics, PERCENTILES};
 
 /// The columns that come before the grid's keys.
 pub const LEAD_COLUMNS: [&str; 3] = ["grid_case", "realisation", "seed"];
@@ -39,7 +39,7 @@ pub const FAILED: &str = "failed";
 
 /// The result columns: each the name of a summary key (a dotted path for
 /// the nested ones, as `summary.json` nests them) or of an attempt's key,
-/// and where its value is in the JSON of an [`Attempt`]. A list's column
+/// and where its value is in the JSON of a [`LiftAttempt`]. A list's column
 /// is its length (`.count`) or the largest of one of its items' fields
 /// (`.max`).
 pub const RESULT_COLUMNS: &[(&str, &str)] = &[
@@ -147,7 +147,7 @@ pub const RESULT_COLUMNS: &[(&str, &str)] = &[
 pub const LEFT_OUT: [&str; 1] = ["summary.solver_wall_s"];
 
 /// The peaks whose statistics over a case's realisations `statistics.csv`
-/// gives: the columns of [`crate::lifts::peaks`].
+/// gives: the columns of [`crate::studies::lifts::peaks`].
 pub const STATISTIC_COLUMNS: [&str; 8] = [
     "hook_load_max_N",
     "dynamic_factor",
@@ -228,14 +228,14 @@ fn number(x: f64) -> String {
 
 /// The result cells of an attempt in a grid over `keys`, in
 /// [`result_columns`]' order.
-pub fn result_cells(a: &Attempt, keys: &[String]) -> Vec<String> {
+pub fn result_cells(a: &LiftAttempt, keys: &[String]) -> Vec<String> {
     let v = serde_json::to_value(a).expect("an attempt is plain data");
     result_columns(keys).map(|(_, path)| cell_at(&v, path)).collect()
 }
 
 /// Every leaf of the JSON of an attempt as a dotted path (lists as
 /// `<path>.count`), for checking that [`RESULT_COLUMNS`] covers them.
-pub fn attempt_paths(a: &Attempt) -> Vec<String> {
+pub fn attempt_paths(a: &LiftAttempt) -> Vec<String> {
     fn walk(v: &Value, at: &str, out: &mut Vec<String>) {
         match v {
             Value::Object(map) => {
@@ -270,7 +270,7 @@ impl Row {
         keys: &[String],
         values: &[String],
         id: &str,
-        outcome: &Result<Attempt, String>,
+        outcome: &Result<LiftAttempt, String>,
     ) -> Row {
         let mut cells =
             vec![case.to_string(), realisation.to_string(), seed.map(|s| s.to_string()).unwrap_or_default()];
@@ -337,7 +337,7 @@ pub enum TableError {
 }
 
 /// The largest table read back, in bytes: far above the table of
-/// [`crate::sweep::MAX_RUNS`] runs (about 0.15 GB), and a bound on what a
+/// [`crate::studies::sweep::MAX_RUNS`] runs (about 0.15 GB), and a bound on what a
 /// file put in a sweep's folder can make offcrane read.
 pub const MAX_TABLE_BYTES: u64 = 1 << 30;
 
@@ -465,7 +465,7 @@ impl Table {
                 header.push(format!("{c}.{s}"));
             }
             for p in PERCENTILES {
-                header.push(format!("{c}.{}", crate::lifts::percentile_name(p)));
+                header.push(format!("{c}.{}", crate::studies::lifts::percentile_name(p)));
             }
             header.push(format!("{c}.gumbel_location"));
             header.push(format!("{c}.gumbel_scale"));

@@ -24,8 +24,8 @@ mod run;
 pub mod table;
 
 pub use run::{
-    case_hash, job_id, jobs, merge, open, value_text, Cranes, Folder, Job, JobOutcome, Manifest, MergeReport, Prepared,
-    Shard, Sweep, MANIFEST_FILE, MANIFEST_FORMAT, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+    case_hash, job_id, jobs, merge, open, value_text, Cranes, Folder, JobOutcome, Manifest, MergeReport, Prepared,
+    Shard, Sweep, SweepRun, MANIFEST_FILE, MANIFEST_FORMAT, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
 };
 
 use crate::description::Scenario;
@@ -47,7 +47,7 @@ const MAX_LABEL: usize = 160;
 
 /// One axis of a grid: a dotted key and its values, in order.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Axis {
+pub struct GridAxis {
     /// The dotted key, e.g. `sea.hs_m`.
     pub key: String,
     /// Its values, as TOML values.
@@ -119,7 +119,7 @@ pub enum SweepError {
 /// Parses `KEY=V1,V2,…`: each value a TOML value (a number, `true` or
 /// `false`, a quoted string), or else a bare word taken as a string
 /// (`sea.spectrum=jonswap,pierson-moskowitz`).
-pub fn parse_axis(spec: &str) -> Result<Axis, SweepError> {
+pub fn parse_axis(spec: &str) -> Result<GridAxis, SweepError> {
     let err = |message: String| SweepError::Spec { spec: spec.to_owned(), message };
     let (key, values) = spec.split_once('=').ok_or_else(|| err("expected KEY=V1,V2,…".into()))?;
     let key = key.trim();
@@ -143,7 +143,7 @@ pub fn parse_axis(spec: &str) -> Result<Axis, SweepError> {
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(Axis { key: key.to_owned(), values })
+    Ok(GridAxis { key: key.to_owned(), values })
 }
 
 /// One case of a grid.
@@ -191,7 +191,7 @@ fn set(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), Str
 
 /// The number of cases of a grid over `axes`: the product of their value
 /// counts, or `None` when it overflows.
-pub fn case_count(axes: &[Axis]) -> Option<usize> {
+pub fn case_count(axes: &[GridAxis]) -> Option<usize> {
     axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.values.len()))
 }
 
@@ -199,7 +199,7 @@ pub fn case_count(axes: &[Axis]) -> Option<usize> {
 /// of their values, the last axis varying fastest, each case read and
 /// validated. No axis gives the one case of the file itself. The first
 /// case the reader refuses stops the expansion with its message.
-pub fn expand(case_file: &Path, axes: &[Axis]) -> Result<Vec<GridCase>, SweepError> {
+pub fn expand(case_file: &Path, axes: &[GridAxis]) -> Result<Vec<GridCase>, SweepError> {
     expand_with(case_file, axes, &|_, _| {})
 }
 
@@ -211,7 +211,7 @@ pub fn expand(case_file: &Path, axes: &[Axis]) -> Result<Vec<GridCase>, SweepErr
 /// value ([`SweepError::Value`]) and not as one grid case among many; a key
 /// under a table the case does not have (`sea.hs_m` in a case without
 /// `[sea]`) is reported as such, not as the table's first missing field.
-pub fn expand_study(case_file: &Path, set: &[Axis], fixed: &[Axis]) -> Result<Vec<GridCase>, SweepError> {
+pub fn expand_study(case_file: &Path, set: &[GridAxis], fixed: &[GridAxis]) -> Result<Vec<GridCase>, SweepError> {
     let base = read_table(case_file, "case file")?;
     let file = case_file.display();
     for a in set {
@@ -221,7 +221,7 @@ pub fn expand_study(case_file: &Path, set: &[Axis], fixed: &[Axis]) -> Result<Ve
                 continue;
             }
             checked.push(v);
-            let alone = Axis { key: a.key.clone(), values: vec![v.clone()] };
+            let alone = GridAxis { key: a.key.clone(), values: vec![v.clone()] };
             match expand(case_file, std::slice::from_ref(&alone)) {
                 Ok(_) => {}
                 Err(SweepError::Case { error, .. }) => {
@@ -254,7 +254,7 @@ pub fn expand_study(case_file: &Path, set: &[Axis], fixed: &[Axis]) -> Result<Ve
             }
         }
     }
-    let axes: Vec<Axis> = set.iter().chain(fixed).cloned().collect();
+    let axes: Vec<GridAxis> = set.iter().chain(fixed).cloned().collect();
     expand(case_file, &axes)
 }
 
@@ -281,7 +281,7 @@ fn read_table(path: &Path, what: &str) -> Result<toml::Table, SweepError> {
 /// name are read once and shared ([`FileCache`]).
 pub fn expand_with(
     case_file: &Path,
-    axes: &[Axis],
+    axes: &[GridAxis],
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<GridCase>, SweepError> {
     let read = read_table;

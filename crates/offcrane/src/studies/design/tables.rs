@@ -3,7 +3,7 @@
 //! application saves them: one text per table, the same bytes from
 //! either front end.
 
-use super::sizing::{Evaluation, Range};
+use super::sizing::{Range, SizingTrial};
 use super::{ChartRow, DesignError, OperabilityCell, Statistic};
 
 /// A number as the tables write it (shortest round-trip form); an empty
@@ -120,7 +120,7 @@ pub fn operability_csv(cells: &[Result<OperabilityCell, DesignError>], statistic
 /// the parameters (by name, in their units), the hoist rope peak and
 /// stroke statistics, the stroke limit, the objective and why a set could
 /// not be judged.
-pub fn evaluations_csv(ranges: &[Range], evaluations: &[Evaluation]) -> String {
+pub fn evaluations_csv(ranges: &[Range], evaluations: &[SizingTrial]) -> String {
     let mut out: String = ranges.iter().map(|r| format!("{},", r.parameter.name())).collect();
     out.push_str("hoist_peak_N,stroke_m,stroke_limit_m,objective_N,error\n");
     for e in evaluations {

@@ -34,7 +34,7 @@ use crate::description::Scenario;
 use crate::model::Crane;
 use crate::results::{Sample, Summary};
 use crate::simulate::{CancelToken, SampleSink, Simulation};
-use crate::statistics::{moments, most_probable_maximum, quantile, Gumbel};
+use crate::studies::statistics::{moments, most_probable_maximum, quantile, Gumbel};
 use crate::Error;
 
 /// Fraction of the static hook load below which the hoist rope counts as
@@ -44,7 +44,7 @@ pub const SLACK_FRACTION: f64 = 0.1;
 /// What one lift attempt gave.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)] // unit suffixes, as the summary's keys
-pub struct Attempt {
+pub struct LiftAttempt {
     /// The sea state's seed of this attempt.
     pub seed: u64,
     /// The run's summary.
@@ -110,7 +110,7 @@ impl SampleSink for AirTracker {
 /// `seed`, on the shared `crane` built for it. With a wave record instead
 /// of a spectrum, attempt `seed` starts `seed` run lengths later in the
 /// record ([`record_attempts`] tells how many fit).
-pub fn attempt(crane: Arc<Crane>, scenario: &Scenario, seed: u64, cancel: &CancelToken) -> Result<Attempt, Error> {
+pub fn attempt(crane: Arc<Crane>, scenario: &Scenario, seed: u64, cancel: &CancelToken) -> Result<LiftAttempt, Error> {
     attempt_into(crane, scenario, seed, cancel, &mut crate::simulate::NoSamples)
 }
 
@@ -137,7 +137,7 @@ pub fn attempt_into(
     seed: u64,
     cancel: &CancelToken,
     sink: &mut dyn SampleSink,
-) -> Result<Attempt, Error> {
+) -> Result<LiftAttempt, Error> {
     let case = realisation_case(scenario, seed);
     let sim = Simulation::on_crane(crane, &case)?.with_cancel_token(cancel.clone());
     let static_load = scenario.case.load.mass * scenario.crane.gravity;
@@ -158,7 +158,7 @@ pub fn attempt_into(
         (Some(m), Some(s)) if air.upcrossings >= 2 => most_probable_maximum(m, s, air.upcrossings as f64),
         _ => None,
     };
-    Ok(Attempt {
+    Ok(LiftAttempt {
         seed,
         re_hits,
         min_hook_load_after_lift_off_N: min,
@@ -173,7 +173,7 @@ pub fn attempt_into(
 
 /// The outcome of one attempt: its results, or why its run failed (a
 /// numerical failure does not stop the others).
-pub type Outcome = Result<Attempt, (u64, String)>;
+pub type Outcome = Result<LiftAttempt, (u64, String)>;
 
 /// How many attempts a case with a wave record can make: the whole runs
 /// that fit, one after another, between its `record_start_s` and the
@@ -315,7 +315,7 @@ impl PeakStatistics {
 }
 
 /// The peaks of an attempt that the statistics cover: (name, unit, value).
-pub fn peaks(a: &Attempt) -> Vec<(&'static str, Option<f64>)> {
+pub fn peaks(a: &LiftAttempt) -> Vec<(&'static str, Option<f64>)> {
     let s = &a.summary;
     vec![
         ("hook_load_max_N", Some(s.hook_load_max_N)),
@@ -360,9 +360,9 @@ impl LiftStatistics {
     /// hook load's exceedance of `capacity` (N) if given. Fractions are of
     /// the attempts that ran.
     pub fn of(outcomes: &[Outcome], at: &[f64], capacity: Option<f64>) -> LiftStatistics {
-        let ok: Vec<&Attempt> = outcomes.iter().filter_map(|o| o.as_ref().ok()).collect();
+        let ok: Vec<&LiftAttempt> = outcomes.iter().filter_map(|o| o.as_ref().ok()).collect();
         let failures: Vec<(u64, String)> = outcomes.iter().filter_map(|o| o.as_ref().err().cloned()).collect();
-        let frac = |f: &dyn Fn(&Attempt) -> bool| {
+        let frac = |f: &dyn Fn(&LiftAttempt) -> bool| {
             if ok.is_empty() {
                 f64::NAN
             } else {

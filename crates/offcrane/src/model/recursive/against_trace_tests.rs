@@ -10,9 +10,9 @@ fn composite_rigid_body_and_newton_euler_match_the_trace_formulation() {
     // A from CRBA against Σ tr(Tₖ H Tₗᵀ), and e from RNEA (q̈ = 0) against
     // Σ tr(Tₖ H (T̈₀ + G)ᵀ), on the flexible crane with a moving base and a
     // slew input, at random states.
-    use crate::drives::DriveState;
-    use crate::recursive::{self, RecursiveCache};
-    use crate::trace::{self, TreeCache};
+    use crate::model::drives::DriveState;
+    use crate::model::recursive::{self, RecursiveCache};
+    use crate::model::trace::{self, TreeCache};
     let mut sc = example("lc3.toml");
     sc.case.structure = Discretization { pedestal: 4, a_frame: 3, boom: 7 };
     let model = CraneModel::new(&sc).unwrap();

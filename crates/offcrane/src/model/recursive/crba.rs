@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, Matrix4};
 
-use crate::bodies::{Tree, Variable};
+use crate::model::bodies::{Tree, Variable};
 
 use super::spatial::{force_to_parent, Inertia};
 use super::RecursiveCache;

@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3};
 
-use crate::bodies::{JointKind, Tree, Variable};
+use crate::model::bodies::{JointKind, Tree, Variable};
 
 use super::spatial::{
     axis_component, force_of, force_to_parent, inertia_to_parent, motion_to_child, mul_skew, rotate_block, six, six_f,
@@ -176,7 +176,7 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
 /// The backward step of a one-degree-of-freedom (or rigid) joint: project
 /// the articulated inertia and bias across the joint and add them to the
 /// parent's.
-fn single_backward(body: &crate::bodies::Body, b: usize, c: &mut RecursiveCache, tau: &[f64]) {
+fn single_backward(body: &crate::model::bodies::Body, b: usize, c: &mut RecursiveCache, tau: &[f64]) {
     if body.parent.is_none() && body.joint.variable == Variable::None {
         return; // a root welded to the base passes nothing on
     }
@@ -349,10 +349,10 @@ mod tests {
 
     use nalgebra::{DMatrix, Matrix4};
 
-    use crate::bodies::{Body, Joint, PseudoInertia};
-    use crate::drives::DriveState;
     use crate::kinematics::{rotation, translation, Axis, Motion4};
-    use crate::recursive::{forward, inverse_dynamics, mass_matrix};
+    use crate::model::bodies::{Body, Joint, PseudoInertia};
+    use crate::model::drives::DriveState;
+    use crate::model::recursive::{forward, inverse_dynamics, mass_matrix};
 
     /// A tree with every kind of step: a prescribed slew, spherical groups
     /// in two axis orders (one whose first placement also rotates, so its

@@ -3,12 +3,12 @@
 //! closed forms, converging at second order (here, beside the kernels they
 //! call, which are crate-private).
 
-use crate::bodies::{JointKind, Tree, Variable};
 use crate::kinematics::{Axis, Motion4};
+use crate::model::bodies::{JointKind, Tree, Variable};
+use crate::model::mrfem::{self, Member, MemberSpec, Section};
+use crate::model::recursive::{self, RecursiveCache};
+use crate::model::trace::{self, TreeCache};
 use crate::modes::natural_modes;
-use crate::mrfem::{self, Member, MemberSpec, Section};
-use crate::recursive::{self, RecursiveCache};
-use crate::trace::{self, TreeCache};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
 const L: f64 = 10.0;

@@ -40,10 +40,10 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::description::{BoomStart, Scenario};
-use crate::lifts::{self, Attempt};
 use crate::simulate::CancelToken;
-use crate::statistics::{quantile, Gumbel};
-use crate::sweep::Cranes;
+use crate::studies::lifts::{self, LiftAttempt};
+use crate::studies::statistics::{quantile, Gumbel};
+use crate::studies::sweep::Cranes;
 
 /// How the peaks of a lift's attempts are reduced to one value.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -300,11 +300,11 @@ pub fn judge(
     statistic: Statistic,
     on_deck: bool,
 ) -> Assessment {
-    let ok: Vec<&Attempt> = outcomes.iter().filter_map(|o| o.as_ref().ok()).collect();
+    let ok: Vec<&LiftAttempt> = outcomes.iter().filter_map(|o| o.as_ref().ok()).collect();
     let failure = outcomes.iter().find_map(|o| o.as_ref().err().cloned());
     let mut criteria = Vec::new();
     for &(name, limit) in limits {
-        let peak = |a: &Attempt| -> Option<f64> {
+        let peak = |a: &LiftAttempt| -> Option<f64> {
             let s = &a.summary;
             match name {
                 "hook_load" => Some(s.hook_load_max_N),
@@ -321,7 +321,7 @@ pub fn judge(
         criteria.push(Criterion { name, value, limit, margin, pass: margin >= -LIMIT_TOLERANCE });
     }
     let allowance = statistic.event_allowance();
-    let frac = |f: &dyn Fn(&Attempt) -> bool| {
+    let frac = |f: &dyn Fn(&LiftAttempt) -> bool| {
         if ok.is_empty() {
             1.0
         } else {
@@ -453,7 +453,7 @@ pub struct ChartRow {
 pub fn standard_psi(scenario: &Scenario, hs: f64, mass: f64) -> Option<f64> {
     let mut sc = scenario.clone();
     sc.case.load.mass = mass;
-    let r = crate::standards::report(&sc, hs).ok()?;
+    let r = crate::studies::standards::report(&sc, hs).ok()?;
     if scenario.case.shock_absorber {
         r.en13852_1.dynamic_coefficient
     } else {
@@ -491,9 +491,9 @@ pub fn standard_swl(scenario: &Scenario, hs: f64, swl: f64) -> Option<f64> {
 /// (s), with the shock absorber working and locked: for each combination
 /// the largest load that passes ([`chart_point`]) and the standard's
 /// ([`standard_swl`]). The combinations are grid cases of the file
-/// ([`crate::sweep::expand_study`] over `boom.radius_m`, `sea.hs_m`,
+/// ([`crate::studies::sweep::expand_study`] over `boom.radius_m`, `sea.hs_m`,
 /// `sea.tp_s` and `shock_absorber`: a value the case refuses is named by
-/// its key, [`crate::sweep::SweepError::Value`]), so a vessel placed by
+/// its key, [`crate::studies::sweep::SweepError::Value`]), so a vessel placed by
 /// `rest_height_m` follows the radius; they run in parallel, each bisection's attempts too.
 /// `counter` counts the runs done.
 #[allow(clippy::too_many_arguments)]
@@ -506,8 +506,8 @@ pub fn load_chart(
     statistic: Statistic,
     cancel: &CancelToken,
     counter: &AtomicUsize,
-) -> Result<Vec<Result<ChartRow, DesignError>>, crate::sweep::SweepError> {
-    let axis = |key: &str, v: &[f64]| crate::sweep::Axis {
+) -> Result<Vec<Result<ChartRow, DesignError>>, crate::studies::sweep::SweepError> {
+    let axis = |key: &str, v: &[f64]| crate::studies::sweep::GridAxis {
         key: key.into(),
         values: v.iter().map(|&x| toml::Value::Float(x)).collect(),
     };
@@ -515,11 +515,11 @@ pub fn load_chart(
     if let Some(tp) = tp {
         axes.push(axis("sea.tp_s", tp));
     }
-    let absorber = crate::sweep::Axis {
+    let absorber = crate::studies::sweep::GridAxis {
         key: "shock_absorber".into(),
         values: vec![toml::Value::Boolean(true), toml::Value::Boolean(false)],
     };
-    let cases = crate::sweep::expand_study(case_file, &axes, &[absorber])?;
+    let cases = crate::studies::sweep::expand_study(case_file, &axes, &[absorber])?;
     let cranes = Cranes::default();
     Ok(cases
         .par_iter()
@@ -565,12 +565,12 @@ pub fn operability(
     statistic: Statistic,
     cancel: &CancelToken,
     counter: &AtomicUsize,
-) -> Result<Vec<Result<OperabilityCell, DesignError>>, crate::sweep::SweepError> {
-    let axis = |key: &str, v: &[f64]| crate::sweep::Axis {
+) -> Result<Vec<Result<OperabilityCell, DesignError>>, crate::studies::sweep::SweepError> {
+    let axis = |key: &str, v: &[f64]| crate::studies::sweep::GridAxis {
         key: key.into(),
         values: v.iter().map(|&x| toml::Value::Float(x)).collect(),
     };
-    let cases = crate::sweep::expand_study(case_file, &[axis("sea.hs_m", hs), axis("sea.tp_s", tp)], &[])?;
+    let cases = crate::studies::sweep::expand_study(case_file, &[axis("sea.hs_m", hs), axis("sea.tp_s", tp)], &[])?;
     let cranes = Cranes::default();
     Ok(cases
         .par_iter()

@@ -9,7 +9,7 @@
 //! ([`articulated_body`]).
 //!
 //! All give the same A q̈ = Q − e as the trace formulation of
-//! `crate::trace` (3.38) — the same kinetic energy, the same
+//! `crate::model::trace` (3.38) — the same kinetic energy, the same
 //! coordinates — at a cost linear in the number of bodies for e and
 //! proportional to bodies × depth for A, instead of bodies × coordinates².
 //! The tests compare the two on random states of the flexible crane.
@@ -46,9 +46,9 @@ pub use spatial::{Force, Motion};
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
-use crate::bodies::{JointKind, Tree, Variable};
-use crate::drives::DriveState;
 use crate::kinematics::Motion4;
+use crate::model::bodies::{JointKind, Tree, Variable};
+use crate::model::drives::DriveState;
 
 use aba::{plan_steps, SphericalTerms, Step};
 use spatial::{joint_axis, joint_transform, motion_to_child, Inertia, Turn};

@@ -19,8 +19,8 @@
 
 use nalgebra::{Matrix4, Vector3};
 
-use crate::bodies::{Body, Joint, JointKind, PseudoInertia, Tree, TreeError, Variable};
 use crate::kinematics::{translation, Axis};
+use crate::model::bodies::{Body, Joint, JointKind, PseudoInertia, Tree, TreeError, Variable};
 
 /// Distribution of a member's mass across its section.
 #[derive(Debug, Clone, Copy, PartialEq)]

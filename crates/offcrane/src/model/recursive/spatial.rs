@@ -8,8 +8,8 @@
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
-use crate::bodies::JointKind;
 use crate::kinematics::{rotation3, rotation3_cs, sin_cos, Axis};
+use crate::model::bodies::JointKind;
 
 /// A spatial motion vector (ω, v), body coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -201,7 +201,7 @@ pub(super) fn axis_component(kind: &JointKind) -> Option<(usize, f64)> {
 
 /// The joint transform P·M(s) as rotation (child → parent) and child origin
 /// in parent coordinates, from the placement split into rotation `pr`
-/// (`None`: identity) and translation `pp`. Equals [`crate::bodies::Joint::pose`]
+/// (`None`: identity) and translation `pp`. Equals [`crate::model::bodies::Joint::pose`]
 /// without the 4×4 products.
 #[inline]
 pub(super) fn joint_transform(
@@ -319,8 +319,8 @@ pub(super) fn similar_in_plane<const I: usize, const J: usize, const K: usize>(
 mod tests {
     use super::*;
 
-    use crate::bodies::{Joint, Variable};
     use crate::kinematics::{rotation, translation};
+    use crate::model::bodies::{Joint, Variable};
 
     #[test]
     fn joint_transform_equals_the_joint_pose() {

@@ -13,10 +13,10 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 use super::table::{self, Appender, Row, Table};
-use super::{Axis, GridCase, SweepError};
+use super::{GridAxis, GridCase, SweepError};
 use crate::description::Scenario;
-use crate::lifts::{self, Attempt};
 use crate::model::{Crane, CraneBuild};
+use crate::studies::lifts::{self, LiftAttempt};
 
 /// A sweep's crane: its description's JSON text and the case's build.
 type CraneKey = (String, CraneBuild);
@@ -43,7 +43,7 @@ pub const MANIFEST_FORMAT: u32 = 2;
 
 /// One run of a sweep: realisation `realisation` of grid case `case`.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Job {
+pub struct SweepRun {
     /// Position in the whole sweep's order (case-major), which shards split.
     pub index: usize,
     /// The grid case's index.
@@ -98,13 +98,13 @@ fn hex(bytes: &[u8]) -> String {
 /// wave record's consecutive windows. A case without a sea has one
 /// realisation, and asking for more is refused, as is asking for more
 /// windows than a record holds.
-pub fn jobs(cases: &[GridCase], realisations: usize) -> Result<Vec<Job>, SweepError> {
+pub fn jobs(cases: &[GridCase], realisations: usize) -> Result<Vec<SweepRun>, SweepError> {
     let hashes: Vec<String> = cases.iter().map(|c| case_hash(&c.scenario)).collect();
     jobs_of(cases, &hashes, realisations)
 }
 
 /// [`jobs`] with the cases' identities already made.
-fn jobs_of(cases: &[GridCase], hashes: &[String], realisations: usize) -> Result<Vec<Job>, SweepError> {
+fn jobs_of(cases: &[GridCase], hashes: &[String], realisations: usize) -> Result<Vec<SweepRun>, SweepError> {
     let total = cases.len().checked_mul(realisations).filter(|&n| n <= super::MAX_RUNS).ok_or_else(|| {
         SweepError::TooLarge(format!(
             "--realisations {realisations}: {} grid cases × {realisations} realisations is more than the {} runs a \
@@ -137,7 +137,7 @@ fn jobs_of(cases: &[GridCase], hashes: &[String], realisations: usize) -> Result
         let first = sea.map(|s| if s.state.record.is_some() { 0 } else { s.state.seed });
         for r in 0..realisations {
             let seed = first.map(|f| f.wrapping_add(r as u64));
-            out.push(Job { index: out.len(), case: c.index, realisation: r, seed, id: job_id(hash, c.index, r) });
+            out.push(SweepRun { index: out.len(), case: c.index, realisation: r, seed, id: job_id(hash, c.index, r) });
         }
     }
     Ok(out)
@@ -174,7 +174,7 @@ impl Shard {
     }
 
     /// Whether the shard holds `job`.
-    pub fn holds(&self, job: &Job) -> bool {
+    pub fn holds(&self, job: &SweepRun) -> bool {
         job.index % self.count == self.index
     }
 }
@@ -231,7 +231,7 @@ pub struct Sweep {
     /// The case file.
     pub scenario_file: PathBuf,
     /// The grid's axes.
-    pub axes: Vec<Axis>,
+    pub axes: Vec<GridAxis>,
     /// The grid's cases, validated.
     pub cases: Vec<GridCase>,
     /// Each grid case's identity ([`case_hash`]), in the cases' order.
@@ -239,7 +239,7 @@ pub struct Sweep {
     /// Realisations per case.
     pub realisations: usize,
     /// Every job of the whole sweep (all shards), case-major.
-    pub jobs: Vec<Job>,
+    pub jobs: Vec<SweepRun>,
     /// The cranes the jobs share.
     pub cranes: Cranes,
 }
@@ -344,14 +344,14 @@ impl Manifest {
 }
 
 /// A job's outcome as the sweep records it.
-pub type JobOutcome = Result<Attempt, String>;
+pub type JobOutcome = Result<LiftAttempt, String>;
 
 /// A folder prepared for a sweep ([`Sweep::prepare`]): the jobs still to
 /// run, and what was found in the folder.
 #[derive(Debug)]
 pub struct Prepared<'a> {
     /// The jobs without a row, in the sweep's order.
-    pub pending: Vec<&'a Job>,
+    pub pending: Vec<&'a SweepRun>,
     /// Rows kept from an earlier run of the sweep (with `resume`).
     pub kept: usize,
     /// What was mended in the table, one line each: a torn last row
@@ -360,7 +360,7 @@ pub struct Prepared<'a> {
 }
 
 /// The name of a kept time series in `timeseries/`.
-fn series_name(job: &Job) -> String {
+fn series_name(job: &SweepRun) -> String {
     series_file_name(job.case, job.realisation)
 }
 
@@ -386,7 +386,7 @@ pub(crate) const FOLDER_FILES: [&str; 3] = [TABLE_FILE, MANIFEST_FILE, STATISTIC
 impl Sweep {
     /// The sweep of `axes` over `scenario_file` with `realisations`
     /// realisations per case: the grid expanded and validated, and its jobs.
-    pub fn new(scenario_file: &Path, axes: Vec<Axis>, realisations: usize) -> Result<Sweep, SweepError> {
+    pub fn new(scenario_file: &Path, axes: Vec<GridAxis>, realisations: usize) -> Result<Sweep, SweepError> {
         Sweep::new_with(scenario_file, axes, realisations, &|_, _| {})
     }
 
@@ -396,7 +396,7 @@ impl Sweep {
     /// without overflow), and two grid cases that are the same case.
     pub fn new_with(
         scenario_file: &Path,
-        axes: Vec<Axis>,
+        axes: Vec<GridAxis>,
         realisations: usize,
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<Sweep, SweepError> {
@@ -471,7 +471,7 @@ impl Sweep {
     }
 
     /// The row of `job` with `outcome`.
-    pub fn row(&self, job: &Job, outcome: &JobOutcome) -> Row {
+    pub fn row(&self, job: &SweepRun, outcome: &JobOutcome) -> Row {
         let values: Vec<String> = self.cases[job.case].values.iter().map(|(_, v)| value_text(v)).collect();
         Row::new((job.case, job.realisation, job.seed), &self.keys(), &values, &job.id, outcome)
     }
@@ -541,7 +541,7 @@ impl Sweep {
         let table_path = dir.join(TABLE_FILE);
         let manifest_path = dir.join(MANIFEST_FILE);
         let manifest = self.manifest(shard);
-        let mine: Vec<&Job> = self.jobs.iter().filter(|j| shard.is_none_or(|s| s.holds(j))).collect();
+        let mine: Vec<&SweepRun> = self.jobs.iter().filter(|j| shard.is_none_or(|s| s.holds(j))).collect();
         // A table is a regular file at the table's name (a link there is
         // not one: it is replaced).
         let exists = std::fs::symlink_metadata(&table_path).is_ok_and(|m| m.is_file());
@@ -574,7 +574,7 @@ impl Sweep {
                     table_path.display()
                 ));
             }
-            let ids: HashMap<&str, &Job> = mine.iter().map(|j| (j.id.as_str(), *j)).collect();
+            let ids: HashMap<&str, &SweepRun> = mine.iter().map(|j| (j.id.as_str(), *j)).collect();
             let values = |case: usize| self.cases[case].values.iter().map(|(_, v)| value_text(v)).collect();
             let (rows, dup) = check_rows(
                 &t,
@@ -622,10 +622,10 @@ impl Sweep {
     pub fn run(
         &self,
         dir: &Path,
-        jobs: &[&Job],
+        jobs: &[&SweepRun],
         keep_timeseries: bool,
         cancel: &CancelToken,
-        done: &(dyn Fn(&Job, bool) + Sync),
+        done: &(dyn Fn(&SweepRun, bool) + Sync),
     ) -> Result<usize, SweepError> {
         let table_path = dir.join(TABLE_FILE);
         let io = |e: std::io::Error| SweepError::Output(format!("{}: {e}", table_path.display()));
@@ -684,7 +684,7 @@ impl Sweep {
     /// One job's attempt, on its shared crane; `series`: the file to write
     /// its time series to (written whole and renamed into place; a failed
     /// run writes none).
-    pub fn attempt(&self, job: &Job, series: Option<&Path>, cancel: &CancelToken) -> JobOutcome {
+    pub fn attempt(&self, job: &SweepRun, series: Option<&Path>, cancel: &CancelToken) -> JobOutcome {
         let (outcome, staged) = self.attempt_staged(job, series, cancel);
         if let Some(s) = staged {
             s.commit().map_err(|e| format!("time series {e}"))?;
@@ -698,10 +698,10 @@ impl Sweep {
     /// temporary name, not yet renamed into place.
     fn attempt_staged(
         &self,
-        job: &Job,
+        job: &SweepRun,
         series: Option<&Path>,
         cancel: &CancelToken,
-    ) -> (Result<Attempt, AttemptError>, Option<output::Staged>) {
+    ) -> (Result<LiftAttempt, AttemptError>, Option<output::Staged>) {
         let scenario = &self.cases[job.case].scenario;
         let crane = match self.cranes.get(scenario) {
             Ok(c) => c,
