@@ -5,6 +5,7 @@
 mod characteristic;
 mod check;
 mod figures;
+mod geometry;
 mod interrupt;
 mod loadchart;
 mod modes;
@@ -54,6 +55,9 @@ enum Command {
     /// components and the motion of the vessel and the deck point.
     #[command(allow_negative_numbers = true)]
     Sea(sea::SeaArgs),
+    /// A side elevation of a case's crane at t = 0 with its frames, the
+    /// load and the deck: geometry.png and geometry.svg.
+    Geometry(geometry::GeometryArgs),
     /// Validate a load case and its crane (or a crane file) without running
     /// it; --resolved prints it with every default filled in.
     Check(check::CheckArgs),
@@ -206,6 +210,7 @@ fn main() -> ExitCode {
         Command::Characteristic(a) => characteristic::execute(a),
         Command::Modes(a) => modes::execute(a),
         Command::Sea(a) => sea::execute(a),
+        Command::Geometry(a) => geometry::execute(a),
         Command::Check(a) => check::execute(a),
         Command::Standards(a) => standards::execute(a),
         Command::VesselRaos(a) => vessel_raos::execute(a),

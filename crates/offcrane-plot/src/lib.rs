@@ -49,6 +49,7 @@ use image::ImageEncoder as _;
 use offcrane::output::Staged;
 
 pub mod design;
+pub mod geometry;
 mod heatmap;
 pub mod paper;
 mod text;
@@ -293,6 +294,16 @@ pub enum PlotError {
     /// An image file could not be written ([`offcrane::output`]).
     #[error(transparent)]
     Output(#[from] offcrane::output::OutputError),
+    /// A drawing of the crane ([`geometry`]) that cannot be drawn: a
+    /// member or rope path without its points, a coordinate that is not
+    /// finite, a crane too large to draw.
+    #[error("drawing of the crane: {part} {reason}")]
+    InvalidDrawing {
+        /// The part of the drawing, e.g. `boom` or `hoist rope path`.
+        part: String,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// The plotting backend (or the embedded font) failed.
     #[error("plotting backend error: {0}")]
     Backend(String),

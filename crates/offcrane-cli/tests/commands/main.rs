@@ -4,4 +4,5 @@
 
 mod cli;
 mod design;
+mod geometry;
 mod sweep;
