@@ -54,6 +54,7 @@ const HOOK: RGBColor = RGBColor(210, 170, 0);
 const DECK: RGBColor = RGBColor(0, 158, 115);
 const FRAME: RGBColor = RGBColor(20, 20, 20);
 const LEADER: RGBColor = RGBColor(140, 140, 140);
+const OUTLINE: RGBColor = RGBColor(100, 100, 100);
 
 /// Member widths, px.
 const PEDESTAL_W: f64 = 9.0;
@@ -299,7 +300,7 @@ fn mid(a: &Point, b: &Point, f: f64) -> (f64, f64) {
 
 fn falls(f: &[f64]) -> String {
     match f.last() {
-        Some(&n) if n == 1.0 => "1 fall".to_string(),
+        Some(&1.0) => "1 fall".to_string(),
         Some(&n) => format!("{n} falls"),
         None => "falls".to_string(),
     }
@@ -380,7 +381,7 @@ fn columns(c: &[Callout]) -> (f64, f64) {
 
 /// The plot rectangle of a cell `(x, y, w, h)` of the image, px: room for
 /// a caption above and the ticks and axis labels left and below.
-fn plot_rect((cx, cy, cw, ch): (i32, i32, u32, u32)) -> (i32, i32, i32, i32) {
+fn plot_rect((cx, cy, cw, ch): Cell) -> (i32, i32, i32, i32) {
     let caption_h = text_h(CAPTION_FONT) + 8;
     let x_area = TICK_MARK + TICK_GAP + text_h(TICK_FONT) + 8 + text_h(AXIS_LABEL_FONT) + 4;
     let y_area = TICK_MARK + TICK_GAP + text_w("-1000", TICK_FONT) + 8 + text_h(AXIS_LABEL_FONT) + 2;
@@ -410,9 +411,11 @@ fn fit(b: (f64, f64, f64, f64), rect: (i32, i32, i32, i32), (left, right): (f64,
     View { x: (x_lo, x_lo + w / s), z: (z_hi - h / s, z_hi), pixels: rect }
 }
 
-/// The cells of the whole view and of the detail: left, top, width,
-/// height, px.
-fn cells() -> ((i32, i32, u32, u32), (i32, i32, u32, u32)) {
+/// A cell of the image: left, top, width, height, px.
+type Cell = (i32, i32, u32, u32);
+
+/// The cells of the whole view and of the detail.
+fn cells() -> (Cell, Cell) {
     (
         (0, TITLE_BAND as i32, WHOLE_WIDTH, HEIGHT - TITLE_BAND),
         (WHOLE_WIDTH as i32, TITLE_BAND as i32, WIDTH - WHOLE_WIDTH, HEIGHT - TITLE_BAND),
@@ -459,7 +462,7 @@ fn clip(a: (f64, f64), b: (f64, f64), r: (f64, f64, f64, f64)) -> Option<((f64, 
             }
         }
     }
-    (t0 <= t1).then(|| ((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+    (t0 <= t1).then_some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
 }
 
 fn px(p: (f64, f64)) -> (i32, i32) {
@@ -471,7 +474,7 @@ struct Canvas<'a, DB: DrawingBackend> {
     root: &'a DrawingArea<DB, Shift>,
     view: View,
     /// The view's cell of the image: left, top, width, height, px.
-    cell: (i32, i32, u32, u32),
+    cell: Cell,
     mode: TextMode,
 }
 
@@ -565,7 +568,7 @@ impl<DB: DrawingBackend> Canvas<'_, DB> {
     }
 
     /// The ⊗ of a y axis pointing into the page, centred on `c` px.
-    fn into_page(&self, c: (f64, f64)) -> Result<(), PlotError> {
+    fn y_into_page(&self, c: (f64, f64)) -> Result<(), PlotError> {
         let (x, y) = px(c);
         self.root.draw(&Circle::new((x, y), 6, WHITE.filled())).map_err(backend_err)?;
         self.root.draw(&Circle::new((x, y), 6, FRAME.stroke_width(1))).map_err(backend_err)?;
@@ -608,7 +611,7 @@ impl<DB: DrawingBackend> Canvas<'_, DB> {
             let at = (o.0 + (ARROW + 9.0) * ux, o.1 + (ARROW + 9.0) * uy);
             self.text(letter, at, HPos::Center, VPos::Center, FRAME)?;
         }
-        self.into_page(o)?;
+        self.y_into_page(o)?;
         let n = (away.0 * away.0 + away.1 * away.1).sqrt().max(1e-9);
         let (ux, uy) = (away.0 / n, away.1 / n);
         let at = (o.0 + 12.0 * ux, o.1 + 12.0 * uy);
@@ -773,8 +776,20 @@ fn draw<DB: DrawingBackend>(
     let dv = lay.detail;
     let (a, b) = (whole.view.pixel(dv.x.0, dv.z.1), whole.view.pixel(dv.x.1, dv.z.0));
     whole.crane(d)?;
-    let outline = Rectangle::new([px(a), px(b)], RGBColor(110, 110, 110).stroke_width(1));
-    root.draw(&outline).map_err(backend_err)?;
+    // Dashed, so that it is not taken for a leader.
+    let corners = [a, (b.0, a.1), b, (a.0, b.1), a];
+    for w in corners.windows(2) {
+        let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+        let len = (dx * dx + dy * dy).sqrt();
+        let mut t = 0.0;
+        while t < len {
+            let e = (t + 6.0).min(len);
+            let at = |u: f64| (w[0].0 + dx * u / len, w[0].1 + dy * u / len);
+            whole.segment(at(t), at(e), 1.0, OUTLINE)?;
+            t += 10.0;
+        }
+    }
+    whole.text("detail", (a.0 + 4.0, a.1 + 3.0), HPos::Left, VPos::Top, OUTLINE)?;
     for f in lay.frames.iter().filter(|f| !f.name.contains("{2}") && !f.name.contains("{4}")) {
         whole.frame(f)?;
     }
@@ -782,7 +797,7 @@ fn draw<DB: DrawingBackend>(
     whole.border()?;
 
     let detail = Canvas { root, view: lay.detail, cell: detail_cell, mode };
-    detail.axes("detail (the grey rectangle on the left): the slewing part, frames {2} and {4}", true)?;
+    detail.axes("detail (the dashed rectangle on the left): the slewing part, frames {2} and {4}", true)?;
     detail.crane(d)?;
     for f in lay.frames.iter().filter(|f| f.name.contains("{2}") || f.name.contains("{4}")) {
         detail.frame(f)?;

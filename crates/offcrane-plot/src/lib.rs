@@ -20,6 +20,10 @@
 //! markers (circles or crosses) 7–8 px across, and a marker series' legend
 //! entry shows its marker.
 //!
+//! The [`geometry`] module draws the crane itself: a side elevation of a
+//! [`offcrane::model::Drawing`] with its frames, at one scale in x and z
+//! (`offcrane geometry`).
+//!
 //! Text is rendered with the DejaVu Sans font embedded in the crate (through
 //! plotters' pure-Rust `ab_glyph` path), so no system font libraries are
 //! needed. In the PNG, strings are laid out glyph by glyph from the font's
