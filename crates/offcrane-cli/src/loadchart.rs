@@ -9,7 +9,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane::studies::design::{load_chart, ChartRow, DesignError, Statistic};
+use offcrane::studies::design::{ChartRow, DesignError, FieldNames, Judging, LoadChartRequest};
 use offcrane_plot::design::LOADCHART_OUTPUTS;
 
 use crate::Failure;
@@ -58,18 +58,32 @@ pub struct JudgeArgs {
 
 impl JudgeArgs {
     /// The realisations and statistic checked, and a pool of the threads.
-    pub fn checked(&self) -> Result<(usize, Statistic, rayon::ThreadPool), Failure> {
-        let (n, stat) = statistic(self.realisations, &self.statistic)?;
+    pub fn checked(&self) -> Result<(Judging, rayon::ThreadPool), Failure> {
+        let judging = Judging::parse(self.realisations, &self.statistic, &FLAGS).map_err(Failure::input)?;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(crate::sweep::threads(self.threads)?)
             .build()
             .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
-        Ok((n, stat, pool))
+        Ok((judging, pool))
     }
 }
 
 /// The flags of the design studies and the case keys they set.
 pub const STUDY_FLAGS: [(&str, &str); 3] = [("--radius", "boom.radius_m"), ("--hs", "sea.hs_m"), ("--tp", "sea.tp_s")];
+
+/// The CLI's names of the studies' fields: their flags.
+pub const FLAGS: FieldNames = FieldNames {
+    radii: "--radius",
+    hs: "--hs",
+    tp: "--tp",
+    realisations: "--realisations",
+    statistic: "--statistic",
+    vary: "--vary",
+    sizing_hs: "--hs",
+    sizing_tp: "--tp",
+    iterations: "--max-iterations",
+    points: "--trade-off-points",
+};
 
 /// A design study's error, a value the case refuses named by the flag
 /// that gave it ([`STUDY_FLAGS`]): `--hs 0.0: lc5.toml: sea.hs_m: …`, or
@@ -84,17 +98,6 @@ pub fn study_error(e: offcrane::studies::sweep::SweepError) -> Failure {
         }
     }
     Failure::input(e.to_string())
-}
-
-/// Checks a list of positive values of `flag`.
-pub fn positive(flag: &str, v: &[f64]) -> Result<(), Failure> {
-    offcrane::studies::design::check_values(flag, v, false).map_err(Failure::input)
-}
-
-/// Checks `--realisations` and `--statistic`.
-pub fn statistic(realisations: i64, stat: &str) -> Result<(usize, Statistic), Failure> {
-    offcrane::studies::design::check_judging("--realisations", realisations, "--statistic", stat)
-        .map_err(Failure::input)
 }
 
 /// A bar over `total` runs, shown on stderr unless `quiet`, fed from
@@ -130,21 +133,26 @@ pub fn run_with_bar<T: Send>(total: usize, quiet: bool, counter: &AtomicUsize, w
     })
 }
 
+/// The case file at `path` in memory for a study ([`offcrane::scenario::CaseTable`]);
+/// a file that cannot be read or is not TOML is bad input.
+pub fn read_case(path: &std::path::Path) -> Result<offcrane::scenario::CaseTable, Failure> {
+    offcrane::scenario::CaseTable::read(path).map_err(|e| study_error(e.into()))
+}
+
 /// `offcrane loadchart SCENARIO --radius … --hs … [--tp …]`.
 pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
-    positive("--radius", &a.radius)?;
-    positive("--hs", &a.hs)?;
-    if let Some(tp) = &a.tp {
-        positive("--tp", tp)?;
-    }
-    let (n, stat, pool) = a.judge.checked()?;
+    let mut request =
+        LoadChartRequest { radii: a.radius.clone(), hs: a.hs.clone(), tp: a.tp.clone(), judging: Judging::default() };
+    request.validate(&FLAGS).map_err(Failure::input)?;
+    let pool;
+    (request.judging, pool) = a.judge.checked()?;
+    let (n, stat) = (request.judging.realisations, request.judging.statistic);
     output::prepare_folder(&a.out, &LOADCHART_OUTPUTS).map_err(Failure::output_folder)?;
     let counter = AtomicUsize::new(0);
-    let points = a.radius.len() * a.hs.len() * a.tp.as_ref().map_or(1, Vec::len) * 2;
     let started = Instant::now();
-    // About eight bisection steps a point (0.5 % of a few tens of tonnes).
-    let rows = run_with_bar(points * n * 8, a.judge.quiet, &counter, || {
-        pool.install(|| load_chart(&a.scenario, &a.radius, &a.hs, a.tp.as_deref(), n, stat, cancel, &counter))
+    let case = read_case(&a.scenario)?;
+    let rows = run_with_bar(request.runs_estimate(), a.judge.quiet, &counter, || {
+        pool.install(|| request.run(&case, cancel, &counter))
     })
     .map_err(study_error)?;
     if cancel.is_cancelled() {
@@ -153,8 +161,7 @@ pub fn execute(a: LoadchartArgs, cancel: &CancelToken) -> Result<(), Failure> {
             code: 130,
         });
     }
-    // A chart needs a capacity: the same refusal for every point.
-    if let Some(Err(e @ (DesignError::NoCapacity(_) | DesignError::Radius(_)))) = rows.iter().find(|r| r.is_err()) {
+    if let Some(e) = offcrane::studies::design::refusal(&rows) {
         return Err(Failure::input(format!("{}: {e}", a.scenario.display())));
     }
     let name = offcrane::load_scenario(&a.scenario)

@@ -8,10 +8,10 @@ use std::time::Instant;
 use clap::Args;
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane::studies::design::{operability, DesignError, OperabilityCell};
+use offcrane::studies::design::{Judging, OperabilityCell, OperabilityRequest};
 use offcrane_plot::design::OPERABILITY_OUTPUTS;
 
-use crate::loadchart::{positive, run_with_bar, study_error, JudgeArgs};
+use crate::loadchart::{run_with_bar, study_error, JudgeArgs, FLAGS};
 use crate::Failure;
 
 /// `offcrane operability`.
@@ -36,14 +36,17 @@ pub struct OperabilityArgs {
 
 /// `offcrane operability SCENARIO --hs … --tp …`.
 pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> {
-    positive("--hs", &a.hs)?;
-    positive("--tp", &a.tp)?;
-    let (n, stat, pool) = a.judge.checked()?;
+    let mut request = OperabilityRequest { hs: a.hs.clone(), tp: a.tp.clone(), judging: Judging::default() };
+    request.validate(&FLAGS).map_err(Failure::input)?;
+    let pool;
+    (request.judging, pool) = a.judge.checked()?;
+    let (n, stat) = (request.judging.realisations, request.judging.statistic);
     output::prepare_folder(&a.out, &OPERABILITY_OUTPUTS).map_err(Failure::output_folder)?;
     let counter = AtomicUsize::new(0);
     let started = Instant::now();
-    let cells = run_with_bar(a.hs.len() * a.tp.len() * n, a.judge.quiet, &counter, || {
-        pool.install(|| operability(&a.scenario, &a.hs, &a.tp, n, stat, cancel, &counter))
+    let case = crate::loadchart::read_case(&a.scenario)?;
+    let cells = run_with_bar(request.runs_estimate(), a.judge.quiet, &counter, || {
+        pool.install(|| request.run(&case, cancel, &counter))
     })
     .map_err(study_error)?;
     if cancel.is_cancelled() {
@@ -52,7 +55,7 @@ pub fn execute(a: OperabilityArgs, cancel: &CancelToken) -> Result<(), Failure> 
             code: 130,
         });
     }
-    if let Some(Err(e @ (DesignError::NoCapacity(_) | DesignError::Radius(_)))) = cells.iter().find(|c| c.is_err()) {
+    if let Some(e) = offcrane::studies::design::refusal(&cells) {
         return Err(Failure::input(format!("{}: {e}", a.scenario.display())));
     }
     let ok: Vec<OperabilityCell> = cells.iter().filter_map(|c| c.as_ref().ok().cloned()).collect();

@@ -8,7 +8,7 @@ use offcrane::description::Scenario;
 use offcrane::output;
 use offcrane::simulate::CancelToken;
 use offcrane::studies::lifts::{attempts, GumbelFit, LiftStatistics, Outcome, PeakStatistics, PERCENTILES};
-use offcrane::studies::statistics::Gumbel;
+use offcrane::studies::statistics::{plotting_position, reduced_variate, Gumbel};
 use offcrane_plot::{Figure, Marker, Panel, Series};
 
 use crate::figures::short_name;
@@ -84,8 +84,8 @@ fn gumbel_figure(sc: &Scenario, x: &[f64], stats: &PeakStatistics) -> Figure {
     let mut sorted: Vec<f64> = x.iter().map(|v| v / 1e3).collect();
     sorted.sort_by(f64::total_cmp);
     let n = sorted.len();
-    let pos: Vec<f64> = (1..=n).map(|i| i as f64 / (n as f64 + 1.0)).collect();
-    let reduced: Vec<f64> = pos.iter().map(|p| -(-p.ln()).ln()).collect();
+    let pos: Vec<f64> = (1..=n).map(|i| plotting_position(i, n)).collect();
+    let reduced: Vec<f64> = pos.iter().map(|&p| reduced_variate(p)).collect();
     let mut fig = Figure::new(format!(
         "Peak hook load over {n} realisations of {} ({})",
         short_name(&sc.case.name),

@@ -8,10 +8,11 @@ use std::time::Instant;
 use clap::Args;
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane::studies::design::sizing::{case_at, check_bounds, parse_ranges, study, SizingTrial};
+use offcrane::studies::design::sizing::{case_at, parse_ranges, SizingTrial};
+use offcrane::studies::design::{Judging, SizingRequest};
 use offcrane_plot::design::SIZING_OUTPUTS;
 
-use crate::loadchart::{statistic, study_error};
+use crate::loadchart::{study_error, FLAGS};
 use crate::Failure;
 
 /// `offcrane size-absorber`.
@@ -57,34 +58,22 @@ pub struct SizeAbsorberArgs {
 /// `offcrane size-absorber SCENARIO --vary …`.
 pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure> {
     let ranges = parse_ranges(&a.vary).map_err(|e| Failure::input(format!("--vary: {e}")))?;
-    if !(1..=1000).contains(&a.max_iterations) {
-        return Err(Failure::input(format!(
-            "--max-iterations: must be a whole number from 1 to 1000, got {}",
-            a.max_iterations
-        )));
-    }
-    if !(2..=201).contains(&a.trade_off_points) {
-        return Err(Failure::input(format!(
-            "--trade-off-points: must be a whole number from 2 to 201, got {}",
-            a.trade_off_points
-        )));
-    }
-    for (flag, v) in [("--hs", a.hs), ("--tp", a.tp)] {
-        if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
-            return Err(Failure::input(format!(
-                "{flag}: must be a positive number, got {}",
-                offcrane::message::number(v)
-            )));
-        }
-    }
-    let sc = case_at(&a.scenario, a.hs, a.tp).map_err(study_error)?;
-    let default_n = if sc.case.sea.is_some() { 20 } else { 1 };
-    let (n, stat) = statistic(a.realisations.unwrap_or(default_n), &a.statistic)?;
+    let (max_iterations, trade_off_points) =
+        SizingRequest::counts(a.max_iterations, a.trade_off_points, &FLAGS).map_err(Failure::input)?;
+    let mut request =
+        SizingRequest { ranges, hs: a.hs, tp: a.tp, judging: Judging::default(), max_iterations, trade_off_points };
+    request.validate(&FLAGS).map_err(Failure::input)?;
+    let case = crate::loadchart::read_case(&a.scenario)?;
+    let sc = case_at(&case, a.hs, a.tp).map_err(study_error)?;
+    let default_n = if sc.case.sea.is_some() { Judging::DEFAULT_REALISATIONS as i64 } else { 1 };
+    request.judging =
+        Judging::parse(a.realisations.unwrap_or(default_n), &a.statistic, &FLAGS).map_err(Failure::input)?;
+    let n = request.judging.realisations;
     if sc.case.sea.is_none() && n > 1 {
         return Err(Failure::input("--realisations: the case has no [sea]: its realisations would all be one run"));
     }
     // Every bound must make a valid absorber: refused before the search.
-    check_bounds(&sc, &ranges).map_err(|e| Failure::input(format!("--vary {e}")))?;
+    request.validate_for(&sc, &FLAGS).map_err(Failure::input)?;
     let threads = crate::sweep::threads(a.threads)?;
     output::prepare_folder(&a.out, &SIZING_OUTPUTS).map_err(Failure::output_folder)?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -93,8 +82,7 @@ pub fn execute(a: SizeAbsorberArgs, cancel: &CancelToken) -> Result<(), Failure>
         .map_err(|e| Failure { message: format!("--threads: {e}"), code: 1 })?;
     let started = Instant::now();
     let counter = AtomicUsize::new(0);
-    let points = a.trade_off_points as usize;
-    let found = pool.install(|| study(&sc, &ranges, n, stat, a.max_iterations as u64, points, cancel, &counter));
+    let found = pool.install(|| request.run(&sc, cancel, &counter));
     if cancel.is_cancelled() {
         return Err(Failure {
             message: format!("{}: interrupted; no result files written", a.scenario.display()),

@@ -9,7 +9,7 @@ use std::time::Instant;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::simulate::CancelToken;
-use offcrane::studies::sweep::{merge, parse_axis, Shard, Sweep, STATISTICS_FILE, TABLE_FILE};
+use offcrane::studies::sweep::{merge, parse_axis, Shard, Sweep, SweepError, STATISTICS_FILE, TABLE_FILE};
 
 use crate::Failure;
 
@@ -98,13 +98,15 @@ pub fn execute(a: SweepArgs, cancel: &CancelToken) -> Result<(), Failure> {
         );
         b
     });
-    let sweep = Sweep::new_with(&a.scenario, axes, a.realisations as usize, &|done, total| {
-        if let Some(b) = &reading {
-            if started.elapsed().as_secs_f64() > 1.0 || done == total {
-                b.set_length(total as u64);
-                b.set_position(done as u64);
+    let sweep = offcrane::scenario::CaseTable::read(&a.scenario).map_err(SweepError::from).and_then(|case| {
+        Sweep::new_with(&case, axes, a.realisations as usize, &|done, total| {
+            if let Some(b) = &reading {
+                if started.elapsed().as_secs_f64() > 1.0 || done == total {
+                    b.set_length(total as u64);
+                    b.set_position(done as u64);
+                }
             }
-        }
+        })
     });
     if let Some(b) = &reading {
         b.finish_and_clear();

@@ -27,8 +27,12 @@ use std::time::{Duration, Instant};
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Corner, HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
-use offcrane::studies::design::sizing::{self, Range, SizingTrial, Study};
-use offcrane::studies::design::{self, ChartRow, DesignError, OperabilityCell, Statistic};
+use offcrane::scenario::CaseTable;
+use offcrane::studies::design::sizing::{self, SizingTrial, Study};
+use offcrane::studies::design::{
+    self, ChartRow, DesignError, FieldNames, Judging, LoadChartRequest, OperabilityCell, OperabilityRequest,
+    SizingRequest, Statistic,
+};
 use offcrane::{CancelToken, Scenario};
 use offcrane_plot::design::{
     operability_cell_text, write_load_chart, write_operability, write_sizing, LOADCHART_OUTPUTS, OPERABILITY_OUTPUTS,
@@ -110,39 +114,42 @@ impl StudyKind {
     }
 }
 
-/// A study as the fields give it, checked.
+/// The design tab's names of the studies' fields, as its messages give
+/// them.
+pub const LABELS: FieldNames = FieldNames {
+    radii: "radii",
+    hs: "wave heights",
+    tp: "peak periods",
+    realisations: "realisations",
+    statistic: "statistic",
+    vary: "parameters:",
+    sizing_hs: "wave height",
+    sizing_tp: "peak period",
+    iterations: "iterations",
+    points: "trade-off points",
+};
+
+/// A study as the fields give it, checked: the library's request.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Request {
     /// A load chart over radii (m), wave heights (m) and, if given, peak
     /// periods (s).
-    LoadChart {
-        /// Working radii, m.
-        radii: Vec<f64>,
-        /// Significant wave heights, m.
-        hs: Vec<f64>,
-        /// Peak periods, s (`None`: the case's).
-        tp: Option<Vec<f64>>,
-    },
+    LoadChart(LoadChartRequest),
     /// An operability table over wave heights (m) × peak periods (s).
-    Operability {
-        /// Significant wave heights, m.
-        hs: Vec<f64>,
-        /// Peak periods, s.
-        tp: Vec<f64>,
-    },
+    Operability(OperabilityRequest),
     /// A sizing study.
-    Sizing {
-        /// The parameters searched and their bounds.
-        ranges: Vec<Range>,
-        /// The wave height, m (`None`: the case's).
-        hs: Option<f64>,
-        /// The peak period, s (`None`: the case's).
-        tp: Option<f64>,
-        /// Most optimiser iterations.
-        iterations: u64,
-        /// Points of the trade-off line.
-        points: usize,
-    },
+    Sizing(SizingRequest),
+}
+
+impl Request {
+    /// How each lift is judged.
+    pub fn judging(&self) -> Judging {
+        match self {
+            Request::LoadChart(r) => r.judging,
+            Request::Operability(r) => r.judging,
+            Request::Sizing(r) => r.judging,
+        }
+    }
 }
 
 /// A checked study: what, judged how, written where.
@@ -159,17 +166,12 @@ pub struct Checked {
 }
 
 impl Checked {
-    /// Roughly how many runs it makes: about eight bisection steps per
-    /// chart point, one lift per operability cell, and for sizing about
-    /// fifteen parameter sets, the trade-off line and two chart points.
+    /// Roughly how many runs it makes (the library's estimate).
     pub fn runs_estimate(&self) -> usize {
-        let n = self.realisations;
         match &self.request {
-            Request::LoadChart { radii, hs, tp } => {
-                radii.len() * hs.len() * tp.as_ref().map_or(1, Vec::len) * 2 * n * 8
-            }
-            Request::Operability { hs, tp } => hs.len() * tp.len() * n,
-            Request::Sizing { points, .. } => (15 + points + 16) * n,
+            Request::LoadChart(r) => r.runs_estimate(),
+            Request::Operability(r) => r.runs_estimate(),
+            Request::Sizing(r) => r.runs_estimate(),
         }
     }
 }
@@ -233,9 +235,9 @@ impl DesignJob {
         wake: impl Fn() + Send + Sync + 'static,
     ) -> Result<DesignJob, String> {
         let kind = match checked.request {
-            Request::LoadChart { .. } => StudyKind::LoadChart,
-            Request::Operability { .. } => StudyKind::Operability,
-            Request::Sizing { .. } => StudyKind::Sizing,
+            Request::LoadChart(_) => StudyKind::LoadChart,
+            Request::Operability(_) => StudyKind::Operability,
+            Request::Sizing(_) => StudyKind::Sizing,
         };
         offcrane::output::prepare_folder(&checked.folder, kind.outputs()).map_err(|e| e.to_string())?;
         let counter = Arc::new(AtomicUsize::new(0));
@@ -314,23 +316,26 @@ fn run(
         runs: 0,
         wall_s: 0.0,
     };
+    let case = match CaseTable::read(file) {
+        Ok(case) => case,
+        Err(e) => {
+            out.error = Some(field_error(e.into()));
+            return out;
+        }
+    };
     let found: Result<Found, String> = match &checked.request {
-        Request::LoadChart { radii, hs, tp } => {
+        Request::LoadChart(r) => {
             out.label = scenario.case.name.clone();
-            design::load_chart(file, radii, hs, tp.as_deref(), n, stat, cancel, counter)
-                .map(Found::LoadChart)
-                .map_err(field_error)
+            r.run(&case, cancel, counter).map(Found::LoadChart).map_err(field_error)
         }
-        Request::Operability { hs, tp } => {
+        Request::Operability(r) => {
             out.label = design::lift_label(scenario);
-            design::operability(file, hs, tp, n, stat, cancel, counter).map(Found::Operability).map_err(field_error)
+            r.run(&case, cancel, counter).map(Found::Operability).map_err(field_error)
         }
-        Request::Sizing { ranges, hs, tp, iterations, points } => {
+        Request::Sizing(r) => {
             out.label = file.display().to_string();
-            sizing::case_at(file, *hs, *tp).map_err(field_error).and_then(|sc| {
-                sizing::study(&sc, ranges, n, stat, *iterations, *points, cancel, counter)
-                    .map(|s| Found::Sizing(Box::new(s)))
-                    .map_err(|e| e.to_string())
+            sizing::case_at(&case, r.hs, r.tp).map_err(field_error).and_then(|sc| {
+                r.run(&sc, cancel, counter).map(|s| Found::Sizing(Box::new(s))).map_err(|e| e.to_string())
             })
         }
     };
@@ -340,13 +345,12 @@ fn run(
         _ if out.cancelled => {}
         Err(e) => out.error = Some(e),
         Ok(found) => {
-            // A chart needs a capacity: the same refusal for every point.
             let refusal = match &found {
-                Found::LoadChart(rows) => rows.iter().find_map(|r| r.as_ref().err()).cloned(),
-                Found::Operability(cells) => cells.iter().find_map(|c| c.as_ref().err()).cloned(),
+                Found::LoadChart(rows) => design::refusal(rows),
+                Found::Operability(cells) => design::refusal(cells),
                 Found::Sizing(_) => None,
             };
-            if let Some(e @ (DesignError::NoCapacity(_) | DesignError::Radius(_))) = refusal {
+            if let Some(e) = refusal {
                 out.error = Some(e.to_string());
                 return out;
             }
@@ -504,9 +508,10 @@ impl DesignView {
     /// the editor: the study, or the first field's message.
     pub fn checked(&self, scenario: &Scenario) -> Result<Checked, String> {
         let sea = scenario.case.sea.is_some();
-        let realisations = if sea { parse_whole("realisations", &self.realisations_text, 1, 100_000)? } else { 1 };
-        let (realisations, statistic) =
-            design::check_judging("realisations", realisations, "statistic", self.statistic_text.trim())?;
+        let realisations =
+            if sea { parse_whole("realisations", &self.realisations_text, 1, design::MAX_REALISATIONS)? } else { 1 };
+        let judging = Judging::parse(realisations, self.statistic_text.trim(), &LABELS)?;
+        let (realisations, statistic) = (judging.realisations, judging.statistic);
         let need_sea = |what: &str| {
             if sea {
                 Ok(())
@@ -529,35 +534,51 @@ impl DesignView {
                     "" => None,
                     t => Some(parse_list("peak periods", t, false)?),
                 };
-                Request::LoadChart {
-                    radii: parse_list("radii", &self.radii_text, false)?,
-                    hs: parse_list("wave heights", &self.chart_hs_text, false)?,
+                let r = LoadChartRequest {
+                    radii: parse_list(LABELS.radii, &self.radii_text, false)?,
+                    hs: parse_list(LABELS.hs, &self.chart_hs_text, false)?,
                     tp,
-                }
+                    judging,
+                };
+                r.validate(&LABELS)?;
+                Request::LoadChart(r)
             }
             StudyKind::Operability => {
                 need_sea("an operability table")?;
                 need_capacity()?;
-                Request::Operability {
-                    hs: parse_list("wave heights", &self.operability_hs_text, false)?,
-                    tp: parse_list("peak periods", &self.operability_tp_text, false)?,
-                }
+                let r = OperabilityRequest {
+                    hs: parse_list(LABELS.hs, &self.operability_hs_text, false)?,
+                    tp: parse_list(LABELS.tp, &self.operability_tp_text, false)?,
+                    judging,
+                };
+                r.validate(&LABELS)?;
+                Request::Operability(r)
             }
             StudyKind::Sizing => {
-                let ranges = sizing::parse_ranges(&self.vary_text).map_err(|e| format!("parameters: {e}"))?;
-                sizing::check_bounds(scenario, &ranges).map_err(|e| format!("parameters: {e}"))?;
-                let hs = parse_optional("wave height", &self.sizing_hs_text)?;
-                let tp = parse_optional("peak period", &self.sizing_tp_text)?;
+                let ranges = sizing::parse_ranges(&self.vary_text).map_err(|e| format!("{} {e}", LABELS.vary))?;
+                let r = SizingRequest { ranges, hs: None, tp: None, judging, max_iterations: 0, trade_off_points: 0 };
+                r.validate_for(scenario, &LABELS)?;
+                let hs = parse_optional(LABELS.sizing_hs, &self.sizing_hs_text)?;
+                let tp = parse_optional(LABELS.sizing_tp, &self.sizing_tp_text)?;
                 if !sea && (hs.is_some() || tp.is_some()) {
                     return Err("the case has no [sea]: leave the wave height and period empty".into());
                 }
-                Request::Sizing {
-                    ranges,
+                let (iterations, points) = (SizingRequest::ITERATIONS, SizingRequest::POINTS);
+                let r = SizingRequest {
                     hs,
                     tp,
-                    iterations: parse_whole("iterations", &self.iterations_text, 1, 1000)? as u64,
-                    points: parse_whole("trade-off points", &self.points_text, 2, 201)? as usize,
-                }
+                    max_iterations: parse_whole(
+                        LABELS.iterations,
+                        &self.iterations_text,
+                        *iterations.start(),
+                        *iterations.end(),
+                    )? as u64,
+                    trade_off_points: parse_whole(LABELS.points, &self.points_text, *points.start(), *points.end())?
+                        as usize,
+                    ..r
+                };
+                r.validate(&LABELS)?;
+                Request::Sizing(r)
             }
         };
         let folder = PathBuf::from(self.folders[self.kind.index()].trim());

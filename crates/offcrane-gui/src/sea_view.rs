@@ -223,9 +223,9 @@ pub fn format_figure(v: Option<f64>, decimals: usize) -> String {
 }
 
 /// The reduced Gumbel variate of the i-th (from 1) of n sorted maxima:
-/// −ln(−ln(i/(n + 1))).
-pub fn reduced_variate(i: usize, n: usize) -> f64 {
-    -(-(i as f64 / (n as f64 + 1.0)).ln()).ln()
+/// −ln(−ln(i/(n + 1))) (the library's plotting position and variate).
+fn reduced_variate(i: usize, n: usize) -> f64 {
+    offcrane::studies::statistics::reduced_variate(offcrane::studies::statistics::plotting_position(i, n))
 }
 
 /// The realisations' results.
@@ -1477,14 +1477,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn formats_and_the_reduced_variate() {
+    fn formats_and_the_preview_interval() {
         assert_eq!(format_peak("hook_load_max_N", 212_345.6), "212.35");
         assert_eq!(format_peak("sa_stroke_max_m", 0.123_456), "0.1235");
         assert_eq!(format_peak("slew_bearing_tilting_moment_max_N_m", 1.5e6), "1500.0");
         assert_eq!(format_peak("dynamic_factor", 1.234_56), "1.2346");
         assert_eq!(format_figure(None, 3), "–");
-        // The median of n = 1: −ln(ln 2).
-        assert!((reduced_variate(1, 1) + (2f64.ln()).ln()).abs() < 1e-15);
         assert_eq!(preview_interval(30.0), PREVIEW_INTERVAL);
         assert_eq!(preview_interval(10_800.0), 5.4);
     }

@@ -22,6 +22,7 @@ use std::time::{Duration, Instant, SystemTime};
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+use offcrane::scenario::CaseTable;
 use offcrane::studies::sweep::table::{Table, FAILED};
 use offcrane::studies::sweep::{
     parse_axis, GridAxis, MergeReport, Sweep, SweepError, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
@@ -284,7 +285,11 @@ fn check(inputs: Inputs, realisations_text: &str) -> Check {
         }),
         (Ok(axes), Some(r)) => {
             let copy = axes.clone();
-            Sweep::new(&inputs.file, axes, r).map(Arc::new).map_err(|e| Refusal::of(&e, &copy))
+            CaseTable::read(&inputs.file)
+                .map_err(SweepError::from)
+                .and_then(|case| Sweep::new(&case, axes, r))
+                .map(Arc::new)
+                .map_err(|e| Refusal::of(&e, &copy))
         }
     };
     Check { inputs, axis_errors, sweep, took: started.elapsed(), provisional: false }

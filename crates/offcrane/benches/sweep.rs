@@ -5,6 +5,7 @@
 //! Run with `cargo bench -p offcrane --bench sweep`; figures in
 //! BENCHMARKS.md.
 
+use offcrane::scenario::CaseTable;
 use std::path::{Path, PathBuf};
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
@@ -41,7 +42,7 @@ fn sweep(c: &mut Criterion) {
                     k += 1;
                     let out = dir.join(format!("out-{threads}-{k}"));
                     let _ = std::fs::remove_dir_all(&out);
-                    (Sweep::new(&file, axes(), 12).unwrap(), out)
+                    (Sweep::new(&CaseTable::read(&file).unwrap(), axes(), 12).unwrap(), out)
                 },
                 |(s, out)| {
                     let jobs = s.prepare(&out, None, false, false).unwrap().pending;

@@ -5,6 +5,7 @@
 //! message; Cancel writes nothing.
 
 use crate::common;
+use offcrane::scenario::CaseTable;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicUsize;
@@ -86,9 +87,17 @@ fn a_load_chart_is_the_librarys_and_its_csv_the_clis() {
     let o = h.state().design.outcome(StudyKind::LoadChart).cloned().expect("an outcome");
     assert!(!o.cancelled && o.error.is_none(), "{:?}", o.error);
     let Some(Found::LoadChart(rows)) = &o.found else { panic!("a chart: {:?}", o.found) };
-    let library =
-        load_chart(&file, &[22.0], &[0.5, 2.5], None, 2, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0))
-            .unwrap();
+    let library = load_chart(
+        &CaseTable::read(&file).unwrap(),
+        &[22.0],
+        &[0.5, 2.5],
+        None,
+        2,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     assert_eq!(rows, &library, "the tab's chart is the library's");
     assert_eq!(rows.len(), 4, "2 Hs × both absorber states");
     // The file is the one offcrane loadchart writes for these rows.
@@ -123,9 +132,16 @@ fn an_operability_table_is_the_librarys_with_its_cells_shown() {
     let o = h.state().design.outcome(StudyKind::Operability).cloned().expect("an outcome");
     assert!(o.error.is_none(), "{:?}", o.error);
     let Some(Found::Operability(cells)) = &o.found else { panic!("a table: {:?}", o.found) };
-    let library =
-        operability(&file, &[1.0, 3.5], &[6.0, 9.0], 2, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0))
-            .unwrap();
+    let library = operability(
+        &CaseTable::read(&file).unwrap(),
+        &[1.0, 3.5],
+        &[6.0, 9.0],
+        2,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     assert_eq!(cells, &library);
     let csv = std::fs::read_to_string(out.join("operability.csv")).unwrap();
     assert_eq!(csv, operability_csv(&library, Statistic::Max));

@@ -5,6 +5,7 @@
 //! uninterrupted sweep writes it.
 
 use crate::common;
+use offcrane::scenario::CaseTable;
 
 use std::path::{Path, PathBuf};
 
@@ -65,7 +66,7 @@ fn run_sweep(h: &mut Harness<'_, OffcraneApp>) {
 /// library alone; its table's text.
 fn library_sweep(case: &Path, specs: &[&str], dir: &Path) -> String {
     let axes = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
-    let sweep = Sweep::new(case, axes, 1).unwrap();
+    let sweep = Sweep::new(&CaseTable::read(case).unwrap(), axes, 1).unwrap();
     let jobs = sweep.prepare(dir, None, false, false).unwrap().pending;
     sweep.run(dir, &jobs, false, &CancelToken::new(), &|_, _| {}).unwrap();
     sweep.finish(dir).unwrap();
@@ -165,7 +166,9 @@ fn bad_keys_and_unsaved_edits_disable_run() {
     h.get_by_label("1 case × 1 realisation = 1 run");
 
     type_axes(&mut h, &["load.mass_kgg=12000,18000"]);
-    let expected = Sweep::new(&case, vec![parse_axis("load.mass_kgg=12000,18000").unwrap()], 1).unwrap_err();
+    let expected =
+        Sweep::new(&CaseTable::read(&case).unwrap(), vec![parse_axis("load.mass_kgg=12000,18000").unwrap()], 1)
+            .unwrap_err();
     let message = expected.to_string();
     assert!(message.contains("mass_kgg"), "{message}");
     assert!(shows(&h, &message), "the library's message: {message}");
@@ -173,7 +176,9 @@ fn bad_keys_and_unsaved_edits_disable_run() {
 
     set_field(&mut h, "axis 1 key", "load.mass_kg");
     set_field(&mut h, "axis 1 values", "12000,-5");
-    let message = Sweep::new(&case, vec![parse_axis("load.mass_kg=12000,-5").unwrap()], 1).unwrap_err().to_string();
+    let message = Sweep::new(&CaseTable::read(&case).unwrap(), vec![parse_axis("load.mass_kg=12000,-5").unwrap()], 1)
+        .unwrap_err()
+        .to_string();
     assert!(message.contains("load.mass_kg") && message.contains("-5"), "{message}");
     h.get_by_label(&message);
     assert!(run_disabled(&h));
@@ -285,7 +290,7 @@ fn shards_merge_folders_open_and_series_are_kept() {
     let case = example("lc2.toml");
     let root = temp("shards");
     let axes: Vec<_> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
-    let sweep = Sweep::new(&case, axes, 1).unwrap();
+    let sweep = Sweep::new(&CaseTable::read(&case).unwrap(), axes, 1).unwrap();
     let mut shards = Vec::new();
     for i in 0..3 {
         let d = root.join(format!("shard-{i}"));
@@ -343,7 +348,7 @@ fn shards_merge_folders_open_and_series_are_kept() {
     run_sweep(&mut h);
     let reference = root.join("kept-library");
     let axes: Vec<_> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
-    let sweep = Sweep::new(&case, axes, 1).unwrap();
+    let sweep = Sweep::new(&CaseTable::read(&case).unwrap(), axes, 1).unwrap();
     let jobs = sweep.prepare(&reference, None, false, true).unwrap().pending;
     sweep.run(&reference, &jobs, true, &CancelToken::new(), &|_, _| {}).unwrap();
     let mut names: Vec<_> =

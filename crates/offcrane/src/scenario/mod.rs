@@ -111,6 +111,58 @@ impl fmt::Display for ScenarioError {
     }
 }
 
+/// A case file's TOML table in memory, with the path it was read from or
+/// stands for: the path names the case in messages, and its folder
+/// resolves the files the case names (a crane file, RAO tables, a wave
+/// record). Sweeps and the design studies set keys in the table and read
+/// each of their cases from it ([`crate::studies::sweep::expand`]), so
+/// that a case edited and not saved, or built in code, is studied as a
+/// file is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseTable {
+    /// The case file's keys as TOML.
+    pub table: toml::Table,
+    /// The case file's path (read from, or standing for).
+    pub path: PathBuf,
+}
+
+impl CaseTable {
+    /// The case file at `path`, read (at most [`MAX_FILE_BYTES`]) and
+    /// parsed as TOML; not yet validated.
+    pub fn read(path: &Path) -> Result<Self, ScenarioError> {
+        Self::parse(&read_text(path, "case file")?, path)
+    }
+
+    /// A case file's text `text`, parsed as TOML, standing at `path`.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        let table = text.parse::<toml::Table>().map_err(|e| ScenarioError {
+            file: path.to_path_buf(),
+            field: None,
+            line: None,
+            message: e.message().to_owned(),
+        })?;
+        Ok(CaseTable { table, path: path.to_path_buf() })
+    }
+
+    /// The case file of `scenario` ([`to_toml`]: the crane inline, every
+    /// key written out), standing at `path`.
+    pub fn of_scenario(scenario: &Scenario, path: &Path) -> Result<Self, ScenarioError> {
+        Self::parse(&to_toml(scenario), path)
+    }
+
+    /// The case itself, read and validated as [`load_scenario`] reads its
+    /// file.
+    pub fn scenario(&self) -> Result<Loaded, ScenarioError> {
+        let text = toml::to_string(&self.table).map_err(|e| ScenarioError {
+            file: self.path.clone(),
+            field: None,
+            line: None,
+            message: e.to_string(),
+        })?;
+        parse_scenario(&text, &self.path)
+    }
+}
+
 /// Reads a case file and its crane, and validates both.
 ///
 /// The case file's `crane` key is a path relative to the case file's folder

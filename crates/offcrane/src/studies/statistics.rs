@@ -79,6 +79,20 @@ pub struct Gumbel {
     pub scale: f64,
 }
 
+/// The plotting position of the `i`-th smallest (from 1) of `n` values,
+/// i/(n + 1): the probability of non-exceedance a probability plot gives
+/// it (Weibull's; its expected value under any continuous distribution).
+pub fn plotting_position(i: usize, n: usize) -> f64 {
+    i as f64 / (n as f64 + 1.0)
+}
+
+/// The Gumbel reduced variate of a probability of non-exceedance `p`
+/// (0 < p < 1): y = −ln(−ln p), on which a Gumbel distribution's
+/// quantiles x = μ + β·y lie on a straight line ([`Gumbel::quantile`]).
+pub fn reduced_variate(p: f64) -> f64 {
+    -(-p.ln()).ln()
+}
+
 impl Gumbel {
     /// F(x) = exp(−exp(−(x − μ)/β)).
     pub fn cdf(&self, x: f64) -> f64 {
@@ -153,6 +167,23 @@ pub fn most_probable_maximum(mean: f64, sigma: f64, cycles: f64) -> Option<f64> 
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn plotting_positions_and_reduced_variates() {
+        // The median of one value: F = 1/2, y = −ln(ln 2).
+        assert_eq!(plotting_position(1, 1), 0.5);
+        assert!((reduced_variate(plotting_position(1, 1)) + 2f64.ln().ln()).abs() < 1e-15);
+        // Symmetric about the median: F(i) + F(n + 1 − i) = 1.
+        for i in 1..=9 {
+            assert!((plotting_position(i, 9) + plotting_position(10 - i, 9) - 1.0).abs() < 1e-15);
+        }
+        // The reduced variate of F(x) is (x − μ)/β on any Gumbel.
+        let g = Gumbel { location: 3.0, scale: 0.5 };
+        for x in [2.0, 3.0, 4.5] {
+            assert!((reduced_variate(g.cdf(x)) - (x - 3.0) / 0.5).abs() < 1e-12);
+        }
+    }
+
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;

@@ -2,6 +2,7 @@
 //! bracket, the chart's monotonicity in Hs, the static SWL where nothing
 //! moves, and the optimiser against a fine scan.
 
+use offcrane::scenario::CaseTable;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicUsize;
 
@@ -87,8 +88,17 @@ fn where_nothing_moves_the_chart_is_the_static_swl() {
 #[test]
 fn the_bisection_brackets_the_largest_passing_load() {
     let file = short_chart_case("bracket", 12.0);
-    let rows =
-        load_chart(&file, &[22.0], &[2.5], None, 4, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    let rows = load_chart(
+        &CaseTable::read(&file).unwrap(),
+        &[22.0],
+        &[2.5],
+        None,
+        4,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     assert_eq!(rows.len(), 2, "both absorber states");
     let cranes = Cranes::default();
     for r in rows {
@@ -120,8 +130,17 @@ fn the_bisection_brackets_the_largest_passing_load() {
 fn the_chart_falls_with_hs_on_the_reference_crane_with_its_absorber() {
     let file = short_chart_case("monotone", 12.0);
     let hs = [0.5, 1.5, 2.5, 3.5];
-    let rows =
-        load_chart(&file, &[26.0], &hs, None, 4, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    let rows = load_chart(
+        &CaseTable::read(&file).unwrap(),
+        &[26.0],
+        &hs,
+        None,
+        4,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     let working: Vec<_> = rows.iter().map(|r| r.as_ref().unwrap()).filter(|r| r.shock_absorber).collect();
     assert_eq!(working.len(), hs.len());
     for w in working.windows(2) {
@@ -139,9 +158,16 @@ fn the_chart_falls_with_hs_on_the_reference_crane_with_its_absorber() {
 #[test]
 fn operability_cells_pass_when_every_criterion_does() {
     let file = short_chart_case("operability", 12.0);
-    let cells =
-        operability(&file, &[1.0, 3.5], &[6.0, 9.0], 2, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0))
-            .unwrap();
+    let cells = operability(
+        &CaseTable::read(&file).unwrap(),
+        &[1.0, 3.5],
+        &[6.0, 9.0],
+        2,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     assert_eq!(cells.len(), 4);
     for c in &cells {
         let a = &c.as_ref().unwrap().assessment;
@@ -214,8 +240,17 @@ fn the_tables_have_one_cell_per_column_in_every_row() {
     use offcrane::studies::design::tables::{chart_csv, evaluations_csv, operability_csv, CHART_HEADER};
     use offcrane::studies::design::DesignError;
     let file = short_chart_case("tables", 6.0);
-    let mut rows =
-        load_chart(&file, &[22.0], &[1.0], None, 1, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    let mut rows = load_chart(
+        &CaseTable::read(&file).unwrap(),
+        &[22.0],
+        &[1.0],
+        None,
+        1,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     rows.push(Err(DesignError::Radius("boom.radius_m: 50, out of reach".into())));
     let columns = |line: &str| {
         let mut n = 1;
@@ -236,8 +271,16 @@ fn the_tables_have_one_cell_per_column_in_every_row() {
     for line in text.lines() {
         assert_eq!(columns(line), header, "{line}");
     }
-    let mut cells =
-        operability(&file, &[1.0], &[6.0], 1, Statistic::Max, &CancelToken::new(), &AtomicUsize::new(0)).unwrap();
+    let mut cells = operability(
+        &CaseTable::read(&file).unwrap(),
+        &[1.0],
+        &[6.0],
+        1,
+        Statistic::Max,
+        &CancelToken::new(),
+        &AtomicUsize::new(0),
+    )
+    .unwrap();
     cells.push(Err(DesignError::Crane("no crane".into())));
     let text = operability_csv(&cells, Statistic::Max);
     let n = columns(text.lines().next().unwrap());

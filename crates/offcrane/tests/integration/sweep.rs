@@ -2,6 +2,7 @@
 //! the reader refuses before anything runs, and grid cases equal to the
 //! files a user would edit by hand.
 
+use offcrane::scenario::CaseTable;
 use std::path::{Path, PathBuf};
 
 use offcrane::scenario::load_scenario;
@@ -33,7 +34,8 @@ fn specs_parse_into_keys_and_toml_values() {
 #[test]
 fn the_grid_is_the_cartesian_product_last_axis_fastest() {
     let lc5 = example("lc5-sea.toml");
-    let cases = expand(&lc5, &axes(&["sea.hs_m=1.5,2.5", "load.mass_kg=10000,18000,25000"])).unwrap();
+    let cases = expand(&CaseTable::read(&lc5).unwrap(), &axes(&["sea.hs_m=1.5,2.5", "load.mass_kg=10000,18000,25000"]))
+        .unwrap();
     assert_eq!(cases.len(), 6);
     let got: Vec<(f64, f64)> =
         cases.iter().map(|c| (c.scenario.case.sea.as_ref().unwrap().state.hs, c.scenario.case.load.mass)).collect();
@@ -43,7 +45,7 @@ fn the_grid_is_the_cartesian_product_last_axis_fastest() {
     // The case the file itself gives (Hs 2.5 m, 18 t) is the file's scenario.
     assert_eq!(cases[4].scenario, load_scenario(&lc5).unwrap().scenario);
     // No axes: the file's one case.
-    let one = expand(&lc5, &[]).unwrap();
+    let one = expand(&CaseTable::read(&lc5).unwrap(), &[]).unwrap();
     assert_eq!(one.len(), 1);
     assert_eq!(one[0].scenario, cases[4].scenario);
 }
@@ -51,7 +53,11 @@ fn the_grid_is_the_cartesian_product_last_axis_fastest() {
 #[test]
 fn crane_keys_edit_the_crane_file_and_match_a_hand_edited_copy() {
     let lc2 = example("lc2.toml");
-    let cases = expand(&lc2, &axes(&["crane.shock_absorber.s1_N=90000,110000", "shock_absorber=true,false"])).unwrap();
+    let cases = expand(
+        &CaseTable::read(&lc2).unwrap(),
+        &axes(&["crane.shock_absorber.s1_N=90000,110000", "shock_absorber=true,false"]),
+    )
+    .unwrap();
     assert_eq!(cases.len(), 4);
     assert_ne!(cases[0].scenario.crane, cases[2].scenario.crane);
     assert!(!cases[3].scenario.case.shock_absorber);
@@ -71,7 +77,7 @@ fn crane_keys_edit_the_crane_file_and_match_a_hand_edited_copy() {
 #[test]
 fn bad_keys_and_values_stop_the_grid_with_the_readers_message() {
     let lc2 = example("lc2.toml");
-    let err = |specs: &[&str]| expand(&lc2, &axes(specs)).unwrap_err().to_string();
+    let err = |specs: &[&str]| expand(&CaseTable::read(&lc2).unwrap(), &axes(specs)).unwrap_err().to_string();
     // An unknown key: the reader names it.
     let e = err(&["load.mass_kq=1000,2000"]);
     assert!(e.contains("grid case load.mass_kq = 1000") && e.contains("mass_kq"), "{e}");
@@ -86,7 +92,8 @@ fn bad_keys_and_values_stop_the_grid_with_the_readers_message() {
     let e = err(&["load.mass_kg=1000", "load.mass_kg=2000"]);
     assert!(e.contains("is given twice"), "{e}");
     // A missing case file names it.
-    let e = expand(Path::new("no/such/case.toml"), &[]).unwrap_err().to_string();
+    let e = offcrane::studies::sweep::SweepError::from(CaseTable::read(Path::new("no/such/case.toml")).unwrap_err())
+        .to_string();
     assert!(e.contains("no/such/case.toml") && e.contains("cannot read case file"), "{e}");
 }
 
@@ -132,7 +139,7 @@ fn run_all(sweep: &Sweep, dir: &Path, shard: Option<Shard>, threads: usize) -> T
 }
 
 fn grid(file: &Path, specs: &[&str], realisations: usize) -> Sweep {
-    Sweep::new(file, axes(specs), realisations).unwrap()
+    Sweep::new(&CaseTable::read(file).unwrap(), axes(specs), realisations).unwrap()
 }
 
 #[test]
@@ -310,7 +317,9 @@ fn cranes_are_built_once_per_structure_and_start_and_realisations_need_a_sea() {
     let cells = table::result_cells(&a, &sweep.keys());
     let first = t.column("case").unwrap();
     assert_eq!(&row.cells[first..], &cells[..], "grid case 3 run alone");
-    let e = Sweep::new(&example("lc2.toml"), axes(&["load.mass_kg=1,2"]), 3).unwrap_err().to_string();
+    let e = Sweep::new(&CaseTable::read(&example("lc2.toml")).unwrap(), axes(&["load.mass_kg=1,2"]), 3)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("--realisations") && e.contains("no [sea]"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -373,7 +382,7 @@ fn runs_whose_case_and_seed_coincide_keep_their_own_identities_and_rows() {
     assert_eq!((report.rows, report.jobs, report.missing()), (4, 4, 0));
     assert_eq!(std::fs::read_to_string(dir.join("merged").join(TABLE_FILE)).unwrap(), whole);
     // A value given twice is one case twice: refused.
-    let e = Sweep::new(&file, axes(&["load.mass_kg=18000,18000.0"]), 1).unwrap_err();
+    let e = Sweep::new(&CaseTable::read(&file).unwrap(), axes(&["load.mass_kg=18000,18000.0"]), 1).unwrap_err();
     assert!(matches!(e, SweepError::Duplicate(_)), "{e}");
     let e = e.to_string();
     assert!(e.contains("grid cases 0 (load.mass_kg = 18000) and 1 (load.mass_kg = 18000.0) are the same case"), "{e}");
@@ -660,26 +669,30 @@ fn grids_are_bounded_and_their_keys_checked_before_they_are_made() {
     let specs: Vec<String> = (0..64).map(|i| format!("bogus{i}=1,2")).collect();
     let many: Vec<offcrane::studies::sweep::GridAxis> = specs.iter().map(|s| parse_axis(s).unwrap()).collect();
     assert_eq!(offcrane::studies::sweep::case_count(&many), None, "the count overflows");
-    let e = Sweep::new(&lc2, many, 1).unwrap_err().to_string();
+    let e = Sweep::new(&CaseTable::read(&lc2).unwrap(), many, 1).unwrap_err().to_string();
     assert!(e.contains("bogus0") && e.contains("unknown field"), "{e}");
     // 10^6 good cases: refused before they are made.
     let values: String = (0..100).map(|i| format!("{}", 10_000 + 10 * i)).collect::<Vec<_>>().join(",");
     let big = [format!("load.mass_kg={values}"), format!("crane.hoist_rope.ea_N={values}"), "shock_absorber=true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false,true,false".to_string()];
     let big: Vec<offcrane::studies::sweep::GridAxis> = big.iter().map(|s| parse_axis(s).unwrap()).collect();
     let started = std::time::Instant::now();
-    let e = Sweep::new(&lc2, big, 1).unwrap_err();
+    let e = Sweep::new(&CaseTable::read(&lc2).unwrap(), big, 1).unwrap_err();
     assert!(matches!(e, SweepError::TooLarge(_)), "{e}");
     assert!(e.to_string().contains("100 × 100 × 100 = 1000000 grid cases, more than the 100000 runs"), "{e}");
     assert!(started.elapsed().as_secs_f64() < 60.0, "refused before the cases are made");
     // Runs: cases × realisations.
-    let e = Sweep::new(&example("lc5-sea.toml"), axes(&["sea.hs_m=1,2"]), 60_000).unwrap_err().to_string();
+    let e = Sweep::new(&CaseTable::read(&example("lc5-sea.toml")).unwrap(), axes(&["sea.hs_m=1,2"]), 60_000)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("2 grid cases × 60000 realisations = 120000 runs, more than the 100000"), "{e}");
 }
 
 #[test]
 fn a_long_grid_value_is_cut_in_the_message() {
     let long = "x".repeat(1000);
-    let e = Sweep::new(&example("lc2.toml"), axes(&[&format!("load.mass_kg={long}")]), 1).unwrap_err().to_string();
+    let e = Sweep::new(&CaseTable::read(&example("lc2.toml")).unwrap(), axes(&[&format!("load.mass_kg={long}")]), 1)
+        .unwrap_err()
+        .to_string();
     assert!(e.chars().count() < 700 && !e.contains(&"x".repeat(200)), "{} characters: {e}", e.chars().count());
     assert!(e.contains("load.mass_kg"), "{e}");
 }

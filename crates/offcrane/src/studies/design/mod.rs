@@ -30,8 +30,11 @@
 //! lift judged by its 90th percentile may re-hit in one attempt of ten. A
 //! failed run fails the lift.
 
+mod request;
 pub mod sizing;
 pub mod tables;
+
+pub use request::{FieldNames, Judging, LoadChartRequest, OperabilityRequest, SizingRequest};
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
@@ -486,7 +489,20 @@ pub fn standard_swl(scenario: &Scenario, hs: f64, swl: f64) -> Option<f64> {
     Some(lo)
 }
 
-/// The load chart of the case file `case_file` over working radii
+/// Why a load chart or an operability table of `results` (one per point
+/// or cell) cannot be made at all: the first point's error, if it is one
+/// that every point shares (the case has no `[capacity]`, or its radius is
+/// out of the crane's reach: [`DesignError::NoCapacity`],
+/// [`DesignError::Radius`]). Other errors belong to their point and are
+/// kept in the table. The CLI and the GUI refuse the study with it.
+pub fn refusal<T>(results: &[Result<T, DesignError>]) -> Option<&DesignError> {
+    match results.iter().find_map(|r| r.as_ref().err()) {
+        Some(e @ (DesignError::NoCapacity(_) | DesignError::Radius(_))) => Some(e),
+        _ => None,
+    }
+}
+
+/// The load chart of the case `case` (a case file's table in memory) over working radii
 /// `radii` (m), wave heights `hs` (m) and, if given, peak periods `tp`
 /// (s), with the shock absorber working and locked: for each combination
 /// the largest load that passes ([`chart_point`]) and the standard's
@@ -498,7 +514,7 @@ pub fn standard_swl(scenario: &Scenario, hs: f64, swl: f64) -> Option<f64> {
 /// `counter` counts the runs done.
 #[allow(clippy::too_many_arguments)]
 pub fn load_chart(
-    case_file: &std::path::Path,
+    case: &crate::scenario::CaseTable,
     radii: &[f64],
     hs: &[f64],
     tp: Option<&[f64]>,
@@ -519,7 +535,7 @@ pub fn load_chart(
         key: "shock_absorber".into(),
         values: vec![toml::Value::Boolean(true), toml::Value::Boolean(false)],
     };
-    let cases = crate::studies::sweep::expand_study(case_file, &axes, &[absorber])?;
+    let cases = crate::studies::sweep::expand_study(case, &axes, &[absorber])?;
     let cranes = Cranes::default();
     Ok(cases
         .par_iter()
@@ -558,7 +574,7 @@ pub struct OperabilityCell {
 /// over wave heights `hs` (m) × peak periods `tp` (s): each cell's lift
 /// judged over `realisations` attempts ([`assess`]), in parallel.
 pub fn operability(
-    case_file: &std::path::Path,
+    case: &crate::scenario::CaseTable,
     hs: &[f64],
     tp: &[f64],
     realisations: usize,
@@ -570,7 +586,7 @@ pub fn operability(
         key: key.into(),
         values: v.iter().map(|&x| toml::Value::Float(x)).collect(),
     };
-    let cases = crate::studies::sweep::expand_study(case_file, &[axis("sea.hs_m", hs), axis("sea.tp_s", tp)], &[])?;
+    let cases = crate::studies::sweep::expand_study(case, &[axis("sea.hs_m", hs), axis("sea.tp_s", tp)], &[])?;
     let cranes = Cranes::default();
     Ok(cases
         .par_iter()

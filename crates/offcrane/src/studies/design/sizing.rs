@@ -14,7 +14,6 @@
 //! Nelder–Mead on the bounds mapped to the unit cube (both from `argmin`),
 //! every evaluation on the same seeds (common random numbers).
 
-use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -407,12 +406,12 @@ pub fn trade_off(
         .collect()
 }
 
-/// The case of the file `case_file` at the wave height `hs` (m) and peak
+/// The case `case` (a case file's table in memory) at the wave height `hs` (m) and peak
 /// period `tp` (s) where given (`sea.hs_m`, `sea.tp_s` set as a sweep's
 /// grid would, so that the case reader checks them; a value it refuses is
 /// named by its key, [`crate::studies::sweep::SweepError::Value`]).
 pub fn case_at(
-    case_file: &Path,
+    case: &crate::scenario::CaseTable,
     hs: Option<f64>,
     tp: Option<f64>,
 ) -> Result<Scenario, crate::studies::sweep::SweepError> {
@@ -422,7 +421,7 @@ pub fn case_at(
             axes.push(crate::studies::sweep::GridAxis { key: key.into(), values: vec![toml::Value::Float(v)] });
         }
     }
-    let mut cases = crate::studies::sweep::expand_study(case_file, &axes, &[])?;
+    let mut cases = crate::studies::sweep::expand_study(case, &axes, &[])?;
     Ok(cases.remove(0).scenario)
 }
 

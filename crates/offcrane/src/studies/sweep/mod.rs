@@ -30,7 +30,7 @@ pub use run::{
 
 use crate::description::Scenario;
 use crate::message;
-use crate::scenario::{parse_scenario_cached, FileCache, ScenarioError};
+use crate::scenario::{parse_scenario_cached, CaseTable, FileCache, ScenarioError};
 
 /// The most runs (grid cases × realisations) one sweep may hold, and so the
 /// most grid cases of any grid. The sweep's table is read back whole to
@@ -195,12 +195,13 @@ pub fn case_count(axes: &[GridAxis]) -> Option<usize> {
     axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.values.len()))
 }
 
-/// The grid of `axes` over the case file `case_file`: every combination
+/// The grid of `axes` over the case `case` (a case file's table in
+/// memory, [`CaseTable::read`] for a file): every combination
 /// of their values, the last axis varying fastest, each case read and
 /// validated. No axis gives the one case of the file itself. The first
 /// case the reader refuses stops the expansion with its message.
-pub fn expand(case_file: &Path, axes: &[GridAxis]) -> Result<Vec<GridCase>, SweepError> {
-    expand_with(case_file, axes, &|_, _| {})
+pub fn expand(case: &CaseTable, axes: &[GridAxis]) -> Result<Vec<GridCase>, SweepError> {
+    expand_with(case, axes, &|_, _| {})
 }
 
 /// [`expand`] over the axes `set` a study's flags or form fields give
@@ -211,9 +212,9 @@ pub fn expand(case_file: &Path, axes: &[GridAxis]) -> Result<Vec<GridCase>, Swee
 /// value ([`SweepError::Value`]) and not as one grid case among many; a key
 /// under a table the case does not have (`sea.hs_m` in a case without
 /// `[sea]`) is reported as such, not as the table's first missing field.
-pub fn expand_study(case_file: &Path, set: &[GridAxis], fixed: &[GridAxis]) -> Result<Vec<GridCase>, SweepError> {
-    let base = read_table(case_file, "case file")?;
-    let file = case_file.display();
+pub fn expand_study(case: &CaseTable, set: &[GridAxis], fixed: &[GridAxis]) -> Result<Vec<GridCase>, SweepError> {
+    let base = &case.table;
+    let file = case.path.display();
     for a in set {
         let mut checked: Vec<&toml::Value> = Vec::new();
         for v in &a.values {
@@ -222,12 +223,12 @@ pub fn expand_study(case_file: &Path, set: &[GridAxis], fixed: &[GridAxis]) -> R
             }
             checked.push(v);
             let alone = GridAxis { key: a.key.clone(), values: vec![v.clone()] };
-            match expand(case_file, std::slice::from_ref(&alone)) {
+            match expand(case, std::slice::from_ref(&alone)) {
                 Ok(_) => {}
                 Err(SweepError::Case { error, .. }) => {
                     // The first table on the key's path the case lacks.
                     let parts: Vec<&str> = a.key.split('.').collect();
-                    let mut at = Some(&base);
+                    let mut at = Some(base);
                     let missing = (1..parts.len()).find(|&n| {
                         at = at.and_then(|t| t.get(parts[n - 1])).and_then(toml::Value::as_table);
                         at.is_none()
@@ -255,7 +256,7 @@ pub fn expand_study(case_file: &Path, set: &[GridAxis], fixed: &[GridAxis]) -> R
         }
     }
     let axes: Vec<GridAxis> = set.iter().chain(fixed).cloned().collect();
-    expand(case_file, &axes)
+    expand(case, &axes)
 }
 
 /// The TOML table of the file at `path` (`what` it is, for the message).
@@ -280,12 +281,13 @@ fn read_table(path: &Path, what: &str) -> Result<toml::Table, SweepError> {
 /// [`MAX_RUNS`]. The crane file, RAO tables and wave records the cases
 /// name are read once and shared ([`FileCache`]).
 pub fn expand_with(
-    case_file: &Path,
+    case: &CaseTable,
     axes: &[GridAxis],
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<GridCase>, SweepError> {
     let read = read_table;
-    let mut base = read(case_file, "case file")?;
+    let case_file = case.path.as_path();
+    let mut base = case.table.clone();
     let file = case_file.display().to_string();
     for (i, a) in axes.iter().enumerate() {
         if a.values.is_empty() {

@@ -23,6 +23,7 @@ type CraneKey = (String, CraneBuild);
 /// A crane built once, on first use, or why it could not be.
 type CraneCell = Arc<OnceLock<Result<Arc<Crane>, String>>>;
 use crate::output;
+use crate::scenario::CaseTable;
 use crate::simulate::{CancelToken, CsvSink};
 
 /// The table of a sweep's folder.
@@ -228,7 +229,8 @@ impl Cranes {
 /// from.
 #[derive(Debug)]
 pub struct Sweep {
-    /// The case file.
+    /// The case's path (its file, or the path it stands for: the
+    /// manifest names it).
     pub scenario_file: PathBuf,
     /// The grid's axes.
     pub axes: Vec<GridAxis>,
@@ -384,10 +386,11 @@ fn is_series_name(name: &str) -> bool {
 pub(crate) const FOLDER_FILES: [&str; 3] = [TABLE_FILE, MANIFEST_FILE, STATISTICS_FILE];
 
 impl Sweep {
-    /// The sweep of `axes` over `scenario_file` with `realisations`
+    /// The sweep of `axes` over the case `case` (a case file's table in
+    /// memory, [`CaseTable::read`] for a file) with `realisations`
     /// realisations per case: the grid expanded and validated, and its jobs.
-    pub fn new(scenario_file: &Path, axes: Vec<GridAxis>, realisations: usize) -> Result<Sweep, SweepError> {
-        Sweep::new_with(scenario_file, axes, realisations, &|_, _| {})
+    pub fn new(case: &CaseTable, axes: Vec<GridAxis>, realisations: usize) -> Result<Sweep, SweepError> {
+        Sweep::new_with(case, axes, realisations, &|_, _| {})
     }
 
     /// [`Sweep::new`], calling `progress(done, total)` as the grid's cases
@@ -395,7 +398,7 @@ impl Sweep {
     /// runs than [`super::MAX_RUNS`] (counted before the cases are made,
     /// without overflow), and two grid cases that are the same case.
     pub fn new_with(
-        scenario_file: &Path,
+        case: &CaseTable,
         axes: Vec<GridAxis>,
         realisations: usize,
         progress: &(dyn Fn(usize, usize) + Sync),
@@ -414,7 +417,7 @@ impl Sweep {
                 )));
             }
         }
-        let cases = super::expand_with(scenario_file, &axes, progress)?;
+        let cases = super::expand_with(case, &axes, progress)?;
         let case_hashes: Vec<String> = cases.iter().map(|c| case_hash(&c.scenario)).collect();
         let mut seen: HashMap<&str, usize> = HashMap::with_capacity(cases.len());
         for (i, h) in case_hashes.iter().enumerate() {
@@ -431,7 +434,7 @@ impl Sweep {
         }
         let jobs = jobs_of(&cases, &case_hashes, realisations)?;
         Ok(Sweep {
-            scenario_file: scenario_file.to_path_buf(),
+            scenario_file: case.path.clone(),
             axes,
             cases,
             case_hashes,
