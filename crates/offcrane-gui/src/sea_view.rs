@@ -20,6 +20,7 @@ use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, Points};
 use offcrane::description::LoadCase;
 use offcrane::excitation::{self, SeaPreview};
+use offcrane::results::Shown;
 use offcrane::studies::lifts::{self, LiftStatistics, Outcome, PERCENTILES};
 use offcrane::studies::standards::{self, StandardsReport};
 use offcrane::studies::statistics::Gumbel;
@@ -191,24 +192,16 @@ pub fn remove_sea_edits(editor: &Editor) -> Vec<Edit> {
         .collect()
 }
 
-/// The unit a peak of the statistics is shown in, the factor from its
-/// key's unit, and the decimals shown.
+/// A peak's unit as the tables show it, the factor from the key's unit
+/// and the decimals (the library's rule, [`offcrane::results::Shown`]).
 pub fn peak_unit(name: &str) -> (&'static str, f64, usize) {
-    if name.ends_with("_N_m") {
-        ("kN·m", 1e-3, 1)
-    } else if name.ends_with("_N") {
-        ("kN", 1e-3, 2)
-    } else if name.ends_with("_m") {
-        ("m", 1.0, 4)
-    } else {
-        ("–", 1.0, 4)
-    }
+    let s = Shown::of(name);
+    (s.unit, s.scale, s.decimals)
 }
 
 /// A peak's value `v` (in its key's unit) as the statistics table shows it.
 pub fn format_peak(name: &str, v: f64) -> String {
-    let (_, factor, decimals) = peak_unit(name);
-    format!("{:.*}", decimals, v * factor)
+    Shown::of(name).format(v)
 }
 
 /// A probability as shown.

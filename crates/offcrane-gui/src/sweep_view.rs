@@ -23,6 +23,7 @@ use std::time::{Duration, Instant, SystemTime};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 use offcrane::scenario::CaseTable;
+use offcrane::studies::sweep::table::plot_lines;
 use offcrane::studies::sweep::table::{Table, FAILED};
 use offcrane::studies::sweep::{
     parse_axis, GridAxis, MergeReport, Sweep, SweepError, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
@@ -1173,71 +1174,6 @@ fn plot_ui(ui: &mut Ui, plot_column: &mut String, table: &Table, keys: &[String]
     });
 }
 
-/// The lines of the plot of `column` against the first axis: one per value
-/// of the second axis (in the grid's order), each point the mean over a
-/// case's runs that have the value; `x_names` are the first axis's values
-/// when they are not all numbers (the points then stand at 0, 1, …).
-/// `None` when no run has a value.
-pub struct PlotLines {
-    /// Each line's name and points (x, y in the column's unit).
-    pub lines: Vec<(String, Vec<[f64; 2]>)>,
-    /// The first axis's values, if they are placed by index.
-    pub x_names: Option<Vec<String>>,
-}
-
-/// See [`PlotLines`].
-pub fn plot_lines(table: &Table, keys: &[String], column: &str) -> Option<PlotLines> {
-    let col = |name: &str| table.column(name);
-    let (x_col, y_col, case_col) = (col(keys.first()?)?, col(column)?, col("grid_case")?);
-    let line_col = keys.get(1).and_then(|k| col(k));
-    let mut xs: Vec<String> = Vec::new();
-    for r in &table.rows {
-        if !xs.contains(&r.cells[x_col]) {
-            xs.push(r.cells[x_col].clone());
-        }
-    }
-    let numeric = xs.iter().all(|x| x.parse::<f64>().is_ok());
-    let x_of = |cell: &str| {
-        if numeric {
-            cell.parse::<f64>().ok()
-        } else {
-            xs.iter().position(|x| x == cell).map(|i| i as f64)
-        }
-    };
-    // Each case's mean over its runs with a value.
-    let mut cases: Vec<(String, String, f64, usize)> = Vec::new();
-    let mut index: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
-    for r in &table.rows {
-        let Ok(y) = r.cells[y_col].parse::<f64>() else { continue };
-        let at = *index.entry(r.cells[case_col].clone()).or_insert_with(|| {
-            let line = line_col.map(|c| r.cells[c].clone()).unwrap_or_default();
-            cases.push((line, r.cells[x_col].clone(), 0.0, 0));
-            cases.len() - 1
-        });
-        cases[at].2 += y;
-        cases[at].3 += 1;
-    }
-    if cases.is_empty() {
-        return None;
-    }
-    let mut lines: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
-    for (line, x, sum, n) in cases {
-        let Some(x) = x_of(&x) else { continue };
-        let name = match keys.get(1) {
-            Some(k) => format!("{k} = {line}"),
-            None => column.to_owned(),
-        };
-        match lines.iter_mut().find(|(l, _)| *l == name) {
-            Some((_, pts)) => pts.push([x, sum / n as f64]),
-            None => lines.push((name, vec![[x, sum / n as f64]])),
-        }
-    }
-    for (_, pts) in &mut lines {
-        pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
-    }
-    Some(PlotLines { lines, x_names: (!numeric).then_some(xs) })
-}
-
 /// The menu of the case's keys beside an axis's key field: those that
 /// contain the text typed (all, if none does).
 fn key_menu(ui: &mut Ui, i: usize, keys: &[String], key: &mut String) {
@@ -1330,33 +1266,5 @@ mod tests {
             assert!(keys.iter().any(|x| x == k), "{k} in {keys:?}");
         }
         assert!(!keys.iter().any(|k| k == "vessel.rest_position_m"), "arrays are left out");
-    }
-
-    #[test]
-    fn the_plot_has_a_line_per_value_of_the_second_axis() {
-        let t = Table {
-            header: ["grid_case", "realisation", "a", "b", "y"].map(String::from).to_vec(),
-            rows: [
-                ["0", "0", "1", "true", "10"],
-                ["0", "1", "1", "true", "20"],
-                ["1", "0", "1", "false", "5"],
-                ["2", "0", "2", "true", "30"],
-                ["3", "0", "2", "false", ""],
-            ]
-            .iter()
-            .map(|r| offcrane::studies::sweep::table::Row { cells: r.map(String::from).to_vec() })
-            .collect(),
-        };
-        let keys = ["a", "b"].map(String::from);
-        let p = plot_lines(&t, &keys, "y").unwrap();
-        assert!(p.x_names.is_none());
-        assert_eq!(
-            p.lines,
-            [("b = true".to_owned(), vec![[1.0, 15.0], [2.0, 30.0]]), ("b = false".into(), vec![[1.0, 5.0]])]
-        );
-        let p = plot_lines(&t, &["b".into()], "y").unwrap();
-        assert_eq!(p.x_names, Some(vec!["true".into(), "false".into()]));
-        assert_eq!(p.lines, [("y".to_owned(), vec![[0.0, 15.0], [0.0, 30.0], [1.0, 5.0]])]);
-        assert!(plot_lines(&t, &keys, "z").is_none());
     }
 }

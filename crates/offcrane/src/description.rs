@@ -27,6 +27,9 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use crate::kinematics::vec3;
+
+// `Default` for the crane, the load case, the sea state and the scenario.
+mod defaults;
 // The excitation's own data, part of a load case.
 pub use crate::excitation::{Harmonic, RigidMotion};
 

@@ -644,6 +644,43 @@ pub struct Summary {
     pub solver_wall_s: f64,
 }
 
+/// How a front end shows the value of a result key (a summary key, a
+/// column of a sweep's or a lift's table, a peak of its statistics): the
+/// unit shown, the factor from the key's own SI unit to it and the
+/// decimals. Read off the unit the key's name ends in: `_N_m` is shown in
+/// kN·m to 1 decimal, `_N` in kN to 2, `_m` in m to 4, a key without a
+/// unit (a factor, a count) to 4. The one rule for every table and view.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shown {
+    /// The unit shown, e.g. `kN`; `–` for none.
+    pub unit: &'static str,
+    /// The factor from the key's unit to the unit shown.
+    pub scale: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+}
+
+impl Shown {
+    /// How the value of `key` is shown.
+    pub fn of(key: &str) -> Shown {
+        let (unit, scale, decimals) = if key.ends_with("_N_m") {
+            ("kN·m", 1e-3, 1)
+        } else if key.ends_with("_N") {
+            ("kN", 1e-3, 2)
+        } else if key.ends_with("_m") {
+            ("m", 1.0, 4)
+        } else {
+            ("–", 1.0, 4)
+        };
+        Shown { unit, scale, decimals }
+    }
+
+    /// `v` (in the key's unit) as shown, without the unit.
+    pub fn format(&self, v: f64) -> String {
+        format!("{:.*}", self.decimals, v * self.scale)
+    }
+}
+
 fn is_zero(n: &usize) -> bool {
     *n == 0
 }
@@ -676,6 +713,17 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> 
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn a_key_is_shown_in_the_unit_its_name_ends_in() {
+        assert_eq!(Shown::of("hook_load_max_N").format(212_345.6), "212.35");
+        assert_eq!(Shown::of("sa_stroke_max_m").format(0.123_456), "0.1235");
+        assert_eq!(Shown::of("slew_bearing.tilting_moment_max_N_m").format(1.5e6), "1500.0");
+        assert_eq!(Shown::of("slew_bearing_tilting_moment_max_N_m").unit, "kN·m");
+        assert_eq!(Shown::of("dynamic_factor").format(1.234_56), "1.2346");
+        assert_eq!(Shown::of("dynamic_factor").unit, "–");
+    }
+
     use super::*;
 
     /// The header of the CSV as it was written before the column table,

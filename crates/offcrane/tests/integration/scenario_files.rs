@@ -1637,3 +1637,58 @@ fn numbers_in_text_are_read_as_written() {
     assert_eq!(numbers_in("42 000 kg, 4.875e6 N/m, −20 m, 0.05 m; n4 = 7"), vec![42000.0, 4.875e6, 20.0, 0.05, 7.0]);
     assert_eq!(numbers_in("1 2 3"), vec![1.0, 2.0, 3.0]);
 }
+
+#[test]
+fn the_descriptions_defaults_are_the_shipped_reference_crane_lc2_and_lc5s_sea() {
+    use offcrane::description::{CraneDescription, LoadCase, SeaState};
+    let lc2 = load("lc2.toml").scenario;
+    assert_eq!(lc2.crane, CraneDescription::default());
+    assert_eq!(lc2.case, LoadCase::default());
+    assert_eq!(lc2, Scenario::default());
+    // LC-5's sea state is the default but for the frequency band, which
+    // the reader narrows to the vessel's RAO table.
+    let lc5 = load("lc5-sea.toml").scenario;
+    let sea = lc5.case.sea.as_ref().expect("LC-5 has a sea");
+    let (lo, hi) = sea.vessel.table.omega_range();
+    let d = SeaState::default();
+    assert_eq!(sea.state.omega_min, d.omega_min.max(lo));
+    assert_eq!(sea.state.omega_max, d.omega_max.min(hi));
+    assert_eq!(SeaState { omega_min: d.omega_min.max(lo), omega_max: d.omega_max.min(hi), ..d }, sea.state);
+}
+
+#[test]
+fn the_reader_fills_in_the_defaults_a_file_leaves_out() {
+    use offcrane::description::{CraneDescription, LoadCase};
+    // The reference crane without its optional keys reads as the default.
+    let mut text = example_text("reference-crane.toml");
+    for key in ["gravity_m_s2", "safe_stroke_m"] {
+        text = edit(&text, key, "");
+    }
+    assert!(!text.contains("two_block_distance_m"));
+    let crane = parse_crane(&text, &example("reference-crane.toml")).unwrap();
+    assert_eq!(crane, CraneDescription::default());
+    // LC-2 without its optional keys (tolerances, output interval, resting
+    // point, slack) reads as the default case.
+    let mut case = example_text("lc2.toml");
+    for key in ["rtol", "atol", "output_interval_s", "resting_point_m", "slack_m"] {
+        case = edit(&case, key, "");
+    }
+    let sc = parse_scenario(&case, &example("lc2.toml")).unwrap().scenario;
+    assert_eq!(sc.case, LoadCase::default());
+}
+
+#[test]
+fn a_scenario_built_in_code_from_the_defaults_runs_as_its_file_does() {
+    let mut from_file = load("lc2.toml").scenario;
+    let mut in_code = Scenario::default();
+    for sc in [&mut from_file, &mut in_code] {
+        sc.case.run.t_end = 3.0;
+        sc.case.load.mass = 12_000.0;
+    }
+    let run = |sc: &Scenario| {
+        let mut s = offcrane::simulate::run(sc, &mut |_| {}).unwrap().summary;
+        s.solver_wall_s = 0.0;
+        s
+    };
+    assert_eq!(run(&in_code), run(&from_file));
+}
