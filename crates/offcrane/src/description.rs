@@ -564,6 +564,16 @@ pub struct SeaState {
     pub omega_min: f64,
     /// Highest frequency of the components' range, rad/s.
     pub omega_max: f64,
+    /// Whether the case file gave `omega_min_rad_s` and `omega_max_rad_s`
+    /// (each `true` when given). A band not given is the default, a band
+    /// about the peak (for a spectrum: [`SeaState::DEFAULT_OMEGA_MIN_FACTOR`]
+    /// and [`SeaState::DEFAULT_OMEGA_MAX_FACTOR`] times ωp) within the RAO
+    /// tables, found again from the case's Tp whenever the case is read, so
+    /// that a case written back ([`crate::scenario::to_toml`]) and then given
+    /// another Tp (a form's edit, a grid over `sea.tp_s`) keeps its band
+    /// about the new peak. Left out of JSON when neither was given.
+    #[serde(default, skip_serializing_if = "neither")]
+    pub omega_given: [bool; 2],
     /// How the range is cut into the components' bins.
     pub discretisation: crate::excitation::Discretisation,
     /// Seed of the realisation's random frequencies and phases (and
@@ -600,6 +610,10 @@ pub struct WaveRecord {
     /// The horizontal position (x, y) in {0} where the elevation was
     /// recorded, m.
     pub point: [f64; 2],
+}
+
+fn neither(given: &[bool; 2]) -> bool {
+    !given[0] && !given[1]
 }
 
 impl SeaState {

@@ -71,6 +71,26 @@ fn a_bad_hs_shows_the_library_message() {
     assert!(!h.get_by_label("Run 20 realisations").accesskit_node().is_disabled());
 }
 
+/// A new Tp typed into the form moves the default frequency band with the
+/// peak (0.5·ωp … 4·ωp), as the case file read with that Tp gives it: the
+/// form holds the case written back, which leaves a default band out.
+#[test]
+fn a_new_tp_moves_the_default_frequency_band() {
+    let mut h = lc5_sea_tab();
+    set_field(&mut h, "sea.tp_s", "12");
+    let band = |s: &Scenario| {
+        let st = &s.case.sea.as_ref().unwrap().state;
+        (st.omega_min, st.omega_max)
+    };
+    let edited = scenario(&h);
+    let file = common::example("lc5-sea.toml");
+    let text = std::fs::read_to_string(&file).unwrap().replace("tp_s = 8.0", "tp_s = 12.0");
+    let from_file = offcrane::scenario::parse_scenario(&text, &file).unwrap().scenario;
+    assert_eq!(band(&edited), band(&from_file));
+    let wp = std::f64::consts::TAU / 12.0;
+    assert_eq!(band(&edited), (0.5 * wp, 4.0 * wp));
+}
+
 /// Four realisations of LC-5 shortened to 8 s: the statistics are the
 /// library's of `lifts::attempts`, shown to the printed digits, and the
 /// standards' figures are `standards::report`'s at the sea state's Hs.

@@ -168,6 +168,7 @@ impl Default for SeaState {
             components: SeaState::DEFAULT_COMPONENTS,
             omega_min: SeaState::DEFAULT_OMEGA_MIN_FACTOR * wp,
             omega_max: SeaState::DEFAULT_OMEGA_MAX_FACTOR * wp,
+            omega_given: [false, false],
             discretisation: crate::excitation::Discretisation::EqualEnergy,
             seed: 1,
             spreading: None,

@@ -906,6 +906,7 @@ fn convert_sea(
         }
     }
     let rest = |m: &RigidMotion, r: &VesselRaos| m.rest_position + r.origin;
+    let omega_given = [sea.omega_min_rad_s.is_some(), sea.omega_max_rad_s.is_some()];
     let mut state = match source {
         SeaSource::Spectrum { spectrum, hs, tp, gamma, components, seed, discretisation, spreading } => SeaState {
             spectrum,
@@ -916,6 +917,7 @@ fn convert_sea(
             components,
             omega_min,
             omega_max,
+            omega_given,
             discretisation,
             seed,
             spreading,
@@ -933,6 +935,7 @@ fn convert_sea(
                 components: 0,
                 omega_min,
                 omega_max,
+                omega_given,
                 discretisation: Discretisation::EqualWidth,
                 seed: 0,
                 spreading: None,

@@ -182,7 +182,9 @@ fn raw_raos(r: &VesselRaos) -> RawRaos {
 }
 
 fn raw_sea(s: &SeaState) -> RawSea {
-    let range = (Some(s.omega_min), Some(s.omega_max));
+    // A band the file gave is written back; a default band is left for the
+    // reader to find again from the case's Tp (SeaState::omega_given).
+    let range = (s.omega_given[0].then_some(s.omega_min), s.omega_given[1].then_some(s.omega_max));
     if let Some(r) = &s.record {
         // The record gives the sea; its Hs, Tp and components follow from it.
         return RawSea {

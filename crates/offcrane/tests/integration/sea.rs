@@ -742,3 +742,35 @@ fn lift_attempts_in_a_record_take_its_windows_in_turn() {
     assert_eq!(second.summary.hook_load_max_N, out.summary.hook_load_max_N);
     assert_ne!(outcomes[0].as_ref().unwrap().summary.hook_load_max_N, out.summary.hook_load_max_N);
 }
+
+/// A case written back (`to_toml`: `offcrane check --resolved`, the
+/// desktop application's forms and Save) leaves a default frequency band
+/// out, so that given another Tp it finds the band about the new peak, as
+/// the original file does; a band the file gives is written back and kept.
+#[test]
+fn a_written_back_case_given_another_tp_finds_its_band_again() {
+    let file = examples().join("lc5-sea.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let lc5 = load_scenario(&file).unwrap().scenario;
+    let written = to_toml(&lc5);
+    assert!(!written.contains("omega_min_rad_s") && !written.contains("omega_max_rad_s"), "{written}");
+    assert_eq!(parse_scenario(&written, &file).unwrap().scenario, lc5, "read back bit for bit");
+    let tp12 = |t: &str| {
+        assert_eq!(t.matches("tp_s = 8.0").count(), 1);
+        parse_scenario(&t.replace("tp_s = 8.0", "tp_s = 12.0"), &file).unwrap().scenario.case.sea.unwrap().state
+    };
+    let (edited, original) = (tp12(&written), tp12(&text));
+    assert_eq!((edited.omega_min, edited.omega_max), (original.omega_min, original.omega_max));
+    // The band about the new peak: 0.5·ωp … 4·ωp of Tp = 12 s, which the
+    // shipped RAO table covers.
+    let wp = TAU / 12.0;
+    assert_eq!((edited.omega_min, edited.omega_max), (0.5 * wp, 4.0 * wp));
+    assert_eq!(edited.omega_given, [false, false]);
+    // A band given in the file is the file's, written back and kept.
+    let given = text.replace("seed = 1", "seed = 1\nomega_min_rad_s = 0.3\nomega_max_rad_s = 2.5");
+    let sc = parse_scenario(&given, &file).unwrap().scenario;
+    let back = to_toml(&sc);
+    assert!(back.contains("omega_min_rad_s = 0.3") && back.contains("omega_max_rad_s = 2.5"), "{back}");
+    let kept = tp12(&back);
+    assert_eq!((kept.omega_min, kept.omega_max, kept.omega_given), (0.3, 2.5, [true, true]));
+}
