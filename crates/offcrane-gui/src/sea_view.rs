@@ -20,10 +20,10 @@ use egui::{Color32, Id, RichText, Ui};
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, Points};
 use offcrane::description::LoadCase;
 use offcrane::excitation::{self, SeaPreview};
-use offcrane::results::Shown;
 use offcrane::studies::lifts::{self, LiftStatistics, Outcome, PERCENTILES};
 use offcrane::studies::standards::{self, StandardsReport};
 use offcrane::studies::statistics::Gumbel;
+use offcrane::studies::sweep::table::shown;
 use offcrane::{CancelToken, Scenario};
 use toml::{Table, Value};
 
@@ -193,15 +193,16 @@ pub fn remove_sea_edits(editor: &Editor) -> Vec<Edit> {
 }
 
 /// A peak's unit as the tables show it, the factor from the key's unit
-/// and the decimals (the library's rule, [`offcrane::results::Shown`]).
+/// and the decimals (the library's, `offcrane::studies::sweep::table::shown`:
+/// the unit of the result columns' table, else the one the name ends in).
 pub fn peak_unit(name: &str) -> (&'static str, f64, usize) {
-    let s = Shown::of(name);
+    let s = shown(name);
     (s.unit, s.scale, s.decimals)
 }
 
 /// A peak's value `v` (in its key's unit) as the statistics table shows it.
 pub fn format_peak(name: &str, v: f64) -> String {
-    Shown::of(name).format(v)
+    shown(name).format(v)
 }
 
 /// A probability as shown.

@@ -661,18 +661,35 @@ pub struct Shown {
 }
 
 impl Shown {
-    /// How the value of `key` is shown.
-    pub fn of(key: &str) -> Shown {
-        let (unit, scale, decimals) = if key.ends_with("_N_m") {
-            ("kN·m", 1e-3, 1)
-        } else if key.ends_with("_N") {
-            ("kN", 1e-3, 2)
-        } else if key.ends_with("_m") {
-            ("m", 1.0, 4)
-        } else {
-            ("–", 1.0, 4)
+    /// How a value in the SI unit `unit` is shown (`N·m`, `N`, `m`, `m/s`,
+    /// `s`; anything else as a number without a unit).
+    pub fn for_unit(unit: &str) -> Shown {
+        let (unit, scale, decimals) = match unit {
+            "N·m" => ("kN·m", 1e-3, 1),
+            "N" => ("kN", 1e-3, 2),
+            "m" => ("m", 1.0, 4),
+            "m/s" => ("m/s", 1.0, 4),
+            "s" => ("s", 1.0, 4),
+            _ => ("–", 1.0, 4),
         };
         Shown { unit, scale, decimals }
+    }
+
+    /// How the value of `key` is shown, from the unit its name ends in
+    /// (`_N_m`, `_N`, `_m`; a key of a table with units, as the sweep's
+    /// result columns, is shown by its table's unit instead:
+    /// `crate::studies::sweep::table::shown`).
+    pub fn of(key: &str) -> Shown {
+        let unit = if key.ends_with("_N_m") {
+            "N·m"
+        } else if key.ends_with("_N") {
+            "N"
+        } else if key.ends_with("_m") {
+            "m"
+        } else {
+            ""
+        };
+        Shown::for_unit(unit)
     }
 
     /// `v` (in the key's unit) as shown, without the unit.

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use offcrane::studies::sweep::table::{Table, RESULT_COLUMNS};
+use offcrane::studies::sweep::table::{ResultColumn, Table, RESULT_COLUMNS};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_offcrane"))
@@ -87,7 +87,7 @@ fn a_sweep_row_is_the_summary_of_a_single_run_of_its_case() {
     let row = &t.rows[2];
     assert_eq!(&row.cells[..5], ["2", "0", "", "24000", "80000.0"]);
     let mut compared = 0;
-    for (name, path) in RESULT_COLUMNS {
+    for &ResultColumn { name, path, .. } in RESULT_COLUMNS {
         let Some(key) = path.strip_prefix("summary.") else { continue };
         let cell = &row.cells[t.column(name).unwrap()];
         let mut v = &summary;

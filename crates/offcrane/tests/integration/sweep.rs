@@ -157,10 +157,12 @@ fn the_table_has_a_column_for_every_summary_key() {
     let covered = |path: &str| {
         table::LEAD_COLUMNS.contains(&path)
             // A value, or an object left null in this run (two_block).
-            || RESULT_COLUMNS.iter().any(|(_, p)| *p == path || p.starts_with(&format!("{path}.")))
+            || RESULT_COLUMNS.iter().any(|c| c.path == path || c.path.starts_with(&format!("{path}.")))
             || LEFT_OUT.iter().any(|l| path == *l || path.starts_with(&format!("{l}.")))
             // A fixed-size list as its items: elements.0, .1, .2.
-            || path.strip_suffix(".count").is_some_and(|list| RESULT_COLUMNS.iter().any(|(_, p)| p.starts_with(&format!("{list}."))))
+            || path
+                .strip_suffix(".count")
+                .is_some_and(|list| RESULT_COLUMNS.iter().any(|c| c.path.starts_with(&format!("{list}."))))
     };
     let mut saw_two_block = false;
     for s in [&sc, &trip] {
@@ -173,7 +175,7 @@ fn the_table_has_a_column_for_every_summary_key() {
         // Every column's path resolves in the attempt (a value or empty).
         let cells = table::result_cells(&a, &[]);
         assert_eq!(cells.len(), RESULT_COLUMNS.len());
-        let hook = RESULT_COLUMNS.iter().position(|(n, _)| *n == "hook_load_max_N").unwrap();
+        let hook = RESULT_COLUMNS.iter().position(|c| c.name == "hook_load_max_N").unwrap();
         assert_eq!(cells[hook].parse::<f64>().unwrap(), a.summary.hook_load_max_N);
     }
     assert!(saw_two_block, "the hoisted case trips the anti-two-block limit");
@@ -695,4 +697,41 @@ fn a_long_grid_value_is_cut_in_the_message() {
         .to_string();
     assert!(e.chars().count() < 700 && !e.contains(&"x".repeat(200)), "{} characters: {e}", e.chars().count());
     assert!(e.contains("load.mass_kg"), "{e}");
+}
+
+/// The rows of `docs/sweeps.md`'s table of the result columns, as the
+/// library's table gives them.
+fn result_column_rows() -> String {
+    RESULT_COLUMNS
+        .iter()
+        .map(|c| {
+            let unit = if c.unit.is_empty() { "–" } else { c.unit };
+            format!("| `{}` | {unit} | {} |\n", c.name, c.description)
+        })
+        .collect()
+}
+
+/// `docs/sweeps.md` lists every result column of `sweep.csv` with the unit
+/// and the description of the library's table (`table::RESULT_COLUMNS`),
+/// in its order; a column's unit is also the one its name ends in.
+#[test]
+fn the_docs_table_of_result_columns_is_the_librarys() {
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/sweeps.md")).unwrap();
+    let head = "| column | unit | what it holds |\n|---|---|---|\n";
+    let start = doc.find(head).expect("docs/sweeps.md has the table of the result columns") + head.len();
+    let rows: String = doc[start..].lines().take_while(|l| l.starts_with('|')).map(|l| format!("{l}\n")).collect();
+    let expected = result_column_rows();
+    assert!(rows == expected, "docs/sweeps.md's table of the result columns should read:\n{head}{expected}");
+    for c in RESULT_COLUMNS {
+        let suffix = match c.unit {
+            "N" => "_N",
+            "N·m" => "_N_m",
+            "m" => "_m",
+            "m/s" => "_m_s",
+            "s" => "_s",
+            _ => continue,
+        };
+        let leaf = c.name.trim_end_matches(".max").trim_end_matches(".min");
+        assert!(leaf.ends_with(suffix) || c.name.ends_with("_t_s"), "{}: unit {} but named so", c.name, c.unit);
+    }
 }

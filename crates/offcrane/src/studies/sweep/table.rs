@@ -24,6 +24,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
+use crate::results::Shown;
 use crate::studies::lifts::{LiftAttempt, PeakStatistics, PERCENTILES};
 
 /// The columns that come before the grid's keys.
@@ -42,102 +43,572 @@ pub const FAILED: &str = "failed";
 /// and where its value is in the JSON of a [`LiftAttempt`]. A list's column
 /// is its length (`.count`) or the largest of one of its items' fields
 /// (`.max`).
-pub const RESULT_COLUMNS: &[(&str, &str)] = &[
-    ("case", "summary.case"),
-    ("crane", "summary.crane"),
-    ("shock_absorber", "summary.shock_absorber"),
-    ("integrator", "summary.integrator"),
-    ("t_end_s", "summary.t_end_s"),
-    ("hoist_tension_max_N", "summary.hoist_tension_max_N"),
-    ("hoist_tension_max_t_s", "summary.hoist_tension_max_t_s"),
-    ("luffing_tension_max_N", "summary.luffing_tension_max_N"),
-    ("luffing_tension_max_t_s", "summary.luffing_tension_max_t_s"),
-    ("hook_load_max_N", "summary.hook_load_max_N"),
-    ("static_hook_load_N", "summary.static_hook_load_N"),
-    ("dynamic_factor", "summary.dynamic_factor"),
-    ("first_taut_t_s", "summary.first_taut_t_s"),
-    ("slack_t_s.count", "summary.slack_t_s.count"),
-    ("lift_off_t_s", "summary.lift_off_t_s"),
-    ("landings.count", "summary.landings.count"),
-    ("landings.relative_speed_m_s.max", "summary.landings.relative_speed_m_s.max"),
-    ("sa_stroke_max_m", "summary.sa_stroke_max_m"),
-    ("sa_stroke_max_t_s", "summary.sa_stroke_max_t_s"),
-    ("sa_stroke_margin_m", "summary.sa_stroke_margin_m"),
-    ("sa_bottoming_t_s.count", "summary.sa_bottoming_t_s.count"),
-    ("events_not_listed", "summary.events_not_listed"),
-    ("two_block.t_s", "summary.two_block.t_s"),
-    ("two_block.distance_m", "summary.two_block.distance_m"),
-    ("two_block.action", "summary.two_block.action"),
-    ("load_z_end_m", "summary.load_z_end_m"),
-    ("slew_bearing.Fx_N.max", "summary.slew_bearing.Fx_N.max"),
-    ("slew_bearing.Fx_N.max_t_s", "summary.slew_bearing.Fx_N.max_t_s"),
-    ("slew_bearing.Fx_N.min", "summary.slew_bearing.Fx_N.min"),
-    ("slew_bearing.Fx_N.min_t_s", "summary.slew_bearing.Fx_N.min_t_s"),
-    ("slew_bearing.Fy_N.max", "summary.slew_bearing.Fy_N.max"),
-    ("slew_bearing.Fy_N.max_t_s", "summary.slew_bearing.Fy_N.max_t_s"),
-    ("slew_bearing.Fy_N.min", "summary.slew_bearing.Fy_N.min"),
-    ("slew_bearing.Fy_N.min_t_s", "summary.slew_bearing.Fy_N.min_t_s"),
-    ("slew_bearing.Fz_N.max", "summary.slew_bearing.Fz_N.max"),
-    ("slew_bearing.Fz_N.max_t_s", "summary.slew_bearing.Fz_N.max_t_s"),
-    ("slew_bearing.Fz_N.min", "summary.slew_bearing.Fz_N.min"),
-    ("slew_bearing.Fz_N.min_t_s", "summary.slew_bearing.Fz_N.min_t_s"),
-    ("slew_bearing.Mx_N_m.max", "summary.slew_bearing.Mx_N_m.max"),
-    ("slew_bearing.Mx_N_m.max_t_s", "summary.slew_bearing.Mx_N_m.max_t_s"),
-    ("slew_bearing.Mx_N_m.min", "summary.slew_bearing.Mx_N_m.min"),
-    ("slew_bearing.Mx_N_m.min_t_s", "summary.slew_bearing.Mx_N_m.min_t_s"),
-    ("slew_bearing.My_N_m.max", "summary.slew_bearing.My_N_m.max"),
-    ("slew_bearing.My_N_m.max_t_s", "summary.slew_bearing.My_N_m.max_t_s"),
-    ("slew_bearing.My_N_m.min", "summary.slew_bearing.My_N_m.min"),
-    ("slew_bearing.My_N_m.min_t_s", "summary.slew_bearing.My_N_m.min_t_s"),
-    ("slew_bearing.Mz_N_m.max", "summary.slew_bearing.Mz_N_m.max"),
-    ("slew_bearing.Mz_N_m.max_t_s", "summary.slew_bearing.Mz_N_m.max_t_s"),
-    ("slew_bearing.Mz_N_m.min", "summary.slew_bearing.Mz_N_m.min"),
-    ("slew_bearing.Mz_N_m.min_t_s", "summary.slew_bearing.Mz_N_m.min_t_s"),
-    ("slew_bearing.radial_force_max_N", "summary.slew_bearing.radial_force_max_N"),
-    ("slew_bearing.force_max_N", "summary.slew_bearing.force_max_N"),
-    ("slew_bearing.tilting_moment_max_N_m", "summary.slew_bearing.tilting_moment_max_N_m"),
-    ("foot_pin.Fx_N.max", "summary.foot_pin.Fx_N.max"),
-    ("foot_pin.Fx_N.max_t_s", "summary.foot_pin.Fx_N.max_t_s"),
-    ("foot_pin.Fx_N.min", "summary.foot_pin.Fx_N.min"),
-    ("foot_pin.Fx_N.min_t_s", "summary.foot_pin.Fx_N.min_t_s"),
-    ("foot_pin.Fy_N.max", "summary.foot_pin.Fy_N.max"),
-    ("foot_pin.Fy_N.max_t_s", "summary.foot_pin.Fy_N.max_t_s"),
-    ("foot_pin.Fy_N.min", "summary.foot_pin.Fy_N.min"),
-    ("foot_pin.Fy_N.min_t_s", "summary.foot_pin.Fy_N.min_t_s"),
-    ("foot_pin.Fz_N.max", "summary.foot_pin.Fz_N.max"),
-    ("foot_pin.Fz_N.max_t_s", "summary.foot_pin.Fz_N.max_t_s"),
-    ("foot_pin.Fz_N.min", "summary.foot_pin.Fz_N.min"),
-    ("foot_pin.Fz_N.min_t_s", "summary.foot_pin.Fz_N.min_t_s"),
-    ("foot_pin.Mx_N_m.max", "summary.foot_pin.Mx_N_m.max"),
-    ("foot_pin.Mx_N_m.max_t_s", "summary.foot_pin.Mx_N_m.max_t_s"),
-    ("foot_pin.Mx_N_m.min", "summary.foot_pin.Mx_N_m.min"),
-    ("foot_pin.Mx_N_m.min_t_s", "summary.foot_pin.Mx_N_m.min_t_s"),
-    ("foot_pin.My_N_m.max", "summary.foot_pin.My_N_m.max"),
-    ("foot_pin.My_N_m.max_t_s", "summary.foot_pin.My_N_m.max_t_s"),
-    ("foot_pin.My_N_m.min", "summary.foot_pin.My_N_m.min"),
-    ("foot_pin.My_N_m.min_t_s", "summary.foot_pin.My_N_m.min_t_s"),
-    ("foot_pin.Mz_N_m.max", "summary.foot_pin.Mz_N_m.max"),
-    ("foot_pin.Mz_N_m.max_t_s", "summary.foot_pin.Mz_N_m.max_t_s"),
-    ("foot_pin.Mz_N_m.min", "summary.foot_pin.Mz_N_m.min"),
-    ("foot_pin.Mz_N_m.min_t_s", "summary.foot_pin.Mz_N_m.min_t_s"),
-    ("foot_pin.radial_force_max_N", "summary.foot_pin.radial_force_max_N"),
-    ("foot_pin.force_max_N", "summary.foot_pin.force_max_N"),
-    ("foot_pin.tilting_moment_max_N_m", "summary.foot_pin.tilting_moment_max_N_m"),
-    ("elements.pedestal", "summary.elements.0"),
-    ("elements.a_frame", "summary.elements.1"),
-    ("elements.boom", "summary.elements.2"),
-    ("steps", "summary.steps"),
-    ("rejected_steps", "summary.rejected_steps"),
-    ("rhs_evaluations", "summary.rhs_evaluations"),
-    ("events", "summary.events"),
-    ("newton_iterations", "summary.newton_iterations"),
-    ("re_hits", "re_hits"),
-    ("min_hook_load_after_lift_off_N", "min_hook_load_after_lift_off_N"),
-    ("slack_after_lift_off", "slack_after_lift_off"),
-    ("hook_load_air_mean_N", "hook_load_air_mean_N"),
-    ("hook_load_air_std_N", "hook_load_air_std_N"),
-    ("hook_load_air_upcrossings", "hook_load_air_upcrossings"),
-    ("hook_load_mpm_N", "hook_load_mpm_N"),
+/// A result column of `sweep.csv`: its name, where its value is in the JSON
+/// of a [`LiftAttempt`], its unit (SI; empty for a name, a flag or a
+/// count) and what it holds. The one table of the results' keys: the
+/// sweep's writer, the desktop application's tables (the unit they show,
+/// [`crate::results::Shown`]) and `docs/sweeps.md` (a test holds its table
+/// equal to this one) read it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ResultColumn {
+    /// The column's name in `sweep.csv`.
+    pub name: &'static str,
+    /// Its value's path in the lift attempt's JSON.
+    pub path: &'static str,
+    /// Its unit, SI (`N`, `N·m`, `m`, `m/s`, `s`; empty: none).
+    pub unit: &'static str,
+    /// What it holds.
+    pub description: &'static str,
+}
+
+/// The result columns, in the table's order.
+pub const RESULT_COLUMNS: &[ResultColumn] = &[
+    ResultColumn { name: "case", path: "summary.case", unit: "", description: "the load case's name" },
+    ResultColumn { name: "crane", path: "summary.crane", unit: "", description: "the crane's name" },
+    ResultColumn {
+        name: "shock_absorber",
+        path: "summary.shock_absorber",
+        unit: "",
+        description: "whether the shock absorber worked (true) or was locked (false)",
+    },
+    ResultColumn {
+        name: "integrator",
+        path: "summary.integrator",
+        unit: "",
+        description: "the integrator (rk4, dopri5, rosenbrock)",
+    },
+    ResultColumn {
+        name: "t_end_s",
+        path: "summary.t_end_s",
+        unit: "s",
+        description: "end time reached: the case's end time, or an anti-two-block trip's",
+    },
+    ResultColumn {
+        name: "hoist_tension_max_N",
+        path: "summary.hoist_tension_max_N",
+        unit: "N",
+        description: "peak tension of one hoist rope line",
+    },
+    ResultColumn {
+        name: "hoist_tension_max_t_s",
+        path: "summary.hoist_tension_max_t_s",
+        unit: "s",
+        description: "its time",
+    },
+    ResultColumn {
+        name: "luffing_tension_max_N",
+        path: "summary.luffing_tension_max_N",
+        unit: "N",
+        description: "peak tension of one luffing rope line",
+    },
+    ResultColumn {
+        name: "luffing_tension_max_t_s",
+        path: "summary.luffing_tension_max_t_s",
+        unit: "s",
+        description: "its time",
+    },
+    ResultColumn {
+        name: "hook_load_max_N",
+        path: "summary.hook_load_max_N",
+        unit: "N",
+        description: "peak hook load (force of the falls on the hook)",
+    },
+    ResultColumn {
+        name: "static_hook_load_N",
+        path: "summary.static_hook_load_N",
+        unit: "N",
+        description: "static hook load m·g",
+    },
+    ResultColumn {
+        name: "dynamic_factor",
+        path: "summary.dynamic_factor",
+        unit: "",
+        description: "peak hook load over the static hook load",
+    },
+    ResultColumn {
+        name: "first_taut_t_s",
+        path: "summary.first_taut_t_s",
+        unit: "s",
+        description: "first time the hoist rope went taut",
+    },
+    ResultColumn {
+        name: "slack_t_s.count",
+        path: "summary.slack_t_s.count",
+        unit: "",
+        description: "times the hoist rope went slack again",
+    },
+    ResultColumn {
+        name: "lift_off_t_s",
+        path: "summary.lift_off_t_s",
+        unit: "s",
+        description: "first lift-off from the deck (empty: none)",
+    },
+    ResultColumn {
+        name: "landings.count",
+        path: "summary.landings.count",
+        unit: "",
+        description: "landings on the deck after lift-off (re-hits)",
+    },
+    ResultColumn {
+        name: "landings.relative_speed_m_s.max",
+        path: "summary.landings.relative_speed_m_s.max",
+        unit: "m/s",
+        description: "largest speed of a landing towards the deck",
+    },
+    ResultColumn {
+        name: "sa_stroke_max_m",
+        path: "summary.sa_stroke_max_m",
+        unit: "m",
+        description: "peak shock absorber stroke (empty: locked)",
+    },
+    ResultColumn { name: "sa_stroke_max_t_s", path: "summary.sa_stroke_max_t_s", unit: "s", description: "its time" },
+    ResultColumn {
+        name: "sa_stroke_margin_m",
+        path: "summary.sa_stroke_margin_m",
+        unit: "m",
+        description: "margin of the peak stroke to Δmax − Δsafe (negative: the safety stroke was used)",
+    },
+    ResultColumn {
+        name: "sa_bottoming_t_s.count",
+        path: "summary.sa_bottoming_t_s.count",
+        unit: "",
+        description: "times the shock absorber bottomed out on its stop",
+    },
+    ResultColumn {
+        name: "events_not_listed",
+        path: "summary.events_not_listed",
+        unit: "",
+        description: "events beyond the first 10 000 of their kind, counted but not listed",
+    },
+    ResultColumn {
+        name: "two_block.t_s",
+        path: "summary.two_block.t_s",
+        unit: "s",
+        description: "time of the anti-two-block trip (empty: none)",
+    },
+    ResultColumn {
+        name: "two_block.distance_m",
+        path: "summary.two_block.distance_m",
+        unit: "m",
+        description: "hook-to-tip-sheave distance at the trip",
+    },
+    ResultColumn {
+        name: "two_block.action",
+        path: "summary.two_block.action",
+        unit: "",
+        description: "what the limit did (stop_hoist, end_run)",
+    },
+    ResultColumn {
+        name: "load_z_end_m",
+        path: "summary.load_z_end_m",
+        unit: "m",
+        description: "load z in {0} at the end",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fx_N.max",
+        path: "summary.slew_bearing.Fx_N.max",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest force along x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fx_N.max_t_s",
+        path: "summary.slew_bearing.Fx_N.max_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest force along x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fx_N.min",
+        path: "summary.slew_bearing.Fx_N.min",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): least force along x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fx_N.min_t_s",
+        path: "summary.slew_bearing.Fx_N.min_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least force along x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fy_N.max",
+        path: "summary.slew_bearing.Fy_N.max",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest force along y",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fy_N.max_t_s",
+        path: "summary.slew_bearing.Fy_N.max_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest force along y",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fy_N.min",
+        path: "summary.slew_bearing.Fy_N.min",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): least force along y",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fy_N.min_t_s",
+        path: "summary.slew_bearing.Fy_N.min_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least force along y",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fz_N.max",
+        path: "summary.slew_bearing.Fz_N.max",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest force along z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fz_N.max_t_s",
+        path: "summary.slew_bearing.Fz_N.max_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest force along z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fz_N.min",
+        path: "summary.slew_bearing.Fz_N.min",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): least force along z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Fz_N.min_t_s",
+        path: "summary.slew_bearing.Fz_N.min_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least force along z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mx_N_m.max",
+        path: "summary.slew_bearing.Mx_N_m.max",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest moment about x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mx_N_m.max_t_s",
+        path: "summary.slew_bearing.Mx_N_m.max_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest moment about x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mx_N_m.min",
+        path: "summary.slew_bearing.Mx_N_m.min",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): least moment about x",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mx_N_m.min_t_s",
+        path: "summary.slew_bearing.Mx_N_m.min_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least moment about x",
+    },
+    ResultColumn {
+        name: "slew_bearing.My_N_m.max",
+        path: "summary.slew_bearing.My_N_m.max",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest moment about y",
+    },
+    ResultColumn {
+        name: "slew_bearing.My_N_m.max_t_s",
+        path: "summary.slew_bearing.My_N_m.max_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest moment about y",
+    },
+    ResultColumn {
+        name: "slew_bearing.My_N_m.min",
+        path: "summary.slew_bearing.My_N_m.min",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): least moment about y",
+    },
+    ResultColumn {
+        name: "slew_bearing.My_N_m.min_t_s",
+        path: "summary.slew_bearing.My_N_m.min_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least moment about y",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mz_N_m.max",
+        path: "summary.slew_bearing.Mz_N_m.max",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest moment about z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mz_N_m.max_t_s",
+        path: "summary.slew_bearing.Mz_N_m.max_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest moment about z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mz_N_m.min",
+        path: "summary.slew_bearing.Mz_N_m.min",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): least moment about z",
+    },
+    ResultColumn {
+        name: "slew_bearing.Mz_N_m.min_t_s",
+        path: "summary.slew_bearing.Mz_N_m.min_t_s",
+        unit: "s",
+        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least moment about z",
+    },
+    ResultColumn {
+        name: "slew_bearing.radial_force_max_N",
+        path: "summary.slew_bearing.radial_force_max_N",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest radial force √(Fx² + Fy²)",
+    },
+    ResultColumn {
+        name: "slew_bearing.force_max_N",
+        path: "summary.slew_bearing.force_max_N",
+        unit: "N",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest force |F|",
+    },
+    ResultColumn {
+        name: "slew_bearing.tilting_moment_max_N_m",
+        path: "summary.slew_bearing.tilting_moment_max_N_m",
+        unit: "N·m",
+        description: "slew bearing (pedestal on the slewing part, in {2}): largest tilting moment √(Mx² + My²)",
+    },
+    ResultColumn {
+        name: "foot_pin.Fx_N.max",
+        path: "summary.foot_pin.Fx_N.max",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force along x",
+    },
+    ResultColumn {
+        name: "foot_pin.Fx_N.max_t_s",
+        path: "summary.foot_pin.Fx_N.max_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest force along x",
+    },
+    ResultColumn {
+        name: "foot_pin.Fx_N.min",
+        path: "summary.foot_pin.Fx_N.min",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): least force along x",
+    },
+    ResultColumn {
+        name: "foot_pin.Fx_N.min_t_s",
+        path: "summary.foot_pin.Fx_N.min_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least force along x",
+    },
+    ResultColumn {
+        name: "foot_pin.Fy_N.max",
+        path: "summary.foot_pin.Fy_N.max",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force along y",
+    },
+    ResultColumn {
+        name: "foot_pin.Fy_N.max_t_s",
+        path: "summary.foot_pin.Fy_N.max_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest force along y",
+    },
+    ResultColumn {
+        name: "foot_pin.Fy_N.min",
+        path: "summary.foot_pin.Fy_N.min",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): least force along y",
+    },
+    ResultColumn {
+        name: "foot_pin.Fy_N.min_t_s",
+        path: "summary.foot_pin.Fy_N.min_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least force along y",
+    },
+    ResultColumn {
+        name: "foot_pin.Fz_N.max",
+        path: "summary.foot_pin.Fz_N.max",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force along z",
+    },
+    ResultColumn {
+        name: "foot_pin.Fz_N.max_t_s",
+        path: "summary.foot_pin.Fz_N.max_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest force along z",
+    },
+    ResultColumn {
+        name: "foot_pin.Fz_N.min",
+        path: "summary.foot_pin.Fz_N.min",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): least force along z",
+    },
+    ResultColumn {
+        name: "foot_pin.Fz_N.min_t_s",
+        path: "summary.foot_pin.Fz_N.min_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least force along z",
+    },
+    ResultColumn {
+        name: "foot_pin.Mx_N_m.max",
+        path: "summary.foot_pin.Mx_N_m.max",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest moment about x",
+    },
+    ResultColumn {
+        name: "foot_pin.Mx_N_m.max_t_s",
+        path: "summary.foot_pin.Mx_N_m.max_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest moment about x",
+    },
+    ResultColumn {
+        name: "foot_pin.Mx_N_m.min",
+        path: "summary.foot_pin.Mx_N_m.min",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): least moment about x",
+    },
+    ResultColumn {
+        name: "foot_pin.Mx_N_m.min_t_s",
+        path: "summary.foot_pin.Mx_N_m.min_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least moment about x",
+    },
+    ResultColumn {
+        name: "foot_pin.My_N_m.max",
+        path: "summary.foot_pin.My_N_m.max",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest moment about y",
+    },
+    ResultColumn {
+        name: "foot_pin.My_N_m.max_t_s",
+        path: "summary.foot_pin.My_N_m.max_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest moment about y",
+    },
+    ResultColumn {
+        name: "foot_pin.My_N_m.min",
+        path: "summary.foot_pin.My_N_m.min",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): least moment about y",
+    },
+    ResultColumn {
+        name: "foot_pin.My_N_m.min_t_s",
+        path: "summary.foot_pin.My_N_m.min_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least moment about y",
+    },
+    ResultColumn {
+        name: "foot_pin.Mz_N_m.max",
+        path: "summary.foot_pin.Mz_N_m.max",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest moment about z",
+    },
+    ResultColumn {
+        name: "foot_pin.Mz_N_m.max_t_s",
+        path: "summary.foot_pin.Mz_N_m.max_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest moment about z",
+    },
+    ResultColumn {
+        name: "foot_pin.Mz_N_m.min",
+        path: "summary.foot_pin.Mz_N_m.min",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): least moment about z",
+    },
+    ResultColumn {
+        name: "foot_pin.Mz_N_m.min_t_s",
+        path: "summary.foot_pin.Mz_N_m.min_t_s",
+        unit: "s",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least moment about z",
+    },
+    ResultColumn {
+        name: "foot_pin.radial_force_max_N",
+        path: "summary.foot_pin.radial_force_max_N",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest radial force √(Fx² + Fy²)",
+    },
+    ResultColumn {
+        name: "foot_pin.force_max_N",
+        path: "summary.foot_pin.force_max_N",
+        unit: "N",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force |F|",
+    },
+    ResultColumn {
+        name: "foot_pin.tilting_moment_max_N_m",
+        path: "summary.foot_pin.tilting_moment_max_N_m",
+        unit: "N·m",
+        description: "boom foot pin (slewing part on the boom, in {2} axes): largest tilting moment √(Mx² + My²)",
+    },
+    ResultColumn {
+        name: "elements.pedestal",
+        path: "summary.elements.0",
+        unit: "",
+        description: "segments of the pedestal (0: rigid)",
+    },
+    ResultColumn {
+        name: "elements.a_frame",
+        path: "summary.elements.1",
+        unit: "",
+        description: "segments of the A-frame (0: rigid)",
+    },
+    ResultColumn {
+        name: "elements.boom",
+        path: "summary.elements.2",
+        unit: "",
+        description: "segments of the boom (0: rigid)",
+    },
+    ResultColumn { name: "steps", path: "summary.steps", unit: "", description: "accepted integration steps" },
+    ResultColumn {
+        name: "rejected_steps",
+        path: "summary.rejected_steps",
+        unit: "",
+        description: "rejected integration steps",
+    },
+    ResultColumn {
+        name: "rhs_evaluations",
+        path: "summary.rhs_evaluations",
+        unit: "",
+        description: "right-hand-side evaluations",
+    },
+    ResultColumn { name: "events", path: "summary.events", unit: "", description: "events located" },
+    ResultColumn {
+        name: "newton_iterations",
+        path: "summary.newton_iterations",
+        unit: "",
+        description: "Newton iterations of the initial equilibrium",
+    },
+    ResultColumn {
+        name: "re_hits",
+        path: "re_hits",
+        unit: "",
+        description: "landings on the deck after lift-off in the lift attempt",
+    },
+    ResultColumn {
+        name: "min_hook_load_after_lift_off_N",
+        path: "min_hook_load_after_lift_off_N",
+        unit: "N",
+        description: "least hook load in the air after lift-off (empty: no lift-off)",
+    },
+    ResultColumn {
+        name: "slack_after_lift_off",
+        path: "slack_after_lift_off",
+        unit: "",
+        description:
+            "whether the hook load fell below the slack fraction of the static hook load in the air after lift-off",
+    },
+    ResultColumn {
+        name: "hook_load_air_mean_N",
+        path: "hook_load_air_mean_N",
+        unit: "N",
+        description: "mean hook load in the air after lift-off",
+    },
+    ResultColumn {
+        name: "hook_load_air_std_N",
+        path: "hook_load_air_std_N",
+        unit: "N",
+        description: "standard deviation of the hook load in the air after lift-off",
+    },
+    ResultColumn {
+        name: "hook_load_air_upcrossings",
+        path: "hook_load_air_upcrossings",
+        unit: "",
+        description: "up-crossings of the static hook load in the air after lift-off",
+    },
+    ResultColumn {
+        name: "hook_load_mpm_N",
+        path: "hook_load_mpm_N",
+        unit: "N",
+        description: "most probable maximum of the hook load in the air after lift-off, μ + σ·√(2 ln n)",
+    },
 ];
 
 /// The summary keys left out of the table: the solver's wall-clock time
@@ -162,8 +633,22 @@ pub const STATISTIC_COLUMNS: [&str; 8] = [
 /// The result columns of a grid over `keys`: [`RESULT_COLUMNS`] but for
 /// a summary key that is also a grid key (`shock_absorber`), whose value
 /// is the grid's column.
-pub fn result_columns(keys: &[String]) -> impl Iterator<Item = &'static (&'static str, &'static str)> + '_ {
-    RESULT_COLUMNS.iter().filter(move |(name, _)| !keys.iter().any(|k| k == name))
+pub fn result_columns(keys: &[String]) -> impl Iterator<Item = &'static ResultColumn> + '_ {
+    RESULT_COLUMNS.iter().filter(move |c| !keys.iter().any(|k| k == c.name))
+}
+
+/// How the value of the column `name` is shown: by its unit in
+/// [`RESULT_COLUMNS`], or for a name not there (a statistic's
+/// `hook_load_max_N.mean` is its peak's) by the unit its name ends in
+/// ([`Shown::of`]).
+pub fn shown(name: &str) -> Shown {
+    let base = name.rsplit_once('.').filter(|(b, _)| result_column(b).is_some()).map_or(name, |(b, _)| b);
+    result_column(base).map_or_else(|| Shown::of(name), |c| Shown::for_unit(c.unit))
+}
+
+/// The result column named `name`, if there is one.
+pub fn result_column(name: &str) -> Option<&'static ResultColumn> {
+    RESULT_COLUMNS.iter().find(|c| c.name == name)
 }
 
 /// The header of `sweep.csv` for a grid over `keys`.
@@ -171,7 +656,7 @@ pub fn header(keys: &[String]) -> Vec<String> {
     let mut h: Vec<String> = LEAD_COLUMNS.iter().map(|s| s.to_string()).collect();
     h.extend(keys.iter().cloned());
     h.extend(ID_COLUMNS.iter().map(|s| s.to_string()));
-    h.extend(result_columns(keys).map(|(name, _)| name.to_string()));
+    h.extend(result_columns(keys).map(|c| c.name.to_string()));
     h
 }
 
@@ -230,7 +715,7 @@ fn number(x: f64) -> String {
 /// [`result_columns`]' order.
 pub fn result_cells(a: &LiftAttempt, keys: &[String]) -> Vec<String> {
     let v = serde_json::to_value(a).expect("an attempt is plain data");
-    result_columns(keys).map(|(_, path)| cell_at(&v, path)).collect()
+    result_columns(keys).map(|c| cell_at(&v, c.path)).collect()
 }
 
 /// Every leaf of the JSON of an attempt as a dotted path (lists as
@@ -644,6 +1129,21 @@ pub fn plot_lines(table: &Table, keys: &[String], column: &str) -> Option<PlotLi
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn a_column_is_shown_in_its_tables_unit() {
+        assert_eq!(shown("hook_load_max_N").format(212_345.6), "212.35");
+        assert_eq!(shown("hook_load_max_N.mean").unit, "kN");
+        assert_eq!(shown("slew_bearing.tilting_moment_max_N_m").unit, "kN·m");
+        assert_eq!(shown("landings.relative_speed_m_s.max").unit, "m/s");
+        assert_eq!(shown("t_end_s").unit, "s");
+        assert_eq!(shown("dynamic_factor").unit, "–");
+        // Not a column: by the unit its name ends in.
+        assert_eq!(shown("slew_bearing_tilting_moment_max_N_m").unit, "kN·m");
+        assert_eq!(result_column("hook_load_max_N").map(|c| c.unit), Some("N"));
+        assert!(result_column("solver_wall_s").is_none());
+    }
+
     #[test]
     fn the_plot_has_a_line_per_value_of_the_second_axis() {
         let t = Table {
