@@ -9,12 +9,9 @@ use std::time::Instant;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::simulate::CancelToken;
-use offcrane::studies::sweep::{merge, parse_axis, Shard, Sweep, SweepError, STATISTICS_FILE, TABLE_FILE};
+use offcrane::studies::sweep::{merge, Shard, Sweep, SweepError, SweepRequest, STATISTICS_FILE, TABLE_FILE};
 
 use crate::Failure;
-
-/// Most realisations per case: the most runs of a sweep.
-const MAX_REALISATIONS: i64 = offcrane::studies::sweep::MAX_RUNS as i64;
 
 /// `offcrane sweep`.
 #[derive(Debug, Args)]
@@ -77,16 +74,11 @@ pub fn threads(t: Option<i64>) -> Result<usize, Failure> {
 
 /// `offcrane sweep SCENARIO --grid … --out DIR`.
 pub fn execute(a: SweepArgs, cancel: &CancelToken) -> Result<(), Failure> {
-    if !(1..=MAX_REALISATIONS).contains(&a.realisations) {
-        return Err(Failure::input(format!(
-            "--realisations: must be a whole number from 1 to {MAX_REALISATIONS}, got {}",
-            a.realisations
-        )));
-    }
+    SweepRequest::realisations(a.realisations).map_err(input)?;
     let threads = threads(a.threads)?;
     let shard =
         a.shard.as_deref().map(Shard::parse).transpose().map_err(|e| Failure::input(format!("--shard: {e}")))?;
-    let axes = a.grid.iter().map(|g| parse_axis(g)).collect::<Result<Vec<_>, _>>().map_err(input)?;
+    let request = SweepRequest::parse(&a.grid, a.realisations).map_err(input)?;
     let started = Instant::now();
     // Reading a large grid takes a while: a bar after the first second.
     let reading = (!a.quiet).then(|| {
@@ -99,7 +91,7 @@ pub fn execute(a: SweepArgs, cancel: &CancelToken) -> Result<(), Failure> {
         b
     });
     let sweep = offcrane::scenario::CaseTable::read(&a.scenario).map_err(SweepError::from).and_then(|case| {
-        Sweep::new_with(&case, axes, a.realisations as usize, &|done, total| {
+        request.sweep(&case, &|done, total| {
             if let Some(b) = &reading {
                 if started.elapsed().as_secs_f64() > 1.0 || done == total {
                     b.set_length(total as u64);

@@ -26,7 +26,8 @@ use offcrane::scenario::CaseTable;
 use offcrane::studies::sweep::table::plot_lines;
 use offcrane::studies::sweep::table::{Table, FAILED};
 use offcrane::studies::sweep::{
-    parse_axis, GridAxis, MergeReport, Sweep, SweepError, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE, TIMESERIES_DIR,
+    parse_axis, GridAxis, MergeReport, Sweep, SweepError, SweepRequest, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE,
+    TIMESERIES_DIR,
 };
 use offcrane::{CancelToken, Scenario};
 
@@ -288,7 +289,7 @@ fn check(inputs: Inputs, realisations_text: &str) -> Check {
             let copy = axes.clone();
             CaseTable::read(&inputs.file)
                 .map_err(SweepError::from)
-                .and_then(|case| Sweep::new(&case, axes, r))
+                .and_then(|case| SweepRequest { axes, realisations: r }.sweep(&case, &|_, _| {}))
                 .map(Arc::new)
                 .map_err(|e| Refusal::of(&e, &copy))
         }

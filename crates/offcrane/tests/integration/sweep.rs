@@ -735,3 +735,21 @@ fn the_docs_table_of_result_columns_is_the_librarys() {
         assert!(leaf.ends_with(suffix) || c.name.ends_with("_t_s"), "{}: unit {} but named so", c.name, c.unit);
     }
 }
+
+#[test]
+fn a_sweep_request_checks_its_realisations_and_axes_before_the_grid() {
+    use offcrane::studies::sweep::{SweepRequest, MAX_RUNS};
+    let r = SweepRequest::parse(&["load.mass_kg=12000,18000", "shock_absorber=true,false"], 1).unwrap();
+    assert_eq!((r.axes.len(), r.realisations), (2, 1));
+    assert_eq!(
+        SweepRequest::parse(&["load.mass_kg=1"], 0).unwrap_err().to_string(),
+        format!("--realisations: must be a whole number from 1 to {MAX_RUNS}, got 0")
+    );
+    let bad = SweepRequest::parse(&["load.mass_kg"], 1).unwrap_err().to_string();
+    assert_eq!(bad, parse_axis("load.mass_kg").unwrap_err().to_string());
+    // The request's sweep is Sweep::new's.
+    let case = CaseTable::read(&example("lc2.toml")).unwrap();
+    let sweep = r.clone().sweep(&case, &|_, _| {}).unwrap();
+    let direct = offcrane::studies::sweep::Sweep::new(&case, r.axes, 1).unwrap();
+    assert_eq!(sweep.jobs, direct.jobs);
+}

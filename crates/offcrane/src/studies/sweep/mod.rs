@@ -116,6 +116,53 @@ pub enum SweepError {
     Output(String),
 }
 
+/// What a sweep is asked for: the axes of its grid and the realisations
+/// per grid case, parsed from their text and checked before the grid is
+/// expanded ([`SweepRequest::parse`]); [`SweepRequest::sweep`] expands it
+/// over a case. The CLI's flags and the desktop application's fields give
+/// the same request.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRequest {
+    /// The grid's axes (none: the case itself).
+    pub axes: Vec<GridAxis>,
+    /// Realisations per grid case ([`SweepRequest::REALISATIONS`]).
+    pub realisations: usize,
+}
+
+impl SweepRequest {
+    /// The range of the realisations per grid case: at least one, at most
+    /// the runs a sweep may hold ([`MAX_RUNS`]).
+    pub const REALISATIONS: std::ops::RangeInclusive<i64> = 1..=MAX_RUNS as i64;
+
+    /// The request of the axes `specs` (`KEY=V1,V2,…`, [`parse_axis`]) and
+    /// `realisations` as given (a whole number, perhaps out of range).
+    pub fn parse(specs: &[impl AsRef<str>], realisations: i64) -> Result<Self, SweepError> {
+        let realisations = Self::realisations(realisations)?;
+        let axes = specs.iter().map(|s| parse_axis(s.as_ref())).collect::<Result<Vec<_>, _>>()?;
+        Ok(SweepRequest { axes, realisations })
+    }
+
+    /// The realisations per grid case as given, checked against
+    /// [`SweepRequest::REALISATIONS`].
+    pub fn realisations(realisations: i64) -> Result<usize, SweepError> {
+        if Self::REALISATIONS.contains(&realisations) {
+            Ok(realisations as usize)
+        } else {
+            Err(SweepError::Realisations(format!(
+                "must be a whole number from {} to {}, got {realisations}",
+                Self::REALISATIONS.start(),
+                Self::REALISATIONS.end()
+            )))
+        }
+    }
+
+    /// The sweep of this request over `case` ([`Sweep::new_with`]:
+    /// `progress(done, total)` as the grid's cases are read).
+    pub fn sweep(self, case: &CaseTable, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Sweep, SweepError> {
+        Sweep::new_with(case, self.axes, self.realisations, progress)
+    }
+}
+
 /// Parses `KEY=V1,V2,…`: each value a TOML value (a number, `true` or
 /// `false`, a quoted string), or else a bare word taken as a string
 /// (`sea.spectrum=jonswap,pierson-moskowitz`).
