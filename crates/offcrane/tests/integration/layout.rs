@@ -373,3 +373,21 @@ fn the_readme_links_every_page_of_the_docs() {
     let missing: Vec<_> = pages.iter().filter(|p| !readme.contains(&format!("](docs/{p})"))).collect();
     assert!(missing.is_empty(), "README.md does not link {missing:?}");
 }
+
+/// `docs/api.md` lists every column of `timeseries.csv` with the unit and
+/// the description of the library's table (`results::COLUMNS`), in order.
+#[test]
+fn the_docs_table_of_the_time_series_columns_is_the_librarys() {
+    let doc = std::fs::read_to_string(root().join("docs/api.md")).unwrap();
+    let head = "| column | unit | what it holds |\n|---|---|---|\n";
+    let start = doc.find(head).expect("docs/api.md has the table of the time series columns") + head.len();
+    let rows: String = doc[start..].lines().take_while(|l| l.starts_with('|')).map(|l| format!("{l}\n")).collect();
+    let expected: String = offcrane::COLUMNS
+        .iter()
+        .map(|c| {
+            let unit = if c.unit.is_empty() { "–" } else { c.unit };
+            format!("| `{}` | {unit} | {} |\n", c.name, c.description)
+        })
+        .collect();
+    assert!(rows == expected, "docs/api.md's table of the time series columns should read:\n{head}{expected}");
+}
