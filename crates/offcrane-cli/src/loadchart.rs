@@ -72,18 +72,7 @@ impl JudgeArgs {
 pub const STUDY_FLAGS: [(&str, &str); 3] = [("--radius", "boom.radius_m"), ("--hs", "sea.hs_m"), ("--tp", "sea.tp_s")];
 
 /// The CLI's names of the studies' fields: their flags.
-pub const FLAGS: FieldNames = FieldNames {
-    radii: "--radius",
-    hs: "--hs",
-    tp: "--tp",
-    realisations: "--realisations",
-    statistic: "--statistic",
-    vary: "--vary",
-    sizing_hs: "--hs",
-    sizing_tp: "--tp",
-    iterations: "--max-iterations",
-    points: "--trade-off-points",
-};
+pub const FLAGS: FieldNames = FieldNames::FLAGS;
 
 /// A design study's error, a value the case refuses named by the flag
 /// that gave it ([`STUDY_FLAGS`]): `--hs 0.0: lc5.toml: sea.hs_m: …`, or

@@ -3,23 +3,11 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_offcrane"))
-}
+use crate::common::{bin, examples, one_error_line, run};
 
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
-
+/// A fresh temporary folder of this module's tests.
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("offcrane-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("runs")
+    crate::common::temp("", name)
 }
 
 fn stderr(o: &Output) -> String {
@@ -324,15 +312,6 @@ fn flexible_run_reports_bearing_and_pin_loads() {
 // ---------------------------------------------------------------------------
 // Robustness: bounded reads, flags, message length, safe output, Ctrl-C
 // ---------------------------------------------------------------------------
-
-/// Exactly one line on stderr, starting with "error: ", and no panic.
-fn one_error_line(o: &Output) -> String {
-    let err = stderr(o);
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-    assert!(err.starts_with("error: "), "{err}");
-    err
-}
 
 /// Waits for `child` at most `limit`; kills it and fails if it is still running.
 fn wait_at_most(mut child: std::process::Child, limit: std::time::Duration) -> Output {

@@ -2,25 +2,12 @@
 //! them: their files, and input refused in one line before any run.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
+use crate::common::{examples, run, s};
 
+/// A fresh temporary folder of this module's tests.
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("offcrane-cli-design-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_offcrane")).args(args).output().expect("runs")
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    crate::common::temp("design-", name)
 }
 
 /// examples/loadchart.toml cut to 8 s in `dir`, its files by absolute paths.

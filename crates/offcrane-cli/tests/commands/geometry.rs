@@ -1,34 +1,13 @@
 //! `offcrane geometry` as a user runs it: the figure of a shipped case,
 //! and bad input refused in one line naming the file.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
 
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
+use crate::common::{examples, one_error_line, run, s};
 
+/// A fresh temporary folder of this module's tests.
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("offcrane-cli-geometry-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_offcrane")).args(args).output().expect("runs")
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// The one line of an error on stderr, checked to be one line.
-fn one_error_line(o: &Output) -> String {
-    let err = String::from_utf8_lossy(&o.stderr).into_owned();
-    assert_eq!(err.lines().count(), 1, "not one line: {err}");
-    assert!(err.starts_with("error: ") && !err.contains("panicked"), "{err}");
-    err
+    crate::common::temp("geometry-", name)
 }
 
 #[test]

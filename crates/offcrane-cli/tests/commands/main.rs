@@ -3,6 +3,7 @@
 //! for the cores the budgets assume.
 
 mod cli;
+mod common;
 mod design;
 mod geometry;
 mod sweep;

@@ -3,36 +3,20 @@
 //! resumed, shards merged, and input refused before any run.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 use std::time::{Duration, Instant};
 
 use offcrane::studies::sweep::table::{ResultColumn, Table, RESULT_COLUMNS};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_offcrane"))
-}
+use crate::common::{bin, examples, run, s};
 
-fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
-
+/// A fresh temporary folder of this module's tests.
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("offcrane-cli-sweep-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("runs")
+    crate::common::temp("sweep-", name)
 }
 
 fn ok(o: &Output) {
     assert!(o.status.success(), "{}\n{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// A copy of an example case in `dir`, its files found by absolute paths,

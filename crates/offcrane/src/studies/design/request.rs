@@ -42,6 +42,23 @@ pub struct FieldNames {
     pub points: &'static str,
 }
 
+impl FieldNames {
+    /// The CLI's names: its flags (`offcrane loadchart`, `operability`,
+    /// `size-absorber`), as the library's other messages name them too.
+    pub const FLAGS: FieldNames = FieldNames {
+        radii: "--radius",
+        hs: "--hs",
+        tp: "--tp",
+        realisations: "--realisations",
+        statistic: "--statistic",
+        vary: "--vary",
+        sizing_hs: "--hs",
+        sizing_tp: "--tp",
+        iterations: "--max-iterations",
+        points: "--trade-off-points",
+    };
+}
+
 /// How the lifts of a study are judged: over `realisations` lift attempts
 /// each (the sea state's seeds from the case's upwards), by the peaks'
 /// `statistic`.
@@ -250,18 +267,7 @@ impl SizingRequest {
 mod tests {
     use super::*;
 
-    const NAMES: FieldNames = FieldNames {
-        radii: "--radius",
-        hs: "--hs",
-        tp: "--tp",
-        realisations: "--realisations",
-        statistic: "--statistic",
-        vary: "--vary",
-        sizing_hs: "--hs",
-        sizing_tp: "--tp",
-        iterations: "--max-iterations",
-        points: "--trade-off-points",
-    };
+    const NAMES: FieldNames = FieldNames::FLAGS;
 
     #[test]
     fn a_load_chart_request_names_the_field_and_the_rule() {
