@@ -125,7 +125,7 @@ fn bench(c: &mut Criterion) {
         })
     });
     // (Unless a filter left the hover out.)
-    assert!(!hovered || h.state().plots.cursor_t.is_some(), "the pointer was over the plot");
+    assert!(!hovered || h.state().results.plots.cursor_t.is_some(), "the pointer was over the plot");
     // The sea tab of LC-5: its forms, the preview's plots (the run's 30 s
     // every 0.05 s, 200 components) and the standards' figures, once the
     // worker has computed them.
@@ -163,7 +163,7 @@ fn bench(c: &mut Criterion) {
         frame(&mut h);
     }
     let app = h.state();
-    assert_eq!(app.design.run_problem(app.editor.as_ref(), None), None, "the sizing study can run");
+    assert_eq!(app.design.run_problem(app.editor.as_ref()), None, "the sizing study can run");
     g.bench_function("design-tab/sizing", |b| b.iter(|| black_box(frame(&mut h))));
     g.finish();
 }

@@ -1,7 +1,8 @@
 //! The application: menus, the toolbar (quick toggles, Run, progress), the
-//! scenario panel, the runs list, the summary table and the plots. New
-//! panels (crane view, characteristic, modes, exports) slot in as further
-//! entries of [`View`].
+//! scenario panel and the main area's tabs ([`crate::tab::Tab`]: results,
+//! shock absorber, modes, sea state, sweep, design), which draw from one
+//! shared context and whose actions the window applies in one place
+//! ([`OffcraneApp::apply`]).
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -9,21 +10,24 @@ use std::time::Duration;
 use egui::{Color32, RichText, Ui};
 use toml::{Table, Value};
 
-use crate::crane_view::CraneView;
+use crate::characteristic_view::ShockAbsorberView;
 use crate::design_view::DesignView;
 use crate::docs::KeyDocs;
 use crate::export::Exports;
 use crate::filedialog::{FileDialog, Purpose};
 use crate::forms::{Edit, Editor};
+use crate::jobs::Waker;
 use crate::modes_view::ModesView;
-use crate::plots::Plots;
+use crate::results_view::ResultsView;
 use crate::runs::Runs;
 use crate::sea_view::SeaView;
-use crate::sweep_view::{SweepAction, SweepView};
+use crate::sweep_view::SweepView;
+use crate::tab::{Action, Tab, TabContext};
 
 pub use crate::examples::{examples, examples_dir};
+pub use crate::results_view::SIDE_BY_SIDE_WIDTH;
 
-/// The main area's views.
+/// The main area's tabs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum View {
     /// Runs list, summary table, the crane moving and the plots.
@@ -43,13 +47,14 @@ pub enum View {
     Design,
 }
 
+impl View {
+    /// The tabs in the order of their row.
+    pub const ALL: [View; 6] = [View::Results, View::ShockAbsorber, View::Modes, View::Sea, View::Sweep, View::Design];
+}
+
 /// The structure of the quick toggle "flexible": pedestal, A-frame, boom
 /// elements (the paper's Fig. 10).
 pub const FLEXIBLE_ELEMENTS: [i64; 3] = [4, 3, 7];
-
-/// Width of the results view from which the summary table stands beside
-/// the plots rather than above them, points.
-pub const SIDE_BY_SIDE_WIDTH: f32 = 1000.0;
 
 /// The window's state.
 pub struct OffcraneApp {
@@ -57,11 +62,11 @@ pub struct OffcraneApp {
     pub editor: Option<Editor>,
     /// The runs of the session.
     pub runs: Runs,
-    /// The plots' state.
-    pub plots: Plots,
-    /// The crane view's state (its time is the plots' cursor).
-    pub crane: CraneView,
-    /// The modes view's state.
+    /// The results tab's state (the plots and the crane view).
+    pub results: ResultsView,
+    /// The shock absorber tab.
+    pub shock_absorber: ShockAbsorberView,
+    /// The modes tab's state.
     pub modes: ModesView,
     /// The sea tab's state (the realisations running on their thread).
     pub sea: SeaView,
@@ -78,7 +83,7 @@ pub struct OffcraneApp {
     dialog: Option<FileDialog>,
     docs: KeyDocs,
     examples: Vec<PathBuf>,
-    ctx: Option<egui::Context>,
+    waker: Waker,
 }
 
 impl Default for OffcraneApp {
@@ -93,8 +98,8 @@ impl OffcraneApp {
         OffcraneApp {
             editor: None,
             runs: Runs::default(),
-            plots: Plots::default(),
-            crane: CraneView::default(),
+            results: ResultsView::default(),
+            shock_absorber: ShockAbsorberView,
             modes: ModesView::default(),
             sea: SeaView::default(),
             sweep: SweepView::default(),
@@ -105,7 +110,30 @@ impl OffcraneApp {
             dialog: None,
             docs: KeyDocs::shipped(),
             examples: examples(),
-            ctx: None,
+            waker: Waker::default(),
+        }
+    }
+
+    /// The tab `view`.
+    pub fn tab(&mut self, view: View) -> &mut dyn Tab {
+        match view {
+            View::Results => &mut self.results,
+            View::ShockAbsorber => &mut self.shock_absorber,
+            View::Modes => &mut self.modes,
+            View::Sea => &mut self.sea,
+            View::Sweep => &mut self.sweep,
+            View::Design => &mut self.design,
+        }
+    }
+
+    /// Applies what a tab asked for.
+    pub fn apply(&mut self, action: Action) {
+        match action {
+            Action::SaveCase => {
+                if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
+                    let _ = self.save_to(&path);
+                }
+            }
         }
     }
 
@@ -114,7 +142,6 @@ impl OffcraneApp {
         match offcrane::load_scenario(path) {
             Ok(loaded) => {
                 let editor = Editor::new(&loaded.scenario, path);
-                self.sweep.case_saved(&editor);
                 self.editor = Some(editor);
                 self.message = Some((format!("opened {}", path.display()), false));
                 Ok(())
@@ -152,7 +179,7 @@ impl OffcraneApp {
             let text = offcrane::scenario::to_toml(scenario);
             offcrane::output::write_file(path, text.as_bytes()).map_err(|e| e.to_string())?;
             editor.file = path.to_owned();
-            self.sweep.case_saved(editor);
+            editor.mark_saved();
             Ok(format!("saved {}", path.display()))
         })();
         self.report(result)
@@ -188,16 +215,10 @@ impl OffcraneApp {
     /// of its start for one that runs on a worker thread, goes to
     /// [`OffcraneApp::message`].
     pub fn export_to(&mut self, purpose: Purpose, path: &Path) -> Result<(), String> {
-        let ctx = self.ctx.clone();
-        let wake = move || {
-            if let Some(ctx) = &ctx {
-                ctx.request_repaint();
-            }
-        };
-        let specs = self.plots.shown_specs();
+        let specs = self.results.plots.shown_specs();
         let result = self
             .export
-            .export_to(purpose, path, &self.runs, &specs, wake)
+            .export_to(purpose, path, &self.runs, &specs, &self.waker)
             .map(|m| m.unwrap_or_else(|| format!("exporting to {} …", path.display())));
         self.report(result)
     }
@@ -211,12 +232,7 @@ impl OffcraneApp {
         let Some(scenario) = self.editor.as_ref().and_then(Editor::runnable).cloned() else {
             return false;
         };
-        let ctx = self.ctx.clone();
-        self.runs.start(scenario, move || {
-            if let Some(ctx) = &ctx {
-                ctx.request_repaint();
-            }
-        });
+        self.runs.start(scenario, &self.waker);
         true
     }
 
@@ -230,13 +246,18 @@ impl OffcraneApp {
     /// The whole window.
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
-        self.ctx = Some(ctx.clone());
+        self.waker = Waker::new(&ctx);
         self.runs.poll();
-        self.sea.poll();
-        self.sweep.poll();
-        self.design.poll();
+        let mut busy = false;
+        for view in View::ALL {
+            let tab = self.tab(view);
+            tab.poll();
+            busy |= tab.busy();
+        }
         if self.runs.running().is_some() {
             ctx.request_repaint_after(Duration::from_millis(50));
+        } else if busy {
+            ctx.request_repaint_after(Duration::from_millis(100));
         }
         egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
         egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
@@ -258,95 +279,34 @@ impl OffcraneApp {
                 }
             });
         });
-        egui::CentralPanel::default().show(ui, |ui| {
-            ui.horizontal(|ui| {
-                ui.selectable_value(&mut self.view, View::Results, "Runs, crane and plots");
-                ui.selectable_value(&mut self.view, View::ShockAbsorber, "Shock absorber");
-                ui.selectable_value(&mut self.view, View::Modes, "Modes");
-                ui.selectable_value(&mut self.view, View::Sea, "Sea state");
-                ui.selectable_value(&mut self.view, View::Sweep, "Sweep");
-                ui.selectable_value(&mut self.view, View::Design, "Design");
-            });
-            ui.separator();
-            match self.view {
-                View::Results => {
-                    egui::ScrollArea::vertical().id_salt("results-scroll").show(ui, |ui| {
-                        ui.heading("Runs");
-                        self.runs.ui(ui);
-                        egui::CollapsingHeader::new("Crane")
-                            .default_open(true)
-                            .show(ui, |ui| self.crane.ui(ui, &self.runs, &mut self.plots.cursor_t));
-                        let summary = |ui: &mut Ui, runs: &Runs| {
-                            egui::CollapsingHeader::new("Summary")
-                                .default_open(true)
-                                .show(ui, |ui| runs.summary_ui(ui));
-                        };
-                        // The summary table beside the plots when there is
-                        // room, so that its long list does not push them
-                        // out of the window; below them otherwise.
-                        if ui.available_width() >= SIDE_BY_SIDE_WIDTH {
-                            ui.horizontal_top(|ui| {
-                                ui.vertical(|ui| summary(ui, &self.runs));
-                                ui.vertical(|ui| {
-                                    egui::CollapsingHeader::new("Time series")
-                                        .default_open(true)
-                                        .show(ui, |ui| self.plots.ui(ui, &self.runs));
-                                });
-                            });
-                        } else {
-                            egui::CollapsingHeader::new("Time series")
-                                .default_open(true)
-                                .show(ui, |ui| self.plots.ui(ui, &self.runs));
-                            summary(ui, &self.runs);
-                        }
-                    });
-                }
-                View::ShockAbsorber => {
-                    let sa = self.editor.as_ref().and_then(Editor::scenario).map(|s| &s.crane.shock_absorber);
-                    crate::characteristic_view::ui(ui, sa, &self.runs);
-                }
-                View::Modes => {
-                    let scenario = self.editor.as_ref().and_then(Editor::scenario);
-                    self.modes.ui(ui, scenario);
-                }
-                View::Sea => {
-                    let ctx = self.ctx.clone();
-                    let wake = move || {
-                        if let Some(ctx) = &ctx {
-                            ctx.request_repaint();
-                        }
-                    };
-                    self.sea.ui(ui, self.editor.as_mut(), &self.docs, wake);
-                }
-                View::Sweep => {
-                    let ctx = self.ctx.clone();
-                    let wake = move || {
-                        if let Some(ctx) = &ctx {
-                            ctx.request_repaint();
-                        }
-                    };
-                    if self.sweep.ui(ui, self.editor.as_ref(), wake) == Some(SweepAction::SaveCase) {
-                        if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
-                            let _ = self.save_to(&path);
-                        }
+        let actions = egui::CentralPanel::default()
+            .show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    for view in View::ALL {
+                        let title = self.tab(view).title();
+                        ui.selectable_value(&mut self.view, view, title);
                     }
-                }
-                View::Design => {
-                    let ctx = self.ctx.clone();
-                    let wake = move || {
-                        if let Some(ctx) = &ctx {
-                            ctx.request_repaint();
-                        }
-                    };
-                    let problem = self.editor.as_ref().and_then(|e| self.sweep.case_problem(e));
-                    if self.design.ui(ui, self.editor.as_ref(), problem, wake) == Some(SweepAction::SaveCase) {
-                        if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
-                            let _ = self.save_to(&path);
-                        }
-                    }
-                }
-            }
-        });
+                });
+                ui.separator();
+                let OffcraneApp {
+                    editor, runs, results, shock_absorber, modes, sea, sweep, design, docs, waker, view, ..
+                } = self;
+                let tab: &mut dyn Tab = match *view {
+                    View::Results => results,
+                    View::ShockAbsorber => shock_absorber,
+                    View::Modes => modes,
+                    View::Sea => sea,
+                    View::Sweep => sweep,
+                    View::Design => design,
+                };
+                let mut cx = TabContext::new(editor.as_mut(), runs, docs, waker);
+                tab.ui(ui, &mut cx);
+                cx.into_actions()
+            })
+            .inner;
+        for action in actions {
+            self.apply(action);
+        }
         if let Some(dialog) = &mut self.dialog {
             let (chosen, still_open) = dialog.show(&ctx);
             let purpose = dialog.purpose;

@@ -9,6 +9,23 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 use offcrane::description::ShockAbsorber;
 
 use crate::runs::Runs;
+use crate::tab::{Tab, TabContext};
+
+/// The shock absorber tab (it remembers nothing: it draws the edited
+/// crane's characteristic and the selected run's points).
+#[derive(Default)]
+pub struct ShockAbsorberView;
+
+impl Tab for ShockAbsorberView {
+    fn title(&self) -> &'static str {
+        "Shock absorber"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        let sa = cx.editor().and_then(|e| e.scenario()).map(|s| &s.crane.shock_absorber);
+        self::ui(ui, sa, cx.runs);
+    }
+}
 
 /// Points of the characteristic force (kN) against stroke (m) from 0 to
 /// the maximum stroke Δmax, through the library's force law.

@@ -21,9 +21,8 @@
 //! they hold.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Corner, HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
@@ -39,9 +38,10 @@ use offcrane_plot::design::{
     OPERABILITY_SCALE, SIZING_OUTPUTS,
 };
 
-use crate::background::Background;
 use crate::forms::Editor;
-use crate::sweep_view::SweepAction;
+use crate::jobs::{Job, Waker, Worker};
+use crate::sweep_view::case_file_ui;
+use crate::tab::{Action, Tab, TabContext};
 
 /// The label of the button that starts a study.
 pub const RUN_STUDY: &str = "Run the study";
@@ -212,14 +212,32 @@ pub struct Outcome {
     pub wall_s: f64,
 }
 
+impl Outcome {
+    /// The outcome of `checked` before it has run: nothing found, no runs.
+    pub fn new(kind: StudyKind, checked: &Checked) -> Outcome {
+        Outcome {
+            kind,
+            found: None,
+            error: None,
+            cancelled: false,
+            label: String::new(),
+            statistic: checked.statistic,
+            realisations: checked.realisations,
+            dir: checked.folder.clone(),
+            runs: 0,
+            wall_s: 0.0,
+        }
+    }
+}
+
 /// A study running on its thread.
 pub struct DesignJob {
     /// The study.
     pub kind: StudyKind,
     /// Roughly how many runs it makes ([`Checked::runs_estimate`]).
     pub estimate: usize,
-    counter: Arc<AtomicUsize>,
-    work: Background<Outcome>,
+    work: Job<Outcome>,
+    lost: Outcome,
 }
 
 impl DesignJob {
@@ -227,54 +245,36 @@ impl DesignJob {
     /// study's files removed) and runs `checked` over the case file
     /// `case_file` (whose case is `scenario`) on a new thread, in parallel
     /// on rayon's pool; the files are written when it ends, unless it was
-    /// cancelled. `wake` is called while it runs and at the end.
-    pub fn start(
-        checked: Checked,
-        case_file: &Path,
-        scenario: &Scenario,
-        wake: impl Fn() + Send + Sync + 'static,
-    ) -> Result<DesignJob, String> {
+    /// cancelled. `waker` is woken at the end (the window draws the
+    /// progress while the study runs, [`Tab::busy`]).
+    pub fn start(checked: Checked, case_file: &Path, scenario: &Scenario, waker: &Waker) -> Result<DesignJob, String> {
         let kind = match checked.request {
             Request::LoadChart(_) => StudyKind::LoadChart,
             Request::Operability(_) => StudyKind::Operability,
             Request::Sizing(_) => StudyKind::Sizing,
         };
         offcrane::output::prepare_folder(&checked.folder, kind.outputs()).map_err(|e| e.to_string())?;
-        let counter = Arc::new(AtomicUsize::new(0));
         let estimate = checked.runs_estimate();
-        let (count, file, scenario) = (counter.clone(), case_file.to_path_buf(), scenario.clone());
-        let wake = Arc::new(wake);
-        let at_end = wake.clone();
-        let work = Background::spawn(
-            "offcrane-design",
-            move |token: &CancelToken| {
-                let started = Instant::now();
-                // The progress bar moves with the counter: a waker thread
-                // asks for a frame ten times a second while the study runs.
-                let running = Arc::new(AtomicBool::new(true));
-                let ticker = {
-                    let running = running.clone();
-                    std::thread::spawn(move || {
-                        while running.load(Ordering::Relaxed) {
-                            wake();
-                            std::thread::sleep(Duration::from_millis(100));
-                        }
-                    })
-                };
-                let outcome = run(kind, &checked, &file, &scenario, token, &count);
-                running.store(false, Ordering::Relaxed);
-                let _ = ticker.join();
-                Outcome { wall_s: started.elapsed().as_secs_f64(), ..outcome }
-            },
-            move || at_end(),
-        )
+        let lost = Outcome::new(kind, &checked);
+        let (file, scenario) = (case_file.to_path_buf(), scenario.clone());
+        let work = Job::spawn("design", waker, move |w: &Worker<()>| {
+            let started = Instant::now();
+            let outcome = run(kind, &checked, &file, &scenario, w.cancel_token(), w.counter());
+            Outcome { wall_s: started.elapsed().as_secs_f64(), ..outcome }
+        })
         .map_err(|e| format!("the study: {e}"))?;
-        Ok(DesignJob { kind, estimate, counter, work })
+        Ok(DesignJob { kind, estimate, work, lost })
+    }
+
+    /// The outcome, once the study has ended.
+    pub fn finished(&mut self) -> Option<Outcome> {
+        let lost = &self.lost;
+        self.work.finished(|e| Outcome { error: Some(e), ..lost.clone() })
     }
 
     /// Runs finished so far.
     pub fn done(&self) -> usize {
-        self.counter.load(Ordering::Relaxed)
+        self.work.done()
     }
 
     /// Asks the runs to stop (each within one integration step); nothing
@@ -304,18 +304,7 @@ fn run(
     counter: &AtomicUsize,
 ) -> Outcome {
     let (n, stat, dir) = (checked.realisations, checked.statistic, checked.folder.clone());
-    let mut out = Outcome {
-        kind,
-        found: None,
-        error: None,
-        cancelled: false,
-        label: String::new(),
-        statistic: stat,
-        realisations: n,
-        dir: dir.clone(),
-        runs: 0,
-        wall_s: 0.0,
-    };
+    let mut out = Outcome::new(kind, checked);
     let case = match CaseTable::read(file) {
         Ok(case) => case,
         Err(e) => {
@@ -483,11 +472,29 @@ impl Default for DesignView {
     }
 }
 
+impl Tab for DesignView {
+    fn title(&self) -> &'static str {
+        "Design"
+    }
+
+    fn poll(&mut self) {
+        DesignView::poll(self);
+    }
+
+    fn busy(&self) -> bool {
+        self.running()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        DesignView::ui(self, ui, cx);
+    }
+}
+
 impl DesignView {
     /// Takes the study's outcome if it has arrived.
     pub fn poll(&mut self) {
-        let Some(job) = &self.job else { return };
-        if let Some(o) = job.work.try_take() {
+        let Some(job) = &mut self.job else { return };
+        if let Some(o) = job.finished() {
             let i = o.kind.index();
             self.outcomes[i] = Some(o);
             self.job = None;
@@ -589,32 +596,27 @@ impl DesignView {
     }
 
     /// Why Run is disabled, if it is: no case, a study running, the case
-    /// not as saved (`case_problem`), or a field's message.
-    pub fn run_problem(&self, editor: Option<&Editor>, case_problem: Option<&str>) -> Option<String> {
+    /// not as saved (`Editor::file_problem`), or a field's message.
+    pub fn run_problem(&self, editor: Option<&Editor>) -> Option<String> {
         let Some(editor) = editor else { return Some("no scenario open".into()) };
         if self.job.is_some() {
             return Some("a study is running".into());
         }
-        if let Some(p) = case_problem {
-            return Some(p.to_owned());
+        if let Some(p) = editor.file_problem("study") {
+            return Some(p);
         }
         let Some(scenario) = editor.scenario() else { return Some("the case has errors".into()) };
         self.checked(scenario).err()
     }
 
     /// Starts the shown study, if Run is enabled.
-    pub fn start(
-        &mut self,
-        editor: Option<&Editor>,
-        case_problem: Option<&str>,
-        wake: impl Fn() + Send + Sync + 'static,
-    ) -> bool {
-        if self.run_problem(editor, case_problem).is_some() {
+    pub fn start(&mut self, editor: Option<&Editor>, waker: &Waker) -> bool {
+        if self.run_problem(editor).is_some() {
             return false;
         }
         let Some((editor, scenario)) = editor.and_then(|e| e.scenario().map(|s| (e, s))) else { return false };
         let Ok(checked) = self.checked(scenario) else { return false };
-        match DesignJob::start(checked, &editor.file, scenario, wake) {
+        match DesignJob::start(checked, &editor.file, scenario, waker) {
             Ok(job) => {
                 self.job = Some(job);
                 self.start_error = None;
@@ -627,18 +629,11 @@ impl DesignView {
         }
     }
 
-    /// The tab. `case_problem`: why the case file is not the case being
-    /// edited (the sweep tab's check). Returns what it asks of the window.
-    pub fn ui(
-        &mut self,
-        ui: &mut Ui,
-        editor: Option<&Editor>,
-        case_problem: Option<String>,
-        wake: impl Fn() + Send + Sync + 'static,
-    ) -> Option<SweepAction> {
-        let Some(editor) = editor else {
+    /// The tab; "Save the case" asks the window to save it.
+    pub fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        let Some(editor) = cx.editor() else {
             ui.label("No scenario open: File > Open…, or File > Examples.");
-            return None;
+            return;
         };
         if self.folder_for.as_deref() != Some(editor.file.as_path()) {
             for kind in StudyKind::ALL {
@@ -650,7 +645,7 @@ impl DesignView {
             }
             self.folder_for = Some(editor.file.clone());
         }
-        let mut action = None;
+        let mut save = false;
         egui::ScrollArea::vertical().id_salt("design-scroll").show(ui, |ui| {
             ui.heading("Design: load charts, operability and shock absorber sizing");
             ui.label(
@@ -666,30 +661,11 @@ impl DesignView {
                 }
             });
             ui.add_space(4.0);
-            match &case_problem {
-                Some(p) => {
-                    ui.horizontal_wrapped(|ui| {
-                        let red = editor.problem().is_some();
-                        ui.label(RichText::new(p.replace("the sweep reads", "the study reads")).color(if red {
-                            Color32::RED
-                        } else {
-                            ORANGE
-                        }));
-                        if !red
-                            && ui.button("Save the case").on_hover_text("as File > Save: write the case file").clicked()
-                        {
-                            action = Some(SweepAction::SaveCase);
-                        }
-                    });
-                }
-                None => {
-                    ui.label(format!("The study reads the case file {} (as saved).", editor.file.display()));
-                }
-            }
+            save = case_file_ui(ui, editor, "study");
             ui.add_space(4.0);
             self.fields_ui(ui, editor);
             ui.add_space(4.0);
-            self.run_ui(ui, editor, case_problem.as_deref(), wake);
+            self.run_ui(ui, editor, cx.waker);
             ui.separator();
             match self.outcome(self.kind) {
                 None => {
@@ -698,7 +674,9 @@ impl DesignView {
                 Some(o) => outcome_ui(ui, o),
             }
         });
-        action
+        if save {
+            cx.ask(Action::SaveCase);
+        }
     }
 
     fn fields_ui(&mut self, ui: &mut Ui, editor: &Editor) {
@@ -818,13 +796,8 @@ impl DesignView {
         });
     }
 
-    fn run_ui(
-        &mut self,
-        ui: &mut Ui,
-        editor: &Editor,
-        case_problem: Option<&str>,
-        wake: impl Fn() + Send + Sync + 'static,
-    ) {
+    fn run_ui(&mut self, ui: &mut Ui, editor: &Editor, waker: &Waker) {
+        let case_problem = editor.file_problem("study");
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
                 let done = job.done();
@@ -845,14 +818,14 @@ impl DesignView {
                 }
             }
             None => {
-                let problem = self.run_problem(Some(editor), case_problem);
+                let problem = self.run_problem(Some(editor));
                 let r = ui.add_enabled(problem.is_none(), egui::Button::new(RUN_STUDY));
                 let r = match &problem {
                     Some(p) => r.on_disabled_hover_text(format!("disabled: {p}")),
                     None => r.on_hover_text("run the study on a worker thread and write its files"),
                 };
                 if r.clicked() {
-                    self.start(Some(editor), case_problem, wake);
+                    self.start(Some(editor), waker);
                 }
                 match (&problem, editor.scenario().and_then(|s| self.checked(s).ok())) {
                     (Some(p), _) if case_problem.is_none() => {

@@ -6,10 +6,6 @@
 //! `offcrane_plot`); nothing is formatted or computed here.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{channel, Receiver};
-use std::sync::Arc;
-use std::thread::JoinHandle;
 
 use egui::Ui;
 use offcrane::simulate::{CsvSink, RunStatus, Simulation};
@@ -18,6 +14,7 @@ use offcrane_plot::paper;
 use offcrane_plot::{Figure, Panel, Series};
 
 use crate::filedialog::Purpose;
+use crate::jobs::{Job, Waker, Worker};
 use crate::plots::{column, PlotSpec};
 use crate::runner::plot_interval;
 use crate::runs::{Run, Runs};
@@ -200,71 +197,49 @@ pub fn paper_to(out: &Path, progress: &dyn Fn(f64), cancel: &CancelToken) -> Res
 pub struct ExportJob {
     /// What it does, for the window.
     pub what: String,
-    fraction: Arc<AtomicU64>,
-    cancel: CancelToken,
-    rx: Receiver<Result<String, String>>,
-    handle: Option<JoinHandle<()>>,
+    fraction: f64,
+    job: Job<Result<String, String>, f64>,
 }
 
 impl ExportJob {
     /// Starts `work` on a new thread; `work` gets a progress callback
     /// (fraction 0 to 1) and the cancel token, and returns the message for
-    /// the window. `wake` is called on progress and at the end.
+    /// the window. `waker` is woken on progress (every 1 % at most) and at
+    /// the end. The error says that no thread could be made.
     pub fn start(
         what: impl Into<String>,
         work: impl FnOnce(&dyn Fn(f64), &CancelToken) -> Result<String, String> + Send + 'static,
-        wake: impl Fn() + Send + 'static,
-    ) -> ExportJob {
-        let (tx, rx) = channel();
-        let fraction = Arc::new(AtomicU64::new(0f64.to_bits()));
-        let cancel = CancelToken::new();
-        let (f, c) = (Arc::clone(&fraction), cancel.clone());
-        let handle = std::thread::Builder::new()
-            .name("offcrane-export".into())
-            .spawn(move || {
-                let last = std::cell::Cell::new(0.0f64);
-                let progress = |x: f64| {
-                    f.store(x.to_bits(), Ordering::Relaxed);
-                    // Wake the window at most every 1 % of the way.
-                    if x - last.get() >= 0.01 || x >= 1.0 {
-                        last.set(x);
-                        wake();
-                    }
-                };
-                let result = work(&progress, &c);
-                let _ = tx.send(result);
-                wake();
-            })
-            .expect("spawning the export thread");
-        ExportJob { what: what.into(), fraction, cancel, rx, handle: Some(handle) }
+        waker: &Waker,
+    ) -> Result<ExportJob, String> {
+        let job = Job::spawn("export", waker, move |w: &Worker<f64>| {
+            let last = std::cell::Cell::new(0.0f64);
+            let progress = |x: f64| {
+                if x - last.get() >= 0.01 || x >= 1.0 {
+                    last.set(x);
+                    w.report(x);
+                }
+            };
+            work(&progress, w.cancel_token())
+        })?;
+        Ok(ExportJob { what: what.into(), fraction: 0.0, job })
     }
 
-    /// The fraction done, 0 to 1.
+    /// The fraction done, 0 to 1 (as of the last [`ExportJob::poll`]).
     pub fn fraction(&self) -> f64 {
-        f64::from_bits(self.fraction.load(Ordering::Relaxed))
+        self.fraction
     }
 
     /// Asks the job to stop.
     pub fn cancel(&self) {
-        self.cancel.cancel();
+        self.job.cancel();
     }
 
-    /// The job's message, once it is over.
+    /// Takes the progress reported, and the job's message once it is over.
     pub fn poll(&mut self) -> Option<Result<String, String>> {
-        let r = self.rx.try_recv().ok()?;
-        if let Some(h) = self.handle.take() {
-            let _ = h.join();
+        if let Some(&f) = self.job.reports().last() {
+            self.fraction = f;
         }
-        Some(r)
-    }
-}
-
-impl Drop for ExportJob {
-    fn drop(&mut self) {
-        self.cancel.cancel();
-        if let Some(h) = self.handle.take() {
-            let _ = h.join();
-        }
+        self.job.finished(Err)
     }
 }
 
@@ -340,7 +315,7 @@ impl Exports {
         path: &Path,
         runs: &Runs,
         specs: &[&PlotSpec],
-        wake: impl Fn() + Send + 'static,
+        waker: &Waker,
     ) -> Result<Option<String>, String> {
         let busy = || Err::<Option<String>, String>("an export is running; wait for it or cancel it".into());
         let selected = || {
@@ -357,8 +332,8 @@ impl Exports {
                     self.job = Some(ExportJob::start(
                         format!("time series of {name}, run again for every output row"),
                         move |p, c| csv_by_rerun(&name, &scenario, &path, p, c),
-                        wake,
-                    ));
+                        waker,
+                    )?);
                     Ok(None)
                 } else {
                     write_csv(run, path).map(Some)
@@ -371,7 +346,7 @@ impl Exports {
                     return busy();
                 }
                 let out: PathBuf = path.to_owned();
-                self.job = Some(ExportJob::start("paper figures 8–10", move |p, c| paper_to(&out, p, c), wake));
+                self.job = Some(ExportJob::start("paper figures 8–10", move |p, c| paper_to(&out, p, c), waker)?);
                 Ok(None)
             }
             Purpose::Open | Purpose::OpenCrane | Purpose::SaveCase | Purpose::SaveCrane => Err("not an export".into()),

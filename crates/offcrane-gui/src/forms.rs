@@ -85,6 +85,9 @@ pub struct Editor {
     /// The TOML view's text while it is shown (`None`: the forms).
     toml_text: Option<String>,
     toml_error: Option<String>,
+    /// The scenario as its file holds it (when opened or last saved), if
+    /// the library accepted it then.
+    saved: Option<Scenario>,
 }
 
 /// The TOML text of a table.
@@ -150,9 +153,32 @@ impl Editor {
             warnings: Vec::new(),
             toml_text: None,
             toml_error: None,
+            saved: None,
         };
         editor.revalidate();
+        editor.saved = editor.scenario.clone();
         editor
+    }
+
+    /// Records that the file holds the case as it is now (after a save
+    /// to [`Editor::file`]).
+    pub fn mark_saved(&mut self) {
+        self.saved = self.scenario.clone();
+    }
+
+    /// Why the case file is not the case being edited, for a `study`
+    /// (`sweep`, `study`) that reads the file: the case has errors, or
+    /// edits not saved.
+    pub fn file_problem(&self, study: &str) -> Option<String> {
+        if let Some(p) = self.problem() {
+            return Some(format!("the case has errors: {p}"));
+        }
+        (self.saved.is_none() || self.saved != self.scenario).then(|| {
+            format!(
+                "the case has unsaved edits: the {study} reads the case file {}; save the case first",
+                self.file.display()
+            )
+        })
     }
 
     /// Re-reads the edited text with the library.

@@ -3,7 +3,6 @@
 //! through the `offcrane` library API; this crate only shows it.
 
 pub mod app;
-pub mod background;
 pub mod characteristic_view;
 pub mod crane_view;
 pub mod design_view;
@@ -12,12 +11,15 @@ pub mod examples;
 pub mod export;
 pub mod filedialog;
 pub mod forms;
+pub mod jobs;
 pub mod modes_view;
 pub mod plots;
+pub mod results_view;
 pub mod runner;
 pub mod runs;
 pub mod screenshot;
 pub mod sea_view;
 pub mod sweep_view;
+pub mod tab;
 
 pub use app::OffcraneApp;

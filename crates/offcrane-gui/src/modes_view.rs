@@ -12,6 +12,7 @@ use offcrane::modes::ModalAnalysis;
 use offcrane::Scenario;
 
 use crate::crane_view::{draw, key, Projection};
+use crate::tab::{Tab, TabContext};
 
 /// How often an animated mode shape swings, Hz (whatever its frequency).
 pub const ANIMATION_HZ: f64 = 0.5;
@@ -44,6 +45,17 @@ pub struct ModesView {
 impl Default for ModesView {
     fn default() -> Self {
         ModesView { computed: None, error: None, selected: 0, playing: true, started: Instant::now() }
+    }
+}
+
+impl Tab for ModesView {
+    fn title(&self) -> &'static str {
+        "Modes"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        let scenario = cx.editor().and_then(|e| e.scenario());
+        ModesView::ui(self, ui, scenario);
     }
 }
 

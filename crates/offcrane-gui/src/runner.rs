@@ -1,15 +1,15 @@
-//! Runs on a worker thread: a `std::thread` owns the `Simulation`, steps
-//! it, and streams progress and a thinned copy of the samples back over a
-//! channel; the window cancels it through the run's `CancelToken`.
+//! Runs on a worker thread: a [`Job`] owns the `Simulation`, steps it,
+//! and streams progress and a thinned copy of the samples back as its
+//! reports; the window cancels it through the job's `CancelToken`.
 
-use std::sync::mpsc::{channel, Receiver, Sender};
-use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use std::ops::ControlFlow;
 
 use offcrane::model::Drawing;
-use offcrane::{CancelToken, RunStatus, Sample, SampleSink, Scenario, Simulation, Summary, Thinned};
+use offcrane::{RunStatus, Sample, SampleSink, Scenario, Simulation, Summary, Thinned};
+
+use crate::jobs::{Job, Waker, Worker};
 
 /// Most samples a run keeps for the plots (thinned beyond).
 pub const MAX_PLOT_SAMPLES: f64 = 50_000.0;
@@ -23,22 +23,18 @@ pub const FRAME_INTERVAL: f64 = 0.02;
 /// How often the worker reports.
 const REPORT_EVERY: Duration = Duration::from_millis(50);
 
-/// What the worker reports.
+/// What a run reports on the way: the simulated time reached, and the
+/// samples since the last report.
 #[derive(Debug)]
-pub enum Report {
-    /// Simulated time reached, and the samples since the last report.
-    Progress {
-        /// Time reached, s.
-        t: f64,
-        /// End time, s.
-        t_end: f64,
-        /// New samples (thinned).
-        samples: Vec<Sample>,
-        /// New drawings of the crane (thinned further).
-        frames: Vec<Drawing>,
-    },
-    /// The run is over.
-    Done(Box<Done>),
+pub struct Progress {
+    /// Time reached, s.
+    pub t: f64,
+    /// End time, s.
+    pub t_end: f64,
+    /// New samples (thinned).
+    pub samples: Vec<Sample>,
+    /// New drawings of the crane (thinned further).
+    pub frames: Vec<Drawing>,
 }
 
 /// How a run ended.
@@ -88,65 +84,31 @@ pub fn frame_interval(scenario: &Scenario) -> f64 {
     plots * (wanted / plots).round().max(1.0)
 }
 
-/// A run on its thread.
-pub struct Worker {
-    rx: Receiver<Report>,
-    cancel: CancelToken,
-    handle: Option<JoinHandle<()>>,
-}
+/// A run on its thread: its reports, then how it ended.
+pub type RunJob = Job<Done, Progress>;
 
-impl Worker {
-    /// Starts `scenario` on a new thread; `wake` is called after each
-    /// report (the window asks for a repaint).
-    pub fn start(scenario: Scenario, wake: impl Fn() + Send + 'static) -> Self {
-        let (tx, rx) = channel();
-        let cancel = CancelToken::new();
-        let token = cancel.clone();
-        let handle = std::thread::Builder::new()
-            .name("offcrane-run".into())
-            .spawn(move || work(&scenario, token, &tx, &wake))
-            .expect("spawning the run thread");
-        Worker { rx, cancel, handle: Some(handle) }
-    }
-
-    /// Asks the run to stop (within one integration step).
-    pub fn cancel(&self) {
-        self.cancel.cancel();
-    }
-
-    /// The reports that have arrived.
-    pub fn poll(&self) -> Vec<Report> {
-        self.rx.try_iter().collect()
-    }
-}
-
-impl Drop for Worker {
-    fn drop(&mut self) {
-        self.cancel.cancel();
-        if let Some(h) = self.handle.take() {
-            let _ = h.join();
+impl Done {
+    /// A run that failed at t = 0 with `error` (it could not start).
+    pub fn failed_to_start(error: String) -> Done {
+        Done {
+            summary: None,
+            status: RunStatus::Failed { t_s: 0.0 },
+            error: Some(error),
+            samples: Vec::new(),
+            frames: Vec::new(),
         }
     }
 }
 
-fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dyn Fn()) {
-    let send = |r: Report| {
-        let ok = tx.send(r).is_ok();
-        wake();
-        ok
-    };
+/// Starts `scenario` on a new thread; `waker` is woken at each report.
+pub fn start(scenario: Scenario, waker: &Waker) -> Result<RunJob, String> {
+    Job::spawn("run", waker, move |w| work(&scenario, w))
+}
+
+fn work(scenario: &Scenario, w: &Worker<Progress>) -> Done {
     let mut sim = match Simulation::new(scenario) {
-        Ok(sim) => sim.with_cancel_token(cancel.clone()),
-        Err(e) => {
-            send(Report::Done(Box::new(Done {
-                summary: None,
-                status: RunStatus::Failed { t_s: 0.0 },
-                error: Some(e.to_string()),
-                samples: Vec::new(),
-                frames: Vec::new(),
-            })));
-            return;
-        }
+        Ok(sim) => sim.with_cancel_token(w.cancel_token().clone()),
+        Err(e) => return Done::failed_to_start(e.to_string()),
     };
     let mut sink =
         (Thinned::new(plot_interval(scenario), Vec::new()), Thinned::new(frame_interval(scenario), Frames::default()));
@@ -160,9 +122,9 @@ fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dy
                     last = Some(Instant::now());
                     let samples = std::mem::take(&mut sink.0.inner);
                     let frames = std::mem::take(&mut sink.1.inner.0);
-                    if !send(Report::Progress { t: p.t, t_end: p.t_end, samples, frames }) {
+                    if !w.report(Progress { t: p.t, t_end: p.t_end, samples, frames }) {
                         // The window is gone.
-                        cancel.cancel();
+                        w.cancel_token().cancel();
                     }
                 }
             }
@@ -173,11 +135,11 @@ fn work(scenario: &Scenario, cancel: CancelToken, tx: &Sender<Report>, wake: &dy
         }
     }
     let out = sim.finish();
-    send(Report::Done(Box::new(Done {
+    Done {
         summary: Some(out.summary),
         status: out.status,
         error,
         samples: std::mem::take(&mut sink.0.inner),
         frames: std::mem::take(&mut sink.1.inner.0),
-    })));
+    }
 }

@@ -8,7 +8,8 @@ use offcrane::description::IntegratorChoice;
 use offcrane::model::Drawing;
 use offcrane::{RunStatus, Sample, Scenario, Summary};
 
-use crate::runner::{Done, Report, Worker};
+use crate::jobs::Waker;
+use crate::runner::{Done, RunJob};
 
 /// One run.
 pub struct Run {
@@ -40,7 +41,7 @@ pub struct Run {
     pub error: Option<String>,
     /// Whether its curves are drawn.
     pub shown: bool,
-    worker: Option<Worker>,
+    job: Option<RunJob>,
 }
 
 /// The settings of a scenario that the quick toggles change, in one line.
@@ -75,39 +76,33 @@ impl Run {
 
     /// Asks the run to stop.
     pub fn cancel(&self) {
-        if let Some(w) = &self.worker {
-            w.cancel();
+        if let Some(job) = &self.job {
+            job.cancel();
         }
     }
 
-    /// Takes the worker's reports.
+    /// Takes the worker's reports, and how the run ended once it has.
     pub fn poll(&mut self) {
-        let Some(w) = &self.worker else { return };
-        for r in w.poll() {
-            match r {
-                Report::Progress { t, t_end, samples, frames } => {
-                    self.t = t;
-                    self.t_end = t_end;
-                    self.samples.extend(samples);
-                    self.frames.extend(frames);
-                }
-                Report::Done(done) => {
-                    self.samples.extend(done.samples);
-                    self.frames.extend(done.frames);
-                    if let RunStatus::Cancelled { t_s } | RunStatus::Failed { t_s } = done.status {
-                        self.t = t_s;
-                    } else {
-                        self.t = self.t_end;
-                    }
-                    self.summary = done.summary;
-                    self.status = Some(done.status);
-                    self.error = done.error;
-                    self.wall_s = Some(self.started.elapsed().as_secs_f64());
-                }
-            }
+        let Some(job) = &mut self.job else { return };
+        for p in job.reports() {
+            self.t = p.t;
+            self.t_end = p.t_end;
+            self.samples.extend(p.samples);
+            self.frames.extend(p.frames);
         }
-        if self.status.is_some() {
-            self.worker = None;
+        if let Some(done) = job.finished(Done::failed_to_start) {
+            self.samples.extend(done.samples);
+            self.frames.extend(done.frames);
+            if let RunStatus::Cancelled { t_s } | RunStatus::Failed { t_s } = done.status {
+                self.t = t_s;
+            } else {
+                self.t = self.t_end;
+            }
+            self.summary = done.summary;
+            self.status = Some(done.status);
+            self.error = done.error;
+            self.wall_s = Some(self.started.elapsed().as_secs_f64());
+            self.job = None;
         }
     }
 
@@ -138,11 +133,12 @@ pub struct Runs {
 }
 
 impl Runs {
-    /// Starts `scenario` on a worker thread; `wake` is called when it reports.
-    pub fn start(&mut self, scenario: Scenario, wake: impl Fn() + Send + 'static) {
+    /// Starts `scenario` on a worker thread; `waker` is woken when it
+    /// reports (a run whose thread cannot start is a failed run).
+    pub fn start(&mut self, scenario: Scenario, waker: &Waker) {
         self.next_id += 1;
         let id = self.next_id;
-        let run = Run {
+        let mut run = Run {
             id,
             name: format!("#{id} {}", scenario.case.name),
             settings: settings_text(&scenario),
@@ -156,9 +152,16 @@ impl Runs {
             status: None,
             error: None,
             shown: true,
-            worker: Some(Worker::start(scenario.clone(), wake)),
+            job: None,
             scenario,
         };
+        match crate::runner::start(run.scenario.clone(), waker) {
+            Ok(job) => run.job = Some(job),
+            Err(e) => {
+                let done = Done::failed_to_start(e);
+                (run.status, run.error, run.wall_s) = (Some(done.status), done.error, Some(0.0));
+            }
+        }
         self.list.push(run);
         self.selected = Some(id);
     }
@@ -191,7 +194,7 @@ impl Runs {
             status: Some(done.status),
             error: done.error,
             shown: true,
-            worker: None,
+            job: None,
             scenario,
         });
         self.selected = Some(id);

@@ -10,10 +10,6 @@
 //! stands the crane on a floating installation (`[base.raos]`).
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc::{channel, Receiver, TryRecvError};
-use std::sync::Arc;
-use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use egui::{Color32, Id, RichText, Ui};
@@ -24,11 +20,13 @@ use offcrane::studies::lifts::{self, LiftStatistics, Outcome, PERCENTILES};
 use offcrane::studies::standards::{self, StandardsReport};
 use offcrane::studies::statistics::Gumbel;
 use offcrane::studies::sweep::table::shown;
-use offcrane::{CancelToken, Scenario};
+use offcrane::Scenario;
 use toml::{Table, Value};
 
 use crate::docs::KeyDocs;
 use crate::forms::{Edit, Editor};
+use crate::jobs::{Job, Waker, Worker};
+use crate::tab::{Tab, TabContext};
 
 /// The number of realisations offered.
 pub const DEFAULT_REALISATIONS: usize = 20;
@@ -240,6 +238,11 @@ pub struct Realisations {
 }
 
 impl Realisations {
+    /// Realisations of `scenario` of which none ran, for `error`.
+    pub fn failed(scenario: Scenario, requested: usize, error: String) -> Realisations {
+        Realisations { scenario, requested, outcomes: Vec::new(), cancelled: false, error: Some(error), wall_s: 0.0 }
+    }
+
     /// The statistics of the attempts, the hook load against `capacity`
     /// (N) if given.
     pub fn statistics(&self, capacity: Option<f64>) -> LiftStatistics {
@@ -259,68 +262,53 @@ impl Realisations {
 pub struct RealisationsJob {
     /// Attempts asked for.
     pub n: usize,
-    done: Arc<AtomicUsize>,
-    cancel: CancelToken,
-    rx: Receiver<Realisations>,
-    handle: Option<JoinHandle<()>>,
+    scenario: Scenario,
+    job: Job<Realisations>,
 }
 
 impl RealisationsJob {
     /// Starts `n` attempts of `scenario` on a new thread (the attempts on
-    /// rayon's pool); `wake` is called after each attempt and at the end.
-    pub fn start(scenario: Scenario, n: usize, wake: impl Fn() + Send + Sync + 'static) -> RealisationsJob {
-        let (tx, rx) = channel();
-        let cancel = CancelToken::new();
-        let done = Arc::new(AtomicUsize::new(0));
-        let (token, count) = (cancel.clone(), done.clone());
-        let handle = std::thread::Builder::new()
-            .name("offcrane-realisations".into())
-            .spawn(move || {
-                let started = Instant::now();
-                let progress = |k: usize| {
-                    count.fetch_max(k, Ordering::Relaxed);
-                    wake();
-                };
-                let (outcomes, error) = match lifts::attempts(&scenario, n, &token, &progress) {
-                    Ok(o) => (o, None),
-                    Err(e) => (Vec::new(), Some(e.to_string())),
-                };
-                let _ = tx.send(Realisations {
-                    cancelled: token.is_cancelled(),
-                    scenario,
-                    requested: n,
-                    outcomes,
-                    error,
-                    wall_s: started.elapsed().as_secs_f64(),
-                });
-                wake();
-            })
-            .expect("spawning the realisations thread");
-        RealisationsJob { n, done, cancel, rx, handle: Some(handle) }
+    /// rayon's pool); `waker` is woken after each attempt and at the end.
+    /// The error says that no thread could be made.
+    pub fn start(scenario: Scenario, n: usize, waker: &Waker) -> Result<RealisationsJob, String> {
+        let copy = scenario.clone();
+        let job = Job::spawn("realisations", waker, move |w: &Worker<()>| {
+            let started = Instant::now();
+            let (outcomes, error) = match lifts::attempts(&copy, n, w.cancel_token(), &|k| w.count_to(k)) {
+                Ok(o) => (o, None),
+                Err(e) => (Vec::new(), Some(e.to_string())),
+            };
+            Realisations {
+                cancelled: w.is_cancelled(),
+                scenario: copy,
+                requested: n,
+                outcomes,
+                error,
+                wall_s: started.elapsed().as_secs_f64(),
+            }
+        })?;
+        Ok(RealisationsJob { n, scenario, job })
+    }
+
+    /// The results, once the attempts have ended.
+    pub fn finished(&mut self) -> Option<Realisations> {
+        let (scenario, n) = (&self.scenario, self.n);
+        self.job.finished(|e| Realisations::failed(scenario.clone(), n, e))
     }
 
     /// Attempts finished so far.
     pub fn done(&self) -> usize {
-        self.done.load(Ordering::Relaxed)
+        self.job.done()
     }
 
     /// Asks the attempts to stop (each within one integration step).
     pub fn cancel(&self) {
-        self.cancel.cancel();
+        self.job.cancel();
     }
 
     /// Whether Cancel was pressed.
     pub fn is_cancelled(&self) -> bool {
-        self.cancel.is_cancelled()
-    }
-}
-
-impl Drop for RealisationsJob {
-    fn drop(&mut self) {
-        self.cancel.cancel();
-        if let Some(h) = self.handle.take() {
-            let _ = h.join();
-        }
+        self.job.is_cancelled()
     }
 }
 
@@ -352,23 +340,17 @@ impl CaseStandards {
 /// The standards' figures being computed on their thread.
 struct StandardsJob {
     scenario: Scenario,
-    rx: Receiver<CaseStandards>,
+    job: Job<CaseStandards>,
 }
 
 impl StandardsJob {
     /// Computes [`CaseStandards::compute`] of `scenario` on a new thread;
-    /// `wake` is called when it is done.
-    fn start(scenario: Scenario, wake: impl Fn() + Send + 'static) -> Result<StandardsJob, String> {
-        let (tx, rx) = channel();
+    /// `waker` is woken when it is done.
+    fn start(scenario: Scenario, waker: &Waker) -> Result<StandardsJob, String> {
         let copy = scenario.clone();
-        std::thread::Builder::new()
-            .name("offcrane-standards".into())
-            .spawn(move || {
-                let _ = tx.send(CaseStandards::compute(&copy));
-                wake();
-            })
-            .map_err(|e| format!("the standards' figures could not be computed: no thread ({e})"))?;
-        Ok(StandardsJob { scenario, rx })
+        let job = Job::spawn("standards", waker, move |_: &Worker<()>| CaseStandards::compute(&copy))
+            .map_err(|e| format!("the standards' figures could not be computed: {e}"))?;
+        Ok(StandardsJob { scenario, job })
     }
 }
 
@@ -539,11 +521,29 @@ fn choice_edits(editor: &Editor, table: &str, key: &str, choice: &str) -> Vec<Ed
     edits
 }
 
+impl Tab for SeaView {
+    fn title(&self) -> &'static str {
+        "Sea state"
+    }
+
+    fn poll(&mut self) {
+        SeaView::poll(self);
+    }
+
+    fn busy(&self) -> bool {
+        self.running() || self.standards_pending()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        SeaView::ui(self, ui, cx.editor.as_deref_mut(), cx.docs, cx.waker);
+    }
+}
+
 impl SeaView {
     /// Takes the realisations' results if they have arrived.
     pub fn poll(&mut self) {
-        let Some(job) = &self.job else { return };
-        if let Ok(r) = job.rx.try_recv() {
+        let Some(job) = &mut self.job else { return };
+        if let Some(r) = job.finished() {
             self.result = Some(r);
             self.statistics = None;
             self.job = None;
@@ -599,32 +599,23 @@ impl SeaView {
     }
 
     /// The standards' figures of `scenario` at its sea state's Hs, computed
-    /// on a worker thread whenever the case changes (`wake` is called when
+    /// on a worker thread whenever the case changes (`waker` is woken when
     /// they are ready, so that the window draws them); `None` while they
     /// are being computed ([`SeaView::standards`] is then the last case's).
     /// One computation runs at a time: edits made meanwhile are computed
     /// after it, the last one only.
-    pub fn standards_of(&mut self, scenario: &Scenario, wake: impl Fn() + Send + 'static) -> Option<&CaseStandards> {
-        if let Some(job) = &self.standards_job {
-            match job.rx.try_recv() {
-                Ok(done) => {
-                    self.standards = Some(done);
-                    self.standards_job = None;
-                }
-                Err(TryRecvError::Empty) => {}
-                Err(TryRecvError::Disconnected) => {
-                    self.standards = Some(CaseStandards {
-                        scenario: job.scenario.clone(),
-                        report: Err("the computation of the standards' figures stopped without a result".to_owned()),
-                        took: Duration::ZERO,
-                    });
-                    self.standards_job = None;
-                }
+    pub fn standards_of(&mut self, scenario: &Scenario, waker: &Waker) -> Option<&CaseStandards> {
+        if let Some(job) = &mut self.standards_job {
+            let of = &job.scenario;
+            let lost = |e: String| CaseStandards { scenario: of.clone(), report: Err(e), took: Duration::ZERO };
+            if let Some(done) = job.job.finished(lost) {
+                self.standards = Some(done);
+                self.standards_job = None;
             }
         }
         let current = self.standards.as_ref().is_some_and(|s| s.scenario == *scenario);
         if !current && self.standards_job.is_none() {
-            match StandardsJob::start(scenario.clone(), wake) {
+            match StandardsJob::start(scenario.clone(), waker) {
                 Ok(job) => self.standards_job = Some(job),
                 Err(e) => {
                     self.standards =
@@ -652,13 +643,21 @@ impl SeaView {
 
     /// Starts N realisations of the edited scenario, if it is runnable,
     /// has a sea state, N is valid and none are running.
-    pub fn start(&mut self, editor: Option<&Editor>, wake: impl Fn() + Send + Sync + 'static) -> bool {
+    pub fn start(&mut self, editor: Option<&Editor>, waker: &Waker) -> bool {
         let (Some(scenario), Some(n)) = (editor.and_then(Editor::runnable), self.n()) else { return false };
         if self.job.is_some() || scenario.case.sea.is_none() {
             return false;
         }
-        self.job = Some(RealisationsJob::start(scenario.clone(), n, wake));
-        true
+        match RealisationsJob::start(scenario.clone(), n, waker) {
+            Ok(job) => {
+                self.job = Some(job);
+                true
+            }
+            Err(e) => {
+                self.result = Some(Realisations::failed(scenario.clone(), n, e));
+                false
+            }
+        }
     }
 
     /// The tab.
@@ -667,13 +666,12 @@ impl SeaView {
         ui: &mut Ui,
         editor: Option<&mut Editor>,
         docs: &KeyDocs,
-        wake: impl Fn() + Send + Sync + 'static,
+        waker: &Waker,
     ) {
         let Some(editor) = editor else {
             ui.label("No scenario open: File > Open…, or File > Examples (lc5-sea.toml has a sea state).");
             return;
         };
-        let wake = Arc::new(wake);
         egui::ScrollArea::vertical().id_salt("sea-scroll").show(ui, |ui| {
             if editor.get("sea").is_none() {
                 ui.label(
@@ -701,18 +699,12 @@ impl SeaView {
             egui::CollapsingHeader::new(RichText::new(STANDARDS_HEADER).strong())
                 .id_salt("sea-standards")
                 .default_open(true)
-                .show(ui, |ui| {
-                    let wake = wake.clone();
-                    self.standards_ui(ui, editor.scenario(), move || wake())
-                });
+                .show(ui, |ui| self.standards_ui(ui, editor.scenario(), waker));
             ui.separator();
             egui::CollapsingHeader::new(RichText::new("Realisations: lift attempts").strong())
                 .id_salt("sea-realisations")
                 .default_open(true)
-                .show(ui, |ui| {
-                    let wake = wake.clone();
-                    self.realisations_ui(ui, editor, move || wake())
-                });
+                .show(ui, |ui| self.realisations_ui(ui, editor, waker));
         });
     }
 
@@ -808,7 +800,7 @@ impl SeaView {
 
     /// The standards' figures of the case (computed on their thread) with
     /// the realisations' simulated dynamic factor beside them.
-    fn standards_ui(&mut self, ui: &mut Ui, scenario: Option<&Scenario>, wake: impl Fn() + Send + 'static) {
+    fn standards_ui(&mut self, ui: &mut Ui, scenario: Option<&Scenario>, waker: &Waker) {
         ui.label(
             "EN 13852-1's and API 2C's figures at the sea state's Hs, from the case alone (standards::report, \
              docs/standards.md); the simulated dynamic factor beside them is the realisations' below.",
@@ -817,7 +809,7 @@ impl SeaView {
         // One status line, as high whatever it says, so that the table and
         // what follows do not jump while the figures of an edit are
         // computed.
-        let ready = scenario.map(|sc| self.standards_of(sc, wake).is_some());
+        let ready = scenario.map(|sc| self.standards_of(sc, waker).is_some());
         if ready.is_none() && self.standards.is_none() {
             ui.label("The standards' figures need a case the library accepts (see the message above).");
             return;
@@ -868,7 +860,7 @@ impl SeaView {
         Some(Simulated { mean: df.mean, max: df.max, attempts: df.count, shock_absorber, same_case })
     }
 
-    fn realisations_ui(&mut self, ui: &mut Ui, editor: &Editor, wake: impl Fn() + Send + Sync + 'static) {
+    fn realisations_ui(&mut self, ui: &mut Ui, editor: &Editor, waker: &Waker) {
         ui.label(
             "Each attempt is a whole run of the case with the sea state's seed seed, seed + 1, …: a new sea and a \
              new phase at which the lift starts (docs/sea.md, lift statistics). They run in parallel on a worker \
@@ -905,7 +897,7 @@ impl SeaView {
                         None => r.on_hover_text("run the attempts on a worker thread"),
                     };
                     if r.clicked() {
-                        self.start(Some(editor), wake);
+                        self.start(Some(editor), waker);
                     }
                     if let Some(p) = problem.filter(|_| self.n().is_none()) {
                         ui.label(RichText::new(p).color(Color32::RED));
@@ -1469,6 +1461,8 @@ fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gumbel)], capa
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Arc;
 
     #[test]
     fn formats_and_the_preview_interval() {
@@ -1634,18 +1628,18 @@ mod tests {
         let woken = Arc::new(AtomicUsize::new(0));
         let wake = |w: &Arc<AtomicUsize>| {
             let w = w.clone();
-            move || {
+            Waker::from_fn(move || {
                 w.fetch_add(1, Ordering::Relaxed);
-            }
+            })
         };
         let started = Instant::now();
-        assert!(view.standards_of(&s, wake(&woken)).is_none(), "not computed on the calling thread");
+        assert!(view.standards_of(&s, &wake(&woken)).is_none(), "not computed on the calling thread");
         assert!(started.elapsed() < Duration::from_millis(50), "{:?}", started.elapsed());
         assert!(view.standards_pending());
         let until_ready = |view: &mut SeaView, s: &Scenario, w: &Arc<AtomicUsize>| {
             let t = Instant::now();
             loop {
-                if let Some(done) = view.standards_of(s, wake(w)) {
+                if let Some(done) = view.standards_of(s, &wake(w)) {
                     return done.clone();
                 }
                 assert!(t.elapsed() < Duration::from_secs(120), "timed out");
@@ -1660,7 +1654,7 @@ mod tests {
 
         e.apply(Edit::Text("sea.hs_m".into(), "1.5".into()));
         let edited = e.scenario().unwrap().clone();
-        assert!(view.standards_of(&edited, wake(&woken)).is_none());
+        assert!(view.standards_of(&edited, &wake(&woken)).is_none());
         assert_eq!(view.standards().map(|d| &d.scenario), Some(&s), "the last case's meanwhile");
         let again = until_ready(&mut view, &edited, &woken);
         let report = again.report.unwrap();

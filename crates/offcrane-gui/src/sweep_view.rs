@@ -16,7 +16,6 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc::{channel, Receiver};
 use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime};
 
@@ -29,10 +28,11 @@ use offcrane::studies::sweep::{
     parse_axis, GridAxis, MergeReport, Sweep, SweepError, SweepRequest, MANIFEST_FILE, STATISTICS_FILE, TABLE_FILE,
     TIMESERIES_DIR,
 };
-use offcrane::{CancelToken, Scenario};
+use offcrane::Scenario;
 
-use crate::background::Background;
 use crate::forms::Editor;
+use crate::jobs::{Job, Waker, Worker};
+use crate::tab::{Action, Tab, TabContext};
 use crate::sea_view::{format_peak, peak_unit};
 
 /// The result columns the table shows beside the grid's and the status.
@@ -253,6 +253,13 @@ impl Check {
         let refusal = Refusal { axis: None, realisations: false, message };
         Check { inputs, axis_errors, sweep: Err(refusal), took: CHECK_WAIT, provisional: true }
     }
+
+    /// The check of `inputs` stopped without a verdict (`error`).
+    fn failed(inputs: Inputs, error: String) -> Check {
+        let axis_errors = vec![None; inputs.specs.len()];
+        let refusal = Refusal { axis: None, realisations: false, message: format!("the grid's check: {error}") };
+        Check { inputs, axis_errors, sweep: Err(refusal), took: Duration::ZERO, provisional: false }
+    }
 }
 
 /// How long the window waits for the grid's check before it shows the
@@ -340,6 +347,30 @@ pub struct SweepResult {
 }
 
 impl SweepResult {
+    /// A sweep in `dir` that stopped without its result, for `error`.
+    pub fn lost(dir: &Path, error: String) -> SweepResult {
+        SweepResult {
+            dir: dir.to_path_buf(),
+            keys: Vec::new(),
+            realisations: 0,
+            cases: 0,
+            jobs: 0,
+            kept: 0,
+            to_run: 0,
+            written: 0,
+            failed: 0,
+            cancelled: false,
+            error: Some(error),
+            table: None,
+            statistics: None,
+            wall_s: 0.0,
+            cranes: 0,
+            opened: false,
+            merged: None,
+            kept_timeseries: false,
+        }
+    }
+
     /// The folder `dir` as written, read without running
     /// (`offcrane::studies::sweep::open`), as a result to show; `merged`: the merge
     /// that wrote it.
@@ -377,24 +408,23 @@ pub struct SweepJob {
     pub to_run: usize,
     /// Rows the folder held already.
     pub kept: usize,
-    done: Arc<AtomicUsize>,
-    failed: Arc<AtomicUsize>,
-    work: Background<SweepResult>,
+    failed: usize,
+    work: Job<SweepResult, ()>,
 }
 
 impl SweepJob {
     /// Prepares `dir` for `sweep` (`Sweep::prepare`: fresh, or with
     /// `resume` the folder's complete rows kept) and runs the jobs left on
     /// a new thread (`Sweep::run` on rayon's pool, each run's time series
-    /// kept with `keep_timeseries`, then `Sweep::finish`); `wake` is
-    /// called after each run and at the end. The error is the library's,
+    /// kept with `keep_timeseries`, then `Sweep::finish`); `waker` is
+    /// woken after each run and at the end. The error is the library's,
     /// if the folder cannot be prepared.
     pub fn start(
         sweep: Arc<Sweep>,
         dir: &Path,
         resume: bool,
         keep_timeseries: bool,
-        wake: impl Fn() + Send + Sync + 'static,
+        waker: &Waker,
     ) -> Result<SweepJob, String> {
         let pending: Vec<usize> = sweep
             .prepare(dir, None, resume, keep_timeseries)
@@ -403,33 +433,27 @@ impl SweepJob {
             .iter()
             .map(|j| j.index)
             .collect();
-        let done = Arc::new(AtomicUsize::new(0));
-        let failed = Arc::new(AtomicUsize::new(0));
         let to_run = pending.len();
         let kept = sweep.jobs.len() - to_run;
-        let (count, failures, folder) = (done.clone(), failed.clone(), dir.to_path_buf());
-        let wake = Arc::new(wake);
-        let at_end = wake.clone();
-        let work = Background::spawn(
-            "offcrane-sweep",
-            move |token: &CancelToken| {
+        let folder = dir.to_path_buf();
+        let work = Job::spawn("sweep", waker, move |w: &Worker<()>| {
                 let started = Instant::now();
+                let failures = AtomicUsize::new(0);
+                let token = w.cancel_token();
                 let jobs: Vec<&offcrane::studies::sweep::SweepRun> = pending.iter().map(|&i| &sweep.jobs[i]).collect();
                 let ran = sweep.run(&folder, &jobs, keep_timeseries, token, &|_, f| {
                     if f {
                         failures.fetch_add(1, Ordering::Relaxed);
+                        w.report(());
                     }
-                    count.fetch_add(1, Ordering::Relaxed);
-                    wake();
+                    w.count_one();
                 });
                 let (written, error, table) = match ran {
                     Ok(n) => match sweep.finish(&folder) {
                         Ok(t) => (n, None, Some(t)),
                         Err(e) => (n, Some(e.to_string()), None),
                     },
-                    Err(e) => {
-                        (count.load(Ordering::Relaxed), Some(e.to_string()), Table::read(&folder.join(TABLE_FILE)).ok())
-                    }
+                    Err(e) => (w.counter().load(Ordering::Relaxed), Some(e.to_string()), Table::read(&folder.join(TABLE_FILE)).ok()),
                 };
                 let statistics = (table.is_some() && sweep.realisations > 1)
                     .then(|| Table::read(&folder.join(STATISTICS_FILE)).ok())
@@ -454,21 +478,28 @@ impl SweepJob {
                     merged: None,
                     kept_timeseries: keep_timeseries,
                 }
-            },
-            move || at_end(),
-        )
-        .map_err(|e| format!("the sweep: {e}"))?;
-        Ok(SweepJob { dir: dir.to_path_buf(), to_run, kept, done, failed, work })
+            })
+            .map_err(|e| format!("the sweep: {e}"))?;
+        Ok(SweepJob { dir: dir.to_path_buf(), to_run, kept, failed: 0, work })
+    }
+
+    /// Takes the failures reported, and the result once the sweep has
+    /// ended.
+    pub fn finished(&mut self) -> Option<SweepResult> {
+        self.failed += self.work.reports().len();
+        let dir = &self.dir;
+        self.work.finished(|e| SweepResult::lost(dir, e))
     }
 
     /// Runs finished so far.
     pub fn done(&self) -> usize {
-        self.done.load(Ordering::Relaxed)
+        self.work.done()
     }
 
-    /// Runs finished so far that failed numerically.
+    /// Runs finished so far that failed numerically (as of the last
+    /// [`SweepJob::finished`]).
     pub fn failed(&self) -> usize {
-        self.failed.load(Ordering::Relaxed)
+        self.failed
     }
 
     /// Asks the runs to stop (each within one integration step); the
@@ -490,11 +521,28 @@ impl SweepJob {
     }
 }
 
-/// What the tab asks of the window.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SweepAction {
-    /// Save the case to its file (File > Save), so that the sweep reads it.
-    SaveCase,
+/// The line that says whether the `study` (`sweep`, `study`) reads the
+/// case being edited from its file: the case's errors (red), its unsaved
+/// edits with "Save the case" (orange), or that it reads the file as
+/// saved. Returns whether "Save the case" was clicked.
+pub fn case_file_ui(ui: &mut Ui, editor: &Editor, study: &str) -> bool {
+    let mut save = false;
+    match editor.file_problem(study) {
+        Some(p) => {
+            ui.horizontal_wrapped(|ui| {
+                let red = editor.problem().is_some();
+                ui.label(RichText::new(&p).color(if red { Color32::RED } else { ORANGE }));
+                if !red && ui.button("Save the case").on_hover_text("as File > Save: write the case file").clicked() {
+                    save = true;
+                }
+            });
+        }
+        None => {
+            let study = if study == "sweep" { "The sweep" } else { "The study" };
+            ui.label(format!("{study} reads the case file {} (as saved).", editor.file.display()));
+        }
+    }
+    save
 }
 
 /// What the sweep tab remembers.
@@ -521,14 +569,11 @@ pub struct SweepView {
     pub start_error: Option<String>,
     /// The result column plotted.
     pub plot_column: String,
-    /// The case as last opened or saved: the case file's path and the
-    /// scenario the editor held then.
-    saved: Option<(PathBuf, Option<Scenario>)>,
     /// The case file whose default folder `folder_text` was given.
     folder_for: Option<PathBuf>,
     check: Option<Check>,
     /// A check still running on its thread (a large grid), with its inputs.
-    pending: Option<(Inputs, Receiver<Check>)>,
+    pending: Option<(Inputs, Job<Check>)>,
     keys: Option<(Scenario, Vec<String>)>,
 }
 
@@ -546,7 +591,6 @@ impl Default for SweepView {
             result: None,
             start_error: None,
             plot_column: KEY_COLUMNS[0].into(),
-            saved: None,
             folder_for: None,
             check: None,
             pending: None,
@@ -555,34 +599,31 @@ impl Default for SweepView {
     }
 }
 
+impl Tab for SweepView {
+    fn title(&self) -> &'static str {
+        "Sweep"
+    }
+
+    fn poll(&mut self) {
+        SweepView::poll(self);
+    }
+
+    fn busy(&self) -> bool {
+        // A check's end is seen at a later frame.
+        self.running() || self.checking()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        SweepView::ui(self, ui, cx);
+    }
+}
+
 impl SweepView {
-    /// Records the case of `editor` as the one in its file (after File >
-    /// Open and Save): the sweep reads the file, so it runs only while the
-    /// editor holds this case.
-    pub fn case_saved(&mut self, editor: &Editor) {
-        self.saved = Some((editor.file.clone(), editor.scenario().cloned()));
-    }
-
-    /// Why the case file is not the case being edited, if it is not: the
-    /// case has errors, or edits not saved.
-    pub fn case_problem(&self, editor: &Editor) -> Option<String> {
-        if let Some(p) = editor.problem() {
-            return Some(format!("the case has errors: {p}"));
-        }
-        let same = self.saved.as_ref().is_some_and(|(file, s)| *file == editor.file && s.as_ref() == editor.scenario());
-        (!same).then(|| {
-            format!(
-                "the case has unsaved edits: the sweep reads the case file {}; save the case first",
-                editor.file.display()
-            )
-        })
-    }
-
     /// Takes the sweep's results if they have arrived; after Cancel,
     /// "resume" is ticked, so that Run continues the sweep.
     pub fn poll(&mut self) {
-        let Some(job) = &self.job else { return };
-        if let Some(r) = job.work.try_take() {
+        let Some(job) = &mut self.job else { return };
+        if let Some(r) = job.finished() {
             if r.cancelled {
                 self.resume = true;
             }
@@ -653,16 +694,16 @@ impl SweepView {
         // inputs waits for its end, so that typing into a large grid runs
         // one check at a time.
         let mut busy = false;
-        if let Some((of, rx)) = &self.pending {
-            match rx.try_recv() {
-                Ok(c) => {
-                    if *of == inputs {
+        if let Some((of, job)) = &mut self.pending {
+            let of = of.clone();
+            match job.finished(|e| Check::failed(of.clone(), e)) {
+                Some(c) => {
+                    if of == inputs {
                         self.check = Some(c);
                     }
                     self.pending = None;
                 }
-                Err(std::sync::mpsc::TryRecvError::Empty) => busy = true,
-                Err(std::sync::mpsc::TryRecvError::Disconnected) => self.pending = None,
+                None => busy = true,
             }
         }
         let stale = self.check.as_ref().is_none_or(|c| c.inputs != inputs || c.provisional);
@@ -672,22 +713,14 @@ impl SweepView {
             // Sweep::new reads every grid case and hashes every run: on its
             // own thread, waited for a moment (a small grid is checked by
             // then, as if in line), else shown as being checked.
-            let (tx, rx) = channel();
             let text = self.realisations_text.trim().to_owned();
-            let job = inputs.clone();
-            let spawned = std::thread::Builder::new().name("offcrane-sweep-check".into()).spawn(move || {
-                let _ = tx.send(check(job, &text));
-            });
-            match spawned {
-                Ok(_) => match rx.recv_timeout(CHECK_WAIT) {
-                    Ok(c) => self.check = Some(c),
-                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+            let of = inputs.clone();
+            match Job::spawn("sweep-check", &Waker::default(), move |_: &Worker<()>| check(of, &text)) {
+                Ok(mut job) => match job.wait(CHECK_WAIT, |e| Check::failed(inputs.clone(), e)) {
+                    Some(c) => self.check = Some(c),
+                    None => {
                         self.check = Some(Check::provisional(inputs.clone()));
-                        self.pending = Some((inputs, rx));
-                    }
-                    // The thread ended without a verdict: checked here.
-                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
-                        self.check = Some(check(inputs, self.realisations_text.trim()))
+                        self.pending = Some((inputs, job));
                     }
                 },
                 Err(_) => self.check = Some(check(inputs, self.realisations_text.trim())),
@@ -702,7 +735,7 @@ impl SweepView {
         if self.job.is_some() {
             return Some("a sweep is running".into());
         }
-        if let Some(p) = self.case_problem(editor) {
+        if let Some(p) = editor.file_problem("sweep") {
             return Some(p);
         }
         if let Err(r) = self.sweep(editor) {
@@ -723,13 +756,13 @@ impl SweepView {
 
     /// Starts the sweep, if Run is enabled; the library's message if the
     /// folder cannot be prepared.
-    pub fn start(&mut self, editor: Option<&Editor>, wake: impl Fn() + Send + Sync + 'static) -> bool {
+    pub fn start(&mut self, editor: Option<&Editor>, waker: &Waker) -> bool {
         if self.run_problem(editor).is_some() {
             return false;
         }
         let Some(editor) = editor else { return false };
         let Ok(sweep) = self.sweep(editor) else { return false };
-        match SweepJob::start(sweep, &self.folder(), self.resume, self.keep_timeseries, wake) {
+        match SweepJob::start(sweep, &self.folder(), self.resume, self.keep_timeseries, waker) {
             Ok(job) => {
                 self.job = Some(job);
                 self.start_error = None;
@@ -808,16 +841,11 @@ impl SweepView {
         self.keys.as_ref().map(|(_, k)| k.clone()).unwrap_or_default()
     }
 
-    /// The tab. Returns what it asks of the window (saving the case).
-    pub fn ui(
-        &mut self,
-        ui: &mut Ui,
-        editor: Option<&Editor>,
-        wake: impl Fn() + Send + Sync + 'static,
-    ) -> Option<SweepAction> {
-        let Some(editor) = editor else {
+    /// The tab; "Save the case" asks the window to save it.
+    pub fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
+        let Some(editor) = cx.editor() else {
             ui.label("No scenario open: File > Open…, or File > Examples.");
-            return None;
+            return;
         };
         if self.folder_for.as_deref() != Some(editor.file.as_path()) {
             let old = self.folder_for.as_deref().map(default_folder);
@@ -826,7 +854,7 @@ impl SweepView {
             }
             self.folder_for = Some(editor.file.clone());
         }
-        let mut action = None;
+        let mut save = false;
         egui::ScrollArea::vertical().id_salt("sweep-scroll").show(ui, |ui| {
             ui.heading("Sweep: a grid of cases");
             ui.label(
@@ -836,37 +864,17 @@ impl SweepView {
                  (docs/sweeps.md).",
             );
             ui.add_space(4.0);
-            match self.case_problem(editor) {
-                Some(p) => {
-                    ui.horizontal_wrapped(|ui| {
-                        ui.label(RichText::new(&p).color(if editor.problem().is_some() {
-                            Color32::RED
-                        } else {
-                            ORANGE
-                        }));
-                        if editor.problem().is_none()
-                            && ui.button("Save the case").on_hover_text("as File > Save: write the case file").clicked()
-                        {
-                            action = Some(SweepAction::SaveCase);
-                        }
-                    });
-                }
-                None => {
-                    ui.label(format!("The sweep reads the case file {} (as saved).", editor.file.display()));
-                }
-            }
+            save = case_file_ui(ui, editor, "sweep");
             ui.add_space(4.0);
             self.grid_ui(ui, editor);
             ui.add_space(4.0);
-            self.run_ui(ui, editor, wake);
+            self.run_ui(ui, editor, cx.waker);
             ui.separator();
             self.result_ui(ui);
         });
-        if self.checking() {
-            // The check's end is seen at a later frame.
-            ui.ctx().request_repaint_after(Duration::from_millis(100));
+        if save {
+            cx.ask(Action::SaveCase);
         }
-        action
     }
 
     fn grid_ui(&mut self, ui: &mut Ui, editor: &Editor) {
@@ -1002,7 +1010,7 @@ impl SweepView {
         }
     }
 
-    fn run_ui(&mut self, ui: &mut Ui, editor: &Editor, wake: impl Fn() + Send + Sync + 'static) {
+    fn run_ui(&mut self, ui: &mut Ui, editor: &Editor, waker: &Waker) {
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
                 let (done, failed) = (job.done(), job.failed());
@@ -1031,7 +1039,7 @@ impl SweepView {
                     None => r.on_hover_text("prepare the folder and run the sweep on a worker thread"),
                 };
                 if r.clicked() {
-                    self.start(Some(editor), wake);
+                    self.start(Some(editor), waker);
                 }
                 if let Some(p) = problem.filter(|p| p.contains(TABLE_FILE)) {
                     ui.label(RichText::new(p).color(ORANGE));

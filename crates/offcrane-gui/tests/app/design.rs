@@ -63,7 +63,7 @@ fn run_disabled(h: &Harness<'_, OffcraneApp>) -> bool {
 /// Presses Run the study and waits for its end.
 fn run_study(h: &mut Harness<'_, OffcraneApp>) {
     let app = h.state();
-    let problem = app.design.run_problem(app.editor.as_ref(), None);
+    let problem = app.design.run_problem(app.editor.as_ref());
     assert!(!run_disabled(h), "Run the study is disabled: {problem:?}");
     h.get_by_label(RUN_STUDY).click();
     h.step();

@@ -145,7 +145,7 @@ fn plots_export_as_png_and_svg_with_axis_labels() {
         let label = format!("{} [{}]", spec.title, spec.unit);
         assert!(svg.contains(&label), "{label}");
     }
-    let fig = offcrane_gui::export::plots_figure(&h.state().runs, &h.state().plots.shown_specs()).unwrap();
+    let fig = offcrane_gui::export::plots_figure(&h.state().runs, &h.state().results.plots.shown_specs()).unwrap();
     assert_eq!(fig.panels.len(), 12);
     assert_eq!(fig.panels[0].series.len(), 2, "hoist and luffing tension of the one run");
     std::fs::remove_dir_all(&dir).unwrap();

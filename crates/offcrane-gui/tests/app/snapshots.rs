@@ -147,7 +147,7 @@ fn lc2_run_crane() {
         open(h, "lc2.toml");
         run_to_the_end(h);
         // The crane at 3 s, hanging just after lift-off.
-        h.state_mut().plots.cursor_t = Some(3.0);
+        h.state_mut().results.plots.cursor_t = Some(3.0);
     });
 }
 

@@ -22,8 +22,8 @@ fn scrubbing_draws_the_hook_where_the_time_series_has_it() {
             .set_value_accesskit(target);
         h.step();
         h.step();
-        assert_eq!(h.state().plots.cursor_t, Some(target), "the plots' cursor follows the time line");
-        let (t, drawn) = h.state().crane.drawn.clone().expect("the crane is drawn");
+        assert_eq!(h.state().results.plots.cursor_t, Some(target), "the plots' cursor follows the time line");
+        let (t, drawn) = h.state().results.crane.drawn.clone().expect("the crane is drawn");
         let hook = drawn.hook;
         // The nearest drawing: drawings every 0.02 s.
         assert!((t - target).abs() <= 0.01 + 1e-9, "drawn at {t} for {target}");
@@ -51,25 +51,25 @@ fn scrubbing_draws_the_hook_where_the_time_series_has_it() {
     let lift_off = summary.lift_off_t_s.expect("LC-2 lifts off within 4 s");
     h.get_by_label(&format!("lift-off {lift_off:.3} s")).click_accesskit();
     h.step();
-    assert_eq!(h.state().plots.cursor_t, Some(lift_off), "an event's link goes to its time");
+    assert_eq!(h.state().results.plots.cursor_t, Some(lift_off), "an event's link goes to its time");
 }
 
 /// Play advances the time and stops at the end of the run.
 #[test]
 fn play_runs_to_the_end_and_stops() {
     let mut h = ran("lc2.toml", "0.5");
-    h.state_mut().crane.speed = 5.0;
+    h.state_mut().results.crane.speed = 5.0;
     h.get_by_label("Play").click_accesskit();
     h.step();
-    assert!(h.state().crane.playing);
+    assert!(h.state().results.crane.playing);
     let start = std::time::Instant::now();
-    while h.state().crane.playing {
+    while h.state().results.crane.playing {
         assert!(start.elapsed().as_secs() < 30, "play did not end");
         h.step();
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
     let t_end = h.state().runs.last().unwrap().frames.last().unwrap().t;
-    assert_eq!(h.state().plots.cursor_t, Some(t_end));
+    assert_eq!(h.state().results.plots.cursor_t, Some(t_end));
 }
 
 /// The characteristic view shows the edited crane's parameters and the

@@ -29,6 +29,7 @@ mod convert;
 mod diagnostics;
 mod raw;
 mod read;
+pub mod sea_keys;
 mod write;
 
 use std::fmt;
@@ -49,7 +50,7 @@ pub use diagnostics::{
     check_run, check_time_series, check_work, time_series_rows, RunBoundError, MAX_RK4_STEPS, MAX_TIME_SERIES_ROWS,
 };
 pub use read::MAX_FILE_BYTES;
-pub use write::{case_to_toml, crane_to_toml, to_toml};
+pub use write::{case_to_toml, crane_to_toml, sea_table, to_toml};
 
 /// A scenario read from its files, with the warnings found on the way.
 #[derive(Debug, Clone, PartialEq)]

@@ -405,3 +405,10 @@ mod tests {
         assert_eq!(frequency(1e3), (None, Some(1e3)));
     }
 }
+
+/// The `[sea]` table the writer writes for `state` (a band of
+/// frequencies the reader derives from Tp is left out, as in
+/// [`to_toml`]).
+pub fn sea_table(state: &SeaState) -> toml::Table {
+    toml::Table::try_from(raw_sea(state)).expect("a sea table is always representable in TOML")
+}
