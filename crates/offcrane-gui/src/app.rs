@@ -289,7 +289,18 @@ impl OffcraneApp {
                 });
                 ui.separator();
                 let OffcraneApp {
-                    editor, runs, results, shock_absorber, modes, sea, sweep, design, docs, waker, view, ..
+                    editor,
+                    runs,
+                    results,
+                    shock_absorber,
+                    modes,
+                    sea,
+                    sweep,
+                    design,
+                    docs,
+                    waker,
+                    view,
+                    ..
                 } = self;
                 let tab: &mut dyn Tab = match *view {
                     View::Results => results,

@@ -227,9 +227,10 @@ mod tests {
 
     #[test]
     fn a_job_that_panics_gives_the_lost_result_and_dropping_cancels() {
-        let mut job =
-            Job::spawn("panicking", &Waker::default(), |_: &Worker<()>| -> Result<u32, String> { panic!("on purpose") })
-                .unwrap();
+        let mut job = Job::spawn("panicking", &Waker::default(), |_: &Worker<()>| -> Result<u32, String> {
+            panic!("on purpose")
+        })
+        .unwrap();
         let result = loop {
             if let Some(r) = job.wait(Duration::from_secs(10), Err) {
                 break r;

@@ -376,6 +376,13 @@ pub fn case_to_toml(case: &LoadCase, crane_path: &str) -> String {
     to_text(&raw_case(case, RawCraneRef::File(crane_path.to_string())))
 }
 
+/// The `[sea]` table the writer writes for `state` (a band of
+/// frequencies the reader derives from Tp is left out, as in
+/// [`to_toml`]).
+pub fn sea_table(state: &SeaState) -> toml::Table {
+    toml::Table::try_from(raw_sea(state)).expect("a sea table is always representable in TOML")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -404,11 +411,4 @@ mod tests {
         // Out of the period bound: ω as it is.
         assert_eq!(frequency(1e3), (None, Some(1e3)));
     }
-}
-
-/// The `[sea]` table the writer writes for `state` (a band of
-/// frequencies the reader derives from Tp is left out, as in
-/// [`to_toml`]).
-pub fn sea_table(state: &SeaState) -> toml::Table {
-    toml::Table::try_from(raw_sea(state)).expect("a sea table is always representable in TOML")
 }

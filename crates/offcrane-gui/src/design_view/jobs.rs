@@ -1,0 +1,185 @@
+//! The design tab's worker thread ([`crate::jobs::Job`]): the study's
+//! library computation, then its files.
+
+use super::*;
+
+/// What a finished (or cancelled) study gives.
+#[derive(Debug, Clone)]
+pub enum Found {
+    /// The load chart's rows (a point that could not be judged: its error).
+    LoadChart(Vec<Result<ChartRow, DesignError>>),
+    /// The operability cells.
+    Operability(Vec<Result<OperabilityCell, DesignError>>),
+    /// The sizing study.
+    Sizing(Box<Study>),
+}
+
+/// A finished study.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// The study.
+    pub kind: StudyKind,
+    /// Its result (`None` if it stopped: see `error`).
+    pub found: Option<Found>,
+    /// Why it stopped or its files could not be written.
+    pub error: Option<String>,
+    /// Whether Cancel was pressed (nothing written).
+    pub cancelled: bool,
+    /// The lift or case in words, as in the figures' titles.
+    pub label: String,
+    /// The statistic of the peaks.
+    pub statistic: Statistic,
+    /// Lift attempts per lift judged.
+    pub realisations: usize,
+    /// The folder written.
+    pub dir: PathBuf,
+    /// Runs made.
+    pub runs: usize,
+    /// Wall time, s.
+    pub wall_s: f64,
+}
+
+impl Outcome {
+    /// The outcome of `checked` before it has run: nothing found, no runs.
+    pub fn new(kind: StudyKind, checked: &Checked) -> Outcome {
+        Outcome {
+            kind,
+            found: None,
+            error: None,
+            cancelled: false,
+            label: String::new(),
+            statistic: checked.statistic,
+            realisations: checked.realisations,
+            dir: checked.folder.clone(),
+            runs: 0,
+            wall_s: 0.0,
+        }
+    }
+}
+
+/// A study running on its thread.
+pub struct DesignJob {
+    /// The study.
+    pub kind: StudyKind,
+    /// Roughly how many runs it makes ([`Checked::runs_estimate`]).
+    pub estimate: usize,
+    work: Job<Outcome>,
+    lost: Outcome,
+}
+
+impl DesignJob {
+    /// Prepares the folder (`offcrane::output::prepare_folder`: the
+    /// study's files removed) and runs `checked` over the case file
+    /// `case_file` (whose case is `scenario`) on a new thread, in parallel
+    /// on rayon's pool; the files are written when it ends, unless it was
+    /// cancelled. `waker` is woken at the end (the window draws the
+    /// progress while the study runs, [`Tab::busy`]).
+    pub fn start(checked: Checked, case_file: &Path, scenario: &Scenario, waker: &Waker) -> Result<DesignJob, String> {
+        let kind = match checked.request {
+            Request::LoadChart(_) => StudyKind::LoadChart,
+            Request::Operability(_) => StudyKind::Operability,
+            Request::Sizing(_) => StudyKind::Sizing,
+        };
+        offcrane::output::prepare_folder(&checked.folder, kind.outputs()).map_err(|e| e.to_string())?;
+        let estimate = checked.runs_estimate();
+        let lost = Outcome::new(kind, &checked);
+        let (file, scenario) = (case_file.to_path_buf(), scenario.clone());
+        let work = Job::spawn("design", waker, move |w: &Worker<()>| {
+            let started = Instant::now();
+            let outcome = run(kind, &checked, &file, &scenario, w.cancel_token(), w.counter());
+            Outcome { wall_s: started.elapsed().as_secs_f64(), ..outcome }
+        })
+        .map_err(|e| format!("the study: {e}"))?;
+        Ok(DesignJob { kind, estimate, work, lost })
+    }
+
+    /// The outcome, once the study has ended.
+    pub fn finished(&mut self) -> Option<Outcome> {
+        let lost = &self.lost;
+        self.work.finished(|e| Outcome { error: Some(e), ..lost.clone() })
+    }
+
+    /// Runs finished so far.
+    pub fn done(&self) -> usize {
+        self.work.done()
+    }
+
+    /// Asks the runs to stop (each within one integration step); nothing
+    /// is written.
+    pub fn cancel(&self) {
+        self.work.cancel();
+    }
+
+    /// Whether Cancel was pressed.
+    pub fn is_cancelled(&self) -> bool {
+        self.work.is_cancelled()
+    }
+
+    /// Seconds since it started.
+    pub fn elapsed_s(&self) -> f64 {
+        self.work.elapsed_s()
+    }
+}
+
+/// The study on its thread: the library's computation, then the files.
+pub(super) fn run(
+    kind: StudyKind,
+    checked: &Checked,
+    file: &Path,
+    scenario: &Scenario,
+    cancel: &CancelToken,
+    counter: &AtomicUsize,
+) -> Outcome {
+    let (n, stat, dir) = (checked.realisations, checked.statistic, checked.folder.clone());
+    let mut out = Outcome::new(kind, checked);
+    let case = match CaseTable::read(file) {
+        Ok(case) => case,
+        Err(e) => {
+            out.error = Some(field_error(e.into()));
+            return out;
+        }
+    };
+    let found: Result<Found, String> = match &checked.request {
+        Request::LoadChart(r) => {
+            out.label = scenario.case.name.clone();
+            r.run(&case, cancel, counter).map(Found::LoadChart).map_err(field_error)
+        }
+        Request::Operability(r) => {
+            out.label = design::lift_label(scenario);
+            r.run(&case, cancel, counter).map(Found::Operability).map_err(field_error)
+        }
+        Request::Sizing(r) => {
+            out.label = file.display().to_string();
+            sizing::case_at(&case, r.hs, r.tp).map_err(field_error).and_then(|sc| {
+                r.run(&sc, cancel, counter).map(|s| Found::Sizing(Box::new(s))).map_err(|e| e.to_string())
+            })
+        }
+    };
+    out.runs = counter.load(Ordering::Relaxed);
+    out.cancelled = cancel.is_cancelled();
+    match found {
+        _ if out.cancelled => {}
+        Err(e) => out.error = Some(e),
+        Ok(found) => {
+            let refusal = match &found {
+                Found::LoadChart(rows) => design::refusal(rows),
+                Found::Operability(cells) => design::refusal(cells),
+                Found::Sizing(_) => None,
+            };
+            if let Some(e) = refusal {
+                out.error = Some(e.to_string());
+                return out;
+            }
+            let written = match &found {
+                Found::LoadChart(rows) => write_load_chart(&dir, rows, &out.label, stat, n),
+                Found::Operability(cells) => write_operability(&dir, cells, &out.label, stat, n),
+                Found::Sizing(study) => write_sizing(&dir, study, &out.label),
+            };
+            if let Err(e) = written {
+                out.error = Some(format!("the files could not be written: {e}"));
+            }
+            out.found = Some(found);
+        }
+    }
+    out
+}

@@ -1,0 +1,433 @@
+//! The design tab's widgets: the study's fields, Run with its progress,
+//! and each study's outcome (the load chart, the operability heat map, the
+//! sizing's trials).
+
+use super::*;
+
+impl DesignView {
+    pub(super) fn fields_ui(&mut self, ui: &mut Ui, editor: &Editor) {
+        let sea = editor.scenario().is_some_and(|s| s.case.sea.is_some());
+        egui::Grid::new("design-fields").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
+            let field = |ui: &mut Ui, label: &str, text: &mut String, hint: &str, help: &str| {
+                ui.label(label);
+                ui.add(egui::TextEdit::singleline(text).desired_width(360.0).hint_text(hint))
+                    .on_hover_text(format!("{label}\n{help}"));
+                ui.end_row();
+            };
+            match self.kind {
+                StudyKind::LoadChart => {
+                    field(ui, "radii", &mut self.radii_text, "M, M, …", "working radii, m (boom.radius_m; --radius)");
+                    field(
+                        ui,
+                        "wave heights",
+                        &mut self.chart_hs_text,
+                        "M, M, …",
+                        "significant wave heights Hs, m (sea.hs_m; --hs)",
+                    );
+                    field(
+                        ui,
+                        "peak periods",
+                        &mut self.chart_tp_text,
+                        "the case's",
+                        "peak periods Tp, s (sea.tp_s; --tp); empty: the case's",
+                    );
+                }
+                StudyKind::Operability => {
+                    field(
+                        ui,
+                        "wave heights",
+                        &mut self.operability_hs_text,
+                        "M, M, …",
+                        "significant wave heights Hs, m (sea.hs_m; --hs)",
+                    );
+                    field(
+                        ui,
+                        "peak periods",
+                        &mut self.operability_tp_text,
+                        "S, S, …",
+                        "peak periods Tp, s (sea.tp_s; --tp)",
+                    );
+                }
+                StudyKind::Sizing => {
+                    field(
+                        ui,
+                        "parameters",
+                        &mut self.vary_text,
+                        "s1_N=LO..HI,d2_m=LO..HI,damping=LO..HI",
+                        "the parameters searched and their bounds (--vary): s1_N (precharge S₁, N; S₂ keeps its \
+                         ratio), d2_m (end of the working stroke Δ₂, m), damping (N·s/m); the first is the \
+                         trade-off's axis",
+                    );
+                    if sea {
+                        field(
+                            ui,
+                            "wave height",
+                            &mut self.sizing_hs_text,
+                            "the case's",
+                            "Hs, m (--hs); empty: the case's",
+                        );
+                        field(
+                            ui,
+                            "peak period",
+                            &mut self.sizing_tp_text,
+                            "the case's",
+                            "Tp, s (--tp); empty: the case's",
+                        );
+                    }
+                    field(
+                        ui,
+                        "iterations",
+                        &mut self.iterations_text,
+                        "60",
+                        "most optimiser iterations (--max-iterations)",
+                    );
+                    field(
+                        ui,
+                        "trade-off points",
+                        &mut self.points_text,
+                        "11",
+                        "points of the trade-off line along the first parameter (--trade-off-points)",
+                    );
+                }
+            }
+            if sea {
+                field(
+                    ui,
+                    "realisations",
+                    &mut self.realisations_text,
+                    "20",
+                    "lift attempts per lift judged, seeds from the case's (--realisations)",
+                );
+            } else {
+                ui.label("realisations");
+                ui.label("1: the case has no [sea], every attempt would be the same run");
+                ui.end_row();
+            }
+            field(
+                ui,
+                "statistic",
+                &mut self.statistic_text,
+                "max | pNN | gumbel",
+                "the statistic of the peaks over the attempts (--statistic): max, pNN (e.g. p90; events allowed \
+                 in 1 − NN/100 of the attempts) or gumbel (the most probable largest peak)",
+            );
+            let i = self.kind.index();
+            field(
+                ui,
+                "output folder",
+                &mut self.folders[i],
+                "folder",
+                &format!("the folder of {} (--out)", self.kind.outputs().join(", ")),
+            );
+        });
+    }
+
+    pub(super) fn run_ui(&mut self, ui: &mut Ui, editor: &Editor, waker: &Waker) {
+        let case_problem = editor.file_problem("study");
+        ui.horizontal(|ui| match &self.job {
+            Some(job) => {
+                let done = job.done();
+                let frac = (done as f32 / job.estimate.max(1) as f32).min(1.0);
+                let text = if job.is_cancelled() {
+                    format!("cancelling: {done} runs done")
+                } else {
+                    format!(
+                        "{}: {done} runs of about {} done, {:.0} s",
+                        job.kind.title(),
+                        job.estimate,
+                        job.elapsed_s()
+                    )
+                };
+                ui.add(egui::ProgressBar::new(frac).desired_width(420.0).text(text));
+                if ui.button("Cancel").on_hover_text("stop the runs; nothing is written").clicked() {
+                    job.cancel();
+                }
+            }
+            None => {
+                let problem = self.run_problem(Some(editor));
+                let r = ui.add_enabled(problem.is_none(), egui::Button::new(RUN_STUDY));
+                let r = match &problem {
+                    Some(p) => r.on_disabled_hover_text(format!("disabled: {p}")),
+                    None => r.on_hover_text("run the study on a worker thread and write its files"),
+                };
+                if r.clicked() {
+                    self.start(Some(editor), waker);
+                }
+                match (&problem, editor.scenario().and_then(|s| self.checked(s).ok())) {
+                    (Some(p), _) if case_problem.is_none() => {
+                        ui.label(RichText::new(p).color(Color32::RED));
+                    }
+                    (None, Some(c)) => {
+                        ui.label(format!("about {} lift attempts", c.runs_estimate()));
+                    }
+                    _ => {}
+                }
+            }
+        });
+        if let Some(e) = &self.start_error {
+            ui.label(RichText::new(e).color(Color32::RED));
+        }
+    }
+}
+
+/// A study's outcome: what was written, then its result.
+pub(super) fn outcome_ui(ui: &mut Ui, o: &Outcome) {
+    if o.cancelled {
+        ui.label(
+            RichText::new(format!("Cancelled after {} runs: nothing written in {}.", o.runs, o.dir.display()))
+                .color(ORANGE),
+        );
+        return;
+    }
+    if let Some(e) = &o.error {
+        ui.label(RichText::new(e).color(Color32::RED));
+    }
+    if o.found.is_some() && o.error.is_none() {
+        ui.label(format!(
+            "{} lift attempts, each lift judged by the {} of {}; wrote {} in {}",
+            o.runs,
+            o.statistic.name(),
+            o.realisations,
+            o.kind.outputs().join(", "),
+            o.dir.display()
+        ))
+        .on_hover_text(format!("{:.1} s of wall time", o.wall_s));
+    }
+    match &o.found {
+        Some(Found::LoadChart(rows)) => chart_ui(ui, rows),
+        Some(Found::Operability(cells)) => operability_ui(ui, cells),
+        Some(Found::Sizing(study)) => sizing_ui(ui, study),
+        None => {}
+    }
+}
+
+/// A mass in tonnes to one decimal, "–" for none.
+pub(super) fn tonnes(kg: Option<f64>) -> String {
+    kg.map(|m| format!("{:.1}", m / 1e3)).unwrap_or_else(|| "–".into())
+}
+
+/// The load chart: SWL against Hs per radius (working and locked, the
+/// standard's markers, the static SWL), then its table.
+pub(super) fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
+    let ok: Vec<&ChartRow> = rows.iter().filter_map(|r| r.as_ref().ok()).collect();
+    let mut radii: Vec<f64> = ok.iter().map(|r| r.radius_m).collect();
+    radii.sort_by(f64::total_cmp);
+    radii.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    for (k, &r) in radii.iter().enumerate() {
+        ui.strong(format!("working radius {r} m"));
+        let static_t = ok.iter().find(|x| (x.radius_m - r).abs() < 1e-9).map_or(0.0, |x| x.static_swl_kg / 1e3);
+        // Room above the static SWL for the legend.
+        Plot::new(("design-chart", k))
+            .height(PLOT_HEIGHT)
+            .x_axis_label("significant wave height Hs (m)")
+            .y_axis_label("safe working load (t)")
+            .legend(Legend::default().position(Corner::RightTop))
+            .include_y(0.0)
+            .include_y(1.6 * static_t)
+            .show(ui, |plot| {
+                for (sa, colour, label, std_label, shape) in [
+                    (
+                        true,
+                        WORKING,
+                        "simulated, shock absorber working",
+                        "EN 13852-1 SWL/ψ, working",
+                        MarkerShape::Circle,
+                    ),
+                    (false, LOCKED, "simulated, shock absorber locked", "EN 13852-1 SWL/ψ, locked", MarkerShape::Cross),
+                ] {
+                    let mut pts: Vec<&&ChartRow> =
+                        ok.iter().filter(|x| (x.radius_m - r).abs() < 1e-9 && x.shock_absorber == sa).collect();
+                    pts.sort_by(|a, b| a.hs_m.total_cmp(&b.hs_m));
+                    let line: Vec<[f64; 2]> = pts.iter().map(|x| [x.hs_m, x.point.swl_kg / 1e3]).collect();
+                    plot.line(Line::new(label, PlotPoints::from(line.clone())).color(colour));
+                    plot.points(Points::new(label, line).radius(2.5).color(colour));
+                    let std: Vec<[f64; 2]> =
+                        pts.iter().filter_map(|x| x.standard_swl_kg.map(|m| [x.hs_m, m / 1e3])).collect();
+                    if !std.is_empty() {
+                        plot.points(Points::new(std_label, std).shape(shape).radius(5.0).filled(false).color(colour));
+                    }
+                }
+                plot.hline(
+                    HLine::new("static SWL", static_t).color(STATIC).width(2.0).style(LineStyle::dashed_loose()),
+                );
+            });
+    }
+    ui.add_space(4.0);
+    egui::Grid::new("design-chart-table").striped(true).show(ui, |ui| {
+        for h in [
+            "radius (m)",
+            "Hs (m)",
+            "Tp (s)",
+            "shock absorber",
+            "static SWL (t)",
+            "SWL (t)",
+            "EN 13852-1 (t)",
+            "governs",
+        ] {
+            ui.strong(h);
+        }
+        ui.end_row();
+        for r in rows {
+            match r {
+                Ok(r) => {
+                    ui.label(format!("{}", r.radius_m));
+                    ui.label(format!("{}", r.hs_m));
+                    ui.label(format!("{}", r.tp_s));
+                    ui.label(if r.shock_absorber { "working" } else { "locked" });
+                    ui.label(tonnes(Some(r.static_swl_kg)));
+                    ui.label(tonnes(Some(r.point.swl_kg)));
+                    ui.label(tonnes(r.standard_swl_kg));
+                    match r.governing() {
+                        Some((name, margin)) if r.point.fails_at_kg.is_some() => {
+                            ui.label(format!("{name} ({:+.2} % just above)", 100.0 * margin))
+                        }
+                        _ => ui.label("the static SWL"),
+                    };
+                }
+                Err(e) => {
+                    ui.label(RichText::new(e.to_string()).color(Color32::RED));
+                }
+            }
+            ui.end_row();
+        }
+    });
+}
+
+/// The operability heat map: Hs upwards, Tp across, each cell coloured by
+/// its least margin as the figure colours it, with its verdict, margin and
+/// governing criterion, and every criterion on hover.
+pub(super) fn operability_ui(ui: &mut Ui, cells: &[Result<OperabilityCell, DesignError>]) {
+    for e in cells.iter().filter_map(|c| c.as_ref().err()) {
+        ui.label(RichText::new(e.to_string()).color(Color32::RED));
+    }
+    let ok: Vec<&OperabilityCell> = cells.iter().filter_map(|c| c.as_ref().ok()).collect();
+    let distinct = |v: Vec<f64>| {
+        let mut v = v;
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        v
+    };
+    let tp = distinct(ok.iter().map(|c| c.tp_s).collect());
+    let hs = distinct(ok.iter().map(|c| c.hs_m).collect());
+    ui.strong("least margin of the criteria (< 0: fails), the one that governs named");
+    egui::Grid::new("design-operability").spacing([2.0, 2.0]).show(ui, |ui| {
+        for &h in hs.iter().rev() {
+            ui.label(format!("Hs {h} m"));
+            for &t in &tp {
+                let cell = ok.iter().find(|c| (c.hs_m - h).abs() < 1e-9 && (c.tp_s - t).abs() < 1e-9);
+                let Some(c) = cell else {
+                    ui.label("");
+                    continue;
+                };
+                let a = &c.assessment;
+                let v = if a.failure.is_some() {
+                    -1.0
+                } else {
+                    a.governing().map_or(f64::NAN, |g| g.margin.clamp(-1.0, 1.0))
+                };
+                let [r, g, b] = OPERABILITY_SCALE.rgb(v, (-1.0, 1.0));
+                let text = operability_cell_text(c);
+                let mut hover = format!("Hs {h} m, Tp {t} s: {}\n", if a.pass() { "pass" } else { "fail" });
+                for k in &a.criteria {
+                    hover.push_str(&format!(
+                        "{}: {:.4e} of {:.4e}, margin {:+.3}{}\n",
+                        k.name,
+                        k.value,
+                        k.limit,
+                        k.margin,
+                        if k.pass { "" } else { " (fails)" }
+                    ));
+                }
+                if let Some((seed, m)) = &a.failure {
+                    hover.push_str(&format!("seed {seed} failed: {m}"));
+                }
+                egui::Frame::new().fill(Color32::from_rgb(r, g, b)).show(ui, |ui| {
+                    ui.set_min_size(CELL);
+                    ui.centered_and_justified(|ui| {
+                        ui.label(RichText::new(text).color(Color32::BLACK)).on_hover_text(hover);
+                    });
+                });
+            }
+            ui.end_row();
+        }
+        ui.label("");
+        for &t in &tp {
+            ui.label(format!("Tp {t} s"));
+        }
+        ui.end_row();
+    });
+}
+
+/// The sizing study: the scenario's absorber and the optimum, the SWL
+/// gained, and the trade-off of peak and stroke against the first
+/// parameter.
+pub(super) fn sizing_ui(ui: &mut Ui, study: &Study) {
+    let s = &study.sizing;
+    let show = |e: &SizingTrial| e.describe(&s.ranges);
+    egui::Grid::new("design-sizing").num_columns(2).show(ui, |ui| {
+        ui.strong("scenario's absorber");
+        ui.label(show(&s.original));
+        ui.end_row();
+        ui.strong("optimum");
+        ui.label(show(&s.optimum));
+        ui.end_row();
+        ui.strong("SWL at the case's radius and sea");
+        ui.label(match (study.swl_original_kg, study.swl_optimum_kg, study.swl_gained_kg()) {
+            (Some(a), Some(b), Some(d)) => {
+                format!("{} t to {} t ({:+.1} t)", tonnes(Some(a)), tonnes(Some(b)), d / 1e3)
+            }
+            _ => "– (the crane has no [capacity])".into(),
+        });
+        ui.end_row();
+        ui.strong("search");
+        ui.label(format!("{} parameter sets, {}", s.evaluations.len(), s.method));
+        ui.end_row();
+    });
+    let p0 = s.ranges[0].parameter;
+    let (f, unit) = p0.shown_in();
+    let x_label = format!("{} ({unit})", p0.name());
+    let ok: Vec<&SizingTrial> = study.trade_off.iter().filter(|e| e.hoist_peak_N.is_some()).collect();
+    let marks =
+        [("optimum", &s.optimum, MarkerShape::Circle), ("scenario's absorber", &s.original, MarkerShape::Cross)];
+    ui.columns(2, |cols| {
+        Plot::new("design-trade-off-peak")
+            .height(PLOT_HEIGHT)
+            .x_axis_label(x_label.clone())
+            .y_axis_label("hoist rope peak (kN)")
+            .legend(Legend::default().position(Corner::RightBottom))
+            .show(&mut cols[0], |plot| {
+                let pts: Vec<[f64; 2]> =
+                    ok.iter().map(|e| [e.x[0] * f, e.hoist_peak_N.unwrap_or(f64::NAN) / 1e3]).collect();
+                plot.line(Line::new("scan", PlotPoints::from(pts)).color(WORKING));
+                for (label, e, shape) in marks {
+                    if let Some(h) = e.hoist_peak_N {
+                        plot.points(
+                            Points::new(label, vec![[e.x[0] * f, h / 1e3]]).shape(shape).radius(5.0).color(LOCKED),
+                        );
+                    }
+                }
+            });
+        Plot::new("design-trade-off-stroke")
+            .height(PLOT_HEIGHT)
+            .x_axis_label(x_label)
+            .y_axis_label("peak stroke (m)")
+            .legend(Legend::default().position(Corner::RightTop))
+            .include_y(0.0)
+            .include_y(1.6 * s.optimum.stroke_limit_m)
+            .show(&mut cols[1], |plot| {
+                let pts: Vec<[f64; 2]> = ok.iter().filter_map(|e| e.stroke_m.map(|v| [e.x[0] * f, v])).collect();
+                plot.line(Line::new("scan", PlotPoints::from(pts)).color(WORKING));
+                plot.hline(
+                    HLine::new("limit Δmax − Δsafe", s.optimum.stroke_limit_m)
+                        .color(STATIC)
+                        .width(2.0)
+                        .style(LineStyle::dashed_loose()),
+                );
+                for (label, e, shape) in marks {
+                    if let Some(v) = e.stroke_m {
+                        plot.points(Points::new(label, vec![[e.x[0] * f, v]]).shape(shape).radius(5.0).color(LOCKED));
+                    }
+                }
+            });
+    });
+}

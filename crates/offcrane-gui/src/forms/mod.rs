@@ -1,0 +1,384 @@
+//! The scenario editor: the scenario's self-contained TOML form
+//! (`offcrane::scenario::to_toml`, crane inline) held as a TOML table and
+//! shown as nested groups of fields. Every edit re-reads the whole text
+//! with `parse_scenario` and `Scenario::validate`; the library's message is
+//! shown beside the field whose dotted key it names, and the scenario is
+//! runnable only while there is none.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+use egui::{Color32, RichText, Ui};
+use offcrane::scenario::{parse_scenario, to_toml};
+use offcrane::Scenario;
+use toml::{Table, Value};
+
+use crate::docs::KeyDocs;
+
+mod form;
+#[cfg(test)]
+mod tests;
+
+pub use form::{case_file_ui, SEA_TABLES};
+
+/// Why the edited scenario is refused: the library's key and message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    /// Dotted key path named by the library, if any.
+    pub field: Option<String>,
+    /// The rule broken and the value.
+    pub message: String,
+    /// The whole error line as the library displays it.
+    pub display: String,
+}
+
+/// One step of a dotted key path.
+#[derive(Debug, Clone, PartialEq)]
+enum Seg {
+    Key(String),
+    Index(usize),
+}
+
+fn parse_path(path: &str) -> Vec<Seg> {
+    let mut segs = Vec::new();
+    for part in path.split('.') {
+        let mut it = part.split('[');
+        if let Some(key) = it.next() {
+            segs.push(Seg::Key(key.to_owned()));
+        }
+        for idx in it {
+            if let Ok(i) = idx.trim_end_matches(']').parse() {
+                segs.push(Seg::Index(i));
+            }
+        }
+    }
+    segs
+}
+
+fn child<'a>(v: &'a mut Value, seg: &Seg) -> Option<&'a mut Value> {
+    match (v, seg) {
+        (Value::Table(t), Seg::Key(k)) => t.get_mut(k),
+        (Value::Array(a), Seg::Index(i)) => a.get_mut(*i),
+        _ => None,
+    }
+}
+
+/// An edit made in the form, applied after the frame's widgets.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Edit {
+    /// The text of a number or string field changed.
+    Text(String, String),
+    /// A value set (boolean, choice).
+    Set(String, Value),
+    /// A key or array element removed.
+    Remove(String),
+    /// An element appended to an array.
+    Push(String, Value),
+}
+
+/// The scenario being edited.
+pub struct Editor {
+    table: Table,
+    /// The case file's path, for messages (and a crane file named by path).
+    pub file: PathBuf,
+    /// Texts of the number and string fields, by dotted path.
+    texts: HashMap<String, String>,
+    /// Number fields whose text is not a number.
+    bad_numbers: BTreeMap<String, String>,
+    scenario: Option<Scenario>,
+    error: Option<FieldError>,
+    warnings: Vec<String>,
+    /// The TOML view's text while it is shown (`None`: the forms).
+    toml_text: Option<String>,
+    toml_error: Option<String>,
+    /// The scenario as its file holds it (when opened or last saved), if
+    /// the library accepted it then.
+    saved: Option<Scenario>,
+}
+
+/// The TOML text of a table.
+fn table_text(table: &Table) -> String {
+    toml::to_string(table).unwrap_or_default()
+}
+
+/// The text a number field starts with.
+fn number_text(v: &Value) -> Option<String> {
+    match v {
+        Value::Integer(i) => Some(i.to_string()),
+        Value::Float(f) => Some(f.to_string()),
+        _ => None,
+    }
+}
+
+/// A term of a motion series, for "add term".
+fn new_term(key: &str) -> Option<Value> {
+    let amplitude = match key {
+        "surge" | "sway" | "heave" => "amplitude_m",
+        "roll" | "pitch" | "yaw" => "amplitude_deg",
+        _ => return None,
+    };
+    let mut t = Table::new();
+    t.insert(amplitude.into(), Value::Float(0.0));
+    t.insert("period_s".into(), Value::Float(10.0));
+    t.insert("phase_rad".into(), Value::Float(0.0));
+    Some(Value::Table(t))
+}
+
+/// The RAO files of `[vessel.raos]` and `[base.raos]` in `table`, which
+/// the library keeps by their absolute paths, named relative to the folder
+/// of the case file `file` when they lie in it (as the case file itself
+/// names them; `app::keep_rao_files` turns them absolute again when the
+/// case is saved elsewhere).
+fn relative_rao_files(table: &mut Table, file: &Path) {
+    let Some(folder) = file.parent().map(|p| if p.as_os_str().is_empty() { Path::new(".") } else { p }) else {
+        return;
+    };
+    let Ok(folder) = folder.canonicalize() else { return };
+    for frame in ["vessel", "base"] {
+        let Some(Value::Table(raos)) = table.get_mut(frame).and_then(|f| f.get_mut("raos")) else { continue };
+        let Some(Value::String(path)) = raos.get("file") else { continue };
+        let Ok(full) = Path::new(path).canonicalize() else { continue };
+        if let Ok(rest) = full.strip_prefix(&folder) {
+            raos.insert("file".into(), Value::String(rest.display().to_string()));
+        }
+    }
+}
+
+impl Editor {
+    /// An editor on `scenario`, read from (or to be saved as) `file`.
+    pub fn new(scenario: &Scenario, file: &Path) -> Self {
+        let mut table: Table = toml::from_str(&to_toml(scenario)).expect("to_toml writes valid TOML");
+        relative_rao_files(&mut table, file);
+        let mut editor = Editor {
+            table,
+            file: file.to_owned(),
+            texts: HashMap::new(),
+            bad_numbers: BTreeMap::new(),
+            scenario: None,
+            error: None,
+            warnings: Vec::new(),
+            toml_text: None,
+            toml_error: None,
+            saved: None,
+        };
+        editor.revalidate();
+        editor.saved = editor.scenario.clone();
+        editor
+    }
+
+    /// Records that the file holds the case as it is now (after a save
+    /// to [`Editor::file`]).
+    pub fn mark_saved(&mut self) {
+        self.saved = self.scenario.clone();
+    }
+
+    /// Why the case file is not the case being edited, for a `study`
+    /// (`sweep`, `study`) that reads the file: the case has errors, or
+    /// edits not saved.
+    pub fn file_problem(&self, study: &str) -> Option<String> {
+        if let Some(p) = self.problem() {
+            return Some(format!("the case has errors: {p}"));
+        }
+        (self.saved.is_none() || self.saved != self.scenario).then(|| {
+            format!(
+                "the case has unsaved edits: the {study} reads the case file {}; save the case first",
+                self.file.display()
+            )
+        })
+    }
+
+    /// Re-reads the edited text with the library.
+    fn revalidate(&mut self) {
+        let text = table_text(&self.table);
+        self.warnings.clear();
+        match parse_scenario(&text, &self.file) {
+            Ok(loaded) => match loaded.scenario.validate() {
+                Ok(more) => {
+                    self.warnings = loaded.warnings;
+                    self.warnings.extend(more);
+                    self.scenario = Some(loaded.scenario);
+                    self.error = None;
+                }
+                Err(e) => {
+                    self.scenario = None;
+                    self.error = Some(FieldError {
+                        field: Some(e.key.clone()),
+                        message: e.message.clone(),
+                        display: e.to_string(),
+                    });
+                }
+            },
+            Err(e) => {
+                self.scenario = None;
+                self.error =
+                    Some(FieldError { field: e.field.clone(), message: e.message.clone(), display: e.to_string() });
+            }
+        }
+    }
+
+    /// The edited scenario, if the library accepts it.
+    pub fn scenario(&self) -> Option<&Scenario> {
+        self.scenario.as_ref()
+    }
+
+    /// The scenario if it can be run: accepted, and no field holds text
+    /// that is not a number.
+    pub fn runnable(&self) -> Option<&Scenario> {
+        if self.bad_numbers.is_empty() && self.toml_error.is_none() {
+            self.scenario.as_ref()
+        } else {
+            None
+        }
+    }
+
+    /// The library's error, if it refuses the edited scenario.
+    pub fn error(&self) -> Option<&FieldError> {
+        self.error.as_ref()
+    }
+
+    /// Why the scenario cannot be run, in one line.
+    pub fn problem(&self) -> Option<String> {
+        if let Some((path, msg)) = self.bad_numbers.iter().next() {
+            return Some(format!("{path}: {msg}"));
+        }
+        if let Some(e) = &self.toml_error {
+            return Some(e.clone());
+        }
+        self.error.as_ref().map(|e| e.display.clone())
+    }
+
+    /// The library's warnings on the accepted scenario.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The case table as edited (the case's keys with its crane inline).
+    pub fn table(&self) -> &Table {
+        &self.table
+    }
+
+    /// The value at a dotted path.
+    pub fn get(&self, path: &str) -> Option<&Value> {
+        let segs = parse_path(path);
+        let (first, rest) = segs.split_first()?;
+        let Seg::Key(k) = first else { return None };
+        let mut v = self.table.get(k)?;
+        for seg in rest {
+            v = match (v, seg) {
+                (Value::Table(t), Seg::Key(k)) => t.get(k)?,
+                (Value::Array(a), Seg::Index(i)) => a.get(*i)?,
+                _ => return None,
+            };
+        }
+        Some(v)
+    }
+
+    fn get_mut(&mut self, segs: &[Seg]) -> Option<&mut Value> {
+        let (first, rest) = segs.split_first()?;
+        let Seg::Key(k) = first else { return None };
+        let mut v = self.table.get_mut(k)?;
+        for seg in rest {
+            v = child(v, seg)?;
+        }
+        Some(v)
+    }
+
+    /// Applies one edit and re-validates. A number field's text that is
+    /// not a number keeps the last value and marks the field.
+    pub fn apply(&mut self, edit: Edit) {
+        match edit {
+            Edit::Text(path, text) => {
+                let old = self.get(&path).cloned();
+                self.texts.insert(path.clone(), text.clone());
+                let new = match old {
+                    Some(Value::String(_)) => Some(Value::String(text)),
+                    Some(Value::Integer(_)) | Some(Value::Float(_)) => {
+                        let t = text.trim();
+                        match (t.parse::<i64>(), t.parse::<f64>()) {
+                            (Ok(i), _) if matches!(old, Some(Value::Integer(_))) => Some(Value::Integer(i)),
+                            (_, Ok(f)) => Some(Value::Float(f)),
+                            _ => {
+                                self.bad_numbers.insert(path.clone(), format!("not a number: {t:?}"));
+                                None
+                            }
+                        }
+                    }
+                    _ => None,
+                };
+                if let Some(v) = new {
+                    self.bad_numbers.remove(&path);
+                    self.set_value(&path, v);
+                }
+            }
+            Edit::Set(path, v) => {
+                self.texts.clear();
+                self.bad_numbers.clear();
+                self.set_value(&path, v);
+            }
+            Edit::Remove(path) => {
+                self.texts.clear();
+                self.bad_numbers.clear();
+                let mut segs = parse_path(&path);
+                if let Some(last) = segs.pop() {
+                    let parent = if segs.is_empty() { None } else { self.get_mut(&segs) };
+                    match (parent, last) {
+                        (None, Seg::Key(k)) if segs.is_empty() => {
+                            self.table.remove(&k);
+                        }
+                        (Some(Value::Table(t)), Seg::Key(k)) => {
+                            t.remove(&k);
+                        }
+                        (Some(Value::Array(a)), Seg::Index(i)) if i < a.len() => {
+                            a.remove(i);
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            Edit::Push(path, v) => {
+                self.texts.clear();
+                self.bad_numbers.clear();
+                if let Some(Value::Array(a)) = self.get_mut(&parse_path(&path)) {
+                    a.push(v);
+                }
+            }
+        }
+        // The TOML view, if shown, follows edits made elsewhere (the quick toggles).
+        if self.toml_text.is_some() {
+            self.toml_text = Some(table_text(&self.table));
+            self.toml_error = None;
+        }
+        self.revalidate();
+    }
+
+    /// Sets the value at `path`, creating the key (and tables on the way)
+    /// if missing.
+    fn set_value(&mut self, path: &str, v: Value) {
+        fn set_in(t: &mut Table, segs: &[Seg], v: Value) {
+            match segs {
+                [Seg::Key(k)] => {
+                    t.insert(k.clone(), v);
+                }
+                [Seg::Key(k), Seg::Index(i), rest @ ..] => {
+                    if let Some(Value::Array(a)) = t.get_mut(k) {
+                        if rest.is_empty() {
+                            if *i < a.len() {
+                                a[*i] = v;
+                            }
+                        } else if let Some(Value::Table(e)) = a.get_mut(*i) {
+                            set_in(e, rest, v);
+                        }
+                    }
+                }
+                [Seg::Key(k), rest @ ..] if !rest.is_empty() => {
+                    let e = t.entry(k.clone()).or_insert_with(|| Value::Table(Table::new()));
+                    if let Value::Table(e) = e {
+                        set_in(e, rest, v);
+                    }
+                }
+                _ => {}
+            }
+        }
+        set_in(&mut self.table, &parse_path(path), v);
+    }
+}
