@@ -69,24 +69,26 @@ pub struct DesignJob {
 
 impl DesignJob {
     /// Prepares the folder (`offcrane::output::prepare_folder`: the
-    /// study's files removed) and runs `checked` over the case file
-    /// `case_file` (whose case is `scenario`) on a new thread, in parallel
-    /// on rayon's pool; the files are written when it ends, unless it was
-    /// cancelled. `waker` is woken at the end (the window draws the
-    /// progress while the study runs, [`Tab::busy`]).
-    pub fn start(checked: Checked, case_file: &Path, scenario: &Scenario, waker: &Waker) -> Result<DesignJob, String> {
+    /// study's files removed), records there the case `case` (the case as
+    /// edited, whose scenario is `scenario`; `CaseTable::write_record`:
+    /// `case.toml`) and runs `checked` over it on a new thread, in
+    /// parallel on rayon's pool; the files are written when it ends,
+    /// unless it was cancelled. `waker` is woken at the end (the window
+    /// draws the progress while the study runs, [`Tab::busy`]).
+    pub fn start(checked: Checked, case: CaseTable, scenario: &Scenario, waker: &Waker) -> Result<DesignJob, String> {
         let kind = match checked.request {
             Request::LoadChart(_) => StudyKind::LoadChart,
             Request::Operability(_) => StudyKind::Operability,
             Request::Sizing(_) => StudyKind::Sizing,
         };
         offcrane::output::prepare_folder(&checked.folder, kind.outputs()).map_err(|e| e.to_string())?;
+        case.write_record(&checked.folder).map_err(|e| e.to_string())?;
         let estimate = checked.runs_estimate();
         let lost = Outcome::new(kind, &checked);
-        let (file, scenario) = (case_file.to_path_buf(), scenario.clone());
+        let scenario = scenario.clone();
         let work = Job::spawn("design", waker, move |w: &Worker<()>| {
             let started = Instant::now();
-            let outcome = run(kind, &checked, &file, &scenario, w.cancel_token(), w.counter());
+            let outcome = run(kind, &checked, &case, &scenario, w.cancel_token(), w.counter());
             Outcome { wall_s: started.elapsed().as_secs_f64(), ..outcome }
         })
         .map_err(|e| format!("the study: {e}"))?;
@@ -125,32 +127,25 @@ impl DesignJob {
 pub(super) fn run(
     kind: StudyKind,
     checked: &Checked,
-    file: &Path,
+    case: &CaseTable,
     scenario: &Scenario,
     cancel: &CancelToken,
     counter: &AtomicUsize,
 ) -> Outcome {
     let (n, stat, dir) = (checked.realisations, checked.statistic, checked.folder.clone());
     let mut out = Outcome::new(kind, checked);
-    let case = match CaseTable::read(file) {
-        Ok(case) => case,
-        Err(e) => {
-            out.error = Some(field_error(e.into()));
-            return out;
-        }
-    };
     let found: Result<Found, String> = match &checked.request {
         Request::LoadChart(r) => {
             out.label = scenario.case.name.clone();
-            r.run(&case, cancel, counter).map(Found::LoadChart).map_err(field_error)
+            r.run(case, cancel, counter).map(Found::LoadChart).map_err(field_error)
         }
         Request::Operability(r) => {
             out.label = design::lift_label(scenario);
-            r.run(&case, cancel, counter).map(Found::Operability).map_err(field_error)
+            r.run(case, cancel, counter).map(Found::Operability).map_err(field_error)
         }
         Request::Sizing(r) => {
-            out.label = file.display().to_string();
-            sizing::case_at(&case, r.hs, r.tp).map_err(field_error).and_then(|sc| {
+            out.label = case.path.display().to_string();
+            sizing::case_at(case, r.hs, r.tp).map_err(field_error).and_then(|sc| {
                 r.run(&sc, cancel, counter).map(|s| Found::Sizing(Box::new(s))).map_err(|e| e.to_string())
             })
         }

@@ -13,8 +13,9 @@
 //!   trade-off of peak and stroke against the first parameter, and the SWL
 //!   gained ([`sizing::study`]).
 //!
-//! The studies read the case file as saved (as the sweep tab does), with
-//! the fields of the tab as the CLI's flags; the fields are checked by the
+//! The studies run the case as edited (as the sweep tab does: the file's
+//! keys with the edits, saved or not, recorded in the study's folder as
+//! `case.toml`), with the fields of the tab as the CLI's flags; the fields are checked by the
 //! library's rules as they are typed ([`design::check_values`],
 //! [`design::check_judging`], [`sizing::parse_ranges`],
 //! [`sizing::check_bounds`]), and Run is disabled with the message until
@@ -401,10 +402,7 @@ impl DesignView {
         };
         let need_capacity = || match scenario.crane.capacity {
             Some(_) => Ok(()),
-            None => Err(format!(
-                "the crane \"{}\" has no [capacity] (its SWL against radius and limits; docs/scenario.md)",
-                scenario.crane.name
-            )),
+            None => Err(DesignError::NoCapacity(scenario.crane.name.clone()).to_string()),
         };
         let request = match self.kind {
             StudyKind::LoadChart => {
@@ -469,13 +467,13 @@ impl DesignView {
     }
 
     /// Why Run is disabled, if it is: no case, a study running, the case
-    /// not as saved (`Editor::file_problem`), or a field's message.
+    /// with errors (`Editor::study_problem`), or a field's message.
     pub fn run_problem(&self, editor: Option<&Editor>) -> Option<String> {
         let Some(editor) = editor else { return Some("no scenario open".into()) };
         if self.job.is_some() {
             return Some("a study is running".into());
         }
-        if let Some(p) = editor.file_problem("study") {
+        if let Some(p) = editor.study_problem() {
             return Some(p);
         }
         let Some(scenario) = editor.scenario() else { return Some("the case has errors".into()) };
@@ -489,7 +487,7 @@ impl DesignView {
         }
         let Some((editor, scenario)) = editor.and_then(|e| e.scenario().map(|s| (e, s))) else { return false };
         let Ok(checked) = self.checked(scenario) else { return false };
-        match DesignJob::start(checked, &editor.file, scenario, waker) {
+        match DesignJob::start(checked, editor.case_table(), scenario, waker) {
             Ok(job) => {
                 self.job = Some(job);
                 self.start_error = None;

@@ -123,7 +123,7 @@ impl DesignView {
     }
 
     pub(super) fn run_ui(&mut self, ui: &mut Ui, editor: &Editor, waker: &Waker) {
-        let case_problem = editor.file_problem("study");
+        let case_problem = editor.study_problem();
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
                 let done = job.done();

@@ -105,6 +105,7 @@ impl Editor {
             if changed {
                 match toml::from_str::<Table>(text) {
                     Ok(t) => {
+                        self.given = t.clone();
                         self.table = t;
                         self.toml_error = None;
                         self.revalidate();
@@ -118,26 +119,31 @@ impl Editor {
     }
 }
 
-/// The line that says whether the `study` (`sweep`, `study`) reads the
-/// case being edited from its file: the case's errors (red), its unsaved
-/// edits with "Save the case" (orange), or that it reads the file as
-/// saved. Returns whether "Save the case" was clicked.
+/// The line that says which case the `study` (`sweep`, `study`) runs: the
+/// case as edited, whose folder records it as `case.toml` (its errors in
+/// red instead, if it has any); with edits the file does not hold, "Save
+/// the case" (as File > Save). Returns whether that was clicked.
 pub fn case_file_ui(ui: &mut Ui, editor: &Editor, study: &str) -> bool {
     let mut save = false;
-    match editor.file_problem(study) {
-        Some(p) => {
-            ui.horizontal_wrapped(|ui| {
-                let red = editor.problem().is_some();
-                ui.label(RichText::new(&p).color(if red { Color32::RED } else { ORANGE }));
-                if !red && ui.button("Save the case").on_hover_text("as File > Save: write the case file").clicked() {
-                    save = true;
-                }
-            });
-        }
-        None => {
-            let study = if study == "sweep" { "The sweep" } else { "The study" };
-            ui.label(format!("{study} reads the case file {} (as saved).", editor.file.display()));
-        }
+    let record = CaseTable::RECORD_FILE;
+    let file = editor.file.display();
+    if let Some(p) = editor.study_problem() {
+        ui.label(RichText::new(p).color(Color32::RED));
+    } else if editor.unsaved() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(
+                RichText::new(format!(
+                    "The {study} runs the case as edited, with edits not saved to {file}; its folder records the case \
+                 as {record}."
+                ))
+                .color(ORANGE),
+            );
+            if ui.button("Save the case").on_hover_text("as File > Save: write the case file").clicked() {
+                save = true;
+            }
+        });
+    } else {
+        ui.label(format!("The {study} runs the case as in {file}; its folder records the case as {record}."));
     }
     save
 }

@@ -9,7 +9,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
 use egui::{Color32, RichText, Ui};
-use offcrane::scenario::{parse_scenario, to_toml};
+use offcrane::scenario::{parse_scenario, to_toml, CaseTable};
 use offcrane::Scenario;
 use toml::{Table, Value};
 
@@ -94,11 +94,42 @@ pub struct Editor {
     /// The scenario as its file holds it (when opened or last saved), if
     /// the library accepted it then.
     saved: Option<Scenario>,
+    /// The case file's keys as the file gives them (its crane inline),
+    /// with the edits made since: the case the studies run
+    /// ([`Editor::case_table`]). Unlike the forms' table, it leaves out
+    /// what the file leaves out, so that a value the reader derives from
+    /// another key (the band of frequencies from Tp, the integrator from
+    /// the element counts) follows a study's change of that key as it does
+    /// in the file.
+    given: Table,
 }
 
 /// The TOML text of a table.
 fn table_text(table: &Table) -> String {
     toml::to_string(table).unwrap_or_default()
+}
+
+/// The value at the keys `keys` of `t`, if present.
+fn value_at<'a>(t: &'a Table, keys: &[&str]) -> Option<&'a Value> {
+    let (first, rest) = keys.split_first()?;
+    rest.iter().try_fold(t.get(*first)?, |v, k| v.as_table()?.get(*k))
+}
+
+/// The table at the keys `keys` of `t` (`t` itself for none), if it is one.
+fn table_at_mut<'a>(t: &'a mut Table, keys: &[&str]) -> Option<&'a mut Table> {
+    keys.iter().try_fold(t, |t, k| t.get_mut(*k)?.as_table_mut())
+}
+
+/// The case file `file`'s keys as it gives them, its crane file's keys
+/// put in as `[crane]` when it names one; `None` if either cannot be read.
+fn given_table(file: &Path) -> Option<Table> {
+    let mut table = CaseTable::read(file).ok()?.table;
+    if let Some(Value::String(crane)) = table.get("crane") {
+        let path = file.parent().unwrap_or(Path::new("")).join(crane);
+        let crane = CaseTable::read(&path).ok()?.table;
+        table.insert("crane".into(), Value::Table(crane));
+    }
+    Some(table)
 }
 
 /// The text a number field starts with.
@@ -160,31 +191,77 @@ impl Editor {
             toml_text: None,
             toml_error: None,
             saved: None,
+            given: Table::new(),
         };
+        editor.given = given_table(file).unwrap_or_else(|| editor.table.clone());
         editor.revalidate();
         editor.saved = editor.scenario.clone();
         editor
     }
 
     /// Records that the file holds the case as it is now (after a save
-    /// to [`Editor::file`]).
+    /// to [`Editor::file`], which writes the forms' table).
     pub fn mark_saved(&mut self) {
         self.saved = self.scenario.clone();
+        self.given = self.table.clone();
     }
 
-    /// Why the case file is not the case being edited, for a `study`
-    /// (`sweep`, `study`) that reads the file: the case has errors, or
-    /// edits not saved.
-    pub fn file_problem(&self, study: &str) -> Option<String> {
-        if let Some(p) = self.problem() {
-            return Some(format!("the case has errors: {p}"));
+    /// Why a study cannot run the case: its errors.
+    pub fn study_problem(&self) -> Option<String> {
+        self.problem().map(|p| format!("the case has errors: {p}"))
+    }
+
+    /// Whether the case has edits its file does not hold.
+    pub fn unsaved(&self) -> bool {
+        self.saved.is_none() || self.saved != self.scenario
+    }
+
+    /// The case as edited, for a study: the file's keys as it gives them
+    /// with the edits made since (not yet validated), standing at the
+    /// case file's path (for the files it names).
+    pub fn case_table(&self) -> CaseTable {
+        CaseTable { table: self.given.clone(), path: self.file.clone() }
+    }
+
+    /// Carries the edit at the dotted `path` of the forms' table into the
+    /// file's keys: the value now at `path` (a whole array for an edit
+    /// inside one; the whole table or array where the file's keys lack
+    /// one on the way), or its removal.
+    fn mirror(&mut self, path: &str) {
+        let mut segs = parse_path(path);
+        if let Some(i) = segs.iter().position(|s| matches!(s, Seg::Index(_))) {
+            segs.truncate(i);
         }
-        (self.saved.is_none() || self.saved != self.scenario).then(|| {
-            format!(
-                "the case has unsaved edits: the {study} reads the case file {}; save the case first",
-                self.file.display()
-            )
-        })
+        let keys: Vec<&str> = segs
+            .iter()
+            .filter_map(|s| match s {
+                Seg::Key(k) => Some(k.as_str()),
+                Seg::Index(_) => None,
+            })
+            .collect();
+        let k = (1..=keys.len()).find(|&k| value_at(&self.given, &keys[..k]).is_none()).unwrap_or(keys.len());
+        if k == 0 {
+            return;
+        }
+        let (parent, last) = (&keys[..k - 1], keys[k - 1]);
+        let value = value_at(&self.table, &keys[..k]).cloned();
+        let Some(t) = table_at_mut(&mut self.given, parent) else {
+            // The file has another kind of value on the way: the whole top
+            // key as the forms have it.
+            match value_at(&self.table, &keys[..1]).cloned() {
+                Some(v) => self.given.insert(keys[0].to_owned(), v),
+                None => self.given.remove(keys[0]),
+            };
+            return;
+        };
+        match value {
+            Some(v) => {
+                t.insert(last.to_owned(), v);
+            }
+            None => {
+                t.remove(last);
+            }
+        }
     }
 
     /// Re-reads the edited text with the library.
@@ -286,6 +363,9 @@ impl Editor {
     /// Applies one edit and re-validates. A number field's text that is
     /// not a number keeps the last value and marks the field.
     pub fn apply(&mut self, edit: Edit) {
+        let path = match &edit {
+            Edit::Text(p, _) | Edit::Set(p, _) | Edit::Remove(p) | Edit::Push(p, _) => p.clone(),
+        };
         match edit {
             Edit::Text(path, text) => {
                 let old = self.get(&path).cloned();
@@ -343,6 +423,7 @@ impl Editor {
                 }
             }
         }
+        self.mirror(&path);
         // The TOML view, if shown, follows edits made elsewhere (the quick toggles).
         if self.toml_text.is_some() {
             self.toml_text = Some(table_text(&self.table));

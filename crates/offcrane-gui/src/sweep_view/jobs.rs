@@ -6,8 +6,8 @@ use super::*;
 /// What the check depends on.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Inputs {
-    pub(super) file: PathBuf,
-    pub(super) modified: Option<SystemTime>,
+    /// The case as edited ([`Editor::case_table`]).
+    pub(super) case: CaseTable,
     pub(super) specs: Vec<String>,
     pub(super) realisations: Option<usize>,
 }
@@ -75,9 +75,8 @@ pub(super) fn check(inputs: Inputs, realisations_text: &str) -> Check {
         }),
         (Ok(axes), Some(r)) => {
             let copy = axes.clone();
-            CaseTable::read(&inputs.file)
-                .map_err(SweepError::from)
-                .and_then(|case| SweepRequest { axes, realisations: r }.sweep(&case, &|_, _| {}))
+            SweepRequest { axes, realisations: r }
+                .sweep(&inputs.case, &|_, _| {})
                 .map(Arc::new)
                 .map_err(|e| Refusal::of(&e, &copy))
         }
@@ -195,13 +194,16 @@ pub struct SweepJob {
 
 impl SweepJob {
     /// Prepares `dir` for `sweep` (`Sweep::prepare`: fresh, or with
-    /// `resume` the folder's complete rows kept) and runs the jobs left on
+    /// `resume` the folder's complete rows kept), records there the case
+    /// `case` the sweep was made of (`CaseTable::write_record`:
+    /// `case.toml`), and runs the jobs left on
     /// a new thread (`Sweep::run` on rayon's pool, each run's time series
     /// kept with `keep_timeseries`, then `Sweep::finish`); `waker` is
     /// woken after each run and at the end. The error is the library's,
-    /// if the folder cannot be prepared.
+    /// if the folder cannot be prepared or the record written.
     pub fn start(
         sweep: Arc<Sweep>,
+        case: &CaseTable,
         dir: &Path,
         resume: bool,
         keep_timeseries: bool,
@@ -214,6 +216,7 @@ impl SweepJob {
             .iter()
             .map(|j| j.index)
             .collect();
+        case.write_record(dir).map_err(|e| e.to_string())?;
         let to_run = pending.len();
         let kept = sweep.jobs.len() - to_run;
         let folder = dir.to_path_buf();

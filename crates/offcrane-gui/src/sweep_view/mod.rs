@@ -4,9 +4,9 @@
 //! (`Sweep::new`: every grid case read by the case reader, on a thread of
 //! its own so that a large grid does not hold the window; the tab waits
 //! for it a moment, and shows "checking the grid" if it takes longer),
-//! with the realisations per case and an output folder. The sweep reads the case
-//! file as saved, so a case with unsaved edits is not run until it is
-//! saved. Run prepares the folder (`Sweep::prepare`, fresh or resumed),
+//! with the realisations per case and an output folder. The sweep runs the
+//! case as edited (`Editor::case_table`: the file's keys with the edits,
+//! saved or not) and records it in the folder (`case.toml`). Run prepares the folder (`Sweep::prepare`, fresh or resumed),
 //! runs the jobs on a worker thread (`Sweep::run`, in parallel on rayon's
 //! pool, one row appended per finished run) with progress and Cancel, and
 //! ends the sweep (`Sweep::finish`: the sorted table and, with two or more
@@ -17,7 +17,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
-use std::time::{Duration, Instant, SystemTime};
+use std::time::{Duration, Instant};
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
@@ -315,7 +315,7 @@ impl Tab for SweepView {
             ui.heading("Sweep: a grid of cases");
             ui.label(
                 "Every combination of the axes' values (the last axis varying fastest), each grid case the case \
-                 file with its values set, read and checked by the library; each case in its realisations. The \
+                 as edited with its values set, read and checked by the library; each case in its realisations. The \
                  runs go in parallel on a worker thread into the folder's sweep.csv, as offcrane sweep writes it \
                  (docs/sweeps.md).",
             );
@@ -381,9 +381,9 @@ impl SweepView {
         PathBuf::from(self.folder_text.trim())
     }
 
-    /// The sweep of the grid as typed over the editor's case file, checked
-    /// by the library (again when an axis, the realisations or the case
-    /// file change); the library's refusal otherwise.
+    /// The sweep of the grid as typed over the case as edited, checked by
+    /// the library (again when an axis, the realisations or the case
+    /// change); the library's refusal otherwise.
     pub fn sweep(&mut self, editor: &Editor) -> Result<Arc<Sweep>, Refusal> {
         self.checked(editor).sweep.clone()
     }
@@ -400,8 +400,7 @@ impl SweepView {
 
     fn checked(&mut self, editor: &Editor) -> &Check {
         let inputs = Inputs {
-            file: editor.file.clone(),
-            modified: std::fs::metadata(&editor.file).and_then(|m| m.modified()).ok(),
+            case: editor.case_table(),
             specs: self.axes.iter().map(AxisText::spec).collect(),
             realisations: self.realisations(editor),
         };
@@ -451,7 +450,7 @@ impl SweepView {
         if self.job.is_some() {
             return Some("a sweep is running".into());
         }
-        if let Some(p) = editor.file_problem("sweep") {
+        if let Some(p) = editor.study_problem() {
             return Some(p);
         }
         if let Err(r) = self.sweep(editor) {
@@ -478,7 +477,7 @@ impl SweepView {
         }
         let Some(editor) = editor else { return false };
         let Ok(sweep) = self.sweep(editor) else { return false };
-        match SweepJob::start(sweep, &self.folder(), self.resume, self.keep_timeseries, waker) {
+        match SweepJob::start(sweep, &editor.case_table(), &self.folder(), self.resume, self.keep_timeseries, waker) {
             Ok(job) => {
                 self.job = Some(job);
                 self.start_error = None;

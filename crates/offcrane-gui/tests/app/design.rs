@@ -114,6 +114,9 @@ fn a_load_chart_is_the_librarys_and_its_csv_the_clis() {
     }
     assert!(shows(&h, "working radius 22 m"));
     assert!(o.runs > 0 && shows(&h, &format!("{} lift attempts", o.runs)));
+    // The folder records the case it ran, which reads to the case opened.
+    let record = offcrane::load_scenario(&out.join(CaseTable::RECORD_FILE)).unwrap().scenario;
+    assert!(Some(&record) == h.state().editor.as_ref().unwrap().scenario(), "case.toml is the case studied");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -150,10 +150,10 @@ fn a_grid_runs_into_the_table_the_library_reads_back() {
 
 /// A key the reader refuses and a value that breaks a rule show the
 /// library's message beside their axis and disable Run; a text that is
-/// not an axis shows `parse_axis`'s; a case with unsaved edits is not
-/// swept until it is saved ("Save the case", as File > Save).
+/// not an axis shows `parse_axis`'s; a case with unsaved edits is swept
+/// as edited, and "Save the case" (as File > Save) is offered.
 #[test]
-fn bad_keys_and_unsaved_edits_disable_run() {
+fn bad_keys_disable_run_and_unsaved_edits_are_offered_a_save() {
     let mut h = sweep_tab("lc2.toml");
     let dir = temp("bad");
     std::fs::create_dir_all(&dir).unwrap();
@@ -192,16 +192,42 @@ fn bad_keys_and_unsaved_edits_disable_run() {
     h.get_by_label("2 cases × 1 realisation = 2 runs");
     assert!(!run_disabled(&h));
 
-    // An edit of the case: the file is not the case edited any more.
+    // An edit of the case: swept as edited, the file offered a save.
     set_field(&mut h, "run.t_end_s", "5");
-    assert!(shows(&h, "the case has unsaved edits: the sweep reads the case file"));
-    assert!(run_disabled(&h));
+    assert!(shows(&h, "The sweep runs the case as edited, with edits not saved to"));
+    assert!(!run_disabled(&h));
     h.get_by_label("Save the case").click();
     h.step();
     h.step();
     assert_eq!(offcrane::load_scenario(&case).unwrap().scenario.case.run.t_end, 5.0);
-    assert!(!shows(&h, "unsaved edits"));
+    assert!(!shows(&h, "edits not saved"));
+    assert!(shows(&h, "The sweep runs the case as in"));
     assert!(!run_disabled(&h));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A case edited and not saved is swept as edited: the folder records it
+/// (`case.toml`, which reads to the edited case), its table is the
+/// library's sweep of that record, and the case file is left as it was.
+#[test]
+fn an_unsaved_edit_is_swept_and_the_folder_records_the_case() {
+    let mut h = sweep_tab("lc2.toml");
+    let dir = temp("unsaved");
+    std::fs::create_dir_all(&dir).unwrap();
+    set_field(&mut h, "output folder", dir.join("out").to_str().unwrap());
+    set_field(&mut h, "run.t_end_s", "4");
+    let specs = ["load.mass_kg=12000,18000"];
+    type_axes(&mut h, &specs);
+    run_sweep(&mut h);
+    let r = h.state().sweep.result.clone().unwrap();
+    assert_eq!((r.written, r.error.clone()), (2, None));
+    let record = dir.join("out").join(CaseTable::RECORD_FILE);
+    let recorded = offcrane::load_scenario(&record).unwrap().scenario;
+    assert_eq!(recorded.case.run.t_end, 4.0, "the edit is in the record");
+    assert!(Some(&recorded) == h.state().editor.as_ref().unwrap().scenario(), "the record is the edited case");
+    assert_eq!(offcrane::load_scenario(&example("lc2.toml")).unwrap().scenario.case.run.t_end, 12.0);
+    let table = std::fs::read_to_string(dir.join("out").join(TABLE_FILE)).unwrap();
+    assert_eq!(table, library_sweep(&record, &specs, &dir.join("library")), "the library's sweep of the record");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -151,6 +151,62 @@ impl CaseTable {
         Self::parse(&to_toml(scenario), path)
     }
 
+    /// The name of the record of the case a study ran, in its folder
+    /// ([`CaseTable::write_record`]).
+    pub const RECORD_FILE: &'static str = "case.toml";
+
+    /// The keys of a case file that name a file, relative to the case
+    /// file's folder or absolute: the crane file, the RAO tables, the
+    /// wave record.
+    pub const FILE_KEYS: [&'static str; 4] = ["crane", "vessel.raos.file", "base.raos.file", "sea.record"];
+
+    /// The case as a file elsewhere would give it: each file it names by a
+    /// relative path ([`CaseTable::FILE_KEYS`]) named by its absolute path
+    /// (from this case file's folder), so that it reads the same files
+    /// from any folder.
+    pub fn with_absolute_files(&self) -> CaseTable {
+        let folder = match self.path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let folder = folder.canonicalize().unwrap_or(folder);
+        let mut table = self.table.clone();
+        for key in Self::FILE_KEYS {
+            let mut parts = key.split('.').peekable();
+            let mut t = &mut table;
+            while let Some(part) = parts.next() {
+                if parts.peek().is_none() {
+                    if let Some(toml::Value::String(f)) = t.get_mut(part) {
+                        if Path::new(f.as_str()).is_relative() {
+                            *f = folder.join(&*f).display().to_string();
+                        }
+                    }
+                    break;
+                }
+                match t.get_mut(part) {
+                    Some(toml::Value::Table(inner)) => t = inner,
+                    _ => break,
+                }
+            }
+        }
+        CaseTable { table, path: self.path.clone() }
+    }
+
+    /// Writes the case into the folder `dir` as [`CaseTable::RECORD_FILE`]
+    /// (its files named by absolute paths,
+    /// [`CaseTable::with_absolute_files`]), so that a study's folder says
+    /// which case it ran, and `offcrane run` reads that file to the same
+    /// case. Returns the file's path.
+    pub fn write_record(&self, dir: &Path) -> Result<PathBuf, crate::output::OutputError> {
+        let path = dir.join(Self::RECORD_FILE);
+        let text = toml::to_string(&self.with_absolute_files().table).map_err(|e| crate::output::OutputError {
+            path: path.clone(),
+            reason: format!("cannot write the case as TOML: {e}"),
+        })?;
+        crate::output::write_file(&path, text.as_bytes())?;
+        Ok(path)
+    }
+
     /// The case itself, read and validated as [`load_scenario`] reads its
     /// file.
     pub fn scenario(&self) -> Result<Loaded, ScenarioError> {
@@ -436,6 +492,30 @@ impl Scenario {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A case's record names its files by absolute paths and reads, from
+    /// another folder, to the same scenario as the case file (LC-5: its
+    /// crane file and RAO table named relative to `examples/`).
+    #[test]
+    fn a_record_reads_to_the_case_from_another_folder() {
+        let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        // Canonical, so that both name the RAO table by the same path.
+        let file = examples.join("lc5-sea.toml").canonicalize().unwrap();
+        let case = CaseTable::read(&file).unwrap();
+        assert!(matches!(case.table.get("crane"), Some(toml::Value::String(c)) if Path::new(c).is_relative()));
+        let dir = std::env::temp_dir().join(format!("offcrane-record-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let written = case.write_record(&dir).unwrap();
+        assert_eq!(written, dir.join(CaseTable::RECORD_FILE));
+        let record = CaseTable::read(&written).unwrap();
+        let raos = record.table["vessel"]["raos"]["file"].as_str().unwrap();
+        assert!(Path::new(raos).is_absolute(), "{raos}");
+        let same = load_scenario(&written).unwrap().scenario == load_scenario(&file).unwrap().scenario;
+        assert!(same, "the record reads to another scenario than {}", file.display());
+        let absolute = record.with_absolute_files();
+        assert_eq!(absolute.table, record.table, "absolute paths are kept");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn display_forms() {
