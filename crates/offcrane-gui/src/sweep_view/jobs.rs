@@ -12,6 +12,15 @@ pub(super) struct Inputs {
     pub(super) realisations: Option<usize>,
 }
 
+/// An axis's own message beside its fields: the library's rule, without
+/// the CLI's `--grid KEY=…` before it (the fields show the axis).
+pub fn axis_message(e: SweepError) -> String {
+    match e {
+        SweepError::Spec { message, .. } => message,
+        e => e.to_string(),
+    }
+}
+
 /// The library's verdict on the grid as typed.
 pub(super) struct Check {
     pub(super) inputs: Inputs,
@@ -29,7 +38,7 @@ impl Check {
     /// "Being checked" for `inputs`: each axis's own message, and no sweep
     /// yet.
     pub(super) fn provisional(inputs: Inputs) -> Check {
-        let axis_errors = inputs.specs.iter().map(|s| parse_axis(s).err().map(|e| e.to_string())).collect();
+        let axis_errors = inputs.specs.iter().map(|s| parse_axis(s).err().map(axis_message)).collect();
         let message = "checking the grid: every grid case is being read…".to_owned();
         let refusal = Refusal { axis: None, realisations: false, message };
         Check { inputs, axis_errors, sweep: Err(refusal), took: CHECK_WAIT, provisional: true }
@@ -52,7 +61,7 @@ pub(super) const CHECK_WAIT: Duration = Duration::from_millis(300);
 pub(super) fn check(inputs: Inputs, realisations_text: &str) -> Check {
     let started = Instant::now();
     let parsed: Vec<Result<GridAxis, String>> =
-        inputs.specs.iter().map(|s| parse_axis(s).map_err(|e| e.to_string())).collect();
+        inputs.specs.iter().map(|s| parse_axis(s).map_err(axis_message)).collect();
     let axis_errors: Vec<Option<String>> = parsed.iter().map(|p| p.as_ref().err().cloned()).collect();
     let sweep = match (parsed.into_iter().collect::<Result<Vec<GridAxis>, String>>(), inputs.realisations) {
         (Err(_), _) => Err(Refusal {

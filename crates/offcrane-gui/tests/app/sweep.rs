@@ -184,7 +184,8 @@ fn bad_keys_disable_run_and_unsaved_edits_are_offered_a_save() {
     assert!(run_disabled(&h));
 
     set_field(&mut h, "axis 1 values", "12000,");
-    let message = parse_axis("load.mass_kg=12000,").unwrap_err().to_string();
+    let message = offcrane_gui::sweep_view::axis_message(parse_axis("load.mass_kg=12000,").unwrap_err());
+    assert_eq!(message, "a value is empty", "the library's rule, without the CLI's --grid");
     h.get_by_label(&message);
     assert!(run_disabled(&h));
 
