@@ -248,7 +248,8 @@ impl OffcraneApp {
         let ctx = ui.ctx().clone();
         self.waker = Waker::new(&ctx);
         self.runs.poll();
-        let mut busy = false;
+        // An export's progress moves like a tab's job.
+        let mut busy = self.export.busy();
         for view in View::ALL {
             let tab = self.tab(view);
             tab.poll();

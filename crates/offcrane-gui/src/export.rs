@@ -368,7 +368,6 @@ impl Exports {
                 job.cancel();
             }
         });
-        ui.ctx().request_repaint_after(std::time::Duration::from_millis(100));
         None
     }
 }
