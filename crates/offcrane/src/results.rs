@@ -9,6 +9,9 @@ use serde::Serialize;
 use crate::model::{Landing, TwoBlockTrip};
 use crate::output::{self, OutputError};
 
+pub mod keys;
+pub use keys::{summary_key, Quantity, SUMMARY_KEYS};
+
 /// One row of the time series.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
@@ -212,6 +215,13 @@ pub static COLUMNS: [Column; COLUMN_COUNT] = [
         value: |s| s.deck_z,
     },
 ];
+
+impl Column {
+    /// The column as a [`Quantity`] (its name, unit and description).
+    pub fn quantity(&self) -> Quantity {
+        Quantity { name: self.name, unit: self.unit, description: self.description }
+    }
+}
 
 /// The CSV header: the column names of [`COLUMNS`] joined by commas.
 pub fn csv_header() -> String {
@@ -569,7 +579,9 @@ impl SummaryPeaks {
 
 /// The summary of a run: `summary.json` holds it, with the standards'
 /// factors beside it for a case in a sea state
-/// ([`crate::studies::standards::RunReport`]).
+/// ([`crate::studies::standards::RunReport`]). Its keys, with their units
+/// and descriptions, are [`SUMMARY_KEYS`] (a new field needs its entry
+/// there: a test compares the two).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)] // units in field names: N for newton
 pub struct Summary {
@@ -647,9 +659,10 @@ pub struct Summary {
 /// How a front end shows the value of a result key (a summary key, a
 /// column of a sweep's or a lift's table, a peak of its statistics): the
 /// unit shown, the factor from the key's own SI unit to it and the
-/// decimals. Read off the unit the key's name ends in: `_N_m` is shown in
-/// kN·m to 1 decimal, `_N` in kN to 2, `_m` in m to 4, a key without a
-/// unit (a factor, a count) to 4. The one rule for every table and view.
+/// decimals. Made from the key's unit in its table ([`Quantity::shown`]),
+/// never from its name: N·m is shown in kN·m to 1 decimal, N in kN to 2,
+/// m in m to 4, a key without a unit (a factor, a count) to 4. The one
+/// rule for every table, view and figure.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Shown {
     /// The unit shown, e.g. `kN`; `–` for none.
@@ -661,40 +674,52 @@ pub struct Shown {
 }
 
 impl Shown {
-    /// How a value in the SI unit `unit` is shown (`N·m`, `N`, `m`, `m/s`,
-    /// `s`; anything else as a number without a unit).
+    /// How a value in the SI unit `unit` is shown: N·m in kN·m, N in kN,
+    /// N/m in kN/m; m, m/s, s, kg, Hz, deg and rad/s as they are; anything
+    /// else (empty: no unit) as a number without a unit.
     pub fn for_unit(unit: &str) -> Shown {
         let (unit, scale, decimals) = match unit {
             "N·m" => ("kN·m", 1e-3, 1),
             "N" => ("kN", 1e-3, 2),
+            "N/m" => ("kN/m", 1e-3, 1),
             "m" => ("m", 1.0, 4),
             "m/s" => ("m/s", 1.0, 4),
             "s" => ("s", 1.0, 4),
+            "kg" => ("kg", 1.0, 1),
+            "Hz" => ("Hz", 1.0, 4),
+            "deg" => ("deg", 1.0, 4),
+            "rad/s" => ("rad/s", 1.0, 4),
             _ => ("–", 1.0, 4),
         };
         Shown { unit, scale, decimals }
     }
 
-    /// How the value of `key` is shown, from the unit its name ends in
-    /// (`_N_m`, `_N`, `_m`; a key of a table with units, as the sweep's
-    /// result columns, is shown by its table's unit instead:
-    /// `crate::studies::sweep::table::shown`).
-    pub fn of(key: &str) -> Shown {
-        let unit = if key.ends_with("_N_m") {
-            "N·m"
-        } else if key.ends_with("_N") {
-            "N"
-        } else if key.ends_with("_m") {
-            "m"
+    /// `v` (in the key's SI unit) in the unit shown: `v` divided by the
+    /// inverse of [`Shown::scale`] (1000 for kN, exactly), so that the
+    /// value is the correctly rounded quotient, as a division by 1e3 gives.
+    /// Figures and printed tables scale by it.
+    pub fn value(&self, v: f64) -> f64 {
+        if self.scale == 1.0 {
+            v
         } else {
-            ""
-        };
-        Shown::for_unit(unit)
+            v / self.scale.recip()
+        }
     }
 
-    /// `v` (in the key's unit) as shown, without the unit.
+    /// `v` (in the key's unit) as shown, without the unit, to
+    /// [`Shown::decimals`].
     pub fn format(&self, v: f64) -> String {
         format!("{:.*}", self.decimals, v * self.scale)
+    }
+
+    /// A figure's or a table's label for a quantity: `text [unit shown]`,
+    /// or `text` alone for a quantity without a unit.
+    pub fn label(&self, text: &str) -> String {
+        if self.unit == "–" {
+            text.to_owned()
+        } else {
+            format!("{text} [{}]", self.unit)
+        }
     }
 }
 
@@ -732,13 +757,32 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> 
 mod tests {
 
     #[test]
-    fn a_key_is_shown_in_the_unit_its_name_ends_in() {
-        assert_eq!(Shown::of("hook_load_max_N").format(212_345.6), "212.35");
-        assert_eq!(Shown::of("sa_stroke_max_m").format(0.123_456), "0.1235");
-        assert_eq!(Shown::of("slew_bearing.tilting_moment_max_N_m").format(1.5e6), "1500.0");
-        assert_eq!(Shown::of("slew_bearing_tilting_moment_max_N_m").unit, "kN·m");
-        assert_eq!(Shown::of("dynamic_factor").format(1.234_56), "1.2346");
-        assert_eq!(Shown::of("dynamic_factor").unit, "–");
+    fn a_unit_is_shown_scaled_to_its_decimals() {
+        assert_eq!(Shown::for_unit("N").format(212_345.6), "212.35");
+        assert_eq!(Shown::for_unit("m").format(0.123_456), "0.1235");
+        assert_eq!(Shown::for_unit("N·m").format(1.5e6), "1500.0");
+        assert_eq!(Shown::for_unit("N·m").unit, "kN·m");
+        assert_eq!(Shown::for_unit("N/m").unit, "kN/m");
+        assert_eq!(Shown::for_unit("").format(1.234_56), "1.2346");
+        assert_eq!(Shown::for_unit("").unit, "–");
+        assert_eq!(Shown::for_unit("").label("dynamic factor"), "dynamic factor");
+        assert_eq!(Shown::for_unit("N").label("tension"), "tension [kN]");
+        // The value shown is the quotient by 1000, correctly rounded: where
+        // a product by the inexact 1e-3 is one unit in the last place off.
+        let kn = Shown::for_unit("N");
+        assert_eq!(kn.scale.recip(), 1000.0);
+        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+        let mut differ = 0;
+        for _ in 0..10_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let v = (x >> 11) as f64 / (1u64 << 53) as f64 * 1e7;
+            assert_eq!(kn.value(v), v / 1e3);
+            differ += usize::from(v * 1e-3 != v / 1e3);
+        }
+        assert!(differ > 0, "a product by 1e-3 would not tell the two apart");
+        assert_eq!(Shown::for_unit("m").value(0.1 + 0.2), 0.1 + 0.2);
     }
 
     use super::*;

@@ -32,7 +32,7 @@ use serde::Serialize;
 
 use crate::description::Scenario;
 use crate::model::Crane;
-use crate::results::{Sample, Summary};
+use crate::results::{keys, summary_key, Quantity, Sample, Summary};
 use crate::simulate::{CancelToken, SampleSink, Simulation};
 use crate::studies::statistics::{moments, most_probable_maximum, quantile, Gumbel};
 use crate::Error;
@@ -65,6 +65,72 @@ pub struct LiftAttempt {
     /// Most probable maximum of the hook load in the air after lift-off,
     /// μ + σ·√(2 ln n), N (`None` with fewer than two up-crossings).
     pub hook_load_mpm_N: Option<f64>,
+}
+
+/// A lift attempt's own keys, beside its `summary` (whose keys are
+/// [`crate::results::SUMMARY_KEYS`]), in the order of its JSON.
+pub const ATTEMPT_KEYS: &[Quantity] = &[
+    Quantity {
+        name: "seed",
+        unit: "",
+        description: "the sea state's seed of the attempt (with a wave record: the window's index)",
+    },
+    Quantity { name: "re_hits", unit: "", description: "landings on the deck after lift-off in the lift attempt" },
+    Quantity {
+        name: "min_hook_load_after_lift_off_N",
+        unit: "N",
+        description: "least hook load in the air after lift-off (none: no lift-off)",
+    },
+    Quantity {
+        name: "slack_after_lift_off",
+        unit: "",
+        description: "whether the hook load fell below the slack fraction of the static hook load in the air after \
+                      lift-off",
+    },
+    Quantity { name: "hook_load_air_mean_N", unit: "N", description: "mean hook load in the air after lift-off" },
+    Quantity {
+        name: "hook_load_air_std_N",
+        unit: "N",
+        description: "standard deviation of the hook load in the air after lift-off",
+    },
+    Quantity {
+        name: "hook_load_air_upcrossings",
+        unit: "",
+        description: "up-crossings of the static hook load in the air after lift-off",
+    },
+    Quantity {
+        name: "hook_load_mpm_N",
+        unit: "N",
+        description: "most probable maximum of the hook load in the air after lift-off, μ + σ·√(2 ln n)",
+    },
+];
+
+/// The attempt key `name` of [`ATTEMPT_KEYS`] (panics if there is none;
+/// in a constant, the build fails).
+pub const fn attempt_key(name: &str) -> &'static Quantity {
+    keys::get(ATTEMPT_KEYS, name)
+}
+
+/// The peaks whose statistics over the attempts [`LiftStatistics`] gives
+/// (`statistics.json`'s `peaks`, by these names), each the summary's or
+/// the attempt's key of the same quantity, a nested one named with `_`
+/// for `.` (`slew_bearing_tilting_moment_max_N_m`); [`peaks`] gives their
+/// values, in this order. The sweep's statistics are of the same peaks
+/// by the sweep's names (`sweep::table::STATISTIC_COLUMNS`).
+pub const PEAKS: [Quantity; 8] = [
+    *summary_key("hook_load_max_N"),
+    *summary_key("dynamic_factor"),
+    *summary_key("hoist_tension_max_N"),
+    *summary_key("luffing_tension_max_N"),
+    *summary_key("sa_stroke_max_m"),
+    Quantity { name: "slew_bearing_tilting_moment_max_N_m", ..*summary_key("slew_bearing.tilting_moment_max_N_m") },
+    Quantity { name: "foot_pin_force_max_N", ..*summary_key("foot_pin.force_max_N") },
+    *attempt_key("hook_load_mpm_N"),
+];
+
+/// The peak named `name` of [`PEAKS`], if there is one.
+pub fn peak(name: &str) -> Option<&'static Quantity> {
+    PEAKS.iter().find(|q| q.name == name)
 }
 
 /// The samples' part of an attempt: the load in the air after lift-off.
@@ -314,19 +380,21 @@ impl PeakStatistics {
     }
 }
 
-/// The peaks of an attempt that the statistics cover: (name, unit, value).
+/// The values of the [`PEAKS`] of an attempt, in their order, by their
+/// names (`None`: the attempt has no value, e.g. no stroke when locked).
 pub fn peaks(a: &LiftAttempt) -> Vec<(&'static str, Option<f64>)> {
     let s = &a.summary;
-    vec![
-        ("hook_load_max_N", Some(s.hook_load_max_N)),
-        ("dynamic_factor", Some(s.dynamic_factor)),
-        ("hoist_tension_max_N", Some(s.hoist_tension_max_N)),
-        ("luffing_tension_max_N", Some(s.luffing_tension_max_N)),
-        ("sa_stroke_max_m", s.sa_stroke_max_m),
-        ("slew_bearing_tilting_moment_max_N_m", Some(s.slew_bearing.tilting_moment_max_N_m)),
-        ("foot_pin_force_max_N", Some(s.foot_pin.force_max_N)),
-        ("hook_load_mpm_N", a.hook_load_mpm_N),
-    ]
+    let values = [
+        Some(s.hook_load_max_N),
+        Some(s.dynamic_factor),
+        Some(s.hoist_tension_max_N),
+        Some(s.luffing_tension_max_N),
+        s.sa_stroke_max_m,
+        Some(s.slew_bearing.tilting_moment_max_N_m),
+        Some(s.foot_pin.force_max_N),
+        a.hook_load_mpm_N,
+    ];
+    PEAKS.iter().zip(values).map(|(q, v)| (q.name, v)).collect()
 }
 
 /// The statistics of a set of attempts.
@@ -353,6 +421,143 @@ pub struct LiftStatistics {
     pub capacity_exceeded_probability: Option<f64>,
     /// The same by the maximum-likelihood Gumbel fit: 1 − F(capacity).
     pub capacity_exceeded_probability_gumbel: Option<f64>,
+}
+
+/// The keys of [`LiftStatistics`] as `statistics.json` of `offcrane run
+/// --realisations` holds them (which adds the standards' report under
+/// `standards`, `crate::studies::standards::REPORT_KEYS`), in its order.
+pub const STATISTICS_KEYS: &[Quantity] = &[
+    Quantity { name: "attempts", unit: "", description: "attempts run" },
+    Quantity { name: "failed", unit: "", description: "attempts whose run failed" },
+    Quantity { name: "failures", unit: "", description: "the seeds of the failed attempts with their messages" },
+    Quantity {
+        name: "peaks",
+        unit: "",
+        description: "each of the peaks' statistics (count, mean, std_dev, min, max, percentiles, Gumbel fits), in \
+                      the peak's unit",
+    },
+    Quantity { name: "re_hit_probability", unit: "", description: "fraction of attempts with a re-hit" },
+    Quantity {
+        name: "slack_after_lift_off_probability",
+        unit: "",
+        description: "fraction of attempts whose hoist rope went slack after lift-off",
+    },
+    Quantity { name: "no_lift_off_probability", unit: "", description: "fraction of attempts that did not lift off" },
+    Quantity {
+        name: "capacity_N",
+        unit: "N",
+        description: "the capacity against which the hook load peaks are compared (none: not given)",
+    },
+    Quantity {
+        name: "capacity_exceeded_probability",
+        unit: "",
+        description: "fraction of attempts whose peak hook load exceeds the capacity",
+    },
+    Quantity {
+        name: "capacity_exceeded_probability_gumbel",
+        unit: "",
+        description: "the same by the maximum-likelihood Gumbel fit: 1 − F(capacity)",
+    },
+];
+
+/// A column of `realisations.csv` (`offcrane run --realisations`): its
+/// key, unit and description, and its cell of an attempt (a number's
+/// shortest round-trip decimal, empty for none; a flag as 1 or 0).
+#[derive(Debug, Clone, Copy)]
+pub struct RealisationColumn {
+    /// The column's key, unit and description.
+    pub quantity: Quantity,
+    /// Its cell of an attempt.
+    pub value: fn(&LiftAttempt) -> String,
+}
+
+/// A number's cell of `realisations.csv`, empty for none.
+fn cell(v: Option<f64>) -> String {
+    v.map_or(String::new(), |x| x.to_string())
+}
+
+/// The columns of `realisations.csv` after its `seed`, in its order (an
+/// `error` column follows them).
+pub const REALISATION_COLUMNS: [RealisationColumn; 20] = [
+    RealisationColumn {
+        quantity: *summary_key("hoist_tension_max_N"),
+        value: |a| cell(Some(a.summary.hoist_tension_max_N)),
+    },
+    RealisationColumn {
+        quantity: *summary_key("hoist_tension_max_t_s"),
+        value: |a| cell(Some(a.summary.hoist_tension_max_t_s)),
+    },
+    RealisationColumn {
+        quantity: *summary_key("luffing_tension_max_N"),
+        value: |a| cell(Some(a.summary.luffing_tension_max_N)),
+    },
+    RealisationColumn {
+        quantity: *summary_key("luffing_tension_max_t_s"),
+        value: |a| cell(Some(a.summary.luffing_tension_max_t_s)),
+    },
+    RealisationColumn { quantity: *summary_key("hook_load_max_N"), value: |a| cell(Some(a.summary.hook_load_max_N)) },
+    RealisationColumn { quantity: *summary_key("dynamic_factor"), value: |a| cell(Some(a.summary.dynamic_factor)) },
+    RealisationColumn { quantity: *summary_key("first_taut_t_s"), value: |a| cell(a.summary.first_taut_t_s) },
+    RealisationColumn { quantity: *summary_key("lift_off_t_s"), value: |a| cell(a.summary.lift_off_t_s) },
+    RealisationColumn { quantity: *attempt_key("re_hits"), value: |a| a.re_hits.to_string() },
+    RealisationColumn {
+        quantity: *attempt_key("slack_after_lift_off"),
+        value: |a| u8::from(a.slack_after_lift_off).to_string(),
+    },
+    RealisationColumn {
+        quantity: *attempt_key("min_hook_load_after_lift_off_N"),
+        value: |a| cell(a.min_hook_load_after_lift_off_N),
+    },
+    RealisationColumn { quantity: *summary_key("sa_stroke_max_m"), value: |a| cell(a.summary.sa_stroke_max_m) },
+    RealisationColumn { quantity: *summary_key("sa_stroke_max_t_s"), value: |a| cell(a.summary.sa_stroke_max_t_s) },
+    RealisationColumn {
+        quantity: Quantity {
+            name: "sa_bottomings",
+            unit: "",
+            description: "times the shock absorber bottomed out on its stop",
+        },
+        value: |a| a.summary.sa_bottoming_t_s.len().to_string(),
+    },
+    RealisationColumn { quantity: PEAKS[5], value: |a| cell(Some(a.summary.slew_bearing.tilting_moment_max_N_m)) },
+    RealisationColumn { quantity: PEAKS[6], value: |a| cell(Some(a.summary.foot_pin.force_max_N)) },
+    RealisationColumn { quantity: *attempt_key("hook_load_air_mean_N"), value: |a| cell(a.hook_load_air_mean_N) },
+    RealisationColumn { quantity: *attempt_key("hook_load_air_std_N"), value: |a| cell(a.hook_load_air_std_N) },
+    RealisationColumn {
+        quantity: *attempt_key("hook_load_air_upcrossings"),
+        value: |a| a.hook_load_air_upcrossings.to_string(),
+    },
+    RealisationColumn { quantity: *attempt_key("hook_load_mpm_N"), value: |a| cell(a.hook_load_mpm_N) },
+];
+
+/// `realisations.csv`: a header `seed`, [`REALISATION_COLUMNS`], `error`,
+/// then one row per outcome, in their order; a failed attempt has its
+/// message in `error` (double quotes as single) and the other cells empty.
+pub fn realisations_csv(outcomes: &[Outcome]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from("seed");
+    for c in &REALISATION_COLUMNS {
+        s.push(',');
+        s.push_str(c.quantity.name);
+    }
+    s.push_str(",error\n");
+    for o in outcomes {
+        match o {
+            Ok(a) => {
+                let _ = write!(s, "{}", a.seed);
+                for c in &REALISATION_COLUMNS {
+                    s.push(',');
+                    s.push_str(&(c.value)(a));
+                }
+                s.push_str(",\n");
+            }
+            Err((seed, e)) => {
+                let _ = write!(s, "{seed}");
+                s.push_str(&",".repeat(REALISATION_COLUMNS.len()));
+                let _ = writeln!(s, ",\"{}\"", e.replace('"', "'"));
+            }
+        }
+    }
+    s
 }
 
 impl LiftStatistics {

@@ -33,7 +33,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::description::{HoistDrive, Scenario};
 use crate::modes::{ModalAnalysis, ModalError};
-use crate::results::Summary;
+use crate::results::{Quantity, Summary};
 
 /// How far a coefficient of [`COEFFICIENTS`] could be checked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -351,6 +351,57 @@ pub fn dynamic_coefficient(vr: f64, stiffness: f64, mass: f64, g: f64) -> f64 {
     c(ix::EN_PSI_STATIC) + vr * (stiffness / (g * weight)).sqrt()
 }
 
+/// The two tables of a standards' report's keys from one list: each key
+/// as the report has it ([`REPORT_KEYS`]) and as `summary.json` holds it,
+/// under `standards.` ([`SUMMARY_STANDARDS_KEYS`]).
+macro_rules! report_keys {
+    ($($name:literal, $unit:literal, $description:literal;)*) => {
+        /// Every key of a [`StandardsReport`] as `offcrane standards --json`
+        /// writes it (and `statistics.json` holds it under `standards`), in
+        /// its order, with its unit and what it holds.
+        pub const REPORT_KEYS: &[Quantity] =
+            &[$(Quantity { name: $name, unit: $unit, description: $description }),*];
+        /// [`REPORT_KEYS`] as `summary.json` holds them, under `standards.`.
+        pub const SUMMARY_STANDARDS_KEYS: &[Quantity] =
+            &[$(Quantity { name: concat!("standards.", $name), unit: $unit, description: $description }),*];
+    };
+}
+
+report_keys! {
+    "case", "", "the load case's name";
+    "crane", "", "the crane's name";
+    "hs_m", "m", "significant wave height Hs of the report";
+    "load_mass_kg", "kg", "load mass m (hook block included)";
+    "load_weight_N", "N", "its weight W = m·g";
+    "falls", "", "falls of the hoist rope between tip and hook";
+    "hoisting_speed_m_s", "m/s", "the case's steady hoisting speed V_H";
+    "hoisting_speed_from", "", "how V_H was found";
+    "case_shock_absorber", "", "whether the case itself uses the shock absorber";
+    "hook_stiffness_N_m", "N/m", "vertical hook stiffness K, shock absorber working";
+    "hook_stiffness_no_shock_absorber_N_m", "N/m", "vertical hook stiffness K, shock absorber locked";
+    "below_tip_m", "m", "hook distance below the boom tip where K was computed";
+    "bounce_frequency_hz", "Hz", "bounce mode frequency, shock absorber working";
+    "bounce_frequency_no_shock_absorber_hz", "Hz", "bounce mode frequency, shock absorber locked";
+    "en13852_1.document", "", "EN 13852-1: document and edition";
+    "en13852_1.deck_velocity_m_s", "m/s", "EN 13852-1: design deck velocity V_D";
+    "en13852_1.crane_tip_velocity_m_s", "m/s", "EN 13852-1: boom tip vertical velocity V_C";
+    "en13852_1.min_hoisting_speed_m_s", "m/s", "EN 13852-1: minimum steady hoisting speed";
+    "en13852_1.relative_velocity_m_s", "m/s", "EN 13852-1: relative velocity V_R of hook and deck at the case's steady hoisting speed";
+    "en13852_1.dynamic_coefficient", "", "EN 13852-1: dynamic coefficient ψ, shock absorber working";
+    "en13852_1.dynamic_coefficient_no_shock_absorber", "", "EN 13852-1: dynamic coefficient ψ, shock absorber locked";
+    "en13852_1.notes", "", "EN 13852-1: what was and was not computed, and why";
+    "api_2c.document", "", "API Spec 2C: document and edition";
+    "api_2c.deck_velocity_m_s", "m/s", "API Spec 2C: design deck velocity V_D";
+    "api_2c.crane_tip_velocity_m_s", "m/s", "API Spec 2C: boom tip vertical velocity V_C";
+    "api_2c.min_hoisting_speed_m_s", "m/s", "API Spec 2C: minimum steady hoisting speed";
+    "api_2c.relative_velocity_m_s", "m/s", "API Spec 2C: relative velocity V_R of hook and deck at the case's steady hoisting speed";
+    "api_2c.dynamic_coefficient", "", "API Spec 2C: dynamic coefficient ψ, shock absorber working";
+    "api_2c.dynamic_coefficient_no_shock_absorber", "", "API Spec 2C: dynamic coefficient ψ, shock absorber locked";
+    "api_2c.notes", "", "API Spec 2C: what was and was not computed, and why";
+    "simulated_dynamic_factor", "", "the simulated dynamic factor (peak hook load over m·g) of the case, if it was run";
+    "warnings", "", "findings for the user (e.g. a hoisting speed below a minimum)";
+}
+
 /// A run's report as `summary.json` holds it: the run's [`Summary`] and,
 /// for a case in a sea state, the standards' factors for the case beside
 /// it under the key `standards` (left out when there are none). The
@@ -366,6 +417,14 @@ pub struct RunReport<'a> {
 }
 
 impl RunReport<'_> {
+    /// Every key `summary.json` can hold, in its order: the summary's
+    /// ([`crate::results::SUMMARY_KEYS`]) and the standards' report's
+    /// ([`SUMMARY_STANDARDS_KEYS`]) under `standards.`, with their units and
+    /// descriptions.
+    pub fn keys() -> impl Iterator<Item = &'static Quantity> {
+        crate::results::SUMMARY_KEYS.iter().chain(SUMMARY_STANDARDS_KEYS)
+    }
+
     /// The report as pretty JSON, with a final newline (without standards,
     /// the bytes of [`crate::results::summary_json`]).
     pub fn json(&self) -> std::io::Result<String> {

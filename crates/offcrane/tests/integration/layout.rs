@@ -382,12 +382,6 @@ fn the_docs_table_of_the_time_series_columns_is_the_librarys() {
     let head = "| column | unit | what it holds |\n|---|---|---|\n";
     let start = doc.find(head).expect("docs/api.md has the table of the time series columns") + head.len();
     let rows: String = doc[start..].lines().take_while(|l| l.starts_with('|')).map(|l| format!("{l}\n")).collect();
-    let expected: String = offcrane::COLUMNS
-        .iter()
-        .map(|c| {
-            let unit = if c.unit.is_empty() { "–" } else { c.unit };
-            format!("| `{}` | {unit} | {} |\n", c.name, c.description)
-        })
-        .collect();
+    let expected: String = offcrane::COLUMNS.iter().map(|c| c.quantity().markdown_row()).collect();
     assert!(rows == expected, "docs/api.md's table of the time series columns should read:\n{head}{expected}");
 }

@@ -9,6 +9,7 @@ mod capacity;
 mod design;
 mod drawing;
 mod flexible;
+mod keys;
 mod layout;
 mod lift_off;
 mod lifts;

@@ -702,18 +702,13 @@ fn a_long_grid_value_is_cut_in_the_message() {
 /// The rows of `docs/sweeps.md`'s table of the result columns, as the
 /// library's table gives them.
 fn result_column_rows() -> String {
-    RESULT_COLUMNS
-        .iter()
-        .map(|c| {
-            let unit = if c.unit.is_empty() { "–" } else { c.unit };
-            format!("| `{}` | {unit} | {} |\n", c.name, c.description)
-        })
-        .collect()
+    RESULT_COLUMNS.iter().map(|c| c.quantity().markdown_row()).collect()
 }
 
 /// `docs/sweeps.md` lists every result column of `sweep.csv` with the unit
 /// and the description of the library's table (`table::RESULT_COLUMNS`),
-/// in its order; a column's unit is also the one its name ends in.
+/// in its order (each unit is the one its name ends in:
+/// `keys::every_key_is_named_by_its_unit`).
 #[test]
 fn the_docs_table_of_result_columns_is_the_librarys() {
     let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/sweeps.md")).unwrap();
@@ -722,18 +717,6 @@ fn the_docs_table_of_result_columns_is_the_librarys() {
     let rows: String = doc[start..].lines().take_while(|l| l.starts_with('|')).map(|l| format!("{l}\n")).collect();
     let expected = result_column_rows();
     assert!(rows == expected, "docs/sweeps.md's table of the result columns should read:\n{head}{expected}");
-    for c in RESULT_COLUMNS {
-        let suffix = match c.unit {
-            "N" => "_N",
-            "N·m" => "_N_m",
-            "m" => "_m",
-            "m/s" => "_m_s",
-            "s" => "_s",
-            _ => continue,
-        };
-        let leaf = c.name.trim_end_matches(".max").trim_end_matches(".min");
-        assert!(leaf.ends_with(suffix) || c.name.ends_with("_t_s"), "{}: unit {} but named so", c.name, c.unit);
-    }
 }
 
 #[test]

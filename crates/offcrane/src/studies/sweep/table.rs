@@ -24,7 +24,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use crate::results::Shown;
+use crate::results::{keys, Quantity, Shown};
 use crate::studies::lifts::{LiftAttempt, PeakStatistics, PERCENTILES};
 
 /// The columns that come before the grid's keys.
@@ -38,17 +38,16 @@ pub const OK: &str = "ok";
 /// `status` of a case whose run failed (its message is in `error`).
 pub const FAILED: &str = "failed";
 
-/// The result columns: each the name of a summary key (a dotted path for
-/// the nested ones, as `summary.json` nests them) or of an attempt's key,
-/// and where its value is in the JSON of a [`LiftAttempt`]. A list's column
-/// is its length (`.count`) or the largest of one of its items' fields
-/// (`.max`).
-/// A result column of `sweep.csv`: its name, where its value is in the JSON
-/// of a [`LiftAttempt`], its unit (SI; empty for a name, a flag or a
-/// count) and what it holds. The one table of the results' keys: the
-/// sweep's writer, the desktop application's tables (the unit they show,
-/// [`crate::results::Shown`]) and `docs/sweeps.md` (a test holds its table
-/// equal to this one) read it.
+/// A result column of `sweep.csv`: its name (a summary key, a dotted path
+/// for the nested ones as `summary.json` nests them, or an attempt's key;
+/// a list's column is its length, `.count`, or the largest of one of its
+/// items' fields, `.max`), where its value is in the JSON of a
+/// [`LiftAttempt`], its unit (SI; empty for a name, a flag or a count) and
+/// what it holds. A summary key's or an attempt key's unit and description
+/// are those of its table ([`crate::results::SUMMARY_KEYS`],
+/// [`crate::studies::lifts::ATTEMPT_KEYS`]). The sweep's writer, the
+/// desktop application's tables (the unit they show, [`shown`]) and
+/// `docs/sweeps.md` (a test holds its table equal to this one) read it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ResultColumn {
     /// The column's name in `sweep.csv`.
@@ -61,88 +60,60 @@ pub struct ResultColumn {
     pub description: &'static str,
 }
 
-/// The result columns, in the table's order.
+impl ResultColumn {
+    /// The column as a [`Quantity`] (its name, unit and description).
+    pub fn quantity(&self) -> Quantity {
+        Quantity { name: self.name, unit: self.unit, description: self.description }
+    }
+
+    /// How its values are shown ([`Quantity::shown`]).
+    pub fn shown(&self) -> Shown {
+        Shown::for_unit(self.unit)
+    }
+}
+
+/// The column of the summary key `$name`, with the unit and description
+/// of [`crate::results::SUMMARY_KEYS`] (a name not there fails the build).
+macro_rules! summary_column {
+    ($name:literal) => {{
+        let q = crate::results::summary_key($name);
+        ResultColumn { name: q.name, path: concat!("summary.", $name), unit: q.unit, description: q.description }
+    }};
+}
+
+/// The column of the lift attempt's key `$name`, with the unit and
+/// description of [`crate::studies::lifts::ATTEMPT_KEYS`].
+macro_rules! attempt_column {
+    ($name:literal) => {{
+        let q = crate::studies::lifts::attempt_key($name);
+        ResultColumn { name: q.name, path: $name, unit: q.unit, description: q.description }
+    }};
+}
+
+/// The result columns, in the table's order: a summary key's or an
+/// attempt key's with its table's unit and description, the others (a
+/// list's count or largest item, the element counts) their own.
 pub const RESULT_COLUMNS: &[ResultColumn] = &[
-    ResultColumn { name: "case", path: "summary.case", unit: "", description: "the load case's name" },
-    ResultColumn { name: "crane", path: "summary.crane", unit: "", description: "the crane's name" },
-    ResultColumn {
-        name: "shock_absorber",
-        path: "summary.shock_absorber",
-        unit: "",
-        description: "whether the shock absorber worked (true) or was locked (false)",
-    },
-    ResultColumn {
-        name: "integrator",
-        path: "summary.integrator",
-        unit: "",
-        description: "the integrator (rk4, dopri5, rosenbrock)",
-    },
-    ResultColumn {
-        name: "t_end_s",
-        path: "summary.t_end_s",
-        unit: "s",
-        description: "end time reached: the case's end time, or an anti-two-block trip's",
-    },
-    ResultColumn {
-        name: "hoist_tension_max_N",
-        path: "summary.hoist_tension_max_N",
-        unit: "N",
-        description: "peak tension of one hoist rope line",
-    },
-    ResultColumn {
-        name: "hoist_tension_max_t_s",
-        path: "summary.hoist_tension_max_t_s",
-        unit: "s",
-        description: "its time",
-    },
-    ResultColumn {
-        name: "luffing_tension_max_N",
-        path: "summary.luffing_tension_max_N",
-        unit: "N",
-        description: "peak tension of one luffing rope line",
-    },
-    ResultColumn {
-        name: "luffing_tension_max_t_s",
-        path: "summary.luffing_tension_max_t_s",
-        unit: "s",
-        description: "its time",
-    },
-    ResultColumn {
-        name: "hook_load_max_N",
-        path: "summary.hook_load_max_N",
-        unit: "N",
-        description: "peak hook load (force of the falls on the hook)",
-    },
-    ResultColumn {
-        name: "static_hook_load_N",
-        path: "summary.static_hook_load_N",
-        unit: "N",
-        description: "static hook load m·g",
-    },
-    ResultColumn {
-        name: "dynamic_factor",
-        path: "summary.dynamic_factor",
-        unit: "",
-        description: "peak hook load over the static hook load",
-    },
-    ResultColumn {
-        name: "first_taut_t_s",
-        path: "summary.first_taut_t_s",
-        unit: "s",
-        description: "first time the hoist rope went taut",
-    },
+    summary_column!("case"),
+    summary_column!("crane"),
+    summary_column!("shock_absorber"),
+    summary_column!("integrator"),
+    summary_column!("t_end_s"),
+    summary_column!("hoist_tension_max_N"),
+    summary_column!("hoist_tension_max_t_s"),
+    summary_column!("luffing_tension_max_N"),
+    summary_column!("luffing_tension_max_t_s"),
+    summary_column!("hook_load_max_N"),
+    summary_column!("static_hook_load_N"),
+    summary_column!("dynamic_factor"),
+    summary_column!("first_taut_t_s"),
     ResultColumn {
         name: "slack_t_s.count",
         path: "summary.slack_t_s.count",
         unit: "",
         description: "times the hoist rope went slack again",
     },
-    ResultColumn {
-        name: "lift_off_t_s",
-        path: "summary.lift_off_t_s",
-        unit: "s",
-        description: "first lift-off from the deck (empty: none)",
-    },
+    summary_column!("lift_off_t_s"),
     ResultColumn {
         name: "landings.count",
         path: "summary.landings.count",
@@ -155,379 +126,74 @@ pub const RESULT_COLUMNS: &[ResultColumn] = &[
         unit: "m/s",
         description: "largest speed of a landing towards the deck",
     },
-    ResultColumn {
-        name: "sa_stroke_max_m",
-        path: "summary.sa_stroke_max_m",
-        unit: "m",
-        description: "peak shock absorber stroke (empty: locked)",
-    },
-    ResultColumn { name: "sa_stroke_max_t_s", path: "summary.sa_stroke_max_t_s", unit: "s", description: "its time" },
-    ResultColumn {
-        name: "sa_stroke_margin_m",
-        path: "summary.sa_stroke_margin_m",
-        unit: "m",
-        description: "margin of the peak stroke to Δmax − Δsafe (negative: the safety stroke was used)",
-    },
+    summary_column!("sa_stroke_max_m"),
+    summary_column!("sa_stroke_max_t_s"),
+    summary_column!("sa_stroke_margin_m"),
     ResultColumn {
         name: "sa_bottoming_t_s.count",
         path: "summary.sa_bottoming_t_s.count",
         unit: "",
         description: "times the shock absorber bottomed out on its stop",
     },
-    ResultColumn {
-        name: "events_not_listed",
-        path: "summary.events_not_listed",
-        unit: "",
-        description: "events beyond the first 10 000 of their kind, counted but not listed",
-    },
-    ResultColumn {
-        name: "two_block.t_s",
-        path: "summary.two_block.t_s",
-        unit: "s",
-        description: "time of the anti-two-block trip (empty: none)",
-    },
-    ResultColumn {
-        name: "two_block.distance_m",
-        path: "summary.two_block.distance_m",
-        unit: "m",
-        description: "hook-to-tip-sheave distance at the trip",
-    },
-    ResultColumn {
-        name: "two_block.action",
-        path: "summary.two_block.action",
-        unit: "",
-        description: "what the limit did (stop_hoist, end_run)",
-    },
-    ResultColumn {
-        name: "load_z_end_m",
-        path: "summary.load_z_end_m",
-        unit: "m",
-        description: "load z in {0} at the end",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fx_N.max",
-        path: "summary.slew_bearing.Fx_N.max",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest force along x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fx_N.max_t_s",
-        path: "summary.slew_bearing.Fx_N.max_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest force along x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fx_N.min",
-        path: "summary.slew_bearing.Fx_N.min",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): least force along x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fx_N.min_t_s",
-        path: "summary.slew_bearing.Fx_N.min_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least force along x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fy_N.max",
-        path: "summary.slew_bearing.Fy_N.max",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest force along y",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fy_N.max_t_s",
-        path: "summary.slew_bearing.Fy_N.max_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest force along y",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fy_N.min",
-        path: "summary.slew_bearing.Fy_N.min",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): least force along y",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fy_N.min_t_s",
-        path: "summary.slew_bearing.Fy_N.min_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least force along y",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fz_N.max",
-        path: "summary.slew_bearing.Fz_N.max",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest force along z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fz_N.max_t_s",
-        path: "summary.slew_bearing.Fz_N.max_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest force along z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fz_N.min",
-        path: "summary.slew_bearing.Fz_N.min",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): least force along z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Fz_N.min_t_s",
-        path: "summary.slew_bearing.Fz_N.min_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least force along z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mx_N_m.max",
-        path: "summary.slew_bearing.Mx_N_m.max",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest moment about x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mx_N_m.max_t_s",
-        path: "summary.slew_bearing.Mx_N_m.max_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest moment about x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mx_N_m.min",
-        path: "summary.slew_bearing.Mx_N_m.min",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): least moment about x",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mx_N_m.min_t_s",
-        path: "summary.slew_bearing.Mx_N_m.min_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least moment about x",
-    },
-    ResultColumn {
-        name: "slew_bearing.My_N_m.max",
-        path: "summary.slew_bearing.My_N_m.max",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest moment about y",
-    },
-    ResultColumn {
-        name: "slew_bearing.My_N_m.max_t_s",
-        path: "summary.slew_bearing.My_N_m.max_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest moment about y",
-    },
-    ResultColumn {
-        name: "slew_bearing.My_N_m.min",
-        path: "summary.slew_bearing.My_N_m.min",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): least moment about y",
-    },
-    ResultColumn {
-        name: "slew_bearing.My_N_m.min_t_s",
-        path: "summary.slew_bearing.My_N_m.min_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least moment about y",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mz_N_m.max",
-        path: "summary.slew_bearing.Mz_N_m.max",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest moment about z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mz_N_m.max_t_s",
-        path: "summary.slew_bearing.Mz_N_m.max_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the largest moment about z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mz_N_m.min",
-        path: "summary.slew_bearing.Mz_N_m.min",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): least moment about z",
-    },
-    ResultColumn {
-        name: "slew_bearing.Mz_N_m.min_t_s",
-        path: "summary.slew_bearing.Mz_N_m.min_t_s",
-        unit: "s",
-        description: "slew bearing (pedestal on the slewing part, in {2}): time of the least moment about z",
-    },
-    ResultColumn {
-        name: "slew_bearing.radial_force_max_N",
-        path: "summary.slew_bearing.radial_force_max_N",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest radial force √(Fx² + Fy²)",
-    },
-    ResultColumn {
-        name: "slew_bearing.force_max_N",
-        path: "summary.slew_bearing.force_max_N",
-        unit: "N",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest force |F|",
-    },
-    ResultColumn {
-        name: "slew_bearing.tilting_moment_max_N_m",
-        path: "summary.slew_bearing.tilting_moment_max_N_m",
-        unit: "N·m",
-        description: "slew bearing (pedestal on the slewing part, in {2}): largest tilting moment √(Mx² + My²)",
-    },
-    ResultColumn {
-        name: "foot_pin.Fx_N.max",
-        path: "summary.foot_pin.Fx_N.max",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force along x",
-    },
-    ResultColumn {
-        name: "foot_pin.Fx_N.max_t_s",
-        path: "summary.foot_pin.Fx_N.max_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest force along x",
-    },
-    ResultColumn {
-        name: "foot_pin.Fx_N.min",
-        path: "summary.foot_pin.Fx_N.min",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): least force along x",
-    },
-    ResultColumn {
-        name: "foot_pin.Fx_N.min_t_s",
-        path: "summary.foot_pin.Fx_N.min_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least force along x",
-    },
-    ResultColumn {
-        name: "foot_pin.Fy_N.max",
-        path: "summary.foot_pin.Fy_N.max",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force along y",
-    },
-    ResultColumn {
-        name: "foot_pin.Fy_N.max_t_s",
-        path: "summary.foot_pin.Fy_N.max_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest force along y",
-    },
-    ResultColumn {
-        name: "foot_pin.Fy_N.min",
-        path: "summary.foot_pin.Fy_N.min",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): least force along y",
-    },
-    ResultColumn {
-        name: "foot_pin.Fy_N.min_t_s",
-        path: "summary.foot_pin.Fy_N.min_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least force along y",
-    },
-    ResultColumn {
-        name: "foot_pin.Fz_N.max",
-        path: "summary.foot_pin.Fz_N.max",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force along z",
-    },
-    ResultColumn {
-        name: "foot_pin.Fz_N.max_t_s",
-        path: "summary.foot_pin.Fz_N.max_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest force along z",
-    },
-    ResultColumn {
-        name: "foot_pin.Fz_N.min",
-        path: "summary.foot_pin.Fz_N.min",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): least force along z",
-    },
-    ResultColumn {
-        name: "foot_pin.Fz_N.min_t_s",
-        path: "summary.foot_pin.Fz_N.min_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least force along z",
-    },
-    ResultColumn {
-        name: "foot_pin.Mx_N_m.max",
-        path: "summary.foot_pin.Mx_N_m.max",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest moment about x",
-    },
-    ResultColumn {
-        name: "foot_pin.Mx_N_m.max_t_s",
-        path: "summary.foot_pin.Mx_N_m.max_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest moment about x",
-    },
-    ResultColumn {
-        name: "foot_pin.Mx_N_m.min",
-        path: "summary.foot_pin.Mx_N_m.min",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): least moment about x",
-    },
-    ResultColumn {
-        name: "foot_pin.Mx_N_m.min_t_s",
-        path: "summary.foot_pin.Mx_N_m.min_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least moment about x",
-    },
-    ResultColumn {
-        name: "foot_pin.My_N_m.max",
-        path: "summary.foot_pin.My_N_m.max",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest moment about y",
-    },
-    ResultColumn {
-        name: "foot_pin.My_N_m.max_t_s",
-        path: "summary.foot_pin.My_N_m.max_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest moment about y",
-    },
-    ResultColumn {
-        name: "foot_pin.My_N_m.min",
-        path: "summary.foot_pin.My_N_m.min",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): least moment about y",
-    },
-    ResultColumn {
-        name: "foot_pin.My_N_m.min_t_s",
-        path: "summary.foot_pin.My_N_m.min_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least moment about y",
-    },
-    ResultColumn {
-        name: "foot_pin.Mz_N_m.max",
-        path: "summary.foot_pin.Mz_N_m.max",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest moment about z",
-    },
-    ResultColumn {
-        name: "foot_pin.Mz_N_m.max_t_s",
-        path: "summary.foot_pin.Mz_N_m.max_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the largest moment about z",
-    },
-    ResultColumn {
-        name: "foot_pin.Mz_N_m.min",
-        path: "summary.foot_pin.Mz_N_m.min",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): least moment about z",
-    },
-    ResultColumn {
-        name: "foot_pin.Mz_N_m.min_t_s",
-        path: "summary.foot_pin.Mz_N_m.min_t_s",
-        unit: "s",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): time of the least moment about z",
-    },
-    ResultColumn {
-        name: "foot_pin.radial_force_max_N",
-        path: "summary.foot_pin.radial_force_max_N",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest radial force √(Fx² + Fy²)",
-    },
-    ResultColumn {
-        name: "foot_pin.force_max_N",
-        path: "summary.foot_pin.force_max_N",
-        unit: "N",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest force |F|",
-    },
-    ResultColumn {
-        name: "foot_pin.tilting_moment_max_N_m",
-        path: "summary.foot_pin.tilting_moment_max_N_m",
-        unit: "N·m",
-        description: "boom foot pin (slewing part on the boom, in {2} axes): largest tilting moment √(Mx² + My²)",
-    },
+    summary_column!("events_not_listed"),
+    summary_column!("two_block.t_s"),
+    summary_column!("two_block.distance_m"),
+    summary_column!("two_block.action"),
+    summary_column!("load_z_end_m"),
+    summary_column!("slew_bearing.Fx_N.max"),
+    summary_column!("slew_bearing.Fx_N.max_t_s"),
+    summary_column!("slew_bearing.Fx_N.min"),
+    summary_column!("slew_bearing.Fx_N.min_t_s"),
+    summary_column!("slew_bearing.Fy_N.max"),
+    summary_column!("slew_bearing.Fy_N.max_t_s"),
+    summary_column!("slew_bearing.Fy_N.min"),
+    summary_column!("slew_bearing.Fy_N.min_t_s"),
+    summary_column!("slew_bearing.Fz_N.max"),
+    summary_column!("slew_bearing.Fz_N.max_t_s"),
+    summary_column!("slew_bearing.Fz_N.min"),
+    summary_column!("slew_bearing.Fz_N.min_t_s"),
+    summary_column!("slew_bearing.Mx_N_m.max"),
+    summary_column!("slew_bearing.Mx_N_m.max_t_s"),
+    summary_column!("slew_bearing.Mx_N_m.min"),
+    summary_column!("slew_bearing.Mx_N_m.min_t_s"),
+    summary_column!("slew_bearing.My_N_m.max"),
+    summary_column!("slew_bearing.My_N_m.max_t_s"),
+    summary_column!("slew_bearing.My_N_m.min"),
+    summary_column!("slew_bearing.My_N_m.min_t_s"),
+    summary_column!("slew_bearing.Mz_N_m.max"),
+    summary_column!("slew_bearing.Mz_N_m.max_t_s"),
+    summary_column!("slew_bearing.Mz_N_m.min"),
+    summary_column!("slew_bearing.Mz_N_m.min_t_s"),
+    summary_column!("slew_bearing.radial_force_max_N"),
+    summary_column!("slew_bearing.force_max_N"),
+    summary_column!("slew_bearing.tilting_moment_max_N_m"),
+    summary_column!("foot_pin.Fx_N.max"),
+    summary_column!("foot_pin.Fx_N.max_t_s"),
+    summary_column!("foot_pin.Fx_N.min"),
+    summary_column!("foot_pin.Fx_N.min_t_s"),
+    summary_column!("foot_pin.Fy_N.max"),
+    summary_column!("foot_pin.Fy_N.max_t_s"),
+    summary_column!("foot_pin.Fy_N.min"),
+    summary_column!("foot_pin.Fy_N.min_t_s"),
+    summary_column!("foot_pin.Fz_N.max"),
+    summary_column!("foot_pin.Fz_N.max_t_s"),
+    summary_column!("foot_pin.Fz_N.min"),
+    summary_column!("foot_pin.Fz_N.min_t_s"),
+    summary_column!("foot_pin.Mx_N_m.max"),
+    summary_column!("foot_pin.Mx_N_m.max_t_s"),
+    summary_column!("foot_pin.Mx_N_m.min"),
+    summary_column!("foot_pin.Mx_N_m.min_t_s"),
+    summary_column!("foot_pin.My_N_m.max"),
+    summary_column!("foot_pin.My_N_m.max_t_s"),
+    summary_column!("foot_pin.My_N_m.min"),
+    summary_column!("foot_pin.My_N_m.min_t_s"),
+    summary_column!("foot_pin.Mz_N_m.max"),
+    summary_column!("foot_pin.Mz_N_m.max_t_s"),
+    summary_column!("foot_pin.Mz_N_m.min"),
+    summary_column!("foot_pin.Mz_N_m.min_t_s"),
+    summary_column!("foot_pin.radial_force_max_N"),
+    summary_column!("foot_pin.force_max_N"),
+    summary_column!("foot_pin.tilting_moment_max_N_m"),
     ResultColumn {
         name: "elements.pedestal",
         path: "summary.elements.0",
@@ -546,69 +212,18 @@ pub const RESULT_COLUMNS: &[ResultColumn] = &[
         unit: "",
         description: "segments of the boom (0: rigid)",
     },
-    ResultColumn { name: "steps", path: "summary.steps", unit: "", description: "accepted integration steps" },
-    ResultColumn {
-        name: "rejected_steps",
-        path: "summary.rejected_steps",
-        unit: "",
-        description: "rejected integration steps",
-    },
-    ResultColumn {
-        name: "rhs_evaluations",
-        path: "summary.rhs_evaluations",
-        unit: "",
-        description: "right-hand-side evaluations",
-    },
-    ResultColumn { name: "events", path: "summary.events", unit: "", description: "events located" },
-    ResultColumn {
-        name: "newton_iterations",
-        path: "summary.newton_iterations",
-        unit: "",
-        description: "Newton iterations of the initial equilibrium",
-    },
-    ResultColumn {
-        name: "re_hits",
-        path: "re_hits",
-        unit: "",
-        description: "landings on the deck after lift-off in the lift attempt",
-    },
-    ResultColumn {
-        name: "min_hook_load_after_lift_off_N",
-        path: "min_hook_load_after_lift_off_N",
-        unit: "N",
-        description: "least hook load in the air after lift-off (empty: no lift-off)",
-    },
-    ResultColumn {
-        name: "slack_after_lift_off",
-        path: "slack_after_lift_off",
-        unit: "",
-        description:
-            "whether the hook load fell below the slack fraction of the static hook load in the air after lift-off",
-    },
-    ResultColumn {
-        name: "hook_load_air_mean_N",
-        path: "hook_load_air_mean_N",
-        unit: "N",
-        description: "mean hook load in the air after lift-off",
-    },
-    ResultColumn {
-        name: "hook_load_air_std_N",
-        path: "hook_load_air_std_N",
-        unit: "N",
-        description: "standard deviation of the hook load in the air after lift-off",
-    },
-    ResultColumn {
-        name: "hook_load_air_upcrossings",
-        path: "hook_load_air_upcrossings",
-        unit: "",
-        description: "up-crossings of the static hook load in the air after lift-off",
-    },
-    ResultColumn {
-        name: "hook_load_mpm_N",
-        path: "hook_load_mpm_N",
-        unit: "N",
-        description: "most probable maximum of the hook load in the air after lift-off, μ + σ·√(2 ln n)",
-    },
+    summary_column!("steps"),
+    summary_column!("rejected_steps"),
+    summary_column!("rhs_evaluations"),
+    summary_column!("events"),
+    summary_column!("newton_iterations"),
+    attempt_column!("re_hits"),
+    attempt_column!("min_hook_load_after_lift_off_N"),
+    attempt_column!("slack_after_lift_off"),
+    attempt_column!("hook_load_air_mean_N"),
+    attempt_column!("hook_load_air_std_N"),
+    attempt_column!("hook_load_air_upcrossings"),
+    attempt_column!("hook_load_mpm_N"),
 ];
 
 /// The summary keys left out of the table: the solver's wall-clock time
@@ -637,13 +252,24 @@ pub fn result_columns(keys: &[String]) -> impl Iterator<Item = &'static ResultCo
     RESULT_COLUMNS.iter().filter(move |c| !keys.iter().any(|k| k == c.name))
 }
 
-/// How the value of the column `name` is shown: by its unit in
-/// [`RESULT_COLUMNS`], or for a name not there (a statistic's
-/// `hook_load_max_N.mean` is its peak's) by the unit its name ends in
-/// ([`Shown::of`]).
-pub fn shown(name: &str) -> Shown {
+/// The quantity a key of the results names, from the tables: a result
+/// column of [`RESULT_COLUMNS`] or one's statistic (`hook_load_max_N.mean`
+/// is its peak's), a lift's peak ([`crate::studies::lifts::PEAKS`], e.g.
+/// `slew_bearing_tilting_moment_max_N_m`), an attempt's, a summary's or a
+/// standards' report's key; `None` for any other name.
+pub fn quantity(name: &str) -> Option<Quantity> {
     let base = name.rsplit_once('.').filter(|(b, _)| result_column(b).is_some()).map_or(name, |(b, _)| b);
-    result_column(base).map_or_else(|| Shown::of(name), |c| Shown::for_unit(c.unit))
+    result_column(base)
+        .map(ResultColumn::quantity)
+        .or_else(|| crate::studies::lifts::peak(name).copied())
+        .or_else(|| keys::find(crate::studies::lifts::ATTEMPT_KEYS, name).copied())
+        .or_else(|| crate::studies::standards::RunReport::keys().find(|q| q.name == name).copied())
+}
+
+/// How the value of the key `name` is shown: by its unit in the tables
+/// ([`quantity`]); a name in none as a number without a unit.
+pub fn shown(name: &str) -> Shown {
+    quantity(name).map_or_else(|| Shown::for_unit(""), |q| q.shown())
 }
 
 /// The result column named `name`, if there is one.
@@ -1138,8 +764,12 @@ mod tests {
         assert_eq!(shown("landings.relative_speed_m_s.max").unit, "m/s");
         assert_eq!(shown("t_end_s").unit, "s");
         assert_eq!(shown("dynamic_factor").unit, "–");
-        // Not a column: by the unit its name ends in.
+        // A lift's peak, a summary key not in the sweep, a standards' key.
         assert_eq!(shown("slew_bearing_tilting_moment_max_N_m").unit, "kN·m");
+        assert_eq!(shown("solver_wall_s").unit, "s");
+        assert_eq!(shown("standards.hook_stiffness_N_m").unit, "kN/m");
+        // Not a key: no unit read off the name.
+        assert_eq!(shown("made_up_N").unit, "–");
         assert_eq!(result_column("hook_load_max_N").map(|c| c.unit), Some("N"));
         assert!(result_column("solver_wall_s").is_none());
     }
