@@ -1,13 +1,11 @@
 //! `offcrane run --realisations N`: lift attempts in N realisations of a
 //! case's sea state, and their statistics.
 
-use std::fmt::Write as _;
-
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use offcrane::description::Scenario;
 use offcrane::output;
 use offcrane::simulate::CancelToken;
-use offcrane::studies::lifts::{attempts, GumbelFit, LiftStatistics, Outcome, PeakStatistics, PERCENTILES};
+use offcrane::studies::lifts::{attempts, realisations_csv, GumbelFit, LiftStatistics, PeakStatistics, PERCENTILES};
 use offcrane::studies::statistics::{plotting_position, reduced_variate, Gumbel};
 use offcrane_plot::{Figure, Marker, Panel, Series};
 
@@ -18,70 +16,13 @@ use crate::Failure;
 /// Most attempts in one command.
 const MAX_REALISATIONS: i64 = 1_000_000;
 
-/// The columns of realisations.csv and their values.
-#[allow(clippy::type_complexity)]
-fn columns() -> Vec<(&'static str, fn(&offcrane::studies::lifts::LiftAttempt) -> String)> {
-    vec![
-        ("hoist_tension_max_N", |a| a.summary.hoist_tension_max_N.to_string()),
-        ("hoist_tension_max_t_s", |a| a.summary.hoist_tension_max_t_s.to_string()),
-        ("luffing_tension_max_N", |a| a.summary.luffing_tension_max_N.to_string()),
-        ("luffing_tension_max_t_s", |a| a.summary.luffing_tension_max_t_s.to_string()),
-        ("hook_load_max_N", |a| a.summary.hook_load_max_N.to_string()),
-        ("dynamic_factor", |a| a.summary.dynamic_factor.to_string()),
-        ("first_taut_t_s", |a| a.summary.first_taut_t_s.map_or(String::new(), |x| x.to_string())),
-        ("lift_off_t_s", |a| a.summary.lift_off_t_s.map_or(String::new(), |x| x.to_string())),
-        ("re_hits", |a| a.re_hits.to_string()),
-        ("slack_after_lift_off", |a| u8::from(a.slack_after_lift_off).to_string()),
-        ("min_hook_load_after_lift_off_N", |a| {
-            a.min_hook_load_after_lift_off_N.map_or(String::new(), |x| x.to_string())
-        }),
-        ("sa_stroke_max_m", |a| a.summary.sa_stroke_max_m.map_or(String::new(), |x| x.to_string())),
-        ("sa_stroke_max_t_s", |a| a.summary.sa_stroke_max_t_s.map_or(String::new(), |x| x.to_string())),
-        ("sa_bottomings", |a| a.summary.sa_bottoming_t_s.len().to_string()),
-        ("slew_bearing_tilting_moment_max_N_m", |a| a.summary.slew_bearing.tilting_moment_max_N_m.to_string()),
-        ("foot_pin_force_max_N", |a| a.summary.foot_pin.force_max_N.to_string()),
-        ("hook_load_air_mean_N", |a| a.hook_load_air_mean_N.map_or(String::new(), |x| x.to_string())),
-        ("hook_load_air_std_N", |a| a.hook_load_air_std_N.map_or(String::new(), |x| x.to_string())),
-        ("hook_load_air_upcrossings", |a| a.hook_load_air_upcrossings.to_string()),
-        ("hook_load_mpm_N", |a| a.hook_load_mpm_N.map_or(String::new(), |x| x.to_string())),
-    ]
-}
-
-/// realisations.csv: one row per seed, in seed order; a failed attempt
-/// has its message in `error` and the other cells empty.
-pub fn realisations_csv(outcomes: &[Outcome]) -> String {
-    let cols = columns();
-    let mut s = String::from("seed");
-    for (name, _) in &cols {
-        s.push(',');
-        s.push_str(name);
-    }
-    s.push_str(",error\n");
-    for o in outcomes {
-        match o {
-            Ok(a) => {
-                let _ = write!(s, "{}", a.seed);
-                for (_, v) in &cols {
-                    s.push(',');
-                    s.push_str(&v(a));
-                }
-                s.push_str(",\n");
-            }
-            Err((seed, e)) => {
-                let _ = write!(s, "{seed}");
-                s.push_str(&",".repeat(cols.len()));
-                let _ = writeln!(s, ",\"{}\"", e.replace('"', "'"));
-            }
-        }
-    }
-    s
-}
-
 /// The Gumbel probability plot of the peak hook loads: the sorted maxima
 /// against the reduced variate −ln(−ln(i/(n + 1))), with the two fits'
 /// straight lines, and the empirical distribution against the fits'.
 fn gumbel_figure(sc: &Scenario, x: &[f64], stats: &PeakStatistics) -> Figure {
-    let mut sorted: Vec<f64> = x.iter().map(|v| v / 1e3).collect();
+    // The peaks in their key's unit (kN).
+    let hook = offcrane::studies::lifts::peak("hook_load_max_N").expect("a peak of the statistics").shown();
+    let mut sorted: Vec<f64> = x.iter().map(|&v| hook.value(v)).collect();
     sorted.sort_by(f64::total_cmp);
     let n = sorted.len();
     let pos: Vec<f64> = (1..=n).map(|i| plotting_position(i, n)).collect();
@@ -92,10 +33,11 @@ fn gumbel_figure(sc: &Scenario, x: &[f64], stats: &PeakStatistics) -> Figure {
         if sc.case.shock_absorber { "shock absorber working" } else { "shock absorber locked" }
     ));
     fig.columns = 2;
-    let mut pp = Panel::new("Gumbel probability plot", "peak hook load [kN]", "reduced variate -ln(-ln F)");
+    let mut pp = Panel::new("Gumbel probability plot", hook.label("peak hook load"), "reduced variate -ln(-ln F)");
     // The observed maxima as markers; the fits below as lines.
     pp.series.push(Series::markers("realisations (F = i/(n+1))", sorted.clone(), reduced, Marker::Circle));
-    let mut cdf = Panel::new("Distribution of the peaks", "peak hook load [kN]", "probability of non-exceedance F");
+    let mut cdf =
+        Panel::new("Distribution of the peaks", hook.label("peak hook load"), "probability of non-exceedance F");
     cdf.series.push(Series::new("empirical", sorted.clone(), pos.clone()));
     // The fits of the statistics, not fitted again.
     let fit = |f: &Option<GumbelFit>| f.as_ref().map(|f| Gumbel { location: f.location, scale: f.scale });
@@ -106,9 +48,11 @@ fn gumbel_figure(sc: &Scenario, x: &[f64], stats: &PeakStatistics) -> Figure {
         let Some(g) = g else { continue };
         let (lo, hi) = (sorted[0], sorted[n - 1]);
         let xs: Vec<f64> = (0..=50).map(|i| lo + (hi - lo) * i as f64 / 50.0).collect();
-        let red: Vec<f64> = xs.iter().map(|v| (v * 1e3 - g.location) / g.scale).collect();
+        // Back to the fit's unit (N): the inverse of the scale shown.
+        let si = |v: f64| v * hook.scale.recip();
+        let red: Vec<f64> = xs.iter().map(|&v| (si(v) - g.location) / g.scale).collect();
         pp.series.push(Series::new(label, xs.clone(), red));
-        cdf.series.push(Series::new(label, xs.clone(), xs.iter().map(|v| g.cdf(v * 1e3)).collect()));
+        cdf.series.push(Series::new(label, xs.clone(), xs.iter().map(|&v| g.cdf(si(v))).collect()));
     }
     fig.push_panel(pp);
     fig.push_panel(cdf);
@@ -234,9 +178,11 @@ fn print_statistics(sc: &Scenario, s: &LiftStatistics, dir: &std::path::Path) {
     println!("  probability of a re-hit                {:.3}", s.re_hit_probability);
     println!("  probability of a slack rope after lift-off {:.3}", s.slack_after_lift_off_probability);
     if let (Some(c), Some(p)) = (s.capacity_N, s.capacity_exceeded_probability) {
+        let capacity = offcrane::results::keys::get(offcrane::studies::lifts::STATISTICS_KEYS, "capacity_N").shown();
         println!(
-            "  P(hook load > {:.1} kN)                observed {p:.3}, Gumbel {:.3}",
-            c / 1e3,
+            "  P(hook load > {:.1} {})                observed {p:.3}, Gumbel {:.3}",
+            capacity.value(c),
+            capacity.unit,
             s.capacity_exceeded_probability_gumbel.unwrap_or(f64::NAN)
         );
     }

@@ -111,20 +111,32 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
         if s.shock_absorber { "shock absorber working" } else { "shock absorber locked" },
         s.integrator
     );
+    // Forces and moments in their summary keys' units (kN, kN·m).
+    let shown = |key: &str| offcrane::results::summary_key(key).shown();
+    let (hoist, luffing, hook, static_load) = (
+        shown("hoist_tension_max_N"),
+        shown("luffing_tension_max_N"),
+        shown("hook_load_max_N"),
+        shown("static_hook_load_N"),
+    );
     println!(
-        "  hoist rope tension, one line   max {:>10.1} kN at t = {:.3} s",
-        s.hoist_tension_max_N / 1e3,
+        "  hoist rope tension, one line   max {:>10.1} {} at t = {:.3} s",
+        hoist.value(s.hoist_tension_max_N),
+        hoist.unit,
         s.hoist_tension_max_t_s
     );
     println!(
-        "  luffing rope tension, one line max {:>10.1} kN at t = {:.3} s",
-        s.luffing_tension_max_N / 1e3,
+        "  luffing rope tension, one line max {:>10.1} {} at t = {:.3} s",
+        luffing.value(s.luffing_tension_max_N),
+        luffing.unit,
         s.luffing_tension_max_t_s
     );
     println!(
-        "  hook load                      max {:>10.1} kN (static {:.1} kN, dynamic factor {:.3})",
-        s.hook_load_max_N / 1e3,
-        s.static_hook_load_N / 1e3,
+        "  hook load                      max {:>10.1} {} (static {:.1} {}, dynamic factor {:.3})",
+        hook.value(s.hook_load_max_N),
+        hook.unit,
+        static_load.value(s.static_hook_load_N),
+        static_load.unit,
         s.dynamic_factor
     );
     println!("  hoist rope first taut          {}", opt(s.first_taut_t_s, "s"));
@@ -151,13 +163,22 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
         );
     }
     println!("  load z at end                  {:.3} m", s.load_z_end_m);
-    println!(
-        "  slew bearing                   axial max {:.1} kN, radial max {:.1} kN, tilting moment max {:.0} kN·m",
-        s.slew_bearing.Fz_N.max / 1e3,
-        s.slew_bearing.radial_force_max_N / 1e3,
-        s.slew_bearing.tilting_moment_max_N_m / 1e3
+    let (axial, radial, tilting, pin) = (
+        shown("slew_bearing.Fz_N.max"),
+        shown("slew_bearing.radial_force_max_N"),
+        shown("slew_bearing.tilting_moment_max_N_m"),
+        shown("foot_pin.force_max_N"),
     );
-    println!("  boom foot pin                  force max {:.1} kN", s.foot_pin.force_max_N / 1e3);
+    println!(
+        "  slew bearing                   axial max {:.1} {}, radial max {:.1} {}, tilting moment max {:.0} {}",
+        axial.value(s.slew_bearing.Fz_N.max),
+        axial.unit,
+        radial.value(s.slew_bearing.radial_force_max_N),
+        radial.unit,
+        tilting.value(s.slew_bearing.tilting_moment_max_N_m),
+        tilting.unit
+    );
+    println!("  boom foot pin                  force max {:.1} {}", pin.value(s.foot_pin.force_max_N), pin.unit);
     println!(
         "  solver                         {} steps ({} rejected), {} rhs evaluations, {} events, {:.3} s",
         s.steps, s.rejected_steps, s.rhs_evaluations, s.events, s.solver_wall_s

@@ -156,11 +156,13 @@ pub fn trade_off_figure(study: &Study) -> Figure {
     fig.columns = 2;
     let ok: Vec<_> = study.trade_off.iter().filter(|e| e.hoist_peak_N.is_some()).collect();
     let xs: Vec<f64> = ok.iter().map(|e| e.x[0] * scale).collect();
-    let mut peak = Panel::new("Hoist rope peak tension", xlabel.clone(), "hoist rope peak [kN]");
+    // The hoist rope peak is the summary's, shown in its unit.
+    let kn = offcrane::results::summary_key("hoist_tension_max_N").shown();
+    let mut peak = Panel::new("Hoist rope peak tension", xlabel.clone(), kn.label("hoist rope peak"));
     peak.series.push(Series::new(
         "scan",
         xs.clone(),
-        ok.iter().map(|e| e.hoist_peak_N.unwrap_or(f64::NAN) / 1e3).collect(),
+        ok.iter().map(|e| kn.value(e.hoist_peak_N.unwrap_or(f64::NAN))).collect(),
     ));
     let mut stroke = Panel::new("Shock absorber peak stroke", xlabel, "peak stroke [m]");
     stroke.series.push(Series::new("scan", xs.clone(), ok.iter().map(|e| e.stroke_m.unwrap_or(f64::NAN)).collect()));
@@ -171,7 +173,7 @@ pub fn trade_off_figure(study: &Study) -> Figure {
     for (label, e, m) in [("optimum", &s.optimum, Marker::Circle), ("scenario's absorber", &s.original, Marker::Cross)]
     {
         if let (Some(h), Some(st)) = (e.hoist_peak_N, e.stroke_m) {
-            peak.series.push(Series::markers(label, vec![e.x[0] * scale], vec![h / 1e3], m));
+            peak.series.push(Series::markers(label, vec![e.x[0] * scale], vec![kn.value(h)], m));
             stroke.series.push(Series::markers(label, vec![e.x[0] * scale], vec![st], m));
         }
     }
