@@ -125,7 +125,7 @@ pub fn plots_figure(runs: &Runs, specs: &[&PlotSpec]) -> Result<Figure, String> 
     fig.columns = 2;
     fig.width = 1600;
     for spec in specs {
-        let mut panel = Panel::new(spec.title, "t [s]", format!("{} [{}]", spec.title, spec.unit));
+        let mut panel = Panel::new(spec.title, "t [s]", format!("{} [{}]", spec.title, spec.unit()));
         for run in &shown {
             for name in spec.columns {
                 let Some(col) = column(name) else { continue };

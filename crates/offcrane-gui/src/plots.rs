@@ -8,30 +8,36 @@ use offcrane::{Column, Sample, COLUMNS};
 
 use crate::runs::Runs;
 
-/// One plot: a title, the unit of its y axis, and its columns.
+/// One plot: a title and its columns (which share a unit, the y axis's).
 pub struct PlotSpec {
     /// Title.
     pub title: &'static str,
-    /// Unit of the y axis.
-    pub unit: &'static str,
     /// CSV names of the columns drawn.
     pub columns: &'static [&'static str],
 }
 
+impl PlotSpec {
+    /// The unit of the y axis: its columns' (the library's table,
+    /// `offcrane::COLUMNS`).
+    pub fn unit(&self) -> &'static str {
+        column(self.columns[0]).map_or("", |c| c.unit)
+    }
+}
+
 /// The plots, in order.
 pub const PLOTS: &[PlotSpec] = &[
-    PlotSpec { title: "Rope tension (one line)", unit: "N", columns: &["hoist_tension_N", "luffing_tension_N"] },
-    PlotSpec { title: "Hook load", unit: "N", columns: &["hook_load_N"] },
-    PlotSpec { title: "Load and deck height in {0}", unit: "m", columns: &["load_z_m", "deck_z_m"] },
-    PlotSpec { title: "Height above deck", unit: "m", columns: &["height_above_deck_m"] },
-    PlotSpec { title: "Sheave stroke", unit: "m", columns: &["sa_stroke_m"] },
-    PlotSpec { title: "Sheave force", unit: "N", columns: &["sa_force_N"] },
-    PlotSpec { title: "Drum speed", unit: "rad/s", columns: &["drum_speed_rad_s"] },
-    PlotSpec { title: "Motor torque", unit: "N·m", columns: &["motor_torque_N_m"] },
-    PlotSpec { title: "Slew bearing forces", unit: "N", columns: &["slew_Fx_N", "slew_Fy_N", "slew_Fz_N"] },
-    PlotSpec { title: "Slew bearing moments", unit: "N·m", columns: &["slew_Mx_N_m", "slew_My_N_m", "slew_Mz_N_m"] },
-    PlotSpec { title: "Boom foot pin forces", unit: "N", columns: &["pin_Fx_N", "pin_Fy_N", "pin_Fz_N"] },
-    PlotSpec { title: "Boom foot pin moments", unit: "N·m", columns: &["pin_Mx_N_m", "pin_My_N_m", "pin_Mz_N_m"] },
+    PlotSpec { title: "Rope tension (one line)", columns: &["hoist_tension_N", "luffing_tension_N"] },
+    PlotSpec { title: "Hook load", columns: &["hook_load_N"] },
+    PlotSpec { title: "Load and deck height in {0}", columns: &["load_z_m", "deck_z_m"] },
+    PlotSpec { title: "Height above deck", columns: &["height_above_deck_m"] },
+    PlotSpec { title: "Sheave stroke", columns: &["sa_stroke_m"] },
+    PlotSpec { title: "Sheave force", columns: &["sa_force_N"] },
+    PlotSpec { title: "Drum speed", columns: &["drum_speed_rad_s"] },
+    PlotSpec { title: "Motor torque", columns: &["motor_torque_N_m"] },
+    PlotSpec { title: "Slew bearing forces", columns: &["slew_Fx_N", "slew_Fy_N", "slew_Fz_N"] },
+    PlotSpec { title: "Slew bearing moments", columns: &["slew_Mx_N_m", "slew_My_N_m", "slew_Mz_N_m"] },
+    PlotSpec { title: "Boom foot pin forces", columns: &["pin_Fx_N", "pin_Fy_N", "pin_Fz_N"] },
+    PlotSpec { title: "Boom foot pin moments", columns: &["pin_Mx_N_m", "pin_My_N_m", "pin_Mz_N_m"] },
 ];
 
 /// The column of a CSV name.
@@ -160,7 +166,7 @@ impl Plots {
             let resp = Plot::new(spec.title)
                 .height(180.0)
                 .x_axis_label("t (s)")
-                .y_axis_label(format!("({})", spec.unit))
+                .y_axis_label(format!("({})", spec.unit()))
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
                 .legend(Legend::default())
@@ -242,7 +248,7 @@ mod tests {
         for spec in PLOTS {
             for name in spec.columns {
                 let col = column(name).unwrap_or_else(|| panic!("{name} is not a column"));
-                assert_eq!(col.unit.replace(' ', "·"), spec.unit.replace(' ', "·"), "{name}");
+                assert_eq!(col.unit, spec.unit(), "{name}: the columns of a plot share its unit");
             }
         }
     }

@@ -6,6 +6,7 @@ use std::time::Instant;
 use egui::{Color32, RichText, Ui};
 use offcrane::description::IntegratorChoice;
 use offcrane::model::Drawing;
+use offcrane::results::summary_key;
 use offcrane::{RunStatus, Sample, Scenario, Summary};
 
 use crate::jobs::Waker;
@@ -249,9 +250,13 @@ impl Runs {
                     }
                     match &r.summary {
                         Some(s) if !r.is_running() => {
-                            ui.label(format!("{:.2} kN", s.hoist_tension_max_N / 1e3));
-                            ui.label(format!("{:.2} kN", s.luffing_tension_max_N / 1e3));
-                            ui.label(format!("{:.2} kN", s.hook_load_max_N / 1e3));
+                            for (key, v) in [
+                                ("hoist_tension_max_N", s.hoist_tension_max_N),
+                                ("luffing_tension_max_N", s.luffing_tension_max_N),
+                                ("hook_load_max_N", s.hook_load_max_N),
+                            ] {
+                                ui.label(summary_key(key).shown().format_with_unit(v));
+                            }
                             ui.label(format!("{:.3}", s.dynamic_factor));
                         }
                         _ => {

@@ -706,10 +706,19 @@ impl Shown {
         }
     }
 
-    /// `v` (in the key's unit) as shown, without the unit, to
-    /// [`Shown::decimals`].
+    /// `v` (in the key's unit) as shown ([`Shown::value`]), without the
+    /// unit, to [`Shown::decimals`].
     pub fn format(&self, v: f64) -> String {
-        format!("{:.*}", self.decimals, v * self.scale)
+        format!("{:.*}", self.decimals, self.value(v))
+    }
+
+    /// `v` (in the key's unit) as shown with its unit, e.g. `187.73 kN`
+    /// (the number alone for a quantity without a unit).
+    pub fn format_with_unit(&self, v: f64) -> String {
+        match self.unit {
+            "–" | "" => self.format(v),
+            unit => format!("{} {unit}", self.format(v)),
+        }
     }
 
     /// A figure's or a table's label for a quantity: `text [unit shown]`,

@@ -3,6 +3,7 @@
 //! standards' table.
 
 use super::*;
+use offcrane::results::{self, Shown};
 
 /// A peak's unit as the tables show it, the factor from the key's unit
 /// and the decimals (the library's, `offcrane::studies::sweep::table::shown`:
@@ -15,6 +16,12 @@ pub fn peak_unit(name: &str) -> (&'static str, f64, usize) {
 /// A peak's value `v` (in its key's unit) as the statistics table shows it.
 pub fn format_peak(name: &str, v: f64) -> String {
     shown(name).format(v)
+}
+
+/// How the statistics show a hook load (the library's peak table:
+/// `lifts::peak("hook_load_max_N")`, in kN).
+pub(super) fn hook_load() -> Shown {
+    lifts::peak("hook_load_max_N").map_or(Shown::for_unit("N"), |q| q.shown())
 }
 
 /// A probability as shown.
@@ -150,12 +157,13 @@ pub(super) fn probabilities(ui: &mut Ui, stats: &LiftStatistics) {
             stats.slack_after_lift_off_probability,
         );
         row("P(no lift-off)", "fraction of the attempts that did not lift off", stats.no_lift_off_probability);
+        let hook = hook_load();
         if let (Some(c), Some(p)) = (stats.capacity_N, stats.capacity_exceeded_probability) {
-            row(&format!("P(hook load > {:.2} kN), observed", c / 1e3), "fraction of the attempts", p);
+            row(&format!("P(hook load > {}), observed", hook.format_with_unit(c)), "fraction of the attempts", p);
         }
         if let (Some(c), Some(p)) = (stats.capacity_N, stats.capacity_exceeded_probability_gumbel) {
             row(
-                &format!("P(hook load > {:.2} kN), Gumbel ML", c / 1e3),
+                &format!("P(hook load > {}), Gumbel ML", hook.format_with_unit(c)),
                 "1 − F(capacity) of the maximum-likelihood fit",
                 p,
             );
@@ -222,11 +230,12 @@ pub(super) fn standards_table(ui: &mut Ui, shown: &CaseStandards, simulated: Opt
         }
     });
     egui::Grid::new("sea-stiffness").striped(true).num_columns(2).show(ui, |ui| {
-        ui.label("hook stiffness K, shock absorber working (kN/m)");
-        ui.label(format_figure(Some(r.hook_stiffness_N_m / 1e3), 1));
+        let k = results::keys::get(standards::REPORT_KEYS, "hook_stiffness_N_m").shown();
+        ui.label(format!("hook stiffness K, shock absorber working ({})", k.unit));
+        ui.label(format_figure(Some(k.value(r.hook_stiffness_N_m)), 1));
         ui.end_row();
-        ui.label("hook stiffness K, shock absorber locked (kN/m)");
-        ui.label(format_figure(Some(r.hook_stiffness_no_shock_absorber_N_m / 1e3), 1));
+        ui.label(format!("hook stiffness K, shock absorber locked ({})", k.unit));
+        ui.label(format_figure(Some(k.value(r.hook_stiffness_no_shock_absorber_N_m)), 1));
         ui.end_row();
         let case = |sa: bool| if sa { "working" } else { "locked" };
         match simulated {
@@ -281,7 +290,9 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
     if n == 0 {
         return;
     }
-    let kn: Vec<f64> = sorted.iter().map(|x| x / 1e3).collect();
+    // In the unit the statistics show a hook load in (kN).
+    let hook = hook_load();
+    let kn: Vec<f64> = sorted.iter().map(|&x| hook.value(x)).collect();
     let (lo, hi) = (kn[0], kn[n - 1]);
     let pad = ((hi - lo) * 0.3).max(0.05 * hi.abs()).max(1e-3);
     let colours = [Color32::from_rgb(220, 120, 0), Color32::from_rgb(0, 140, 200)];
@@ -296,7 +307,7 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
         stairs.push([hi + pad, 1.0]);
         Plot::new("sea-cdf")
             .height(PLOT_HEIGHT * 1.4)
-            .x_axis_label("peak hook load (kN)")
+            .x_axis_label(format!("peak hook load ({})", hook.unit))
             .y_axis_label("F (probability not exceeded)")
             .legend(Legend::default())
             .include_y(0.0)
@@ -311,13 +322,13 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
                     let pts: Vec<[f64; 2]> = (0..=200)
                         .map(|i| {
                             let x = lo - pad + (hi - lo + 2.0 * pad) * i as f64 / 200.0;
-                            [x, g.cdf(x * 1e3)]
+                            [x, g.cdf(x / hook.value(1.0))]
                         })
                         .collect();
                     plot.line(Line::new(*name, PlotPoints::from(pts)).color(c).style(LineStyle::dashed_dense()));
                 }
                 if let Some(c) = capacity {
-                    plot.vline(egui_plot::VLine::new("capacity", c / 1e3).color(Color32::RED));
+                    plot.vline(egui_plot::VLine::new("capacity", hook.value(c)).color(Color32::RED));
                 }
             });
         let pts: Vec<[f64; 2]> = kn.iter().enumerate().map(|(i, x)| [reduced_variate(i + 1, n), *x]).collect();
@@ -325,16 +336,16 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
         Plot::new("sea-gumbel")
             .height(PLOT_HEIGHT * 1.4)
             .x_axis_label("reduced variate −ln(−ln(i/(n+1)))")
-            .y_axis_label("peak hook load (kN)")
+            .y_axis_label(format!("peak hook load ({})", hook.unit))
             .legend(Legend::default())
             .show(&mut cols[1], |plot| {
                 plot.points(Points::new("sorted peaks", pts).radius(3.0).color(ink));
                 for ((name, g), c) in fits.iter().zip(colours) {
-                    let line = [r0, r1].map(|r| [r, (g.location + g.scale * r) / 1e3]);
+                    let line = [r0, r1].map(|r| [r, hook.value(g.location + g.scale * r)]);
                     plot.line(Line::new(*name, PlotPoints::from(line.to_vec())).color(c));
                 }
                 if let Some(c) = capacity {
-                    plot.hline(egui_plot::HLine::new("capacity", c / 1e3).color(Color32::RED));
+                    plot.hline(egui_plot::HLine::new("capacity", hook.value(c)).color(Color32::RED));
                 }
             });
     });

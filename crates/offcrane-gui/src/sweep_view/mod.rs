@@ -30,6 +30,7 @@ use offcrane::studies::sweep::{
 };
 use offcrane::Scenario;
 
+use crate::docs::KeyDocs;
 use crate::forms::{case_file_ui, Editor};
 use crate::jobs::{Job, Waker, Worker};
 use crate::sea_view::{format_peak, peak_unit};
@@ -128,23 +129,11 @@ pub fn case_keys(scenario: &Scenario) -> Vec<String> {
     out
 }
 
-/// The unit a dotted key names by its suffix (`load.mass_kg`: kg), for
-/// the plot's axis label; `None` for a key without one.
-pub fn key_unit(key: &str) -> Option<&'static str> {
-    let last = key.rsplit('.').next().unwrap_or(key);
-    [
-        ("_N_m", "N·m"),
-        ("_m_s", "m/s"),
-        ("_rad_s", "rad/s"),
-        ("_kg", "kg"),
-        ("_deg", "°"),
-        ("_N", "N"),
-        ("_m", "m"),
-        ("_s", "s"),
-    ]
-    .into_iter()
-    .find(|(suffix, _)| last.ends_with(suffix))
-    .map(|(_, unit)| unit)
+/// The unit of the case key `key` (`load.mass_kg`: kg) as
+/// `docs/scenario.md` documents it (the table its tests hold to the
+/// reader), for the plot's axis label; `None` for a key without one.
+pub fn key_unit<'a>(docs: &'a KeyDocs, key: &str) -> Option<&'a str> {
+    docs.lookup(key).map(|d| d.unit.as_str()).filter(|u| !u.is_empty() && *u != "–")
 }
 
 /// A result column's name with the unit the tab shows it in, e.g.
@@ -326,7 +315,7 @@ impl Tab for SweepView {
             ui.add_space(4.0);
             self.run_ui(ui, editor, cx.waker);
             ui.separator();
-            self.result_ui(ui);
+            self.result_ui(ui, cx.docs);
         });
         if save {
             cx.ask(Action::SaveCase);

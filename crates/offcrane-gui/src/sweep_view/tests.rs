@@ -14,10 +14,11 @@ fn cells_columns_units_and_folders() {
     assert_eq!(column_title("sa_stroke_max_m.p90"), "sa_stroke_max_m.p90 (m)");
     assert_eq!(column_title("dynamic_factor"), "dynamic_factor");
     assert_eq!(column_title("status"), "status");
-    assert_eq!(key_unit("load.mass_kg"), Some("kg"));
-    assert_eq!(key_unit("sea.hs_m"), Some("m"));
-    assert_eq!(key_unit("hoist.hook_speed_m_s"), Some("m/s"));
-    assert_eq!(key_unit("shock_absorber"), None);
+    let docs = KeyDocs::shipped();
+    assert_eq!(key_unit(&docs, "load.mass_kg"), Some("kg"));
+    assert_eq!(key_unit(&docs, "sea.hs_m"), Some("m"));
+    assert_eq!(key_unit(&docs, "crane.boom.length_m"), Some("m"));
+    assert_eq!(key_unit(&docs, "shock_absorber"), None);
     assert_eq!(default_folder(Path::new("examples/lc2.toml")), Path::new("examples/lc2-sweep"));
     assert_eq!(AxisText { key: " load.mass_kg ".into(), values: "1, 2".into() }.spec(), "load.mass_kg=1, 2");
 }

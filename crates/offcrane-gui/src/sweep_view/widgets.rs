@@ -178,7 +178,7 @@ impl SweepView {
         }
     }
 
-    pub(super) fn result_ui(&mut self, ui: &mut Ui) {
+    pub(super) fn result_ui(&mut self, ui: &mut Ui, docs: &KeyDocs) {
         let SweepView { result, plot_column, .. } = self;
         let Some(r) = result.as_ref() else {
             ui.label("No sweep has run in this window.");
@@ -253,14 +253,21 @@ impl SweepView {
         }
         if !keys.is_empty() && !table.rows.is_empty() {
             ui.add_space(8.0);
-            plot_ui(ui, plot_column, table, keys, realisations);
+            plot_ui(ui, plot_column, table, keys, realisations, docs);
         }
     }
 }
 
 /// The plot of the result column `plot_column` (chosen in its menu)
 /// against the first axis, a line per value of the second.
-pub(super) fn plot_ui(ui: &mut Ui, plot_column: &mut String, table: &Table, keys: &[String], realisations: usize) {
+pub(super) fn plot_ui(
+    ui: &mut Ui,
+    plot_column: &mut String,
+    table: &Table,
+    keys: &[String],
+    realisations: usize,
+    docs: &KeyDocs,
+) {
     ui.horizontal(|ui| {
         ui.strong("Plot");
         egui::ComboBox::from_id_salt("sweep-plot-column").selected_text(&*plot_column).show_ui(ui, |ui| {
@@ -275,7 +282,7 @@ pub(super) fn plot_ui(ui: &mut Ui, plot_column: &mut String, table: &Table, keys
     let lines = plot_lines(table, keys, &*plot_column);
     let (unit, factor, _) = peak_unit(&*plot_column);
     let y_label = if unit == "–" { plot_column.clone() } else { format!("{} ({unit})", *plot_column) };
-    let x_label = match key_unit(&keys[0]) {
+    let x_label = match key_unit(docs, &keys[0]) {
         Some(u) => format!("{} ({u})", keys[0]),
         None => keys[0].clone(),
     };

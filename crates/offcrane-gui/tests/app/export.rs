@@ -142,7 +142,7 @@ fn plots_export_as_png_and_svg_with_axis_labels() {
     assert!(svg.trim_end().ends_with("</svg>"));
     assert!(svg.contains("t [s]"));
     for spec in offcrane_gui::plots::PLOTS {
-        let label = format!("{} [{}]", spec.title, spec.unit);
+        let label = format!("{} [{}]", spec.title, spec.unit());
         assert!(svg.contains(&label), "{label}");
     }
     let fig = offcrane_gui::export::plots_figure(&h.state().runs, &h.state().results.plots.shown_specs()).unwrap();
