@@ -163,10 +163,12 @@ impl SizingTrial {
                 format!("{} = {:.4} {u}", r.parameter.name(), v * f)
             })
             .collect();
+        let hoist = crate::results::summary_key("hoist_tension_max_N").shown();
         format!(
-            "{}: hoist rope peak {} kN, stroke {} m (limit {:.3} m)",
+            "{}: hoist rope peak {} {}, stroke {} m (limit {:.3} m)",
             params.join(", "),
-            self.hoist_peak_N.map(|h| format!("{:.2}", h / 1e3)).unwrap_or_else(|| "–".into()),
+            self.hoist_peak_N.map(|h| hoist.format(h)).unwrap_or_else(|| "–".into()),
+            hoist.unit,
             self.stroke_m.map(|v| format!("{v:.3}")).unwrap_or_else(|| "–".into()),
             self.stroke_limit_m
         )
