@@ -7,6 +7,7 @@
 use egui::{Color32, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 use offcrane::description::ShockAbsorber;
+use offcrane::results::Shown;
 
 use crate::runs::Runs;
 use crate::tab::{Tab, TabContext};
@@ -27,14 +28,21 @@ impl Tab for ShockAbsorberView {
     }
 }
 
-/// Points of the characteristic force (kN) against stroke (m) from 0 to
-/// the maximum stroke Δmax, through the library's force law.
+/// How the view shows a force: as the time series shows the sheave's
+/// element force (`sa_force_N` of `offcrane::COLUMNS`, in kN).
+pub fn force_shown() -> Shown {
+    crate::plots::column("sa_force_N").map_or(Shown::for_unit("N"), |c| c.quantity().shown())
+}
+
+/// Points of the characteristic force ([`force_shown`], kN) against
+/// stroke (m) from 0 to the maximum stroke Δmax, through the library's
+/// force law.
 pub fn curve(sa: &ShockAbsorber, n: usize) -> Vec<[f64; 2]> {
-    let c = &sa.characteristic;
+    let (c, f) = (&sa.characteristic, force_shown());
     (0..=n)
         .map(|i| {
             let u = sa.max_stroke * i as f64 / n as f64;
-            [u, c.force(u) / 1e3]
+            [u, f.value(c.force(u))]
         })
         .collect()
 }
@@ -42,13 +50,13 @@ pub fn curve(sa: &ShockAbsorber, n: usize) -> Vec<[f64; 2]> {
 /// The three straight pieces the characteristic rounds (kN against m):
 /// k·u up to Δ₁, S₁ + soft slope·(u − Δ₁) up to Δ₂, S₂ + k·(u − Δ₂).
 pub fn pieces(sa: &ShockAbsorber) -> Vec<[f64; 2]> {
-    let c = &sa.characteristic;
+    let (c, f) = (&sa.characteristic, force_shown());
     let end = sa.max_stroke.max(c.delta2());
     vec![
         [0.0, 0.0],
-        [c.delta1(), c.s1() / 1e3],
-        [c.delta2(), c.s2() / 1e3],
-        [end, (c.s2() + c.stiff_slope() * (end - c.delta2())) / 1e3],
+        [c.delta1(), f.value(c.s1())],
+        [c.delta2(), f.value(c.s2())],
+        [end, f.value(c.s2() + c.stiff_slope() * (end - c.delta2()))],
     ]
 }
 
@@ -102,7 +110,7 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
     Plot::new("sa-characteristic")
         .height(420.0)
         .x_axis_label("stroke u (m)")
-        .y_axis_label("force (kN)")
+        .y_axis_label(format!("force ({})", force_shown().unit))
         .legend(Legend::default())
         .show(ui, |p| {
             p.line(Line::new("characteristic (3.27)–(3.31)", PlotPoints::from(curve(sa, 600))).width(2.5));
@@ -116,7 +124,8 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
             p.vline(VLine::new("Δmax − Δsafe", sa.max_stroke - sa.safe_stroke).color(Color32::from_rgb(230, 120, 0)));
             p.vline(VLine::new("Δmax (stop)", sa.max_stroke).color(Color32::RED));
             if let (Some(r), Some((lo, hi))) = (run, range) {
-                let pts: Vec<[f64; 2]> = r.samples.iter().map(|s| [s.sa_stroke, s.sa_force / 1e3]).collect();
+                let f = force_shown();
+                let pts: Vec<[f64; 2]> = r.samples.iter().map(|s| [s.sa_stroke, f.value(s.sa_force)]).collect();
                 let step = (pts.len() / 4000).max(1);
                 let pts: Vec<[f64; 2]> = pts.into_iter().step_by(step).collect();
                 p.points(Points::new(format!("{} (stroke, element force)", r.name), pts).radius(1.5));

@@ -11,6 +11,7 @@ use std::time::Instant;
 use egui::{Color32, Stroke, Ui};
 use egui_plot::{Line, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon};
 use offcrane::model::{Drawing, Point};
+use offcrane::results::Shown;
 use offcrane::Summary;
 
 use crate::runs::{Run, Runs};
@@ -297,7 +298,8 @@ impl CraneView {
             run.name,
             d.t,
             if d.hoist.is_taut() {
-                format!("{:.1} kN per line", d.hoist.tension / 1e3)
+                let t = crate::plots::column("hoist_tension_N").map_or(Shown::for_unit("N"), |c| c.quantity().shown());
+                format!("{:.1} {} per line", t.value(d.hoist.tension), t.unit)
             } else {
                 format!("slack by {:.3} m", d.hoist.slack)
             },
