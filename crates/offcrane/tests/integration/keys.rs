@@ -154,3 +154,38 @@ fn the_docs_table_of_the_summary_keys_is_the_librarys() {
     let expected: String = RunReport::keys().map(Quantity::markdown_row).collect();
     assert!(rows == expected, "docs/api.md's table of the summary's keys should read:\n{head}{expected}");
 }
+
+/// `docs/sweeps.md`'s account of `statistics.csv` names the peaks of
+/// `STATISTIC_COLUMNS` and the percentiles of `PERCENTILES`, in order, and
+/// the columns it names are those of a real statistics table's header.
+#[test]
+fn the_docs_account_of_statistics_csv_is_the_librarys() {
+    let md = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/sweeps.md")).unwrap();
+    let section = &md[md.find("### `statistics.csv`").expect("the section")..];
+    let section = &section[..section.find("\n## ").unwrap_or(section.len())];
+    let ticked = |text: &str| -> Vec<String> { text.split('`').skip(1).step_by(2).map(str::to_owned).collect() };
+    let peaks = &section[section.find("for each").unwrap()..section.find("its `.count`").unwrap()];
+    assert_eq!(ticked(peaks), STATISTIC_COLUMNS.map(String::from), "the peaks, in the table's order");
+    let percentiles = &section[section.find("the percentiles").unwrap()..section.find("(type 7)").unwrap()];
+    let expected: Vec<String> = PERCENTILES.iter().map(|&p| format!(".{}", lifts::percentile_name(p))).collect();
+    assert_eq!(ticked(percentiles), expected);
+    let stats = &section[section.find("its `.count`").unwrap()..];
+    let stats = ticked(&stats[..stats.find("as\n`offcrane run").unwrap_or(stats.len())]);
+    // The header of the statistics the library writes (it does not depend
+    // on the rows).
+    let empty = table::Table { header: vec!["grid_case".into(), "realisation".into(), "seed".into()], rows: vec![] };
+    let statistics = empty.statistics(&[]);
+    let header = statistics.lines().next().unwrap();
+    assert!(!stats.is_empty());
+    for c in STATISTIC_COLUMNS {
+        for s in &stats {
+            assert!(
+                header.split(',').any(|h| h == format!("{c}{s}")),
+                "{c}{s} is not a column of the statistics.csv the library writes"
+            );
+        }
+    }
+    for c in ["grid_case", "attempts", "failed", "re_hit_probability", "slack_after_lift_off_probability"] {
+        assert!(section.contains(&format!("`{c}`")), "{c}");
+    }
+}
