@@ -9,6 +9,7 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 use offcrane::description::ShockAbsorber;
 use offcrane::results::Shown;
 
+use crate::plots::ShowSteady;
 use crate::runs::Runs;
 use crate::tab::{Tab, TabContext};
 
@@ -112,7 +113,7 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
         .x_axis_label("stroke u (m)")
         .y_axis_label(format!("force ({})", force_shown().unit))
         .legend(Legend::default())
-        .show(ui, |p| {
+        .show_steady(ui, |p| {
             p.line(Line::new("characteristic (3.27)–(3.31)", PlotPoints::from(curve(sa, 600))).width(2.5));
             p.line(
                 Line::new("three straight pieces", PlotPoints::from(pieces(sa)))
@@ -128,7 +129,11 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
                 let pts: Vec<[f64; 2]> = r.samples.iter().map(|s| [s.sa_stroke, f.value(s.sa_force)]).collect();
                 let step = (pts.len() / 4000).max(1);
                 let pts: Vec<[f64; 2]> = pts.into_iter().step_by(step).collect();
-                p.points(Points::new(format!("{} (stroke, element force)", r.name), pts).radius(1.5));
+                p.points(
+                    Points::new(format!("{} (stroke, element force)", r.name), pts)
+                        .radius(1.5)
+                        .color(crate::plots::run_colour(r.id)),
+                );
                 p.vline(VLine::new(format!("{} working range", r.name), lo).color(Color32::from_rgb(0, 150, 0)));
                 p.vline(VLine::new(format!("{} working range", r.name), hi).color(Color32::from_rgb(0, 150, 0)));
             }

@@ -14,6 +14,7 @@ use offcrane::model::{Drawing, Point};
 use offcrane::results::Shown;
 use offcrane::Summary;
 
+use crate::plots::ShowSteady;
 use crate::runs::{Run, Runs};
 
 /// Which plane a view shows.
@@ -336,7 +337,7 @@ impl CraneView {
                         plot = plot.include_x(lo[0]).include_x(hi[0]).include_y(lo[1]).include_y(hi[1]);
                     }
                     let ink = ui.visuals().strong_text_color();
-                    plot.show(ui, |p| {
+                    plot.show_steady(ui, |p| {
                         let drawn = draw(p, d, self.deformation_scale, proj, ink);
                         if proj == Projection::Side {
                             hook = Some(drawn);

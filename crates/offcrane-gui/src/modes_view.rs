@@ -12,6 +12,7 @@ use offcrane::modes::ModalAnalysis;
 use offcrane::Scenario;
 
 use crate::crane_view::{draw, key, Projection};
+use crate::plots::ShowSteady;
 use crate::tab::{Tab, TabContext};
 
 /// How often an animated mode shape swings, Hz (whatever its frequency).
@@ -203,7 +204,7 @@ impl ModesView {
                             .include_y(p[j] + 2.0);
                     }
                     let ink = ui.visuals().strong_text_color();
-                    plot.show(ui, |p| {
+                    plot.show_steady(ui, |p| {
                         draw(p, &d, 1.0, proj, ink);
                     });
                 });

@@ -2,11 +2,128 @@
 //! time axis, with a cursor that reads out every curve at one time. Long
 //! series are drawn decimated to the min and max of each pixel column.
 
-use egui::{Id, Ui};
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui::{Color32, Id, Ui};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotResponse, PlotUi, VLine};
 use offcrane::{Column, Sample, COLUMNS};
 
-use crate::runs::Runs;
+use crate::runs::{Run, Runs};
+
+/// The runs' colours, in turn by run number (Okabe and Ito's palette for
+/// colour-blind readers, with black replaced by grey for the dark theme).
+pub const RUN_COLOURS: [Color32; 8] = [
+    Color32::from_rgb(0, 114, 178),
+    Color32::from_rgb(230, 159, 0),
+    Color32::from_rgb(0, 158, 115),
+    Color32::from_rgb(204, 121, 167),
+    Color32::from_rgb(86, 180, 233),
+    Color32::from_rgb(213, 94, 0),
+    Color32::from_rgb(240, 228, 66),
+    Color32::from_rgb(153, 153, 153),
+];
+
+/// The colour of run number `id` (from 1), the same in every plot, the
+/// crane view and the runs list.
+pub fn run_colour(id: usize) -> Color32 {
+    RUN_COLOURS[id.saturating_sub(1) % RUN_COLOURS.len()]
+}
+
+/// The line style of the `i`-th column of a plot (from 0): solid, dashed,
+/// dotted, so that a run's several curves differ by style, not colour.
+pub fn column_style(i: usize) -> LineStyle {
+    match i % 3 {
+        0 => LineStyle::Solid,
+        1 => LineStyle::Dashed { length: 10.0 },
+        _ => LineStyle::Dotted { spacing: 5.0 },
+    }
+}
+
+/// A style's name for the key above a plot.
+fn style_name(i: usize) -> &'static str {
+    ["solid", "dashed", "dotted"][i % 3]
+}
+
+/// One curve of a plot: a run's column, in the run's colour and the
+/// column's style.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    /// The run's number.
+    pub run: usize,
+    /// The column's CSV name.
+    pub column: &'static str,
+    /// The run's colour.
+    pub colour: Color32,
+    /// The column's style.
+    pub style: LineStyle,
+}
+
+/// The curves of the plot `spec` for the runs `runs` (numbers), run by run.
+pub fn curves(spec: &PlotSpec, runs: &[usize]) -> Vec<Curve> {
+    runs.iter()
+        .flat_map(|&run| {
+            spec.columns.iter().enumerate().map(move |(i, &column)| Curve {
+                run,
+                column,
+                colour: run_colour(run),
+                style: column_style(i),
+            })
+        })
+        .collect()
+}
+
+/// The id of the time series plot titled `title` (its view's memory).
+pub fn plot_id(title: &str) -> Id {
+    Id::unique(("offcrane-time-series", title))
+}
+
+/// The help of a plot's "reset view" button, which says how to zoom and pan.
+pub const RESET_HELP: &str =
+    "zoom: Ctrl + mouse wheel; pan: drag; back to the whole curves: this button or a double click. The mouse \
+     wheel alone scrolls the page.";
+
+/// A plot that stays put: the mouse wheel scrolls the page, not the plot
+/// (Ctrl + wheel zooms it, a drag pans it), and a "reset view" button
+/// drawn here, before it, gives it its automatic bounds back.
+pub fn steady<'a>(ui: &mut Ui, plot: Plot<'a>) -> Plot<'a> {
+    let reset = ui.small_button("reset view").on_hover_text(RESET_HELP).clicked();
+    let plot = plot.allow_scroll(false);
+    if reset {
+        plot.reset()
+    } else {
+        plot
+    }
+}
+
+/// [`steady`] as a method of a plot: `plot.show_steady(ui, …)` draws the
+/// "reset view" button, then the plot as `show` does, the wheel left to
+/// the page.
+pub trait ShowSteady<'a> {
+    /// Shows the plot in `ui` as [`steady`] makes it.
+    fn show_steady<R>(self, ui: &mut Ui, build: impl FnOnce(&mut PlotUi<'a>) -> R + 'a) -> PlotResponse<R>;
+}
+
+impl<'a> ShowSteady<'a> for Plot<'a> {
+    fn show_steady<R>(self, ui: &mut Ui, build: impl FnOnce(&mut PlotUi<'a>) -> R + 'a) -> PlotResponse<R> {
+        steady(ui, self).show(ui, build)
+    }
+}
+
+/// A small square of `colour` (a run's swatch).
+pub fn swatch(ui: &mut Ui, colour: Color32) -> egui::Response {
+    let (rect, response) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+    ui.painter().rect_filled(rect, 2.0, colour);
+    response
+}
+
+/// The swatches of the runs shown, each in its colour with its label
+/// ([`Runs::labels`]): the legend of every plot, outside their data.
+pub fn runs_key_ui(ui: &mut Ui, shown: &[(&Run, String)]) {
+    ui.horizontal_wrapped(|ui| {
+        for (run, label) in shown {
+            swatch(ui, run_colour(run.id));
+            ui.label(label);
+        }
+    });
+}
 
 /// One plot: a title and its columns (which share a unit, the y axis's).
 pub struct PlotSpec {
@@ -142,15 +259,35 @@ impl Plots {
                 }
             }
         });
+        let labels = runs.labels();
+        let shown: Vec<(&Run, String)> =
+            runs.list.iter().zip(labels).filter(|(r, _)| r.shown && !r.samples.is_empty()).collect();
+        if shown.is_empty() {
+            ui.label("No run to plot yet: press Run; the curves are drawn as the run goes.");
+            return;
+        }
         match self.cursor_t {
             Some(t) => ui.label(format!("cursor: t = {t:.4} s (values of the nearest sample of each run)")),
-            None => ui.label("Move the mouse over a plot to read the values; drag to pan, scroll or ctrl+scroll to zoom, double-click to reset."),
+            None => ui.label(
+                "Move the mouse over a plot to read the values; Ctrl + wheel zooms, a drag pans, \"reset view\" \
+                 gives the whole curves back; the wheel alone scrolls the page.",
+            ),
         };
-        let shown: Vec<_> = runs.list.iter().filter(|r| r.shown && !r.samples.is_empty()).collect();
+        runs_key_ui(ui, &shown);
+        let ids: Vec<usize> = shown.iter().map(|(r, _)| r.id).collect();
         let mut hovered_t = None;
         let link = Id::unique("offcrane-time");
         for spec in PLOTS.iter().filter(|s| !self.hidden.contains(&s.title)) {
-            ui.strong(spec.title);
+            let mut reset = false;
+            ui.horizontal_wrapped(|ui| {
+                ui.strong(spec.title);
+                reset = ui.small_button("reset view").on_hover_text(RESET_HELP).clicked();
+                if spec.columns.len() > 1 {
+                    let key: Vec<String> =
+                        spec.columns.iter().enumerate().map(|(i, c)| format!("{c} {}", style_name(i))).collect();
+                    ui.weak(key.join(", "));
+                }
+            });
             let cursor_t = self.cursor_t;
             let width_px = ui.available_width().max(100.0) as usize;
             // A plot scrolled out of view takes its space but draws nothing:
@@ -163,32 +300,38 @@ impl Plots {
                     continue;
                 }
             }
-            let resp = Plot::new(spec.title)
+            let plot = Plot::new(spec.title)
+                .id(plot_id(spec.title))
                 .height(180.0)
                 .x_axis_label("t (s)")
                 .y_axis_label(format!("({})", spec.unit()))
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
-                .legend(Legend::default())
-                .show(ui, |plot_ui| {
-                    let b = plot_ui.plot_bounds();
-                    for run in &shown {
-                        for name in spec.columns {
-                            let Some(col) = column(name) else { continue };
-                            let pts: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.t, (col.value)(s)]).collect();
-                            let pts = decimate(&pts, b.min()[0], b.max()[0], width_px);
-                            plot_ui.line(Line::new(format!("{} {}", run.name, col.name), PlotPoints::from(pts)));
-                        }
-                    }
-                    if let Some(t) = cursor_t {
-                        plot_ui.vline(VLine::new("cursor", t));
-                    }
-                    if plot_ui.response().hovered() {
-                        plot_ui.pointer_coordinate().map(|p| p.x)
-                    } else {
-                        None
-                    }
-                });
+                .allow_scroll(false);
+            let plot = if reset { plot.reset() } else { plot };
+            let resp = plot.show(ui, |plot_ui| {
+                let b = plot_ui.plot_bounds();
+                for (curve, (run, label)) in
+                    curves(spec, &ids).iter().zip(shown.iter().flat_map(|s| spec.columns.iter().map(move |_| s)))
+                {
+                    let Some(col) = column(curve.column) else { continue };
+                    let pts: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.t, (col.value)(s)]).collect();
+                    let pts = decimate(&pts, b.min()[0], b.max()[0], width_px);
+                    plot_ui.line(
+                        Line::new(format!("{label} {}", col.name), PlotPoints::from(pts))
+                            .color(curve.colour)
+                            .style(curve.style),
+                    );
+                }
+                if let Some(t) = cursor_t {
+                    plot_ui.vline(VLine::new("cursor", t));
+                }
+                if plot_ui.response().hovered() {
+                    plot_ui.pointer_coordinate().map(|p| p.x)
+                } else {
+                    None
+                }
+            });
             self.plot_height = Some(resp.response.rect.height());
             if let Some(t) = resp.inner {
                 hovered_t = Some(t);
@@ -201,14 +344,15 @@ impl Plots {
     }
 
     /// The values of the plot's curves at the cursor's time.
-    fn readouts_ui(&self, ui: &mut Ui, spec: &PlotSpec, shown: &[&crate::runs::Run]) {
+    fn readouts_ui(&self, ui: &mut Ui, spec: &PlotSpec, shown: &[(&Run, String)]) {
         let Some(t) = self.cursor_t else { return };
         ui.horizontal_wrapped(|ui| {
-            for run in shown {
+            for (run, label) in shown {
                 let Some(s) = nearest(&run.samples, t) else { continue };
                 for name in spec.columns {
                     if let Some(col) = column(name) {
-                        ui.label(format!("{} {} = {:.6e} {}", run.name, col.name, (col.value)(s), col.unit));
+                        swatch(ui, run_colour(run.id));
+                        ui.label(format!("{label} {} = {:.6e} {}", col.name, (col.value)(s), col.unit));
                     }
                 }
             }

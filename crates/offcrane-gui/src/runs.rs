@@ -214,6 +214,35 @@ impl Runs {
         }
     }
 
+    /// Each run's label, in the list's order: its number and what differs
+    /// between the runs (the parts of [`settings_text`] not common to all,
+    /// and the case's name when the runs are of several cases), e.g.
+    /// `#2 SA locked`; the number alone when nothing differs.
+    pub fn labels(&self) -> Vec<String> {
+        let parts: Vec<Vec<String>> = self
+            .list
+            .iter()
+            .map(|r| {
+                let mut p = vec![r.scenario.case.name.clone()];
+                p.extend(r.settings.split(", ").map(str::to_owned));
+                p
+            })
+            .collect();
+        let common = |x: &String| parts.iter().all(|p| p.contains(x));
+        self.list
+            .iter()
+            .zip(&parts)
+            .map(|(r, p)| {
+                let differs: Vec<&str> = p.iter().filter(|x| !common(x)).map(String::as_str).collect();
+                if differs.is_empty() {
+                    format!("#{}", r.id)
+                } else {
+                    format!("#{} {}", r.id, differs.join(", "))
+                }
+            })
+            .collect()
+    }
+
     /// The last run started.
     pub fn last(&self) -> Option<&Run> {
         self.list.last()
@@ -222,7 +251,7 @@ impl Runs {
     /// The list: show, name, settings, status and peaks of each run.
     pub fn ui(&mut self, ui: &mut Ui) {
         if self.list.is_empty() {
-            ui.label("No runs yet: open a scenario and press Run.");
+            ui.label("No runs yet: Run (in the toolbar) runs the case being edited.");
             return;
         }
         let mut remove = None;
@@ -233,7 +262,11 @@ impl Runs {
                 }
                 ui.end_row();
                 for r in &mut self.list {
-                    ui.checkbox(&mut r.shown, "").on_hover_text("draw this run in the plots");
+                    ui.horizontal(|ui| {
+                        ui.checkbox(&mut r.shown, "").on_hover_text("draw this run in the plots");
+                        crate::plots::swatch(ui, crate::plots::run_colour(r.id))
+                            .on_hover_text("the run's colour in every plot");
+                    });
                     if ui
                         .selectable_label(self.selected == Some(r.id), &r.name)
                         .on_hover_text("show its summary")

@@ -3,6 +3,7 @@
 //! sizing's trials).
 
 use super::*;
+use crate::plots::ShowSteady;
 
 impl DesignView {
     pub(super) fn fields_ui(&mut self, ui: &mut Ui, editor: &Editor) {
@@ -224,7 +225,7 @@ pub(super) fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
             .legend(Legend::default().position(Corner::RightTop))
             .include_y(0.0)
             .include_y(1.6 * static_t)
-            .show(ui, |plot| {
+            .show_steady(ui, |plot| {
                 for (sa, colour, label, std_label, shape) in [
                     (
                         true,
@@ -395,7 +396,7 @@ pub(super) fn sizing_ui(ui: &mut Ui, study: &Study) {
             .x_axis_label(x_label.clone())
             .y_axis_label("hoist rope peak (kN)")
             .legend(Legend::default().position(Corner::RightBottom))
-            .show(&mut cols[0], |plot| {
+            .show_steady(&mut cols[0], |plot| {
                 let pts: Vec<[f64; 2]> =
                     ok.iter().map(|e| [e.x[0] * f, e.hoist_peak_N.unwrap_or(f64::NAN) / 1e3]).collect();
                 plot.line(Line::new("scan", PlotPoints::from(pts)).color(WORKING));
@@ -414,7 +415,7 @@ pub(super) fn sizing_ui(ui: &mut Ui, study: &Study) {
             .legend(Legend::default().position(Corner::RightTop))
             .include_y(0.0)
             .include_y(1.6 * s.optimum.stroke_limit_m)
-            .show(&mut cols[1], |plot| {
+            .show_steady(&mut cols[1], |plot| {
                 let pts: Vec<[f64; 2]> = ok.iter().filter_map(|e| e.stroke_m.map(|v| [e.x[0] * f, v])).collect();
                 plot.line(Line::new("scan", PlotPoints::from(pts)).color(WORKING));
                 plot.hline(

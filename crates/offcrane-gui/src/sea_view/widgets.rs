@@ -3,6 +3,7 @@
 //! standards' table.
 
 use super::*;
+use crate::plots::ShowSteady;
 use offcrane::results::{self, Shown};
 
 /// A peak's unit as the tables show it, the factor from the key's unit
@@ -61,7 +62,7 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
             .link_axis(link, [true, false])
             .legend(Legend::default())
             .include_y(0.0)
-            .show(&mut cols[0], |plot| {
+            .show_steady(&mut cols[0], |plot| {
                 plot.line(
                     Line::new(
                         spectrum_label,
@@ -78,7 +79,7 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
             .link_axis(link, [true, false])
             .legend(Legend::default())
             .include_y(0.0)
-            .show(&mut cols[0], |plot| {
+            .show_steady(&mut cols[0], |plot| {
                 plot.points(Points::new(format!("{} components", p.waves.len()), stems).stems(0.0).radius(1.5));
             });
         let time = Id::unique("sea-time");
@@ -91,10 +92,10 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                 .link_cursor(time, [true, false])
                 .legend(Legend::default())
         };
-        timeplot("sea-elevation", "elevation (m)").show(&mut cols[1], |plot| {
+        timeplot("sea-elevation", "elevation (m)").show_steady(&mut cols[1], |plot| {
             plot.line(Line::new("wave elevation at the RAO origin", PlotPoints::from(series(&|r| r.elevation))));
         });
-        timeplot("sea-heave", "vertical motion (m)").show(&mut cols[1], |plot| {
+        timeplot("sea-heave", "vertical motion (m)").show_steady(&mut cols[1], |plot| {
             plot.line(Line::new("vessel heave (RAO origin)", PlotPoints::from(series(&|r| r.vessel[2]))));
             plot.line(Line::new(
                 "deck point under the hook, z − rest",
@@ -104,7 +105,7 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                 plot.line(Line::new("crane base heave (its RAO origin)", PlotPoints::from(series(&|r| r.base[2]))));
             }
         });
-        timeplot("sea-roll-pitch", "angle (°)").show(&mut cols[1], |plot| {
+        timeplot("sea-roll-pitch", "angle (°)").show_steady(&mut cols[1], |plot| {
             plot.line(Line::new("vessel roll", PlotPoints::from(series(&|r| r.vessel[3].to_degrees()))));
             plot.line(Line::new("vessel pitch", PlotPoints::from(series(&|r| r.vessel[4].to_degrees()))));
             if floating {
@@ -312,7 +313,7 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
             .legend(Legend::default())
             .include_y(0.0)
             .include_y(1.0)
-            .show(&mut cols[0], |plot| {
+            .show_steady(&mut cols[0], |plot| {
                 // The staircase and the observations at its steps, under
                 // one legend entry.
                 let empirical = format!("empirical, {n} attempts");
@@ -338,7 +339,7 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
             .x_axis_label("reduced variate −ln(−ln(i/(n+1)))")
             .y_axis_label(format!("peak hook load ({})", hook.unit))
             .legend(Legend::default())
-            .show(&mut cols[1], |plot| {
+            .show_steady(&mut cols[1], |plot| {
                 plot.points(Points::new("sorted peaks", pts).radius(3.0).color(ink));
                 for ((name, g), c) in fits.iter().zip(colours) {
                     let line = [r0, r1].map(|r| [r, hook.value(g.location + g.scale * r)]);

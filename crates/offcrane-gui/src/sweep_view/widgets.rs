@@ -2,6 +2,7 @@
 //! result's table and plot.
 
 use super::*;
+use crate::plots::ShowSteady;
 
 impl SweepView {
     pub(super) fn grid_ui(&mut self, ui: &mut Ui, editor: &Editor) {
@@ -306,7 +307,7 @@ pub(super) fn plot_ui(
             }
         });
     }
-    plot.show(ui, |plot| {
+    plot.show_steady(ui, |plot| {
         for (k, (name, pts)) in lines.lines.iter().enumerate() {
             let pts: Vec<[f64; 2]> = pts.iter().map(|[x, y]| [*x, y * factor]).collect();
             // The line and its points in one colour, under one legend entry.

@@ -4,7 +4,7 @@
 use crate::common;
 
 use common::{opened, ran, shows};
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use offcrane::modes::ModalAnalysis;
 use offcrane::RunStatus;
 
@@ -114,4 +114,106 @@ fn modes_view_lists_the_library_modes() {
     let plus = h.state_mut().modes.drawing(0, 1.0).unwrap();
     assert_eq!(rest.hook.len(), 3);
     assert_ne!(plus.structure, rest.structure);
+}
+
+/// The mouse wheel over a plot scrolls the page and leaves the plot's
+/// view as it was (issue 22: it used to pan the plot off its curves);
+/// Ctrl + wheel zooms it, and "reset view" gives its whole curves back.
+#[test]
+fn the_wheel_over_a_plot_scrolls_the_page_and_leaves_the_plot() {
+    use egui::{Event, Modifiers, MouseWheelSource, MouseWheelUnit, TouchPhase};
+    let mut h = ran("lc2.toml", "2");
+    h.step();
+    let id = offcrane_gui::plots::plot_id("Hook load");
+    let bounds = |h: &egui_kittest::Harness<'_, offcrane_gui::OffcraneApp>| {
+        *egui_plot::PlotMemory::load(&h.ctx, id).expect("the hook load plot is drawn").bounds()
+    };
+    let title = |h: &egui_kittest::Harness<'_, offcrane_gui::OffcraneApp>| {
+        h.query_all_by_label("Hook load")
+            .find(|n| n.accesskit_node().role() == egui::accesskit::Role::Label)
+            .expect("the plot's title")
+            .rect()
+    };
+    let before = bounds(&h);
+    let top = title(&h);
+    let wheel = |h: &mut egui_kittest::Harness<'_, offcrane_gui::OffcraneApp>, modifiers: Modifiers| {
+        // Into the plot, below its title line.
+        let at = title(h).left_bottom() + egui::vec2(200.0, 80.0);
+        h.event(Event::PointerMoved(at));
+        h.step();
+        h.event(Event::MouseWheel {
+            unit: MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, -60.0),
+            phase: TouchPhase::Move,
+            source: MouseWheelSource::Wheel,
+            modifiers,
+        });
+        for _ in 0..10 {
+            h.step();
+        }
+    };
+    wheel(&mut h, Modifiers::NONE);
+    assert_eq!(bounds(&h), before, "the wheel left the plot's view");
+    assert!(title(&h).top() < top.top(), "the wheel scrolled the page: {:?} then {:?}", top, title(&h));
+    wheel(&mut h, Modifiers::CTRL);
+    assert_ne!(bounds(&h), before, "Ctrl + wheel zooms");
+    let reset = h
+        .query_all_by_label("reset view")
+        .map(|n| n.rect())
+        .min_by(|a, b| (a.top() - title(&h).top()).abs().total_cmp(&(b.top() - title(&h).top()).abs()))
+        .expect("the hook load plot's reset view");
+    h.event(Event::PointerMoved(reset.center()));
+    h.event(Event::PointerButton {
+        pos: reset.center(),
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.event(Event::PointerButton {
+        pos: reset.center(),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    for _ in 0..3 {
+        h.step();
+    }
+    let after = bounds(&h);
+    assert!(
+        (after.min()[0] - before.min()[0]).abs() < 1e-6 && (after.max()[0] - before.max()[0]).abs() < 1e-6,
+        "reset view gives the whole run back: {after:?}, was {before:?}"
+    );
+}
+
+/// A run has one colour in every plot and a swatch of it in the runs
+/// list; a plot's several columns differ by line style; the runs' labels
+/// name what differs between them.
+#[test]
+fn a_run_has_one_colour_in_every_plot() {
+    use offcrane_gui::plots::{column_style, curves, run_colour, PLOTS};
+    let ids = [1, 2, 3];
+    for id in ids {
+        let colours: std::collections::BTreeSet<[u8; 4]> = PLOTS
+            .iter()
+            .flat_map(|spec| curves(spec, &ids))
+            .filter(|c| c.run == id)
+            .map(|c| c.colour.to_array())
+            .collect();
+        assert_eq!(colours.len(), 1, "run {id} in one colour: {colours:?}");
+    }
+    assert_ne!(run_colour(1), run_colour(2));
+    let tension = &PLOTS[0];
+    let styles: Vec<_> = curves(tension, &[1]).iter().map(|c| c.style).collect();
+    assert_eq!(styles, vec![column_style(0), column_style(1)], "hoist and luffing tension by style");
+    assert_ne!(column_style(0), column_style(1));
+
+    let mut h = ran("lc2.toml", "0.5");
+    h.get_by_label("Shock absorber working").click();
+    h.step();
+    h.get_by_label("Run").click();
+    common::step_until(&mut h, "the second run", |app| app.runs.list.len() == 2 && common::run_finished(app));
+    h.step();
+    let labels = h.state().runs.labels();
+    assert_eq!(labels, vec!["#1 SA working".to_owned(), "#2 SA locked".to_owned()]);
+    assert!(shows(&h, "#2 SA locked"), "the key of the plots names what differs");
 }
