@@ -82,7 +82,8 @@ pub struct OffcraneApp {
     pub export: Exports,
     dialog: Option<FileDialog>,
     docs: KeyDocs,
-    examples: Vec<PathBuf>,
+    /// The shipped examples and their menu labels.
+    examples: Vec<(PathBuf, String)>,
     waker: Waker,
 }
 
@@ -109,7 +110,7 @@ impl OffcraneApp {
             export: Exports::default(),
             dialog: None,
             docs: KeyDocs::shipped(),
-            examples: examples(),
+            examples: examples().into_iter().map(|p| (p.clone(), crate::examples::example_label(&p))).collect(),
             waker: Waker::default(),
         }
     }
@@ -377,9 +378,10 @@ impl OffcraneApp {
                 }
                 ui.separator();
                 ui.menu_button("Examples", |ui| {
-                    for p in self.examples.clone() {
+                    for (p, label) in self.examples.clone() {
                         let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                        if ui.button(name).clicked() {
+                        if ui.button(label).on_hover_text(format!("examples/{name}, opened as it is shipped")).clicked()
+                        {
                             let _ = self.open(&p);
                         }
                     }

@@ -21,3 +21,21 @@ pub fn examples() -> Vec<PathBuf> {
     out.sort();
     out
 }
+
+/// The label of a shipped example in the Examples menu: its case's name
+/// and description as the file gives them (`LC-2: Fixed base, …`), else
+/// its file name.
+pub fn example_label(path: &std::path::Path) -> String {
+    let file = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    match offcrane::load_scenario(path) {
+        Ok(loaded) => {
+            let case = &loaded.scenario.case;
+            if case.description.is_empty() {
+                case.name.clone()
+            } else {
+                format!("{}: {}", case.name, case.description)
+            }
+        }
+        Err(_) => file,
+    }
+}

@@ -105,8 +105,13 @@ impl ModesView {
         Some(c.analysis.model.drawing(0.0, &y))
     }
 
-    /// The view.
+    /// The view. Opened on a case with no modes computed yet, it computes
+    /// them at once (a few hundredths of a second for the rigid crane);
+    /// "Compute modes" computes them again after an edit.
     pub fn ui(&mut self, ui: &mut Ui, scenario: Option<&Scenario>) {
+        if let (None, None, Some(s)) = (&self.computed, &self.error, scenario) {
+            self.compute(s);
+        }
         ui.horizontal_wrapped(|ui| {
             let r = ui.add_enabled(scenario.is_some(), egui::Button::new("Compute modes"));
             let r = r.on_hover_text(

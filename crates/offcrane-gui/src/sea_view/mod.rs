@@ -440,7 +440,7 @@ impl SeaView {
 
     fn realisations_ui(&mut self, ui: &mut Ui, editor: &Editor, waker: &Waker) {
         ui.label(
-            "Each attempt is a whole run of the case with the sea state's seed seed, seed + 1, …: a new sea and a \
+            "Each attempt is a whole run of the case with the sea state's seeds from its `seed` on (seed, seed + 1, …): a new sea and a \
              new phase at which the lift starts (docs/sea.md, lift statistics). They run in parallel on a worker \
              thread.",
         );

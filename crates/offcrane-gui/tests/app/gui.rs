@@ -246,7 +246,10 @@ fn examples_menu_lists_the_load_cases() {
     h.run();
     h.get_by_label("Examples").hover();
     h.run();
-    h.get_by_label("lc1.toml").click();
+    // Each example by its case's name and description, not its file name.
+    let label = offcrane_gui::examples::example_label(&offcrane_gui::app::examples_dir().join("lc1.toml"));
+    assert!(label.starts_with("LC-1: "), "{label}");
+    h.get_by_label(&label).click();
     h.run();
     let editor = h.state().editor.as_ref().expect("lc1 opened from the menu");
     assert_eq!(editor.scenario().unwrap().case.name, "LC-1");
