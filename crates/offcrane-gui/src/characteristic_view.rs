@@ -132,7 +132,7 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
                 p.points(
                     Points::new(format!("{} (stroke, element force)", r.name), pts)
                         .radius(1.5)
-                        .color(crate::plots::run_colour(r.id)),
+                        .color(crate::runs::run_colour(r.id)),
                 );
                 p.vline(VLine::new(format!("{} working range", r.name), lo).color(Color32::from_rgb(0, 150, 0)));
                 p.vline(VLine::new(format!("{} working range", r.name), hi).color(Color32::from_rgb(0, 150, 0)));

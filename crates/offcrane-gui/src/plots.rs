@@ -6,26 +6,7 @@ use egui::{Color32, Id, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotResponse, PlotUi, VLine};
 use offcrane::{Column, Sample, COLUMNS};
 
-use crate::runs::{Run, Runs};
-
-/// The runs' colours, in turn by run number (Okabe and Ito's palette for
-/// colour-blind readers, with black replaced by grey for the dark theme).
-pub const RUN_COLOURS: [Color32; 8] = [
-    Color32::from_rgb(0, 114, 178),
-    Color32::from_rgb(230, 159, 0),
-    Color32::from_rgb(0, 158, 115),
-    Color32::from_rgb(204, 121, 167),
-    Color32::from_rgb(86, 180, 233),
-    Color32::from_rgb(213, 94, 0),
-    Color32::from_rgb(240, 228, 66),
-    Color32::from_rgb(153, 153, 153),
-];
-
-/// The colour of run number `id` (from 1), the same in every plot, the
-/// crane view and the runs list.
-pub fn run_colour(id: usize) -> Color32 {
-    RUN_COLOURS[id.saturating_sub(1) % RUN_COLOURS.len()]
-}
+use crate::runs::{run_colour, swatch, Run, Runs};
 
 /// The line style of the `i`-th column of a plot (from 0): solid, dashed,
 /// dotted, so that a run's several curves differ by style, not colour.
@@ -105,13 +86,6 @@ impl<'a> ShowSteady<'a> for Plot<'a> {
     fn show_steady<R>(self, ui: &mut Ui, build: impl FnOnce(&mut PlotUi<'a>) -> R + 'a) -> PlotResponse<R> {
         steady(ui, self).show(ui, build)
     }
-}
-
-/// A small square of `colour` (a run's swatch).
-pub fn swatch(ui: &mut Ui, colour: Color32) -> egui::Response {
-    let (rect, response) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-    ui.painter().rect_filled(rect, 2.0, colour);
-    response
 }
 
 /// The swatches of the runs shown, each in its colour with its label

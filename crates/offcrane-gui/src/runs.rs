@@ -12,6 +12,32 @@ use offcrane::{RunStatus, Sample, Scenario, Summary};
 use crate::jobs::Waker;
 use crate::runner::{Done, RunJob};
 
+/// The runs' colours, in turn by run number (Okabe and Ito's palette for
+/// colour-blind readers, with black replaced by grey for the dark theme).
+pub const RUN_COLOURS: [Color32; 8] = [
+    Color32::from_rgb(0, 114, 178),
+    Color32::from_rgb(230, 159, 0),
+    Color32::from_rgb(0, 158, 115),
+    Color32::from_rgb(204, 121, 167),
+    Color32::from_rgb(86, 180, 233),
+    Color32::from_rgb(213, 94, 0),
+    Color32::from_rgb(240, 228, 66),
+    Color32::from_rgb(153, 153, 153),
+];
+
+/// The colour of run number `id` (from 1), the same in every plot, the
+/// crane view and the runs list.
+pub fn run_colour(id: usize) -> Color32 {
+    RUN_COLOURS[id.saturating_sub(1) % RUN_COLOURS.len()]
+}
+
+/// A small square of `colour` (a run's swatch).
+pub fn swatch(ui: &mut Ui, colour: Color32) -> egui::Response {
+    let (rect, response) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+    ui.painter().rect_filled(rect, 2.0, colour);
+    response
+}
+
 /// One run.
 pub struct Run {
     /// Number in the session, from 1.
@@ -264,8 +290,7 @@ impl Runs {
                 for r in &mut self.list {
                     ui.horizontal(|ui| {
                         ui.checkbox(&mut r.shown, "").on_hover_text("draw this run in the plots");
-                        crate::plots::swatch(ui, crate::plots::run_colour(r.id))
-                            .on_hover_text("the run's colour in every plot");
+                        swatch(ui, run_colour(r.id)).on_hover_text("the run's colour in every plot");
                     });
                     if ui
                         .selectable_label(self.selected == Some(r.id), &r.name)

@@ -190,7 +190,8 @@ fn the_wheel_over_a_plot_scrolls_the_page_and_leaves_the_plot() {
 /// name what differs between them.
 #[test]
 fn a_run_has_one_colour_in_every_plot() {
-    use offcrane_gui::plots::{column_style, curves, run_colour, PLOTS};
+    use offcrane_gui::plots::{column_style, curves, PLOTS};
+    use offcrane_gui::runs::run_colour;
     let ids = [1, 2, 3];
     for id in ids {
         let colours: std::collections::BTreeSet<[u8; 4]> = PLOTS
