@@ -51,6 +51,32 @@ pub fn curves(spec: &PlotSpec, runs: &[usize]) -> Vec<Curve> {
         .collect()
 }
 
+/// The least span of a plot's y axis, in its columns' SI unit: a hundred
+/// steps of the last decimal the library's key table shows its unit to
+/// (`offcrane::results::Shown`): 1 kN for forces, 10 kN·m for moments,
+/// 0.01 m for lengths.
+pub fn span_floor(spec: &PlotSpec) -> f64 {
+    let shown = offcrane::results::Shown::for_unit(spec.unit());
+    100.0 * 10f64.powi(-(shown.decimals as i32)) / shown.scale
+}
+
+/// The least and largest value of the plot's columns over the runs shown.
+fn data_range(spec: &PlotSpec, shown: &[(&Run, String)]) -> Option<(f64, f64)> {
+    let cols: Vec<&Column> = spec.columns.iter().filter_map(|c| column(c)).collect();
+    let mut range: Option<(f64, f64)> = None;
+    for (run, _) in shown {
+        for s in &run.samples {
+            for c in &cols {
+                let v = (c.value)(s);
+                if v.is_finite() {
+                    range = Some(range.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))));
+                }
+            }
+        }
+    }
+    range
+}
+
 /// The id of the time series plot titled `title` (its view's memory).
 pub fn plot_id(title: &str) -> Id {
     Id::unique(("offcrane-time-series", title))
@@ -283,6 +309,20 @@ impl Plots {
                 .link_cursor(link, [true, false])
                 .allow_scroll(false);
             let plot = if reset { plot.reset() } else { plot };
+            // A floor on the span of the y axis, so that numerical noise
+            // (a foot pin moment of 1e-9 N·m) is not magnified to fill it.
+            let plot = match data_range(spec, &shown) {
+                Some((lo, hi)) => {
+                    let floor = span_floor(spec);
+                    let mid = 0.5 * (lo + hi);
+                    if hi - lo < floor {
+                        plot.include_y(mid - 0.5 * floor).include_y(mid + 0.5 * floor)
+                    } else {
+                        plot
+                    }
+                }
+                None => plot,
+            };
             let resp = plot.show(ui, |plot_ui| {
                 let b = plot_ui.plot_bounds();
                 for (curve, (run, label)) in
@@ -326,7 +366,8 @@ impl Plots {
                 for name in spec.columns {
                     if let Some(col) = column(name) {
                         swatch(ui, run_colour(run.id));
-                        ui.label(format!("{label} {} = {:.6e} {}", col.name, (col.value)(s), col.unit));
+                        let v = col.quantity().shown().format_with_unit((col.value)(s));
+                        ui.label(format!("{label} {} = {v}", col.name));
                     }
                 }
             }

@@ -351,15 +351,141 @@ impl Runs {
             return;
         };
         ui.label(format!("Summary of {} ({})", run.name, run.status_text()));
-        let rows = summary_rows(summary);
-        egui::Grid::new("summary-grid").striped(true).num_columns(2).show(ui, |ui| {
-            for (k, v) in rows {
-                let v = if self.hide_wall_time && k == "solver_wall_s" { "–".to_owned() } else { v };
-                ui.label(k);
-                ui.label(v);
+        // The selected run first, then the other finished runs drawn.
+        let labels = self.labels();
+        let mut compared: Vec<(&Run, &String)> = self
+            .list
+            .iter()
+            .zip(&labels)
+            .filter(|(r, _)| r.id == run.id || (r.shown && r.summary.is_some() && !r.is_running()))
+            .collect();
+        compared.sort_by_key(|(r, _)| r.id != run.id);
+        let runs: Vec<&Run> = compared.iter().map(|(r, _)| *r).collect();
+        let table = peaks_table(&runs);
+        egui::Grid::new("peaks-grid").striped(true).num_columns(2 + 2 * runs.len()).show(ui, |ui| {
+            ui.strong("peak");
+            for (i, (r, label)) in compared.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    swatch(ui, run_colour(r.id));
+                    ui.strong(label.as_str());
+                });
+                ui.strong("at t");
+                if i > 0 {
+                    ui.strong(format!("vs #{}", run.id)).on_hover_text("the difference from the selected run, %");
+                }
+            }
+            ui.end_row();
+            for row in &table {
+                ui.label(row.label).on_hover_text(row.key);
+                for (i, cell) in row.cells.iter().enumerate() {
+                    ui.label(&cell.value);
+                    ui.label(cell.at.as_deref().unwrap_or(""));
+                    if i > 0 {
+                        ui.label(cell.vs_first.map_or(String::new(), |d| format!("{d:+.1} %")));
+                    }
+                }
                 ui.end_row();
             }
         });
+        let rows = summary_rows(summary);
+        egui::CollapsingHeader::new(format!("All of summary.json ({} keys)", rows.len()))
+            .id_salt("summary-all")
+            .default_open(false)
+            .show(ui, |ui| {
+                egui::Grid::new("summary-grid").striped(true).num_columns(2).show(ui, |ui| {
+                    for (k, v) in rows {
+                        let v = if self.hide_wall_time && k == "solver_wall_s" { "–".to_owned() } else { v };
+                        ui.label(k);
+                        ui.label(v);
+                        ui.end_row();
+                    }
+                });
+            });
+    }
+}
+
+/// The peaks the results table shows first, each with the summary key of
+/// its time, if it has one, and its label.
+pub const PEAK_ROWS: [(&str, Option<&str>, &str); 10] = [
+    ("hook_load_max_N", None, "hook load"),
+    ("dynamic_factor", None, "dynamic factor"),
+    ("hoist_tension_max_N", Some("hoist_tension_max_t_s"), "hoist rope, one line"),
+    ("luffing_tension_max_N", Some("luffing_tension_max_t_s"), "luffing rope, one line"),
+    ("sa_stroke_max_m", Some("sa_stroke_max_t_s"), "shock absorber stroke"),
+    ("sa_stroke_margin_m", None, "stroke margin to Δmax − Δsafe"),
+    ("slew_bearing.tilting_moment_max_N_m", None, "slew bearing tilting moment"),
+    ("slew_bearing.force_max_N", None, "slew bearing force"),
+    ("foot_pin.force_max_N", None, "boom foot pin force"),
+    ("lift_off_t_s", None, "lift-off"),
+];
+
+/// One row of the results table: a peak of each run compared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeakRow {
+    /// The summary key.
+    pub key: &'static str,
+    /// Its label.
+    pub label: &'static str,
+    /// Each run's cell, in the order given.
+    pub cells: Vec<PeakCell>,
+}
+
+/// A run's peak as the results table shows it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeakCell {
+    /// The value in the unit the summary's key table shows it in
+    /// (`256.2 kN`), "–" where the run has none.
+    pub value: String,
+    /// The summary's value, in its SI unit.
+    pub si: Option<f64>,
+    /// Its time, `3.105 s`, if the summary has one.
+    pub at: Option<String>,
+    /// Its difference from the first run's, %.
+    pub vs_first: Option<f64>,
+}
+
+/// The results table of `runs` (the first the one the others are
+/// compared with): [`PEAK_ROWS`] from their summaries, in the units of the
+/// library's key table (`offcrane::results::summary_key`), 4 significant
+/// figures.
+pub fn peaks_table(runs: &[&Run]) -> Vec<PeakRow> {
+    let values: Vec<std::collections::HashMap<String, String>> =
+        runs.iter().map(|r| r.summary.as_ref().map(summary_rows).unwrap_or_default().into_iter().collect()).collect();
+    let number = |m: &std::collections::HashMap<String, String>, k: &str| m.get(k).and_then(|v| v.parse::<f64>().ok());
+    PEAK_ROWS
+        .iter()
+        .map(|&(key, time, label)| {
+            let shown = summary_key(key).shown();
+            let first = values.first().and_then(|m| number(m, key));
+            let cells = values
+                .iter()
+                .map(|m| {
+                    let si = number(m, key);
+                    PeakCell {
+                        value: si.map_or("–".to_owned(), |v| significant(&shown, v)),
+                        si,
+                        at: time.and_then(|t| number(m, t)).map(|t| format!("{t:.3} s")),
+                        vs_first: match (si, first) {
+                            (Some(v), Some(f)) if f != 0.0 => Some((v - f) / f.abs() * 100.0),
+                            _ => None,
+                        },
+                    }
+                })
+                .collect();
+            PeakRow { key, label, cells }
+        })
+        .collect()
+}
+
+/// `v` (SI) in the unit `shown` gives, to 4 significant figures (at most
+/// the key table's decimals for small values), with the unit.
+fn significant(shown: &offcrane::results::Shown, v: f64) -> String {
+    let x = shown.value(v);
+    let digits = if x == 0.0 { 0 } else { (3 - x.abs().log10().floor() as i32).clamp(0, 6) as usize };
+    let text = format!("{x:.digits$}");
+    match shown.unit {
+        "–" | "" => text,
+        u => format!("{text} {u}"),
     }
 }
 

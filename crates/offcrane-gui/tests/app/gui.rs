@@ -35,12 +35,16 @@ fn lc2_run_shows_the_peaks_of_the_library() {
     assert_eq!(strip(summary_rows(shown)), strip(summary_rows(&expected.summary)));
     assert!(run.samples.len() > 100, "the plots got samples");
 
-    // The shown text: the summary table (summary.json's numbers) and the runs list.
+    // The shown text: the whole summary.json (its numbers, in its
+    // expander) and the runs list.
+    h.get_by_label_contains("All of summary.json").click();
+    h.step();
+    h.step();
     let peak = serde_json::to_string(&expected.summary.hoist_tension_max_N).unwrap();
     h.get_by_label("hoist_tension_max_N");
     assert!(h.query_by_label(&peak).is_some(), "summary table shows {peak}");
     let kn = format!("{:.2} kN", expected.summary.hoist_tension_max_N / 1e3);
-    assert!(h.query_by_label(&kn).is_some(), "runs list shows {kn}");
+    assert!(h.query_all_by_label(&kn).next().is_some(), "runs list shows {kn}");
 }
 
 #[test]

@@ -218,3 +218,73 @@ fn a_run_has_one_colour_in_every_plot() {
     assert_eq!(labels, vec!["#1 SA working".to_owned(), "#2 SA locked".to_owned()]);
     assert!(shows(&h, "#2 SA locked"), "the key of the plots names what differs");
 }
+
+/// The results table shows the peaks first, in engineering units: its
+/// numbers are the summary's (to 4 significant figures, in the key
+/// table's unit), with their times; two runs are compared in %; the full
+/// summary stays one click away.
+#[test]
+fn the_results_table_is_the_summarys_in_engineering_units() {
+    use offcrane_gui::runs::{peaks_table, PEAK_ROWS};
+    let mut h = ran("lc2.toml", "4");
+    let run = h.state().runs.last().unwrap();
+    let s = run.summary.clone().unwrap();
+    let table = peaks_table(&[run]);
+    assert_eq!(table.len(), PEAK_ROWS.len());
+    let cell = |key: &str| &table.iter().find(|r| r.key == key).unwrap().cells[0];
+    assert_eq!(cell("hook_load_max_N").si, Some(s.hook_load_max_N));
+    assert_eq!(cell("hoist_tension_max_N").si, Some(s.hoist_tension_max_N));
+    assert_eq!(cell("dynamic_factor").si, Some(s.dynamic_factor));
+    let kn = s.hook_load_max_N / 1e3;
+    let expected = format!("{kn:.*} kN", (3 - kn.log10().floor() as i32).max(0) as usize);
+    assert_eq!(cell("hook_load_max_N").value, expected, "4 significant figures in kN");
+    assert_eq!(cell("hoist_tension_max_N").at, Some(format!("{:.3} s", s.hoist_tension_max_t_s)));
+    assert!(shows(&h, &expected), "{expected} shown");
+    assert!(shows(&h, "All of summary.json"), "the full summary in an expander");
+
+    h.get_by_label("Shock absorber working").click();
+    h.step();
+    h.get_by_label("Run").click();
+    common::step_until(&mut h, "the second run", |app| app.runs.list.len() == 2 && common::run_finished(app));
+    h.step();
+    let runs: Vec<_> = h.state().runs.list.iter().collect();
+    let table = peaks_table(&[runs[0], runs[1]]);
+    let hook = &table[0].cells;
+    let (a, b) = (hook[0].si.unwrap(), hook[1].si.unwrap());
+    assert!((hook[1].vs_first.unwrap() - (b - a) / a * 100.0).abs() < 1e-9, "the difference in %");
+    assert!(b > a, "the locked shock absorber's hook load is higher: {a} then {b}");
+}
+
+/// A plot never magnifies numerical noise: LC-2's boom foot pin moments
+/// (the pin carries none, so they are rounding noise) are drawn on an axis
+/// of at least the floor the key table's decimals give (10 kN·m), and the
+/// floors are a hundred steps of the shown decimal.
+#[test]
+fn a_plot_of_noise_keeps_a_span_of_its_quantitys_scale() {
+    use offcrane_gui::plots::{plot_id, span_floor, PLOTS};
+    let floor = |title: &str| span_floor(PLOTS.iter().find(|p| p.title == title).unwrap());
+    assert_eq!(floor("Boom foot pin moments"), 1e4, "10 kN·m");
+    assert_eq!(floor("Hook load"), 1e3, "1 kN");
+    assert!((floor("Sheave stroke") - 0.01).abs() < 1e-15, "1 cm");
+    let mut h = ran("lc2.toml", "2");
+    let pins = h
+        .state()
+        .runs
+        .last()
+        .unwrap()
+        .samples
+        .iter()
+        .flat_map(|s| s.foot_pin[3..].to_vec())
+        .fold(0.0, |m: f64, v| m.max(v.abs()));
+    assert!(pins < 1.0, "LC-2's pin moments are noise: {pins} N·m");
+    // Scrolled into view, so that it is drawn.
+    h.query_all_by_label("Boom foot pin moments")
+        .find(|n| n.accesskit_node().role() == egui::accesskit::Role::Label)
+        .expect("the plot's title")
+        .scroll_to_me();
+    for _ in 0..3 {
+        h.step();
+    }
+    let b = *egui_plot::PlotMemory::load(&h.ctx, plot_id("Boom foot pin moments")).expect("drawn").bounds();
+    assert!(b.height() >= 1e4, "the y span {} N·m is at least the floor", b.height());
+}
