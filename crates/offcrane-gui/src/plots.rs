@@ -139,6 +139,12 @@ impl PlotSpec {
     pub fn unit(&self) -> &'static str {
         column(self.columns[0]).map_or("", |c| c.unit)
     }
+
+    /// How its y axis shows the columns: in the unit the library's table
+    /// shows their SI unit in (kN for N, kN·m for N·m).
+    pub fn shown(&self) -> offcrane::results::Shown {
+        offcrane::results::Shown::for_unit(self.unit())
+    }
 }
 
 /// The plots, in order.
@@ -304,7 +310,7 @@ impl Plots {
                 .id(plot_id(spec.title))
                 .height(180.0)
                 .x_axis_label("t (s)")
-                .y_axis_label(format!("({})", spec.unit()))
+                .y_axis_label(format!("({})", spec.shown().unit))
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
                 .allow_scroll(false);
@@ -316,7 +322,8 @@ impl Plots {
                     let floor = span_floor(spec);
                     let mid = 0.5 * (lo + hi);
                     if hi - lo < floor {
-                        plot.include_y(mid - 0.5 * floor).include_y(mid + 0.5 * floor)
+                        let shown = spec.shown();
+                        plot.include_y(shown.value(mid - 0.5 * floor)).include_y(shown.value(mid + 0.5 * floor))
                     } else {
                         plot
                     }
@@ -329,7 +336,8 @@ impl Plots {
                     curves(spec, &ids).iter().zip(shown.iter().flat_map(|s| spec.columns.iter().map(move |_| s)))
                 {
                     let Some(col) = column(curve.column) else { continue };
-                    let pts: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.t, (col.value)(s)]).collect();
+                    let shown = spec.shown();
+                    let pts: Vec<[f64; 2]> = run.samples.iter().map(|s| [s.t, shown.value((col.value)(s))]).collect();
                     let pts = decimate(&pts, b.min()[0], b.max()[0], width_px);
                     plot_ui.line(
                         Line::new(format!("{label} {}", col.name), PlotPoints::from(pts))

@@ -286,5 +286,5 @@ fn a_plot_of_noise_keeps_a_span_of_its_quantitys_scale() {
         h.step();
     }
     let b = *egui_plot::PlotMemory::load(&h.ctx, plot_id("Boom foot pin moments")).expect("drawn").bounds();
-    assert!(b.height() >= 1e4, "the y span {} N·m is at least the floor", b.height());
+    assert!(b.height() >= 10.0, "the y span {} kN·m is at least the floor of 10 kN·m", b.height());
 }
