@@ -52,6 +52,12 @@ impl View {
     pub const ALL: [View; 6] = [View::Results, View::ShockAbsorber, View::Modes, View::Sea, View::Sweep, View::Design];
 }
 
+/// The scenario panel's width when the window opens, points.
+pub const SCENARIO_WIDTH: f32 = 480.0;
+
+/// The narrowest the scenario panel can be dragged, points.
+pub const SCENARIO_MIN_WIDTH: f32 = 180.0;
+
 /// The structure of the quick toggle "flexible": pedestal, A-frame, boom
 /// elements (the paper's Fig. 10).
 pub const FLEXIBLE_ELEMENTS: [i64; 3] = [4, 3, 7];
@@ -269,21 +275,32 @@ impl OffcraneApp {
                 let _ = self.report(result);
             }
         }
-        egui::Panel::left("scenario").resizable(true).default_size(480.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().id_salt("scenario-scroll").show(ui, |ui| match &mut self.editor {
-                Some(editor) => {
-                    ui.heading("Scenario");
-                    ui.label(format!("file: {}", editor.file.display()));
-                    editor.ui(ui, &self.docs);
-                }
-                None => {
-                    ui.label("No scenario open: File > Open…, or File > Examples.");
-                }
+        // The scenario panel: resizable down to a narrow strip, its forms
+        // scrolling both ways inside it rather than widening it, so that the
+        // tabs keep the room of a laptop's window.
+        let width = ui.available_width();
+        egui::Panel::left("scenario")
+            .resizable(true)
+            .default_size(SCENARIO_WIDTH)
+            .min_size(SCENARIO_MIN_WIDTH)
+            .max_size((0.7 * width).max(SCENARIO_MIN_WIDTH))
+            .show(ui, |ui| {
+                egui::ScrollArea::both().id_salt("scenario-scroll").auto_shrink([false, true]).show(ui, |ui| {
+                    match &mut self.editor {
+                        Some(editor) => {
+                            ui.heading("Scenario");
+                            ui.label(format!("file: {}", editor.file.display()));
+                            editor.ui(ui, &self.docs);
+                        }
+                        None => {
+                            ui.label("No scenario open: File > Open…, or File > Examples.");
+                        }
+                    }
+                });
             });
-        });
         let actions = egui::CentralPanel::default()
             .show(ui, |ui| {
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     for view in View::ALL {
                         let title = self.tab(view).title();
                         ui.selectable_value(&mut self.view, view, title);

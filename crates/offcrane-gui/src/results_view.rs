@@ -28,7 +28,7 @@ impl Tab for ResultsView {
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut TabContext<'_>) {
         let runs = &mut *cx.runs;
-        egui::ScrollArea::vertical().id_salt("results-scroll").show(ui, |ui| {
+        egui::ScrollArea::both().id_salt("results-scroll").show(ui, |ui| {
             ui.heading("Runs");
             runs.ui(ui);
             egui::CollapsingHeader::new("Crane")

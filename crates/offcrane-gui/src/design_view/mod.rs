@@ -330,7 +330,7 @@ impl Tab for DesignView {
             self.folder_for = Some(editor.file.clone());
         }
         let mut save = false;
-        egui::ScrollArea::vertical().id_salt("design-scroll").show(ui, |ui| {
+        egui::ScrollArea::both().id_salt("design-scroll").show(ui, |ui| {
             ui.heading("Design: load charts, operability and shock absorber sizing");
             ui.label(
                 "Each lift is judged over its lift attempts (the sea state's seeds from the case's, the same at \

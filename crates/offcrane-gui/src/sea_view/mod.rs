@@ -250,7 +250,7 @@ impl SeaView {
             ui.label("No scenario open: File > Open…, or File > Examples (lc5-sea.toml has a sea state).");
             return;
         };
-        egui::ScrollArea::vertical().id_salt("sea-scroll").show(ui, |ui| {
+        egui::ScrollArea::both().id_salt("sea-scroll").show(ui, |ui| {
             if editor.get("sea").is_none() {
                 ui.label(
                     "This case has no sea state: its vessel moves by the sines of [vessel]. A sea state \

@@ -300,7 +300,7 @@ impl Tab for SweepView {
             self.folder_for = Some(editor.file.clone());
         }
         let mut save = false;
-        egui::ScrollArea::vertical().id_salt("sweep-scroll").show(ui, |ui| {
+        egui::ScrollArea::both().id_salt("sweep-scroll").show(ui, |ui| {
             ui.heading("Sweep: a grid of cases");
             ui.label(
                 "Every combination of the axes' values (the last axis varying fastest), each grid case the case \

@@ -258,3 +258,53 @@ fn examples_menu_lists_the_load_cases() {
     let editor = h.state().editor.as_ref().expect("lc1 opened from the menu");
     assert_eq!(editor.scenario().unwrap().case.name, "LC-1");
 }
+
+/// At 1024×700 (a small laptop) every tab and the button that runs it
+/// are reachable inside the window, and a long message does not widen the
+/// scenario panel (issue 22, item 3).
+#[test]
+fn a_laptop_window_reaches_every_tab_and_its_run_button() {
+    let mut app = OffcraneApp::new();
+    app.open(&common::example("lc5-sea.toml")).unwrap();
+    let (w, hgt) = (1024.0, 700.0);
+    let mut h = egui_kittest::Harness::builder()
+        .with_size([w, hgt])
+        .build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app);
+    h.step();
+    let inside = |r: egui::Rect| r.left() >= 0.0 && r.top() >= 0.0 && r.right() <= w && r.bottom() <= hgt;
+    let tabs = [
+        ("Runs, crane and plots", None),
+        ("Shock absorber", None),
+        ("Modes", Some("Compute modes")),
+        ("Sea state", Some("Run 20 realisations")),
+        ("Sweep", Some(offcrane_gui::sweep_view::RUN_SWEEP)),
+        ("Design", Some(offcrane_gui::design_view::RUN_STUDY)),
+    ];
+    for (tab, run) in tabs {
+        let r = h.get_by_label(tab).rect();
+        assert!(inside(r), "the {tab} tab is inside the window: {r:?}");
+        h.get_by_label(tab).click();
+        h.step();
+        h.step();
+        if let Some(button) = run {
+            // Scrolled to (the scroll animates over a few frames).
+            for _ in 0..20 {
+                if inside(h.get_by_label(button).rect()) {
+                    break;
+                }
+                h.get_by_label(button).scroll_to_me();
+                h.step();
+                h.step();
+            }
+            let r = h.get_by_label(button).rect();
+            assert!(inside(r), "{button} on the {tab} tab is reachable inside the window: {r:?}");
+        }
+    }
+    // A long message beside a field does not widen the scenario panel.
+    let panel = |h: &egui_kittest::Harness<'_, OffcraneApp>| h.get_by_label("Scenario").rect().right();
+    let before = panel(&h);
+    set_field(&mut h, "load.mass_kg", "-1");
+    h.step();
+    let after = panel(&h);
+    assert!(after <= before + 1.0, "the panel stays {before} px wide, not {after}");
+}
