@@ -52,6 +52,18 @@ impl View {
     pub const ALL: [View; 6] = [View::Results, View::ShockAbsorber, View::Modes, View::Sea, View::Sweep, View::Design];
 }
 
+/// The button that discards the unsaved edits.
+pub const DISCARD: &str = "Discard the edits";
+
+/// What asks first whether the case's unsaved edits may be discarded.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Pending {
+    /// Opening another case file.
+    Open(PathBuf),
+    /// Closing the window.
+    Quit,
+}
+
 /// The scenario panel's width when the window opens, points.
 pub const SCENARIO_WIDTH: f32 = 480.0;
 
@@ -88,6 +100,9 @@ pub struct OffcraneApp {
     pub export: Exports,
     dialog: Option<FileDialog>,
     docs: KeyDocs,
+    /// What waits for the user's answer to "discard the unsaved edits?".
+    pub pending: Option<Pending>,
+    title: String,
     /// The shipped examples and their menu labels.
     examples: Vec<(PathBuf, String)>,
     waker: Waker,
@@ -115,6 +130,8 @@ impl OffcraneApp {
             view: View::Results,
             export: Exports::default(),
             dialog: None,
+            pending: None,
+            title: String::new(),
             docs: KeyDocs::shipped(),
             examples: examples().into_iter().map(|p| (p.clone(), crate::examples::example_label(&p))).collect(),
             waker: Waker::default(),
@@ -136,11 +153,7 @@ impl OffcraneApp {
     /// Applies what a tab asked for.
     pub fn apply(&mut self, action: Action) {
         match action {
-            Action::SaveCase => {
-                if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
-                    let _ = self.save_to(&path);
-                }
-            }
+            Action::SaveCase => self.save(),
         }
     }
 
@@ -158,6 +171,71 @@ impl OffcraneApp {
                 self.message = Some((msg.clone(), true));
                 Err(msg)
             }
+        }
+    }
+
+    /// Opens the case file `path` as the menus do: at once, or, if the case
+    /// being edited has edits not saved, after the user agrees to discard
+    /// them ([`OffcraneApp::pending`]).
+    pub fn open_asking(&mut self, path: &Path) {
+        if self.editor.as_ref().is_some_and(Editor::unsaved) {
+            self.pending = Some(Pending::Open(path.to_owned()));
+        } else {
+            let _ = self.open(path);
+        }
+    }
+
+    /// The window's title: the case's file, marked while it has edits not
+    /// saved.
+    pub fn window_title(&self) -> String {
+        match &self.editor {
+            None => "offcrane".to_owned(),
+            Some(e) => {
+                let name = e.file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let edited = if e.unsaved() { " (edited)" } else { "" };
+                format!("offcrane — {name}{edited}")
+            }
+        }
+    }
+
+    /// The question of [`OffcraneApp::pending`], and the user's answer.
+    fn pending_ui(&mut self, ctx: &egui::Context) {
+        let Some(pending) = self.pending.clone() else { return };
+        let what = match &pending {
+            Pending::Open(p) => format!("open {}", crate::examples::display_path(p)),
+            Pending::Quit => "close the window".to_owned(),
+        };
+        let mut answer = None;
+        egui::Modal::new(egui::Id::unique("discard-edits")).show(ctx, |ui| {
+            ui.heading("Unsaved edits");
+            ui.label(format!("The case has edits not saved to its file. Discard them and {what}?"));
+            ui.horizontal(|ui| {
+                if ui.button(DISCARD).clicked() {
+                    answer = Some(true);
+                }
+                if ui.button("Cancel").clicked() {
+                    answer = Some(false);
+                }
+            });
+        });
+        match answer {
+            Some(true) => {
+                self.pending = None;
+                match pending {
+                    Pending::Open(p) => {
+                        let _ = self.open(&p);
+                    }
+                    Pending::Quit => {
+                        if let Some(e) = self.editor.as_mut() {
+                            // Discarded: the window may close now.
+                            e.mark_saved();
+                        }
+                        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                    }
+                }
+            }
+            Some(false) => self.pending = None,
+            None => {}
         }
     }
 
@@ -190,6 +268,25 @@ impl OffcraneApp {
             Ok(format!("saved {}", path.display()))
         })();
         self.report(result)
+    }
+
+    /// File > Save: the case written to its file, or, for a shipped
+    /// example (a template, not to be overwritten), the Save as dialog in
+    /// the work folder, so that it is saved under a name of one's own.
+    pub fn save(&mut self) {
+        let Some(file) = self.editor.as_ref().map(|e| e.file.clone()) else { return };
+        if crate::examples::is_shipped(&file) {
+            let name = file.file_name().map(PathBuf::from).unwrap_or_else(|| "case.toml".into());
+            self.dialog = Some(FileDialog::new(Purpose::SaveCase, &crate::examples::work_dir().join(name)));
+            self.message = Some(("a shipped example is a template: save it under a name of your own".into(), false));
+        } else {
+            let _ = self.save_to(&file);
+        }
+    }
+
+    /// What the file dialog open is for, if one is.
+    pub fn dialog_purpose(&self) -> Option<Purpose> {
+        self.dialog.as_ref().map(|d| d.purpose)
     }
 
     /// Writes the crane of the edited scenario to `path` as a crane file.
@@ -254,6 +351,15 @@ impl OffcraneApp {
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         self.waker = Waker::new(&ctx);
+        let title = self.window_title();
+        if title != self.title {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.title = title;
+        }
+        if ctx.input(|i| i.viewport().close_requested()) && self.editor.as_ref().is_some_and(Editor::unsaved) {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.pending = Some(Pending::Quit);
+        }
         self.runs.poll();
         // An export's progress moves like a tab's job.
         let mut busy = self.export.busy();
@@ -289,7 +395,11 @@ impl OffcraneApp {
                     match &mut self.editor {
                         Some(editor) => {
                             ui.heading("Scenario");
-                            ui.label(format!("file: {}", editor.file.display()));
+                            let edited = if editor.unsaved() { " (edited)" } else { "" };
+                            let template =
+                                if crate::examples::is_shipped(&editor.file) { ", a shipped example" } else { "" };
+                            let file = crate::examples::display_path(&editor.file);
+                            ui.label(format!("file: {file}{template}{edited}"));
                             editor.ui(ui, &self.docs);
                         }
                         None => {
@@ -337,6 +447,7 @@ impl OffcraneApp {
         for action in actions {
             self.apply(action);
         }
+        self.pending_ui(&ctx);
         if let Some(dialog) = &mut self.dialog {
             let (chosen, still_open) = dialog.show(&ctx);
             let purpose = dialog.purpose;
@@ -345,7 +456,10 @@ impl OffcraneApp {
             }
             if let Some(path) = chosen {
                 let ok = match purpose {
-                    Purpose::Open => self.open(&path),
+                    Purpose::Open => {
+                        self.open_asking(&path);
+                        Ok(())
+                    }
                     Purpose::OpenCrane => self.open_crane(&path),
                     Purpose::SaveCase => self.save_to(&path),
                     Purpose::SaveCrane => self.save_crane_to(&path),
@@ -382,9 +496,7 @@ impl OffcraneApp {
                     .on_hover_text("write the case file with its crane inline")
                     .clicked()
                 {
-                    if let Some(path) = self.editor.as_ref().map(|e| e.file.clone()) {
-                        let _ = self.save_to(&path);
-                    }
+                    self.save();
                 }
                 if ui.add_enabled(valid, egui::Button::new("Save as…")).clicked() {
                     self.dialog = Some(FileDialog::new(Purpose::SaveCase, &self.dialog_start()));

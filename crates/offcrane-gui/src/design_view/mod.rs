@@ -105,7 +105,8 @@ impl StudyKind {
 
     /// The folder it writes to unless another is typed: `<case
     /// stem>-loadchart/`, `-operability/` or `-sizing/` beside the case
-    /// file.
+    /// file (for a shipped example, in the work folder,
+    /// `examples::results_folder`).
     pub fn default_folder(self, case_file: &Path) -> PathBuf {
         let stem = case_file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "case".into());
         let tail = match self {
@@ -113,7 +114,7 @@ impl StudyKind {
             StudyKind::Operability => "operability",
             StudyKind::Sizing => "sizing",
         };
-        case_file.with_file_name(format!("{stem}-{tail}"))
+        crate::examples::results_folder(case_file).join(format!("{stem}-{tail}"))
     }
 
     /// Its place in [`StudyKind::ALL`] (and in [`DesignView::folders`] and

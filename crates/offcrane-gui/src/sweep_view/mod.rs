@@ -101,10 +101,11 @@ const LINE_COLOURS: [Color32; 6] = [
 const PLOT_HEIGHT: f32 = 280.0;
 
 /// The folder a sweep of `case_file` goes to unless another is typed:
-/// `<case stem>-sweep/` beside the case file.
+/// `<case stem>-sweep/` beside the case file (for a shipped example, in the
+/// work folder, `examples::results_folder`).
 pub fn default_folder(case_file: &Path) -> PathBuf {
     let stem = case_file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "case".into());
-    case_file.with_file_name(format!("{stem}-sweep"))
+    crate::examples::results_folder(case_file).join(format!("{stem}-sweep"))
 }
 
 /// The dotted keys of `scenario`'s case file, as `offcrane::scenario::

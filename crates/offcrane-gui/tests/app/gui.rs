@@ -308,3 +308,49 @@ fn a_laptop_window_reaches_every_tab_and_its_run_button() {
     let after = panel(&h);
     assert!(after <= before + 1.0, "the panel stays {before} px wide, not {after}");
 }
+
+/// Files handled safely (issue 22, item 5): an edit marks the case as
+/// edited in the title and the file line; opening another case from the
+/// menus asks before discarding the edits (Cancel keeps them, Discard
+/// opens the other); Save on a shipped example asks for a name of one's
+/// own in the work folder and leaves the example as shipped.
+#[test]
+fn edits_are_marked_discarding_them_asks_and_an_example_is_a_template() {
+    use offcrane_gui::app::{Pending, DISCARD};
+    use offcrane_gui::filedialog::Purpose;
+    let mut h = opened("lc2.toml");
+    assert_eq!(h.state().window_title(), "offcrane — lc2.toml");
+    set_field(&mut h, "run.t_end_s", "5");
+    assert_eq!(h.state().window_title(), "offcrane — lc2.toml (edited)");
+    h.step();
+    h.step();
+    assert!(common::shows(&h, "(edited)"), "the file line says so");
+
+    let lc1 = common::example("lc1.toml");
+    h.state_mut().open_asking(&lc1);
+    h.step();
+    h.step();
+    assert_eq!(h.state().pending, Some(Pending::Open(lc1.clone())), "it asks first");
+    assert!(common::shows(&h, "Discard them and open"), "the question is asked");
+    h.get_by_label("Cancel").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().pending, None);
+    assert_eq!(h.state().editor.as_ref().unwrap().scenario().unwrap().case.run.t_end, 5.0, "the edits kept");
+    h.state_mut().open_asking(&lc1);
+    h.step();
+    h.step();
+    h.get_by_label(DISCARD).click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().editor.as_ref().unwrap().scenario().unwrap().case.name, "LC-1", "discarded and opened");
+
+    // A shipped example opened from its own folder is a template.
+    let mut app = OffcraneApp::new();
+    let shipped = offcrane_gui::app::examples_dir().join("lc2.toml");
+    let before = std::fs::read(&shipped).unwrap();
+    app.open(&shipped).unwrap();
+    app.save();
+    assert_eq!(app.dialog_purpose(), Some(Purpose::SaveCase), "Save asks for a new name");
+    assert_eq!(std::fs::read(&shipped).unwrap(), before, "the example is left as shipped");
+}
