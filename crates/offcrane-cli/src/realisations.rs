@@ -171,18 +171,28 @@ fn print_statistics(sc: &Scenario, s: &LiftStatistics, dir: &std::path::Path) {
         s.failed,
         if sc.case.shock_absorber { "working" } else { "locked" }
     );
+    // Each peak in the unit the library's peak table shows it in (kN,
+    // kN·m, m), to 4 significant figures, its columns aligned.
+    let figure = |shown: &offcrane::results::Shown, v: f64| shown.format_significant(v, 4);
     for (name, p) in &s.peaks {
-        let q: String = p.percentiles.iter().map(|(k, v)| format!("  {k} {v:>11.4e}")).collect();
-        println!("  {name:<38} mean {:>12.4e}  std {:>11.4e}{q}  max {:>11.4e}", p.mean, p.std_dev, p.max);
+        let shown = offcrane::studies::lifts::peak(name).map_or(offcrane::results::Shown::for_unit(""), |q| q.shown());
+        let unit = if shown.unit == "–" { String::new() } else { format!(" ({})", shown.unit) };
+        let label = format!("{name}{unit}");
+        let q: String = p.percentiles.iter().map(|(k, v)| format!("  {k} {:>9}", figure(&shown, *v))).collect();
+        println!(
+            "  {label:<44} mean {:>9}  std {:>9}{q}  max {:>9}",
+            figure(&shown, p.mean),
+            figure(&shown, p.std_dev),
+            figure(&shown, p.max)
+        );
     }
-    println!("  probability of a re-hit                {:.3}", s.re_hit_probability);
-    println!("  probability of a slack rope after lift-off {:.3}", s.slack_after_lift_off_probability);
+    println!("  {:<44} {:.3}", "probability of a re-hit", s.re_hit_probability);
+    println!("  {:<44} {:.3}", "probability of a slack rope after lift-off", s.slack_after_lift_off_probability);
     if let (Some(c), Some(p)) = (s.capacity_N, s.capacity_exceeded_probability) {
         let capacity = offcrane::results::keys::get(offcrane::studies::lifts::STATISTICS_KEYS, "capacity_N").shown();
         println!(
-            "  P(hook load > {:.1} {})                observed {p:.3}, Gumbel {:.3}",
-            capacity.value(c),
-            capacity.unit,
+            "  {:<44} observed {p:.3}, Gumbel {:.3}",
+            format!("P(hook load > {:.1} {})", capacity.value(c), capacity.unit),
             s.capacity_exceeded_probability_gumbel.unwrap_or(f64::NAN)
         );
     }

@@ -109,7 +109,7 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
         figures::short_name(&s.case),
         figures::short_name(&s.crane),
         if s.shock_absorber { "shock absorber working" } else { "shock absorber locked" },
-        s.integrator
+        offcrane::integrators::described(&s.integrator)
     );
     // Forces and moments in their summary keys' units (kN, kN·m).
     let shown = |key: &str| offcrane::results::summary_key(key).shown();

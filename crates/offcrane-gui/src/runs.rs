@@ -480,9 +480,7 @@ pub fn peaks_table(runs: &[&Run]) -> Vec<PeakRow> {
 /// `v` (SI) in the unit `shown` gives, to 4 significant figures (at most
 /// the key table's decimals for small values), with the unit.
 fn significant(shown: &offcrane::results::Shown, v: f64) -> String {
-    let x = shown.value(v);
-    let digits = if x == 0.0 { 0 } else { (3 - x.abs().log10().floor() as i32).clamp(0, 6) as usize };
-    let text = format!("{x:.digits$}");
+    let text = shown.format_significant(v, 4);
     match shown.unit {
         "–" | "" => text,
         u => format!("{text} {u}"),

@@ -712,6 +712,16 @@ impl Shown {
         format!("{:.*}", self.decimals, self.value(v))
     }
 
+    /// `v` (in the key's unit) as shown ([`Shown::value`]) to `figures`
+    /// significant figures (no exponent: `223.8`, `0.2021`, `7164`), without
+    /// the unit.
+    pub fn format_significant(&self, v: f64, figures: i32) -> String {
+        let x = self.value(v);
+        let digits =
+            if x == 0.0 || !x.is_finite() { 0 } else { (figures - 1 - x.abs().log10().floor() as i32).clamp(0, 9) };
+        format!("{x:.*}", digits as usize)
+    }
+
     /// `v` (in the key's unit) as shown with its unit, e.g. `187.73 kN`
     /// (the number alone for a quantity without a unit).
     pub fn format_with_unit(&self, v: f64) -> String {
@@ -767,6 +777,11 @@ mod tests {
 
     #[test]
     fn a_unit_is_shown_scaled_to_its_decimals() {
+        assert_eq!(Shown::for_unit("N").format_significant(223_845.0, 4), "223.8");
+        assert_eq!(Shown::for_unit("m").format_significant(0.202_149, 4), "0.2021");
+        assert_eq!(Shown::for_unit("N·m").format_significant(7.164_2e6, 4), "7164");
+        assert_eq!(Shown::for_unit("").format_significant(0.081_408, 4), "0.08141");
+        assert_eq!(Shown::for_unit("N").format_significant(0.0, 4), "0");
         assert_eq!(Shown::for_unit("N").format(212_345.6), "212.35");
         assert_eq!(Shown::for_unit("m").format(0.123_456), "0.1235");
         assert_eq!(Shown::for_unit("N·m").format(1.5e6), "1500.0");

@@ -1194,3 +1194,37 @@ fn vessel_raos_bounds_every_flag_by_the_model_range() {
         run(&["vessel-raos", "--out", v, "--length-m", "500", "--beam-m", "1", "--draught-m", "40", "--gm-m", "100"]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// `run --realisations` prints its statistics in engineering form (issue
+/// 22): each peak in the unit of the library's peak table to 4 significant
+/// figures, no exponents, the probability lines aligned with the peaks'
+/// columns; the summary line names the integrator as the case chose it.
+#[test]
+fn the_realisations_summary_is_in_engineering_units() {
+    let case = examples().join("lc5-sea.toml");
+    let out = temp("realisations-print");
+    let o =
+        run(&["run", case.to_str().unwrap(), "--realisations", "2", "--t-end", "6", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let line = |start: &str| {
+        text.lines().find(|l| l.trim_start().starts_with(start)).unwrap_or_else(|| panic!("{start}: {text}"))
+    };
+    let hook = line("hook_load_max_N (kN)");
+    let exponent = hook.split_whitespace().any(|w| w.parse::<f64>().is_ok() && w.contains(['e', 'E']));
+    assert!(!exponent, "no exponent: {hook}");
+    let stats: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("statistics.json")).unwrap()).unwrap();
+    let peaks = stats["peaks"].as_array().unwrap();
+    let mean = peaks.iter().find(|p| p[0] == "hook_load_max_N").unwrap()[1]["mean"].as_f64().unwrap();
+    let kn = mean / 1e3;
+    let expected = format!("{kn:.*}", (3 - kn.log10().floor() as i32).max(0) as usize);
+    assert!(hook.contains(&format!("mean {expected:>9}")), "the mean {expected} kN: {hook}");
+    let (a, b) = (line("probability of a re-hit"), line("probability of a slack rope after lift-off"));
+    let column = |l: &str| l.len() - l.trim_start_matches(|c: char| c != '0').len();
+    assert_eq!(column(a), column(b), "the probabilities line up:\n{a}\n{b}");
+    let o =
+        run(&["run", examples().join("lc2.toml").to_str().unwrap(), "--t-end", "1", "--out", out.to_str().unwrap()]);
+    let first = String::from_utf8(o.stdout).unwrap().lines().next().unwrap_or("").to_owned();
+    assert!(first.contains("adaptive (Dormand–Prince 5(4), dopri5)"), "{first}");
+}

@@ -886,6 +886,19 @@ fn locate<S: OdeSystem, I: Stepper>(
     b
 }
 
+/// The integrator a run's method name (`Summary::integrator`: `rk4`,
+/// `dopri5`, `ros34pw2`) stands for, in the words of the case file's
+/// `run.integrator` choice and the method's name, for what a front end
+/// prints: `adaptive (Dormand–Prince 5(4), dopri5)`.
+pub fn described(method: &str) -> String {
+    match method {
+        "dopri5" => "adaptive (Dormand–Prince 5(4), dopri5)".to_owned(),
+        "ros34pw2" => "stiff (Rosenbrock-W ROS34PW2)".to_owned(),
+        "rk4" => "rk4 (classical Runge–Kutta, fixed step)".to_owned(),
+        other => other.to_owned(),
+    }
+}
+
 #[cfg(test)]
 mod stiff_tests;
 #[cfg(test)]

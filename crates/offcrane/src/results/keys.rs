@@ -165,7 +165,11 @@ pub const SUMMARY_KEYS: &[Quantity] = &[
         unit: "",
         description: "whether the shock absorber worked (true) or was locked (false)",
     },
-    Quantity { name: "integrator", unit: "", description: "the integrator (rk4, dopri5, rosenbrock)" },
+    Quantity {
+        name: "integrator",
+        unit: "",
+        description: "the integrator's method (rk4, dopri5 for adaptive, ros34pw2 for stiff)",
+    },
     Quantity {
         name: "t_end_s",
         unit: "s",
