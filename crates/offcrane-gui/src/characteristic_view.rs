@@ -88,8 +88,15 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
         sa.safe_stroke,
         sa.damping
     ));
-    let run = runs.selected.and_then(|id| runs.list.iter().find(|r| r.id == id));
-    let run = run.filter(|r| r.scenario.case.shock_absorber && !r.samples.is_empty());
+    // The selected run if its shock absorber worked, else the latest run
+    // whose did (said so), so that the tab does not need a selection made
+    // elsewhere.
+    let usable = |r: &&crate::runs::Run| r.scenario.case.shock_absorber && !r.samples.is_empty();
+    let selected = runs.selected.and_then(|id| runs.list.iter().find(|r| r.id == id)).filter(usable);
+    let run = selected.or_else(|| runs.list.iter().rev().find(usable));
+    if run.is_some() && selected.is_none() {
+        ui.label("The latest run with the shock absorber working (select another in the runs list to show it).");
+    }
     let range = run.and_then(|r| working_range(r.samples.iter().map(|s| s.sa_stroke)));
     match (run, range) {
         (Some(r), Some((lo, hi))) => {
@@ -105,7 +112,7 @@ pub fn ui(ui: &mut Ui, sa: Option<&ShockAbsorber>, runs: &Runs) {
             ));
         }
         _ => {
-            ui.label("Select a run with the shock absorber working to mark its working range.");
+            ui.label("No run with the shock absorber working yet: press Run to mark its working range here.");
         }
     }
     Plot::new("sa-characteristic")

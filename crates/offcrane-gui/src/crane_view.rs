@@ -427,8 +427,10 @@ impl CraneView {
             [egui::pos2(cursor_x, marks.top()), egui::pos2(cursor_x, marks.bottom())],
             Stroke::new(1.0, ui.visuals().text_color()),
         );
-        if events.is_empty() {
-            ui.label("events: none (yet)");
+        if run.is_running() {
+            ui.label("events: listed when the run ends (they come from its summary)");
+        } else if events.is_empty() {
+            ui.label("events: none");
         } else {
             ui.horizontal_wrapped(|ui| {
                 ui.label("events:");

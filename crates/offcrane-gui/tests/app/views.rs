@@ -288,3 +288,16 @@ fn a_plot_of_noise_keeps_a_span_of_its_quantitys_scale() {
     let b = *egui_plot::PlotMemory::load(&h.ctx, plot_id("Boom foot pin moments")).expect("drawn").bounds();
     assert!(b.height() >= 10.0, "the y span {} kN·m is at least the floor of 10 kN·m", b.height());
 }
+
+/// The shock absorber tab needs no selection made elsewhere: with none it
+/// marks the latest run whose shock absorber worked, and says so.
+#[test]
+fn the_shock_absorber_tab_marks_the_latest_run_without_a_selection() {
+    let mut h = ran("lc2.toml", "3");
+    h.state_mut().runs.selected = None;
+    h.get_by_label("Shock absorber").click();
+    h.step();
+    h.step();
+    assert!(shows(&h, "The latest run with the shock absorber working"));
+    assert!(shows(&h, "working range"), "its working range is marked");
+}
