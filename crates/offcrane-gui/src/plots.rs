@@ -371,13 +371,16 @@ impl Plots {
         ui.horizontal_wrapped(|ui| {
             for (run, label) in shown {
                 let Some(s) = nearest(&run.samples, t) else { continue };
-                for name in spec.columns {
-                    if let Some(col) = column(name) {
-                        swatch(ui, run_colour(run.id));
-                        let v = col.quantity().shown().format_with_unit((col.value)(s));
-                        ui.label(format!("{label} {} = {v}", col.name));
-                    }
-                }
+                // One swatch and one label per run: the values of its
+                // columns in their engineering unit.
+                let values: Vec<String> = spec
+                    .columns
+                    .iter()
+                    .filter_map(|name| column(name))
+                    .map(|col| format!("{} = {}", col.name, col.quantity().shown().format_with_unit((col.value)(s))))
+                    .collect();
+                swatch(ui, run_colour(run.id));
+                ui.label(format!("{label}: {}", values.join(", ")));
             }
         });
     }
