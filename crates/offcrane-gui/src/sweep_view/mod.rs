@@ -72,6 +72,9 @@ pub const ADD_AXIS: &str = "Add an axis";
 /// The label of the resume checkbox.
 pub const RESUME: &str = "resume";
 
+/// The label of the overwrite checkbox.
+pub const OVERWRITE: &str = "overwrite";
+
 /// The label of the keep-time-series checkbox.
 pub const KEEP_TIMESERIES: &str = "keep time series";
 
@@ -229,6 +232,9 @@ pub struct SweepView {
     pub folder_text: String,
     /// Continue the sweep in the folder.
     pub resume: bool,
+    /// Replace the sweep in the folder: its table, manifest, statistics
+    /// and case record are removed before Run prepares it afresh.
+    pub overwrite: bool,
     /// Keep each run's time series (`--keep-timeseries`).
     pub keep_timeseries: bool,
     /// The shard folders to merge, one a line.
@@ -258,6 +264,7 @@ impl Default for SweepView {
             realisations_text: "1".into(),
             folder_text: String::new(),
             resume: false,
+            overwrite: false,
             keep_timeseries: false,
             shards_text: String::new(),
             folder_error: None,
@@ -450,9 +457,10 @@ impl SweepView {
         if folder.as_os_str().is_empty() {
             return Some("give an output folder".into());
         }
-        if folder.join(TABLE_FILE).exists() && !self.resume {
+        if folder.join(TABLE_FILE).exists() && !self.resume && !self.overwrite {
             return Some(format!(
-                "{} exists: tick \"{RESUME}\" to continue that sweep, or give another folder",
+                "{} exists: tick \"{RESUME}\" to continue that sweep, \"{OVERWRITE}\" to replace it, or give another \
+                 folder",
                 folder.join(TABLE_FILE).display()
             ));
         }
@@ -467,6 +475,15 @@ impl SweepView {
         }
         let Some(editor) = editor else { return false };
         let Ok(sweep) = self.sweep(editor) else { return false };
+        if self.overwrite && !self.resume {
+            // The earlier sweep's files, so that Run prepares the folder
+            // afresh (its time series go as a fresh sweep clears them).
+            let files = [TABLE_FILE, MANIFEST_FILE, STATISTICS_FILE, CaseTable::RECORD_FILE];
+            if let Err(e) = offcrane::output::prepare_folder(&self.folder(), &files) {
+                self.start_error = Some(e.to_string());
+                return false;
+            }
+        }
         match SweepJob::start(sweep, &editor.case_table(), &self.folder(), self.resume, self.keep_timeseries, waker) {
             Ok(job) => {
                 self.job = Some(job);

@@ -72,6 +72,17 @@ impl SweepView {
                 "continue the sweep in the folder: its complete rows are kept and only the runs without a row run \
                  (the folder's sweep.json must describe the same sweep)",
             );
+            if ui
+                .checkbox(&mut self.overwrite, OVERWRITE)
+                .on_hover_text("replace the sweep in the folder: its sweep.csv, sweep.json, statistics.csv and case.toml are removed when Run starts")
+                .changed()
+                && self.overwrite
+            {
+                self.resume = false;
+            }
+            if self.resume {
+                self.overwrite = false;
+            }
             ui.checkbox(&mut self.keep_timeseries, KEEP_TIMESERIES).on_hover_text(format!(
                 "write each run's time series into the folder's {TIMESERIES_DIR}/ (case-CCCCC-rRRRR.csv), as \
                  offcrane run writes timeseries.csv; without it only the summaries are kept"

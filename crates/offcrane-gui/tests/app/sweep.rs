@@ -425,3 +425,29 @@ fn a_large_grid_is_checked_off_the_window_thread() {
     assert!(checking || took < std::time::Duration::from_secs(1), "{frame:?} of {took:?}");
     eprintln!("3000 grid cases checked in {took:?}, the typing's frames took {frame:?}, checking shown: {checking}");
 }
+
+/// A folder that holds a sweep is refused unless "resume" or "overwrite"
+/// is ticked; "overwrite" replaces the sweep: every run again, the same
+/// table as a fresh folder's.
+#[test]
+fn overwrite_replaces_the_folders_sweep() {
+    use offcrane_gui::sweep_view::OVERWRITE;
+    let mut h = sweep_tab("lc2.toml");
+    let dir = temp("overwrite");
+    let specs = ["load.mass_kg=12000,18000", "run.t_end_s=3"];
+    type_axes(&mut h, &specs);
+    set_field(&mut h, "output folder", dir.to_str().unwrap());
+    run_sweep(&mut h);
+    let first = std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap();
+    h.step();
+    assert!(run_disabled(&h), "the folder holds a sweep");
+    assert!(shows(&h, &format!("\"{OVERWRITE}\" to replace it")));
+    h.get_by_label(OVERWRITE).click();
+    h.step();
+    h.step();
+    run_sweep(&mut h);
+    let r = h.state().sweep.result.clone().unwrap();
+    assert_eq!((r.written, r.kept, r.error.clone()), (2, 0, None), "every run again");
+    assert_eq!(std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap(), first, "the same table");
+    let _ = std::fs::remove_dir_all(&dir);
+}
