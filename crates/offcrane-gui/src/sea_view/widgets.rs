@@ -25,6 +25,10 @@ pub(super) fn hook_load() -> Shown {
     lifts::peak("hook_load_max_N").map_or(Shown::for_unit("N"), |q| q.shown())
 }
 
+/// Most sea components the preview draws as a stem plot (markers alone
+/// above it).
+pub const MAX_STEMS: usize = 60;
+
 /// A probability as shown.
 pub fn format_probability(p: f64) -> String {
     format!("{p:.3}")
@@ -80,7 +84,13 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
             .legend(Legend::default())
             .include_y(0.0)
             .show_steady(&mut cols[0], |plot| {
-                plot.points(Points::new(format!("{} components", p.waves.len()), stems).stems(0.0).radius(1.5));
+                // Stems while they can be told apart; markers alone above
+                // that, where the stems of equal-energy components (all of
+                // one amplitude) would fill the plot as a solid block.
+                let points = Points::new(format!("{} components", p.waves.len()), stems);
+                let points =
+                    if p.waves.len() <= MAX_STEMS { points.stems(0.0).radius(1.5) } else { points.radius(2.0) };
+                plot.points(points);
             });
         let time = Id::unique("sea-time");
         let timeplot = |name: &'static str, y: &'static str| {
