@@ -94,6 +94,10 @@ pub struct Editor {
     /// The scenario as its file holds it (when opened or last saved), if
     /// the library accepted it then.
     saved: Option<Scenario>,
+    /// Whether the accepted scenario differs from `saved` (kept at each
+    /// validation and save, since the window asks every frame and a
+    /// scenario's RAO tables make the comparison long).
+    unsaved: bool,
     /// The case file's keys as the file gives them (its crane inline),
     /// with the edits made since: the case the studies run
     /// ([`Editor::case_table`]). Unlike the forms' table, it leaves out
@@ -191,11 +195,13 @@ impl Editor {
             toml_text: None,
             toml_error: None,
             saved: None,
+            unsaved: false,
             given: Table::new(),
         };
         editor.given = given_table(file).unwrap_or_else(|| editor.table.clone());
         editor.revalidate();
         editor.saved = editor.scenario.clone();
+        editor.unsaved = editor.saved.is_none();
         editor
     }
 
@@ -203,6 +209,7 @@ impl Editor {
     /// to [`Editor::file`], which writes the forms' table).
     pub fn mark_saved(&mut self) {
         self.saved = self.scenario.clone();
+        self.unsaved = self.saved.is_none();
         self.given = self.table.clone();
     }
 
@@ -213,7 +220,7 @@ impl Editor {
 
     /// Whether the case has edits its file does not hold.
     pub fn unsaved(&self) -> bool {
-        self.saved.is_none() || self.saved != self.scenario
+        self.unsaved
     }
 
     /// The case as edited, for a study: the file's keys as it gives them
@@ -291,6 +298,7 @@ impl Editor {
                     Some(FieldError { field: e.field.clone(), message: e.message.clone(), display: e.to_string() });
             }
         }
+        self.unsaved = self.saved.is_none() || self.saved != self.scenario;
     }
 
     /// The edited scenario, if the library accepts it.
