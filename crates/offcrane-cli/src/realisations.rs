@@ -148,14 +148,20 @@ pub fn execute(mut sc: Scenario, a: &RunArgs, cancel: &CancelToken) -> Result<()
     // The statistics, then the standards' factors at the sea state's Hs
     // with the mean simulated dynamic factor beside them.
     let failed = |e: serde_json::Error| Failure { message: format!("statistics.json: {e}"), code: 1 };
-    let mut value = serde_json::to_value(&stats).map_err(failed)?;
-    if let Some(mut rep) = sea_standards(&sc, a.quiet) {
+    let standards = sea_standards(&sc, a.quiet).map(|mut rep| {
         rep.simulated_dynamic_factor = stats.peaks.iter().find(|p| p.0 == "dynamic_factor").map(|p| p.1.mean);
-        if let Some(obj) = value.as_object_mut() {
-            obj.insert("standards".into(), serde_json::to_value(&rep).map_err(failed)?);
-        }
+        rep
+    });
+    // Written straight from the structs, so that the keys keep the order
+    // of `STATISTICS_KEYS` (a `serde_json::Value` would sort them).
+    #[derive(serde::Serialize)]
+    struct StatisticsFile<'a> {
+        #[serde(flatten)]
+        statistics: &'a LiftStatistics,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        standards: Option<offcrane::studies::standards::StandardsReport>,
     }
-    let json = serde_json::to_string_pretty(&value).map_err(failed)?;
+    let json = serde_json::to_string_pretty(&StatisticsFile { statistics: &stats, standards }).map_err(failed)?;
     output::write_file(&a.out.join(REALISATION_OUTPUTS[1]), (json + "\n").as_bytes()).map_err(offcrane::Error::from)?;
     if !a.quiet {
         print_statistics(&sc, &stats, &a.out);

@@ -855,18 +855,38 @@ fn realisations_are_the_same_whatever_the_thread_count() {
     assert!(csv.starts_with("seed,hoist_tension_max_N,"), "{csv}");
     let seeds: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
     assert_eq!(seeds, ["1", "2", "3", "4"]);
-    let v: serde_json::Value = serde_json::from_slice(&one.1).unwrap();
+    let text = String::from_utf8(one.1).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert_eq!(v["attempts"].as_u64(), Some(4));
     assert_eq!(v["capacity_N"].as_f64(), Some(2.3e5));
-    let names: Vec<&str> =
-        v["peaks"][0][1]["percentiles"].as_array().unwrap().iter().map(|p| p[0].as_str().unwrap()).collect();
-    assert_eq!(names, ["p10", "p50", "p99.5"]);
+    // Peaks, percentiles and a fit's quantiles are objects keyed by name
+    // (since 0.2.0), written in their order: the file's top-level keys in
+    // STATISTICS_KEYS' order, the peaks in PEAKS' order.
+    let hook = &v["peaks"]["hook_load_max_N"];
+    for list in
+        [&hook["percentiles"], &hook["gumbel_moments"]["quantiles"], &hook["gumbel_max_likelihood"]["quantiles"]]
+    {
+        let names: Vec<&String> = list.as_object().expect("an object keyed by name").keys().collect();
+        assert_eq!(names.len(), 3, "{list}");
+        assert!(["p10", "p50", "p99.5"].iter().all(|p| list[*p].as_f64().is_some()), "{list}");
+    }
+    let in_order = |keys: &[&str], indent: &str| {
+        let at: Vec<usize> = keys
+            .iter()
+            .map(|k| text.find(&format!("\n{indent}\"{k}\": ")).unwrap_or_else(|| panic!("{k} in statistics.json")))
+            .collect();
+        assert!(at.windows(2).all(|w| w[0] < w[1]), "{keys:?} out of order in\n{text}");
+    };
+    let top: Vec<&str> = offcrane::studies::lifts::STATISTICS_KEYS.iter().map(|q| q.name).collect();
+    in_order(&top, "  ");
+    let peaks: Vec<&str> = offcrane::studies::lifts::PEAKS.iter().map(|q| q.name).collect();
+    in_order(&peaks, "    ");
+    in_order(&["p10", "p50", "p99.5"], "        ");
+    assert_eq!(v["failures"].as_array().map(Vec::len), Some(0));
     assert!(v["re_hit_probability"].as_f64().is_some() && v["capacity_exceeded_probability"].as_f64().is_some());
     // The standards at the sea state's Hs, with the mean simulated factor.
     assert_eq!(v["standards"]["hs_m"].as_f64(), Some(2.5));
-    let peaks = v["peaks"].as_array().unwrap();
-    let df = peaks.iter().find(|p| p[0] == "dynamic_factor").unwrap();
-    assert_eq!(v["standards"]["simulated_dynamic_factor"], df[1]["mean"]);
+    assert_eq!(v["standards"]["simulated_dynamic_factor"], v["peaks"]["dynamic_factor"]["mean"]);
 }
 
 #[test]
@@ -1215,8 +1235,7 @@ fn the_realisations_summary_is_in_engineering_units() {
     assert!(!exponent, "no exponent: {hook}");
     let stats: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("statistics.json")).unwrap()).unwrap();
-    let peaks = stats["peaks"].as_array().unwrap();
-    let mean = peaks.iter().find(|p| p[0] == "hook_load_max_N").unwrap()[1]["mean"].as_f64().unwrap();
+    let mean = stats["peaks"]["hook_load_max_N"]["mean"].as_f64().unwrap();
     let kn = mean / 1e3;
     let expected = format!("{kn:.*}", (3 - kn.log10().floor() as i32).max(0) as usize);
     assert!(hook.contains(&format!("mean {expected:>9}")), "the mean {expected} kN: {hook}");

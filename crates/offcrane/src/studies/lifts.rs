@@ -328,7 +328,9 @@ pub struct PeakStatistics {
     pub min: f64,
     /// Largest value.
     pub max: f64,
-    /// Percentiles (type 7), by the percent as written, e.g. "p90".
+    /// Percentiles (type 7), by the percent as written, e.g. "p90"
+    /// (in `statistics.json` an object keyed by that name).
+    #[serde(serialize_with = "keyed")]
     pub percentiles: Vec<(String, f64)>,
     /// Gumbel fit by the method of moments.
     pub gumbel_moments: Option<GumbelFit>,
@@ -343,8 +345,27 @@ pub struct GumbelFit {
     pub location: f64,
     /// Scale β.
     pub scale: f64,
-    /// The law's quantiles at the percentiles of [`PeakStatistics`].
+    /// The law's quantiles at the percentiles of [`PeakStatistics`], by
+    /// their names (an object keyed by name in `statistics.json`).
+    #[serde(serialize_with = "keyed")]
     pub quantiles: Vec<(String, f64)>,
+}
+
+/// Writes name–value pairs as one object keyed by the names, in their
+/// order: `{"p50": 1.0, "p90": 2.0}`, what a reader of `statistics.json`
+/// looks a value up by (until 0.2.0 they were `[name, value]` pairs).
+fn keyed<S: serde::Serializer, V: Serialize>(pairs: &[(String, V)], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_map(pairs.iter().map(|(k, v)| (k, v)))
+}
+
+/// Writes the failed attempts as `{"seed": …, "message": …}` objects.
+fn seeded<S: serde::Serializer>(failures: &[(u64, String)], s: S) -> Result<S::Ok, S::Error> {
+    #[derive(Serialize)]
+    struct Failure<'a> {
+        seed: u64,
+        message: &'a str,
+    }
+    s.collect_seq(failures.iter().map(|(seed, message)| Failure { seed: *seed, message }))
 }
 
 /// The percentiles reported by default.
@@ -405,9 +426,13 @@ pub struct LiftStatistics {
     pub attempts: usize,
     /// Attempts whose run failed.
     pub failed: usize,
-    /// The seeds of the failed attempts with their messages.
+    /// The seeds of the failed attempts with their messages (in
+    /// `statistics.json` a list of `{"seed", "message"}` objects).
+    #[serde(serialize_with = "seeded")]
     pub failures: Vec<(u64, String)>,
-    /// The statistics of each peak, by its summary key.
+    /// The statistics of each peak, by its summary key (in
+    /// `statistics.json` an object keyed by that name, in [`PEAKS`]' order).
+    #[serde(serialize_with = "keyed")]
     pub peaks: Vec<(String, PeakStatistics)>,
     /// Fraction of attempts with a re-hit.
     pub re_hit_probability: f64,

@@ -87,7 +87,15 @@ fn the_lifts_keys_peaks_and_columns_are_the_tables() {
         assert_eq!(v, at(column), "{}: the value of {column}", peak.name);
     }
     let stats = LiftStatistics::of(&[Ok(a.clone())], &PERCENTILES, Some(2e5));
-    same_keys(&serde_json::to_string(&stats).unwrap(), &names(lifts::STATISTICS_KEYS), "the lift statistics");
+    // Its top-level keys (`peaks` an object keyed by the peaks' names, in
+    // PEAKS' order, each a peak's statistics).
+    let value = serde_json::to_value(&stats).unwrap();
+    let top: BTreeSet<&str> = value.as_object().unwrap().keys().map(String::as_str).collect();
+    assert_eq!(top, names(lifts::STATISTICS_KEYS).into_iter().collect(), "the lift statistics' keys");
+    let peaks: Vec<&str> = value["peaks"].as_object().unwrap().keys().map(String::as_str).collect();
+    let listed: BTreeSet<&str> =
+        names(&PEAKS).into_iter().filter(|n| *n != "sa_stroke_max_m" || a.summary.sa_stroke_max_m.is_some()).collect();
+    assert_eq!(peaks.into_iter().collect::<BTreeSet<_>>(), listed, "the statistics' peaks are PEAKS");
     let csv = lifts::realisations_csv(&[Ok(a.clone())]);
     let (header, row) = csv.split_once('\n').unwrap();
     let (header, row): (Vec<&str>, Vec<&str>) = (header.split(',').collect(), row.trim_end().split(',').collect());
