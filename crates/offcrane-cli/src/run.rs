@@ -91,7 +91,7 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
     let report = offcrane::studies::standards::RunReport { summary: &out.summary, standards: standards.as_ref() };
     report.write(&a.out.join(json)).map_err(offcrane::Error::from)?;
     if !a.quiet {
-        print_summary(&a.out, &out);
+        print_summary(&a.out, &out, sc.case.sea.as_ref().map(|s| &s.state));
     }
     Ok(())
 }
@@ -101,7 +101,7 @@ pub fn variant_label(sc: &Scenario) -> String {
     if sc.case.shock_absorber { "with shock absorber" } else { "without shock absorber" }.to_string()
 }
 
-fn print_summary(dir: &std::path::Path, out: &RunOutput) {
+fn print_summary(dir: &std::path::Path, out: &RunOutput, sea: Option<&offcrane::description::SeaState>) {
     let s = &out.summary;
     let opt = |v: Option<f64>, unit: &str| v.map_or("none".to_string(), |x| format!("{x:.3} {unit}"));
     println!(
@@ -111,6 +111,9 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput) {
         if s.shock_absorber { "shock absorber working" } else { "shock absorber locked" },
         offcrane::integrators::described(&s.integrator)
     );
+    if let Some(st) = sea {
+        println!("  sea state                      {}", crate::sea::sea_title(st));
+    }
     // Forces and moments in their summary keys' units (kN, kN·m).
     let shown = |key: &str| offcrane::results::summary_key(key).shown();
     let (hoist, luffing, hook, static_load) = (

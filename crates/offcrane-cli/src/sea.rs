@@ -187,6 +187,7 @@ pub fn execute(a: SeaArgs) -> Result<(), Failure> {
     if !a.quiet {
         let st = &sea.state;
         let target = if st.record.is_some() { "the record's" } else { "target" };
+        println!("{}: {}", short_name(&sc.case.name), sea_title(st));
         println!(
             "{} components over {:.3} … {:.3} rad/s: realised Hs = {:.3} m ({target} {:.3} m)",
             st.components, st.omega_min, st.omega_max, m.realised_hs, st.hs
@@ -313,10 +314,10 @@ impl Traces {
 
 /// The figure's title of a sea state: the spectrum's settings, or the
 /// record's file and the figures derived from it.
-fn sea_title(st: &offcrane::description::SeaState) -> String {
+pub(crate) fn sea_title(st: &offcrane::description::SeaState) -> String {
     match &st.record {
         None => format!(
-            "{} Hs = {} m, Tp = {:.2} s, gamma = {:.2}, heading {:.0} deg, {} components, seed {}",
+            "{} Hs = {} m, Tp = {} s, gamma = {}, seed {}; {}",
             match st.spectrum {
                 offcrane::description::SpectrumKind::Jonswap => "JONSWAP",
                 offcrane::description::SpectrumKind::PiersonMoskowitz => "Pierson-Moskowitz",
@@ -324,18 +325,16 @@ fn sea_title(st: &offcrane::description::SeaState) -> String {
             st.hs,
             st.tp,
             st.gamma,
-            st.heading.to_degrees(),
-            st.components,
-            st.seed
+            st.seed,
+            st.heading_words()
         ),
         Some(r) => format!(
-            "record {} from {} s, Hs = {:.2} m, Tp = {:.2} s, heading {:.0} deg, {} components",
+            "record {} from {} s, Hs = {:.2} m, Tp = {:.2} s; {}",
             std::path::Path::new(&r.file).file_name().map_or(r.file.clone(), |f| f.to_string_lossy().into_owned()),
             r.start,
             st.hs,
             st.tp,
-            st.heading.to_degrees(),
-            st.components
+            st.heading_words()
         ),
     }
 }
@@ -375,7 +374,7 @@ fn figure_of(
             title.to_string()
         }
     };
-    let mut fig = Figure::new(format!("Sea state of {}: {}", short_name(&sc.case.name), sea_title(st)));
+    let mut fig = Figure::new(format!("{}: {}", short_name(&sc.case.name), sea_title(st)));
     fig.columns = 2;
     let (title, label) = match st.record {
         None => ("Wave spectrum", "S(omega)"),
@@ -388,15 +387,25 @@ fn figure_of(
         spectrum.iter().map(|x| x.1).collect(),
     ));
     fig.push_panel(spec);
-    // The components as stems from zero.
-    let mut amps =
-        Panel::new(format!("Components: realised Hs = {realised_hs:.3} m"), "omega [rad/s]", "amplitude a_k [m]");
-    let (mut sx, mut sy) = (Vec::new(), Vec::new());
-    for w in waves {
-        sx.extend([w.omega, w.omega, w.omega]);
-        sy.extend([0.0, w.amplitude, 0.0]);
+    // The components as stems from zero, or markers alone when they are
+    // too dense for stems.
+    let mut amps = Panel::new(
+        format!("{} components, realised Hs = {realised_hs:.3} m", waves.len()),
+        "omega [rad/s]",
+        "amplitude a_k [m]",
+    );
+    if waves.len() <= offcrane_plot::MAX_STEMS {
+        let (mut sx, mut sy) = (Vec::new(), Vec::new());
+        for w in waves {
+            sx.extend([w.omega, w.omega, w.omega]);
+            sy.extend([0.0, w.amplitude, 0.0]);
+        }
+        amps.series.push(Series::new("a_k", sx, sy));
+    } else {
+        let (x, y) = waves.iter().map(|w| (w.omega, w.amplitude)).unzip();
+        amps.series.push(Series::markers("a_k", x, y, offcrane_plot::Marker::Circle));
+        amps.include.push((waves[0].omega, 0.0));
     }
-    amps.series.push(Series::new("a_k", sx, sy));
     fig.push_panel(amps);
     let mut eta_panel = Panel::new(titled("Wave elevation at the vessel's RAO origin"), "t [s]", "elevation [m]");
     eta_panel.series.push(series("wave elevation", eta));

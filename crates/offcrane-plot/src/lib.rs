@@ -123,6 +123,12 @@ pub enum Marker {
     Cross,
 }
 
+/// Most wave components a plot of their amplitudes draws as stems from
+/// zero; above it, markers alone (the stems of 200 equal-energy
+/// components of one amplitude fill the plot as a solid block). The CLI's
+/// `sea.png` and the desktop application's sea preview both follow it.
+pub const MAX_STEMS: usize = 60;
+
 /// The size of a marker: a circle's radius and a cross's half arm, px.
 pub const MARKER_RADIUS: u32 = 3;
 
@@ -639,7 +645,7 @@ fn draw_figure<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(backend_err)?;
     let (w, h) = root.dim_in_pixel();
     let (title_area, body) = root.split_vertically(TITLE_BAND);
-    let size = fit_size(&fig.title, TITLE_FONT, w.saturating_sub(8));
+    let size = fit_size(&fig.title, TITLE_FONT, w.saturating_sub(32));
     let title = Label::new(&fig.title, size, HPos::Center, VPos::Center);
     text::draw(&title_area, &title, (w as i32 / 2, TITLE_BAND as i32 / 2 + 1), mode)?;
     let count = fig.panels.len() + fig.heatmaps.len();
@@ -690,22 +696,49 @@ enum LegendPlace {
 /// Legend corners inside the plot as `(right, upper)`, in order of preference.
 const CORNERS: [(bool, bool); 4] = [(true, true), (false, true), (true, false), (false, false)];
 
-/// Number of samples of `panel` that a legend box covering the fraction
-/// `(fw, fh)` of the plot would hide in the given corner, for the given axes.
+/// Number of the drawn parts of `panel` that a legend box covering the
+/// fraction `(fw, fh)` of the plot would hide in the given corner, for the
+/// given axes: the markers inside the box, and the line segments that pass
+/// through it (a segment between two samples outside the box still hides
+/// under it: the few long edges of a drawing, e.g. a crane's boom).
 fn hidden_points(panel: &Panel, x: &Axis, y: &Axis, (right, upper): (bool, bool), (fw, fh): (f64, f64)) -> usize {
     let (xr, yr) = (x.hi - x.lo, y.hi - y.lo);
+    let lo = (if right { 1.0 - fw } else { 0.0 }, if upper { 1.0 - fh } else { 0.0 });
+    let hi = (if right { 1.0 } else { fw }, if upper { 1.0 } else { fh });
+    let at = |s: &Series, i: usize| ((s.x[i] - x.lo) / xr, (s.y[i] - y.lo) / yr);
     panel
         .series
         .iter()
-        .flat_map(|s| s.x.iter().zip(&s.y))
-        .filter(|&(&px, &py)| {
-            let fx = (px - x.lo) / xr;
-            let fy = (py - y.lo) / yr;
-            let in_x = if right { fx >= 1.0 - fw } else { fx <= fw };
-            let in_y = if upper { fy >= 1.0 - fh } else { fy <= fh };
-            in_x && in_y
+        .map(|s| {
+            let n = s.x.len().min(s.y.len());
+            match s.style {
+                Style::Line if n > 1 => (1..n).filter(|&i| segment_meets_box(at(s, i - 1), at(s, i), lo, hi)).count(),
+                _ => (0..n).filter(|&i| segment_meets_box(at(s, i), at(s, i), lo, hi)).count(),
+            }
         })
-        .count()
+        .sum()
+}
+
+/// Whether the segment from `p` to `q` meets the box `lo`–`hi` (clipping
+/// by Liang and Barsky: the segment's parameter interval inside each slab
+/// of the box, intersected; a point when `p` = `q`).
+fn segment_meets_box(p: (f64, f64), q: (f64, f64), lo: (f64, f64), hi: (f64, f64)) -> bool {
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for (start, d, l, h) in [(p.0, q.0 - p.0, lo.0, hi.0), (p.1, q.1 - p.1, lo.1, hi.1)] {
+        if d == 0.0 {
+            if start < l || start > h {
+                return false;
+            }
+            continue;
+        }
+        let (a, b) = ((l - start) / d, (h - start) / d);
+        t0 = t0.max(a.min(b));
+        t1 = t1.min(a.max(b));
+        if t0 > t1 {
+            return false;
+        }
+    }
+    true
 }
 
 /// Space between the plot frame and an inside legend, in pixels.

@@ -800,3 +800,36 @@ fn awkward_heatmap_sizes_never_panic() {
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
+
+/// A segment meets a box when it crosses it, though both its ends lie
+/// outside; it misses a box it passes beside; a point is inside or not.
+#[test]
+fn segments_through_a_box_are_found() {
+    let (lo, hi) = ((0.8, 0.8), (1.0, 1.0));
+    assert!(segment_meets_box((0.7, 1.0), (1.0, 0.7), lo, hi), "the diagonal across the corner");
+    assert!(segment_meets_box((0.9, 0.0), (0.9, 1.0), lo, hi), "a vertical line through it");
+    assert!(!segment_meets_box((0.0, 0.0), (1.0, 0.7), lo, hi), "below the box");
+    assert!(!segment_meets_box((0.5, 1.0), (1.0, 0.5), lo, hi), "cutting the corner beside it");
+    assert!(segment_meets_box((0.9, 0.9), (0.9, 0.9), lo, hi) && !segment_meets_box((0.1, 0.9), (0.1, 0.9), lo, hi));
+}
+
+/// A drawing of few long edges (a crane's luffing rope from the A-frame to
+/// the boom tip, the boom, the hoist rope down to the hook) hides under a
+/// legend although none of its vertices is in the corner: only the
+/// lower-left corner is free.
+#[test]
+fn a_legend_keeps_off_the_long_edges_of_a_drawing() {
+    let mut panel = Panel::new("side view", "x [m]", "z [m]");
+    panel.series.push(Series::new("crane", vec![0.0, 22.0, 2.0, 22.0, 22.0], vec![30.0, 50.0, 16.0, 50.0, -18.0]));
+    let (x, y) = (plan_axis(0.0, 22.0, 0.01, 5).unwrap(), plan_axis(-18.0, 50.0, 0.05, 5).unwrap());
+    let frac = (0.3, 0.3);
+    assert!(hidden_points(&panel, &x, &y, (false, true), frac) > 0, "the luffing rope under the upper left");
+    assert!(hidden_points(&panel, &x, &y, (true, true), frac) > 0, "the jib and hoist under the upper right");
+    assert!(hidden_points(&panel, &x, &y, (true, false), frac) > 0, "the hoist rope runs down the right");
+    assert_eq!(hidden_points(&panel, &x, &y, (false, false), frac), 0, "nothing in the lower left");
+    let vertices = panel.series.iter().flat_map(|s| s.x.iter().zip(&s.y)).filter(|(px, py)| {
+        let (fx, fy) = ((**px - x.lo) / (x.hi - x.lo), (**py - y.lo) / (y.hi - y.lo));
+        fx <= 0.3 && fy >= 0.7
+    });
+    assert_eq!(vertices.count(), 0, "no vertex in the upper-left corner: counting vertices would put it there");
+}

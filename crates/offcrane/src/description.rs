@@ -624,6 +624,41 @@ impl SeaState {
     /// Default upper end of the frequency range, as a multiple of ωp.
     pub const DEFAULT_OMEGA_MAX_FACTOR: f64 = 4.0;
 
+    /// The waves' direction in words, as a marine engineer says it: the
+    /// direction they travel towards ([`SeaState::heading`], in degrees)
+    /// and where they come from seen from the vessels' bows (which point
+    /// along x of {0}, y to port): "waves going to 150° (from 30° off the
+    /// starboard bow)"; 0° is following seas, 180° head seas, 90° beam seas
+    /// from starboard.
+    pub fn heading_words(&self) -> String {
+        let degrees = |a: f64| {
+            let text = format!("{a:.1}");
+            text.strip_suffix(".0").map_or(text.clone(), str::to_owned)
+        };
+        let going = self.heading.to_degrees().rem_euclid(360.0);
+        // Where they come from, from the bow, counter-clockwise seen from
+        // above (to port), in (−180°, 180°].
+        let mut from = (going + 180.0).rem_euclid(360.0);
+        if from > 180.0 {
+            from -= 360.0;
+        }
+        let side = if from > 0.0 { "port" } else { "starboard" };
+        let off = from.abs();
+        let close = |a: f64, b: f64| (a - b).abs() < 0.05;
+        let words = if close(off, 0.0) {
+            "head seas".to_owned()
+        } else if close(off, 180.0) {
+            "following seas".to_owned()
+        } else if close(off, 90.0) {
+            format!("beam seas from {side}")
+        } else if off < 90.0 {
+            format!("from {}° off the {side} bow", degrees(off))
+        } else {
+            format!("from {}° off the {side} quarter", degrees(180.0 - off))
+        };
+        format!("waves going to {}° ({words})", degrees(if close(going, 360.0) { 0.0 } else { going }))
+    }
+
     /// The spectrum.
     pub fn spectrum(&self) -> crate::excitation::Spectrum {
         crate::excitation::Spectrum { hs: self.hs, tp: self.tp, gamma: self.gamma }

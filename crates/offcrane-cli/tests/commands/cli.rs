@@ -1247,3 +1247,25 @@ fn the_realisations_summary_is_in_engineering_units() {
     let first = String::from_utf8(o.stdout).unwrap().lines().next().unwrap_or("").to_owned();
     assert!(first.contains("adaptive (Dormand–Prince 5(4), dopri5)"), "{first}");
 }
+
+/// The waves' direction is said as an engineer says it, in the run's
+/// summary, the `sea` command's and both figures: LC-5's heading_deg =
+/// 150 is the waves going to 150°, from 30° off the starboard bow (issue 22).
+#[test]
+fn the_heading_is_said_off_the_bow() {
+    let case = examples().join("lc5-sea.toml");
+    let words = "waves going to 150° (from 30° off the starboard bow)";
+    let out = temp("heading-words");
+    let o = run(&["run", case.to_str().unwrap(), "--t-end", "4", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let line = text.lines().find(|l| l.trim_start().starts_with("sea state")).unwrap_or_else(|| panic!("{text}"));
+    assert!(line.contains("JONSWAP Hs = 2.5 m, Tp = 8 s") && line.contains(words), "{line}");
+    let svg = std::fs::read_to_string(out.join("sea.svg")).unwrap();
+    assert!(svg.contains(words), "sea.svg names the direction");
+    let preview = temp("heading-words-sea");
+    let o = run(&["sea", case.to_str().unwrap(), "--out", preview.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8(o.stdout).unwrap().contains(words));
+    assert!(std::fs::read_to_string(preview.join("sea.svg")).unwrap().contains(words));
+}

@@ -348,7 +348,7 @@ impl SeaView {
             Ok(Some(p)) => {
                 let state = &scenario.case.sea.as_ref().expect("a preview has a sea").state;
                 let t_end = scenario.case.run.t_end;
-                ui.label(format!("realised Hs = {:.4} m", p.realised_hs));
+                ui.label(format!("realised Hs = {:.4} m; {}", p.realised_hs, state.heading_words()));
                 let source = match &state.record {
                     None => format!("spectrum Hs = {} m, Tp = {:.3} s, γ = {:.3}", state.hs, state.tp, state.gamma),
                     Some(r) => format!(

@@ -25,10 +25,6 @@ pub(super) fn hook_load() -> Shown {
     lifts::peak("hook_load_max_N").map_or(Shown::for_unit("N"), |q| q.shown())
 }
 
-/// Most sea components the preview draws as a stem plot (markers alone
-/// above it).
-pub const MAX_STEMS: usize = 60;
-
 /// A probability as shown.
 pub fn format_probability(p: f64) -> String {
     format!("{p:.3}")
@@ -88,8 +84,11 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                 // that, where the stems of equal-energy components (all of
                 // one amplitude) would fill the plot as a solid block.
                 let points = Points::new(format!("{} components", p.waves.len()), stems);
-                let points =
-                    if p.waves.len() <= MAX_STEMS { points.stems(0.0).radius(1.5) } else { points.radius(2.0) };
+                let points = if p.waves.len() <= offcrane_plot::MAX_STEMS {
+                    points.stems(0.0).radius(1.5)
+                } else {
+                    points.radius(2.0)
+                };
                 plot.points(points);
             });
         let time = Id::unique("sea-time");

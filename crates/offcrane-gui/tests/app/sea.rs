@@ -33,7 +33,8 @@ fn scenario(h: &Harness<'_, OffcraneApp>) -> Scenario {
 }
 
 /// The preview is the library's of the case over its run: the realised Hs
-/// shown is `SeaPreview::realised_hs`.
+/// shown is `SeaPreview::realised_hs`, beside the waves' direction in
+/// words (LC-5's 150°: from 30° off the starboard bow).
 #[test]
 fn the_preview_shows_the_library_realised_hs() {
     let h = lc5_sea_tab();
@@ -44,7 +45,8 @@ fn the_preview_shows_the_library_realised_hs() {
     assert_eq!(h.state().sea.preview(), Some(&expected));
     assert_eq!(expected.rows.len(), 601, "30 s every 0.05 s");
     assert_eq!(expected.waves.len(), 200);
-    let text = format!("realised Hs = {:.4} m", expected.realised_hs);
+    let text =
+        format!("realised Hs = {:.4} m; waves going to 150° (from 30° off the starboard bow)", expected.realised_hs);
     h.get_by_label(&text);
     assert!((expected.realised_hs - 2.5).abs() < 0.1, "{}", expected.realised_hs);
 }

@@ -774,3 +774,50 @@ fn a_written_back_case_given_another_tp_finds_its_band_again() {
     let kept = tp12(&back);
     assert_eq!((kept.omega_min, kept.omega_max, kept.omega_given), (0.3, 2.5, [true, true]));
 }
+
+/// The waves' direction in words follows docs/sea.md's convention (the
+/// heading the waves go to, from the bow, counter-clockwise seen from
+/// above, y to port): 0° following seas, 90° from starboard, 180° head
+/// seas, LC-5's 150° "from 30° off the starboard bow" as its file says;
+/// and every word agrees with the direction the waves come from,
+/// (−cos β, −sin β) in the vessel's axes (forward +x, port +y).
+#[test]
+fn the_heading_in_words_is_where_the_waves_come_from() {
+    let mut st = load_scenario(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc5-sea.toml"))
+        .unwrap()
+        .scenario
+        .case
+        .sea
+        .unwrap()
+        .state;
+    let mut words = |deg: f64| {
+        st.heading = deg.to_radians();
+        st.heading_words()
+    };
+    assert_eq!(words(150.0), "waves going to 150° (from 30° off the starboard bow)");
+    for (deg, expected) in [
+        (0.0, "waves going to 0° (following seas)"),
+        (90.0, "waves going to 90° (beam seas from starboard)"),
+        (180.0, "waves going to 180° (head seas)"),
+        (270.0, "waves going to 270° (beam seas from port)"),
+        (210.0, "waves going to 210° (from 30° off the port bow)"),
+        (45.0, "waves going to 45° (from 45° off the starboard quarter)"),
+        (-22.5, "waves going to 337.5° (from 22.5° off the port quarter)"),
+    ] {
+        assert_eq!(words(deg), expected, "{deg}°");
+    }
+    for k in 0..72 {
+        let deg = 2.5 + 5.0 * k as f64;
+        let text = words(deg);
+        let (fx, fy) = (-deg.to_radians().cos(), -deg.to_radians().sin());
+        if fx.abs() > 1e-9 && fy.abs() > 1e-9 {
+            assert_eq!(text.contains("bow"), fx > 0.0, "{deg}°: {text}");
+            assert_eq!(text.contains("quarter"), fx < 0.0, "{deg}°: {text}");
+            assert_eq!(text.contains("port"), fy > 0.0, "{deg}°: {text}");
+            // The angle off the bow or the stern, from the direction.
+            let off = fy.abs().atan2(fx.abs()).to_degrees();
+            let named: f64 = text.split("from ").nth(1).unwrap().split('°').next().unwrap().parse().unwrap_or(f64::NAN);
+            assert!((named - off).abs() < 0.05, "{deg}°: {text}, {off}° off");
+        }
+    }
+}
