@@ -158,7 +158,11 @@ fn bench(c: &mut Criterion) {
     }
     g.bench_function("design-tab/load-chart", |b| b.iter(|| black_box(frame(&mut h))));
     h.get_by_label(offcrane_gui::design_view::StudyKind::Sizing.title()).click();
-    h.state_mut().design.vary_text = "s1_N=5e4..1.6e5,d2_m=0.4..0.6".into();
+    {
+        let sizing = &mut h.state_mut().design.sizing;
+        sizing.searched[1] = true;
+        sizing.lo[1] = "0.4".into();
+    }
     for _ in 0..5 {
         frame(&mut h);
     }

@@ -462,7 +462,7 @@ pub fn peaks_table(runs: &[&Run]) -> Vec<PeakRow> {
                 .map(|m| {
                     let si = number(m, key);
                     PeakCell {
-                        value: si.map_or("–".to_owned(), |v| significant(&shown, v)),
+                        value: si.map_or("–".to_owned(), |v| shown.format_significant_with_unit(v, 4)),
                         si,
                         at: time.and_then(|t| number(m, t)).map(|t| format!("{t:.3} s")),
                         vs_first: match (si, first) {
@@ -475,16 +475,6 @@ pub fn peaks_table(runs: &[&Run]) -> Vec<PeakRow> {
             PeakRow { key, label, cells }
         })
         .collect()
-}
-
-/// `v` (SI) in the unit `shown` gives, to 4 significant figures (at most
-/// the key table's decimals for small values), with the unit.
-fn significant(shown: &offcrane::results::Shown, v: f64) -> String {
-    let text = shown.format_significant(v, 4);
-    match shown.unit {
-        "–" | "" => text,
-        u => format!("{text} {u}"),
-    }
 }
 
 /// The key paths and values of a summary as `summary.json` writes them.

@@ -722,6 +722,17 @@ impl Shown {
         format!("{x:.*}", digits as usize)
     }
 
+    /// `v` (in the key's unit) to `figures` significant figures
+    /// ([`Shown::format_significant`]) with the unit shown: `223.8 kN`,
+    /// `1.335` for a quantity without a unit.
+    pub fn format_significant_with_unit(&self, v: f64, figures: i32) -> String {
+        let text = self.format_significant(v, figures);
+        match self.unit {
+            "–" | "" => text,
+            unit => format!("{text} {unit}"),
+        }
+    }
+
     /// `v` (in the key's unit) as shown with its unit, e.g. `187.73 kN`
     /// (the number alone for a quantity without a unit).
     pub fn format_with_unit(&self, v: f64) -> String {

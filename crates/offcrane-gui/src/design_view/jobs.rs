@@ -178,3 +178,76 @@ pub(super) fn run(
     }
     out
 }
+
+/// The wall time of one lift attempt of the case as edited, measured once
+/// per case on a thread of its own, from which the tab estimates a
+/// study's time before Run: the attempts it makes over the cores.
+pub struct Timing {
+    /// The case measured: its keys' TOML text (the case as edited).
+    case: String,
+    job: Option<Job<Result<f64, String>>>,
+    /// One attempt's wall time, s, once measured (or why it could not be).
+    pub seconds: Option<Result<f64, String>>,
+}
+
+impl Timing {
+    /// Starts timing one lift attempt of `scenario` (seed: the case's),
+    /// whose keys' text is `case`.
+    pub fn start(case: String, scenario: &Scenario, waker: &Waker) -> Timing {
+        let scenario = scenario.clone();
+        let job = Job::spawn("design-timing", waker, move |w: &Worker<()>| {
+            let crane = std::sync::Arc::new(offcrane::model::Crane::new(&scenario).map_err(|e| e.to_string())?);
+            let seed = scenario.case.sea.as_ref().map_or(0, |s| s.state.seed);
+            let started = Instant::now();
+            offcrane::studies::lifts::attempt(crane, &scenario, seed, w.cancel_token()).map_err(|e| e.to_string())?;
+            Ok(started.elapsed().as_secs_f64())
+        });
+        match job {
+            Ok(job) => Timing { case, job: Some(job), seconds: None },
+            Err(e) => Timing { case, job: None, seconds: Some(Err(e)) },
+        }
+    }
+
+    /// Whether it measured (or measures) the case whose keys' text is `case`.
+    pub fn is_of(&self, case: &str) -> bool {
+        self.case == case
+    }
+
+    /// Takes the measurement if it has arrived.
+    pub fn poll(&mut self) {
+        if let Some(job) = &mut self.job {
+            if let Some(r) = job.finished(Err) {
+                self.seconds = Some(r);
+                self.job = None;
+            }
+        }
+    }
+
+    /// A study of about `runs` attempts in words: "about 720 lift
+    /// attempts, about 40 s on 2 cores", from the measured attempt over
+    /// the cores (the study runs in parallel on rayon's pool, one thread
+    /// per core).
+    pub fn estimate(&self, runs: usize) -> String {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        match &self.seconds {
+            Some(Ok(s)) => {
+                let total = s * runs as f64 / threads as f64;
+                format!("about {runs} lift attempts, about {} on {threads} cores", duration_words(total))
+            }
+            Some(Err(_)) => format!("about {runs} lift attempts (one attempt could not be timed)"),
+            None => format!("about {runs} lift attempts (timing one…)"),
+        }
+    }
+}
+
+/// A duration in words to two figures: "0.4 s", "40 s", "3.5 min", "2.1 h".
+pub fn duration_words(s: f64) -> String {
+    let two = |x: f64| if x < 10.0 { format!("{x:.1}") } else { format!("{x:.0}") };
+    if s < 90.0 {
+        format!("{} s", two(s))
+    } else if s < 5400.0 {
+        format!("{} min", two(s / 60.0))
+    } else {
+        format!("{} h", two(s / 3600.0))
+    }
+}

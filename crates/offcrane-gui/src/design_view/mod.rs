@@ -28,7 +28,7 @@ use std::time::Instant;
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Corner, HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
 use offcrane::scenario::CaseTable;
-use offcrane::studies::design::sizing::{self, SizingTrial, Study};
+use offcrane::studies::design::sizing::{self, Parameter, SizingTrial, Study};
 use offcrane::studies::design::{
     self, ChartRow, DesignError, FieldNames, Judging, LoadChartRequest, OperabilityCell, OperabilityRequest,
     SizingRequest, Statistic,
@@ -50,6 +50,7 @@ mod tests;
 mod widgets;
 
 pub use jobs::*;
+pub use widgets::governs;
 use widgets::*;
 
 /// The label of the button that starts a study.
@@ -237,6 +238,97 @@ fn parse_whole(field: &str, text: &str, lo: i64, hi: i64) -> Result<i64, String>
     }
 }
 
+/// The sizing study's parameters as the tab's fields give them: for each
+/// of [`Parameter::ALL`] whether it is searched and its bounds as typed,
+/// in the unit it is shown in ([`Parameter::shown_in`]: kN, m, kN·s/m),
+/// and the parameter along which the trade-off is scanned (the first of
+/// the search's ranges, `--vary`'s first).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SizingFields {
+    /// Whether each parameter is searched.
+    pub searched: [bool; 3],
+    /// Each parameter's lower bound, as typed, in its shown unit.
+    pub lo: [String; 3],
+    /// Each parameter's upper bound, as typed, in its shown unit.
+    pub hi: [String; 3],
+    /// The trade-off's parameter (searched).
+    pub axis: Parameter,
+}
+
+impl Default for SizingFields {
+    /// S₁ from 50 to 160 kN (docs/design.md's example); Δ₂ 0.3–0.6 m and
+    /// the damping 5–50 kN·s/m offered, not searched.
+    fn default() -> Self {
+        SizingFields {
+            searched: [true, false, false],
+            lo: ["50".into(), "0.3".into(), "5".into()],
+            hi: ["160".into(), "0.6".into(), "50".into()],
+            axis: Parameter::S1,
+        }
+    }
+}
+
+impl SizingFields {
+    /// The name of a bound's field (the first line of its hover text, as
+    /// its messages give it): `S₁ from`, `Δ₂ to`.
+    pub fn field_name(p: Parameter, upper: bool) -> String {
+        format!("{} {}", p.symbol(), if upper { "to" } else { "from" })
+    }
+
+    /// The search's ranges in the parameters' own units (N, m, N·s/m),
+    /// the trade-off's first, each checked by [`sizing::Range::new`]; or
+    /// the first field's message.
+    pub fn ranges(&self) -> Result<Vec<sizing::Range>, String> {
+        if !self.searched.iter().any(|s| *s) {
+            return Err(format!("{} search at least one of S₁, Δ₂ and the damping", LABELS.vary));
+        }
+        if !self.searched[self.axis.index()] {
+            return Err(format!(
+                "trade-off along: {} is not searched; choose a searched parameter",
+                self.axis.symbol()
+            ));
+        }
+        let order = std::iter::once(self.axis).chain(Parameter::ALL.into_iter().filter(|p| *p != self.axis));
+        let mut ranges = Vec::new();
+        for p in order.filter(|p| self.searched[p.index()]) {
+            let (factor, unit) = p.shown_in();
+            let number = |upper: bool| {
+                let text = if upper { &self.hi[p.index()] } else { &self.lo[p.index()] };
+                let name = Self::field_name(p, upper);
+                match text.trim().parse::<f64>() {
+                    Ok(v) if v.is_finite() => Ok(v * factor.recip()),
+                    _ => Err(format!("{name} ({unit}): `{}` is not a number", text.trim())),
+                }
+            };
+            let (lo, hi) = (number(false)?, number(true)?);
+            ranges.push(sizing::Range::new(p, lo, hi).map_err(|e| format!("{} ({unit}): {e}", p.symbol()))?);
+        }
+        Ok(ranges)
+    }
+}
+
+/// A load chart's fields filled in at once: a quick look (a few hundred
+/// attempts, the default) or the chart of docs/design.md.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ChartPreset {
+    /// Its button.
+    pub name: &'static str,
+    /// Working radii, m.
+    pub radii: &'static str,
+    /// Wave heights, m.
+    pub hs: &'static str,
+    /// Lift attempts per lift judged.
+    pub realisations: &'static str,
+}
+
+impl ChartPreset {
+    /// Three radii, three wave heights, 5 attempts each: 720 attempts.
+    pub const QUICK: ChartPreset = ChartPreset { name: "quick", radii: "14, 22, 30", hs: "1, 2, 3", realisations: "5" };
+    /// Three radii, six wave heights, 20 attempts each: 5 760 attempts.
+    pub const FULL: ChartPreset =
+        ChartPreset { name: "full", radii: "14, 22, 30", hs: "0.5, 1, 1.5, 2, 2.5, 3", realisations: "20" };
+}
+
 /// What the design tab remembers.
 pub struct DesignView {
     /// The study shown.
@@ -251,8 +343,8 @@ pub struct DesignView {
     pub operability_hs_text: String,
     /// Operability: peak periods, s.
     pub operability_tp_text: String,
-    /// Sizing: the parameters and bounds, as `--vary`.
-    pub vary_text: String,
+    /// Sizing: the parameters searched and their bounds.
+    pub sizing: SizingFields,
     /// Sizing: the wave height, m (empty: the case's).
     pub sizing_hs_text: String,
     /// Sizing: the peak period, s (empty: the case's).
@@ -273,6 +365,8 @@ pub struct DesignView {
     pub outcomes: [Option<Outcome>; 3],
     /// Why the last Run did not start.
     pub start_error: Option<String>,
+    /// One lift attempt of the case as edited, timed for the estimate.
+    pub timing: Option<Timing>,
     folder_for: Option<PathBuf>,
 }
 
@@ -280,22 +374,23 @@ impl Default for DesignView {
     fn default() -> Self {
         DesignView {
             kind: StudyKind::LoadChart,
-            radii_text: "14, 22, 30".into(),
-            chart_hs_text: "0.5, 1, 1.5, 2, 2.5, 3".into(),
+            radii_text: ChartPreset::QUICK.radii.into(),
+            chart_hs_text: ChartPreset::QUICK.hs.into(),
             chart_tp_text: String::new(),
             operability_hs_text: "1, 2, 3, 4".into(),
             operability_tp_text: "6, 8, 10, 12".into(),
-            vary_text: "s1_N=5e4..1.6e5".into(),
+            sizing: SizingFields::default(),
             sizing_hs_text: String::new(),
             sizing_tp_text: String::new(),
             iterations_text: "60".into(),
             points_text: "11".into(),
-            realisations_text: "20".into(),
+            realisations_text: ChartPreset::QUICK.realisations.into(),
             statistic_text: "max".into(),
             folders: Default::default(),
             job: None,
             outcomes: Default::default(),
             start_error: None,
+            timing: None,
             folder_for: None,
         }
     }
@@ -330,6 +425,7 @@ impl Tab for DesignView {
             }
             self.folder_for = Some(editor.file.clone());
         }
+        self.keep_timing(editor, cx.waker);
         let mut save = false;
         egui::ScrollArea::both().id_salt("design-scroll").show(ui, |ui| {
             ui.heading("Design: load charts, operability and shock absorber sizing");
@@ -368,11 +464,24 @@ impl Tab for DesignView {
 impl DesignView {
     /// Takes the study's outcome if it has arrived.
     pub fn poll(&mut self) {
+        if let Some(t) = &mut self.timing {
+            t.poll();
+        }
         let Some(job) = &mut self.job else { return };
         if let Some(o) = job.finished() {
             let i = o.kind.index();
             self.outcomes[i] = Some(o);
             self.job = None;
+        }
+    }
+
+    /// Times one lift attempt of the case as edited when it is not the
+    /// case last timed (and the case is accepted), for Run's estimate.
+    fn keep_timing(&mut self, editor: &Editor, waker: &Waker) {
+        let Some(scenario) = editor.runnable() else { return };
+        let case = toml::to_string(&editor.case_table().table).unwrap_or_default();
+        if !self.timing.as_ref().is_some_and(|t| t.is_of(&case)) {
+            self.timing = Some(Timing::start(case, scenario, waker));
         }
     }
 
@@ -434,7 +543,7 @@ impl DesignView {
                 Request::Operability(r)
             }
             StudyKind::Sizing => {
-                let ranges = sizing::parse_ranges(&self.vary_text).map_err(|e| format!("{} {e}", LABELS.vary))?;
+                let ranges = self.sizing.ranges()?;
                 let r = SizingRequest { ranges, hs: None, tp: None, judging, max_iterations: 0, trade_off_points: 0 };
                 r.validate_for(scenario, &LABELS)?;
                 let hs = parse_optional(LABELS.sizing_hs, &self.sizing_hs_text)?;

@@ -9,25 +9,51 @@ impl DesignView {
     pub(super) fn fields_ui(&mut self, ui: &mut Ui, editor: &Editor) {
         let sea = editor.scenario().is_some_and(|s| s.case.sea.is_some());
         egui::Grid::new("design-fields").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
+            // A field shown with its unit, `wave heights (m)`, its hover
+            // text's first line its name as the messages give it.
             let field = |ui: &mut Ui, label: &str, text: &mut String, hint: &str, help: &str| {
-                ui.label(label);
+                ui.label(match unit_of(label) {
+                    "" => label.to_owned(),
+                    unit => format!("{label} ({unit})"),
+                });
                 ui.add(egui::TextEdit::singleline(text).desired_width(360.0).hint_text(hint))
                     .on_hover_text(format!("{label}\n{help}"));
                 ui.end_row();
             };
             match self.kind {
                 StudyKind::LoadChart => {
-                    field(ui, "radii", &mut self.radii_text, "M, M, …", "working radii, m (boom.radius_m; --radius)");
+                    ui.label("fill in");
+                    ui.horizontal(|ui| {
+                        for p in [ChartPreset::QUICK, ChartPreset::FULL] {
+                            let hover = format!(
+                                "radii {} m, wave heights {} m, {} realisations",
+                                p.radii, p.hs, p.realisations
+                            );
+                            if ui.button(p.name).on_hover_text(hover).clicked() {
+                                self.radii_text = p.radii.into();
+                                self.chart_hs_text = p.hs.into();
+                                self.realisations_text = p.realisations.into();
+                            }
+                        }
+                    });
+                    ui.end_row();
                     field(
                         ui,
-                        "wave heights",
+                        LABELS.radii,
+                        &mut self.radii_text,
+                        "M, M, …",
+                        "working radii, m (boom.radius_m; --radius)",
+                    );
+                    field(
+                        ui,
+                        LABELS.hs,
                         &mut self.chart_hs_text,
                         "M, M, …",
                         "significant wave heights Hs, m (sea.hs_m; --hs)",
                     );
                     field(
                         ui,
-                        "peak periods",
+                        LABELS.tp,
                         &mut self.chart_tp_text,
                         "the case's",
                         "peak periods Tp, s (sea.tp_s; --tp); empty: the case's",
@@ -36,40 +62,34 @@ impl DesignView {
                 StudyKind::Operability => {
                     field(
                         ui,
-                        "wave heights",
+                        LABELS.hs,
                         &mut self.operability_hs_text,
                         "M, M, …",
                         "significant wave heights Hs, m (sea.hs_m; --hs)",
                     );
                     field(
                         ui,
-                        "peak periods",
+                        LABELS.tp,
                         &mut self.operability_tp_text,
                         "S, S, …",
                         "peak periods Tp, s (sea.tp_s; --tp)",
                     );
                 }
                 StudyKind::Sizing => {
-                    field(
-                        ui,
-                        "parameters",
-                        &mut self.vary_text,
-                        "s1_N=LO..HI,d2_m=LO..HI,damping=LO..HI",
-                        "the parameters searched and their bounds (--vary): s1_N (precharge S₁, N; S₂ keeps its \
-                         ratio), d2_m (end of the working stroke Δ₂, m), damping (N·s/m); the first is the \
-                         trade-off's axis",
-                    );
+                    ui.label("parameters");
+                    self.sizing_ui(ui, editor.scenario());
+                    ui.end_row();
                     if sea {
                         field(
                             ui,
-                            "wave height",
+                            LABELS.sizing_hs,
                             &mut self.sizing_hs_text,
                             "the case's",
                             "Hs, m (--hs); empty: the case's",
                         );
                         field(
                             ui,
-                            "peak period",
+                            LABELS.sizing_tp,
                             &mut self.sizing_tp_text,
                             "the case's",
                             "Tp, s (--tp); empty: the case's",
@@ -77,14 +97,14 @@ impl DesignView {
                     }
                     field(
                         ui,
-                        "iterations",
+                        LABELS.iterations,
                         &mut self.iterations_text,
                         "60",
                         "most optimiser iterations (--max-iterations)",
                     );
                     field(
                         ui,
-                        "trade-off points",
+                        LABELS.points,
                         &mut self.points_text,
                         "11",
                         "points of the trade-off line along the first parameter (--trade-off-points)",
@@ -94,7 +114,7 @@ impl DesignView {
             if sea {
                 field(
                     ui,
-                    "realisations",
+                    LABELS.realisations,
                     &mut self.realisations_text,
                     "20",
                     "lift attempts per lift judged, seeds from the case's (--realisations)",
@@ -106,7 +126,7 @@ impl DesignView {
             }
             field(
                 ui,
-                "statistic",
+                LABELS.statistic,
                 &mut self.statistic_text,
                 "max | pNN | gumbel",
                 "the statistic of the peaks over the attempts (--statistic): max, pNN (e.g. p90; events allowed \
@@ -120,6 +140,45 @@ impl DesignView {
                 "folder",
                 &format!("the folder of {} (--out)", self.kind.outputs().join(", ")),
             );
+        });
+    }
+
+    /// The sizing's parameters: per parameter whether it is searched, its
+    /// bounds in its shown unit, the case's value, and which one the
+    /// trade-off is scanned along.
+    fn sizing_ui(&mut self, ui: &mut Ui, scenario: Option<&Scenario>) {
+        let f = &mut self.sizing;
+        ui.vertical(|ui| {
+            for p in Parameter::ALL {
+                let i = p.index();
+                let (factor, unit) = p.shown_in();
+                let f = &mut *f;
+                ui.horizontal(|ui| {
+                    ui.add_sized([80.0, 18.0], egui::Checkbox::new(&mut f.searched[i], p.symbol()))
+                        .on_hover_text(format!("search the {} ({unit})", p.describe()));
+                    ui.add_enabled_ui(f.searched[i], |ui| {
+                        for (upper, text) in [(false, &mut f.lo[i]), (true, &mut f.hi[i])] {
+                            let name = SizingFields::field_name(p, upper);
+                            ui.label(if upper { "to" } else { "from" });
+                            ui.add(egui::TextEdit::singleline(text).desired_width(70.0)).on_hover_text(format!(
+                                "{name}\nthe {} bound of the {}, {unit} (--vary {}=LO..HI, in {})",
+                                if upper { "upper" } else { "lower" },
+                                p.describe(),
+                                p.name(),
+                                &p.name()[p.name().find('_').map_or(0, |k| k + 1)..],
+                            ));
+                        }
+                        ui.label(unit);
+                        if let Some(sc) = scenario {
+                            let shown = offcrane::results::Shown { unit, scale: factor, decimals: 4 };
+                            ui.weak(format!("(the case's {})", shown.format_significant(p.get(sc), 4)));
+                        }
+                        ui.radio_value(&mut f.axis, p, "trade-off along it").on_hover_text(
+                            "the trade-off line scans this parameter between its bounds, the others at the optimum",
+                        );
+                    });
+                });
+            }
         });
     }
 
@@ -159,7 +218,15 @@ impl DesignView {
                         ui.label(RichText::new(p).color(Color32::RED));
                     }
                     (None, Some(c)) => {
-                        ui.label(format!("about {} lift attempts", c.runs_estimate()));
+                        let runs = c.runs_estimate();
+                        let text = match &self.timing {
+                            Some(t) => t.estimate(runs),
+                            None => format!("about {runs} lift attempts"),
+                        };
+                        ui.label(text).on_hover_text(
+                            "the library's estimate of the attempts, times one attempt of the case as edited \
+                             (timed once on its own thread) over the cores",
+                        );
                     }
                     _ => {}
                 }
@@ -168,6 +235,16 @@ impl DesignView {
         if let Some(e) = &self.start_error {
             ui.label(RichText::new(e).color(Color32::RED));
         }
+    }
+}
+
+/// The unit of a design field by its name ([`LABELS`]): m for the radii
+/// and wave heights, s for the periods, none for counts and choices.
+fn unit_of(label: &str) -> &'static str {
+    match label {
+        l if l == LABELS.radii || l == LABELS.hs || l == LABELS.sizing_hs => "m",
+        l if l == LABELS.tp || l == LABELS.sizing_tp => "s",
+        _ => "",
     }
 }
 
@@ -255,18 +332,14 @@ pub(super) fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
     }
     ui.add_space(4.0);
     egui::Grid::new("design-chart-table").striped(true).show(ui, |ui| {
-        for h in [
-            "radius (m)",
-            "Hs (m)",
-            "Tp (s)",
-            "shock absorber",
-            "static SWL (t)",
-            "SWL (t)",
-            "EN 13852-1 (t)",
-            "governs",
-        ] {
+        for h in ["radius (m)", "Hs (m)", "Tp (s)", "shock absorber", "static SWL (t)", "SWL (t)", "EN 13852-1 (t)"] {
             ui.strong(h);
         }
+        ui.strong("governs").on_hover_text(
+            "what stops the load from rising: the criterion that fails first just above the chart's SWL, by how \
+             much it is over its limit there, and at what load; or the static SWL where every criterion passes \
+             at it (docs/design.md)",
+        );
         ui.end_row();
         for r in rows {
             match r {
@@ -278,12 +351,8 @@ pub(super) fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
                     ui.label(tonnes(Some(r.static_swl_kg)));
                     ui.label(tonnes(Some(r.point.swl_kg)));
                     ui.label(tonnes(r.standard_swl_kg));
-                    match r.governing() {
-                        Some((name, margin)) if r.point.fails_at_kg.is_some() => {
-                            ui.label(format!("{name} ({:+.2} % just above)", 100.0 * margin))
-                        }
-                        _ => ui.label("the static SWL"),
-                    };
+                    let (text, hover) = governs(r);
+                    ui.label(text).on_hover_text(hover);
                 }
                 Err(e) => {
                     ui.label(RichText::new(e.to_string()).color(Color32::RED));
@@ -292,6 +361,40 @@ pub(super) fn chart_ui(ui: &mut Ui, rows: &[Result<ChartRow, DesignError>]) {
             ui.end_row();
         }
     });
+}
+
+/// The load chart row's "governs" cell and its hover text: the criterion
+/// that fails first just above the SWL, "hook_load over its limit by 0.65 %
+/// at 18.3 t", with what it compares; or the static SWL, with the least
+/// margin there.
+pub fn governs(r: &ChartRow) -> (String, String) {
+    let explain = |name: &str| design::criterion_description(name).unwrap_or(name).to_owned();
+    let failure = r.point.above.as_ref().and_then(|a| a.failure.as_ref());
+    match (r.governing(), r.point.fails_at_kg) {
+        (_, Some(above)) if failure.is_some() => (
+            format!("a run failed at {} t", tonnes(Some(above))),
+            failure.map(|(seed, m)| format!("seed {seed}: {m}")).unwrap_or_default(),
+        ),
+        (Some((name, margin)), Some(above)) => (
+            format!("{name} over its limit by {:.2} % at {} t", -100.0 * margin, tonnes(Some(above))),
+            format!(
+                "{name}: {}. At {} t, just above the SWL of {} t, it is over its limit by {:.2} %.",
+                explain(name),
+                tonnes(Some(above)),
+                tonnes(Some(r.point.swl_kg)),
+                -100.0 * margin
+            ),
+        ),
+        (Some((name, margin)), None) => (
+            "the static SWL".to_owned(),
+            format!(
+                "Every criterion passes at the static SWL; the least margin there is {name}'s, {:.2} % ({}).",
+                100.0 * margin,
+                explain(name)
+            ),
+        ),
+        (None, _) => ("the static SWL".to_owned(), "the static SWL: no criterion was judged".to_owned()),
+    }
 }
 
 /// The operability heat map: Hs upwards, Tp across, each cell coloured by

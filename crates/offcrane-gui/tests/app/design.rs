@@ -17,7 +17,7 @@ use offcrane::studies::design::sizing::{parse_ranges, study};
 use offcrane::studies::design::tables::{chart_csv, operability_csv};
 use offcrane::studies::design::{load_chart, operability, Statistic};
 use offcrane::CancelToken;
-use offcrane_gui::design_view::{Found, StudyKind, RUN_STUDY};
+use offcrane_gui::design_view::{governs, ChartPreset, Found, StudyKind, RUN_STUDY};
 use offcrane_gui::OffcraneApp;
 use offcrane_plot::design::operability_cell_text;
 
@@ -78,10 +78,25 @@ fn a_load_chart_is_the_librarys_and_its_csv_the_clis() {
     let file = short_chart_case(&dir, 10.0);
     let out = dir.join("chart-out");
     let mut h = design_tab(&file, StudyKind::LoadChart);
+    // The fields give their units; the quick chart is the default.
+    for label in ["radii (m)", "wave heights (m)", "peak periods (s)"] {
+        assert!(h.query_by_label(label).is_some(), "{label}");
+    }
+    assert_eq!(h.state().design.chart_hs_text, ChartPreset::QUICK.hs);
+    h.get_by_label("full").click();
+    h.step();
+    assert_eq!(h.state().design.chart_hs_text, ChartPreset::FULL.hs);
     set_field(&mut h, "radii", "22");
     set_field(&mut h, "wave heights", "0.5, 2.5");
     set_field(&mut h, "realisations", "2");
     set_field(&mut h, "output folder", out.to_str().unwrap());
+    // Before Run: the attempts and their time, from one attempt timed.
+    step_until(&mut h, "the timing", |app| app.design.timing.as_ref().is_some_and(|t| t.seconds.is_some()));
+    h.step();
+    let timing = h.state().design.timing.as_ref().unwrap();
+    assert!(matches!(timing.seconds, Some(Ok(s)) if s > 0.0), "{:?}", timing.seconds);
+    let cores = std::thread::available_parallelism().unwrap().get();
+    assert!(shows(&h, "about 64 lift attempts, about ") && shows(&h, &format!(" on {cores} cores")));
     run_study(&mut h);
 
     let o = h.state().design.outcome(StudyKind::LoadChart).cloned().expect("an outcome");
@@ -113,6 +128,12 @@ fn a_load_chart_is_the_librarys_and_its_csv_the_clis() {
         assert!(h.query_all_by_label(&t).next().is_some(), "{t} t shown");
     }
     assert!(shows(&h, "working radius 22 m"));
+    // Each row says what governs it, and explains it on hover.
+    for r in &library {
+        let (text, hover) = governs(r.as_ref().unwrap());
+        assert!(shows(&h, &text), "{text}");
+        assert!(!hover.is_empty() && (hover.contains(" against ") || hover.contains("failed")), "{hover}");
+    }
     assert!(o.runs > 0 && shows(&h, &format!("{} lift attempts", o.runs)));
     // The folder records the case it ran, which reads to the case opened.
     let record = offcrane::load_scenario(&out.join(CaseTable::RECORD_FILE)).unwrap().scenario;
@@ -168,7 +189,10 @@ fn a_sizing_study_is_the_librarys() {
     h.step();
     h.step();
     assert!(shows(&h, "1: the case has no [sea]"));
-    set_field(&mut h, "parameters", "s1_N=6e4..1.4e5");
+    // S₁ from 60 to 140 kN: --vary s1_N=6e4..1.4e5.
+    assert!(shows(&h, "(the case's 97.50)"), "the case's S₁ in kN beside its fields");
+    set_field(&mut h, "S₁ from", "60");
+    set_field(&mut h, "S₁ to", "140");
     set_field(&mut h, "trade-off points", "5");
     set_field(&mut h, "output folder", out.to_str().unwrap());
     run_study(&mut h);
@@ -235,7 +259,11 @@ fn bad_fields_disable_run_with_the_librarys_message() {
     h.get_by_label(StudyKind::Sizing.title()).click();
     h.step();
     h.step();
-    set_field(&mut h, "parameters", "d2_m=0.001..0.6");
+    h.get_by_label("Δ₂").click();
+    h.step();
+    set_field(&mut h, "Δ₂ from", "0.001");
+    set_field(&mut h, "Δ₂ to", "0.6");
+    assert!(h.state().design.sizing.searched[1], "Δ₂ searched");
     assert!(run_disabled(&h) && shows(&h, "parameters: d2_m=0.001:"));
     let _ = std::fs::remove_dir_all(&dir);
 }

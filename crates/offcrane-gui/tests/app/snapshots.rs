@@ -431,7 +431,7 @@ fn lc1_design_sizing() {
     use offcrane_gui::design_view::StudyKind;
     snapshot("lc1-design-sizing", |h| {
         design_study(h, "lc1.toml", StudyKind::Sizing, |d| {
-            d.vary_text = "s1_N=6e4..1.4e5".into();
+            (d.sizing.lo[0], d.sizing.hi[0]) = ("60".into(), "140".into());
             d.points_text = "9".into();
         });
     });

@@ -233,6 +233,24 @@ pub fn start_radius(scenario: &Scenario) -> Result<f64, DesignError> {
     })
 }
 
+/// The criteria a lift is judged by, by name in the module table's order,
+/// each with what it compares in words (the design tab's and the reports'
+/// "governs" column explains its name by it).
+pub const CRITERIA: [(&str, &str); 7] = [
+    ("hook_load", "the peak hook load against g × the static SWL at the radius"),
+    ("hoist_line", "the peak tension of one hoist rope line against its MBL over the safety factor"),
+    ("slew_bearing", "the slew bearing's peak tilting moment against its allowed moment"),
+    ("foot_pin", "the boom foot pin's peak force against its allowed force"),
+    ("stroke", "the shock absorber's peak stroke against Δmax − Δsafe"),
+    ("re_hit", "the fraction of attempts with a re-hit against the statistic's allowance"),
+    ("slack_rope", "the fraction of attempts with a slack hoist rope after lift-off against the statistic's allowance"),
+];
+
+/// What the criterion `name` compares ([`CRITERIA`]).
+pub fn criterion_description(name: &str) -> Option<&'static str> {
+    CRITERIA.iter().find(|(n, _)| *n == name).map(|(_, d)| *d)
+}
+
 /// The limits a lift of `scenario` is judged against (the module's table,
 /// without the event criteria): (name, limit).
 pub fn limits(scenario: &Scenario) -> Result<Vec<(&'static str, f64)>, DesignError> {

@@ -39,6 +39,32 @@ pub enum Parameter {
 }
 
 impl Parameter {
+    /// The three, in the order the command line's help names them.
+    pub const ALL: [Parameter; 3] = [Parameter::S1, Parameter::Delta2, Parameter::Damping];
+
+    /// Its place in [`Parameter::ALL`].
+    pub fn index(&self) -> usize {
+        Parameter::ALL.iter().position(|p| p == self).unwrap_or(0)
+    }
+
+    /// Its symbol: S₁, Δ₂, or "damping".
+    pub fn symbol(&self) -> &'static str {
+        match self {
+            Parameter::S1 => "S₁",
+            Parameter::Delta2 => "Δ₂",
+            Parameter::Damping => "damping",
+        }
+    }
+
+    /// What it is, in words, with its symbol.
+    pub fn describe(&self) -> &'static str {
+        match self {
+            Parameter::S1 => "precharge S₁ (S₂ keeps its ratio to S₁)",
+            Parameter::Delta2 => "end of the working stroke Δ₂",
+            Parameter::Damping => "viscous damping",
+        }
+    }
+
     /// Its name on the command line.
     pub fn name(&self) -> &'static str {
         match self {
@@ -93,19 +119,34 @@ pub fn parse_ranges(spec: &str) -> Result<Vec<Range>, String> {
         };
         let (lo, hi) = bounds.split_once("..").ok_or_else(|| format!("`{part}`: expected NAME=LO..HI"))?;
         let num = |v: &str| v.trim().parse::<f64>().map_err(|_| format!("`{part}`: `{v}` is not a number"));
-        let (lo, hi) = (num(lo)?, num(hi)?);
-        if !(lo.is_finite() && hi.is_finite() && lo < hi) || (parameter != Parameter::Damping && lo <= 0.0) {
-            return Err(format!(
-                "`{part}`: needs finite bounds LO < HI{}",
-                if parameter == Parameter::Damping { "" } else { ", LO > 0" }
-            ));
-        }
+        let range = Range::new(parameter, num(lo)?, num(hi)?).map_err(|e| format!("`{part}`: {e}"))?;
         if out.iter().any(|r| r.parameter == parameter) {
             return Err(format!("`{name}` is given twice"));
         }
-        out.push(Range { parameter, lo, hi });
+        out.push(range);
     }
     Ok(out)
+}
+
+impl Range {
+    /// The range `lo`..`hi` of `parameter`, in its own unit (N, m, N·s/m),
+    /// checked: finite bounds, `lo` < `hi`, and `lo` > 0 but for the
+    /// damping (which may start at 0).
+    pub fn new(parameter: Parameter, lo: f64, hi: f64) -> Result<Range, String> {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) || (parameter != Parameter::Damping && lo <= 0.0) {
+            return Err(format!(
+                "needs finite bounds LO < HI{}",
+                if parameter == Parameter::Damping { "" } else { ", LO > 0" }
+            ));
+        }
+        Ok(Range { parameter, lo, hi })
+    }
+
+    /// The `--vary` text of `ranges`: `s1_N=50000..160000,d2_m=0.3..0.6`,
+    /// which [`parse_ranges`] reads back to the same ranges.
+    pub fn spec(ranges: &[Range]) -> String {
+        ranges.iter().map(|r| format!("{}={}..{}", r.parameter.name(), r.lo, r.hi)).collect::<Vec<_>>().join(",")
+    }
 }
 
 /// `scenario` with the shock absorber parameters `x` (one per range, in
