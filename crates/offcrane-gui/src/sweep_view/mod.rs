@@ -133,6 +133,41 @@ pub fn case_keys(scenario: &Scenario) -> Vec<String> {
     out
 }
 
+/// The table of a dotted key, as its keys menu groups it: `crane.shock_absorber`
+/// for `crane.shock_absorber.s1_N`, "top level" for `shock_absorber`.
+pub fn key_group(key: &str) -> &str {
+    key.rsplit_once('.').map_or("top level", |(table, _)| table)
+}
+
+/// The case's `keys` for its keys menu: those matching `search` (every
+/// word of it, ignoring case, in the key or in its meaning in
+/// docs/scenario.md), grouped by their table ([`key_group`]) in the order
+/// docs/scenario.md gives the tables, each group's keys in the order of
+/// its rows (undocumented ones last, by name).
+pub fn key_groups<'a>(keys: &'a [String], docs: &KeyDocs, search: &str) -> Vec<(&'a str, Vec<&'a str>)> {
+    let words: Vec<String> = search.split_whitespace().map(str::to_lowercase).collect();
+    let matches = |k: &str| {
+        let meaning = docs.lookup(k).map(|d| d.meaning.to_lowercase()).unwrap_or_default();
+        let key = k.to_lowercase();
+        words.iter().all(|w| key.contains(w.as_str()) || meaning.contains(w.as_str()))
+    };
+    let mut groups: Vec<(&str, Vec<&str>)> = Vec::new();
+    for k in keys.iter().map(String::as_str).filter(|k| matches(k)) {
+        let g = key_group(k);
+        match groups.iter_mut().find(|(name, _)| *name == g) {
+            Some((_, v)) => v.push(k),
+            None => groups.push((g, vec![k])),
+        }
+    }
+    // The top level first, then the tables as the reference orders them.
+    let table_rank = |g: &str| if g == "top level" { (0, 0) } else { (1, docs.table_order(g).unwrap_or(usize::MAX)) };
+    groups.sort_by(|a, b| table_rank(a.0).cmp(&table_rank(b.0)).then_with(|| a.0.cmp(b.0)));
+    for (_, v) in &mut groups {
+        v.sort_by_key(|k| (docs.lookup(k).map_or(usize::MAX, |d| d.order), k.to_owned()));
+    }
+    groups
+}
+
 /// The unit of the case key `key` (`load.mass_kg`: kg) as
 /// `docs/scenario.md` documents it (the table its tests hold to the
 /// reader), for the plot's axis label; `None` for a key without one.
@@ -184,6 +219,8 @@ pub struct AxisText {
     pub key: String,
     /// The values, e.g. `12000, 18000`.
     pub values: String,
+    /// The text searched for in its keys menu.
+    pub search: String,
 }
 
 impl AxisText {
@@ -319,7 +356,7 @@ impl Tab for SweepView {
             ui.add_space(4.0);
             save = case_file_ui(ui, editor, "sweep");
             ui.add_space(4.0);
-            self.grid_ui(ui, editor);
+            self.grid_ui(ui, editor, cx.docs);
             ui.add_space(4.0);
             self.run_ui(ui, editor, cx.waker);
             ui.separator();

@@ -20,7 +20,10 @@ fn cells_columns_units_and_folders() {
     assert_eq!(key_unit(&docs, "crane.boom.length_m"), Some("m"));
     assert_eq!(key_unit(&docs, "shock_absorber"), None);
     assert_eq!(default_folder(Path::new("examples/lc2.toml")), Path::new("examples/lc2-sweep"));
-    assert_eq!(AxisText { key: " load.mass_kg ".into(), values: "1, 2".into() }.spec(), "load.mass_kg=1, 2");
+    assert_eq!(
+        AxisText { key: " load.mass_kg ".into(), values: "1, 2".into(), ..Default::default() }.spec(),
+        "load.mass_kg=1, 2"
+    );
 }
 
 #[test]
@@ -32,4 +35,34 @@ fn the_case_keys_are_its_dotted_leaves() {
         assert!(keys.iter().any(|x| x == k), "{k} in {keys:?}");
     }
     assert!(!keys.iter().any(|k| k == "vessel.rest_position_m"), "arrays are left out");
+}
+
+/// The keys menu: every key of LC-5 once, grouped by its table, the top
+/// level first and the tables in docs/scenario.md's order; a search finds
+/// a key by a word of its meaning ("significant" for sea.hs_m) or of its
+/// name, all words having to match.
+#[test]
+fn the_keys_menu_groups_and_searches() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc5-sea.toml");
+    let sc = offcrane::load_scenario(&path).unwrap().scenario;
+    let keys = case_keys(&sc);
+    let docs = KeyDocs::shipped();
+    let groups = key_groups(&keys, &docs, "");
+    assert_eq!(groups[0].0, "top level");
+    let mut all: Vec<&str> = groups.iter().flat_map(|(_, k)| k.iter().copied()).collect();
+    all.sort();
+    let mut expected: Vec<&str> = keys.iter().map(String::as_str).collect();
+    expected.sort();
+    assert_eq!(all, expected, "every key once");
+    for (g, members) in &groups {
+        assert!(members.iter().all(|k| key_group(k) == *g), "{g}: {members:?}");
+    }
+    let order: Vec<usize> = groups[1..].iter().filter_map(|(g, _)| docs.table_order(g)).collect();
+    assert!(order.windows(2).all(|w| w[0] <= w[1]), "the tables in the reference's order: {groups:?}");
+    let find =
+        |search: &str| -> Vec<&str> { key_groups(&keys, &docs, search).into_iter().flat_map(|(_, k)| k).collect() };
+    assert!(find("significant").contains(&"sea.hs_m"), "{:?}", find("significant"));
+    assert!(find("S1_N").contains(&"crane.shock_absorber.s1_N"), "case ignored");
+    assert_eq!(find("sea significant wave"), ["sea.hs_m"]);
+    assert!(find("no such words here").is_empty());
 }

@@ -5,7 +5,7 @@ use super::*;
 use crate::plots::ShowSteady;
 
 impl SweepView {
-    pub(super) fn grid_ui(&mut self, ui: &mut Ui, editor: &Editor) {
+    pub(super) fn grid_ui(&mut self, ui: &mut Ui, editor: &Editor, docs: &KeyDocs) {
         let keys = self.keys_of(editor.scenario());
         let errors = self.axis_errors(editor);
         let refusal = self.sweep(editor).err();
@@ -20,7 +20,7 @@ impl SweepView {
                         "axis {n} key\na key of the case file by its dotted path, as docs/scenario.md names it \
                          (sea.hs_m, load.mass_kg, shock_absorber, crane.shock_absorber.s1_N)"
                     ));
-                key_menu(ui, i, &keys, &mut axis.key);
+                key_menu(ui, i, &keys, axis, docs);
                 ui.label("=");
                 ui.add(egui::TextEdit::singleline(&mut axis.values).desired_width(260.0).hint_text("V1, V2, …"))
                     .on_hover_text(format!(
@@ -329,21 +329,60 @@ pub(super) fn plot_ui(
     });
 }
 
-/// The menu of the case's keys beside an axis's key field: those that
-/// contain the text typed (all, if none does).
-pub(super) fn key_menu(ui: &mut Ui, i: usize, keys: &[String], key: &mut String) {
-    let typed = key.trim().to_owned();
-    let matching: Vec<&String> = keys.iter().filter(|k| typed.is_empty() || k.contains(&typed)).collect();
-    let shown: Vec<&String> = if matching.is_empty() { keys.iter().collect() } else { matching };
-    egui::ComboBox::from_id_salt(("sweep-key", i)).selected_text("keys").width(60.0).show_ui(ui, |ui| {
-        egui::ScrollArea::vertical().max_height(320.0).show(ui, |ui| {
-            for k in shown {
-                if ui.selectable_label(*key == *k, k.as_str()).clicked() {
-                    *key = k.clone();
+/// The menu of the case's keys beside an axis's key field: a search box
+/// (the words looked for in the keys and their meanings) over the keys
+/// grouped by table ([`key_groups`]), each with its unit, its meaning on
+/// hover; a click sets the axis's key.
+pub(super) fn key_menu(ui: &mut Ui, i: usize, keys: &[String], axis: &mut AxisText, docs: &KeyDocs) {
+    egui::ComboBox::from_id_salt(("sweep-key", i))
+        .selected_text("keys")
+        .width(60.0)
+        .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside)
+        .show_ui(ui, |ui| {
+            ui.set_min_width(380.0);
+            ui.add(egui::TextEdit::singleline(&mut axis.search).hint_text("search keys").desired_width(360.0))
+                .on_hover_text(format!(
+                    "axis {} search\nwords looked for in the keys and in their meanings in docs/scenario.md \
+                     (e.g. precharge, wave, mass)",
+                    i + 1
+                ));
+            let groups = key_groups(keys, docs, &axis.search);
+            if groups.is_empty() {
+                ui.weak("no key matches");
+            }
+            let searching = !axis.search.trim().is_empty();
+            let mut chosen = None;
+            egui::ScrollArea::vertical().max_height(360.0).show(ui, |ui| {
+                for (group, members) in &groups {
+                    let header = egui::CollapsingHeader::new(format!("{group} ({})", members.len()))
+                        .id_salt(("sweep-key-group", i, *group))
+                        .open(searching.then_some(true));
+                    header.show(ui, |ui| {
+                        for k in members {
+                            let doc = docs.lookup(k);
+                            let name = k.rsplit('.').next().unwrap_or(k);
+                            let text = match key_unit(docs, k) {
+                                Some(u) => format!("{name} ({u})"),
+                                None => name.to_owned(),
+                            };
+                            let r = ui.selectable_label(axis.key.trim() == *k, text);
+                            let r = match doc {
+                                Some(d) => r.on_hover_text(format!("{k}\n{}", d.tooltip())),
+                                None => r.on_hover_text(*k),
+                            };
+                            if r.clicked() {
+                                chosen = Some(k.to_string());
+                            }
+                        }
+                    });
                 }
+            });
+            if let Some(k) = chosen {
+                axis.key = k;
+                axis.search.clear();
+                ui.close();
             }
         });
-    });
 }
 
 /// A table's `columns` (those it has) in a grid that scrolls both ways,

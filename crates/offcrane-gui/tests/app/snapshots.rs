@@ -327,7 +327,7 @@ fn lc2_sweep() {
         let _ = std::fs::remove_dir_all(folder);
         let sweep = &mut h.state_mut().sweep;
         sweep.axes = [("load.mass_kg", "12000, 18000"), ("shock_absorber", "true, false"), ("run.t_end_s", "5")]
-            .map(|(key, values)| AxisText { key: key.into(), values: values.into() })
+            .map(|(key, values)| AxisText { key: key.into(), values: values.into(), ..Default::default() })
             .to_vec();
         sweep.folder_text = folder.display().to_string();
         h.step();

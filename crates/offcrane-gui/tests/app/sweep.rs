@@ -451,3 +451,28 @@ fn overwrite_replaces_the_folders_sweep() {
     assert_eq!(std::fs::read_to_string(dir.join(TABLE_FILE)).unwrap(), first, "the same table");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The keys menu beside an axis's key: typing words into its search box
+/// narrows the keys (by their meanings too), and clicking one sets the
+/// axis's key; the menu groups the keys by table.
+#[test]
+fn the_keys_menu_searches_and_sets_the_key() {
+    let mut h = sweep_tab("lc5-sea.toml");
+    h.get_by_label(ADD_AXIS).click();
+    h.step();
+    h.step();
+    h.get_by(|n| {
+        n.role() == egui::accesskit::Role::ComboBox
+            && (n.value().as_deref() == Some("keys") || n.label().as_deref() == Some("keys"))
+    })
+    .click();
+    h.step();
+    h.step();
+    assert!(shows(&h, "crane.shock_absorber ("), "the menu groups by table");
+    set_field(&mut h, "axis 1 search", "first stiff piece");
+    h.get_by_label("s1_N (N)").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().sweep.axes[0].key, "crane.shock_absorber.s1_N");
+    assert!(h.state().sweep.axes[0].search.is_empty(), "the search is cleared");
+}
