@@ -43,10 +43,23 @@ pub fn example_label(path: &std::path::Path) -> String {
 /// Whether `path` is one of the shipped examples (a file of
 /// [`examples_dir`]): opened as a template, saved under a new name, its
 /// results written to the [`work_dir`], not into the source tree.
+///
+/// The window asks every frame (the file line says "a shipped example"):
+/// the examples' folder is resolved once, and the answer for the last
+/// path asked is kept, so that a frame makes no file system call.
 pub fn is_shipped(path: &Path) -> bool {
-    let folder = |p: &Path| p.parent().and_then(|d| d.canonicalize().ok());
-    let shipped = examples_dir().canonicalize().ok();
-    shipped.is_some() && folder(path) == shipped
+    static SHIPPED: std::sync::OnceLock<Option<PathBuf>> = std::sync::OnceLock::new();
+    thread_local! {
+        static LAST: std::cell::RefCell<Option<(PathBuf, bool)>> = const { std::cell::RefCell::new(None) };
+    }
+    if let Some(known) = LAST.with_borrow(|l| l.as_ref().filter(|(p, _)| p == path).map(|(_, s)| *s)) {
+        return known;
+    }
+    let shipped = SHIPPED.get_or_init(|| examples_dir().canonicalize().ok());
+    let folder = path.parent().and_then(|d| d.canonicalize().ok());
+    let answer = shipped.is_some() && folder == *shipped;
+    LAST.with_borrow_mut(|l| *l = Some((path.to_owned(), answer)));
+    answer
 }
 
 /// The folder the results of a shipped example go to unless another is

@@ -4,6 +4,7 @@
 
 pub mod app;
 pub mod characteristic_view;
+pub mod colours;
 pub mod crane_view;
 pub mod design_view;
 pub mod docs;

@@ -12,23 +12,10 @@ use offcrane::{RunStatus, Sample, Scenario, Summary};
 use crate::jobs::Waker;
 use crate::runner::{Done, RunJob};
 
-/// The runs' colours, in turn by run number (Okabe and Ito's palette for
-/// colour-blind readers, with black replaced by grey for the dark theme).
-pub const RUN_COLOURS: [Color32; 8] = [
-    Color32::from_rgb(0, 114, 178),
-    Color32::from_rgb(230, 159, 0),
-    Color32::from_rgb(0, 158, 115),
-    Color32::from_rgb(204, 121, 167),
-    Color32::from_rgb(86, 180, 233),
-    Color32::from_rgb(213, 94, 0),
-    Color32::from_rgb(240, 228, 66),
-    Color32::from_rgb(153, 153, 153),
-];
-
 /// The colour of run number `id` (from 1), the same in every plot, the
 /// crane view and the runs list.
 pub fn run_colour(id: usize) -> Color32 {
-    RUN_COLOURS[id.saturating_sub(1) % RUN_COLOURS.len()]
+    crate::colours::nth(id.saturating_sub(1))
 }
 
 /// A small square of `colour` (a run's swatch).

@@ -354,15 +354,31 @@ const AXIS: RGBColor = RGBColor(60, 60, 60);
 const GRID: RGBColor = RGBColor(222, 222, 222);
 
 /// Okabe–Ito colour-blind-safe palette (yellow dropped: unreadable on white).
-const PALETTE: [RGBColor; 7] = [
-    RGBColor(0, 114, 178),   // blue
-    RGBColor(213, 94, 0),    // vermillion
-    RGBColor(0, 158, 115),   // bluish green
-    RGBColor(204, 121, 167), // reddish purple
-    RGBColor(230, 159, 0),   // orange
-    RGBColor(86, 180, 233),  // sky blue
-    RGBColor(0, 0, 0),       // black
+/// The colours of the series of a plot, in order: the Okabe–Ito palette,
+/// which readers with any of the common colour-vision deficiencies tell
+/// apart (blue, vermillion, bluish green, reddish purple, orange, sky
+/// blue; its black made grey, to show on the desktop application's dark
+/// theme too). The desktop application colours its runs, sweep lines and
+/// design curves from it, so that a figure and a window agree.
+pub const PALETTE_RGB: [[u8; 3]; 7] = [
+    [0, 114, 178],   // blue
+    [213, 94, 0],    // vermillion
+    [0, 158, 115],   // bluish green
+    [204, 121, 167], // reddish purple
+    [230, 159, 0],   // orange
+    [86, 180, 233],  // sky blue
+    [153, 153, 153], // grey
 ];
+
+const PALETTE: [RGBColor; 7] = {
+    let mut out = [RGBColor(0, 0, 0); 7];
+    let mut i = 0;
+    while i < out.len() {
+        out[i] = RGBColor(PALETTE_RGB[i][0], PALETTE_RGB[i][1], PALETTE_RGB[i][2]);
+        i += 1;
+    }
+    out
+};
 
 const TITLE_FONT: f64 = 24.0;
 const CAPTION_FONT: f64 = 19.0;

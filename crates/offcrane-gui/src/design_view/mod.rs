@@ -61,8 +61,8 @@ const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
 
 /// The colours of the shock absorber working and locked, and of the
 /// static SWL.
-const WORKING: Color32 = Color32::from_rgb(0, 114, 178);
-const LOCKED: Color32 = Color32::from_rgb(213, 94, 0);
+const WORKING: Color32 = crate::colours::PALETTE[0];
+const LOCKED: Color32 = crate::colours::PALETTE[1];
 const STATIC: Color32 = Color32::from_rgb(200, 200, 200);
 
 /// A plot's height, points.
@@ -367,6 +367,9 @@ pub struct DesignView {
     pub start_error: Option<String>,
     /// One lift attempt of the case as edited, timed for the estimate.
     pub timing: Option<Timing>,
+    /// Leaves the time out of the estimate beside Run (for images that
+    /// must not depend on the machine's speed).
+    pub hide_wall_time: bool,
     folder_for: Option<PathBuf>,
 }
 
@@ -391,6 +394,7 @@ impl Default for DesignView {
             outcomes: Default::default(),
             start_error: None,
             timing: None,
+            hide_wall_time: false,
             folder_for: None,
         }
     }

@@ -220,8 +220,8 @@ impl DesignView {
                     (None, Some(c)) => {
                         let runs = c.runs_estimate();
                         let text = match &self.timing {
-                            Some(t) => t.estimate(runs),
-                            None => format!("about {runs} lift attempts"),
+                            Some(t) if !self.hide_wall_time => t.estimate(runs),
+                            _ => format!("about {runs} lift attempts"),
                         };
                         ui.label(text).on_hover_text(
                             "the library's estimate of the attempts, times one attempt of the case as edited \

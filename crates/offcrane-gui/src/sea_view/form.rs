@@ -198,6 +198,17 @@ pub(super) fn key_row(
         ui.label(key).on_hover_text(&tip);
         let value = resolved(editor.scenario(), table, key);
         match &value {
+            // A float to 6 significant figures (the band's default is
+            // ωp·factor: 0.39269908169872414), its full value on hover.
+            Some(Value::Float(f)) => {
+                let shown = offcrane::results::Shown::for_unit("").format_significant(*f, 6);
+                let shown = if shown.contains('.') {
+                    shown.trim_end_matches('0').trim_end_matches('.').to_owned()
+                } else {
+                    shown
+                };
+                ui.label(format!("default: {shown}")).on_hover_text(format!("default: {f}"))
+            }
             Some(v) => ui.label(format!("default: {v}")),
             None => ui.label("default"),
         };

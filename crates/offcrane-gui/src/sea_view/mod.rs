@@ -57,6 +57,10 @@ pub const STANDARDS_HEADER: &str = "The standards at the sea state's Hs";
 pub const FLOATING_STANDARDS: &str = "the crane base floats ([base.raos]): its boom tip velocity V_C is 2σ of the \
      tip's vertical velocity from the base's RAOs in this sea (offcrane's reading of EN 13852-1, docs/standards.md)";
 
+/// The least width, points, at which the [sea] form and the RAO tables'
+/// stand side by side (below it, one above the other).
+const SIDE_BY_SIDE_WIDTH: f32 = 880.0;
+
 /// The colour of warnings.
 const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
 
@@ -307,19 +311,28 @@ impl SeaView {
             ui.label(RichText::new(format!("warning: {w}")).color(ORANGE));
         }
         // [sea] on the left; the RAO tables on the right, the supply
-        // vessel's, then the floating base's under its checkbox.
-        ui.horizontal_top(|ui| {
-            ui.vertical(|ui| table_form(ui, editor, docs, "sea", SEA_KEYS));
-            ui.add_space(24.0);
-            ui.vertical(|ui| {
-                table_form(ui, editor, docs, "vessel.raos", RAO_KEYS);
-                ui.add_space(8.0);
-                floating_base_ui(ui, editor);
-                if editor.get("base.raos").is_some() {
-                    table_form(ui, editor, docs, "base.raos", RAO_KEYS);
-                }
+        // vessel's, then the floating base's under its checkbox; on a
+        // narrow window (a laptop's, the scenario panel open) one above
+        // the other.
+        let raos = |ui: &mut Ui, editor: &mut Editor| {
+            table_form(ui, editor, docs, "vessel.raos", RAO_KEYS);
+            ui.add_space(8.0);
+            floating_base_ui(ui, editor);
+            if editor.get("base.raos").is_some() {
+                table_form(ui, editor, docs, "base.raos", RAO_KEYS);
+            }
+        };
+        if ui.available_width() >= SIDE_BY_SIDE_WIDTH {
+            ui.horizontal_top(|ui| {
+                ui.vertical(|ui| table_form(ui, editor, docs, "sea", SEA_KEYS));
+                ui.add_space(24.0);
+                ui.vertical(|ui| raos(ui, editor));
             });
-        });
+        } else {
+            table_form(ui, editor, docs, "sea", SEA_KEYS);
+            ui.add_space(8.0);
+            raos(ui, editor);
+        }
     }
 
     fn preview_ui(&mut self, ui: &mut Ui, scenario: Option<&Scenario>) {

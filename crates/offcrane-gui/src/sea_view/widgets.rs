@@ -3,6 +3,7 @@
 //! standards' table.
 
 use super::*;
+use crate::colours::nth;
 use crate::plots::ShowSteady;
 use offcrane::results::{self, Shown};
 
@@ -68,7 +69,8 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                         spectrum_label,
                         PlotPoints::from(p.spectrum.iter().map(|&(w, s)| [w, s]).collect::<Vec<_>>()),
                     )
-                    .width(2.0),
+                    .width(2.0)
+                    .color(nth(0)),
                 );
             });
         let stems: Vec<[f64; 2]> = p.waves.iter().map(|w| [w.omega, w.amplitude]).collect();
@@ -89,7 +91,7 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                 } else {
                     points.radius(2.0)
                 };
-                plot.points(points);
+                plot.points(points.color(nth(0)));
             });
         let time = Id::unique("sea-time");
         let timeplot = |name: &'static str, y: &'static str| {
@@ -102,24 +104,35 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
                 .legend(Legend::default())
         };
         timeplot("sea-elevation", "elevation (m)").show_steady(&mut cols[1], |plot| {
-            plot.line(Line::new("wave elevation at the RAO origin", PlotPoints::from(series(&|r| r.elevation))));
+            plot.line(
+                Line::new("wave elevation at the RAO origin", PlotPoints::from(series(&|r| r.elevation))).color(nth(0)),
+            );
         });
         timeplot("sea-heave", "vertical motion (m)").show_steady(&mut cols[1], |plot| {
-            plot.line(Line::new("vessel heave (RAO origin)", PlotPoints::from(series(&|r| r.vessel[2]))));
-            plot.line(Line::new(
-                "deck point under the hook, z − rest",
-                PlotPoints::from(series(&|r| r.deck_point.z - rest_z)),
-            ));
+            plot.line(Line::new("vessel heave (RAO origin)", PlotPoints::from(series(&|r| r.vessel[2]))).color(nth(0)));
+            plot.line(
+                Line::new(
+                    "deck point under the hook, z − rest",
+                    PlotPoints::from(series(&|r| r.deck_point.z - rest_z)),
+                )
+                .color(nth(1)),
+            );
             if floating {
-                plot.line(Line::new("crane base heave (its RAO origin)", PlotPoints::from(series(&|r| r.base[2]))));
+                plot.line(
+                    Line::new("crane base heave (its RAO origin)", PlotPoints::from(series(&|r| r.base[2])))
+                        .color(nth(2)),
+                );
             }
         });
         timeplot("sea-roll-pitch", "angle (°)").show_steady(&mut cols[1], |plot| {
-            plot.line(Line::new("vessel roll", PlotPoints::from(series(&|r| r.vessel[3].to_degrees()))));
-            plot.line(Line::new("vessel pitch", PlotPoints::from(series(&|r| r.vessel[4].to_degrees()))));
-            if floating {
-                plot.line(Line::new("crane base roll", PlotPoints::from(series(&|r| r.base[3].to_degrees()))));
-                plot.line(Line::new("crane base pitch", PlotPoints::from(series(&|r| r.base[4].to_degrees()))));
+            let angles: [(&str, fn(&excitation::MotionRow) -> f64); 4] = [
+                ("vessel roll", |r| r.vessel[3].to_degrees()),
+                ("vessel pitch", |r| r.vessel[4].to_degrees()),
+                ("crane base roll", |r| r.base[3].to_degrees()),
+                ("crane base pitch", |r| r.base[4].to_degrees()),
+            ];
+            for (k, (name, f)) in angles.into_iter().enumerate().take(if floating { 4 } else { 2 }) {
+                plot.line(Line::new(name, PlotPoints::from(series(&f))).color(nth(k)));
             }
         });
     });
@@ -305,7 +318,7 @@ pub(super) fn distribution_plots(ui: &mut Ui, sorted: &[f64], fits: &[(&str, Gum
     let kn: Vec<f64> = sorted.iter().map(|&x| hook.value(x)).collect();
     let (lo, hi) = (kn[0], kn[n - 1]);
     let pad = ((hi - lo) * 0.3).max(0.05 * hi.abs()).max(1e-3);
-    let colours = [Color32::from_rgb(220, 120, 0), Color32::from_rgb(0, 140, 200)];
+    let colours = [nth(1), nth(0)];
     let ink = ui.visuals().strong_text_color();
     ui.columns(2, |cols| {
         // The empirical CDF as a staircase: F = i/n from the i-th peak on.

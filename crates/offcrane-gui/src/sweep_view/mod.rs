@@ -90,16 +90,6 @@ const ORANGE: Color32 = Color32::from_rgb(180, 120, 0);
 /// Most rows of the result table in view at once.
 const TABLE_HEIGHT: f32 = 320.0;
 
-/// The colours of the plot's lines, in turn.
-const LINE_COLOURS: [Color32; 6] = [
-    Color32::from_rgb(0, 140, 200),
-    Color32::from_rgb(220, 120, 0),
-    Color32::from_rgb(40, 160, 60),
-    Color32::from_rgb(200, 50, 50),
-    Color32::from_rgb(150, 90, 200),
-    Color32::from_rgb(140, 140, 140),
-];
-
 /// The plot's height, points.
 const PLOT_HEIGHT: f32 = 280.0;
 

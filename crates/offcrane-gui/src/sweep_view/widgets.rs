@@ -322,7 +322,7 @@ pub(super) fn plot_ui(
         for (k, (name, pts)) in lines.lines.iter().enumerate() {
             let pts: Vec<[f64; 2]> = pts.iter().map(|[x, y]| [*x, y * factor]).collect();
             // The line and its points in one colour, under one legend entry.
-            let colour = LINE_COLOURS[k % LINE_COLOURS.len()];
+            let colour = crate::colours::nth(k);
             plot.line(Line::new(name.as_str(), PlotPoints::from(pts.clone())).color(colour));
             plot.points(Points::new(name.as_str(), pts).radius(3.0).color(colour));
         }

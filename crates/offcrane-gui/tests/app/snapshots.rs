@@ -25,8 +25,13 @@ use egui_kittest::{Harness, SnapshotOptions};
 use offcrane::RunStatus;
 use offcrane_gui::OffcraneApp;
 
-/// The window size of every snapshot, logical points (one pixel each).
-const SIZE: [f32; 2] = [1400.0, 900.0];
+/// The window size of the snapshots, logical points (one pixel each): a
+/// desktop monitor's window.
+const SIZE: [f32; 2] = [1600.0, 1000.0];
+
+/// The size of the `laptop-*` snapshots: a small laptop's screen, the
+/// least the window is made for (docs/gui.md).
+const LAPTOP: [f32; 2] = [1024.0, 700.0];
 
 /// Per-pixel colour tolerance (kittest's weighted squared YIQ distance):
 /// its default, meant to absorb the anti-aliasing differences between
@@ -82,11 +87,17 @@ fn renderer() -> WgpuTestRenderer {
 /// hidden), lets `setup` bring it to the view, and compares its image
 /// with `tests/snapshots/{name}.png`.
 fn snapshot(name: &str, setup: impl FnOnce(&mut Harness<'static, OffcraneApp>)) {
+    snapshot_at(name, SIZE, setup);
+}
+
+/// [`snapshot`] with the window `size` points.
+fn snapshot_at(name: &str, size: [f32; 2], setup: impl FnOnce(&mut Harness<'static, OffcraneApp>)) {
     let renderer = renderer();
     let mut app = OffcraneApp::new();
     app.runs.hide_wall_time = true;
+    app.design.hide_wall_time = true;
     let mut h = Harness::builder()
-        .with_size(SIZE)
+        .with_size(size)
         .renderer(renderer)
         .build_ui_state(|ui, app: &mut OffcraneApp| app.ui(ui), app);
     h.step();
@@ -434,5 +445,69 @@ fn lc1_design_sizing() {
             (d.sizing.lo[0], d.sizing.hi[0]) = ("60".into(), "140".into());
             d.points_text = "9".into();
         });
+    });
+}
+
+/// LC-2 after its run at 1024×700: the scenario panel at its default
+/// width, the results' tabs, the crane view and the first plots.
+#[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
+fn laptop_lc2_run() {
+    snapshot_at("laptop-lc2-run", LAPTOP, |h| {
+        open(h, "lc2.toml");
+        run_to_the_end(h);
+        h.state_mut().results.plots.cursor_t = Some(3.0);
+    });
+}
+
+/// The sea tab of LC-5 at 1024×700.
+#[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
+fn laptop_lc5_sea() {
+    snapshot_at("laptop-lc5-sea", LAPTOP, lc5_sea_tab);
+}
+
+/// The design tab's load chart of the shipped example at 1024×700, before
+/// a study: the quick chart's fields, Run and its estimate.
+#[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
+fn laptop_design() {
+    snapshot_at("laptop-design", LAPTOP, |h| {
+        open(h, "loadchart.toml");
+        h.get_by_label("Design").click();
+        h.step();
+        h.state_mut().design.folders[0] = "../../target/gui-design-snapshot/laptop".into();
+        h.step();
+    });
+}
+
+/// The sweep tab of LC-2 at 1024×700 with two axes typed, the keys menu
+/// closed.
+#[test]
+#[cfg_attr(
+    offcrane_no_vulkan,
+    ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
+)]
+fn laptop_sweep() {
+    use offcrane_gui::sweep_view::AxisText;
+    snapshot_at("laptop-sweep", LAPTOP, |h| {
+        open(h, "lc2.toml");
+        h.get_by_label("Sweep").click();
+        h.step();
+        let sweep = &mut h.state_mut().sweep;
+        sweep.axes = [("load.mass_kg", "12000, 18000"), ("shock_absorber", "true, false")]
+            .map(|(key, values)| AxisText { key: key.into(), values: values.into(), ..Default::default() })
+            .to_vec();
+        sweep.folder_text = "../../target/gui-sweep-snapshot-laptop".into();
+        h.step();
     });
 }
