@@ -4,6 +4,9 @@
 
 use super::*;
 use crate::colours::nth;
+
+/// One motion of a preview's row, in the unit plotted.
+type Motion = fn(&excitation::MotionRow) -> f64;
 use crate::plots::ShowSteady;
 use offcrane::results::{self, Shown};
 
@@ -125,7 +128,7 @@ pub(super) fn preview_plots(ui: &mut Ui, p: &SeaPreview, case: &LoadCase) {
             }
         });
         timeplot("sea-roll-pitch", "angle (°)").show_steady(&mut cols[1], |plot| {
-            let angles: [(&str, fn(&excitation::MotionRow) -> f64); 4] = [
+            let angles: [(&str, Motion); 4] = [
                 ("vessel roll", |r| r.vessel[3].to_degrees()),
                 ("vessel pitch", |r| r.vessel[4].to_degrees()),
                 ("crane base roll", |r| r.base[3].to_degrees()),
