@@ -193,7 +193,8 @@ fn operability_cells_pass_when_every_criterion_does() {
         let hook = a.criteria.iter().find(|k| k.name == "hook_load").unwrap();
         assert!(hook.value >= weight && hook.limit == 30_000.0 * 9.81, "{hook:?}");
         // Every criterion is one of CRITERIA, in its order (the reference
-        // crane has every limit, and the shock absorber works: all seven).
+        // crane has every limit, the shock absorber works, and the load
+        // starts on the deck: all eight).
         let table: Vec<&str> = offcrane::studies::design::CRITERIA.iter().map(|c| c.0).collect();
         let names: Vec<&str> = a.criteria.iter().map(|k| k.name).collect();
         assert_eq!(names, table, "the criteria are CRITERIA's, in order");

@@ -236,7 +236,7 @@ pub fn start_radius(scenario: &Scenario) -> Result<f64, DesignError> {
 /// The criteria a lift is judged by, by name in the module table's order,
 /// each with what it compares in words (the design tab's and the reports'
 /// "governs" column explains its name by it).
-pub const CRITERIA: [(&str, &str); 7] = [
+pub const CRITERIA: [(&str, &str); 8] = [
     ("hook_load", "the peak hook load against g × the static SWL at the radius"),
     ("hoist_line", "the peak tension of one hoist rope line against its MBL over the safety factor"),
     ("slew_bearing", "the slew bearing's peak tilting moment against its allowed moment"),
@@ -244,6 +244,10 @@ pub const CRITERIA: [(&str, &str); 7] = [
     ("stroke", "the shock absorber's peak stroke against Δmax − Δsafe"),
     ("re_hit", "the fraction of attempts with a re-hit against the statistic's allowance"),
     ("slack_rope", "the fraction of attempts with a slack hoist rope after lift-off against the statistic's allowance"),
+    (
+        "lift_off",
+        "the fraction of attempts that did not lift off (a load on the deck) against the statistic's allowance",
+    ),
 ];
 
 /// What the criterion `name` compares ([`CRITERIA`]).
