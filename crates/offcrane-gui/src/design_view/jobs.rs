@@ -183,8 +183,8 @@ pub(super) fn run(
 /// per case on a thread of its own, from which the tab estimates a
 /// study's time before Run: the attempts it makes over the cores.
 pub struct Timing {
-    /// The case measured: its keys' TOML text (the case as edited).
-    case: String,
+    /// The case measured: its editor's revision (`Editor::revision`).
+    case: u64,
     job: Option<Job<Result<f64, String>>>,
     /// One attempt's wall time, s, once measured (or why it could not be).
     pub seconds: Option<Result<f64, String>>,
@@ -192,8 +192,8 @@ pub struct Timing {
 
 impl Timing {
     /// Starts timing one lift attempt of `scenario` (seed: the case's),
-    /// whose keys' text is `case`.
-    pub fn start(case: String, scenario: &Scenario, waker: &Waker) -> Timing {
+    /// the case of the editor's revision `case`.
+    pub fn start(case: u64, scenario: &Scenario, waker: &Waker) -> Timing {
         let scenario = scenario.clone();
         let job = Job::spawn("design-timing", waker, move |w: &Worker<()>| {
             let crane = std::sync::Arc::new(offcrane::model::Crane::new(&scenario).map_err(|e| e.to_string())?);
@@ -208,8 +208,8 @@ impl Timing {
         }
     }
 
-    /// Whether it measured (or measures) the case whose keys' text is `case`.
-    pub fn is_of(&self, case: &str) -> bool {
+    /// Whether it measured (or measures) the case of revision `case`.
+    pub fn is_of(&self, case: u64) -> bool {
         self.case == case
     }
 

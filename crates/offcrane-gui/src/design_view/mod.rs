@@ -483,8 +483,8 @@ impl DesignView {
     /// case last timed (and the case is accepted), for Run's estimate.
     fn keep_timing(&mut self, editor: &Editor, waker: &Waker) {
         let Some(scenario) = editor.runnable() else { return };
-        let case = toml::to_string(&editor.case_table().table).unwrap_or_default();
-        if !self.timing.as_ref().is_some_and(|t| t.is_of(&case)) {
+        let case = editor.revision();
+        if !self.timing.as_ref().is_some_and(|t| t.is_of(case)) {
             self.timing = Some(Timing::start(case, scenario, waker));
         }
     }

@@ -106,7 +106,13 @@ pub struct Editor {
     /// the element counts) follows a study's change of that key as it does
     /// in the file.
     given: Table,
+    /// The case's revision ([`Editor::revision`]).
+    revision: u64,
 }
+
+/// The revisions of every editor's case, from one counter: no two
+/// validations, in any editor, share one.
+static REVISIONS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 /// The TOML text of a table.
 fn table_text(table: &Table) -> String {
@@ -197,6 +203,7 @@ impl Editor {
             saved: None,
             unsaved: false,
             given: Table::new(),
+            revision: 0,
         };
         editor.given = given_table(file).unwrap_or_else(|| editor.table.clone());
         editor.revalidate();
@@ -271,8 +278,17 @@ impl Editor {
         }
     }
 
+    /// A number that changes at each validation of the case, unique
+    /// across editors, so that a view can tell whether the case it worked
+    /// on is the case now without comparing the two (a study's timing,
+    /// `design_view::Timing`).
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
     /// Re-reads the edited text with the library.
     fn revalidate(&mut self) {
+        self.revision = REVISIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         let text = table_text(&self.table);
         self.warnings.clear();
         match parse_scenario(&text, &self.file) {

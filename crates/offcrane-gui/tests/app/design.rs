@@ -290,3 +290,20 @@ fn cancel_stops_the_study_and_writes_nothing() {
     assert!(shows(&h, "Cancelled after"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The estimate's timing follows the case: an edit (a new revision of the
+/// case) times the case again.
+#[test]
+fn the_timing_follows_the_edits() {
+    let dir = temp("timing");
+    let file = short_chart_case(&dir, 4.0);
+    let mut h = design_tab(&file, StudyKind::LoadChart);
+    step_until(&mut h, "the timing", |app| app.design.timing.as_ref().is_some_and(|t| t.seconds.is_some()));
+    let before = h.state().editor.as_ref().unwrap().revision();
+    assert!(h.state().design.timing.as_ref().unwrap().is_of(before));
+    set_field(&mut h, "load.mass_kg", "12000");
+    let after = h.state().editor.as_ref().unwrap().revision();
+    assert_ne!(before, after, "an edit is a new revision");
+    assert!(h.state().design.timing.as_ref().unwrap().is_of(after), "the edited case is timed");
+    let _ = std::fs::remove_dir_all(&dir);
+}
