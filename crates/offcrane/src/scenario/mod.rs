@@ -43,7 +43,7 @@ use convert::{convert_case, convert_crane, DataFiles};
 use diagnostics::{crane_warnings, Ctx};
 use raw::{RawCase, RawCrane, RawCraneRef, RawRaos};
 use read::deserialize;
-pub(crate) use read::read_text;
+pub use read::read_text;
 
 pub use convert::{MAX_ELEMENTS, MAX_ELEMENTS_TRACE};
 pub use diagnostics::{

@@ -39,8 +39,9 @@ fn file_type_name(meta: &std::fs::Metadata) -> &'static str {
 /// Reads a scenario file: a regular file (a symbolic link to one is
 /// followed) of at most [`MAX_FILE_BYTES`], in UTF-8. A device, pipe,
 /// socket or folder is refused before it is opened, so that neither
-/// `/dev/zero` nor a FIFO is read from.
-pub(crate) fn read_text(path: &Path, what: &str) -> Result<String, ScenarioError> {
+/// `/dev/zero` nor a FIFO is read from. `what` names the file in the
+/// message ("case file", "crane file").
+pub fn read_text(path: &Path, what: &str) -> Result<String, ScenarioError> {
     use std::io::Read as _;
     let err = |reason: String| ScenarioError {
         file: path.to_path_buf(),

@@ -306,6 +306,41 @@ pub fn expand_study(case: &CaseTable, set: &[GridAxis], fixed: &[GridAxis]) -> R
     expand(case, &axes)
 }
 
+/// Puts the crane that the case file `case_file`'s table `base` names by
+/// file inline (`[crane]`) when a key of `axes` edits it (`crane.…`).
+fn inline_crane(base: &mut toml::Table, case_file: &Path, axes: &[GridAxis]) -> Result<(), SweepError> {
+    if axes.iter().any(|a| a.key.starts_with("crane.")) {
+        if let Some(toml::Value::String(name)) = base.get("crane") {
+            let crane_path = case_file.parent().unwrap_or_else(|| Path::new("")).join(name);
+            let crane = read_table(&crane_path, "crane file")?;
+            base.insert("crane".into(), toml::Value::Table(crane));
+        }
+    }
+    Ok(())
+}
+
+/// The case `case` with the dotted keys of `values` set as one grid case
+/// of `offcrane sweep` sets them (each value first read in the case alone,
+/// [`expand_study`], so that a refused value is named by its key; a crane
+/// named by file put inline when a key edits it): the edited case's keys,
+/// and the case read and checked. What the Python bindings'
+/// `Scenario.with_values` does.
+pub fn with_values(case: &CaseTable, values: &[(String, toml::Value)]) -> Result<(CaseTable, GridCase), SweepError> {
+    let axes: Vec<GridAxis> =
+        values.iter().map(|(key, v)| GridAxis { key: key.clone(), values: vec![v.clone()] }).collect();
+    let one = expand_study(case, &axes, &[])?.into_iter().next().expect("a grid of single values has one case");
+    let mut table = case.table.clone();
+    inline_crane(&mut table, &case.path, &axes)?;
+    for (key, v) in values {
+        set(&mut table, key, v.clone()).map_err(|message| SweepError::Key {
+            file: case.path.display().to_string(),
+            key: key.clone(),
+            message,
+        })?;
+    }
+    Ok((CaseTable { table, path: case.path.clone() }, one))
+}
+
 /// The TOML table of the file at `path` (`what` it is, for the message).
 fn read_table(path: &Path, what: &str) -> Result<toml::Table, SweepError> {
     let text = crate::scenario::read_text(path, what)?;
@@ -332,7 +367,6 @@ pub fn expand_with(
     axes: &[GridAxis],
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<GridCase>, SweepError> {
-    let read = read_table;
     let case_file = case.path.as_path();
     let mut base = case.table.clone();
     let file = case_file.display().to_string();
@@ -344,14 +378,7 @@ pub fn expand_with(
             return Err(SweepError::Key { file, key: a.key.clone(), message: "is given twice".into() });
         }
     }
-    // A crane named by file is put inline when a key edits it.
-    if axes.iter().any(|a| a.key.starts_with("crane.")) {
-        if let Some(toml::Value::String(name)) = base.get("crane") {
-            let crane_path = case_file.parent().unwrap_or_else(|| Path::new("")).join(name);
-            let crane = read(&crane_path, "crane file")?;
-            base.insert("crane".into(), toml::Value::Table(crane));
-        }
-    }
+    inline_crane(&mut base, case_file, axes)?;
     let cache = FileCache::default();
     let make = |index: usize| -> Result<GridCase, SweepError> {
         // The mixed-radix digits of the index, the last axis fastest.

@@ -1,0 +1,216 @@
+"""offcrane: simulation of offshore pedestal crane dynamics, from Python.
+
+Scenarios are data: ``offcrane.load(path)``, ``Scenario.from_toml(text)``,
+``Scenario.from_dict(d)``, and ``sc.with_values({"sea.hs_m": 2.0})`` by the
+dotted keys of ``offcrane sweep``, each read and checked by the library
+(a refusal raises :class:`ScenarioError` with the CLI's message).
+
+Runs are the library's: ``offcrane.run(sc)`` returns a :class:`RunResult`
+(the summary of ``summary.json``, the time series as numpy arrays by
+column, the events); ``offcrane.Simulation(sc)`` is a run you step. The
+interpreter is released while the library computes, so runs on several
+threads run in parallel, and Ctrl-C stops a run within 50 ms.
+
+Units are SI throughout, and every name says its unit (``hook_load_N``,
+``t_s``); :data:`COLUMNS` gives each time-series column's unit and meaning.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple, Union
+
+from . import _offcrane
+from ._offcrane import COLUMNS, Scenario, ScenarioError, SimulationError
+
+__version__: str = _offcrane.__version__
+
+__all__ = [
+    "COLUMNS",
+    "RunResult",
+    "Scenario",
+    "ScenarioError",
+    "Simulation",
+    "SimulationError",
+    "Summary",
+    "example",
+    "examples_dir",
+    "load",
+    "run",
+]
+
+
+class Summary(dict):
+    """A run's summary: every key of ``summary.json`` with its value, as a
+    dict, and by attribute (``summary.dynamic_factor``,
+    ``summary.slew_bearing.tilting_moment_max_N_m``). Units are in the keys'
+    names (``_N``, ``_m``, ``_s``); nested tables are Summaries too."""
+
+    def __init__(self, d: Dict[str, Any]):
+        super().__init__({k: Summary(v) if isinstance(v, dict) else v for k, v in d.items()})
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"the summary has no key {name!r}") from None
+
+    def to_dict(self) -> Dict[str, Any]:
+        """The summary as plain dicts, as ``summary.json`` holds it."""
+        return {k: v.to_dict() if isinstance(v, Summary) else v for k, v in self.items()}
+
+
+class RunResult:
+    """A finished run.
+
+    Attributes:
+        summary: the :class:`Summary` (``summary.json``'s keys and values).
+        timeseries: a dict of 1-D float64 numpy arrays by column name
+            (:data:`COLUMNS` gives units); empty with ``timeseries=False``.
+        events: (t in s, what) tuples in time order: the hoist rope taut
+            or slack, lift-off, landings, the shock absorber bottoming out.
+        status: ``"completed"``, or ``"cancelled at T s"``.
+    """
+
+    def __init__(self, raw: Dict[str, Any]):
+        self.summary = Summary(raw["summary"])
+        self.timeseries: Dict[str, Any] = raw["timeseries"]
+        self.events: List[Tuple[float, str]] = list(raw["events"])
+        self.status: str = raw["status"]
+
+    def to_pandas(self):
+        """The time series as a pandas DataFrame indexed by ``t_s``.
+
+        Raises ImportError naming pandas when it is not installed."""
+        try:
+            import pandas
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("RunResult.to_pandas needs pandas: pip install pandas") from e
+        data = {k: v for k, v in self.timeseries.items() if k != "t_s"}
+        return pandas.DataFrame(data, index=pandas.Index(self.timeseries["t_s"], name="t_s"))
+
+    def to_polars(self):
+        """The time series as a polars DataFrame (``t_s`` its first column).
+
+        Raises ImportError naming polars when it is not installed."""
+        try:
+            import polars
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("RunResult.to_polars needs polars: pip install polars") from e
+        return polars.DataFrame(self.timeseries)
+
+    def __repr__(self) -> str:
+        rows = len(self.timeseries.get("t_s", ()))
+        return (
+            f"RunResult({self.summary.get('case')!r}, {self.status}, dynamic factor "
+            f"{self.summary.get('dynamic_factor'):.4g}, {rows} samples)"
+        )
+
+
+def load(path: Union[str, os.PathLike]) -> Scenario:
+    """Reads the case file ``path`` (and the crane and data files it names)
+    and checks it; raises :class:`ScenarioError` with the reader's message."""
+    return _offcrane.load(os.fspath(path))
+
+
+def run(scenario: Scenario, timeseries: Union[bool, float] = True) -> RunResult:
+    """Runs ``scenario`` to its end.
+
+    Args:
+        scenario: the case.
+        timeseries: True keeps every output sample (the case's
+            ``output_interval_s``), False none (the summary alone, fastest),
+            a number one sample per that interval in s.
+
+    Returns:
+        The :class:`RunResult`. Raises :class:`SimulationError` (with the
+        time reached, ``.t``) when the run fails, KeyboardInterrupt on
+        Ctrl-C.
+    """
+    return RunResult(_offcrane.run(scenario, timeseries))
+
+
+class Simulation:
+    """One run that you step: ``step()``, ``advance_to(t)``,
+    ``run_to_end()``; between them ``t`` (s), ``state`` (numpy array
+    y = [q, q̇]) and ``summary`` (the peaks so far). ``cancel()`` from any
+    thread stops it at the end of the step in progress; Ctrl-C stops
+    ``advance_to`` within 50 ms and leaves the simulation usable."""
+
+    def __init__(self, scenario: Scenario):
+        self._sim = _offcrane.Simulation(scenario)
+
+    def step(self) -> bool:
+        """One integration step; returns whether the run is over."""
+        return self._sim.step()
+
+    def advance_to(self, t: float) -> bool:
+        """Steps until the simulated time reaches ``t`` s (the last step may
+        pass it); returns whether the run is over."""
+        return self._sim.advance_to(t)
+
+    def run_to_end(self) -> RunResult:
+        """Steps to the end: the run as :func:`run` gives it, with the
+        samples kept since the start. The simulation is then over."""
+        return RunResult(self._sim.run_to_end())
+
+    def cancel(self) -> None:
+        """Asks the run to stop at the end of the step in progress."""
+        self._sim.cancel()
+
+    @property
+    def t(self) -> float:
+        """The simulated time, s."""
+        return self._sim.t
+
+    @property
+    def t_end(self) -> float:
+        """The run's end time, s."""
+        return self._sim.t_end
+
+    @property
+    def state(self):
+        """The state y = [q, q̇], a numpy array (SI units)."""
+        return self._sim.state
+
+    @property
+    def summary(self) -> Summary:
+        """The summary so far."""
+        return Summary(self._sim.summary)
+
+    def timeseries(self) -> Dict[str, Any]:
+        """The samples kept so far, a numpy array per column."""
+        return self._sim.timeseries()
+
+
+_EXAMPLES: Optional[Path] = None
+
+
+def examples_dir() -> Path:
+    """The folder holding the shipped examples (the module carries them and
+    writes them, once per version, into ``$OFFCRANE_EXAMPLES_DIR`` or the
+    user's cache folder, ``~/.cache/offcrane/examples-VERSION``)."""
+    global _EXAMPLES
+    if _EXAMPLES is None:
+        base = os.environ.get("OFFCRANE_EXAMPLES_DIR")
+        if base:
+            folder = Path(base)
+        else:
+            cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+            folder = cache / "offcrane" / f"examples-{__version__}"
+        _offcrane.write_examples(str(folder))
+        _EXAMPLES = folder
+    return _EXAMPLES
+
+
+def example(name: str) -> Scenario:
+    """A shipped example by name: ``"lc1"`` … ``"lc4"``, ``"lc2-flexible"``,
+    ``"lc2-hanging"``, ``"lc5-sea"``, ``"loadchart"`` (the file name without
+    ``.toml``)."""
+    folder = examples_dir()
+    path = folder / (name if name.endswith(".toml") else f"{name}.toml")
+    if not path.exists() or name.startswith("reference-crane"):
+        names = sorted(p.stem for p in folder.glob("*.toml") if p.stem != "reference-crane")
+        raise ValueError(f"example {name!r}: no such example (the examples: {', '.join(names)})")
+    return load(path)

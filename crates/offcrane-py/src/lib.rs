@@ -1,0 +1,611 @@
+//! `offcrane._offcrane`: the Python bindings of the offcrane library, the
+//! extension module that the package `offcrane` (python/offcrane) wraps.
+//!
+//! The module is thin. Scenarios are read and checked by the library's
+//! reader, with its messages, and edited by the dotted keys of `offcrane
+//! sweep` (`studies::sweep::expand_study`). Runs are the library's
+//! `Simulation`, stepped with the interpreter released (`Python::detach`),
+//! so that runs on several Python threads run in parallel. Between slices
+//! of at most [`SLICE`] of wall time the interpreter is taken back to
+//! check for signals, so Ctrl-C (`KeyboardInterrupt`) stops a run within
+//! one slice and leaves a `Simulation` usable. Time series come back as
+//! numpy arrays filled in Rust, one per column of `offcrane::COLUMNS`,
+//! without a Python object per sample.
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString};
+
+use offcrane::scenario::{parse_scenario, read_text, to_toml, CaseTable};
+use offcrane::simulate::{Progress, SampleSink, Thinned};
+use offcrane::studies::sweep::{self, SweepError};
+use offcrane::{CancelToken, NoSamples, RunOutput, RunStatus, Sample, Scenario, Simulation, COLUMNS};
+
+pyo3::create_exception!(
+    _offcrane,
+    ScenarioError,
+    PyValueError,
+    "A scenario the library refuses: its message is the CLI's one line; `file`, `key` (a dotted key, or None), \
+     `line` (1-based, or None) and `rule` (what is wrong) name the place and the rule."
+);
+pyo3::create_exception!(
+    _offcrane,
+    SimulationError,
+    PyRuntimeError,
+    "A run that could not be made or went on: no static equilibrium, a blow-up (with the time and the state), \
+     a step too small. `t` is the simulated time reached, s (None before the start)."
+);
+
+/// The longest wall time a run computes without looking at the
+/// interpreter's signals: Ctrl-C stops a run within it.
+const SLICE: Duration = Duration::from_millis(50);
+
+/// A `ScenarioError` from the library's.
+fn scenario_error(py: Python<'_>, e: &offcrane::scenario::ScenarioError) -> PyErr {
+    let err = ScenarioError::new_err(e.to_string());
+    let value = err.value(py);
+    let _ = value.setattr("file", e.file.display().to_string());
+    let _ = value.setattr("key", e.field.clone());
+    let _ = value.setattr("line", e.line);
+    let _ = value.setattr("rule", e.message.clone());
+    err
+}
+
+/// A `ScenarioError` of a message without a place in a file (a dotted key
+/// of `with_values` the grid refuses, for instance), with `key` if known.
+fn scenario_message(py: Python<'_>, file: &Path, key: Option<&str>, message: String) -> PyErr {
+    let err = ScenarioError::new_err(message.clone());
+    let value = err.value(py);
+    let _ = value.setattr("file", file.display().to_string());
+    let _ = value.setattr("key", key.map(str::to_owned));
+    let _ = value.setattr("line", None::<usize>);
+    let _ = value.setattr("rule", message);
+    err
+}
+
+/// The library's error as the Python exception of its kind.
+fn library_error(py: Python<'_>, e: &offcrane::Error, t: Option<f64>) -> PyErr {
+    match e {
+        offcrane::Error::Scenario(s) => scenario_error(py, s),
+        other => {
+            let err = SimulationError::new_err(other.to_string());
+            let _ = err.value(py).setattr("t", t);
+            err
+        }
+    }
+}
+
+/// A TOML value as the Python object a user expects: a dict, a list, a
+/// float, an int, a bool or a str (a date as its text).
+fn toml_to_py<'py>(py: Python<'py>, v: &toml::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        toml::Value::String(s) => PyString::new(py, s).into_any(),
+        toml::Value::Integer(i) => i.into_pyobject(py)?.into_any(),
+        toml::Value::Float(f) => PyFloat::new(py, *f).into_any(),
+        toml::Value::Boolean(b) => PyBool::new(py, *b).to_owned().into_any(),
+        toml::Value::Datetime(d) => PyString::new(py, &d.to_string()).into_any(),
+        toml::Value::Array(a) => {
+            let list = PyList::empty(py);
+            for x in a {
+                list.append(toml_to_py(py, x)?)?;
+            }
+            list.into_any()
+        }
+        toml::Value::Table(t) => table_to_py(py, t)?.into_any(),
+    })
+}
+
+fn table_to_py<'py>(py: Python<'py>, t: &toml::Table) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in t {
+        d.set_item(k, toml_to_py(py, v)?)?;
+    }
+    Ok(d)
+}
+
+/// A Python value as TOML: a dict (str keys), a list or tuple, a bool, an
+/// int, a float (numpy's too, by `float()`), a str; what `path` names, in
+/// the error.
+fn py_to_toml(v: &Bound<'_, PyAny>, path: &str) -> Result<toml::Value, String> {
+    if v.is_instance_of::<PyBool>() {
+        return Ok(toml::Value::Boolean(v.extract::<bool>().map_err(|e| e.to_string())?));
+    }
+    if v.is_instance_of::<PyInt>() {
+        return v.extract::<i64>().map(toml::Value::Integer).map_err(|_| format!("{path}: the integer is too large"));
+    }
+    if let Ok(s) = v.cast::<PyString>() {
+        return Ok(toml::Value::String(s.to_string()));
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut t = toml::Table::new();
+        for (k, x) in d.iter() {
+            let key: String = k.extract().map_err(|_| format!("{path}: a key that is not a str"))?;
+            let inner = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
+            t.insert(key, py_to_toml(&x, &inner)?);
+        }
+        return Ok(toml::Value::Table(t));
+    }
+    if let Ok(l) = v.cast::<PyList>() {
+        return l
+            .iter()
+            .enumerate()
+            .map(|(i, x)| py_to_toml(&x, &format!("{path}[{i}]")))
+            .collect::<Result<_, _>>()
+            .map(toml::Value::Array);
+    }
+    if let Ok(t) = v.cast::<pyo3::types::PyTuple>() {
+        return t
+            .iter()
+            .enumerate()
+            .map(|(i, x)| py_to_toml(&x, &format!("{path}[{i}]")))
+            .collect::<Result<_, _>>()
+            .map(toml::Value::Array);
+    }
+    match v.extract::<f64>() {
+        Ok(f) => Ok(toml::Value::Float(f)),
+        Err(_) => Err(format!(
+            "{path}: {} is not a TOML value (dict, list, bool, int, float or str)",
+            v.get_type().name().map(|n| n.to_string()).unwrap_or_default()
+        )),
+    }
+}
+
+/// A JSON value (a summary) as Python objects.
+fn json_to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        serde_json::Value::Null => py.None().into_bound(py),
+        serde_json::Value::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
+        serde_json::Value::Number(n) => match (n.as_i64(), n.as_u64()) {
+            (Some(i), _) => i.into_pyobject(py)?.into_any(),
+            (None, Some(u)) => u.into_pyobject(py)?.into_any(),
+            _ => PyFloat::new(py, n.as_f64().unwrap_or(f64::NAN)).into_any(),
+        },
+        serde_json::Value::String(s) => PyString::new(py, s).into_any(),
+        serde_json::Value::Array(a) => {
+            let list = PyList::empty(py);
+            for x in a {
+                list.append(json_to_py(py, x)?)?;
+            }
+            list.into_any()
+        }
+        serde_json::Value::Object(m) => {
+            let d = PyDict::new(py);
+            for (k, x) in m {
+                d.set_item(k, json_to_py(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
+}
+
+/// A scenario: a load case and its crane, checked by the library's reader
+/// (SI units; docs/scenario.md gives every key), with the case file's keys
+/// as given, on which `with_values` sets dotted keys.
+#[pyclass(module = "offcrane", name = "Scenario", frozen)]
+struct PyScenario {
+    /// The case file's keys as given, at the file's path.
+    case: CaseTable,
+    /// The validated case and crane.
+    scenario: Scenario,
+    /// The reader's warnings.
+    warnings: Vec<String>,
+}
+
+impl PyScenario {
+    /// The scenario of `case`, read and checked by the library.
+    fn of(py: Python<'_>, case: CaseTable) -> PyResult<PyScenario> {
+        let loaded = case.scenario().map_err(|e| scenario_error(py, &e))?;
+        Ok(PyScenario { case, scenario: loaded.scenario, warnings: loaded.warnings })
+    }
+
+    /// The scenario of the case file's text `text` standing at `path`,
+    /// read by the library from that text (so that a message's line is
+    /// the text's line, as the CLI gives it).
+    fn of_text(py: Python<'_>, text: &str, path: &Path) -> PyResult<PyScenario> {
+        let case = CaseTable::parse(text, path).map_err(|e| scenario_error(py, &e))?;
+        let loaded = parse_scenario(text, path).map_err(|e| scenario_error(py, &e))?;
+        Ok(PyScenario { case, scenario: loaded.scenario, warnings: loaded.warnings })
+    }
+}
+
+/// The path a case given as text stands at: `<string>` in `base_dir`
+/// (the current folder by default), whose files it names are found from.
+fn text_path(base_dir: Option<PathBuf>) -> PathBuf {
+    base_dir.unwrap_or_else(|| PathBuf::from(".")).join("<string>")
+}
+
+#[pymethods]
+impl PyScenario {
+    /// The case in TOML text `text`, the files it names (a crane file, RAO
+    /// tables, a wave record) found from `base_dir` (default: the current
+    /// folder). Raises ScenarioError with the reader's message.
+    #[staticmethod]
+    #[pyo3(signature = (text, base_dir = None))]
+    fn from_toml(py: Python<'_>, text: &str, base_dir: Option<PathBuf>) -> PyResult<PyScenario> {
+        PyScenario::of_text(py, text, &text_path(base_dir))
+    }
+
+    /// The case as a dict of its keys (every key written out, the crane
+    /// under "crane"; `to_toml`'s text as Python objects).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let table: toml::Table = toml::from_str(&to_toml(&self.scenario))
+            .map_err(|e| PyRuntimeError::new_err(format!("to_toml wrote TOML that does not read back: {e}")))?;
+        table_to_py(py, &table)
+    }
+
+    /// The case of the dict `d` (as `to_dict` gives it, or a case file's
+    /// keys), its files found from `base_dir`.
+    #[staticmethod]
+    #[pyo3(signature = (d, base_dir = None))]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyDict>, base_dir: Option<PathBuf>) -> PyResult<PyScenario> {
+        let path = text_path(base_dir);
+        let table = match py_to_toml(d.as_any(), "") {
+            Ok(toml::Value::Table(t)) => t,
+            Ok(_) => return Err(PyTypeError::new_err("from_dict: a dict is needed")),
+            Err(m) => return Err(scenario_message(py, &path, None, m)),
+        };
+        PyScenario::of(py, CaseTable { table, path })
+    }
+
+    /// The case as a TOML file with every key written out, the crane
+    /// inline (`offcrane check --resolved` prints the same); the files it
+    /// names by absolute path.
+    fn to_toml(&self) -> String {
+        to_toml(&self.scenario)
+    }
+
+    /// A new scenario with the dotted keys of `values` set, as `offcrane
+    /// sweep --grid KEY=V` sets them (`{"sea.hs_m": 2.0,
+    /// "crane.shock_absorber.s1_N": 8e4}`), read and checked again; a value
+    /// the reader refuses raises ScenarioError naming its key.
+    fn with_values(&self, py: Python<'_>, values: &Bound<'_, PyDict>) -> PyResult<PyScenario> {
+        let mut set = Vec::new();
+        for (k, v) in values.iter() {
+            let key: String = k.extract().map_err(|_| PyTypeError::new_err("with_values: keys are dotted str keys"))?;
+            let value = py_to_toml(&v, &key).map_err(|m| scenario_message(py, &self.case.path, Some(&key), m))?;
+            set.push((key, value));
+        }
+        let (case, one) = sweep::with_values(&self.case, &set).map_err(|e| {
+            let key = match &e {
+                SweepError::Value { key, .. } | SweepError::Key { key, .. } => Some(key.clone()),
+                _ => None,
+            };
+            scenario_message(py, &self.case.path, key.as_deref(), e.to_string())
+        })?;
+        Ok(PyScenario { case, scenario: one.scenario, warnings: one.warnings })
+    }
+
+    /// The case's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.scenario.case.name.clone()
+    }
+
+    /// The case's description.
+    #[getter]
+    fn description(&self) -> String {
+        self.scenario.case.description.clone()
+    }
+
+    /// The case file's path (or `<string>` in the base folder for a case
+    /// given as text).
+    #[getter]
+    fn file(&self) -> String {
+        self.case.path.display().to_string()
+    }
+
+    /// The reader's warnings: admissible but doubtful settings, one line each.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
+
+    /// The run's end time, s.
+    #[getter]
+    fn t_end(&self) -> f64 {
+        self.scenario.case.run.t_end
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Scenario({:?}, file={:?})", self.scenario.case.name, self.case.path.display().to_string())
+    }
+}
+
+/// Reads the case file `path` (and the crane file and data files it names)
+/// and checks it; raises ScenarioError with the reader's message.
+#[pyfunction]
+fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyScenario> {
+    let text = read_text(&path, "case file").map_err(|e| scenario_error(py, &e))?;
+    PyScenario::of_text(py, &text, &path)
+}
+
+/// What a run keeps of its time series.
+enum Keep {
+    /// Every output sample (the case's `output_interval_s`).
+    All(Vec<Sample>),
+    /// One sample per interval, s.
+    Thinned(Thinned<Vec<Sample>>),
+    /// None.
+    Nothing(NoSamples),
+}
+
+impl Keep {
+    /// The time series asked by `timeseries`: True (every output sample),
+    /// False (none) or an interval in s.
+    fn of(timeseries: &Bound<'_, PyAny>) -> PyResult<Keep> {
+        if let Ok(b) = timeseries.cast::<PyBool>() {
+            return Ok(if b.is_true() { Keep::All(Vec::new()) } else { Keep::Nothing(NoSamples) });
+        }
+        match timeseries.extract::<f64>() {
+            Ok(dt) if dt.is_finite() && dt > 0.0 => Ok(Keep::Thinned(Thinned::new(dt, Vec::new()))),
+            _ => Err(PyValueError::new_err(format!(
+                "timeseries: True, False or an interval in s (a positive number), got {timeseries}"
+            ))),
+        }
+    }
+
+    fn sink(&mut self) -> &mut (dyn SampleSink + Send) {
+        match self {
+            Keep::All(v) => v,
+            Keep::Thinned(t) => t,
+            Keep::Nothing(n) => n,
+        }
+    }
+
+    fn samples(self) -> Vec<Sample> {
+        match self {
+            Keep::All(v) => v,
+            Keep::Thinned(t) => t.inner,
+            Keep::Nothing(_) => Vec::new(),
+        }
+    }
+}
+
+/// Steps `sim` with the interpreter released for at most [`SLICE`] at a
+/// time, checking for signals between the slices, until it is done or
+/// `until` (s) is reached: a `KeyboardInterrupt` comes back as the error,
+/// the simulation left at the end of its last step.
+fn drive(py: Python<'_>, sim: &mut Simulation, sink: &mut (dyn SampleSink + Send), until: f64) -> PyResult<Progress> {
+    loop {
+        let slice = py.detach(|| -> Result<(Progress, bool), offcrane::Error> {
+            let start = Instant::now();
+            let mut p = sim.progress();
+            while !p.is_done() && sim.t() < until {
+                p = sim.step(sink)?;
+                if start.elapsed() >= SLICE {
+                    return Ok((p, false));
+                }
+            }
+            Ok((p, true))
+        });
+        match slice {
+            Ok((p, true)) => return Ok(p),
+            Ok((_, false)) => py.check_signals()?,
+            Err(e) => return Err(library_error(py, &e, Some(sim.t()))),
+        }
+    }
+}
+
+/// A finished run for Python: the summary as a dict (summary.json's keys
+/// and values), the time series as numpy arrays by column, the events,
+/// the status.
+fn run_output<'py>(py: Python<'py>, out: &RunOutput, samples: &[Sample]) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let summary = serde_json::to_value(&out.summary).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    d.set_item("summary", json_to_py(py, &summary)?)?;
+    let series = PyDict::new(py);
+    for c in COLUMNS.iter() {
+        let column: Vec<f64> = samples.iter().map(c.value).collect();
+        series.set_item(c.name, column.into_pyarray(py))?;
+    }
+    d.set_item("timeseries", series)?;
+    d.set_item("events", events(py, &out.log)?)?;
+    d.set_item(
+        "status",
+        match out.status {
+            RunStatus::Completed => "completed".to_owned(),
+            RunStatus::Cancelled { t_s } => format!("cancelled at {t_s} s"),
+            RunStatus::Failed { t_s } => format!("failed at {t_s} s"),
+        },
+    )?;
+    Ok(d)
+}
+
+/// The run's events as (time s, what) tuples in time order.
+fn events<'py>(py: Python<'py>, log: &offcrane::model::EventLog) -> PyResult<Bound<'py, PyList>> {
+    let mut e: Vec<(f64, String)> = Vec::new();
+    if let Some(t) = log.first_taut {
+        e.push((t, "hoist rope taut".into()));
+    }
+    e.extend(log.slack.iter().map(|&t| (t, "hoist rope slack".to_owned())));
+    e.extend(log.lift_offs.iter().map(|&t| (t, "lift-off".to_owned())));
+    e.extend(log.landings.iter().map(|l| (l.t_s, format!("landing at {} m/s", l.relative_speed_m_s))));
+    e.extend(log.bottoming.iter().map(|&t| (t, "shock absorber bottomed out".to_owned())));
+    if let Some(tb) = &log.two_block {
+        e.push((tb.t_s, "anti-two-block trip".to_owned()));
+    }
+    e.sort_by(|a, b| a.0.total_cmp(&b.0));
+    PyList::new(py, e)
+}
+
+/// Runs `scenario` to its end and returns a dict: `summary` (summary.json's
+/// keys and values), `timeseries` (a numpy array per column of COLUMNS:
+/// every output sample with True, none with False, or one per interval in
+/// s), `events` and `status`. The package's `offcrane.run` wraps it.
+#[pyfunction]
+#[pyo3(signature = (scenario, timeseries))]
+fn run<'py>(py: Python<'py>, scenario: &PyScenario, timeseries: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+    let mut keep = Keep::of(timeseries)?;
+    let mut sim = Simulation::new(&scenario.scenario).map_err(|e| library_error(py, &e, None))?;
+    drive(py, &mut sim, keep.sink(), f64::INFINITY)?;
+    let out = sim.finish();
+    let samples = keep.samples();
+    run_output(py, &out, &samples)
+}
+
+/// One run that Python steps: `step()`, `advance_to(t)`, `run_to_end()`;
+/// `t`, `state`, `summary` between them; `cancel()` from any thread.
+#[pyclass(module = "offcrane", name = "Simulation", frozen)]
+struct PySimulation {
+    sim: Mutex<Option<Simulation>>,
+    samples: Mutex<Vec<Sample>>,
+    cancel: CancelToken,
+}
+
+impl PySimulation {
+    fn with<T>(&self, f: impl FnOnce(&mut Simulation) -> PyResult<T>) -> PyResult<T> {
+        let mut guard = self.sim.lock().map_err(|_| PyRuntimeError::new_err("the simulation's lock is poisoned"))?;
+        match guard.as_mut() {
+            Some(sim) => f(sim),
+            None => Err(PyRuntimeError::new_err("the run is over: run_to_end() returned its results")),
+        }
+    }
+}
+
+#[pymethods]
+impl PySimulation {
+    /// A run of `scenario` from its static equilibrium (raises
+    /// SimulationError when there is none).
+    #[new]
+    fn new(py: Python<'_>, scenario: &PyScenario) -> PyResult<PySimulation> {
+        let sim = Simulation::new(&scenario.scenario).map_err(|e| library_error(py, &e, None))?;
+        let cancel = sim.cancel_token();
+        Ok(PySimulation { sim: Mutex::new(Some(sim)), samples: Mutex::new(Vec::new()), cancel })
+    }
+
+    /// One integration step (accepted or rejected); its output samples are
+    /// kept. Returns whether the run is over.
+    fn step(&self, py: Python<'_>) -> PyResult<bool> {
+        let mut guard = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        let samples: &mut Vec<Sample> = &mut guard;
+        self.with(|sim| {
+            let p = py.detach(|| sim.step(samples)).map_err(|e| library_error(py, &e, Some(sim.t())))?;
+            Ok(p.is_done())
+        })
+    }
+
+    /// Steps until the simulated time reaches `t` s (the last step may pass
+    /// it) or the run ends; Ctrl-C stops it within 50 ms, the simulation
+    /// usable. Returns whether the run is over.
+    fn advance_to(&self, py: Python<'_>, t: f64) -> PyResult<bool> {
+        let mut samples = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        self.with(|sim| drive(py, sim, &mut *samples, t).map(|p| p.is_done()))
+    }
+
+    /// Steps to the end and returns the run as `offcrane.run` does (the
+    /// samples kept since the start); the simulation is then over.
+    fn run_to_end<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let mut samples = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        self.with(|sim| drive(py, sim, &mut *samples, f64::INFINITY).map(|_| ()))?;
+        let mut guard = self.sim.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        let sim = guard.take().ok_or_else(|| PyRuntimeError::new_err("the run is over"))?;
+        let out = sim.finish();
+        run_output(py, &out, &std::mem::take(&mut *samples))
+    }
+
+    /// Asks the run to stop at the end of the step in progress (from any
+    /// thread); the run is then over, cancelled.
+    fn cancel(&self) {
+        self.cancel.cancel();
+    }
+
+    /// The simulated time, s.
+    #[getter]
+    fn t(&self) -> PyResult<f64> {
+        self.with(|sim| Ok(sim.t()))
+    }
+
+    /// The end time, s.
+    #[getter]
+    fn t_end(&self) -> PyResult<f64> {
+        self.with(|sim| Ok(sim.t_end()))
+    }
+
+    /// The state y = [q, q̇] (generalised coordinates, SI, then their rates).
+    #[getter]
+    fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.with(|sim| Ok(sim.state().to_vec().into_pyarray(py)))
+    }
+
+    /// The summary so far (summary.json's keys).
+    #[getter]
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.with(|sim| {
+            let v = serde_json::to_value(sim.summary()).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+            json_to_py(py, &v)
+        })
+    }
+
+    /// The samples kept so far, a numpy array per column.
+    fn timeseries<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let samples = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        let series = PyDict::new(py);
+        for c in COLUMNS.iter() {
+            let column: Vec<f64> = samples.iter().map(c.value).collect();
+            series.set_item(c.name, column.into_pyarray(py))?;
+        }
+        Ok(series)
+    }
+}
+
+/// The columns of the time series: name → (unit, description), in order.
+fn columns<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for c in COLUMNS.iter() {
+        d.set_item(c.name, (c.unit, c.description))?;
+    }
+    Ok(d)
+}
+
+/// The shipped examples, built into the module: (file name, bytes).
+const EXAMPLES: [(&str, &[u8]); 10] = [
+    ("reference-crane.toml", include_bytes!("../../../examples/reference-crane.toml")),
+    ("lc1.toml", include_bytes!("../../../examples/lc1.toml")),
+    ("lc2.toml", include_bytes!("../../../examples/lc2.toml")),
+    ("lc2-flexible.toml", include_bytes!("../../../examples/lc2-flexible.toml")),
+    ("lc2-hanging.toml", include_bytes!("../../../examples/lc2-hanging.toml")),
+    ("lc3.toml", include_bytes!("../../../examples/lc3.toml")),
+    ("lc4.toml", include_bytes!("../../../examples/lc4.toml")),
+    ("lc5-sea.toml", include_bytes!("../../../examples/lc5-sea.toml")),
+    ("loadchart.toml", include_bytes!("../../../examples/loadchart.toml")),
+    ("supply-vessel-80m.rao.csv", include_bytes!("../../../examples/supply-vessel-80m.rao.csv")),
+];
+
+/// Writes the shipped examples into the folder `dir` (created if missing;
+/// a file already there with the same bytes is left alone) and returns
+/// the file names. The package puts them in a cache folder of the user's
+/// and loads them from there (`offcrane.example`).
+#[pyfunction]
+fn write_examples(dir: PathBuf) -> PyResult<Vec<&'static str>> {
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| PyRuntimeError::new_err(format!("{}: cannot create the folder: {e}", dir.display())))?;
+    for (name, bytes) in EXAMPLES {
+        let path = dir.join(name);
+        if std::fs::read(&path).is_ok_and(|b| b == bytes) {
+            continue;
+        }
+        offcrane::output::write_file(&path, bytes).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    }
+    Ok(EXAMPLES.iter().map(|(n, _)| *n).collect())
+}
+
+/// The extension module.
+#[pymodule]
+fn _offcrane(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("ScenarioError", py.get_type::<ScenarioError>())?;
+    m.add("SimulationError", py.get_type::<SimulationError>())?;
+    m.add_class::<PyScenario>()?;
+    m.add_class::<PySimulation>()?;
+    m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(write_examples, m)?)?;
+    m.add("COLUMNS", columns(py)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
