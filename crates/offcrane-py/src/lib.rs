@@ -553,6 +553,120 @@ impl PySimulation {
     }
 }
 
+/// Runs `work` on a thread of its own while this thread waits with the
+/// interpreter released, waking every [`SLICE`] to check for signals: on
+/// Ctrl-C, `cancel` is cancelled, the work is waited for (it stops within
+/// one integration step) and the `KeyboardInterrupt` comes back.
+fn blocking<T: Send>(py: Python<'_>, cancel: &CancelToken, work: impl FnOnce() -> T + Send) -> PyResult<T> {
+    std::thread::scope(|scope| {
+        let (tx, rx) = std::sync::mpsc::channel();
+        let handle = scope.spawn(move || {
+            let _ = tx.send(work());
+        });
+        let mut rx = rx;
+        loop {
+            // The receiver is moved through the released section and back
+            // (a `&Receiver` is not `Send`).
+            let (back, got) = py.detach(move || {
+                let got = rx.recv_timeout(SLICE);
+                (rx, got)
+            });
+            rx = back;
+            match got {
+                Ok(v) => {
+                    let _ = handle.join();
+                    return Ok(v);
+                }
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                    if let Err(e) = py.check_signals() {
+                        cancel.cancel();
+                        py.detach(|| {
+                            let _ = handle.join();
+                        });
+                        return Err(e);
+                    }
+                }
+                Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                    let _ = handle.join();
+                    return Err(PyRuntimeError::new_err("the work stopped without a result (a panic)"));
+                }
+            }
+        }
+    })
+}
+
+/// Calls the Python callable `progress(done, total)` (from any thread;
+/// an exception it raises is printed and otherwise ignored).
+fn report(progress: Option<&Py<PyAny>>, done: usize, total: usize) {
+    if let Some(f) = progress {
+        Python::attach(|py| {
+            if let Err(e) = f.call1(py, (done, total)) {
+                e.print(py);
+            }
+        });
+    }
+}
+
+/// `n` lift attempts of a case in a sea state (seeds from its `sea.seed`
+/// on; a wave record's consecutive windows), in parallel on `threads`
+/// threads (default: all cores), as `offcrane run --realisations N`:
+/// returns a dict with `realisations` (a numpy array per column of
+/// `realisations.csv`, NaN for an empty cell), `seeds`, `errors` ((seed,
+/// message) of the failed attempts) and `statistics` (statistics.json's
+/// keys). `progress(done, n)` is called as attempts finish.
+#[pyfunction]
+#[pyo3(signature = (scenario, n, percentiles = None, capacity_N = None, threads = None, progress = None))]
+#[allow(non_snake_case)] // the unit suffix, as the CLI's --capacity-N
+fn attempts<'py>(
+    py: Python<'py>,
+    scenario: &PyScenario,
+    n: usize,
+    percentiles: Option<Vec<f64>>,
+    capacity_N: Option<f64>,
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use offcrane::studies::lifts;
+    if scenario.scenario.case.sea.is_none() {
+        return Err(PyValueError::new_err(format!(
+            "{}: attempts need a [sea] table in the case (each attempt is one seed of its sea state)",
+            scenario.case.path.display()
+        )));
+    }
+    if !(1..=1_000_000).contains(&n) {
+        return Err(PyValueError::new_err(format!("n: from 1 to 1000000 attempts, got {n}")));
+    }
+    let at = percentiles.unwrap_or_else(|| lifts::PERCENTILES.to_vec());
+    if let Some(p) = at.iter().find(|p| !(p.is_finite() && **p > 0.0 && **p < 100.0)) {
+        return Err(PyValueError::new_err(format!("percentiles: each must lie strictly between 0 and 100, got {p}")));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| PyRuntimeError::new_err(format!("threads: {e}")))?;
+    let cancel = CancelToken::new();
+    let sc = &scenario.scenario;
+    let progress = progress.as_ref();
+    let outcomes =
+        blocking(py, &cancel, || pool.install(|| lifts::attempts(sc, n, &cancel, &|done| report(progress, done, n))))?
+            .map_err(|e| library_error(py, &e, None))?;
+    let stats = lifts::LiftStatistics::of(&outcomes, &at, capacity_N);
+    let d = PyDict::new(py);
+    let table = PyDict::new(py);
+    let ok: Vec<&lifts::LiftAttempt> = outcomes.iter().filter_map(|o| o.as_ref().ok()).collect();
+    for c in lifts::REALISATION_COLUMNS.iter() {
+        let column: Vec<f64> = ok.iter().map(|a| (c.value)(a).parse::<f64>().unwrap_or(f64::NAN)).collect();
+        table.set_item(c.quantity.name, column.into_pyarray(py))?;
+    }
+    d.set_item("realisations", table)?;
+    d.set_item("seeds", ok.iter().map(|a| a.seed).collect::<Vec<u64>>().into_pyarray(py))?;
+    let errors: Vec<(u64, String)> = outcomes.iter().filter_map(|o| o.as_ref().err().cloned()).collect();
+    d.set_item("errors", errors)?;
+    let v = serde_json::to_value(&stats).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    d.set_item("statistics", json_to_py(py, &v)?)?;
+    Ok(d)
+}
+
 /// The columns of the time series: name → (unit, description), in order.
 fn columns<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
@@ -605,6 +719,7 @@ fn _offcrane(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(write_examples, m)?)?;
+    m.add_function(wrap_pyfunction!(attempts, m)?)?;
     m.add("COLUMNS", columns(py)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

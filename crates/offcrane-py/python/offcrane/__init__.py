@@ -28,12 +28,14 @@ __version__: str = _offcrane.__version__
 
 __all__ = [
     "COLUMNS",
+    "Attempts",
     "RunResult",
     "Scenario",
     "ScenarioError",
     "Simulation",
     "SimulationError",
     "Summary",
+    "attempts",
     "example",
     "examples_dir",
     "load",
@@ -182,6 +184,84 @@ class Simulation:
     def timeseries(self) -> Dict[str, Any]:
         """The samples kept so far, a numpy array per column."""
         return self._sim.timeseries()
+
+
+def _progress(progress):
+    """The callable ``progress(done, total)`` a study reports to: the one
+    given, a tqdm bar for True, none for None or False."""
+    if progress is None or progress is False:
+        return None
+    if progress is True:
+        try:
+            from tqdm import tqdm
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("progress=True needs tqdm: pip install tqdm (or pass a callable)") from e
+        bar = {}
+
+        def update(done, total):
+            if "bar" not in bar:
+                bar["bar"] = tqdm(total=total)
+            b = bar["bar"]
+            b.update(done - b.n)
+            if done >= total:
+                b.close()
+
+        return update
+    if not callable(progress):
+        raise TypeError("progress: a callable progress(done, total), True (a tqdm bar) or None")
+    return progress
+
+
+class Attempts:
+    """Lift attempts of a case in a sea state and their statistics, as
+    ``offcrane run --realisations N`` writes them.
+
+    Attributes:
+        realisations: a dict of numpy arrays, one per column of
+            ``realisations.csv`` (NaN for an empty cell), a row per attempt
+            that ran, in seed order.
+        seeds: the seeds of those attempts (numpy array).
+        errors: (seed, message) of the attempts that failed.
+        statistics: ``statistics.json``'s keys and values (without the
+            standards' report): the peaks' statistics keyed by name, the
+            probabilities of a re-hit, of a slack rope after lift-off, of
+            no lift-off and of exceeding ``capacity_N``.
+    """
+
+    def __init__(self, raw: Dict[str, Any]):
+        self.realisations: Dict[str, Any] = raw["realisations"]
+        self.seeds = raw["seeds"]
+        self.errors: List[Tuple[int, str]] = list(raw["errors"])
+        self.statistics: Dict[str, Any] = raw["statistics"]
+
+    def to_pandas(self):
+        """The realisations as a pandas DataFrame indexed by seed."""
+        try:
+            import pandas
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("Attempts.to_pandas needs pandas: pip install pandas") from e
+        return pandas.DataFrame(self.realisations, index=pandas.Index(self.seeds, name="seed"))
+
+    def __repr__(self) -> str:
+        return f"Attempts({self.statistics['attempts']} attempts, {len(self.errors)} failed)"
+
+
+def attempts(
+    scenario: Scenario,
+    n: int,
+    percentiles: Optional[List[float]] = None,
+    capacity_N: Optional[float] = None,
+    threads: Optional[int] = None,
+    progress=None,
+) -> Attempts:
+    """``n`` lift attempts of a case in a sea state, one per seed (from the
+    case's ``sea.seed``; a wave record's consecutive windows), in parallel
+    on ``threads`` threads (default: all cores), with the interpreter
+    released. ``percentiles`` (default 50, 90, 95, 99) and ``capacity_N``
+    (N) as ``--percentiles`` and ``--capacity-N``; ``progress`` a callable
+    ``progress(done, n)`` or True for a tqdm bar. The same seeds give the
+    same results whatever the threads. Ctrl-C stops the attempts."""
+    return Attempts(_offcrane.attempts(scenario, n, percentiles, capacity_N, threads, _progress(progress)))
 
 
 _EXAMPLES: Optional[Path] = None

@@ -207,3 +207,43 @@ def test_runs_on_threads_release_the_interpreter_and_agree():
     for r in results:
         assert without_wall(r.summary.to_dict()) == without_wall(alone)
     assert spins > 100, f"the main thread ran {spins} loops while the runs went on"
+
+
+def test_attempts_are_the_clis_realisations(examples, scratch):
+    """`offcrane.attempts` gives `run --realisations`'s statistics.json (but
+    its standards' report) and realisations.csv, whatever the threads."""
+    import json
+    import os
+    import subprocess
+
+    case = scratch / "short.toml"
+    text = (examples / "lc5-sea.toml").read_text().replace("t_end_s = 30.0", "t_end_s = 6.0")
+    for f in ["reference-crane.toml", "supply-vessel-80m.rao.csv"]:
+        text = text.replace(f'"{f}"', json.dumps(str(examples / f)))
+    case.write_text(text)
+    cli = os.environ.get("OFFCRANE_CLI", "offcrane")
+    done = subprocess.run(
+        [cli, "run", str(case), "--realisations", "4", "--capacity-N", "2.3e5", "--out", str(scratch / "out"), "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    expected = json.loads((scratch / "out" / "statistics.json").read_text())
+    expected.pop("standards", None)
+    calls = []
+    sc = offcrane.load(case)
+    one = offcrane.attempts(sc, 4, capacity_N=2.3e5, threads=1, progress=lambda d, n: calls.append((d, n)))
+    two = offcrane.attempts(sc, 4, capacity_N=2.3e5, threads=2)
+    assert one.statistics == expected
+    assert two.statistics == expected, "the same whatever the threads"
+    assert calls and calls[-1] == (4, 4)
+    with open(scratch / "out" / "realisations.csv") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    assert header[0] == "seed" and list(one.seeds) == [int(r[0]) for r in body]
+    for i, name in enumerate(header[1:-1], start=1):
+        column = np.array([float(r[i]) if r[i] else np.nan for r in body])
+        assert np.array_equal(one.realisations[name], column, equal_nan=True), name
+    assert one.errors == []
+    with pytest.raises(ValueError, match="needs a \\[sea\\]|need a \\[sea\\]"):
+        offcrane.attempts(offcrane.example("lc2"), 2)
