@@ -667,6 +667,76 @@ fn attempts<'py>(
     Ok(d)
 }
 
+/// The design standards' figures for the case's crane and load at the
+/// significant wave height `hs` (m; default: the case's sea state's), as
+/// `offcrane standards SCENARIO --json` prints them: EN 13852-1's and API
+/// 2C's deck velocity, minimum hoisting speed, relative velocity and
+/// dynamic coefficient, with the hook stiffness from the model, each
+/// coefficient with its source (docs/standards.md). With `simulate`, the
+/// run's own dynamic factor beside them.
+#[pyfunction]
+#[pyo3(signature = (scenario, hs = None, simulate = false))]
+fn standards<'py>(
+    py: Python<'py>,
+    scenario: &PyScenario,
+    hs: Option<f64>,
+    simulate: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    use offcrane::studies::standards as std_;
+    let sc = &scenario.scenario;
+    let file = scenario.case.path.display();
+    let hs = match hs.or_else(|| sc.case.sea.as_ref().map(|s| s.state.hs)) {
+        Some(h) => h,
+        None => {
+            return Err(PyValueError::new_err(
+                "hs: the significant wave height in m is required (the scenario has no sea state)",
+            ))
+        }
+    };
+    let mut rep = py.detach(|| std_::report(sc, hs)).map_err(|e| PyValueError::new_err(format!("{file}: {e}")))?;
+    if simulate {
+        let out = py
+            .detach(|| Simulation::new(sc).and_then(|s| s.run_to_end(&mut NoSamples, &mut |_| {})))
+            .map_err(|e| library_error(py, &e, None))?;
+        rep.simulated_dynamic_factor =
+            Some(std_::simulated_dynamic_factor(&out.summary, sc.case.load.mass, sc.crane.gravity));
+    }
+    let v = serde_json::to_value(&rep).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    json_to_py(py, &v)
+}
+
+/// The natural modes at the static equilibrium with the load hanging, as
+/// `offcrane modes` computes them (`below_tip`: the hook's distance below
+/// the boom tip, m; default: hanging at the deck's resting height):
+/// a dict of `frequency_Hz`, `damping_ratio` and `omega_rad_s` (numpy
+/// arrays, in ascending frequency), `shapes` (a 2-D array, one mode's
+/// shape per row, over the model's coordinates), `below_tip_m` and
+/// `coordinates` (their count).
+#[pyfunction]
+#[pyo3(signature = (scenario, below_tip = None))]
+fn modes<'py>(py: Python<'py>, scenario: &PyScenario, below_tip: Option<f64>) -> PyResult<Bound<'py, PyDict>> {
+    if let Some(b) = below_tip.filter(|b| !(b.is_finite() && *b > 0.0)) {
+        return Err(PyValueError::new_err(format!("below_tip: must be a positive number of metres, got {b}")));
+    }
+    let sc = &scenario.scenario;
+    let analysis = py
+        .detach(|| offcrane::modes::ModalAnalysis::at_equilibrium(sc, below_tip))
+        .map_err(|e| SimulationError::new_err(format!("{}: {e}", scenario.case.path.display())))?;
+    let d = PyDict::new(py);
+    let m = &analysis.modes;
+    d.set_item("frequency_Hz", m.iter().map(|x| x.frequency_hz).collect::<Vec<_>>().into_pyarray(py))?;
+    d.set_item("damping_ratio", m.iter().map(|x| x.damping_ratio).collect::<Vec<_>>().into_pyarray(py))?;
+    d.set_item("omega_rad_s", m.iter().map(|x| x.omega).collect::<Vec<_>>().into_pyarray(py))?;
+    let n = m.first().map_or(0, |x| x.shape.len());
+    let flat: Vec<f64> = m.iter().flat_map(|x| x.shape.iter().copied()).collect();
+    let shapes = numpy::ndarray::Array2::from_shape_vec((m.len(), n), flat)
+        .map_err(|e| PyRuntimeError::new_err(format!("mode shapes: {e}")))?;
+    d.set_item("shapes", shapes.into_pyarray(py))?;
+    d.set_item("below_tip_m", analysis.below_tip)?;
+    d.set_item("coordinates", analysis.coordinates.len())?;
+    Ok(d)
+}
+
 /// The columns of the time series: name → (unit, description), in order.
 fn columns<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
@@ -720,6 +790,8 @@ fn _offcrane(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(write_examples, m)?)?;
     m.add_function(wrap_pyfunction!(attempts, m)?)?;
+    m.add_function(wrap_pyfunction!(standards, m)?)?;
+    m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add("COLUMNS", columns(py)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

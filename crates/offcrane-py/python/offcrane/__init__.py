@@ -39,7 +39,9 @@ __all__ = [
     "example",
     "examples_dir",
     "load",
+    "modes",
     "run",
+    "standards",
 ]
 
 
@@ -262,6 +264,27 @@ def attempts(
     ``progress(done, n)`` or True for a tqdm bar. The same seeds give the
     same results whatever the threads. Ctrl-C stops the attempts."""
     return Attempts(_offcrane.attempts(scenario, n, percentiles, capacity_N, threads, _progress(progress)))
+
+
+def standards(scenario: Scenario, hs: Optional[float] = None, simulate: bool = False) -> Dict[str, Any]:
+    """The design standards' figures for the case's crane and load at the
+    significant wave height ``hs`` m (default: the case's sea state's), as
+    ``offcrane standards SCENARIO --json`` prints them: EN 13852-1's and
+    API 2C's deck velocity, minimum hoisting speed, relative velocity and
+    dynamic coefficient, with the hook stiffness from the model, each
+    coefficient with its source. With ``simulate``, the run's own dynamic
+    factor beside them (``simulated_dynamic_factor``)."""
+    return _offcrane.standards(scenario, hs, simulate)
+
+
+def modes(scenario: Scenario, below_tip: Optional[float] = None) -> Dict[str, Any]:
+    """The natural modes at the static equilibrium with the load hanging,
+    as ``offcrane modes`` computes them (``below_tip``: the hook's distance
+    below the boom tip in m; default: hanging at the deck's resting
+    height): ``frequency_Hz``, ``damping_ratio``, ``omega_rad_s`` (numpy
+    arrays, ascending frequency), ``shapes`` (2-D, a mode per row, over
+    the model's coordinates), ``below_tip_m`` and ``coordinates``."""
+    return _offcrane.modes(scenario, below_tip)
 
 
 _EXAMPLES: Optional[Path] = None

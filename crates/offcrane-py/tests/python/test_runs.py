@@ -247,3 +247,29 @@ def test_attempts_are_the_clis_realisations(examples, scratch):
     assert one.errors == []
     with pytest.raises(ValueError, match="needs a \\[sea\\]|need a \\[sea\\]"):
         offcrane.attempts(offcrane.example("lc2"), 2)
+
+
+def test_standards_and_modes_are_the_clis(examples, scratch):
+    import json
+    import os
+    import subprocess
+
+    cli = os.environ.get("OFFCRANE_CLI", "offcrane")
+    case = examples / "lc5-sea.toml"
+    done = subprocess.run([cli, "standards", str(case), "--hs", "2.5", "--json"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert offcrane.standards(offcrane.load(case)) == json.loads(done.stdout), "the sea state's Hs by default"
+    assert offcrane.standards(offcrane.load(case), hs=2.5) == json.loads(done.stdout)
+    with pytest.raises(ValueError, match="hs"):
+        offcrane.standards(offcrane.example("lc2"))
+    lc2 = examples / "lc2.toml"
+    done = subprocess.run([cli, "modes", str(lc2), "--out", str(scratch)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    with open(scratch / "modes.csv") as f:
+        rows = list(csv.reader(f))[1:]
+    m = offcrane.modes(offcrane.load(lc2))
+    assert [float(r[1]) for r in rows] == list(m["frequency_Hz"][: len(rows)])
+    assert [float(r[2]) for r in rows] == list(m["damping_ratio"][: len(rows)])
+    assert m["shapes"].shape == (len(m["frequency_Hz"]), m["coordinates"])
+    assert np.all(np.diff(m["frequency_Hz"]) >= 0), "ascending"
+    np.testing.assert_allclose(m["omega_rad_s"], 2 * np.pi * m["frequency_Hz"], rtol=1e-12)
