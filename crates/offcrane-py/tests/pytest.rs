@@ -47,19 +47,14 @@ fn python_tests() {
     let root = root();
     let target = std::env::var_os("CARGO_TARGET_DIR").map_or(root.join("target"), PathBuf::from);
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    // The module and the CLI (the tests compare with its files), built
-    // with the profile of the tests (optimised, target/debug).
+    // The module and the CLI (the tests compare with its files) as the
+    // workspace's test build makes them: within `cargo test --workspace`
+    // they are built already and this is a no-op. A build of the two
+    // packages alone would resolve other features and build the library
+    // a second time (134 s of a clean CI).
     run(
-        Command::new(&cargo).current_dir(&root).args([
-            "build",
-            "--profile",
-            "test",
-            "-p",
-            "offcrane-py",
-            "-p",
-            "offcrane-cli",
-        ]),
-        "cargo build of the module and the CLI",
+        Command::new(&cargo).current_dir(&root).args(["test", "--workspace", "--no-run", "--quiet"]),
+        "cargo test --workspace --no-run (the module and the CLI)",
     );
     let built = target.join("debug");
     let stage = target.join("python-stage");
@@ -71,11 +66,13 @@ fn python_tests() {
         let p = entry.unwrap().path();
         std::fs::copy(&p, package.join(p.file_name().unwrap())).unwrap();
     }
+    // The test build leaves the module in deps/ (it is uplifted to
+    // target/debug by a build of the package alone).
     let library = ["lib_offcrane.so", "lib_offcrane.dylib", "_offcrane.dll"]
         .iter()
-        .map(|n| built.join(n))
+        .map(|n| built.join("deps").join(n))
         .find(|p| p.exists())
-        .expect("the built module");
+        .expect("the built module in target/debug/deps");
     let suffix = if cfg!(windows) { "_offcrane.pyd" } else { "_offcrane.abi3.so" };
     std::fs::copy(&library, package.join(suffix)).unwrap();
     // The environment: numpy and pytest from the package index, once.
