@@ -457,9 +457,25 @@ struct PySimulation {
     cancel: CancelToken,
 }
 
+/// Locks `m`, waiting with the interpreter released: another thread may
+/// hold the lock while it steps the run, and it needs the interpreter back
+/// between its slices (to check for signals) before it lets go.
+fn lock<'a, T>(py: Python<'_>, m: &'a Mutex<T>) -> PyResult<std::sync::MutexGuard<'a, T>> {
+    loop {
+        match m.try_lock() {
+            Ok(guard) => return Ok(guard),
+            Err(std::sync::TryLockError::WouldBlock) => py.detach(|| std::thread::sleep(Duration::from_millis(1))),
+            Err(std::sync::TryLockError::Poisoned(_)) => {
+                return Err(PyRuntimeError::new_err("the simulation's lock is poisoned (a panic in a step)"))
+            }
+        }
+    }
+}
+
 impl PySimulation {
-    fn with<T>(&self, f: impl FnOnce(&mut Simulation) -> PyResult<T>) -> PyResult<T> {
-        let mut guard = self.sim.lock().map_err(|_| PyRuntimeError::new_err("the simulation's lock is poisoned"))?;
+    /// Calls `f` on the run (locked; [`lock`]), or says that it is over.
+    fn with<T>(&self, py: Python<'_>, f: impl FnOnce(&mut Simulation) -> PyResult<T>) -> PyResult<T> {
+        let mut guard = lock(py, &self.sim)?;
         match guard.as_mut() {
             Some(sim) => f(sim),
             None => Err(PyRuntimeError::new_err("the run is over: run_to_end() returned its results")),
@@ -481,9 +497,9 @@ impl PySimulation {
     /// One integration step (accepted or rejected); its output samples are
     /// kept. Returns whether the run is over.
     fn step(&self, py: Python<'_>) -> PyResult<bool> {
-        let mut guard = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        let mut guard = lock(py, &self.samples)?;
         let samples: &mut Vec<Sample> = &mut guard;
-        self.with(|sim| {
+        self.with(py, |sim| {
             let p = py.detach(|| sim.step(samples)).map_err(|e| library_error(py, &e, Some(sim.t())))?;
             Ok(p.is_done())
         })
@@ -493,16 +509,16 @@ impl PySimulation {
     /// it) or the run ends; Ctrl-C stops it within 50 ms, the simulation
     /// usable. Returns whether the run is over.
     fn advance_to(&self, py: Python<'_>, t: f64) -> PyResult<bool> {
-        let mut samples = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
-        self.with(|sim| drive(py, sim, &mut *samples, t).map(|p| p.is_done()))
+        let mut samples = lock(py, &self.samples)?;
+        self.with(py, |sim| drive(py, sim, &mut *samples, t).map(|p| p.is_done()))
     }
 
     /// Steps to the end and returns the run as `offcrane.run` does (the
     /// samples kept since the start); the simulation is then over.
     fn run_to_end<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let mut samples = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
-        self.with(|sim| drive(py, sim, &mut *samples, f64::INFINITY).map(|_| ()))?;
-        let mut guard = self.sim.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        let mut samples = lock(py, &self.samples)?;
+        self.with(py, |sim| drive(py, sim, &mut *samples, f64::INFINITY).map(|_| ()))?;
+        let mut guard = lock(py, &self.sim)?;
         let sim = guard.take().ok_or_else(|| PyRuntimeError::new_err("the run is over"))?;
         let out = sim.finish();
         run_output(py, &out, &std::mem::take(&mut *samples))
@@ -516,26 +532,26 @@ impl PySimulation {
 
     /// The simulated time, s.
     #[getter]
-    fn t(&self) -> PyResult<f64> {
-        self.with(|sim| Ok(sim.t()))
+    fn t(&self, py: Python<'_>) -> PyResult<f64> {
+        self.with(py, |sim| Ok(sim.t()))
     }
 
     /// The end time, s.
     #[getter]
-    fn t_end(&self) -> PyResult<f64> {
-        self.with(|sim| Ok(sim.t_end()))
+    fn t_end(&self, py: Python<'_>) -> PyResult<f64> {
+        self.with(py, |sim| Ok(sim.t_end()))
     }
 
     /// The state y = [q, q̇] (generalised coordinates, SI, then their rates).
     #[getter]
     fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.with(|sim| Ok(sim.state().to_vec().into_pyarray(py)))
+        self.with(py, |sim| Ok(sim.state().to_vec().into_pyarray(py)))
     }
 
     /// The summary so far (summary.json's keys).
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.with(|sim| {
+        self.with(py, |sim| {
             let v = serde_json::to_value(sim.summary()).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
             json_to_py(py, &v)
         })
@@ -543,7 +559,7 @@ impl PySimulation {
 
     /// The samples kept so far, a numpy array per column.
     fn timeseries<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let samples = self.samples.lock().map_err(|_| PyRuntimeError::new_err("poisoned"))?;
+        let samples = lock(py, &self.samples)?;
         let series = PyDict::new(py);
         for c in COLUMNS.iter() {
             let column: Vec<f64> = samples.iter().map(c.value).collect();

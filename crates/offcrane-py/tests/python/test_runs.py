@@ -273,3 +273,16 @@ def test_standards_and_modes_are_the_clis(examples, scratch):
     assert m["shapes"].shape == (len(m["frequency_Hz"]), m["coordinates"])
     assert np.all(np.diff(m["frequency_Hz"]) >= 0), "ascending"
     np.testing.assert_allclose(m["omega_rad_s"], 2 * np.pi * m["frequency_Hz"], rtol=1e-12)
+
+
+def test_reading_a_simulation_while_another_thread_steps_it_waits_and_does_not_hang():
+    """`sim.t` from the main thread while a thread runs `advance_to`: the
+    read waits for the stepping thread (which needs the interpreter between
+    its slices) instead of holding the interpreter and deadlocking."""
+    sim = offcrane.Simulation(offcrane.example("lc2"))
+    worker = threading.Thread(target=lambda: sim.advance_to(sim.t_end))
+    worker.start()
+    seen = [sim.t for _ in range(20)]
+    worker.join(timeout=60)
+    assert not worker.is_alive(), "the stepping thread finished"
+    assert seen == sorted(seen) and sim.t >= 12.0
