@@ -106,7 +106,16 @@ impl Spread {
 
 /// `offcrane sea`.
 pub fn execute(a: SeaArgs) -> Result<(), Failure> {
-    let sc = load_scenario(&a.scenario).map_err(offcrane::Error::from)?.scenario;
+    let loaded = load_scenario(&a.scenario).map_err(offcrane::Error::from)?;
+    // The reader's warnings, as `run` and `check` print them (a band of
+    // frequencies holding too little of the spectrum's variance, steep
+    // waves).
+    if !a.quiet {
+        for w in &loaded.warnings {
+            eprintln!("warning: {}", offcrane::message::one_line(w));
+        }
+    }
+    let sc = loaded.scenario;
     let Some(sea) = &sc.case.sea else {
         return Err(Failure::input(format!(
             "{}: the case has no [sea] table; `offcrane sea` previews a sea state (docs/sea.md)",

@@ -1269,3 +1269,31 @@ fn the_heading_is_said_off_the_bow() {
     assert!(String::from_utf8(o.stdout).unwrap().contains(words));
     assert!(std::fs::read_to_string(preview.join("sea.svg")).unwrap().contains(words));
 }
+
+/// `offcrane sea` prints the case's warnings as `check` and `run` do: a
+/// band of frequencies about the peak that holds too little of the
+/// spectrum's variance is said by all three (issue 23: `sea` dropped them).
+#[test]
+fn sea_prints_the_cases_warnings_as_check_does() {
+    let dir = temp("sea-warnings");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut text = std::fs::read_to_string(examples().join("lc5-sea.toml")).unwrap();
+    for f in ["reference-crane.toml", "supply-vessel-80m.rao.csv"] {
+        text = text.replace(&format!("\"{f}\""), &format!("{:?}", examples().join(f)));
+    }
+    text = text.replace("seed = 1", "seed = 1\nomega_min_rad_s = 0.7\nomega_max_rad_s = 0.9");
+    let case = dir.join("narrow.toml");
+    std::fs::write(&case, text).unwrap();
+    let warnings = |o: &std::process::Output| -> Vec<String> {
+        stderr(o).lines().filter(|l| l.starts_with("warning: ")).map(str::to_owned).collect()
+    };
+    let check = run(&["check", case.to_str().unwrap()]);
+    assert!(check.status.success(), "{}", stderr(&check));
+    let expected = warnings(&check);
+    assert!(!expected.is_empty(), "the narrow band is warned of: {}", stderr(&check));
+    let sea = run(&["sea", case.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
+    assert!(sea.status.success(), "{}", stderr(&sea));
+    assert_eq!(warnings(&sea), expected, "sea's warnings are check's");
+    let quiet = run(&["sea", case.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap(), "--quiet"]);
+    assert!(warnings(&quiet).is_empty(), "--quiet prints none");
+}
