@@ -76,6 +76,10 @@ fn negative_mass_shows_the_library_message_and_disables_run() {
 #[test]
 fn flexible_run_cancelled_part_way_stops() {
     let mut h = opened("lc2-flexible.toml");
+    // Long enough that the run cannot end between the frame that sees it
+    // running and the one that takes the click on Cancel (the 12 s case
+    // did, once, on a fast moment of the machine).
+    set_field(&mut h, "run.t_end_s", "300");
     h.get_by_label("Run").click();
     step_until(&mut h, "the first progress", |app| app.runs.last().is_some_and(|r| r.t > 0.0 || !r.is_running()));
     assert!(h.state().runs.last().unwrap().is_running(), "the flexible run was over before it could be cancelled");
@@ -83,7 +87,7 @@ fn flexible_run_cancelled_part_way_stops() {
     step_until(&mut h, "the cancel", run_finished);
     let run = h.state().runs.last().unwrap();
     match run.status {
-        Some(RunStatus::Cancelled { t_s }) => assert!(t_s > 0.0 && t_s < 12.0, "cancelled at {t_s}"),
+        Some(RunStatus::Cancelled { t_s }) => assert!(t_s > 0.0 && t_s < 300.0, "cancelled at {t_s}"),
         other => panic!("not cancelled: {other:?}"),
     }
     let shown = format!("{}: {}", run.name, run.status_text());
