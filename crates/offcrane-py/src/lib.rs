@@ -130,19 +130,12 @@ fn py_to_toml(v: &Bound<'_, PyAny>, path: &str) -> Result<toml::Value, String> {
         }
         return Ok(toml::Value::Table(t));
     }
-    if let Ok(l) = v.cast::<PyList>() {
-        return l
-            .iter()
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<pyo3::types::PyTuple>() {
+        return v
+            .try_iter()
+            .map_err(|e| format!("{path}: {e}"))?
             .enumerate()
-            .map(|(i, x)| py_to_toml(&x, &format!("{path}[{i}]")))
-            .collect::<Result<_, _>>()
-            .map(toml::Value::Array);
-    }
-    if let Ok(t) = v.cast::<pyo3::types::PyTuple>() {
-        return t
-            .iter()
-            .enumerate()
-            .map(|(i, x)| py_to_toml(&x, &format!("{path}[{i}]")))
+            .map(|(i, x)| py_to_toml(&x.map_err(|e| format!("{path}[{i}]: {e}"))?, &format!("{path}[{i}]")))
             .collect::<Result<_, _>>()
             .map(toml::Value::Array);
     }
@@ -398,12 +391,7 @@ fn run_output<'py>(py: Python<'py>, out: &RunOutput, samples: &[Sample]) -> PyRe
     let d = PyDict::new(py);
     let summary = serde_json::to_value(&out.summary).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
     d.set_item("summary", json_to_py(py, &summary)?)?;
-    let series = PyDict::new(py);
-    for c in COLUMNS.iter() {
-        let column: Vec<f64> = samples.iter().map(c.value).collect();
-        series.set_item(c.name, column.into_pyarray(py))?;
-    }
-    d.set_item("timeseries", series)?;
+    d.set_item("timeseries", series(py, samples)?)?;
     d.set_item("events", events(py, &out.log)?)?;
     d.set_item(
         "status",
@@ -413,6 +401,16 @@ fn run_output<'py>(py: Python<'py>, out: &RunOutput, samples: &[Sample]) -> PyRe
             RunStatus::Failed { t_s } => format!("failed at {t_s} s"),
         },
     )?;
+    Ok(d)
+}
+
+/// The samples as a numpy array per column of `COLUMNS`, filled in Rust.
+fn series<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for c in COLUMNS.iter() {
+        let column: Vec<f64> = samples.iter().map(c.value).collect();
+        d.set_item(c.name, column.into_pyarray(py))?;
+    }
     Ok(d)
 }
 
@@ -559,13 +557,7 @@ impl PySimulation {
 
     /// The samples kept so far, a numpy array per column.
     fn timeseries<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let samples = lock(py, &self.samples)?;
-        let series = PyDict::new(py);
-        for c in COLUMNS.iter() {
-            let column: Vec<f64> = samples.iter().map(c.value).collect();
-            series.set_item(c.name, column.into_pyarray(py))?;
-        }
-        Ok(series)
+        series(py, &lock(py, &self.samples)?)
     }
 }
 

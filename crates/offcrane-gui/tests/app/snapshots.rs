@@ -154,12 +154,15 @@ fn lc2_opened() {
     ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
 )]
 fn lc2_run_crane() {
-    snapshot("lc2-run-crane", |h| {
-        open(h, "lc2.toml");
-        run_to_the_end(h);
-        // The crane at 3 s, hanging just after lift-off.
-        h.state_mut().results.plots.cursor_t = Some(3.0);
-    });
+    snapshot("lc2-run-crane", lc2_run_at_3s);
+}
+
+/// LC-2 opened and run to the end, the crane at 3 s, hanging just after
+/// lift-off.
+fn lc2_run_at_3s(h: &mut Harness<'static, OffcraneApp>) {
+    open(h, "lc2.toml");
+    run_to_the_end(h);
+    h.state_mut().results.plots.cursor_t = Some(3.0);
 }
 
 #[test]
@@ -456,11 +459,7 @@ fn lc1_design_sizing() {
     ignore = "no Vulkan driver found when offcrane-gui was built: apt-get install mesa-vulkan-drivers libvulkan1, then cargo clean -p offcrane-gui"
 )]
 fn laptop_lc2_run() {
-    snapshot_at("laptop-lc2-run", LAPTOP, |h| {
-        open(h, "lc2.toml");
-        run_to_the_end(h);
-        h.state_mut().results.plots.cursor_t = Some(3.0);
-    });
+    snapshot_at("laptop-lc2-run", LAPTOP, lc2_run_at_3s);
 }
 
 /// The sea tab of LC-5 at 1024×700.
