@@ -18,6 +18,7 @@ use crate::description::{IntegratorChoice, LoadCase, Scenario, ShockAbsorber};
 use crate::error::Error;
 use crate::integrators::{
     Dopri5, Integration, IntegrationError, Method, Observer, OdeSystem, Rk4, Rosenbrock, Settings, Stats, StepOutcome,
+    StepView,
 };
 use crate::model::forces::contact::LoadMode;
 use crate::model::{Crane, CraneModel, Drawing, EventLog, InitialState, RunState};
@@ -52,6 +53,13 @@ pub trait SampleSink {
     /// One sample, in time order.
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()>;
 
+    /// Whether the sample at time `t` (s) would be kept: if not, the run
+    /// does not compute it (and [`SampleSink::sample`] is not called for
+    /// it). By default every sample is.
+    fn wants(&self, _t: f64) -> bool {
+        true
+    }
+
     /// One sample, with a way to draw the crane at its instant: `draw`
     /// evaluates the run's model at the sample's state and returns the
     /// [`Drawing`] (a few microseconds; call it only for the samples whose
@@ -78,11 +86,17 @@ impl SampleSink for NoSamples {
     fn sample(&mut self, _: &Sample) -> ControlFlow<()> {
         ControlFlow::Continue(())
     }
+    fn wants(&self, _t: f64) -> bool {
+        false
+    }
 }
 
 impl<S: SampleSink + ?Sized> SampleSink for &mut S {
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
         (**self).sample(sample)
+    }
+    fn wants(&self, t: f64) -> bool {
+        (**self).wants(t)
     }
     fn sample_with_drawing(&mut self, sample: &Sample, draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
         (**self).sample_with_drawing(sample, draw)
@@ -93,6 +107,9 @@ impl<S: SampleSink + ?Sized> SampleSink for &mut S {
 impl<A: SampleSink, B: SampleSink> SampleSink for (A, B) {
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
         either_breaks(self.0.sample(sample), self.1.sample(sample))
+    }
+    fn wants(&self, t: f64) -> bool {
+        self.0.wants(t) || self.1.wants(t)
     }
     fn sample_with_drawing(&mut self, sample: &Sample, draw: &mut dyn FnMut() -> Drawing) -> ControlFlow<()> {
         either_breaks(self.0.sample_with_drawing(sample, draw), self.1.sample_with_drawing(sample, draw))
@@ -126,10 +143,15 @@ impl<S: SampleSink> Thinned<S> {
         Thinned { interval, next: None, inner }
     }
 
+    /// Whether a sample at `t` would be passed on.
+    fn would_pass(&self, t: f64) -> bool {
+        !self.next.is_some_and(|(_, next)| t < next - 1e-9 * self.interval)
+    }
+
     /// Whether a sample at `t` is passed on (and if so, the next time due).
     fn due(&mut self, t: f64) -> bool {
         let slack = 1e-9 * self.interval;
-        if self.next.is_some_and(|(_, next)| t < next - slack) {
+        if !self.would_pass(t) {
             return false;
         }
         let start = self.next.map_or(t, |(start, _)| start);
@@ -141,6 +163,9 @@ impl<S: SampleSink> Thinned<S> {
 }
 
 impl<S: SampleSink> SampleSink for Thinned<S> {
+    fn wants(&self, t: f64) -> bool {
+        self.would_pass(t) && self.inner.wants(t)
+    }
     fn sample(&mut self, sample: &Sample) -> ControlFlow<()> {
         if self.due(sample.t) {
             self.inner.sample(sample)
@@ -250,12 +275,27 @@ fn sample_fault(s: &Sample, weight: f64) -> Option<String> {
 
 /// The row of the time series for the model's state at (t, y).
 pub fn sample(model: &mut CraneModel, t: f64, y: &[f64]) -> Sample {
+    let r = model.reactions(t, y);
+    row(model, t, r)
+}
+
+/// The row of the time series at (t, y) where f(t, y) = `f` is known (an
+/// accepted step's end): the reactions from its q̈, without a second
+/// acceleration pass ([`CraneModel::reactions_with`]); the same row as
+/// [`sample`].
+pub fn sample_with_rates(model: &mut CraneModel, t: f64, y: &[f64], f: &[f64]) -> Sample {
+    let n = y.len() / 2;
+    let r = model.reactions_with(t, y, &f[n..]);
+    row(model, t, r)
+}
+
+/// The row from the model's last evaluation (at time `t`) and its reactions.
+fn row(model: &CraneModel, t: f64, r: crate::model::Reactions) -> Sample {
     let state = match model.load_mode() {
         LoadMode::Air => 0,
         LoadMode::Resting(_) => 1,
         LoadMode::Fixed(_) => 2,
     };
-    let r = model.reactions(t, y);
     let e = *model.last();
     let six = |f: nalgebra::Vector3<f64>, m: nalgebra::Vector3<f64>| [f.x, f.y, f.z, m.x, m.y, m.z];
     Sample {
@@ -279,40 +319,91 @@ pub fn sample(model: &mut CraneModel, t: f64, y: &[f64]) -> Sample {
     }
 }
 
-/// The integration's observer inside a [`Simulation`]: makes each sample,
-/// checks it, adds it to the summary's peaks and passes it to the sink.
+/// The integration's observer inside a [`Simulation`]: reads the summary's
+/// peaks from each accepted step and event ([`SummaryPeaks`]), makes the
+/// samples the sink wants, checks every state it evaluates and passes the
+/// samples on.
 struct Feed<'a> {
     peaks: &'a mut SummaryPeaks,
     sink: &'a mut dyn SampleSink,
     cancel: &'a CancelToken,
     /// The load's weight m·g, N, the scale of the support force check.
     weight: f64,
-    /// The first sample that broke an invariant.
+    /// The first state that broke an invariant.
     fault: &'a mut Option<IntegrationError>,
+    /// A state's storage for the evaluations inside a step.
+    scratch: &'a mut Vec<f64>,
     /// The sink asked to stop.
     stop: bool,
 }
 
-impl Observer<CraneModel> for Feed<'_> {
-    fn sample(&mut self, sys: &mut CraneModel, t: f64, y: &[f64]) {
-        let s = sample(sys, t, y);
+impl Feed<'_> {
+    /// Keeps the first broken invariant of `s` (the model at (t, y)).
+    fn check(&mut self, sys: &CraneModel, s: &Sample, y: &[f64]) {
         if self.fault.is_none() {
-            if let Some(reason) = sample_fault(&s, self.weight) {
-                *self.fault = Some(IntegrationError::Invariant { t, reason, state: sys.describe_state(y) });
+            if let Some(reason) = sample_fault(s, self.weight) {
+                *self.fault = Some(IntegrationError::Invariant { t: s.t, reason, state: sys.describe_state(y) });
             }
         }
-        self.peaks.push(&s);
+    }
+}
+
+impl Observer<CraneModel> for Feed<'_> {
+    fn begin(&mut self, sys: &mut CraneModel, t: f64, y: &[f64], f: &[f64]) {
+        let s = sample_with_rates(sys, t, y, f);
+        self.check(sys, &s, y);
+        if s.first_non_finite().is_none() {
+            self.peaks.restart(&s);
+        }
+    }
+
+    fn wants_sample(&mut self, t: f64) -> bool {
+        self.sink.wants(t)
+    }
+
+    fn sample(&mut self, sys: &mut CraneModel, t: f64, y: &[f64]) {
+        let s = sample(sys, t, y);
+        self.check(sys, &s, y);
         if self.sink.sample_with_drawing(&s, &mut || sys.drawing(t, y)).is_break() {
             self.stop = true;
         }
     }
+
+    /// The step's end (from the integrator's f there, without a second
+    /// acceleration pass) and, inside it, the evaluations the peaks ask for
+    /// on the dense output.
+    ///
+    /// Only a step's end that is not an event's is checked for the
+    /// invariants: an event is located to the end of its bracket on the
+    /// function's new side, where the old mode's invariant need not hold (a
+    /// load resting on the deck just past its lift-off pulls it); the
+    /// states inside the step are the dense output's, checked where they
+    /// are samples.
+    fn step(&mut self, sys: &mut CraneModel, step: &StepView) {
+        let end = match step.f1 {
+            Some(f) => {
+                let s = sample_with_rates(sys, step.t1, step.y1, f);
+                self.check(sys, &s, step.y1);
+                s
+            }
+            None => sample(sys, step.t1, step.y1),
+        };
+        if end.first_non_finite().is_some() {
+            return;
+        }
+        let scratch = &mut *self.scratch;
+        let mut eval = |t: f64| {
+            step.state_at(t, scratch);
+            let s = sample(sys, t, scratch);
+            s.first_non_finite().is_none().then_some(s)
+        };
+        self.peaks.step(&end, step.continued, &mut eval);
+    }
+
     /// The state just after a located event (the system in its new mode)
-    /// goes into the summary's peaks, not to the sink: a peak at an event's
-    /// right-hand limit (a rope going taut with its damping force, the load
-    /// lifting off) is read there, not from the next output sample (and
-    /// not from a parabola through samples on both sides of the jump,
-    /// which [`crate::results::PeakTracker`] refuses: the event's sample
-    /// breaks the samples' equal spacing).
+    /// is a value of the solution (a peak at an event's right-hand limit,
+    /// a rope going taut with its damping force, is read there), and the
+    /// peaks start afresh from it.
     fn event(
         &mut self,
         sys: &mut CraneModel,
@@ -321,11 +412,15 @@ impl Observer<CraneModel> for Feed<'_> {
         t: f64,
         y: &[f64],
     ) {
+        // Not checked: within a cascade of events at one instant (a rope
+        // going taut with a pull that lifts the load off at once) the
+        // state between two reactions may break the old mode's invariant.
         let s = sample(sys, t, y);
         if s.first_non_finite().is_none() {
-            self.peaks.push_event(&s);
+            self.peaks.restart(&s);
         }
     }
+
     fn progress(&mut self, _t: f64) -> ControlFlow<()> {
         if self.fault.is_some() || self.stop || self.cancel.is_cancelled() {
             ControlFlow::Break(())
@@ -413,6 +508,8 @@ pub struct Simulation {
     cancel: CancelToken,
     wall: Duration,
     status: Option<RunStatus>,
+    /// A state's storage for the peaks' evaluations inside a step.
+    scratch: Vec<f64>,
 }
 
 impl Simulation {
@@ -436,6 +533,7 @@ impl Simulation {
             weight: case.load.mass * crane.gravity(),
         };
         let mut model = CraneModel::for_case(crane, case)?;
+        let dim = model.dim();
         let init = model.initial_state()?;
         let run = &case.run;
         let mut settings = Settings::new(0.0, run.t_end, run.output_interval);
@@ -460,6 +558,7 @@ impl Simulation {
             cancel: CancelToken::new(),
             wall: Duration::ZERO,
             status: None,
+            scratch: vec![0.0; dim],
         })
     }
 
@@ -594,6 +693,7 @@ impl Simulation {
             cancel: &self.cancel,
             weight: self.labels.weight,
             fault: &mut self.fault,
+            scratch: &mut self.scratch,
             stop: false,
         };
         let outcome = match &mut self.integration {
@@ -652,8 +752,8 @@ impl Simulation {
     /// The summary of the run so far (of the whole run once it is over).
     pub fn summary(&self) -> Summary {
         let p = &self.peaks;
-        let (hoist, luffing, hook) = (p.hoist_tension.peak(), p.luffing_tension.peak(), p.hook_load.peak());
-        let stroke = self.labels.shock_absorber.as_ref().map(|sa| (p.sa_stroke.peak(), sa));
+        let (hoist, luffing, hook) = (p.hoist_tension(), p.luffing_tension(), p.hook_load());
+        let stroke = self.labels.shock_absorber.as_ref().map(|sa| (p.sa_stroke(), sa));
         let log = self.model.log();
         let stats = self.stats();
         let integrator = match (&self.integration, &self.method) {
@@ -686,8 +786,8 @@ impl Simulation {
             events_not_listed: log.unlisted,
             two_block: log.two_block,
             load_z_end_m: p.last.map_or(f64::NAN, |s| s.load[2]),
-            slew_bearing: p.slew_bearing.peaks(),
-            foot_pin: p.foot_pin.peaks(),
+            slew_bearing: p.slew_bearing(),
+            foot_pin: p.foot_pin(),
             elements: self.labels.elements,
             steps: stats.steps,
             rejected_steps: stats.rejected,

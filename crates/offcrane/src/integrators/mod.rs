@@ -263,10 +263,51 @@ pub struct Stats {
     pub events: usize,
 }
 
+/// An accepted step as an [`Observer`] sees it: its span, its end state
+/// and the method's dense output between its ends.
+pub struct StepView<'a> {
+    /// Start of the step, s.
+    pub t0: f64,
+    /// End of the step, s: the end reached, or the instant of the event the
+    /// step was ended at.
+    pub t1: f64,
+    /// The state at `t1` (at an event, its left-hand limit: before the
+    /// system reacted).
+    pub y1: &'a [f64],
+    /// f(t1, y1), where the method evaluated it there (the end of a step
+    /// not cut by an event); `None` at an event.
+    pub f1: Option<&'a [f64]>,
+    /// Whether the step starts where the previous accepted step ended,
+    /// with nothing between: no event, no corner of the inputs, not the
+    /// first step (so the solution's time derivatives are continuous
+    /// across `t0`).
+    pub continued: bool,
+    dense: &'a dyn Fn(f64, &mut [f64]),
+}
+
+impl StepView<'_> {
+    /// The state at time `t` ∈ [t0, t1] (s) from the dense output.
+    pub fn state_at(&self, t: f64, out: &mut [f64]) {
+        (self.dense)(t, out)
+    }
+}
+
 /// Receives the results of a run.
 pub trait Observer<S> {
+    /// The start: the initial state (t, y) and f(t, y), before the first
+    /// sample.
+    fn begin(&mut self, _sys: &mut S, _t: f64, _y: &[f64], _f: &[f64]) {}
+    /// Whether a sample at the output time `t` is wanted (if not, the
+    /// state there is not interpolated and [`Observer::sample`] is not
+    /// called).
+    fn wants_sample(&mut self, _t: f64) -> bool {
+        true
+    }
     /// A sample at an output time (and at the end time).
     fn sample(&mut self, sys: &mut S, t: f64, y: &[f64]);
+    /// An accepted step, before its samples are passed on (and, if it
+    /// ended at an event, before the system reacts to it).
+    fn step(&mut self, _sys: &mut S, _step: &StepView) {}
     /// An event was located at `t`; `y` is the state after the system
     /// reacted to it.
     fn event(&mut self, _sys: &mut S, _index: usize, _direction: Direction, _t: f64, _y: &[f64]) {}
@@ -430,6 +471,10 @@ pub struct Integration<I: Stepper> {
     recent: Vec<(usize, f64)>,
     stats: Stats,
     finished: bool,
+    /// Whether the next step continues the last one (see [`StepView::continued`]).
+    continued: bool,
+    /// The state at an event's left-hand limit, for the observer's step.
+    yend: Vec<f64>,
 }
 
 impl<I: Stepper> Integration<I> {
@@ -471,8 +516,11 @@ impl<I: Stepper> Integration<I> {
             recent: Vec::new(),
             stats: Stats::default(),
             finished: false,
+            continued: false,
+            yend: vec![0.0; n],
         };
         start_at(sys, run.t, &run.y, &mut run.f, &mut run.g0, &mut run.positive, &mut run.stats)?;
+        observer.begin(sys, run.t, &run.y, &run.f);
         observer.sample(sys, run.t, &run.y);
         if run.t >= t_end {
             run.finish(sys, observer);
@@ -519,7 +567,9 @@ impl<I: Stepper> Integration<I> {
     /// the end.
     fn finish<S: OdeSystem, O: Observer<S>>(&mut self, sys: &mut S, observer: &mut O) {
         if self.next_sample != u64::MAX {
-            observer.sample(sys, self.settings.t_end, &self.y);
+            if observer.wants_sample(self.settings.t_end) {
+                observer.sample(sys, self.settings.t_end, &self.y);
+            }
             self.next_sample = u64::MAX;
         }
         self.finished = true;
@@ -552,6 +602,7 @@ impl<I: Stepper> Integration<I> {
             }
             sys.rhs(t, &self.y, &mut self.f);
             self.stats.rhs_evaluations += 1;
+            self.continued = false;
         }
         let mut bound = t_end;
         if self.next_bp < self.breakpoints.len() {
@@ -648,14 +699,34 @@ impl<I: Stepper> Integration<I> {
             Some((_, theta)) => t + theta * (t1 - t),
             None => t1,
         };
+        // The step as far as it got, to the observer.
+        {
+            let stepper = &self.stepper;
+            let dense = |ts: f64, out: &mut [f64]| {
+                let theta = if t1 > t { (ts - t) / (t1 - t) } else { 1.0 };
+                stepper.interpolate(theta.clamp(0.0, 1.0), out);
+            };
+            let (y_end, f_end) = match first {
+                Some(_) => {
+                    dense(t_reached, &mut self.yend);
+                    (&self.yend[..], None)
+                }
+                None => (y1, Some(f1)),
+            };
+            let view =
+                StepView { t0: t, t1: t_reached, y1: y_end, f1: f_end, continued: self.continued, dense: &dense };
+            observer.step(sys, &view);
+        }
         // Samples up to the point reached; one at an event's instant itself is
         // taken after the system has reacted to it (in its new mode).
         let due = |ts: f64| if first.is_some() { ts < t_reached } else { ts <= t_reached };
         while due(self.sample_time(self.next_sample)) && t < t_end {
             let ts = self.sample_time(self.next_sample);
-            let theta = if t1 > t { (ts - t) / (t1 - t) } else { 1.0 };
-            self.stepper.interpolate(theta.clamp(0.0, 1.0), &mut self.ytmp);
-            observer.sample(sys, ts, &self.ytmp);
+            if observer.wants_sample(ts) {
+                let theta = if t1 > t { (ts - t) / (t1 - t) } else { 1.0 };
+                self.stepper.interpolate(theta.clamp(0.0, 1.0), &mut self.ytmp);
+                observer.sample(sys, ts, &self.ytmp);
+            }
             if ts >= t_end {
                 self.next_sample = u64::MAX;
                 break;
@@ -668,6 +739,7 @@ impl<I: Stepper> Integration<I> {
                 let te = t + theta * (t1 - t);
                 self.stepper.interpolate(theta, &mut self.y);
                 self.t = te;
+                self.continued = false;
                 // The classes just before the event: those of the step's start,
                 // as `index` is the earliest sign change in the step.
                 self.was.copy_from_slice(&self.positive);
@@ -705,7 +777,9 @@ impl<I: Stepper> Integration<I> {
                     });
                 }
                 if sys.finished() {
-                    observer.sample(sys, self.t, &self.y);
+                    if observer.wants_sample(self.t) {
+                        observer.sample(sys, self.t, &self.y);
+                    }
                     self.next_sample = u64::MAX;
                     self.finished = true;
                     return Ok(StepOutcome::Finished);
@@ -723,6 +797,7 @@ impl<I: Stepper> Integration<I> {
                     self.positive[i] = self.g0[i] > 0.0;
                 }
                 self.t = t1;
+                self.continued = true;
                 self.h = next_size(step, uncut, attempt.next_step);
             }
         }

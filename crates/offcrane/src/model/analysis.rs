@@ -38,9 +38,27 @@ impl CraneModel {
     /// recursive Newton–Euler pass with the accelerations of the equations
     /// of motion.
     pub fn reactions(&mut self, t: f64, y: &[f64]) -> Reactions {
-        let n = self.crane.layout.n;
         let mut qdd = std::mem::take(&mut self.ws.qdd);
         self.accelerations(t, y, &mut qdd);
+        let r = self.reactions_after(t, y, &qdd);
+        self.ws.qdd = qdd;
+        r
+    }
+
+    /// Reactions at (t, y) where the accelerations q̈ there are known (the
+    /// right-hand side f(t, y) = [q̇, q̈] the integrator evaluated at an
+    /// accepted step's end): no second acceleration pass, only the
+    /// evaluation at (t, y) (none if the model's last one was there) and
+    /// the Newton–Euler pass with q̈. The same as [`CraneModel::reactions`]
+    /// (it is this with q̈ from the equations of motion).
+    pub fn reactions_with(&mut self, t: f64, y: &[f64], qdd: &[f64]) -> Reactions {
+        self.ensure_evaluated(t, y);
+        self.reactions_after(t, y, qdd)
+    }
+
+    /// The Newton–Euler pass with q̈ after an evaluation at (t, y).
+    fn reactions_after(&mut self, t: f64, y: &[f64], qdd: &[f64]) -> Reactions {
+        let n = self.crane.layout.n;
         if self.given.formulation == Formulation::Trace {
             let (q, qd) = y.split_at(n);
             let base = Self::frame_motion(&self.given.base, t, false);
@@ -51,8 +69,7 @@ impl CraneModel {
             recursive::forward(&self.crane.tree, &base, self.crane.gravity, q, qd, &ws.inputs, &mut ws.recursive);
             self.ws.add_rope_forces(Formulation::Recursive, &self.crane, hoist, luffing);
         }
-        recursive::inverse_dynamics(&self.crane.tree, &mut self.ws.recursive, Some(&qdd), &mut self.ws.e);
-        self.ws.qdd = qdd;
+        recursive::inverse_dynamics(&self.crane.tree, &mut self.ws.recursive, Some(qdd), &mut self.ws.e);
         self.ws.last_valid = false;
         let (slew_moment, slew_force) = self.ws.recursive.joint_force(self.crane.king);
         let (m, f) = self.ws.recursive.joint_force(self.crane.boom_root);

@@ -35,43 +35,13 @@ fn comparable(mut s: results::Summary) -> results::Summary {
 /// A quantity of a sample.
 type Quantity = fn(&Sample) -> f64;
 
-/// The peak of stored samples as the summary found it before it was built
-/// while the run goes (the array search it replaced): the largest sample,
-/// refined by the parabola through it and its neighbours when they are
-/// equally spaced, the parabola is concave and its vertex within half an
-/// interval.
-fn oracle_peak(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> (f64, f64) {
-    if samples.is_empty() {
-        return (f64::NAN, f64::NAN);
-    }
-    let (mut best, mut bt, mut at) = (f64::NEG_INFINITY, f64::NAN, 0);
-    for (i, s) in samples.iter().enumerate() {
-        if value(s) > best {
-            (best, bt, at) = (value(s), s.t, i);
-        }
-    }
-    if at == 0 || at + 1 >= samples.len() {
-        return (best, bt);
-    }
-    let (a, b, c) = (value(&samples[at - 1]), best, value(&samples[at + 1]));
-    let (ta, tc) = (samples[at - 1].t, samples[at + 1].t);
-    let dt = 0.5 * (tc - ta);
-    if ((bt - ta) - dt).abs() > 1e-9 * dt {
-        return (best, bt);
-    }
-    let curvature = a - 2.0 * b + c;
-    if curvature >= 0.0 {
-        return (best, bt);
-    }
-    let offset = 0.5 * (a - c) / curvature;
-    if offset.abs() > 0.5 {
-        return (best, bt);
-    }
-    (b - 0.125 * (a - c) * (a - c) / curvature, bt + offset * dt)
+/// The largest value of a quantity over stored samples, and its time.
+fn largest_sample(samples: &[Sample], value: Quantity) -> (f64, f64) {
+    samples.iter().fold((f64::NEG_INFINITY, f64::NAN), |(v, t), s| if value(s) > v { (value(s), s.t) } else { (v, t) })
 }
 
 #[test]
-fn the_streamed_summary_equals_the_one_from_stored_samples() {
+fn the_streamed_summary_equals_the_kept_one_and_bounds_its_samples() {
     for (name, t_end) in [("lc1.toml", 6.0), ("lc2.toml", 8.0), ("lc3.toml", 4.0), ("lc4.toml", 4.0)] {
         let sc = short(name, t_end);
         // Kept: every sample; streamed: none kept.
@@ -81,26 +51,74 @@ fn the_streamed_summary_equals_the_one_from_stored_samples() {
         assert_eq!(streamed.status, RunStatus::Completed);
         let (k, s) = (comparable(kept.summary.clone()), comparable(streamed.summary));
         assert_eq!(k, s, "{name}");
-        // And both are the peaks of the stored samples as found from the array.
+        // The peaks are of the continuous solution, of which the samples
+        // are values: no sample exceeds a peak but by the peak search's
+        // error (½|v̈|δt², far below 1e-9 of the value) or by what it leaves
+        // as rounding (a rise of less than 1e-9 of the largest value of
+        // the kind within a step); and the largest sample, within half an
+        // output interval of the peak, is below it by at most ½|v̈|(Δt/2)²
+        // (1e-3 of the value here, where the snatch rings at ω ≈ 20 rad/s:
+        // ½(ω·1 ms)² = 2e-4).
         let samples = &kept.samples;
-        let checks: [(&str, Quantity, f64, f64); 4] = [
+        let largest_force = samples
+            .iter()
+            .flat_map(|s| {
+                [s.hook_load, s.hoist_tension, s.luffing_tension].into_iter().chain(s.slew_bearing).chain(s.foot_pin)
+            })
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        let checks: [(&str, Quantity, f64, f64); 6] = [
             ("hoist", |s| s.hoist_tension, k.hoist_tension_max_N, k.hoist_tension_max_t_s),
             ("luffing", |s| s.luffing_tension, k.luffing_tension_max_N, k.luffing_tension_max_t_s),
             ("hook", |s| s.hook_load, k.hook_load_max_N, f64::NAN),
             ("slew Fz", |s| s.slew_bearing[2], k.slew_bearing.Fz_N.max, k.slew_bearing.Fz_N.max_t_s),
+            // (A minimum on a plateau: its time is anywhere on it.)
+            ("pin -Fx", |s| -s.foot_pin[0], -k.foot_pin.Fx_N.min, f64::NAN),
+            (
+                "tilting",
+                |s| s.slew_bearing[3].hypot(s.slew_bearing[4]),
+                k.slew_bearing.tilting_moment_max_N_m,
+                f64::NAN,
+            ),
         ];
-        for (what, f, value, t) in checks {
-            let (v, tv) = oracle_peak(samples, f);
-            assert_eq!(v, value, "{name} {what}");
+        for (what, f, peak, t) in checks {
+            let (v, tv) = largest_sample(samples, f);
+            let scale = peak.abs().max(1.0);
+            // (The moments are below the largest force times the crane's size.)
+            let rounding = 1e-9 * (scale + 100.0 * largest_force);
+            assert!(v <= peak + rounding, "{name} {what}: a sample {v} above the peak {peak}");
+            assert!(peak - v <= 1e-3 * scale, "{name} {what}: the peak {peak} far above the samples' {v}");
             if !t.is_nan() {
-                assert_eq!(tv, t, "{name} {what} time");
+                assert!((tv - t).abs() <= sc.case.run.output_interval, "{name} {what}: at {t} s, samples' at {tv} s");
             }
         }
-        let (min, _) = oracle_peak(samples, |s| -s.foot_pin[0]);
-        assert_eq!(-min, k.foot_pin.Fx_N.min, "{name} pin Fx min");
-        let (tilt, _) = oracle_peak(samples, |s| s.slew_bearing[3].hypot(s.slew_bearing[4]));
-        assert_eq!(tilt, k.slew_bearing.tilting_moment_max_N_m, "{name} tilting");
         assert_eq!(k.load_z_end_m, samples.last().unwrap().load[2]);
+    }
+}
+
+#[test]
+fn the_summary_does_not_depend_on_the_output() {
+    // Adaptive (Dormand–Prince) on the rigid crane, Rosenbrock-W on the
+    // flexible one, RK4: the peaks are read from the steps and their dense
+    // output only, so 2 ms samples, 50 ms samples and none give the same
+    // summary, to the last bit.
+    let mut rk4 = short("lc2.toml", 3.0);
+    rk4.case.run.integrator = offcrane::description::IntegratorChoice::Rk4 { step: 1e-3 };
+    for (what, sc) in [("lc2", short("lc2.toml", 8.0)), ("lc2-flexible", short("lc2-flexible.toml", 4.0)), ("rk4", rk4)]
+    {
+        let summary = |interval: Option<f64>| {
+            let mut sc = sc.clone();
+            let sim = match interval {
+                Some(dt) => {
+                    sc.case.run.output_interval = dt;
+                    Simulation::new(&sc).unwrap().run_to_end(&mut Vec::new(), &mut |_| {})
+                }
+                None => Simulation::new(&sc).unwrap().run_to_end(&mut NoSamples, &mut |_| {}),
+            };
+            comparable(sim.unwrap_or_else(|e| panic!("{what}: {e}")).summary)
+        };
+        let fine = summary(Some(0.002));
+        assert_eq!(fine, summary(Some(0.05)), "{what}: 50 ms");
+        assert_eq!(fine, summary(None), "{what}: no samples");
     }
 }
 

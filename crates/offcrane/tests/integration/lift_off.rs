@@ -27,7 +27,7 @@ use offcrane::integrators::{integrate, Direction, Dopri5, Observer, Settings};
 use offcrane::model::{event, CraneModel};
 use offcrane::results::Summary;
 use offcrane::scenario::load_scenario;
-use offcrane::simulate;
+use offcrane::simulate::{self, NoSamples, Simulation};
 
 fn example(name: &str) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
@@ -248,30 +248,24 @@ fn lift_off_does_not_depend_on_the_integrator_or_its_tolerance() {
 /// A light load snatched off the deck has its largest hook load at the
 /// instant the hoist rope goes taut (and the load lifts off), where the
 /// rope's damping force jumps from zero: the summary reads it from the
-/// state just after that event, whatever the output interval, and within
-/// 0.5 % of RK4 at 40 µs with a sample at every step (whose limit,
-/// BENCHMARKS.md, is 139.396; 2 ms samples alone read 56.4, and a
-/// parabola through samples across the jump 9/8 of the jump).
+/// state at that event, whatever the output interval (2 ms samples alone
+/// read 56.4, and a parabola through samples across the jump 9/8 of the
+/// jump), within 0.5 % of RK4 at 40 µs.
 #[test]
 fn a_light_loads_snatch_peak_is_read_at_the_taut_event() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc2.toml");
-    let mut sc = load_scenario(&path).unwrap().scenario;
-    sc.case.load.mass = 10.0;
-    sc.case.run.t_end = 6.0;
+    let mut sc = lc2_for(10.0);
     let run = |sc: &Scenario| simulate::run(sc, &mut |_| {}).unwrap().summary;
     let fine = run(&sc);
     let mut coarse = sc.clone();
     coarse.case.run.output_interval = 0.05;
     let coarse = run(&coarse);
-    let mut rk4 = sc.clone();
-    rk4.case.run.integrator = IntegratorChoice::Rk4 { step: 4e-5 };
-    rk4.case.run.output_interval = 4e-5;
-    let rk4 = run(&rk4);
+    sc.case.run.integrator = IntegratorChoice::Rk4 { step: 4e-5 };
+    let rk4 = Simulation::new(&sc).unwrap().run_to_end(&mut NoSamples, &mut |_| {}).unwrap().summary;
     let taut = fine.first_taut_t_s.unwrap();
     assert_eq!(fine.hoist_tension_max_t_s, taut, "the peak is at the taut event");
     assert!(fine.dynamic_factor > 130.0, "{}", fine.dynamic_factor);
+    assert_eq!(coarse.hook_load_max_N, fine.hook_load_max_N, "the output interval does not matter");
     let rel = |a: f64, b: f64| (a - b).abs() / b;
-    assert!(rel(coarse.hook_load_max_N, fine.hook_load_max_N) < 1e-6, "the output interval does not matter");
     assert!(
         rel(fine.dynamic_factor, rk4.dynamic_factor) < 5e-3,
         "{} against RK4's {}",
@@ -279,4 +273,36 @@ fn a_light_loads_snatch_peak_is_read_at_the_taut_event() {
         rk4.dynamic_factor
     );
     assert!(rel(fine.hoist_tension_max_N, rk4.hoist_tension_max_N) < 5e-3);
+}
+
+/// LC-2's first 6 s with the load's mass.
+fn lc2_for(mass: f64) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/lc2.toml");
+    let mut sc = load_scenario(&path).unwrap().scenario;
+    sc.case.load.mass = mass;
+    sc.case.run.t_end = 6.0;
+    sc
+}
+
+/// Light loads on LC-2 (issue 24): the dynamic factor and the hoist rope
+/// peak of the adaptive default against converged references, classical
+/// RK4 at fixed steps of 40, 20, 10 and 5 µs extrapolated to zero step
+/// (`scripts/light_load_peaks.py`; it converges at first order here, the
+/// last two differing by 5e-7, 3e-7 and 6e-8 of the value; BENCHMARKS.md).
+/// The issue asks for 0.5 %; the two agree to 3e-6, and 1e-4 leaves room
+/// for the adaptive's steps to move with a change of rounding.
+#[test]
+fn light_loads_peaks_meet_converged_rk4() {
+    // (mass kg, dynamic factor, hoist rope peak N), RK4 extrapolated.
+    let references = [(10.0, 139.395991, 3418.68667), (200.0, 9.6510774, 4733.85347), (1000.0, 4.5901025, 11257.22638)];
+    for (mass, df, hoist) in references {
+        let s = simulate::run(&lc2_for(mass), &mut |_| {}).unwrap().summary;
+        let rel = |a: f64, b: f64| (a - b).abs() / b;
+        assert!(rel(s.dynamic_factor, df) < 1e-4, "{mass} kg: dynamic factor {} against {df}", s.dynamic_factor);
+        assert!(
+            rel(s.hoist_tension_max_N, hoist) < 1e-4,
+            "{mass} kg: hoist {} N against {hoist}",
+            s.hoist_tension_max_N
+        );
+    }
 }

@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use offcrane::description::{HoistDrive, IntegratorChoice, LoadStart, Scenario, SpeedProfile};
 use offcrane::integrators::{integrate, Dopri5, Observer, Rk4, Settings};
 use offcrane::model::CraneModel;
-use offcrane::results::{peak, Sample};
+use offcrane::results::Sample;
 use offcrane::scenario::load_scenario;
 use offcrane::simulate::{self, sample};
 
@@ -196,8 +196,9 @@ fn uniformly_moving_base_changes_nothing() {
     let fixed = make(Vector3::zeros());
     let moving = make(Vector3::new(1.5, -0.7, 0.3));
     assert_eq!(fixed.len(), moving.len());
-    let scale = peak(&fixed, |s| s.hoist_tension).value;
-    let scale_l = peak(&fixed, |s| s.luffing_tension).value;
+    let largest = |f: fn(&Sample) -> f64| fixed.iter().map(f).fold(f64::NEG_INFINITY, f64::max);
+    let scale = largest(|s| s.hoist_tension);
+    let scale_l = largest(|s| s.luffing_tension);
     for (a, b) in fixed.iter().zip(&moving) {
         assert!((a.hoist_tension - b.hoist_tension).abs() < 1e-6 * scale, "t = {}", a.t);
         assert!((a.luffing_tension - b.luffing_tension).abs() < 1e-6 * scale_l, "t = {}", a.t);
