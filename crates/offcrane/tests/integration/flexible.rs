@@ -229,3 +229,45 @@ fn structure_formulation_and_stiff_keys_are_read_and_checked() {
         assert!(err.contains(key) && err.contains("lc2-flexible.toml"), "{err}");
     }
 }
+
+/// Issue 24, point 2: the reactions at a step's end from the integrator's
+/// own q̈ there (`reactions_with`, no second acceleration pass) are those of
+/// the full computation (`reactions`, the oracle), on moving states of the
+/// rigid and the flexible crane, by both formulations, with the load in the
+/// air and swinging.
+#[test]
+fn reactions_from_the_integrators_accelerations_equal_the_full_computation() {
+    for structure in [Discretization::RIGID, Discretization { pedestal: 4, a_frame: 3, boom: 7 }] {
+        for formulation in [Formulation::Recursive, Formulation::Trace] {
+            let (mut sc, _, _) = at_rest(structure);
+            sc.case.run.formulation = formulation;
+            let mut model = CraneModel::new(&sc).unwrap();
+            let mut y = model.initial_state().unwrap().y;
+            let n = y.len() / 2;
+            // A moving state: every rate nonzero, the coordinates moved.
+            let mut seed = 0x2545_f491_4f6c_dd1du64;
+            for (i, v) in y.iter_mut().enumerate() {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                let u = (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                *v += if i < n { 1e-3 } else { 1e-2 } * u;
+            }
+            let mut f = vec![0.0; 2 * n];
+            for t in [0.0, 0.37] {
+                model.rhs(t, &y, &mut f);
+                let fast = model.reactions_with(t, &y, &f[n..]);
+                let oracle = model.reactions(t, &y);
+                let scale = oracle.slew_force.norm() + oracle.slew_moment.norm() / 10.0;
+                for (a, b) in [
+                    (fast.slew_force, oracle.slew_force),
+                    (fast.slew_moment / 10.0, oracle.slew_moment / 10.0),
+                    (fast.pin_force, oracle.pin_force),
+                    (fast.pin_moment / 10.0, oracle.pin_moment / 10.0),
+                ] {
+                    assert!((a - b).norm() <= 1e-9 * scale, "{structure:?} {formulation:?} t = {t}: {a:?} vs {b:?}");
+                }
+            }
+        }
+    }
+}
