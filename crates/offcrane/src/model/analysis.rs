@@ -45,6 +45,18 @@ impl CraneModel {
         r
     }
 
+    /// As [`CraneModel::reactions`], by the full computation: the
+    /// accelerations, then a Newton–Euler pass with them (the oracle of
+    /// the articulated-body route the run takes).
+    pub fn reactions_by_inverse_dynamics(&mut self, t: f64, y: &[f64]) -> Reactions {
+        let mut qdd = std::mem::take(&mut self.ws.qdd);
+        self.accelerations(t, y, &mut qdd);
+        self.ws.articulated = false;
+        let r = self.reactions_after(t, y, &qdd);
+        self.ws.qdd = qdd;
+        r
+    }
+
     /// Reactions at (t, y) where the accelerations q̈ there are known (the
     /// right-hand side f(t, y) = [q̇, q̈] the integrator evaluated at an
     /// accepted step's end): no second acceleration pass, only the
@@ -56,8 +68,20 @@ impl CraneModel {
         self.reactions_after(t, y, qdd)
     }
 
-    /// The Newton–Euler pass with q̈ after an evaluation at (t, y).
+    /// The reactions after an evaluation at (t, y) with q̈ there: from the
+    /// articulated-body algorithm's terms where it ran on this evaluation
+    /// (f = Iᴬa + pᴬ at the two joints, no further pass), else by a
+    /// Newton–Euler pass with q̈.
     fn reactions_after(&mut self, t: f64, y: &[f64], qdd: &[f64]) -> Reactions {
+        if self.ws.articulated {
+            let c = &self.ws.recursive;
+            if let (Some((slew_moment, slew_force)), Some((m, f))) =
+                (c.articulated_joint_force(self.crane.king), c.articulated_joint_force(self.crane.boom_root))
+            {
+                let r = c.joint_rotation(self.crane.boom_root);
+                return Reactions { slew_force, slew_moment, pin_force: r * f, pin_moment: r * m };
+            }
+        }
         let n = self.crane.layout.n;
         if self.given.formulation == Formulation::Trace {
             let (q, qd) = y.split_at(n);
@@ -71,6 +95,7 @@ impl CraneModel {
         }
         recursive::inverse_dynamics(&self.crane.tree, &mut self.ws.recursive, Some(qdd), &mut self.ws.e);
         self.ws.last_valid = false;
+        self.ws.articulated = false;
         let (slew_moment, slew_force) = self.ws.recursive.joint_force(self.crane.king);
         let (m, f) = self.ws.recursive.joint_force(self.crane.boom_root);
         let r = self.ws.recursive.joint_rotation(self.crane.boom_root);

@@ -121,6 +121,7 @@ impl Workspace {
                 // O(n): the articulated-body algorithm under the joint forces
                 // (springs, shock absorber) and the ropes' point forces.
                 recursive::articulated_body(&crane.tree, &mut self.recursive, &self.q_force[..nt], &mut qdd[..nt]);
+                self.articulated = true;
             }
         }
     }

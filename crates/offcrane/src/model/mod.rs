@@ -290,6 +290,10 @@ struct Workspace {
     last: Evaluation,
     last_y: Vec<f64>,
     last_valid: bool,
+    /// Whether the articulated-body algorithm ran on the last evaluation
+    /// (its articulated inertias, bias forces and accelerations give the
+    /// joint forces).
+    articulated: bool,
     a: DMatrix<f64>,
     b: DVector<f64>,
     e: Vec<f64>,
@@ -839,6 +843,7 @@ impl CraneModel {
             last: Evaluation::default(),
             last_y: vec![0.0; 2 * layout.n],
             last_valid: false,
+            articulated: false,
             a: DMatrix::zeros(tree_n, tree_n),
             b: DVector::zeros(tree_n),
             e: vec![0.0; tree_n],
@@ -1108,6 +1113,7 @@ impl CraneModel {
         };
         self.ws.last_y.copy_from_slice(y);
         self.ws.last_valid = !frozen;
+        self.ws.articulated = false;
     }
 
     /// Evaluates at (t, y) unless the last evaluation was there already.

@@ -231,10 +231,12 @@ fn structure_formulation_and_stiff_keys_are_read_and_checked() {
 }
 
 /// Issue 24, point 2: the reactions at a step's end from the integrator's
-/// own q̈ there (`reactions_with`, no second acceleration pass) are those of
-/// the full computation (`reactions`, the oracle), on moving states of the
-/// rigid and the flexible crane, by both formulations, with the load in the
-/// air and swinging.
+/// own q̈ there (`reactions_with`: the articulated-body algorithm's terms
+/// f = Iᴬa + pᴬ of its last right-hand side, no further pass) and at a
+/// sample (`reactions`, the same route) are those of the full computation
+/// (the accelerations and a Newton–Euler pass with them, the oracle), to
+/// rounding, on moving states of the rigid and the flexible crane, by both
+/// formulations, with the load in the air and swinging.
 #[test]
 fn reactions_from_the_integrators_accelerations_equal_the_full_computation() {
     for structure in [Discretization::RIGID, Discretization { pedestal: 4, a_frame: 3, boom: 7 }] {
@@ -257,8 +259,10 @@ fn reactions_from_the_integrators_accelerations_equal_the_full_computation() {
             for t in [0.0, 0.37] {
                 model.rhs(t, &y, &mut f);
                 let fast = model.reactions_with(t, &y, &f[n..]);
-                let oracle = model.reactions(t, &y);
+                let sampled = model.reactions(t, &y);
+                let oracle = model.reactions_by_inverse_dynamics(t, &y);
                 let scale = oracle.slew_force.norm() + oracle.slew_moment.norm() / 10.0;
+                assert_eq!(fast, sampled, "{structure:?} {formulation:?} t = {t}");
                 for (a, b) in [
                     (fast.slew_force, oracle.slew_force),
                     (fast.slew_moment / 10.0, oracle.slew_moment / 10.0),

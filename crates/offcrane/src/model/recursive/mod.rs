@@ -208,6 +208,22 @@ impl RecursiveCache {
 
     /// The force the parent exerts on body `b` across its joint, as
     /// (moment about the body origin, force), in body coordinates, from the
+    /// last [`articulated_body`]: f = Iᴬa + pᴬ, the articulated inertia of
+    /// the subtree rooted at `b` times its acceleration plus its bias force
+    /// (RBDA §7.2), the same force as [`inverse_dynamics`] gives with the
+    /// accelerations the articulated-body algorithm found (to rounding).
+    /// `None` for a massless frame inside a spherical group, which has no
+    /// terms of its own.
+    pub fn articulated_joint_force(&self, b: usize) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        if self.steps[b] == Step::Inner {
+            return None;
+        }
+        let f = self.art_inertia[b] * spatial::six(&self.acc[b]) + self.art_bias[b];
+        Some((Vector3::new(f[0], f[1], f[2]), Vector3::new(f[3], f[4], f[5])))
+    }
+
+    /// The force the parent exerts on body `b` across its joint, as
+    /// (moment about the body origin, force), in body coordinates, from the
     /// last [`inverse_dynamics`].
     pub fn joint_force(&self, b: usize) -> (Vector3<f64>, Vector3<f64>) {
         (self.force[b].n, self.force[b].f)
