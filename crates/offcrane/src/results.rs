@@ -9,6 +9,7 @@ use serde::Serialize;
 use crate::model::{Landing, TwoBlockTrip};
 use crate::output::{self, OutputError};
 
+mod decimal;
 pub mod keys;
 pub use keys::{summary_key, Quantity, SUMMARY_KEYS};
 
@@ -244,89 +245,71 @@ impl Sample {
 /// Appends `v` to `out` as Rust's `{}` formatting writes it: the shortest
 /// decimal that reads back as the same `f64`, in positional notation
 /// without an exponent ("1", "0.00001234", "-0", "NaN", "inf"). The digits
-/// come from [`zmij`] (Schubfach, the shortest round-trip digits, as `{}`
-/// yields them), several times faster than `{}` through `std::fmt`; only
-/// their layout is done here. Where two shortest decimals are equally near
-/// the value (a 17-digit tie, seen only above 7e8 in magnitude), zmij
+/// are [`zmij`]'s (Schubfach, the shortest round-trip digits, as `{}`
+/// yields them), from a port of its core that writes them straight into
+/// their place (`results/decimal.rs`), several times faster than `{}`
+/// through `std::fmt`. Where two shortest decimals are equally near the
+/// value (a 17-digit tie: among random values seen only above 7e8 in
+/// magnitude, and at some exact binary fractions such as 2^-25), zmij
 /// rounds to even where `std` rounds up: both read back to the same `f64`.
-pub fn push_decimal(out: &mut Vec<u8>, v: f64, buffer: &mut zmij::Buffer) {
-    if !v.is_finite() {
-        out.extend_from_slice(if v.is_nan() {
-            b"NaN"
-        } else if v > 0.0 {
-            b"inf"
-        } else {
-            b"-inf"
-        });
-        return;
-    }
-    let text = buffer.format_finite(v).as_bytes();
-    // Positional already ("12.5", "0.001", "3.0"): as `{}` but for the ".0"
-    // of an integer.
-    if !text.contains(&b'e') {
-        out.extend_from_slice(text.strip_suffix(b".0").unwrap_or(text));
-        return;
-    }
-    let (negative, text) = match text.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        _ => (false, text),
-    };
-    // text = I[.F][e[-]X]: value = I.F × 10^X.
-    let (mantissa, exponent) = match text.iter().position(|&c| c == b'e' || c == b'E') {
-        Some(i) => {
-            let (m, e) = (&text[..i], &text[i + 1..]);
-            let (sign, digits) = match e.split_first() {
-                Some((b'-', d)) => (-1i32, d),
-                Some((b'+', d)) => (1, d),
-                _ => (1, e),
-            };
-            (m, sign * digits.iter().fold(0i32, |acc, &d| acc * 10 + i32::from(d - b'0')))
-        }
-        None => (text, 0),
-    };
-    let dot = mantissa.iter().position(|&c| c == b'.').unwrap_or(mantissa.len());
-    // The digits without the dot; the decimal point sits after `point` of them.
-    let mut digits = [0u8; 40];
-    let mut len = 0;
-    for &c in mantissa.iter().filter(|&&c| c != b'.') {
-        digits[len] = c;
-        len += 1;
-    }
-    let mut point = dot as i32 + exponent;
-    let leading = digits[..len].iter().take_while(|&&c| c == b'0').count();
-    let digits_all = digits;
-    let mut d = &digits_all[leading..len];
-    point -= leading as i32;
-    while let Some((&b'0', rest)) = d.split_last() {
-        d = rest;
-    }
-    if negative {
-        out.push(b'-');
-    }
-    if d.is_empty() {
-        out.push(b'0');
-    } else if point <= 0 {
-        out.extend_from_slice(b"0.");
-        out.extend(std::iter::repeat_n(b'0', (-point) as usize));
-        out.extend_from_slice(d);
-    } else if point as usize >= d.len() {
-        out.extend_from_slice(d);
-        out.extend(std::iter::repeat_n(b'0', point as usize - d.len()));
-    } else {
-        let (int, frac) = d.split_at(point as usize);
-        out.extend_from_slice(int);
-        out.push(b'.');
-        out.extend_from_slice(frac);
-    }
+pub fn push_decimal(out: &mut Vec<u8>, v: f64) {
+    let mut cell = [0u8; decimal::CELL];
+    let len = decimal::write(&mut cell, v);
+    out.extend_from_slice(&cell[..len]);
 }
+
+/// The values of a row in the order of [`COLUMNS`], read from the fields
+/// directly (no call through the table's function pointers): the test
+/// `the_row_reads_the_columns_of_the_table` holds it to [`COLUMNS`].
+#[inline]
+fn row_values(s: &Sample) -> [f64; COLUMN_COUNT] {
+    let [x, y, z] = s.load;
+    let [sfx, sfy, sfz, smx, smy, smz] = s.slew_bearing;
+    let [pfx, pfy, pfz, pmx, pmy, pmz] = s.foot_pin;
+    [
+        s.t,
+        s.hoist_tension,
+        s.luffing_tension,
+        x,
+        y,
+        z,
+        s.sa_stroke,
+        s.boom_angle_deg,
+        s.hook_load,
+        s.load_vz,
+        s.sa_force,
+        s.deck_support,
+        s.height_above_deck,
+        s.drum_speed,
+        s.motor_torque,
+        f64::from(s.load_state),
+        sfx,
+        sfy,
+        sfz,
+        smx,
+        smy,
+        smz,
+        pfx,
+        pfy,
+        pfz,
+        pmx,
+        pmy,
+        pmz,
+        s.deck_z,
+    ]
+}
+
+/// Bytes of the line buffer: room for a cell of [`decimal::CELL`] bytes
+/// and its separator at every column, whatever the values.
+const LINE_CAPACITY: usize = COLUMN_COUNT * (decimal::CELL + 1);
 
 /// Writes the time series as CSV: the header of [`COLUMNS`] at creation,
 /// then one row per [`CsvWriter::row`], each value as [`push_decimal`]
-/// writes it, buffered.
+/// writes it, buffered. A row is laid out in a line buffer allocated once
+/// (each value written in place), then copied to the output's buffer.
 pub struct CsvWriter<W: Write> {
     out: std::io::BufWriter<W>,
-    line: Vec<u8>,
-    buffer: zmij::Buffer,
+    line: Box<[u8; LINE_CAPACITY]>,
 }
 
 impl<W: Write> CsvWriter<W> {
@@ -335,20 +318,33 @@ impl<W: Write> CsvWriter<W> {
         let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
         out.write_all(csv_header().as_bytes())?;
         out.write_all(b"\n")?;
-        Ok(CsvWriter { out, line: Vec::with_capacity(64 * COLUMN_COUNT), buffer: zmij::Buffer::new() })
+        Ok(CsvWriter { out, line: Box::new([0; LINE_CAPACITY]) })
     }
 
     /// Writes one row.
     pub fn row(&mut self, s: &Sample) -> std::io::Result<()> {
-        self.line.clear();
-        for (i, c) in COLUMNS.iter().enumerate() {
-            if i > 0 {
-                self.line.push(b',');
+        let line = &mut self.line[..];
+        let mut at = 0;
+        for v in row_values(s) {
+            // There is a cell's room for every column ([`LINE_CAPACITY`]),
+            // and a value and its separator fill less than a cell.
+            let Some(cell) = line.get_mut(at..).and_then(|rest| rest.first_chunk_mut::<{ decimal::CELL }>()) else {
+                break;
+            };
+            let len = decimal::write(cell, v);
+            if let Some(separator) = cell.get_mut(len) {
+                *separator = b',';
             }
-            push_decimal(&mut self.line, (c.value)(s), &mut self.buffer);
+            at += len + 1;
         }
-        self.line.push(b'\n');
-        self.out.write_all(&self.line)
+        // The last separator ends the line.
+        let Some(text) = line.get_mut(..at) else {
+            return Ok(());
+        };
+        if let Some(last) = text.last_mut() {
+            *last = b'\n';
+        }
+        self.out.write_all(text)
     }
 
     /// Flushes and returns the underlying writer.
@@ -884,57 +880,227 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m";
         }
     }
 
-    /// The fast formatter writes what `{}` writes: the same text for
-    /// special values, integers, powers of ten at both ends of the range,
-    /// subnormals and a million pseudo-random values below 1e8 in
-    /// magnitude (every quantity a crane produces); for any bit pattern,
-    /// the same number of digits, reading back to the same `f64`. (Where two
-    /// 17-digit decimals are equally near, seen only above 7e8 in
-    /// magnitude, zmij rounds the tie to even and `std` up.)
-    #[test]
-    fn decimals_are_those_of_display() {
-        let mut buffer = zmij::Buffer::new();
-        let mut text = |v: f64| {
-            let mut out = Vec::new();
-            push_decimal(&mut out, v, &mut buffer);
-            String::from_utf8(out).unwrap()
+    /// The CSV's text of `v` as it was written before the digits were
+    /// laid out in place: zmij's text, then its layout redone (a ".0"
+    /// dropped, an exponent written out). The reference for
+    /// [`push_decimal`], which must give the same bytes.
+    fn zmij_text(v: f64, buffer: &mut zmij::Buffer) -> String {
+        if !v.is_finite() {
+            return format!("{v}");
+        }
+        let text = buffer.format_finite(v);
+        if !text.contains('e') {
+            return text.strip_suffix(".0").unwrap_or(text).to_owned();
+        }
+        let (negative, text) = match text.strip_prefix('-') {
+            Some(rest) => (true, rest),
+            None => (false, text),
         };
-        let mut same = |v: f64| assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
-        for v in [0.0, -0.0, 1.0, -1.0, 0.1, 0.5, 2.0, 10.0, 1e15, 1e16, 1e17, 1e22, 1e23, 1e-5, 1e-6, 1e-7] {
-            same(v);
+        let (mantissa, exponent) = text.split_once('e').unwrap();
+        let exponent: i32 = exponent.parse().unwrap();
+        let dot = mantissa.find('.').unwrap_or(mantissa.len()) as i32;
+        let digits: String = mantissa.chars().filter(|&c| c != '.').collect();
+        let point = dot + exponent - (digits.len() - digits.trim_start_matches('0').len()) as i32;
+        let d = digits.trim_start_matches('0').trim_end_matches('0');
+        let sign = if negative { "-" } else { "" };
+        if d.is_empty() {
+            format!("{sign}0")
+        } else if point <= 0 {
+            format!("{sign}0.{}{d}", "0".repeat((-point) as usize))
+        } else if point as usize >= d.len() {
+            format!("{sign}{d}{}", "0".repeat(point as usize - d.len()))
+        } else {
+            format!("{sign}{}.{}", &d[..point as usize], &d[point as usize..])
         }
-        for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324] {
-            same(v);
-        }
-        for e in -320..=308 {
-            same(10f64.powi(e));
-            same(-1.2345678901234567 * 10f64.powi(e));
-        }
-        // xorshift64*: values of the size a crane produces (1e-12 … 1e8),
-        // and bit patterns over the whole range.
-        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut next = || {
+    }
+
+    fn text(v: f64) -> String {
+        let mut out = Vec::new();
+        push_decimal(&mut out, v);
+        String::from_utf8(out).unwrap()
+    }
+
+    /// xorshift64*, for reproducible pseudo-random values.
+    fn xorshift(mut x: u64) -> impl FnMut() -> u64 {
+        move || {
             x ^= x >> 12;
             x ^= x << 25;
             x ^= x >> 27;
             x.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        }
+    }
+
+    /// Values a formatter gets wrong first: zeros, special values, the
+    /// extremes, every power of two (zmij's irregular case) and of ten,
+    /// integers, subnormals, and the neighbours (one unit in the last
+    /// place either side) of the powers of ten from 1e-7 to 1e18, where
+    /// the layout changes (1e-5 and 1e16 for zmij's exponent).
+    fn edge_values() -> Vec<f64> {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            0.5,
+            2.0,
+            10.0,
+            1e15,
+            1e16,
+            1e17,
+            1e22,
+            1e23,
+            1e-5,
+            1e-6,
+            1e-7,
+            f64::NAN,
+            -f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            f64::EPSILON,
+            5e-324,
+            -5e-324,
+            f64::from_bits(0x000f_ffff_ffff_ffff),
+            123_456_789_012_345_680.0,
+            9_007_199_254_740_993.0,
+            0.3,
+            2.5,
+            1.5e-5,
+            f64::from_bits(1e16f64.to_bits() - 1),
+        ];
+        for e in -1074..=1023 {
+            let p = 2f64.powi(e);
+            values.extend([p, -p, p * 3.0, f64::from_bits(p.to_bits() + 1), f64::from_bits(p.to_bits() - 1)]);
+        }
+        for e in -324..=308 {
+            let p = format!("1e{e}").parse::<f64>().unwrap();
+            values.extend([p, -p, -1.234_567_890_123_456_7 * p, 9.999_999_999_999_998 * p, 5.0 * p, 0.5 * p]);
+            for k in 1..=3 {
+                values.push(f64::from_bits(p.to_bits().wrapping_add(k)));
+                values.push(f64::from_bits(p.to_bits().wrapping_sub(k)));
+            }
+        }
+        for i in 0..=100_000i64 {
+            values.extend([i as f64, -(i as f64), i as f64 * 0.001, i as f64 * 1e-6, i as f64 * 1e11]);
+        }
+        for bits in 1..=2_000u64 {
+            values.push(f64::from_bits(bits));
+            values.push(f64::from_bits(0x0010_0000_0000_0000 - bits));
+        }
+        values
+    }
+
+    /// The in-place layout writes the bytes the CSV had before (zmij's
+    /// text, laid out after): on the edge values, on 3 million random bit
+    /// patterns over the whole range and on 2 million values of the size
+    /// a crane produces (1e-12 … 1e8).
+    #[test]
+    fn decimals_are_those_the_csv_had() {
+        let mut buffer = zmij::Buffer::new();
+        let mut same = |v: f64| assert_eq!(text(v), zmij_text(v, &mut buffer), "bits {:#x}", v.to_bits());
+        for v in edge_values() {
+            same(v);
+        }
+        let mut next = xorshift(0x9E37_79B9_7F4A_7C15);
+        for _ in 0..3_000_000 {
+            same(f64::from_bits(next()));
+        }
+        for _ in 0..2_000_000 {
+            let (u, w) = ((next() >> 11) as f64 / (1u64 << 53) as f64, (next() >> 11) as f64 / (1u64 << 53) as f64);
+            same((u - 0.5) * 2.0 * 10f64.powf(-12.0 + 20.0 * w));
+        }
+    }
+
+    /// The formatter writes what `{}` writes: the same text for the edge
+    /// values and a million pseudo-random values below 1e8 in magnitude
+    /// (every quantity a crane produces); for any bit pattern, the same
+    /// number of digits, reading back to the same `f64`. Where two 17-digit
+    /// decimals are equally near, zmij's digits round the tie to even and
+    /// `std` up: there the last digit is one lower (counted, and both read
+    /// back). Among random values that is seen only above 7e8 in
+    /// magnitude; it also happens at exact binary fractions of 18
+    /// significant digits such as 2^-25 = 2.98023223876953125e-8.
+    #[test]
+    fn decimals_are_those_of_display() {
+        let digits = |s: &str| s.trim_start_matches('-').replace('.', "").trim_matches('0').len();
+        let mut ties = 0;
+        let mut check = |v: f64| {
+            let (fast, std) = (text(v), format!("{v}"));
+            if fast == std {
+                return;
+            }
+            assert!(v.is_finite(), "{fast} vs {std}");
+            assert_eq!(fast.parse::<f64>().unwrap(), v, "{fast} does not read back");
+            assert_eq!(digits(&fast), digits(&std), "{fast} vs {std}");
+            // The same text but for a last digit one lower (rounded to even).
+            let (f, s) = (fast.as_bytes(), std.as_bytes());
+            assert!(f.len() == s.len() && f[..f.len() - 1] == s[..s.len() - 1], "{fast} vs {std}");
+            assert_eq!(f[f.len() - 1] + 1, s[s.len() - 1], "{fast} vs {std}");
+            ties += 1;
         };
+        for v in edge_values() {
+            check(v);
+        }
+        let mut next = xorshift(0x2545_F491_4F6C_DD1D);
         let mut unit = || (next() >> 11) as f64 / (1u64 << 53) as f64;
         for _ in 0..1_000_000 {
             let (u, w) = (unit(), unit());
-            same((u - 0.5) * 2.0 * 10f64.powf(-12.0 + 20.0 * w));
+            let v = (u - 0.5) * 2.0 * 10f64.powf(-12.0 + 20.0 * w);
+            assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
         }
-        let digits = |s: &str| s.trim_start_matches('-').replace('.', "").trim_matches('0').len();
-        for _ in 0..500_000 {
-            let v = f64::from_bits(next());
-            let (fast, std) = (text(v), format!("{v}"));
-            if v.is_finite() {
-                assert_eq!(fast.parse::<f64>().unwrap(), v, "{fast} does not read back");
-                assert_eq!(digits(&fast), digits(&std), "{fast} vs {std}");
-            } else {
-                assert_eq!(fast, std);
-            }
+        let mut next = xorshift(0x1234_5678_9ABC_DEF1);
+        for _ in 0..1_000_000 {
+            check(f64::from_bits(next()));
         }
+        // Ties are rare: 263 among the 1.5 million values here (powers of
+        // two and their multiples, mostly).
+        assert!(ties < 1_000, "{ties} values differ from std");
+    }
+
+    /// The row's direct field list is the table's: the same value in every
+    /// column for a sample whose fields all differ.
+    #[test]
+    fn the_row_reads_the_columns_of_the_table() {
+        let mut next = xorshift(7);
+        let mut value = || (next() >> 11) as f64;
+        let s = Sample {
+            t: value(),
+            hoist_tension: value(),
+            luffing_tension: value(),
+            load: [value(), value(), value()],
+            sa_stroke: value(),
+            boom_angle_deg: value(),
+            hook_load: value(),
+            load_vz: value(),
+            sa_force: value(),
+            deck_support: value(),
+            height_above_deck: value(),
+            drum_speed: value(),
+            motor_torque: value(),
+            load_state: 2,
+            slew_bearing: [value(), value(), value(), value(), value(), value()],
+            foot_pin: [value(), value(), value(), value(), value(), value()],
+            deck_z: value(),
+        };
+        let direct = row_values(&s);
+        for (i, c) in COLUMNS.iter().enumerate() {
+            assert_eq!(direct[i].to_bits(), (c.value)(&s).to_bits(), "column {i} ({})", c.name);
+        }
+        // A row of the writer is the values of push_decimal joined by commas.
+        let mut out = Vec::new();
+        let mut w = CsvWriter::new(&mut out).unwrap();
+        w.row(&s).unwrap();
+        w.row(&Sample { t: f64::NAN, deck_z: -5e-324, foot_pin: [f64::MAX; 6], ..s }).unwrap();
+        w.finish().unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let rows: Vec<&str> = text.lines().skip(1).collect();
+        let joined = |s: &Sample| s.values().iter().map(|&v| super::tests::text(v)).collect::<Vec<_>>().join(",");
+        assert_eq!(rows, [joined(&s), joined(&Sample { t: f64::NAN, deck_z: -5e-324, foot_pin: [f64::MAX; 6], ..s })]);
+        assert!(text.ends_with('\n'));
     }
 
     #[test]
