@@ -974,7 +974,13 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m";
         ];
         for e in -1074..=1023 {
             let p = 2f64.powi(e);
-            values.extend([p, -p, p * 3.0, f64::from_bits(p.to_bits() + 1), f64::from_bits(p.to_bits() - 1)]);
+            values.extend([
+                p,
+                -p,
+                p * 3.0,
+                f64::from_bits(p.to_bits().wrapping_add(1)),
+                f64::from_bits(p.to_bits().wrapping_sub(1)),
+            ]);
         }
         for e in -324..=308 {
             let p = format!("1e{e}").parse::<f64>().unwrap();

@@ -112,15 +112,30 @@ static POW10: [(u64, u64); POW10_COUNT] = {
 
 /// floor(log10(2^bin_exp)) if regular, floor(log10(3/4 × 2^bin_exp)) if not.
 #[inline]
-fn dec_exp_of(bin_exp: i32, regular: bool) -> i32 {
-    (bin_exp * 315_653 - i32::from(!regular) * 131_072) >> 20
+const fn dec_exp_of(bin_exp: i32, regular: bool) -> i32 {
+    (bin_exp * 315_653 - (!regular as i32) * 131_072) >> 20
 }
 
 /// The shift that gives the scaled significand a fixed fractional part.
 #[inline]
-fn exp_shift(bin_exp: i32, dec_exp: i32) -> u32 {
+const fn exp_shift(bin_exp: i32, dec_exp: i32) -> u32 {
     ((bin_exp + ((-dec_exp * 217_707) >> 16) + 1) as u32).wrapping_add(EXTRA_SHIFT) & 0xff
 }
+
+/// For each biased exponent of a regular value (zmij's `ExpShiftTable`,
+/// with the decimal exponent beside the shift): the decimal exponent and
+/// the shift, one load in place of their arithmetic.
+static REGULAR_EXP: [(i16, u8); 2048] = {
+    let mut table = [(0, 0); 2048];
+    let mut raw_exp = 0;
+    while raw_exp < 2048 {
+        let bin_exp = raw_exp as i32 - EXP_OFFSET;
+        let dec_exp = dec_exp_of(bin_exp, true);
+        table[raw_exp] = (dec_exp as i16, exp_shift(bin_exp, dec_exp + 1) as u8);
+        raw_exp += 1;
+    }
+    table
+};
 
 #[inline]
 fn umul128_add_hi64(x: u64, y: u64, c: u64) -> u64 {
@@ -149,9 +164,14 @@ struct Decimal {
 /// exponent of an `f64` has one).
 #[inline]
 fn to_decimal(bin_sig: u64, raw_exp: i32, regular: bool) -> Option<Decimal> {
-    let bin_exp = raw_exp - EXP_OFFSET;
-    let dec_exp = dec_exp_of(bin_exp, regular);
-    let shift = exp_shift(bin_exp, dec_exp + 1);
+    let (dec_exp, shift) = if regular {
+        let &(dec_exp, shift) = REGULAR_EXP.get(raw_exp as usize)?;
+        (i32::from(dec_exp), u32::from(shift))
+    } else {
+        let bin_exp = raw_exp - EXP_OFFSET;
+        let dec_exp = dec_exp_of(bin_exp, false);
+        (dec_exp, exp_shift(bin_exp, dec_exp + 1))
+    };
     let index = usize::try_from(-dec_exp - 1 - POW10_FIRST).ok()?;
     let &(pow10_hi, pow10_lo) = POW10.get(index)?;
     let (p_hi, p_lo) = umul192_hi128(pow10_hi, pow10_lo, bin_sig << (shift & 63));
@@ -206,7 +226,7 @@ const ZEROS: u64 = 0x3030_3030_3030_3030;
 
 /// Writes `v` at the start of `cell` as `{}` would (the CSV's text: see
 /// the module), returns its length in bytes.
-#[inline]
+#[inline(always)]
 pub(super) fn write(cell: &mut [u8; CELL], v: f64) -> usize {
     let bits = v.to_bits();
     let raw_exp = ((bits >> SIG_BITS) & EXP_MASK) as i32;
