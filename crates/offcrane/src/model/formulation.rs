@@ -100,6 +100,7 @@ impl Workspace {
         let nt = crane.layout.tree;
         match f {
             Formulation::Trace => {
+                self.size_mass_matrix(nt);
                 trace::mass_matrix_and_bias(&crane.tree, &self.trace, crane.gravity, &mut self.a, &mut self.e);
                 for k in 0..nt {
                     self.b[k] = self.q_force[k] - self.e[k];
@@ -131,6 +132,7 @@ impl Workspace {
     pub(super) fn bias(&mut self, f: Formulation, crane: &Crane) {
         match f {
             Formulation::Trace => {
+                self.size_mass_matrix(crane.layout.tree);
                 trace::mass_matrix_and_bias(&crane.tree, &self.trace, crane.gravity, &mut self.a, &mut self.e)
             }
             Formulation::Recursive => recursive::inverse_dynamics(&crane.tree, &mut self.recursive, None, &mut self.e),
@@ -139,11 +141,21 @@ impl Workspace {
 
     /// The tree's mass matrix into `a`, after the kinematics.
     pub(super) fn mass_matrix(&mut self, f: Formulation, crane: &Crane) {
+        self.size_mass_matrix(crane.layout.tree);
         match f {
             Formulation::Recursive => recursive::mass_matrix(&crane.tree, &mut self.recursive, &mut self.a),
             Formulation::Trace => {
                 trace::mass_matrix_and_bias(&crane.tree, &self.trace, crane.gravity, &mut self.a, &mut self.e)
             }
+        }
+    }
+
+    /// Gives `a` its n × n storage (tree coordinates) when it has none: a
+    /// recursive run never needs it, and at 200 elements per member it
+    /// would be 1 400² numbers per run.
+    fn size_mass_matrix(&mut self, nt: usize) {
+        if self.a.nrows() != nt {
+            self.a = DMatrix::zeros(nt, nt);
         }
     }
 }

@@ -298,15 +298,8 @@ struct Workspace {
     inputs: [DriveState; 1],
     hoist: PointBuffers,
     luffing: PointBuffers,
-    /// W-method: the mass matrix, the stiff diagonal stiffness and damping,
-    /// γh and the factor of M + γhC + (γh)²K.
-    w_mass: DMatrix<f64>,
-    w_stiffness: DMatrix<f64>,
-    w_damping: DMatrix<f64>,
-    w_gamma_h: f64,
-    w_factor: Option<nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>>,
-    w_rhs: DVector<f64>,
-    w_gradient: DVector<f64>,
+    /// The W-method's prepared solve (`stiff.rs`).
+    w: stiff::StiffSolve,
 }
 
 /// How the hoist is driven, as far as the crane's build is concerned: a
@@ -833,13 +826,16 @@ impl CraneModel {
         }
         let layout = crane.layout;
         let tree_n = layout.tree;
+        let recursive = RecursiveCache::new(&crane.tree);
         let ws = Workspace {
             trace: TreeCache::new(&crane.tree),
-            recursive: RecursiveCache::new(&crane.tree),
+            w: stiff::StiffSolve::new(&crane, &recursive),
+            recursive,
             last: Evaluation::default(),
             last_y: vec![0.0; 2 * layout.n],
             last_valid: false,
-            a: DMatrix::zeros(tree_n, tree_n),
+            // Sized when first used (the trace formulation, the linearisation).
+            a: DMatrix::zeros(0, 0),
             b: DVector::zeros(tree_n),
             e: vec![0.0; tree_n],
             q_force: vec![0.0; layout.n],
@@ -847,13 +843,6 @@ impl CraneModel {
             inputs: [DriveState::default()],
             hoist: PointBuffers::new(&crane.hoist_rope, layout.n),
             luffing: PointBuffers::new(&crane.luffing_rope, layout.n),
-            w_mass: DMatrix::zeros(layout.n, layout.n),
-            w_stiffness: DMatrix::zeros(layout.n, layout.n),
-            w_damping: DMatrix::zeros(layout.n, layout.n),
-            w_gamma_h: 0.0,
-            w_factor: None,
-            w_rhs: DVector::zeros(layout.n),
-            w_gradient: DVector::zeros(layout.n),
         };
         let (base, vessel) = case.motions(crane.gravity())?;
         let mode = match case.load.start {

@@ -297,7 +297,7 @@ fn inverse3(m: &Matrix3<f64>) -> Matrix3<f64> {
 
 /// The adjugate and the determinant of a 3×3 matrix: adj(M)·M = det(M)·1.
 #[inline(always)]
-fn adjugate3(m: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
+pub(super) fn adjugate3(m: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
     let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
     // The rows of the adjugate are the cross products of the columns.
     let (r0, r1, r2) = (c1.cross(&c2), c2.cross(&c0), c0.cross(&c1));

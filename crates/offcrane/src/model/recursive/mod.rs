@@ -24,7 +24,9 @@
 //! - `crba`: the composite-rigid-body algorithm, [`mass_matrix`] (RBDA §6.2);
 //! - `rnea`: the recursive Newton–Euler algorithm, [`inverse_dynamics`] and
 //!   [`external_generalized_forces`] (RBDA §5.3);
-//! - `aba`: the articulated-body algorithm, [`articulated_body`] (RBDA §7.3).
+//! - `aba`: the articulated-body algorithm, [`articulated_body`] (RBDA §7.3);
+//! - `wsolve`: the same algorithm as a linear solve of A + D (D diagonal)
+//!   for the stiff integrator, [`ArticulatedSolve`].
 //!
 //! Conventions: spatial vectors in body coordinates, motion m = (ω, v) with
 //! v the velocity of the body point at the frame origin, force f = (n, f)
@@ -38,11 +40,13 @@ mod aba;
 mod crba;
 mod rnea;
 mod spatial;
+mod wsolve;
 
 pub use aba::articulated_body;
 pub use crba::mass_matrix;
 pub use rnea::{external_generalized_forces, inverse_dynamics};
 pub use spatial::{Force, Motion};
+pub use wsolve::ArticulatedSolve;
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
