@@ -59,6 +59,39 @@ fn rhs_flexible(c: &mut Criterion) {
     g.finish();
 }
 
+/// The stiff integrator's W-solve on the flexible crane with n elements in
+/// every member (3n + n + 3n + 5 coordinates), at LC-2's initial
+/// equilibrium with both ropes taut (the hoist rope paid out): one
+/// preparation (`w-prepare/n=…`: the stiff terms, the articulated inertia
+/// sweep, Z = A_D⁻¹G) and one solve (`w-solve/n=…`: the two sweeps and the
+/// Woodbury correction). Both should grow about linearly with n.
+fn w_solve(c: &mut Criterion) {
+    let mut g = c.benchmark_group("w-solve");
+    for n in [4, 16, 50, 200] {
+        let mut sc = lc2(true);
+        sc.case.structure = Discretization { pedestal: n, a_frame: n, boom: n };
+        let mut model = CraneModel::new(&sc).unwrap();
+        let mut y = model.initial_state().unwrap().y;
+        // The load 1 m lower: the hoist rope taut as well.
+        let load_z = model.layout().load + 2;
+        y[load_z] -= 1.0;
+        let gh = 0.4 * 1e-3;
+        assert_eq!(model.prepare_w(0.0, &y, gh), Some(true));
+        let b0: Vec<f64> = (0..y.len()).map(|i| ((i * 7919) % 101) as f64 / 101.0 - 0.5).collect();
+        let mut b = b0.clone();
+        g.bench_function(format!("w-prepare/n={n}"), |bch| {
+            bch.iter(|| model.prepare_w(black_box(0.0), black_box(&y), black_box(gh)))
+        });
+        g.bench_function(format!("w-solve/n={n}"), |bch| {
+            bch.iter(|| {
+                b.copy_from_slice(&b0);
+                model.solve_w(black_box(&mut b));
+            })
+        });
+    }
+    g.finish();
+}
+
 /// The model's evaluation without the accelerations on the flexible crane
 /// (n₁ = 4, n₃ = 3, n₄ = 7): forward pass, ropes, springs, shock absorber,
 /// load and deck. (The kernels themselves, the forward pass and the
@@ -188,5 +221,5 @@ fn frame_motion(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, rhs, rhs_flexible, recursive_parts, runs, frame_motion);
+criterion_group!(benches, rhs, rhs_flexible, w_solve, recursive_parts, runs, frame_motion);
 criterion_main!(benches);

@@ -1226,10 +1226,18 @@ impl OdeSystem for CraneModel {
 
     /// The structured W-solve (`model/stiff.rs`).
     fn prepare_w(&mut self, t: f64, y: &[f64], gamma_h: f64) -> Option<bool> {
+        #[cfg(test)]
+        if stiff::dense_w_solve() {
+            return self.dense_prepare_w(t, y, gamma_h);
+        }
         self.structured_prepare_w(t, y, gamma_h)
     }
 
     fn solve_w(&mut self, b: &mut [f64]) {
+        #[cfg(test)]
+        if stiff::dense_w_solve() {
+            return self.dense_solve_w(b);
+        }
         self.structured_solve_w(b)
     }
 

@@ -30,7 +30,7 @@
 //! are diagonals plus the ropes' rank-one terms: no mass-matrix product.
 //!
 //! The dense formation of W and its Cholesky factor, O(n³), is kept as the
-//! tests' oracle ([`CraneModel::dense_w_solve`], test builds only).
+//! tests' oracle (`dense_prepare_w`, `dense_solve_w`, test builds only).
 
 use nalgebra::{Matrix2, Vector2};
 
@@ -65,6 +65,9 @@ pub(super) struct StiffSolve {
     /// Scratch: r and y = A_D⁻¹r.
     r: Vec<f64>,
     y: Vec<f64>,
+    /// The dense oracle's factor of W, M, K and γh (test builds).
+    #[cfg(test)]
+    dense: Option<(nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, f64)>,
 }
 
 impl StiffSolve {
@@ -87,6 +90,8 @@ impl StiffSolve {
             woodbury: Matrix2::zeros(),
             r: vec![0.0; n],
             y: vec![0.0; n],
+            #[cfg(test)]
+            dense: None,
         }
     }
 
@@ -268,12 +273,10 @@ impl CraneModel {
     }
 
     /// The dense oracle of the tests: forms M (CRBA and the diagonal
-    /// masses), K and C as n × n matrices, W = M + γhC + (γh)²K, its
-    /// Cholesky factor, and solves (1 − γhJ) x = b in place by the block
-    /// elimination W x_v = M b_v − γh K b_q, x_q = b_q + γh x_v, in O(n³).
-    /// False if W is not positive definite.
+    /// masses), K and C as n × n matrices and the Cholesky factor of
+    /// W = M + γhC + (γh)²K, O(n³) (`Some(false)`: not positive definite).
     #[cfg(test)]
-    pub(super) fn dense_w_solve(&mut self, t: f64, y: &[f64], gamma_h: f64, b: &mut [f64]) -> bool {
+    pub(super) fn dense_prepare_w(&mut self, t: f64, y: &[f64], gamma_h: f64) -> Option<bool> {
         use nalgebra::{DMatrix, DVector};
         let lay = self.crane.layout;
         let (n, nt) = (lay.n, lay.tree);
@@ -290,7 +293,7 @@ impl CraneModel {
         if let Some(d) = lay.drum {
             m[(d, d)] = self.crane.motor.drum_inertia;
         }
-        let w = &self.ws.w;
+        let w = &mut self.ws.w;
         let mut k = DMatrix::from_diagonal(&DVector::from_column_slice(&w.k));
         let mut c = DMatrix::from_diagonal(&DVector::from_column_slice(&w.c));
         for r in 0..2 {
@@ -301,16 +304,49 @@ impl CraneModel {
             }
         }
         let wm = &m + &c * gamma_h + &k * (gamma_h * gamma_h);
-        let Some(factor) = wm.cholesky() else { return false };
+        let factor = wm.cholesky();
+        let ok = factor.is_some();
+        w.dense = factor.map(|f| (f, m, k, gamma_h));
+        Some(ok)
+    }
+
+    /// The dense oracle's solve of (1 − γhJ) x = b in place, by the block
+    /// elimination W x_v = M b_v − γh K b_q, x_q = b_q + γh x_v.
+    #[cfg(test)]
+    pub(super) fn dense_solve_w(&mut self, b: &mut [f64]) {
+        use nalgebra::DVector;
+        let n = self.crane.layout.n;
+        let Some((factor, m, k, gh)) = &self.ws.w.dense else {
+            b.iter_mut().for_each(|v| *v = f64::NAN);
+            return;
+        };
         let (bq, bv) = b.split_at_mut(n);
-        let rhs = &m * DVector::from_column_slice(bv) - &k * DVector::from_column_slice(bq) * gamma_h;
+        let rhs = m * DVector::from_column_slice(bv) - k * DVector::from_column_slice(bq) * *gh;
         let xv = factor.solve(&rhs);
         for i in 0..n {
             bv[i] = xv[i];
-            bq[i] += gamma_h * xv[i];
+            bq[i] += gh * xv[i];
         }
-        true
     }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Test builds: the runs of this thread use the dense oracle for their
+    /// W-solves ([`use_dense_w_solve`]).
+    static DENSE_W: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Test builds: whether this thread's runs use the dense oracle.
+#[cfg(test)]
+pub(super) fn dense_w_solve() -> bool {
+    DENSE_W.with(|d| d.get())
+}
+
+/// Test builds: makes this thread's runs use the dense oracle (or not).
+#[cfg(test)]
+pub(crate) fn use_dense_w_solve(on: bool) {
+    DENSE_W.with(|d| d.set(on));
 }
 
 /// Σ aᵢbᵢ.
@@ -369,7 +405,8 @@ mod tests {
                     y[lay.load + 2] += if trial % 2 == 0 { -2.0 } else { 5.0 };
                     let b: Vec<f64> = (0..2 * n).map(|_| rng.next()).collect();
                     let mut dense = b.clone();
-                    assert!(model.dense_w_solve(0.5, &y, gh, &mut dense), "{file}: dense W not positive definite");
+                    assert_eq!(model.dense_prepare_w(0.5, &y, gh), Some(true), "{file}: dense W not positive definite");
+                    model.dense_solve_w(&mut dense);
                     let taut = model.ws.w.taut;
                     let mut fast = b.clone();
                     assert_eq!(model.prepare_w(0.5, &y, gh), Some(true));
@@ -392,5 +429,33 @@ mod tests {
         assert!(patterns.iter().any(|p| !p.1) && patterns.iter().any(|p| p.1));
         assert!(patterns.iter().any(|p| p.2 && p.0[1]));
         assert!(patterns.iter().any(|p| p.3 && p.0[1]));
+    }
+
+    /// LC-2 on the flexible crane (4/3/7, 12 s, rtol 1e-4) with the
+    /// structured W-solve and with the dense oracle: the two solves differ
+    /// by rounding only (the test above), which moves the adaptive steps
+    /// by rounding too, so the summaries agree far within the run's
+    /// tolerance; the bound is the case's rtol, 1e-4, relative.
+    #[test]
+    fn lc2_flexible_runs_the_same_with_the_dense_w_solve() {
+        let sc = example("lc2-flexible.toml");
+        let rtol = 1e-4;
+        let fast = crate::simulate::run(&sc, &mut |_| {}).unwrap().summary;
+        use_dense_w_solve(true);
+        let dense = crate::simulate::run(&sc, &mut |_| {}).unwrap().summary;
+        use_dense_w_solve(false);
+        let pairs = [
+            ("hoist", fast.hoist_tension_max_N, dense.hoist_tension_max_N),
+            ("luffing", fast.luffing_tension_max_N, dense.luffing_tension_max_N),
+            ("hook load", fast.hook_load_max_N, dense.hook_load_max_N),
+            ("stroke", fast.sa_stroke_max_m.unwrap(), dense.sa_stroke_max_m.unwrap()),
+            ("lift-off", fast.lift_off_t_s.unwrap(), dense.lift_off_t_s.unwrap()),
+            ("load z at end", fast.load_z_end_m, dense.load_z_end_m),
+        ];
+        for (what, a, b) in pairs {
+            let rel = (a - b).abs() / b.abs();
+            eprintln!("{what}: {a} against {b} (dense), relative {rel:e}");
+            assert!(rel <= rtol, "{what}: {a} against {b}");
+        }
     }
 }

@@ -515,10 +515,12 @@ fn off_lead(vessel: &RigidMotion, load: &Load, tip: &Vector3<f64>, under_tip: bo
 }
 
 /// Most segments a member may have with the recursive formulation. The
-/// beam tests converge far below it; the stiff integrator's dense W-solve
-/// grows as n³ with the 3·n coordinates a member brings, and 50 segments in
-/// every member (355 coordinates) run LC-2 in about 6 s (BENCHMARKS.md).
-pub const MAX_ELEMENTS: i64 = 50;
+/// beam tests converge far below it; the stiff integrator's W-solve grows
+/// about linearly with the 3·n coordinates a member brings (the structured
+/// solve of `model/stiff.rs`), and 200 segments in every member (1 405
+/// coordinates) run LC-2's 12 s in well under a minute (BENCHMARKS.md,
+/// issue 24 point 4; `docs/model.md`'s convergence study).
+pub const MAX_ELEMENTS: i64 = 200;
 /// Most segments a member may have with the trace formulation, whose cost
 /// grows much faster: 20 in every member run LC-2 in about 14 s.
 pub const MAX_ELEMENTS_TRACE: i64 = 20;

@@ -218,8 +218,8 @@ fn issue_7_more_elements_than_the_maximum_are_refused() {
     let trace = |t: &str| t.replace("[run]", "[run]\nformulation = \"trace\"");
     let boom = |t: &str, n: usize| t.replace("boom_elements = 7", &format!("boom_elements = {n}"));
     for (what, case, ok) in [
-        ("50, recursive", boom(&text, 50), true),
-        ("51, recursive", boom(&text, 51), false),
+        ("200, recursive", boom(&text, 200), true),
+        ("201, recursive", boom(&text, 201), false),
         ("20, trace", trace(&boom(&text, 20)), true),
         ("21, trace", trace(&boom(&text, 21)), false),
     ] {
