@@ -24,10 +24,12 @@
 //! W⁻¹r = y − Z (1 + ΛGᵀZ)⁻¹ΛGᵀy with y = A_D⁻¹r, which holds for any
 //! αᵣ ≥ 0 (check: W(y − Zw) = r + G(ΛGᵀy − (1 + ΛGᵀZ)w) = r).
 //!
-//! The right-hand side without M. Since M = W − D − Σᵣ αᵣ gᵣgᵣᵀ,
-//! W x_v = W b_v − (γhC + (γh)²K) b_v − γhK b_q, that is
-//! x_v = b_v − W⁻¹ r with r = γh·(C b_v + K (b_q + γh b_v)), where K and C
-//! are diagonals plus the ropes' rank-one terms: no mass-matrix product.
+//! The right-hand side M b_v − γh K b_q: M b_v by the Newton–Euler passes
+//! with no velocities over the tree ([`recursive::ArticulatedSolve::mass_times`]),
+//! K b_q as its diagonal plus the ropes' rank-one terms. (The identity
+//! x_v = b_v − W⁻¹γh(C b_v + K(b_q + γh b_v)), which needs no M, cancels:
+//! a stiff mode's x_v is b_v/(γhω)², its error ε|b_v|; at 90 elements per
+//! member that stalled LC-2's steps at the hoist rope's taut event.)
 //!
 //! The dense formation of W and its Cholesky factor, O(n³), is kept as the
 //! tests' oracle (`dense_prepare_w`, `dense_solve_w`, test builds only).
@@ -65,9 +67,10 @@ pub(super) struct StiffSolve {
     /// Scratch: r and y = A_D⁻¹r.
     r: Vec<f64>,
     y: Vec<f64>,
-    /// The dense oracle's factor of W, M, K and γh (test builds).
-    #[cfg(test)]
-    dense: Option<(nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, f64)>,
+    /// The dense factor of W, M, K and γh: the tests' oracle, and the
+    /// fallback of a step whose articulated factorisation fails.
+    dense:
+        Option<(nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, f64)>,
 }
 
 impl StiffSolve {
@@ -90,7 +93,6 @@ impl StiffSolve {
             woodbury: Matrix2::zeros(),
             r: vec![0.0; n],
             y: vec![0.0; n],
-            #[cfg(test)]
             dense: None,
         }
     }
@@ -179,6 +181,7 @@ impl CraneModel {
         let drum_inertia = self.crane.motor.drum_inertia;
         let Workspace { recursive: rc, w, .. } = &mut self.ws;
         w.ready = false;
+        w.dense = None;
         let g2 = gamma_h * gamma_h;
         for i in 0..n {
             w.armature[i] = gamma_h * w.c[i] + g2 * w.k[i];
@@ -192,7 +195,10 @@ impl CraneModel {
             w.outside_inv[i] = 1.0 / d;
         }
         if !w.tree.prepare(rc, &w.armature[..nt]) {
-            return Some(false);
+            // The articulated sweep lost positive definiteness to rounding
+            // (seen at 90+ elements per member at LC-2's taut event): this
+            // step takes the dense factorisation instead, O(n³).
+            return self.dense_prepare_w(t, y, gamma_h);
         }
         let mut alpha = Vector2::zeros();
         let mut gz = Matrix2::zeros();
@@ -221,11 +227,17 @@ impl CraneModel {
         Some(true)
     }
 
-    /// Solves (1 − γhJ) x = b in place: r = γh·(C b_v + K (b_q + γh b_v)),
-    /// x_v = b_v − W⁻¹r, x_q = b_q + γh x_v, in O(n) without allocating.
+    /// Solves (1 − γhJ) x = b in place: W x_v = M b_v − γh K b_q (M b_v by
+    /// the Newton–Euler passes over the tree), x_q = b_q + γh x_v, in O(n)
+    /// without allocating.
     pub(super) fn structured_solve_w(&mut self, b: &mut [f64]) {
         let lay = self.crane.layout;
         let (n, nt) = (lay.n, lay.tree);
+        let load_mass = self.given.load_mass;
+        let drum_inertia = self.crane.motor.drum_inertia;
+        if self.ws.w.dense.is_some() {
+            return self.dense_solve_w(b);
+        }
         let w = &mut self.ws.w;
         if !w.ready {
             b.iter_mut().for_each(|v| *v = f64::NAN);
@@ -233,21 +245,21 @@ impl CraneModel {
         }
         let gh = w.gamma_h;
         let (bq, bv) = b.split_at_mut(n);
+        w.tree.mass_times(&bv[..nt], &mut w.r[..nt]);
+        for i in nt..n {
+            let m = if Some(i) == lay.drum { drum_inertia } else { load_mass };
+            w.r[i] = m * bv[i];
+        }
         for i in 0..n {
-            w.r[i] = gh * (w.c[i] * bv[i] + w.k[i] * (bq[i] + gh * bv[i]));
+            w.r[i] -= gh * w.k[i] * bq[i];
         }
         for r in 0..2 {
-            if !w.taut[r] {
-                continue;
-            }
-            let g = &w.g[r];
-            let mut s = 0.0;
-            for i in 0..n {
-                s += g[i] * (w.rope_c[r] * bv[i] + w.rope_k[r] * (bq[i] + gh * bv[i]));
-            }
-            let s = gh * s;
-            for i in 0..n {
-                w.r[i] += s * g[i];
+            if w.taut[r] {
+                let s = gh * w.rope_k[r] * dot(&w.g[r], bq);
+                let g = &w.g[r];
+                for i in 0..n {
+                    w.r[i] -= s * g[i];
+                }
             }
         }
         StiffSolve::solve_ad(&mut w.tree, &w.outside_inv, nt, &w.r, &mut w.y);
@@ -267,15 +279,15 @@ impl CraneModel {
             }
         }
         for i in 0..n {
-            bv[i] -= w.y[i];
+            bv[i] = w.y[i];
             bq[i] += gh * bv[i];
         }
     }
 
-    /// The dense oracle of the tests: forms M (CRBA and the diagonal
+    /// The dense oracle of the tests (and the fallback of a failed
+    /// articulated factorisation): forms M (CRBA and the diagonal
     /// masses), K and C as n × n matrices and the Cholesky factor of
     /// W = M + γhC + (γh)²K, O(n³) (`Some(false)`: not positive definite).
-    #[cfg(test)]
     pub(super) fn dense_prepare_w(&mut self, t: f64, y: &[f64], gamma_h: f64) -> Option<bool> {
         use nalgebra::{DMatrix, DVector};
         let lay = self.crane.layout;
@@ -312,7 +324,6 @@ impl CraneModel {
 
     /// The dense oracle's solve of (1 − γhJ) x = b in place, by the block
     /// elimination W x_v = M b_v − γh K b_q, x_q = b_q + γh x_v.
-    #[cfg(test)]
     pub(super) fn dense_solve_w(&mut self, b: &mut [f64]) {
         use nalgebra::DVector;
         let n = self.crane.layout.n;

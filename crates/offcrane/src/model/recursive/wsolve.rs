@@ -52,7 +52,9 @@ pub struct ArticulatedSolve {
     /// the prepared configuration.
     rot: Vec<Matrix3<f64>>,
     pos: Vec<Vector3<f64>>,
-    /// Articulated inertias (the backward sweep's scratch).
+    /// The bodies' spatial inertias, and the articulated inertias (the
+    /// backward sweep's scratch).
+    body_inertia: Vec<Matrix6<f64>>,
     inertia: Vec<Matrix6<f64>>,
     /// Single steps: U = IᴬS and 1/D, D = SᵀU + d.
     u: Vec<Vector6<f64>>,
@@ -111,6 +113,7 @@ impl ArticulatedSolve {
             axis: c.axis.iter().map(six).collect(),
             rot: vec![Matrix3::identity(); nb],
             pos: vec![Vector3::zeros(); nb],
+            body_inertia: c.spatial_inertia.clone(),
             inertia: vec![Matrix6::zeros(); nb],
             u: vec![Vector6::zeros(); nb],
             d_inv: vec![0.0; nb],
@@ -133,7 +136,7 @@ impl ArticulatedSolve {
         let nb = self.steps.len();
         for b in 0..nb {
             if self.steps[b] != Step::Inner {
-                self.inertia[b] = c.spatial_inertia[b];
+                self.inertia[b] = self.body_inertia[b];
             }
         }
         for b in (0..nb).rev() {
@@ -192,6 +195,62 @@ impl ArticulatedSolve {
             }
         }
         true
+    }
+
+    /// τ = A v over the tree's coordinates at the prepared configuration
+    /// (v in the coordinates' units, τ in N·m or N): the Newton–Euler
+    /// passes with no velocity, gravity or base motion, a = X a_parent + S v
+    /// and f = I a from the root, τ = Sᵀf and f_parent += X*ᵀf from the
+    /// leaves (a spherical group's massless frames carry no force and no
+    /// translation, so the group's last body stands for them). Allocates
+    /// nothing.
+    pub fn mass_times(&mut self, v: &[f64], tau: &mut [f64]) {
+        let nb = self.steps.len();
+        for b in 0..nb {
+            let step = self.steps[b];
+            if step == Step::Inner {
+                continue;
+            }
+            let pacc = self.parent[b].map_or(Vector6::zeros(), |pb| self.acc[pb]);
+            let mut a = motion_to_child6(&self.rot[b], &self.pos[b], &pacc);
+            match step {
+                Step::Single => {
+                    if let Some(k) = self.coordinate[b] {
+                        a += self.axis[b] * v[k];
+                    }
+                }
+                Step::Spherical { coordinates: k, .. } => {
+                    let w = self.s3[b] * Vector3::new(v[k[0]], v[k[1]], v[k[2]]);
+                    a[0] += w.x;
+                    a[1] += w.y;
+                    a[2] += w.z;
+                }
+                Step::Inner => {}
+            }
+            self.acc[b] = a;
+            self.bias[b] = self.body_inertia[b] * a;
+        }
+        for b in (0..nb).rev() {
+            let f = self.bias[b];
+            match self.steps[b] {
+                Step::Inner => continue,
+                Step::Single => {
+                    if let Some(k) = self.coordinate[b] {
+                        tau[k] = self.axis[b].dot(&f);
+                    }
+                }
+                Step::Spherical { coordinates: k, .. } => {
+                    let t3 = self.s3[b].tr_mul(&Vector3::new(f[0], f[1], f[2]));
+                    for j in 0..3 {
+                        tau[k[j]] = t3[j];
+                    }
+                }
+            }
+            if let Some(pb) = self.parent[b] {
+                let up = force_to_parent6(&self.rot[b], &self.pos[b], &f);
+                self.bias[pb] += up;
+            }
+        }
     }
 
     /// x = (A + D)⁻¹ τ over the tree's coordinates, after a successful
@@ -299,6 +358,18 @@ mod tests {
             let tau: Vec<f64> = (0..n).map(|_| 1e4 * rng.next()).collect();
             let mut x = vec![0.0; n];
             solve.solve(&tau, &mut x);
+            // A v by the Newton–Euler passes against CRBA's A (D taken off).
+            let mut av = vec![0.0; n];
+            solve.mass_times(&tau, &mut av);
+            let mut a0 = a.clone();
+            for k in 0..n {
+                a0[(k, k)] -= d[k];
+            }
+            let av_dense = &a0 * DVector::from_column_slice(&tau);
+            let av_size = av_dense.amax();
+            for k in 0..n {
+                assert!((av[k] - av_dense[k]).abs() <= 1e-12 * av_size, "(Av){k}: {} against {}", av[k], av_dense[k]);
+            }
             let expected = a.cholesky().expect("positive definite").solve(&DVector::from_column_slice(&tau));
             let size = expected.amax();
             for k in 0..n {
