@@ -36,6 +36,9 @@
 
 use nalgebra::{Matrix2, Vector2};
 
+/// The dense W-solve's factor of W, M, K and γh.
+type DenseW = (nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, f64);
+
 use super::*;
 
 /// The prepared W-solve: the stiff diagonals, the tree's articulated
@@ -69,8 +72,7 @@ pub(super) struct StiffSolve {
     y: Vec<f64>,
     /// The dense factor of W, M, K and γh: the tests' oracle, and the
     /// fallback of a step whose articulated factorisation fails.
-    dense:
-        Option<(nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>, nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>, f64)>,
+    dense: Option<DenseW>,
 }
 
 impl StiffSolve {
@@ -189,7 +191,7 @@ impl CraneModel {
         for i in nt..n {
             let m = if Some(i) == lay.drum { drum_inertia } else { load_mass };
             let d = m + w.armature[i];
-            if !(d > 0.0) {
+            if d.is_nan() || d <= 0.0 {
                 return Some(false);
             }
             w.outside_inv[i] = 1.0 / d;
@@ -278,8 +280,8 @@ impl CraneModel {
                 }
             }
         }
+        bv.copy_from_slice(&w.y);
         for i in 0..n {
-            bv[i] = w.y[i];
             bq[i] += gh * bv[i];
         }
     }

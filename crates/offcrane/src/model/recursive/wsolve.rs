@@ -151,7 +151,8 @@ impl ArticulatedSolve {
                             let s = self.axis[b];
                             let u = ia * s;
                             let d = s.dot(&u) + armature[k];
-                            if !(d > 0.0) {
+                            // D ≤ 0 or NaN: not positive definite.
+                            if d.is_nan() || d <= 0.0 {
                                 return false;
                             }
                             self.u[b] = u;
