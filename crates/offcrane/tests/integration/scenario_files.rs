@@ -1176,7 +1176,7 @@ const BAD_INPUTS: &[BadInput] = &[
     ("lc2.toml", "case.run.atol", "1e-300", &["between 1e-14 and 1"]),
     ("lc2.toml", "case.run.output_interval_s", "1e-9", &["between 1e-6 and 1e5 s"]),
     ("lc2.toml", "case.run.output_interval_s", "13.0", &["must not exceed t_end_s"]),
-    ("lc2.toml", "case.structure.boom_elements", "51", &["whole number from 0 (rigid) to 50"]),
+    ("lc2.toml", "case.structure.boom_elements", "201", &["whole number from 0 (rigid) to 200"]),
     ("lc2.toml", "case.vessel.rest_position_m", "[22.0, 0.0, -2e4]", &["component 3 (z)"]),
     ("lc2.toml", "case.vessel.velocity_m_s", "[0.0, 100.0, 0.0]", &["between -50 and 50 m/s"]),
     ("lc2.toml", "case.vessel.heave[0].amplitude_m", "1e3", &["between -100 and 100 m"]),
