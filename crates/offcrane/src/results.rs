@@ -248,9 +248,8 @@ impl Sample {
 /// decimal that reads back as the same `f64`, in positional notation
 /// without an exponent ("1", "0.00001234", "-0", "NaN", "inf"). The digits
 /// are [`zmij`]'s (Schubfach, the shortest round-trip digits, as `{}`
-/// yields them), from a port of its core that writes them straight into
-/// their place (`results/decimal.rs`), several times faster than `{}`
-/// through `std::fmt`. Where two shortest decimals are equally near the
+/// yields them), laid out in a fixed cell (`results/decimal.rs`), several
+/// times faster than `{}` through `std::fmt`. Where two shortest decimals are equally near the
 /// value (a 17-digit tie: among random values seen only above 7e8 in
 /// magnitude, and at some exact binary fractions such as 2^-25), zmij
 /// rounds to even where `std` rounds up: both read back to the same `f64`.
