@@ -4,7 +4,7 @@
 //! spherical step ([`articulated_body`]). Which bodies form such groups is
 //! planned once per tree ([`plan_steps`]).
 
-use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3};
+use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::model::bodies::{JointKind, Tree, Variable};
 
@@ -126,8 +126,10 @@ impl<'a> Rotation<'a> {
 /// before the joint. Its massless middle frames need no step of their own.
 pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &mut [f64]) {
     let bodies = tree.bodies();
+    // Bodies of prescribed motion (the base's welded pedestal, the slewing
+    // part of a rigid crane) need no articulated inertia: nothing reads it.
     for b in 0..bodies.len() {
-        if c.steps[b] == Step::Inner {
+        if c.steps[b] == Step::Inner || c.prescribed[b] {
             continue;
         }
         c.art_inertia[b] = c.spatial_inertia[b];
@@ -141,6 +143,9 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
         c.art_bias[b] = six_f(&bias);
     }
     for (b, body) in bodies.iter().enumerate().rev() {
+        if c.prescribed[b] {
+            continue;
+        }
         match c.steps[b] {
             Step::Inner => {}
             Step::Single => single_backward(body, b, c, tau),
@@ -177,43 +182,57 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
 /// the articulated inertia and bias across the joint and add them to the
 /// parent's.
 fn single_backward(body: &crate::model::bodies::Body, b: usize, c: &mut RecursiveCache, tau: &[f64]) {
-    if body.parent.is_none() && body.joint.variable == Variable::None {
-        return; // a root welded to the base passes nothing on
-    }
-    // Velocity-product (and prescribed) acceleration of the joint.
-    let mut cb = six(&c.vp[b]);
-    if let Variable::Input(_) = body.joint.variable {
-        cb += six(&c.axis[b]) * c.input_acc[b];
-    }
+    // The parent that takes this body's articulated inertia and bias: none
+    // for a root, nor for a parent of prescribed motion (which reads neither).
+    let parent = body.parent.filter(|&pb| !c.prescribed[pb]);
     let ia = &c.art_inertia[b];
-    let pa = c.art_bias[b];
-    let (i_pass, p_pass) = if let Variable::Coordinate(k) = body.joint.variable {
+    let pa = &c.art_bias[b];
+    if let Variable::Coordinate(k) = body.joint.variable {
         // Axis-aligned S: U = Iᴬ S is a column, D = Sᵀ Iᴬ S a diagonal entry.
         let (u, d, uu) = match axis_component(&body.joint.kind).filter(|(_, sg)| sg.abs() == 1.0) {
             Some((j, sign)) => (ia.column(j) * sign, ia[(j, j)], tau[k] - sign * pa[j]),
             None => {
                 let s = six(&c.axis[b]);
                 let u = ia * s;
-                (u, s.dot(&u), tau[k] - s.dot(&pa))
+                (u, s.dot(&u), tau[k] - s.dot(pa))
             }
         };
-        let u_d = u / d;
-        let i_pass = ia - u_d * u.transpose();
         c.art_u[b] = u;
         c.art_d[b] = d;
         c.art_tau[b] = uu;
-        (i_pass, pa + i_pass * cb + u_d * uu)
-    } else if body.joint.kind == JointKind::Fixed {
-        (*ia, pa) // no joint motion: no velocity-product term
+        let Some(pb) = parent else { return };
+        let ia = &c.art_inertia[b];
+        let u_d = u / d;
+        let i_pass = ia - u_d * u.transpose();
+        // Velocity-product acceleration of the joint.
+        let cb = six(&c.vp[b]);
+        let p_pass = c.art_bias[b] + i_pass * cb + u_d * uu;
+        pass_to_parent(c, b, pb, &i_pass, &p_pass);
     } else {
-        (*ia, pa + ia * cb)
-    };
-    if let Some(pb) = body.parent {
-        let moved = inertia_to_parent(Rotation::of(c, b), &c.joint_pos[b], &i_pass);
-        c.art_inertia[pb] += moved;
-        let up = force_to_parent(&c.joint_rot[b], &c.joint_pos[b], &force_of(&p_pass));
-        c.art_bias[pb] += six_f(&up);
+        let Some(pb) = parent else { return };
+        let p_pass = if body.joint.kind == JointKind::Fixed {
+            *pa // no joint motion: no velocity-product term
+        } else {
+            // Velocity-product (and prescribed) acceleration of the joint.
+            let mut cb = six(&c.vp[b]);
+            if let Variable::Input(_) = body.joint.variable {
+                cb += six(&c.axis[b]) * c.input_acc[b];
+            }
+            pa + ia * cb
+        };
+        let i_pass = *ia;
+        pass_to_parent(c, b, pb, &i_pass, &p_pass);
     }
+}
+
+/// Adds body `b`'s articulated inertia `i_pass` and bias `p_pass`, as its
+/// joint passes them on, to those of its parent `pb`.
+#[inline(always)]
+fn pass_to_parent(c: &mut RecursiveCache, b: usize, pb: usize, i_pass: &Matrix6<f64>, p_pass: &Vector6<f64>) {
+    let moved = inertia_to_parent(Rotation::of(c, b), &c.joint_pos[b], i_pass);
+    c.art_inertia[pb] += moved;
+    let up = force_to_parent(&c.joint_rot[b], &c.joint_pos[b], &force_of(p_pass));
+    c.art_bias[pb] += six_f(&up);
 }
 
 /// The backward step of a spherical group `[first, mid, last]` with the
@@ -235,10 +254,7 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     // A⁻¹ = adj(A)/det(A), with the division kept off the chain of
     // products that leads to the parent's inertia: BᵀA⁻¹B = (Bᵀ adj(A) B)/det.
     let (adj, det) = adjugate3(&a);
-    let bt_adj = bm.tr_mul(&adj);
     let inv_det = if det == 0.0 { f64::NAN } else { 1.0 / det };
-    let c_pass = cm - (bt_adj * bm) * inv_det;
-    let bt_ainv = bt_adj * inv_det;
     let a_inv = adj * inv_det;
     let pa = &c.art_bias[last];
     let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
@@ -250,13 +266,17 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     let sum = g0 + g1 + g2;
     let vl = &c.vel[last];
     let vp = Motion { w: vl.w.cross(&sum) + g0.cross(&g1) + (g0 + g1).cross(&g2), v: vl.v.cross(&sum) };
-    let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * vp.v;
     let r = match (c.joint_turn[mid], c.joint_turn[last]) {
         (Some(t1), Some(t2)) => t2.right_of(&t1.right_of(&c.joint_rot[first])),
         _ => c.joint_rot[first] * r1 * r2,
     };
     c.spherical[last] = SphericalTerms { a_inv, b: bm, w0, s_inv, rot: r, vp };
-    if let Some(pb) = tree.bodies()[first].parent {
+    // A parent of prescribed motion reads no articulated inertia nor bias.
+    if let Some(pb) = tree.bodies()[first].parent.filter(|&pb| !c.prescribed[pb]) {
+        let bt_adj = bm.tr_mul(&adj);
+        let c_pass = cm - (bt_adj * bm) * inv_det;
+        let bt_ainv = bt_adj * inv_det;
+        let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * vp.v;
         let p = c.joint_pos[first];
         add_force_inertia_to_parent(Rotation::Matrix(&r), &p, &c_pass, &mut c.art_inertia[pb]);
         let up = force_to_parent(&r, &p, &Force { n: mu, f: f_pass });

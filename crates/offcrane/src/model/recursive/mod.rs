@@ -96,6 +96,12 @@ pub struct RecursiveCache {
     /// of the spherical groups (kept at the group's last body).
     steps: Vec<Step>,
     spherical: Vec<SphericalTerms>,
+    /// Whether a body's motion is prescribed: no coordinate on its joint or
+    /// on any joint between it and the base. Such a body's articulated
+    /// inertia and bias are never read (its acceleration follows from its
+    /// parent's and its joint's alone), so the articulated-body algorithm
+    /// forms and passes none there.
+    prescribed: Vec<bool>,
     /// Each joint's constant placement split into its rotation (`None`:
     /// the identity) and translation, for [`joint_transform`](spatial::joint_transform).
     placement_rot: Vec<Option<Matrix3<f64>>>,
@@ -108,6 +114,18 @@ pub struct RecursiveCache {
     base_vel: Motion,
     /// Base acceleration with gravity as an upward acceleration.
     base_acc: Motion,
+}
+
+/// Whether each body's motion is prescribed (see [`RecursiveCache`]):
+/// parents come before their children, so one pass suffices.
+fn prescribed_bodies(tree: &Tree) -> Vec<bool> {
+    let mut prescribed: Vec<bool> = Vec::with_capacity(tree.bodies().len());
+    for body in tree.bodies() {
+        let own = !matches!(body.joint.variable, Variable::Coordinate(_));
+        let above = body.parent.is_none_or(|pb| prescribed[pb]);
+        prescribed.push(own && above);
+    }
+    prescribed
 }
 
 fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
@@ -142,6 +160,7 @@ impl RecursiveCache {
             art_d: vec![0.0; nb],
             art_tau: vec![0.0; nb],
             steps: plan_steps(tree),
+            prescribed: prescribed_bodies(tree),
             spherical: vec![SphericalTerms::default(); nb],
             placement_rot: tree
                 .bodies()
