@@ -259,49 +259,62 @@ pub fn forward(
     let g = Vector3::new(0.0, 0.0, gravity);
     c.base_acc = Motion { w: r.tr_mul(&alpha), v: r.tr_mul(&(pdd - w.cross(&pd) + g)) };
 
-    for (b, body) in tree.bodies().iter().enumerate() {
+    let bodies = tree.bodies();
+    let nb = bodies.len();
+    // The per-body storage as slices of the tree's length: no bounds checks
+    // on the body index in the loop.
+    let (placement_rot, placement_pos, at_origin) =
+        (&c.placement_rot[..nb], &c.placement_pos[..nb], &c.at_origin[..nb]);
+    let (axis, steps) = (&c.axis[..nb], &c.steps[..nb]);
+    let (world_rot, world_pos, vel, vp) =
+        (&mut c.world_rot[..nb], &mut c.world_pos[..nb], &mut c.vel[..nb], &mut c.vp[..nb]);
+    let (joint_rot, joint_pos, joint_turn) = (&mut c.joint_rot[..nb], &mut c.joint_pos[..nb], &mut c.joint_turn[..nb]);
+    let (rate, input_acc, external) = (&mut c.rate[..nb], &mut c.input_acc[..nb], &mut c.external[..nb]);
+    for (b, body) in bodies.iter().enumerate() {
         let (s, sd, sdd) = match body.joint.variable {
             Variable::None => (0.0, 0.0, 0.0),
             Variable::Coordinate(k) => (q[k], qd[k], 0.0),
             Variable::Input(i) => (inputs[i].position, inputs[i].speed, inputs[i].acceleration),
         };
         let (prot, ppos, pvel) = match body.parent {
-            Some(pb) => (c.world_rot[pb], c.world_pos[pb], c.vel[pb]),
-            None => (c.base_rot, c.base_pos, c.base_vel),
+            Some(pb) => (&world_rot[pb], &world_pos[pb], &vel[pb]),
+            None => (&c.base_rot, &c.base_pos, &c.base_vel),
         };
-        let (jr, jp, v) = match (c.placement_rot[b].is_some(), body.joint.kind) {
+        let (jr, jp, v, wr) = match (placement_rot[b].is_some(), body.joint.kind) {
             // A rotation about a body axis: only two columns mix.
             (false, JointKind::Revolute { axis, sign }) => {
                 let turn = Turn::new(axis, sign * s);
-                let jp = c.placement_pos[b];
-                c.joint_turn[b] = Some(turn);
-                c.world_rot[b] = turn.right_of(&prot);
-                let shifted = if c.at_origin[b] { pvel.v } else { pvel.v - jp.cross(&pvel.w) };
+                let jp = placement_pos[b];
+                joint_turn[b] = Some(turn);
+                let wr = turn.right_of(prot);
+                let shifted = if at_origin[b] { pvel.v } else { pvel.v - jp.cross(&pvel.w) };
                 let v = Motion { w: turn.tr_apply(&pvel.w), v: turn.tr_apply(&shifted) };
-                (turn.matrix(), jp, v)
+                (turn.matrix(), jp, v, wr)
             }
             _ => {
-                let (jr, jp) = joint_transform(c.placement_rot[b].as_ref(), &c.placement_pos[b], &body.joint.kind, s);
-                c.joint_turn[b] = None;
-                c.world_rot[b] = prot * jr;
-                (jr, jp, motion_to_child(&jr, &jp, &pvel))
+                let (jr, jp) = joint_transform(placement_rot[b].as_ref(), &placement_pos[b], &body.joint.kind, s);
+                joint_turn[b] = None;
+                let wr = prot * jr;
+                let v = motion_to_child(&jr, &jp, pvel);
+                (jr, jp, v, wr)
             }
         };
-        c.world_pos[b] = if c.at_origin[b] { ppos } else { ppos + prot * jp };
-        let axis = c.axis[b];
-        let joint_vel = axis.scale(sd);
+        let wp = if at_origin[b] { *ppos } else { ppos + prot * jp };
+        let joint_vel = axis[b].scale(sd);
         let v = v.add(&joint_vel);
-        if c.steps[b] == Step::Single {
+        if steps[b] == Step::Single {
             // Groups form theirs in the articulated-body step, and the
             // Newton–Euler pass computes its own.
-            c.vp[b] = v.cross(&joint_vel);
+            vp[b] = v.cross(&joint_vel);
         }
-        c.vel[b] = v;
-        c.joint_rot[b] = jr;
-        c.joint_pos[b] = jp;
-        c.rate[b] = sd;
-        c.input_acc[b] = sdd;
-        c.external[b] = Force::default();
+        world_rot[b] = wr;
+        world_pos[b] = wp;
+        vel[b] = v;
+        joint_rot[b] = jr;
+        joint_pos[b] = jp;
+        rate[b] = sd;
+        input_acc[b] = sdd;
+        external[b] = Force::default();
     }
 }
 

@@ -17,22 +17,30 @@ use super::RecursiveCache;
 /// generalized forces. Writes the first `tau.len()` coordinates and keeps
 /// the joint forces for [`RecursiveCache::joint_force`].
 pub fn inverse_dynamics(tree: &Tree, c: &mut RecursiveCache, qdd: Option<&[f64]>, tau: &mut [f64]) {
-    for (b, body) in tree.bodies().iter().enumerate() {
+    let bodies = tree.bodies();
+    let n = bodies.len();
+    // The per-body storage as slices of the tree's length: no bounds checks
+    // on the body index in the loop.
+    let (joint_rot, joint_pos, axis) = (&c.joint_rot[..n], &c.joint_pos[..n], &c.axis[..n]);
+    let (rate, input_acc, vel) = (&c.rate[..n], &c.input_acc[..n], &c.vel[..n]);
+    let (inertia, external) = (&c.inertia[..n], &c.external[..n]);
+    let (acc, force) = (&mut c.acc[..n], &mut c.force[..n]);
+    for (b, body) in bodies.iter().enumerate() {
         let sdd = match body.joint.variable {
             Variable::Coordinate(k) => qdd.map_or(0.0, |a| a[k]),
-            Variable::Input(_) => c.input_acc[b],
+            Variable::Input(_) => input_acc[b],
             Variable::None => 0.0,
         };
         let pacc = match body.parent {
-            Some(pb) => c.acc[pb],
+            Some(pb) => acc[pb],
             None => c.base_acc,
         };
-        let vp = c.vel[b].cross(&c.axis[b].scale(c.rate[b]));
-        let a = motion_to_child(&c.joint_rot[b], &c.joint_pos[b], &pacc).add(&c.axis[b].scale(sdd)).add(&vp);
-        c.acc[b] = a;
-        let inertia = &c.inertia[b];
-        let v = c.vel[b];
-        c.force[b] = inertia.apply(&a).add(&v.cross_force(&inertia.apply(&v))).sub(&c.external[b]);
+        let vp = vel[b].cross(&axis[b].scale(rate[b]));
+        let a = motion_to_child(&joint_rot[b], &joint_pos[b], &pacc).add(&axis[b].scale(sdd)).add(&vp);
+        acc[b] = a;
+        let inertia = &inertia[b];
+        let v = vel[b];
+        force[b] = inertia.apply(&a).add(&v.cross_force(&inertia.apply(&v))).sub(&external[b]);
     }
     backward(tree, c, tau);
 }
@@ -40,15 +48,19 @@ pub fn inverse_dynamics(tree: &Tree, c: &mut RecursiveCache, qdd: Option<&[f64]>
 /// The backward pass of RNEA: accumulates each body's force into its
 /// parent's and projects it on the joint axis, τₖ = S·f.
 fn backward(tree: &Tree, c: &mut RecursiveCache, tau: &mut [f64]) {
-    for (b, body) in tree.bodies().iter().enumerate().rev() {
+    let bodies = tree.bodies();
+    let n = bodies.len();
+    let (joint_rot, joint_pos, axis) = (&c.joint_rot[..n], &c.joint_pos[..n], &c.axis[..n]);
+    let force = &mut c.force[..n];
+    for (b, body) in bodies.iter().enumerate().rev() {
         if let Variable::Coordinate(k) = body.joint.variable {
-            if k < tau.len() {
-                tau[k] = c.axis[b].dot(&c.force[b]);
+            if let Some(t) = tau.get_mut(k) {
+                *t = axis[b].dot(&force[b]);
             }
         }
         if let Some(pb) = body.parent {
-            let up = force_to_parent(&c.joint_rot[b], &c.joint_pos[b], &c.force[b]);
-            c.force[pb] = c.force[pb].add(&up);
+            let up = force_to_parent(&joint_rot[b], &joint_pos[b], &force[b]);
+            force[pb] = force[pb].add(&up);
         }
     }
 }
