@@ -10,7 +10,7 @@ use crate::model::bodies::{JointKind, Tree, Variable};
 
 use super::spatial::{
     axis_component, force_of, force_to_parent, inertia_to_parent, motion_to_child, mul_skew, rotate_block, six, six_f,
-    skew_mul, Force, Motion, Rotation,
+    skew_mul, Force, Motion, Rotation, Turn,
 };
 use super::RecursiveCache;
 
@@ -126,21 +126,31 @@ impl<'a> Rotation<'a> {
 /// before the joint. Its massless middle frames need no step of their own.
 pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &mut [f64]) {
     let bodies = tree.bodies();
-    // Bodies of prescribed motion (the base's welded pedestal, the slewing
-    // part of a rigid crane) need no articulated inertia: nothing reads it.
-    for b in 0..bodies.len() {
-        if c.steps[b] == Step::Inner || c.prescribed[b] {
-            continue;
-        }
-        c.art_inertia[b] = c.spatial_inertia[b];
-        let bias = match c.massless[b] {
-            true => Force::default().sub(&c.external[b]),
-            false => {
-                let v = c.vel[b];
-                v.cross_force(&c.inertia[b].apply(&v)).sub(&c.external[b])
+    let n = bodies.len();
+    {
+        // The per-body storage as slices of the tree's length: no bounds
+        // checks on the body index in the loop.
+        let (steps, prescribed, massless) = (&c.steps[..n], &c.prescribed[..n], &c.massless[..n]);
+        let (spatial_inertia, inertia, vel, external) =
+            (&c.spatial_inertia[..n], &c.inertia[..n], &c.vel[..n], &c.external[..n]);
+        let (art_inertia, art_bias) = (&mut c.art_inertia[..n], &mut c.art_bias[..n]);
+        // Bodies of prescribed motion (the base's welded pedestal, the
+        // slewing part of a rigid crane) need no articulated inertia:
+        // nothing reads it.
+        for b in 0..n {
+            if steps[b] == Step::Inner || prescribed[b] {
+                continue;
             }
-        };
-        c.art_bias[b] = six_f(&bias);
+            art_inertia[b] = spatial_inertia[b];
+            let bias = match massless[b] {
+                true => Force::default().sub(&external[b]),
+                false => {
+                    let v = vel[b];
+                    v.cross_force(&inertia[b].apply(&v)).sub(&external[b])
+                }
+            };
+            art_bias[b] = six_f(&bias);
+        }
     }
     for (b, body) in bodies.iter().enumerate().rev() {
         if c.prescribed[b] {
@@ -154,25 +164,31 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
             }
         }
     }
+    let (steps, joint_turn, joint_rot, joint_pos) =
+        (&c.steps[..n], &c.joint_turn[..n], &c.joint_rot[..n], &c.joint_pos[..n]);
+    let (vp, axis, input_acc) = (&c.vp[..n], &c.axis[..n], &c.input_acc[..n]);
+    let (art_tau, art_u, art_d) = (&c.art_tau[..n], &c.art_u[..n], &c.art_d[..n]);
+    let (spherical, acc) = (&c.spherical[..n], &mut c.acc[..n]);
     for (b, body) in bodies.iter().enumerate() {
-        match c.steps[b] {
+        match steps[b] {
             Step::Inner => {}
             Step::Single => {
-                let pacc = body.parent.map_or(c.base_acc, |pb| c.acc[pb]);
-                let mut a = to_child(c, b, &pacc).add(&c.vp[b]);
+                let pacc = body.parent.map_or(&c.base_acc, |pb| &acc[pb]);
+                let mut a = to_child(joint_turn[b], &joint_rot[b], &joint_pos[b], pacc).add(&vp[b]);
                 match body.joint.variable {
                     Variable::Coordinate(k) => {
-                        let acc = (c.art_tau[b] - c.art_u[b].dot(&six(&a))) / c.art_d[b];
-                        qdd[k] = acc;
-                        a = a.add(&c.axis[b].scale(acc));
+                        let qa = (art_tau[b] - art_u[b].dot(&six(&a))) / art_d[b];
+                        qdd[k] = qa;
+                        a = a.add(&axis[b].scale(qa));
                     }
-                    Variable::Input(_) => a = a.add(&c.axis[b].scale(c.input_acc[b])),
+                    Variable::Input(_) => a = a.add(&axis[b].scale(input_acc[b])),
                     Variable::None => {}
                 }
-                c.acc[b] = a;
+                acc[b] = a;
             }
-            Step::Spherical { first, mid, coordinates } => {
-                spherical_forward(tree, [first, mid, b], coordinates, c, qdd)
+            Step::Spherical { first, coordinates, .. } => {
+                let pacc = bodies[first].parent.map_or(&c.base_acc, |pb| &acc[pb]);
+                acc[b] = spherical_forward(&spherical[b], &joint_pos[first], pacc, coordinates, qdd);
             }
         }
     }
@@ -284,15 +300,15 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     }
 }
 
-/// The forward step of a spherical group: its three accelerations q̈ and
-/// the spatial acceleration of its last body.
-fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
-    let [first, _, last] = group;
-    let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
+/// The forward step of a spherical group with the terms `g` of its
+/// backward step, its first joint's translation `p`, the acceleration
+/// `pacc` of the group's parent and the coordinates `k` of its joints: its
+/// three accelerations q̈ and the spatial acceleration of its last body.
+#[inline(always)]
+fn spherical_forward(g: &SphericalTerms, p: &Vector3<f64>, pacc: &Motion, k: [usize; 3], qdd: &mut [f64]) -> Motion {
     // a′: the last body's acceleration before the joint accelerations,
     // across the whole group at once.
-    let g = &c.spherical[last];
-    let a2 = motion_to_child(&g.rot, &c.joint_pos[first], &pacc).add(&g.vp);
+    let a2 = motion_to_child(&g.rot, p, pacc).add(&g.vp);
     let w = g.a_inv * (g.w0 - g.b * a2.v);
     let q3 = g.s_inv * (w - a2.w);
     for j in 0..3 {
@@ -300,7 +316,7 @@ fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Recu
     }
     // The middle frames' accelerations are left unset: nothing reads them
     // (inverse_dynamics computes its own).
-    c.acc[last] = Motion { w, v: a2.v };
+    Motion { w, v: a2.v }
 }
 
 /// The inverse of a 3×3 matrix as its adjugate over its determinant, with
@@ -324,13 +340,13 @@ fn adjugate3(m: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
     (Matrix3::from_rows(&[r0.transpose(), r1.transpose(), r2.transpose()]), c0.dot(&r0))
 }
 
-/// A motion from the parent's to body `b`'s coordinates across its joint.
+/// A motion from the parent's to a body's coordinates across its joint of
+/// rotation `r` (or `turn`, where it is one) and translation `p`.
 #[inline(always)]
-fn to_child(c: &RecursiveCache, b: usize, m: &Motion) -> Motion {
-    let p = &c.joint_pos[b];
-    match c.joint_turn[b] {
+fn to_child(turn: Option<Turn>, r: &Matrix3<f64>, p: &Vector3<f64>, m: &Motion) -> Motion {
+    match turn {
         Some(t) => Motion { w: t.tr_apply(&m.w), v: t.tr_apply(&(m.v - p.cross(&m.w))) },
-        None => motion_to_child(&c.joint_rot[b], p, m),
+        None => motion_to_child(r, p, m),
     }
 }
 
