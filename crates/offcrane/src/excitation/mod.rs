@@ -73,13 +73,16 @@ fn compose(
         v[i] = velocity[i] + yd;
         a[i] = ydd;
     }
-    [(5, Axis::Z), (4, Axis::Y), (3, Axis::X)].into_iter().filter(|&(i, _)| rotates[i - 3]).fold(
-        Motion4::translation(&p, &v, &a),
-        |m, (i, axis)| {
+    // One accumulator updated in place (a fold over a filtered iterator
+    // copied the 384-byte Motion4 at every stage).
+    let mut m = Motion4::translation(&p, &v, &a);
+    for (i, axis) in [(5, Axis::Z), (4, Axis::Y), (3, Axis::X)] {
+        if rotates[i - 3] {
             let (y, yd, ydd) = dofs[i];
-            m.then(&Motion4::rotation(axis, y, yd, ydd))
-        },
-    )
+            m = m.then(&Motion4::rotation(axis, y, yd, ydd));
+        }
+    }
+    m
 }
 
 /// One term A·sin(ω·t + φ) of a pseudo-harmonic series (3.2).

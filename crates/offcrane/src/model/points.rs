@@ -65,13 +65,18 @@ impl PointBuffers {
 
     /// Positions and velocities from the recursive formulation's cache.
     pub(super) fn update_recursive(&mut self, rope: &Rope, cache: &RecursiveCache, lay: Layout, q: &[f64], qd: &[f64]) {
-        for (i, p) in rope.points.iter().enumerate() {
+        let l = lay.load;
+        for ((p, pos), vel) in rope.points.iter().zip(&mut self.pos).zip(&mut self.vel) {
             match p.anchor {
                 Anchor::Body(b) => {
-                    self.pos[i] = cache.point_position(b, &p.local);
-                    self.vel[i] = cache.point_velocity(b, &p.local);
+                    *pos = cache.point_position(b, &p.local);
+                    *vel = cache.point_velocity(b, &p.local);
                 }
-                Anchor::Load => self.load_point(i, lay, q, qd),
+                // As load_point.
+                Anchor::Load => {
+                    *pos = Vector3::new(q[l], q[l + 1], q[l + 2]);
+                    *vel = Vector3::new(qd[l], qd[l + 1], qd[l + 2]);
+                }
             }
         }
     }

@@ -89,13 +89,16 @@ impl Rope {
     pub fn geometry(&self, pos: &[Vector3<f64>], vel: &[Vector3<f64>], units: &mut [Vector3<f64>]) -> (f64, f64) {
         let mut length = 0.0;
         let mut rate = 0.0;
-        for i in 0..self.falls.len() {
-            let d = pos[i + 1] - pos[i];
+        let n = self.falls.len();
+        // Segment by segment, without bounds checks (one point more than falls).
+        let segments = pos[..=n].windows(2).zip(vel[..=n].windows(2)).zip(&self.falls).zip(&mut units[..n]);
+        for (((p, v), falls), unit) in segments {
+            let d = p[1] - p[0];
             let l = d.norm();
             let e = if l > 0.0 { d / l } else { Vector3::zeros() };
-            units[i] = e;
-            length += self.falls[i] * l;
-            rate += self.falls[i] * e.dot(&(vel[i + 1] - vel[i]));
+            *unit = e;
+            length += falls * l;
+            rate += falls * e.dot(&(v[1] - v[0]));
         }
         (length, rate)
     }

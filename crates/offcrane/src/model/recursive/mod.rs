@@ -191,11 +191,13 @@ impl RecursiveCache {
     }
 
     /// Position in {0} of the point at local coordinates `r` of body `b`, m.
+    #[inline]
     pub fn point_position(&self, b: usize, r: &Vector3<f64>) -> Vector3<f64> {
         self.world_pos[b] + self.world_rot[b] * r
     }
 
     /// Velocity in {0} of the point at local coordinates `r` of body `b`, m/s.
+    #[inline]
     pub fn point_velocity(&self, b: usize, r: &Vector3<f64>) -> Vector3<f64> {
         let v = &self.vel[b];
         self.world_rot[b] * (v.v + v.w.cross(r))
@@ -218,6 +220,7 @@ impl RecursiveCache {
 
     /// Applies a force `force` (N, in {0}) at the point with local
     /// coordinates `r` of body `b`.
+    #[inline]
     pub fn add_point_force(&mut self, b: usize, r: &Vector3<f64>, force: &Vector3<f64>) {
         let f = self.world_rot[b].tr_mul(force);
         let e = &mut self.external[b];
