@@ -9,8 +9,8 @@ use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 use crate::model::bodies::{JointKind, Tree, Variable};
 
 use super::spatial::{
-    axis_component, force_of, force_to_parent, inertia_to_parent, motion_to_child, mul_skew, rotate_block, six, six_f,
-    skew_mul, Force, Motion, Rotation, Turn,
+    axis_component, force_of, force_to_parent, inertia_to_parent, is_zero3, motion_to_child, mul_skew, rotate_block,
+    six, six_f, skew_mul, Force, Motion, Rotation, Turn,
 };
 use super::RecursiveCache;
 
@@ -105,6 +105,9 @@ pub(super) fn plan_steps(tree: &Tree) -> Vec<Step> {
 impl<'a> Rotation<'a> {
     /// The rotation of body `b`'s joint in `c`.
     fn of(c: &'a RecursiveCache, b: usize) -> Self {
+        if c.unrotated[b] {
+            return Rotation::Identity;
+        }
         c.joint_turn[b].map_or(Rotation::Matrix(&c.joint_rot[b]), Rotation::Turn)
     }
 }
@@ -365,7 +368,7 @@ fn rotate_to_child(c: &RecursiveCache, b: usize, m: &Motion) -> Motion {
 /// (the special case A = B = 0 of [`inertia_to_parent`](super::spatial::inertia_to_parent)).
 fn add_force_inertia_to_parent(r: Rotation, p: &Vector3<f64>, c_child: &Matrix3<f64>, out: &mut Matrix6<f64>) {
     let c = rotate_block(r, c_child);
-    if *p != Vector3::zeros() {
+    if !is_zero3(p) {
         let pc = skew_mul(p, &c);
         let a = -mul_skew(&pc, p);
         let mut aa = out.fixed_view_mut::<3, 3>(0, 0);

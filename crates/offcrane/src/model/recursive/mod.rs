@@ -109,6 +109,9 @@ pub struct RecursiveCache {
     /// Whether a joint keeps the origin where it is: a rotation or a rigid
     /// joint whose placement does not translate (inside the groups).
     at_origin: Vec<bool>,
+    /// Whether a joint's rotation is the identity whatever its variable: a
+    /// prismatic or rigid joint whose placement does not rotate.
+    unrotated: Vec<bool>,
     base_rot: Matrix3<f64>,
     base_pos: Vector3<f64>,
     base_vel: Motion,
@@ -176,6 +179,14 @@ impl RecursiveCache {
                 .map(|b| {
                     !matches!(b.joint.kind, JointKind::Prismatic { .. })
                         && b.joint.placement.fixed_view::<3, 1>(0, 3) == Vector3::zeros()
+                })
+                .collect(),
+            unrotated: tree
+                .bodies()
+                .iter()
+                .map(|b| {
+                    !matches!(b.joint.kind, JointKind::Revolute { .. })
+                        && b.joint.placement.fixed_view::<3, 3>(0, 0) == Matrix3::identity()
                 })
                 .collect(),
             placement_pos: tree

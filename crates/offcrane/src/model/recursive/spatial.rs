@@ -155,6 +155,32 @@ pub(super) fn mul_skew(m: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix3<f64> {
 pub(super) enum Rotation<'a> {
     Turn(Turn),
     Matrix(&'a Matrix3<f64>),
+    /// The identity, known beforehand: a joint whose placement does not
+    /// rotate and that does not rotate itself (prismatic or rigid).
+    Identity,
+}
+
+/// Whether all entries of `v` are zero, as `*v == Vector3::zeros()` (entry by
+/// entry, so −0.0 counts as zero) without the iterator.
+#[inline(always)]
+pub(super) fn is_zero3(v: &Vector3<f64>) -> bool {
+    v.x == 0.0 && v.y == 0.0 && v.z == 0.0
+}
+
+/// Whether `r` is the identity, as `*r == Matrix3::identity()` (entry by
+/// entry) without the iterator.
+#[inline(always)]
+fn is_identity3(r: &Matrix3<f64>) -> bool {
+    let m = r.as_slice();
+    m[0] == 1.0
+        && m[1] == 0.0
+        && m[2] == 0.0
+        && m[3] == 0.0
+        && m[4] == 1.0
+        && m[5] == 0.0
+        && m[6] == 0.0
+        && m[7] == 0.0
+        && m[8] == 1.0
 }
 
 /// R M Rᵀ, skipped when R is the identity.
@@ -162,7 +188,8 @@ pub(super) enum Rotation<'a> {
 pub(super) fn rotate_block(r: Rotation, m: &Matrix3<f64>) -> Matrix3<f64> {
     match r {
         Rotation::Turn(t) => t.similar(m),
-        Rotation::Matrix(r) if *r == Matrix3::identity() => *m,
+        Rotation::Identity => *m,
+        Rotation::Matrix(r) if is_identity3(r) => *m,
         Rotation::Matrix(r) => r * m * r.transpose(),
     }
 }
@@ -176,7 +203,7 @@ pub(super) fn inertia_to_parent(r: Rotation, p: &Vector3<f64>, i: &Matrix6<f64>)
     let a = rotate_block(r, &i.fixed_view::<3, 3>(0, 0).into_owned());
     let b = rotate_block(r, &i.fixed_view::<3, 3>(0, 3).into_owned());
     let c = rotate_block(r, &i.fixed_view::<3, 3>(3, 3).into_owned());
-    let (a, b) = if *p == Vector3::zeros() {
+    let (a, b) = if is_zero3(p) {
         (a, b)
     } else {
         let bp = mul_skew(&b, p);
