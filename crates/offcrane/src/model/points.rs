@@ -96,6 +96,7 @@ impl PointBuffers {
     }
 
     /// The rope's pull on point i: S(nᵢ eᵢ − nᵢ₋₁ eᵢ₋₁), N in {0}.
+    #[inline]
     pub(super) fn point_force(&self, rope: &Rope, tension: f64, i: usize) -> Vector3<f64> {
         let mut f = Vector3::zeros();
         if i < self.units.len() {
