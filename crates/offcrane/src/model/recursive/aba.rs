@@ -396,8 +396,9 @@ mod tests {
     /// A tree with every kind of step: a prescribed slew, spherical groups
     /// in two axis orders (one whose first placement also rotates, so its
     /// joint is no [`Turn`]), a pair of rotations that is no group, a
-    /// prismatic joint and a welded body. Returns the tree and the bodies
-    /// that carry mass.
+    /// prismatic joint, a welded body and a body of prescribed motion
+    /// (welded to the slewing part). Returns the tree and the bodies that
+    /// carry mass.
     fn mixed_tree() -> (Tree, Vec<usize>) {
         let mut t = Tree::new();
         let mut next = 0;
@@ -448,7 +449,10 @@ mod tests {
         );
         let welded =
             add(&mut t, Some(slide), translation(&Vector3::new(0.0, 0.3, 0.0)), JointKind::Fixed, Variable::None, 1.5);
-        (t, vec![slew, g1, g2, p2, slide, welded])
+        // A body welded to the slewing part: of prescribed motion, like it.
+        let cab =
+            add(&mut t, Some(slew), translation(&Vector3::new(-1.0, 0.5, 0.4)), JointKind::Fixed, Variable::None, 2.5);
+        (t, vec![slew, g1, g2, p2, slide, welded, cab])
     }
 
     #[test]
@@ -458,6 +462,9 @@ mod tests {
         let groups: Vec<usize> =
             steps.iter().enumerate().filter(|(_, s)| matches!(s, Step::Spherical { .. })).map(|(b, _)| b).collect();
         assert_eq!(groups, vec![3, 6], "the two triples are groups, the pair is not");
+        let prescribed = super::super::prescribed_bodies(&tree);
+        let expected: Vec<bool> = (0..tree.bodies().len()).map(|b| b == 0 || b == 11).collect();
+        assert_eq!(prescribed, expected, "the slewing part and the cab on it move as prescribed");
         let n = tree.coordinate_count();
         let mut seed = 11u64;
         let mut rnd = || {
