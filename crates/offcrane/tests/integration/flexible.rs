@@ -239,7 +239,13 @@ fn structure_formulation_and_stiff_keys_are_read_and_checked() {
 /// formulations, with the load in the air and swinging.
 #[test]
 fn reactions_from_the_integrators_accelerations_equal_the_full_computation() {
-    for structure in [Discretization::RIGID, Discretization { pedestal: 4, a_frame: 3, boom: 7 }] {
+    // A rigid pedestal makes the slewing part's motion prescribed (its
+    // reaction from its own balance and its children's), a flexible one not.
+    for structure in [
+        Discretization::RIGID,
+        Discretization { pedestal: 0, a_frame: 3, boom: 7 },
+        Discretization { pedestal: 4, a_frame: 3, boom: 7 },
+    ] {
         for formulation in [Formulation::Recursive, Formulation::Trace] {
             let (mut sc, _, _) = at_rest(structure);
             sc.case.run.formulation = formulation;

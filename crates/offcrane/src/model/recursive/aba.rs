@@ -4,13 +4,13 @@
 //! spherical step ([`articulated_body`]). Which bodies form such groups is
 //! planned once per tree ([`plan_steps`]).
 
-use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3};
+use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::model::bodies::{JointKind, Tree, Variable};
 
 use super::spatial::{
-    axis_component, force_of, force_to_parent, inertia_to_parent, motion_to_child, mul_skew, rotate_block, six, six_f,
-    skew_mul, Force, Motion, Rotation,
+    axis_component, force_of, force_to_parent, inertia_to_parent, is_zero3, motion_to_child, mul_skew, rotate_block,
+    six, six_f, skew_mul, Force, Motion, Rotation, Turn,
 };
 use super::RecursiveCache;
 
@@ -105,6 +105,9 @@ pub(super) fn plan_steps(tree: &Tree) -> Vec<Step> {
 impl<'a> Rotation<'a> {
     /// The rotation of body `b`'s joint in `c`.
     fn of(c: &'a RecursiveCache, b: usize) -> Self {
+        if c.unrotated[b] {
+            return Rotation::Identity;
+        }
         c.joint_turn[b].map_or(Rotation::Matrix(&c.joint_rot[b]), Rotation::Turn)
     }
 }
@@ -126,21 +129,36 @@ impl<'a> Rotation<'a> {
 /// before the joint. Its massless middle frames need no step of their own.
 pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &mut [f64]) {
     let bodies = tree.bodies();
-    for b in 0..bodies.len() {
-        if c.steps[b] == Step::Inner {
-            continue;
-        }
-        c.art_inertia[b] = c.spatial_inertia[b];
-        let bias = match c.massless[b] {
-            true => Force::default().sub(&c.external[b]),
-            false => {
-                let v = c.vel[b];
-                v.cross_force(&c.inertia[b].apply(&v)).sub(&c.external[b])
+    let n = bodies.len();
+    {
+        // The per-body storage as slices of the tree's length: no bounds
+        // checks on the body index in the loop.
+        let (steps, prescribed, massless) = (&c.steps[..n], &c.prescribed[..n], &c.massless[..n]);
+        let (spatial_inertia, inertia, vel, external) =
+            (&c.spatial_inertia[..n], &c.inertia[..n], &c.vel[..n], &c.external[..n]);
+        let (art_inertia, art_bias) = (&mut c.art_inertia[..n], &mut c.art_bias[..n]);
+        // Bodies of prescribed motion (the base's welded pedestal, the
+        // slewing part of a rigid crane) need no articulated inertia:
+        // nothing reads it.
+        for b in 0..n {
+            if steps[b] == Step::Inner || prescribed[b] {
+                continue;
             }
-        };
-        c.art_bias[b] = six_f(&bias);
+            art_inertia[b] = spatial_inertia[b];
+            let bias = match massless[b] {
+                true => Force::default().sub(&external[b]),
+                false => {
+                    let v = vel[b];
+                    v.cross_force(&inertia[b].apply(&v)).sub(&external[b])
+                }
+            };
+            art_bias[b] = six_f(&bias);
+        }
     }
     for (b, body) in bodies.iter().enumerate().rev() {
+        if c.prescribed[b] {
+            continue;
+        }
         match c.steps[b] {
             Step::Inner => {}
             Step::Single => single_backward(body, b, c, tau),
@@ -149,25 +167,31 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
             }
         }
     }
+    let (steps, joint_turn, joint_rot, joint_pos) =
+        (&c.steps[..n], &c.joint_turn[..n], &c.joint_rot[..n], &c.joint_pos[..n]);
+    let (vp, axis, input_acc) = (&c.vp[..n], &c.axis[..n], &c.input_acc[..n]);
+    let (art_tau, art_u, art_d) = (&c.art_tau[..n], &c.art_u[..n], &c.art_d[..n]);
+    let (spherical, acc) = (&c.spherical[..n], &mut c.acc[..n]);
     for (b, body) in bodies.iter().enumerate() {
-        match c.steps[b] {
+        match steps[b] {
             Step::Inner => {}
             Step::Single => {
-                let pacc = body.parent.map_or(c.base_acc, |pb| c.acc[pb]);
-                let mut a = to_child(c, b, &pacc).add(&c.vp[b]);
+                let pacc = body.parent.map_or(&c.base_acc, |pb| &acc[pb]);
+                let mut a = to_child(joint_turn[b], &joint_rot[b], &joint_pos[b], pacc).add(&vp[b]);
                 match body.joint.variable {
                     Variable::Coordinate(k) => {
-                        let acc = (c.art_tau[b] - c.art_u[b].dot(&six(&a))) / c.art_d[b];
-                        qdd[k] = acc;
-                        a = a.add(&c.axis[b].scale(acc));
+                        let qa = (art_tau[b] - art_u[b].dot(&six(&a))) / art_d[b];
+                        qdd[k] = qa;
+                        a = a.add(&axis[b].scale(qa));
                     }
-                    Variable::Input(_) => a = a.add(&c.axis[b].scale(c.input_acc[b])),
+                    Variable::Input(_) => a = a.add(&axis[b].scale(input_acc[b])),
                     Variable::None => {}
                 }
-                c.acc[b] = a;
+                acc[b] = a;
             }
-            Step::Spherical { first, mid, coordinates } => {
-                spherical_forward(tree, [first, mid, b], coordinates, c, qdd)
+            Step::Spherical { first, coordinates, .. } => {
+                let pacc = bodies[first].parent.map_or(&c.base_acc, |pb| &acc[pb]);
+                acc[b] = spherical_forward(&spherical[b], &joint_pos[first], pacc, coordinates, qdd);
             }
         }
     }
@@ -177,43 +201,57 @@ pub fn articulated_body(tree: &Tree, c: &mut RecursiveCache, tau: &[f64], qdd: &
 /// the articulated inertia and bias across the joint and add them to the
 /// parent's.
 fn single_backward(body: &crate::model::bodies::Body, b: usize, c: &mut RecursiveCache, tau: &[f64]) {
-    if body.parent.is_none() && body.joint.variable == Variable::None {
-        return; // a root welded to the base passes nothing on
-    }
-    // Velocity-product (and prescribed) acceleration of the joint.
-    let mut cb = six(&c.vp[b]);
-    if let Variable::Input(_) = body.joint.variable {
-        cb += six(&c.axis[b]) * c.input_acc[b];
-    }
+    // The parent that takes this body's articulated inertia and bias: none
+    // for a root, nor for a parent of prescribed motion (which reads neither).
+    let parent = body.parent.filter(|&pb| !c.prescribed[pb]);
     let ia = &c.art_inertia[b];
-    let pa = c.art_bias[b];
-    let (i_pass, p_pass) = if let Variable::Coordinate(k) = body.joint.variable {
+    let pa = &c.art_bias[b];
+    if let Variable::Coordinate(k) = body.joint.variable {
         // Axis-aligned S: U = Iᴬ S is a column, D = Sᵀ Iᴬ S a diagonal entry.
         let (u, d, uu) = match axis_component(&body.joint.kind).filter(|(_, sg)| sg.abs() == 1.0) {
             Some((j, sign)) => (ia.column(j) * sign, ia[(j, j)], tau[k] - sign * pa[j]),
             None => {
                 let s = six(&c.axis[b]);
                 let u = ia * s;
-                (u, s.dot(&u), tau[k] - s.dot(&pa))
+                (u, s.dot(&u), tau[k] - s.dot(pa))
             }
         };
-        let u_d = u / d;
-        let i_pass = ia - u_d * u.transpose();
         c.art_u[b] = u;
         c.art_d[b] = d;
         c.art_tau[b] = uu;
-        (i_pass, pa + i_pass * cb + u_d * uu)
-    } else if body.joint.kind == JointKind::Fixed {
-        (*ia, pa) // no joint motion: no velocity-product term
+        let Some(pb) = parent else { return };
+        let ia = &c.art_inertia[b];
+        let u_d = u / d;
+        let i_pass = ia - u_d * u.transpose();
+        // Velocity-product acceleration of the joint.
+        let cb = six(&c.vp[b]);
+        let p_pass = c.art_bias[b] + i_pass * cb + u_d * uu;
+        pass_to_parent(c, b, pb, &i_pass, &p_pass);
     } else {
-        (*ia, pa + ia * cb)
-    };
-    if let Some(pb) = body.parent {
-        let moved = inertia_to_parent(Rotation::of(c, b), &c.joint_pos[b], &i_pass);
-        c.art_inertia[pb] += moved;
-        let up = force_to_parent(&c.joint_rot[b], &c.joint_pos[b], &force_of(&p_pass));
-        c.art_bias[pb] += six_f(&up);
+        let Some(pb) = parent else { return };
+        let p_pass = if body.joint.kind == JointKind::Fixed {
+            *pa // no joint motion: no velocity-product term
+        } else {
+            // Velocity-product (and prescribed) acceleration of the joint.
+            let mut cb = six(&c.vp[b]);
+            if let Variable::Input(_) = body.joint.variable {
+                cb += six(&c.axis[b]) * c.input_acc[b];
+            }
+            pa + ia * cb
+        };
+        let i_pass = *ia;
+        pass_to_parent(c, b, pb, &i_pass, &p_pass);
     }
+}
+
+/// Adds body `b`'s articulated inertia `i_pass` and bias `p_pass`, as its
+/// joint passes them on, to those of its parent `pb`.
+#[inline(always)]
+fn pass_to_parent(c: &mut RecursiveCache, b: usize, pb: usize, i_pass: &Matrix6<f64>, p_pass: &Vector6<f64>) {
+    let moved = inertia_to_parent(Rotation::of(c, b), &c.joint_pos[b], i_pass);
+    c.art_inertia[pb] += moved;
+    let up = force_to_parent(&c.joint_rot[b], &c.joint_pos[b], &force_of(p_pass));
+    c.art_bias[pb] += six_f(&up);
 }
 
 /// The backward step of a spherical group `[first, mid, last]` with the
@@ -235,10 +273,7 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     // A⁻¹ = adj(A)/det(A), with the division kept off the chain of
     // products that leads to the parent's inertia: BᵀA⁻¹B = (Bᵀ adj(A) B)/det.
     let (adj, det) = adjugate3(&a);
-    let bt_adj = bm.tr_mul(&adj);
     let inv_det = if det == 0.0 { f64::NAN } else { 1.0 / det };
-    let c_pass = cm - (bt_adj * bm) * inv_det;
-    let bt_ainv = bt_adj * inv_det;
     let a_inv = adj * inv_det;
     let pa = &c.art_bias[last];
     let w0 = mu - Vector3::new(pa[0], pa[1], pa[2]);
@@ -250,13 +285,17 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     let sum = g0 + g1 + g2;
     let vl = &c.vel[last];
     let vp = Motion { w: vl.w.cross(&sum) + g0.cross(&g1) + (g0 + g1).cross(&g2), v: vl.v.cross(&sum) };
-    let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * vp.v;
     let r = match (c.joint_turn[mid], c.joint_turn[last]) {
         (Some(t1), Some(t2)) => t2.right_of(&t1.right_of(&c.joint_rot[first])),
         _ => c.joint_rot[first] * r1 * r2,
     };
     c.spherical[last] = SphericalTerms { a_inv, b: bm, w0, s_inv, rot: r, vp };
-    if let Some(pb) = tree.bodies()[first].parent {
+    // A parent of prescribed motion reads no articulated inertia nor bias.
+    if let Some(pb) = tree.bodies()[first].parent.filter(|&pb| !c.prescribed[pb]) {
+        let bt_adj = bm.tr_mul(&adj);
+        let c_pass = cm - (bt_adj * bm) * inv_det;
+        let bt_ainv = bt_adj * inv_det;
+        let f_pass = Vector3::new(pa[3], pa[4], pa[5]) + bt_ainv * w0 + c_pass * vp.v;
         let p = c.joint_pos[first];
         add_force_inertia_to_parent(Rotation::Matrix(&r), &p, &c_pass, &mut c.art_inertia[pb]);
         let up = force_to_parent(&r, &p, &Force { n: mu, f: f_pass });
@@ -264,15 +303,15 @@ fn spherical_backward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Rec
     }
 }
 
-/// The forward step of a spherical group: its three accelerations q̈ and
-/// the spatial acceleration of its last body.
-fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut RecursiveCache, qdd: &mut [f64]) {
-    let [first, _, last] = group;
-    let pacc = tree.bodies()[first].parent.map_or(c.base_acc, |pb| c.acc[pb]);
+/// The forward step of a spherical group with the terms `g` of its
+/// backward step, its first joint's translation `p`, the acceleration
+/// `pacc` of the group's parent and the coordinates `k` of its joints: its
+/// three accelerations q̈ and the spatial acceleration of its last body.
+#[inline(always)]
+fn spherical_forward(g: &SphericalTerms, p: &Vector3<f64>, pacc: &Motion, k: [usize; 3], qdd: &mut [f64]) -> Motion {
     // a′: the last body's acceleration before the joint accelerations,
     // across the whole group at once.
-    let g = &c.spherical[last];
-    let a2 = motion_to_child(&g.rot, &c.joint_pos[first], &pacc).add(&g.vp);
+    let a2 = motion_to_child(&g.rot, p, pacc).add(&g.vp);
     let w = g.a_inv * (g.w0 - g.b * a2.v);
     let q3 = g.s_inv * (w - a2.w);
     for j in 0..3 {
@@ -280,7 +319,7 @@ fn spherical_forward(tree: &Tree, group: [usize; 3], k: [usize; 3], c: &mut Recu
     }
     // The middle frames' accelerations are left unset: nothing reads them
     // (inverse_dynamics computes its own).
-    c.acc[last] = Motion { w, v: a2.v };
+    Motion { w, v: a2.v }
 }
 
 /// The inverse of a 3×3 matrix as its adjugate over its determinant, with
@@ -304,13 +343,13 @@ pub(super) fn adjugate3(m: &Matrix3<f64>) -> (Matrix3<f64>, f64) {
     (Matrix3::from_rows(&[r0.transpose(), r1.transpose(), r2.transpose()]), c0.dot(&r0))
 }
 
-/// A motion from the parent's to body `b`'s coordinates across its joint.
+/// A motion from the parent's to a body's coordinates across its joint of
+/// rotation `r` (or `turn`, where it is one) and translation `p`.
 #[inline(always)]
-fn to_child(c: &RecursiveCache, b: usize, m: &Motion) -> Motion {
-    let p = &c.joint_pos[b];
-    match c.joint_turn[b] {
+fn to_child(turn: Option<Turn>, r: &Matrix3<f64>, p: &Vector3<f64>, m: &Motion) -> Motion {
+    match turn {
         Some(t) => Motion { w: t.tr_apply(&m.w), v: t.tr_apply(&(m.v - p.cross(&m.w))) },
-        None => motion_to_child(&c.joint_rot[b], p, m),
+        None => motion_to_child(r, p, m),
     }
 }
 
@@ -329,7 +368,7 @@ fn rotate_to_child(c: &RecursiveCache, b: usize, m: &Motion) -> Motion {
 /// (the special case A = B = 0 of [`inertia_to_parent`](super::spatial::inertia_to_parent)).
 fn add_force_inertia_to_parent(r: Rotation, p: &Vector3<f64>, c_child: &Matrix3<f64>, out: &mut Matrix6<f64>) {
     let c = rotate_block(r, c_child);
-    if *p != Vector3::zeros() {
+    if !is_zero3(p) {
         let pc = skew_mul(p, &c);
         let a = -mul_skew(&pc, p);
         let mut aa = out.fixed_view_mut::<3, 3>(0, 0);
@@ -357,8 +396,9 @@ mod tests {
     /// A tree with every kind of step: a prescribed slew, spherical groups
     /// in two axis orders (one whose first placement also rotates, so its
     /// joint is no [`Turn`]), a pair of rotations that is no group, a
-    /// prismatic joint and a welded body. Returns the tree and the bodies
-    /// that carry mass.
+    /// prismatic joint, a welded body and a body of prescribed motion
+    /// (welded to the slewing part). Returns the tree and the bodies that
+    /// carry mass.
     fn mixed_tree() -> (Tree, Vec<usize>) {
         let mut t = Tree::new();
         let mut next = 0;
@@ -409,7 +449,10 @@ mod tests {
         );
         let welded =
             add(&mut t, Some(slide), translation(&Vector3::new(0.0, 0.3, 0.0)), JointKind::Fixed, Variable::None, 1.5);
-        (t, vec![slew, g1, g2, p2, slide, welded])
+        // A body welded to the slewing part: of prescribed motion, like it.
+        let cab =
+            add(&mut t, Some(slew), translation(&Vector3::new(-1.0, 0.5, 0.4)), JointKind::Fixed, Variable::None, 2.5);
+        (t, vec![slew, g1, g2, p2, slide, welded, cab])
     }
 
     #[test]
@@ -419,6 +462,9 @@ mod tests {
         let groups: Vec<usize> =
             steps.iter().enumerate().filter(|(_, s)| matches!(s, Step::Spherical { .. })).map(|(b, _)| b).collect();
         assert_eq!(groups, vec![3, 6], "the two triples are groups, the pair is not");
+        let prescribed = super::super::prescribed_bodies(&tree);
+        let expected: Vec<bool> = (0..tree.bodies().len()).map(|b| b == 0 || b == 11).collect();
+        assert_eq!(prescribed, expected, "the slewing part and the cab on it move as prescribed");
         let n = tree.coordinate_count();
         let mut seed = 11u64;
         let mut rnd = || {

@@ -100,6 +100,14 @@ pub struct RecursiveCache {
     /// of the spherical groups (kept at the group's last body).
     steps: Vec<Step>,
     spherical: Vec<SphericalTerms>,
+    /// Whether a body's motion is prescribed: no coordinate on its joint or
+    /// on any joint between it and the base. Such a body's articulated
+    /// inertia and bias are never read (its acceleration follows from its
+    /// parent's and its joint's alone), so the articulated-body algorithm
+    /// forms and passes none there.
+    prescribed: Vec<bool>,
+    /// Each body's children.
+    children: Vec<Vec<usize>>,
     /// Each joint's constant placement split into its rotation (`None`:
     /// the identity) and translation, for [`joint_transform`](spatial::joint_transform).
     placement_rot: Vec<Option<Matrix3<f64>>>,
@@ -107,11 +115,26 @@ pub struct RecursiveCache {
     /// Whether a joint keeps the origin where it is: a rotation or a rigid
     /// joint whose placement does not translate (inside the groups).
     at_origin: Vec<bool>,
+    /// Whether a joint's rotation is the identity whatever its variable: a
+    /// prismatic or rigid joint whose placement does not rotate.
+    unrotated: Vec<bool>,
     base_rot: Matrix3<f64>,
     base_pos: Vector3<f64>,
     base_vel: Motion,
     /// Base acceleration with gravity as an upward acceleration.
     base_acc: Motion,
+}
+
+/// Whether each body's motion is prescribed (see [`RecursiveCache`]):
+/// parents come before their children, so one pass suffices.
+fn prescribed_bodies(tree: &Tree) -> Vec<bool> {
+    let mut prescribed: Vec<bool> = Vec::with_capacity(tree.bodies().len());
+    for body in tree.bodies() {
+        let own = !matches!(body.joint.variable, Variable::Coordinate(_));
+        let above = body.parent.is_none_or(|pb| prescribed[pb]);
+        prescribed.push(own && above);
+    }
+    prescribed
 }
 
 fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
@@ -146,6 +169,16 @@ impl RecursiveCache {
             art_d: vec![0.0; nb],
             art_tau: vec![0.0; nb],
             steps: plan_steps(tree),
+            prescribed: prescribed_bodies(tree),
+            children: {
+                let mut children = vec![Vec::new(); tree.bodies().len()];
+                for (b, body) in tree.bodies().iter().enumerate() {
+                    if let Some(p) = body.parent {
+                        children[p].push(b);
+                    }
+                }
+                children
+            },
             spherical: vec![SphericalTerms::default(); nb],
             placement_rot: tree
                 .bodies()
@@ -163,6 +196,14 @@ impl RecursiveCache {
                         && b.joint.placement.fixed_view::<3, 1>(0, 3) == Vector3::zeros()
                 })
                 .collect(),
+            unrotated: tree
+                .bodies()
+                .iter()
+                .map(|b| {
+                    !matches!(b.joint.kind, JointKind::Revolute { .. })
+                        && b.joint.placement.fixed_view::<3, 3>(0, 0) == Matrix3::identity()
+                })
+                .collect(),
             placement_pos: tree
                 .bodies()
                 .iter()
@@ -176,11 +217,13 @@ impl RecursiveCache {
     }
 
     /// Position in {0} of the point at local coordinates `r` of body `b`, m.
+    #[inline]
     pub fn point_position(&self, b: usize, r: &Vector3<f64>) -> Vector3<f64> {
         self.world_pos[b] + self.world_rot[b] * r
     }
 
     /// Velocity in {0} of the point at local coordinates `r` of body `b`, m/s.
+    #[inline]
     pub fn point_velocity(&self, b: usize, r: &Vector3<f64>) -> Vector3<f64> {
         let v = &self.vel[b];
         self.world_rot[b] * (v.v + v.w.cross(r))
@@ -203,6 +246,7 @@ impl RecursiveCache {
 
     /// Applies a force `force` (N, in {0}) at the point with local
     /// coordinates `r` of body `b`.
+    #[inline]
     pub fn add_point_force(&mut self, b: usize, r: &Vector3<f64>, force: &Vector3<f64>) {
         let f = self.world_rot[b].tr_mul(force);
         let e = &mut self.external[b];
@@ -218,12 +262,33 @@ impl RecursiveCache {
     /// accelerations the articulated-body algorithm found (to rounding).
     /// `None` for a massless frame inside a spherical group, which has no
     /// terms of its own.
+    ///
+    /// A body whose motion is prescribed has no articulated terms (the
+    /// articulated-body algorithm skips them); its force is
+    /// the Newton–Euler balance of the body itself, Iᵇaᵇ + vᵇ ×* Iᵇvᵇ − f_ext,
+    /// plus what it passes on to its children, each found the same way.
     pub fn articulated_joint_force(&self, b: usize) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        let f = self.transmitted(b)?;
+        Some((f.n, f.f))
+    }
+
+    /// The force across body `b`'s joint after [`articulated_body`] (see
+    /// [`RecursiveCache::articulated_joint_force`]).
+    fn transmitted(&self, b: usize) -> Option<Force> {
         if self.steps[b] == Step::Inner {
             return None;
         }
-        let f = self.art_inertia[b] * spatial::six(&self.acc[b]) + self.art_bias[b];
-        Some((Vector3::new(f[0], f[1], f[2]), Vector3::new(f[3], f[4], f[5])))
+        if !self.prescribed[b] {
+            let f = self.art_inertia[b] * spatial::six(&self.acc[b]) + self.art_bias[b];
+            return Some(spatial::force_of(&f));
+        }
+        let (inertia, v) = (&self.inertia[b], &self.vel[b]);
+        let mut f = inertia.apply(&self.acc[b]).add(&v.cross_force(&inertia.apply(v))).sub(&self.external[b]);
+        for &child in &self.children[b] {
+            let fc = self.transmitted(child)?;
+            f = f.add(&spatial::force_to_parent(&self.joint_rot[child], &self.joint_pos[child], &fc));
+        }
+        Some(f)
     }
 
     /// The force the parent exerts on body `b` across its joint, as
@@ -260,49 +325,62 @@ pub fn forward(
     let g = Vector3::new(0.0, 0.0, gravity);
     c.base_acc = Motion { w: r.tr_mul(&alpha), v: r.tr_mul(&(pdd - w.cross(&pd) + g)) };
 
-    for (b, body) in tree.bodies().iter().enumerate() {
+    let bodies = tree.bodies();
+    let nb = bodies.len();
+    // The per-body storage as slices of the tree's length: no bounds checks
+    // on the body index in the loop.
+    let (placement_rot, placement_pos, at_origin) =
+        (&c.placement_rot[..nb], &c.placement_pos[..nb], &c.at_origin[..nb]);
+    let (axis, steps) = (&c.axis[..nb], &c.steps[..nb]);
+    let (world_rot, world_pos, vel, vp) =
+        (&mut c.world_rot[..nb], &mut c.world_pos[..nb], &mut c.vel[..nb], &mut c.vp[..nb]);
+    let (joint_rot, joint_pos, joint_turn) = (&mut c.joint_rot[..nb], &mut c.joint_pos[..nb], &mut c.joint_turn[..nb]);
+    let (rate, input_acc, external) = (&mut c.rate[..nb], &mut c.input_acc[..nb], &mut c.external[..nb]);
+    for (b, body) in bodies.iter().enumerate() {
         let (s, sd, sdd) = match body.joint.variable {
             Variable::None => (0.0, 0.0, 0.0),
             Variable::Coordinate(k) => (q[k], qd[k], 0.0),
             Variable::Input(i) => (inputs[i].position, inputs[i].speed, inputs[i].acceleration),
         };
         let (prot, ppos, pvel) = match body.parent {
-            Some(pb) => (c.world_rot[pb], c.world_pos[pb], c.vel[pb]),
-            None => (c.base_rot, c.base_pos, c.base_vel),
+            Some(pb) => (&world_rot[pb], &world_pos[pb], &vel[pb]),
+            None => (&c.base_rot, &c.base_pos, &c.base_vel),
         };
-        let (jr, jp, v) = match (c.placement_rot[b].is_some(), body.joint.kind) {
+        let (jr, jp, v, wr) = match (placement_rot[b].is_some(), body.joint.kind) {
             // A rotation about a body axis: only two columns mix.
             (false, JointKind::Revolute { axis, sign }) => {
                 let turn = Turn::new(axis, sign * s);
-                let jp = c.placement_pos[b];
-                c.joint_turn[b] = Some(turn);
-                c.world_rot[b] = turn.right_of(&prot);
-                let shifted = if c.at_origin[b] { pvel.v } else { pvel.v - jp.cross(&pvel.w) };
+                let jp = placement_pos[b];
+                joint_turn[b] = Some(turn);
+                let wr = turn.right_of(prot);
+                let shifted = if at_origin[b] { pvel.v } else { pvel.v - jp.cross(&pvel.w) };
                 let v = Motion { w: turn.tr_apply(&pvel.w), v: turn.tr_apply(&shifted) };
-                (turn.matrix(), jp, v)
+                (turn.matrix(), jp, v, wr)
             }
             _ => {
-                let (jr, jp) = joint_transform(c.placement_rot[b].as_ref(), &c.placement_pos[b], &body.joint.kind, s);
-                c.joint_turn[b] = None;
-                c.world_rot[b] = prot * jr;
-                (jr, jp, motion_to_child(&jr, &jp, &pvel))
+                let (jr, jp) = joint_transform(placement_rot[b].as_ref(), &placement_pos[b], &body.joint.kind, s);
+                joint_turn[b] = None;
+                let wr = prot * jr;
+                let v = motion_to_child(&jr, &jp, pvel);
+                (jr, jp, v, wr)
             }
         };
-        c.world_pos[b] = if c.at_origin[b] { ppos } else { ppos + prot * jp };
-        let axis = c.axis[b];
-        let joint_vel = axis.scale(sd);
+        let wp = if at_origin[b] { *ppos } else { ppos + prot * jp };
+        let joint_vel = axis[b].scale(sd);
         let v = v.add(&joint_vel);
-        if c.steps[b] == Step::Single {
+        if steps[b] == Step::Single {
             // Groups form theirs in the articulated-body step, and the
             // Newton–Euler pass computes its own.
-            c.vp[b] = v.cross(&joint_vel);
+            vp[b] = v.cross(&joint_vel);
         }
-        c.vel[b] = v;
-        c.joint_rot[b] = jr;
-        c.joint_pos[b] = jp;
-        c.rate[b] = sd;
-        c.input_acc[b] = sdd;
-        c.external[b] = Force::default();
+        world_rot[b] = wr;
+        world_pos[b] = wp;
+        vel[b] = v;
+        joint_rot[b] = jr;
+        joint_pos[b] = jp;
+        rate[b] = sd;
+        input_acc[b] = sdd;
+        external[b] = Force::default();
     }
 }
 
