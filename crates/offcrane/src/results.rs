@@ -653,40 +653,6 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m";
         }
     }
 
-    /// The CSV's text of `v` as it was written before the digits were
-    /// laid out in place: zmij's text, then its layout redone (a ".0"
-    /// dropped, an exponent written out). The reference for
-    /// [`push_decimal`], which must give the same bytes.
-    fn zmij_text(v: f64, buffer: &mut zmij::Buffer) -> String {
-        if !v.is_finite() {
-            return format!("{v}");
-        }
-        let text = buffer.format_finite(v);
-        if !text.contains('e') {
-            return text.strip_suffix(".0").unwrap_or(text).to_owned();
-        }
-        let (negative, text) = match text.strip_prefix('-') {
-            Some(rest) => (true, rest),
-            None => (false, text),
-        };
-        let (mantissa, exponent) = text.split_once('e').unwrap();
-        let exponent: i32 = exponent.parse().unwrap();
-        let dot = mantissa.find('.').unwrap_or(mantissa.len()) as i32;
-        let digits: String = mantissa.chars().filter(|&c| c != '.').collect();
-        let point = dot + exponent - (digits.len() - digits.trim_start_matches('0').len()) as i32;
-        let d = digits.trim_start_matches('0').trim_end_matches('0');
-        let sign = if negative { "-" } else { "" };
-        if d.is_empty() {
-            format!("{sign}0")
-        } else if point <= 0 {
-            format!("{sign}0.{}{d}", "0".repeat((-point) as usize))
-        } else if point as usize >= d.len() {
-            format!("{sign}{d}{}", "0".repeat(point as usize - d.len()))
-        } else {
-            format!("{sign}{}.{}", &d[..point as usize], &d[point as usize..])
-        }
-    }
-
     fn text(v: f64) -> String {
         let mut out = Vec::new();
         push_decimal(&mut out, v);
@@ -771,27 +737,6 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m";
             values.push(f64::from_bits(0x0010_0000_0000_0000 - bits));
         }
         values
-    }
-
-    /// The in-place layout writes the bytes the CSV had before (zmij's
-    /// text, laid out after): on the edge values, on 3 million random bit
-    /// patterns over the whole range and on 2 million values of the size
-    /// a crane produces (1e-12 … 1e8).
-    #[test]
-    fn decimals_are_those_the_csv_had() {
-        let mut buffer = zmij::Buffer::new();
-        let mut same = |v: f64| assert_eq!(text(v), zmij_text(v, &mut buffer), "bits {:#x}", v.to_bits());
-        for v in edge_values() {
-            same(v);
-        }
-        let mut next = xorshift(0x9E37_79B9_7F4A_7C15);
-        for _ in 0..3_000_000 {
-            same(f64::from_bits(next()));
-        }
-        for _ in 0..2_000_000 {
-            let (u, w) = ((next() >> 11) as f64 / (1u64 << 53) as f64, (next() >> 11) as f64 / (1u64 << 53) as f64);
-            same((u - 0.5) * 2.0 * 10f64.powf(-12.0 + 20.0 * w));
-        }
     }
 
     /// The formatter writes what `{}` writes: the same text for the edge

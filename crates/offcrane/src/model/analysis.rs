@@ -34,24 +34,28 @@ pub struct Reactions {
 }
 
 impl CraneModel {
-    /// Reactions at the slew bearing and the boom foot pin at (t, y), from a
-    /// recursive Newton–Euler pass with the accelerations of the equations
-    /// of motion.
+    /// Reactions at the slew bearing and the boom foot pin at (t, y), with
+    /// the accelerations of the equations of motion: from the
+    /// articulated-body algorithm's own terms where it computed them (the
+    /// recursive formulation), else from a Newton–Euler pass with them.
     pub fn reactions(&mut self, t: f64, y: &[f64]) -> Reactions {
-        let mut qdd = std::mem::take(&mut self.ws.qdd);
-        self.accelerations(t, y, &mut qdd);
-        let r = self.reactions_after(t, y, &qdd);
-        self.ws.qdd = qdd;
-        r
+        self.reactions_from_accelerations(t, y, true)
     }
 
     /// As [`CraneModel::reactions`], by the full computation: the
     /// accelerations, then a Newton–Euler pass with them (the oracle of
     /// the articulated-body route the run takes).
     pub fn reactions_by_inverse_dynamics(&mut self, t: f64, y: &[f64]) -> Reactions {
+        self.reactions_from_accelerations(t, y, false)
+    }
+
+    /// The accelerations at (t, y), then the reactions from the
+    /// articulated-body terms (if `articulated` and the algorithm ran) or
+    /// from a Newton–Euler pass.
+    fn reactions_from_accelerations(&mut self, t: f64, y: &[f64], articulated: bool) -> Reactions {
         let mut qdd = std::mem::take(&mut self.ws.qdd);
         self.accelerations(t, y, &mut qdd);
-        self.ws.articulated = false;
+        self.ws.articulated &= articulated;
         let r = self.reactions_after(t, y, &qdd);
         self.ws.qdd = qdd;
         r
