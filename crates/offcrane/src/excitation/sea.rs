@@ -189,9 +189,12 @@ fn equal_energy_edges(spectrum: &Spectrum, n: usize, lo: f64, hi: f64) -> Vec<f6
     let mut cumulative = Vec::with_capacity(m + 1);
     let mut sum = 0.0;
     cumulative.push(0.0);
+    // Each point's density once: the end of one interval starts the next.
+    let mut left = spectrum.density(lo);
     for i in 0..m {
-        let (a, b) = (lo + i as f64 * h, lo + (i + 1) as f64 * h);
-        sum += 0.5 * h * (spectrum.density(a) + spectrum.density(b));
+        let right = spectrum.density(lo + (i + 1) as f64 * h);
+        sum += 0.5 * h * (left + right);
+        left = right;
         cumulative.push(sum);
     }
     let mut edges = vec![lo];

@@ -735,7 +735,18 @@ impl Crane {
             deck_equilibria: Arc::default(),
         };
         // Luffing rope: unstretched at the start angle ψ₀, structure undeformed.
-        let mut probe = CraneModel::for_case(Arc::new(crane.clone()), case)?;
+        // The rope runs within the crane: where only the vessel floats on a
+        // sea, the probe leaves the sea out (the base moves as it does with
+        // it) and so does not synthesise the sea's waves.
+        let without_sea;
+        let probe_case = match &case.sea {
+            Some(sea) if sea.base.is_none() => {
+                without_sea = LoadCase { sea: None, ..case.clone() };
+                &without_sea
+            }
+            _ => case,
+        };
+        let mut probe = CraneModel::for_case(Arc::new(crane.clone()), probe_case)?;
         let mut y = vec![0.0; 2 * layout.n];
         y[layout.psi] = psi0;
         probe.evaluate_as(probe.pass().frozen(), 0.0, &y);
