@@ -73,6 +73,8 @@ pub(super) struct StiffSolve {
     /// The dense factor of W, M, K and γh: the tests' oracle, and the
     /// fallback of a step whose articulated factorisation fails.
     dense: Option<DenseW>,
+    /// Steps that took that fallback.
+    fallbacks: usize,
 }
 
 impl StiffSolve {
@@ -96,6 +98,7 @@ impl StiffSolve {
             r: vec![0.0; n],
             y: vec![0.0; n],
             dense: None,
+            fallbacks: 0,
         }
     }
 
@@ -197,9 +200,10 @@ impl CraneModel {
             w.outside_inv[i] = 1.0 / d;
         }
         if !w.tree.prepare(rc, &w.armature[..nt]) {
-            // The articulated sweep lost positive definiteness to rounding
-            // (seen at 90+ elements per member at LC-2's taut event): this
+            // The articulated sweep lost positive definiteness (no shipped
+            // case does, up to 200 elements per member; docs/model.md): this
             // step takes the dense factorisation instead, O(n³).
+            w.fallbacks += 1;
             return self.dense_prepare_w(t, y, gamma_h);
         }
         let mut alpha = Vector2::zeros();
@@ -470,5 +474,21 @@ mod tests {
             eprintln!("{what}: {a} against {b} (dense), relative {rel:e}");
             assert!(rel <= rtol, "{what}: {a} against {b}");
         }
+    }
+
+    /// From 90 elements per member the articulated sweep once lost positive
+    /// definiteness to rounding at LC-2's taut event (the rotational block
+    /// a spherical group passes on, A − AMA, was formed by subtraction);
+    /// in the form without cancellation no step of 96/96/96 through the
+    /// snatch needs the dense fallback.
+    #[test]
+    fn many_elements_need_no_dense_fallback_through_the_snatch() {
+        let mut sc = example("lc2-flexible.toml");
+        sc.case.structure = crate::description::Discretization { pedestal: 96, a_frame: 96, boom: 96 };
+        sc.case.run.t_end = 3.0;
+        let mut sim = crate::simulate::Simulation::new(&sc).unwrap();
+        while !sim.step(&mut crate::simulate::NoSamples).unwrap().is_done() {}
+        assert!(sim.summary().first_taut_t_s.is_some(), "the rope went taut");
+        assert_eq!(sim.model().ws.w.fallbacks, 0);
     }
 }

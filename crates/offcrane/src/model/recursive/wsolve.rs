@@ -187,7 +187,8 @@ impl ArticulatedSolve {
                     self.s3[b] = s;
                     self.rot[b] = c.joint_rot[first] * r1 * r2;
                     self.pos[b] = c.joint_pos[first];
-                    ia - u3 * (d3_inv * u3.transpose())
+                    let (s_adj, s_det) = adjugate3(&s);
+                    passed_by_group(&ia, &u3, &d3_inv, &armature_of(armature, k), &(s_adj * (1.0 / s_det)))
                 }
             };
             if let Some(pb) = self.parent[b] {
@@ -314,6 +315,41 @@ impl ArticulatedSolve {
             self.acc[b] = a;
         }
     }
+}
+
+/// The armature of a spherical group's three coordinates.
+fn armature_of(armature: &[f64], k: [usize; 3]) -> Vector3<f64> {
+    Vector3::new(armature[k[0]], armature[k[1]], armature[k[2]])
+}
+
+/// The articulated inertia a spherical group passes to its parent,
+/// Iᴬ − U₃D₃⁻¹U₃ᵀ, in the form without cancellation. With Iᴬ = [[A, B],
+/// [Bᵀ, C]], U₃ = [U_a; U_b] = [AS; BᵀS] and M = S D₃⁻¹ Sᵀ = (A + E)⁻¹,
+/// E = S⁻ᵀ diag(d) S⁻¹, the blocks are A − AMA = AME = U_a D₃⁻¹ diag(d) S⁻¹,
+/// B − AMB = EMB = (U_b D₃⁻¹ diag(d) S⁻¹)ᵀ and C − BᵀMB = C − U_b D₃⁻¹ U_bᵀ.
+/// The first two vanish with d, as they must (a free spherical joint
+/// passes no rotational inertia); subtracting A − AMA directly left
+/// rounding there that grew along a chain of many elements until a group's
+/// D₃ lost positive definiteness (seen from 90 elements per member).
+fn passed_by_group(
+    ia: &Matrix6<f64>,
+    u3: &Matrix6x3<f64>,
+    d3_inv: &Matrix3<f64>,
+    d: &Vector3<f64>,
+    s_inv: &Matrix3<f64>,
+) -> Matrix6<f64> {
+    let ua = u3.fixed_rows::<3>(0).into_owned();
+    let ub = u3.fixed_rows::<3>(3).into_owned();
+    let scaled = Matrix3::from_diagonal(d) * s_inv;
+    let rot = ua * d3_inv * scaled;
+    let lower = ub * d3_inv * scaled;
+    let c = ia.fixed_view::<3, 3>(3, 3) - ub * d3_inv * ub.transpose();
+    let mut pass = Matrix6::zeros();
+    pass.fixed_view_mut::<3, 3>(0, 0).copy_from(&(0.5 * (rot + rot.transpose())));
+    pass.fixed_view_mut::<3, 3>(3, 0).copy_from(&lower);
+    pass.fixed_view_mut::<3, 3>(0, 3).copy_from(&lower.transpose());
+    pass.fixed_view_mut::<3, 3>(3, 3).copy_from(&(0.5 * (c + c.transpose())));
+    pass
 }
 
 #[cfg(test)]
