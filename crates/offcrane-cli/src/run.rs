@@ -96,7 +96,7 @@ pub fn execute(a: RunArgs) -> Result<(), Failure> {
         crate::report::write(&a.out, &a.out.join(crate::report::FILE))?;
     }
     if !a.quiet {
-        print_summary(&a.out, &out, sc.case.sea.as_ref().map(|s| &s.state));
+        print_summary(&a.out, &out, &sc.case);
     }
     Ok(())
 }
@@ -106,8 +106,12 @@ pub fn variant_label(sc: &Scenario) -> String {
     if sc.case.shock_absorber { "with shock absorber" } else { "without shock absorber" }.to_string()
 }
 
-fn print_summary(dir: &std::path::Path, out: &RunOutput, sea: Option<&offcrane::description::SeaState>) {
+fn print_summary(dir: &std::path::Path, out: &RunOutput, case: &offcrane::description::LoadCase) {
     let s = &out.summary;
+    let sea = case.sea.as_ref().map(|s| &s.state);
+    let deck_following = case
+        .heave_compensation
+        .is_some_and(|c| matches!(c.mode, offcrane::description::CompensationMode::DeckFollowing { .. }));
     let opt = |v: Option<f64>, unit: &str| v.map_or("none".to_string(), |x| format!("{x:.3} {unit}"));
     println!(
         "{} on {} ({}, {})",
@@ -147,6 +151,15 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput, sea: Option<&offcrane::
         static_load.unit,
         s.dynamic_factor
     );
+    match s.lift_trigger_t_s {
+        Some(t) => println!("  deck-following lift trigger    {t:.3} s (a crest of the deck's measured heave)"),
+        None if deck_following => {
+            println!(
+                "  deck-following lift trigger    none: no crest high enough before the end, the hoist never started"
+            )
+        }
+        None => {}
+    }
     println!("  hoist rope first taut          {}", opt(s.first_taut_t_s, "s"));
     println!("  lift-off                       {}", opt(s.lift_off_t_s, "s"));
     if !s.landings.is_empty() {
@@ -168,6 +181,16 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput, sea: Option<&offcrane::
         println!(
             "  ANTI-TWO-BLOCK                 tripped at t = {:.3} s, hook {:.3} m from the tip sheave: {what}",
             tb.t_s, tb.distance_m
+        );
+    }
+    if let Some(t) = s.water_entry_t_s {
+        println!("  water entry                    {t:.3} s, fully submerged {}", opt(s.submerged_t_s, "s"));
+    }
+    if let (Some(e), Some(tip), Some(hook)) =
+        (s.compensation_efficiency, s.compensation_tip_heave_std_m, s.compensation_residual_heave_std_m)
+    {
+        println!(
+            "  heave compensation             efficiency {e:.3} (tip heave σ {tip:.3} m, hook residual heave σ {hook:.4} m)"
         );
     }
     println!("  load z at end                  {:.3} m", s.load_z_end_m);

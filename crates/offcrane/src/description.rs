@@ -833,6 +833,60 @@ pub enum HoistDrive {
     Force,
 }
 
+/// Active heave compensation of a kinematic hoist (`[hoist.compensation]`,
+/// [`crate::model::compensation`]): the winch pays rope out and in on top
+/// of the hoist's speed profile so that the hook does not follow the
+/// measured vertical motion of a reference point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HeaveCompensation {
+    /// What the compensator follows.
+    pub mode: CompensationMode,
+    /// Time the compensator is switched on, s.
+    pub start: f64,
+    /// Delay of the motion measurement, s: the compensator acts at t on
+    /// the motion measured at t − delay.
+    pub delay: f64,
+    /// Most hook speed of the compensating motion, m/s (`None`: no limit).
+    pub max_speed: Option<f64>,
+    /// Most hook acceleration of the compensating motion, m/s² (`None`:
+    /// no limit).
+    pub max_acceleration: Option<f64>,
+    /// Most power of the compensating motion, W: applied as the hook speed
+    /// limit P/(m·g) at the load's weight in air (`None`: no limit).
+    pub max_power: Option<f64>,
+    /// Bandwidth f_c of the payout's speed feedback, Hz: a speed error to
+    /// the measured motion's decays at 2π·f_c (a position error over
+    /// [`crate::model::compensation::POSITION_TIME`]).
+    pub bandwidth: f64,
+}
+
+impl HeaveCompensation {
+    /// Default bandwidth of the payout's speed feedback, Hz (a speed error
+    /// decays within 0.16 s).
+    pub const DEFAULT_BANDWIDTH: f64 = 1.0;
+}
+
+/// What an active heave compensator follows.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CompensationMode {
+    /// The boom tip's heave: the hook keeps its height in {0} whatever the
+    /// crane base does (a subsea lift from a floating crane).
+    BoomTip,
+    /// Deck-following: the hook keeps its height above the deck under the
+    /// load (the tip's heave less the deck point's) until the lift, which
+    /// starts at the first crest of the deck's measured heave after the
+    /// compensator's start that rises at least `crest_height` (m) above the
+    /// deck point's rest height; the hoist's speed profile is then shifted
+    /// to start there, and the compensator holds the hook's height in {0}
+    /// against the tip's heave from there on.
+    DeckFollowing {
+        /// Least height of the triggering crest above the deck point's
+        /// rest height, m.
+        crest_height: f64,
+    },
+}
+
 /// What the anti-two-block limit does when the hook comes within
 /// [`HoistRope::two_block_distance`] of the tip sheave.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -1321,6 +1375,9 @@ pub struct LoadCase {
     pub load: Load,
     /// Hoist drive.
     pub hoist: HoistDrive,
+    /// Active heave compensation of the (kinematic) hoist, if fitted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heave_compensation: Option<HeaveCompensation>,
     /// What the anti-two-block limit does.
     pub two_block: TwoBlockAction,
     /// Slew angle rate profile, rad/s (kinematic slew).

@@ -13,7 +13,7 @@ mod decimal;
 pub mod keys;
 pub mod peaks;
 pub use keys::{summary_key, Quantity, SUMMARY_KEYS};
-pub use peaks::{ConnectionPeaks, Extremes, Peak, SummaryPeaks};
+pub use peaks::{ConnectionPeaks, Extremes, HeaveStatistics, Peak, SummaryPeaks};
 
 /// One row of the time series.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -63,6 +63,15 @@ pub struct Sample {
     /// inertia, drag and the entry force, with the reaction of its added
     /// mass, −A₃₃·p̈_z (0 out of the water).
     pub water_force: f64,
+    /// Height (z in {0}) of the boom tip sheave, m.
+    pub tip_z: f64,
+    /// The hook's travel that the hoist drive commands, up positive, m:
+    /// the kinematic hoist's speed profile, or the force-driven drum's rope
+    /// reeled in over the falls (the heave compensator's payout apart).
+    pub hoist_travel: f64,
+    /// The active heave compensator's payout at the hook, m (positive
+    /// lowers the hook; 0 without one).
+    pub compensation_payout: f64,
 }
 
 /// One column of the time series: its name in the CSV header (the
@@ -82,7 +91,7 @@ pub struct Column {
 }
 
 /// Number of columns of the time series.
-pub const COLUMN_COUNT: usize = 31;
+pub const COLUMN_COUNT: usize = 34;
 
 /// The columns of the time series, in CSV order.
 pub static COLUMNS: [Column; COLUMN_COUNT] = [
@@ -238,6 +247,19 @@ pub static COLUMNS: [Column; COLUMN_COUNT] = [
                       reaction included",
         value: |s| s.water_force,
     },
+    Column { name: "tip_z_m", unit: "m", description: "height of the boom tip sheave", value: |s| s.tip_z },
+    Column {
+        name: "hoist_travel_m",
+        unit: "m",
+        description: "the hook's travel commanded by the hoist drive, up positive (the compensator's payout apart)",
+        value: |s| s.hoist_travel,
+    },
+    Column {
+        name: "compensation_payout_m",
+        unit: "m",
+        description: "the active heave compensator's payout at the hook, positive lowers it",
+        value: |s| s.compensation_payout,
+    },
 ];
 
 impl Column {
@@ -320,6 +342,9 @@ fn row_values(s: &Sample) -> [f64; COLUMN_COUNT] {
         s.deck_z,
         s.immersion,
         s.water_force,
+        s.tip_z,
+        s.hoist_travel,
+        s.compensation_payout,
     ]
 }
 
@@ -441,6 +466,23 @@ pub struct Summary {
     /// First time the load was fully submerged, s (absent if it was not).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub submerged_t_s: Option<f64>,
+    /// Standard deviation of the boom tip's heave while the active heave
+    /// compensator (of the boom tip) works and the load is off the deck,
+    /// m (absent without one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub compensation_tip_heave_std_m: Option<f64>,
+    /// Standard deviation of the hook's residual heave over the same time,
+    /// its height less the hoist drive's travel, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub compensation_residual_heave_std_m: Option<f64>,
+    /// The compensation's efficiency, 1 − residual/tip of the two standard
+    /// deviations (1: the hook does not heave; 0: it heaves as the tip).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub compensation_efficiency: Option<f64>,
+    /// A deck-following lift's trigger time, s (absent without
+    /// deck-following, or with no crest high enough before the end).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lift_trigger_t_s: Option<f64>,
     /// Load z in {0} at the end, m.
     pub load_z_end_m: f64,
     /// Slew bearing loads (pedestal on the slewing part, in {2}).
@@ -630,18 +672,19 @@ mod tests {
     use super::*;
 
     /// The header of the CSV as it was written before the column table,
-    /// with `deck_z_m`, `immersion_m` and `water_force_N` appended since: the
+    /// with `deck_z_m`, `immersion_m`, `water_force_N`, `tip_z_m`,
+    /// `hoist_travel_m` and `compensation_payout_m` appended since: the
     /// table must reproduce it byte for byte (new columns go at the end, so
     /// earlier columns keep their place).
     const HEADER_BEFORE: &str = "t_s,hoist_tension_N,luffing_tension_N,load_x_m,load_y_m,load_z_m,sa_stroke_m,\
 boom_angle_deg,hook_load_N,load_vz_m_s,sa_force_N,deck_support_N,height_above_deck_m,drum_speed_rad_s,\
 motor_torque_N_m,load_state,slew_Fx_N,slew_Fy_N,slew_Fz_N,slew_Mx_N_m,slew_My_N_m,slew_Mz_N_m,\
-pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m,immersion_m,water_force_N";
+pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m,immersion_m,water_force_N,tip_z_m,hoist_travel_m,compensation_payout_m";
 
     /// docs/scenario.md and `MAX_TIME_SERIES_ROWS` give a row's memory.
     #[test]
     fn a_row_takes_the_bytes_the_docs_say() {
-        assert_eq!(std::mem::size_of::<Sample>(), 248);
+        assert_eq!(std::mem::size_of::<Sample>(), 272);
     }
 
     #[test]
@@ -684,6 +727,9 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m,immersion_m
             deck_z: 29.0,
             immersion: 30.0,
             water_force: 31.0,
+            tip_z: 32.0,
+            hoist_travel: 33.0,
+            compensation_payout: 34.0,
         };
         let v = probe.values();
         for (i, x) in v.iter().enumerate() {
@@ -850,6 +896,9 @@ pin_Fx_N,pin_Fy_N,pin_Fz_N,pin_Mx_N_m,pin_My_N_m,pin_Mz_N_m,deck_z_m,immersion_m
             deck_z: value(),
             immersion: value(),
             water_force: value(),
+            tip_z: value(),
+            hoist_travel: value(),
+            compensation_payout: value(),
         };
         let direct = row_values(&s);
         for (i, c) in COLUMNS.iter().enumerate() {

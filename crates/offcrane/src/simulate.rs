@@ -318,6 +318,9 @@ fn row(model: &CraneModel, t: f64, r: crate::model::Reactions) -> Sample {
         deck_z: e.deck_point.0.z,
         immersion: e.hydro.immersion,
         water_force: model.water_force(),
+        tip_z: e.tip.z,
+        hoist_travel: e.hoist_travel,
+        compensation_payout: e.compensation_payout,
     }
 }
 
@@ -554,7 +557,7 @@ impl Simulation {
             method: Some(method),
             settings,
             init,
-            peaks: SummaryPeaks::default(),
+            peaks: SummaryPeaks::with_heave(heave_window(case)),
             labels,
             fault: None,
             cancel: CancelToken::new(),
@@ -764,6 +767,7 @@ impl Simulation {
             (None, None) => "",
         };
         let init = &self.init;
+        let heave = p.heave.deviations();
         Summary {
             case: self.labels.case.clone(),
             crane: self.labels.crane.clone(),
@@ -789,6 +793,10 @@ impl Simulation {
             two_block: log.two_block,
             water_entry_t_s: log.water_entries.first().copied(),
             submerged_t_s: log.submersions.first().copied(),
+            compensation_tip_heave_std_m: heave.map(|h| h.0),
+            compensation_residual_heave_std_m: heave.map(|h| h.1),
+            compensation_efficiency: heave.map(|(tip, hook)| 1.0 - hook / tip),
+            lift_trigger_t_s: self.model.inputs().compensation.as_ref().and_then(|c| c.lift()),
             load_z_end_m: p.last.map_or(f64::NAN, |s| s.load[2]),
             slew_bearing: p.slew_bearing(),
             foot_pin: p.foot_pin(),
@@ -818,6 +826,18 @@ impl Simulation {
             stats: self.stats(),
             status: self.status.unwrap_or(RunStatus::Cancelled { t_s: self.t() }),
         }
+    }
+}
+
+/// The window of the heave compensator's statistics: a compensator of the
+/// boom tip's heave, from its switch-on (a deck-following one is judged by
+/// its lift, not by the hook's residual heave).
+fn heave_window(case: &LoadCase) -> crate::results::HeaveStatistics {
+    match &case.heave_compensation {
+        Some(c) if c.mode == crate::description::CompensationMode::BoomTip => {
+            crate::results::HeaveStatistics::from(c.start)
+        }
+        _ => crate::results::HeaveStatistics::default(),
     }
 }
 

@@ -133,6 +133,7 @@ impl Default for LoadCase {
                 hydro: None,
             },
             hoist: HoistDrive::Kinematic(SpeedProfile { speed: 0.4, ramp: 0.5, start: 0.0, stop: None }),
+            heave_compensation: None,
             two_block: TwoBlockAction::default(),
             slew: SpeedProfile::STILL,
             luffing: SpeedProfile::STILL,

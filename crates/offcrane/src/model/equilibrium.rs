@@ -114,7 +114,11 @@ impl CraneModel {
                 }
                 // The velocity of {A}'s rigid motion at the load's position.
                 let p = Vector3::new(y[lay.load], y[lay.load + 1], y[lay.load + 2]);
-                let v = apply(&(base0.velocity * rigid_inverse(&base0.pose)), &p);
+                let mut v = apply(&(base0.velocity * rigid_inverse(&base0.pose)), &p);
+                // Less a heave compensator's payout rate, if it works at once.
+                if let Some(c) = &self.given.compensation {
+                    v.z -= c.payout(0.0).speed;
+                }
                 y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
             }
         }

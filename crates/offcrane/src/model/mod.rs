@@ -31,6 +31,7 @@ use crate::description::{
 use crate::excitation::{FrameMotion, WaterKinematics};
 use crate::integrators::{Direction, OdeSystem};
 use crate::kinematics::{apply, rigid_inverse, translation, Axis, Motion4};
+use compensation::Compensator;
 use forces::contact::LoadMode;
 use forces::hydro::{HydroBody, HydroForce};
 use forces::rope::{Anchor, PathPoint, Rope, RopeState};
@@ -43,6 +44,7 @@ use trace::TreeCache;
 // model's parts, not part of the API but for the force laws (and the few
 // types the crane's accessors return, re-exported below).
 pub(crate) mod bodies;
+pub mod compensation;
 pub(crate) mod drives;
 pub mod forces;
 pub(crate) mod mrfem;
@@ -155,6 +157,12 @@ pub struct Evaluation {
     pub motor_torque: f64,
     /// The water's forces on the load (all zero out of the water).
     pub hydro: HydroForce,
+    /// The hook's travel the hoist drive commands, up positive, m: the
+    /// kinematic profile's, or the drum's rope reeled in over the falls.
+    pub hoist_travel: f64,
+    /// The active heave compensator's payout at the hook, m (positive
+    /// lowers the hook; 0 without one).
+    pub compensation_payout: f64,
 }
 
 /// A landing of the load on the deck.
@@ -532,6 +540,9 @@ pub struct RunInputs {
     /// The load's body in water and the water it meets (`None`: no water
     /// acts on the load, [`crate::description::Load::hydro`]).
     pub water: Option<(HydroBody, WaterKinematics)>,
+    /// The active heave compensator's payout over the run (`None`: none
+    /// fitted, [`LoadCase::heave_compensation`]).
+    pub compensation: Option<Arc<Compensator>>,
 }
 
 /// The discrete state of a run: what changes at the events (and once at
@@ -908,6 +919,7 @@ impl CraneModel {
                 };
                 (HydroBody::new(h, g), water)
             }),
+            compensation: None,
         };
         let state = RunState {
             mode,
@@ -918,7 +930,51 @@ impl CraneModel {
             hoist_engaged: false,
             log: EventLog::default(),
         };
-        Ok(CraneModel { crane, given, state, ws })
+        let mut model = CraneModel { crane, given, state, ws };
+        if let Some(spec) = &case.heave_compensation {
+            model.fit_compensator(spec, case);
+        }
+        Ok(model)
+    }
+
+    /// Fits the active heave compensator of `spec` ([`compensation`]): its
+    /// reference is the tip sheave of the undeformed crane at its start
+    /// angle, in the base's frame at t = 0; a deck-following lift shifts
+    /// the hoist's speed profile to its trigger (the hoist never starts
+    /// if no crest triggers it).
+    fn fit_compensator(&mut self, spec: &crate::description::HeaveCompensation, case: &LoadCase) {
+        let lay = self.crane.layout;
+        let mut y = vec![0.0; 2 * lay.n];
+        y[lay.psi] = self.crane.psi_ref;
+        let engaged = self.state.hoist_engaged;
+        self.state.hoist_engaged = false;
+        self.evaluate_as(self.pass().frozen(), 0.0, &y);
+        self.state.hoist_engaged = engaged;
+        self.ws.last_valid = false;
+        let base0 = self.given.base.motion(0.0);
+        let tip_in_base = apply(&rigid_inverse(&base0.pose), &self.ws.last.tip);
+        let rest = case.vessel.rest_position.z + case.load.resting_point.z;
+        let reference = compensation::Reference {
+            tip_in_base,
+            base: &self.given.base,
+            vessel: &self.given.vessel,
+            deck_point: case.load.resting_point,
+            deck_rest_height: rest,
+        };
+        let weight = self.given.load_mass * self.crane.gravity;
+        let c = Compensator::new(spec, reference, weight, case.run.t_end);
+        if let (crate::description::CompensationMode::DeckFollowing { .. }, HoistDrive::Kinematic(p)) =
+            (spec.mode, &mut self.given.hoist)
+        {
+            match c.lift() {
+                Some(t) => {
+                    p.start += t;
+                    p.stop = p.stop.map(|s| s + t);
+                }
+                None => *p = SpeedProfile::STILL,
+            }
+        }
+        self.given.compensation = Some(Arc::new(c));
     }
 
     /// The shared crane of this run.
@@ -1060,17 +1116,33 @@ impl CraneModel {
         // Hoist rope (3.32)–(3.33).
         let (hl, hld) =
             self.crane.hoist_rope.geometry(&self.ws.hoist.pos, &self.ws.hoist.vel, &mut self.ws.hoist.units);
-        let (paid_in, paid_in_rate, drum_speed) = match (self.given.hoist, lay.drum) {
-            (HoistDrive::Force, Some(d)) => (self.crane.drum_radius * q[d], self.crane.drum_radius * qd[d], qd[d]),
+        let f = self.crane.hoist_falls;
+        let (paid_in, paid_in_rate, drum_speed, hoist_travel, compensation_payout) = match (self.given.hoist, lay.drum)
+        {
+            (HoistDrive::Force, Some(d)) => {
+                let paid_in = self.crane.drum_radius * q[d];
+                (paid_in, self.crane.drum_radius * qd[d], qd[d], paid_in / f, 0.0)
+            }
             (HoistDrive::Kinematic(p), _) => {
                 let s = match &self.state.braking {
                     Some(b) => b.state(t),
                     None => Self::drive_state(&p, t, frozen),
                 };
-                let f = self.crane.hoist_falls;
-                (f * s.position, f * s.speed, f * s.speed / self.crane.drum_radius)
+                // The compensator pays out on top of the profile.
+                let c = match &self.given.compensation {
+                    Some(c) => {
+                        let mut d = c.payout(t);
+                        if frozen {
+                            d.speed = 0.0;
+                        }
+                        d
+                    }
+                    None => DriveState::default(),
+                };
+                let rate = s.speed - c.speed;
+                (f * (s.position - c.position), f * rate, f * rate / self.crane.drum_radius, s.position, c.position)
             }
-            _ => (0.0, 0.0, 0.0),
+            _ => (0.0, 0.0, 0.0, 0.0, 0.0),
         };
         let hoist = if self.state.hoist_engaged {
             self.crane.hoist_rope.state(hl, hld, self.state.hoist_unstretched0 - paid_in, -paid_in_rate)
@@ -1155,6 +1227,8 @@ impl CraneModel {
             drum_speed,
             motor_torque,
             hydro,
+            hoist_travel,
+            compensation_payout,
         };
         self.ws.last_y.copy_from_slice(y);
         self.ws.last_valid = !frozen;
@@ -1330,6 +1404,11 @@ impl OdeSystem for CraneModel {
         b.extend(self.given.luffing.breakpoints());
         if let HoistDrive::Kinematic(p) = self.given.hoist {
             b.extend(p.breakpoints());
+        }
+        // The compensator's switch-on (its payout starts in step with the
+        // motion: a corner of the rope's unstretched length).
+        if let Some(c) = &self.given.compensation {
+            b.push(c.start());
         }
         b
     }

@@ -226,6 +226,28 @@ pub const SUMMARY_KEYS: &[Quantity] = &[
         unit: "s",
         description: "first time the load was fully submerged (absent: it was not)",
     },
+    Quantity {
+        name: "compensation_tip_heave_std_m",
+        unit: "m",
+        description: "standard deviation of the boom tip's heave while the active heave compensator (boom_tip) works \
+                      and the load is off the deck (absent: no such compensator)",
+    },
+    Quantity {
+        name: "compensation_residual_heave_std_m",
+        unit: "m",
+        description: "standard deviation of the hook's residual heave (its height less the hoist's travel) over the \
+                      same time",
+    },
+    Quantity {
+        name: "compensation_efficiency",
+        unit: "",
+        description: "1 − residual/tip of the two standard deviations (1: the hook does not heave)",
+    },
+    Quantity {
+        name: "lift_trigger_t_s",
+        unit: "s",
+        description: "a deck-following lift's trigger, at a crest of the deck's measured heave (absent: none)",
+    },
     Quantity { name: "load_z_end_m", unit: "m", description: "load z in {0} at the end" },
     Quantity {
         name: "slew_bearing.Fx_N.max",

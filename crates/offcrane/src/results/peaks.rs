@@ -177,15 +177,89 @@ pub struct SummaryPeaks {
     /// Evaluations of the model made for the peaks inside steps (the time
     /// derivatives and the maxima), for the counts.
     pub evaluations: usize,
+    /// The heave compensator's statistics.
+    pub heave: HeaveStatistics,
 }
 
 impl Default for SummaryPeaks {
     fn default() -> Self {
-        SummaryPeaks { best: [Peak::NONE; SIGNALS], scale: [0.0; 3], previous: None, last: None, evaluations: 0 }
+        SummaryPeaks {
+            best: [Peak::NONE; SIGNALS],
+            scale: [0.0; 3],
+            previous: None,
+            last: None,
+            evaluations: 0,
+            heave: HeaveStatistics::default(),
+        }
+    }
+}
+
+/// The heave of the boom tip and the hook's residual heave over the time a
+/// heave compensator works, for its efficiency: time averages by the
+/// trapezoidal rule over the states read (every accepted step's end and
+/// event), from `from` on and while the load is off the deck.
+///
+/// The hook's residual heave is its height less the hoist drive's
+/// commanded travel, z_hook − s (the compensator's payout is what it
+/// cancels the tip's heave with); each is measured about its first value
+/// (so that the squares do not cancel), and its standard deviation is
+/// √(⟨x²⟩ − ⟨x⟩²).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HeaveStatistics {
+    /// Start of the window, s (`None`: no compensator to judge).
+    pub from: Option<f64>,
+    /// The first values (tip, hook), the last point (t, tip, hook).
+    origin: Option<(f64, f64)>,
+    last: Option<(f64, f64, f64)>,
+    /// Time, ∫tip, ∫tip², ∫hook, ∫hook² (s, m·s, m²·s).
+    sums: [f64; 5],
+}
+
+impl HeaveStatistics {
+    /// Statistics from `from` (s) on.
+    pub fn from(from: f64) -> Self {
+        HeaveStatistics { from: Some(from), ..Default::default() }
+    }
+
+    fn take(&mut self, s: &Sample) {
+        let Some(from) = self.from else { return };
+        if s.t < from || s.load_state != 0 {
+            self.last = None;
+            return;
+        }
+        let (tip, hook) = (s.tip_z, s.load[2] - s.hoist_travel);
+        let (tip0, hook0) = *self.origin.get_or_insert((tip, hook));
+        let (x, y) = (tip - tip0, hook - hook0);
+        if let Some((t0, x0, y0)) = self.last {
+            let dt = s.t - t0;
+            let half = 0.5 * dt;
+            self.sums[0] += dt;
+            self.sums[1] += half * (x0 + x);
+            self.sums[2] += half * (x0 * x0 + x * x);
+            self.sums[3] += half * (y0 + y);
+            self.sums[4] += half * (y0 * y0 + y * y);
+        }
+        self.last = Some((s.t, x, y));
+    }
+
+    /// The standard deviations of the tip's heave and of the hook's
+    /// residual heave, m (`None` before any time has passed in the window).
+    pub fn deviations(&self) -> Option<(f64, f64)> {
+        let [t, a, a2, b, b2] = self.sums;
+        if self.from.is_none() || t <= 0.0 {
+            return None;
+        }
+        let sd = |m: f64, m2: f64| (m2 / t - (m / t).powi(2)).max(0.0).sqrt();
+        Some((sd(a, a2), sd(b, b2)))
     }
 }
 
 impl SummaryPeaks {
+    /// No peaks yet, with the heave compensator's statistics `heave`.
+    pub fn with_heave(heave: HeaveStatistics) -> Self {
+        SummaryPeaks { heave, ..Self::default() }
+    }
+
     /// Takes the values of the continuous solution at one instant.
     fn offer(&mut self, t: f64, v: &[f64; SIGNALS]) {
         for ((b, &x), &kind) in self.best.iter_mut().zip(v).zip(&KIND) {
@@ -204,6 +278,7 @@ impl SummaryPeaks {
     pub fn restart(&mut self, s: &Sample) {
         let v = signals(s);
         self.offer(s.t, &v);
+        self.heave.take(s);
         self.previous = Some(Point { t: s.t, v, rate: None });
         self.last = Some(*s);
     }
@@ -216,6 +291,7 @@ impl SummaryPeaks {
     pub fn step(&mut self, end: &Sample, continued: bool, eval: &mut dyn FnMut(f64) -> Option<Sample>) {
         let v1 = signals(end);
         self.offer(end.t, &v1);
+        self.heave.take(end);
         let Some(start) = self.previous else {
             self.previous = Some(Point { t: end.t, v: v1, rate: None });
             self.last = Some(*end);

@@ -13,10 +13,10 @@ use super::diagnostics::*;
 use super::raw::*;
 use super::Loaded;
 use crate::description::{
-    AFrame, Boom, BoomStart, Capacity, CraneDescription, Discretization, Formulation, Harmonic, HoistDrive, HoistRope,
-    HydroShape, IntegratorChoice, KingFrame, Load, LoadCase, LoadHydro, LoadStart, LuffingRope, Pedestal, RaoFormat,
-    RigidMotion, RopeRating, RunSettings, Scenario, Sea, SeaState, ShockAbsorber, SpectrumKind, SpeedProfile,
-    TwoBlockAction, VesselRaos, WaveRecord, WinchMotor,
+    AFrame, Boom, BoomStart, Capacity, CompensationMode, CraneDescription, Discretization, Formulation, Harmonic,
+    HeaveCompensation, HoistDrive, HoistRope, HydroShape, IntegratorChoice, KingFrame, Load, LoadCase, LoadHydro,
+    LoadStart, LuffingRope, Pedestal, RaoFormat, RigidMotion, RopeRating, RunSettings, Scenario, Sea, SeaState,
+    ShockAbsorber, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos, WaveRecord, WinchMotor,
 };
 use crate::excitation::{
     default_gamma, tz_over_tp, Discretisation, ElevationRecord, HeadingConvention, PhaseConvention, RaoTable,
@@ -416,6 +416,8 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
     let waterline = sea.as_ref().map(|s| vessel.rest_position.z + s.vessel.origin.z);
     let load = Load { hydro: raw.load.hydro.as_ref().map(|h| convert_hydro(h, waterline, ctx)).transpose()?, ..load };
     let hoist = convert_hoist(&raw.hoist, ctx)?;
+    let heave_compensation =
+        raw.hoist.compensation.as_ref().map(|c| convert_compensation(c, &hoist, &load, ctx)).transpose()?;
     let two_block = match raw.hoist.two_block.unwrap_or(TwoBlockKind::StopHoist) {
         TwoBlockKind::StopHoist => TwoBlockAction::StopHoist,
         TwoBlockKind::EndRun => TwoBlockAction::EndRun,
@@ -447,6 +449,7 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
         sea,
         load,
         hoist,
+        heave_compensation,
         two_block,
         slew,
         luffing,
@@ -1242,6 +1245,54 @@ fn convert_hydro(h: &RawHydro, waterline: Option<f64>, ctx: &Ctx<'_>) -> Res<Loa
             &WATER_DENSITY,
         )?,
         water_level,
+    })
+}
+
+/// `[hoist.compensation]` of a kinematic hoist.
+fn convert_compensation(c: &RawCompensation, hoist: &HoistDrive, load: &Load, ctx: &Ctx<'_>) -> Res<HeaveCompensation> {
+    if matches!(hoist, HoistDrive::Force) {
+        return Err(ctx.err(
+            "hoist.compensation",
+            "needs hoist.drive = \"kinematic\" (the compensator moves the winch on top of the hook speed's profile; \
+             the force-driven hoist follows its motor)",
+        ));
+    }
+    let key = |k: &str| format!("hoist.compensation.{k}");
+    let limit = |k: &str, v: Option<f64>, bound: &Bound| v.map(|v| ctx.in_range(&key(k), v, bound)).transpose();
+    let mode = match c.mode {
+        CompensationKind::BoomTip => {
+            ctx.not_allowed(
+                &key("crest_height_m"),
+                &c.crest_height_m,
+                "with mode = \"boom_tip\" (only with \"deck_following\", whose lift starts at a crest)",
+            )?;
+            CompensationMode::BoomTip
+        }
+        CompensationKind::DeckFollowing => {
+            if !matches!(load.start, LoadStart::OnDeck { .. }) {
+                return Err(ctx.err(
+                    &key("mode"),
+                    "\"deck_following\" needs load.start = \"on_deck\" (the hook follows the deck under a load \
+                     resting on it until the lift)",
+                ));
+            }
+            CompensationMode::DeckFollowing {
+                crest_height: ctx.in_range(&key("crest_height_m"), c.crest_height_m.unwrap_or(0.0), &COORDINATE)?,
+            }
+        }
+    };
+    Ok(HeaveCompensation {
+        mode,
+        start: ctx.in_range(&key("start_s"), c.start_s.unwrap_or(0.0), &DRIVE_TIME)?,
+        delay: ctx.in_range(&key("delay_s"), c.delay_s.unwrap_or(0.0), &SENSOR_DELAY)?,
+        max_speed: limit("max_speed_m_s", c.max_speed_m_s, &COMPENSATION_SPEED)?,
+        max_acceleration: limit("max_acceleration_m_s2", c.max_acceleration_m_s2, &COMPENSATION_ACCELERATION)?,
+        max_power: limit("max_power_W", c.max_power_w, &COMPENSATION_POWER)?,
+        bandwidth: ctx.in_range(
+            &key("bandwidth_Hz"),
+            c.bandwidth_hz.unwrap_or(HeaveCompensation::DEFAULT_BANDWIDTH),
+            &COMPENSATION_BANDWIDTH,
+        )?,
     })
 }
 

@@ -138,6 +138,16 @@ pub(super) const ADDED_MASS_COEFFICIENT: Bound = Bound::new(0.0, 100.0, "", "");
 pub(super) const FORCE_COEFFICIENT: Bound = Bound::new(0.0, 50.0, "", "");
 /// Density of the water: fresh water's 1000 kg/m³ to brine's.
 pub(super) const WATER_DENSITY: Bound = Bound::new(900.0, 1300.0, "kg/m³", "");
+/// Delay of a heave compensator's motion measurement.
+pub(super) const SENSOR_DELAY: Bound = Bound::new(0.0, 5.0, "s", "");
+/// A heave compensator's hook speed limit (0 excluded: it would not move).
+pub(super) const COMPENSATION_SPEED: Bound = Bound::new(0.0, 20.0, "m/s", "").open_below();
+/// A heave compensator's hook acceleration limit.
+pub(super) const COMPENSATION_ACCELERATION: Bound = Bound::new(0.0, 100.0, "m/s²", "").open_below();
+/// A heave compensator's power limit (a large offshore AHC winch has a few MW).
+pub(super) const COMPENSATION_POWER: Bound = Bound::new(0.0, 1e8, "W", "").open_below();
+/// Bandwidth of a heave compensator's payout feedback.
+pub(super) const COMPENSATION_BANDWIDTH: Bound = Bound::new(0.0, 20.0, "Hz", "").open_below();
 /// Hoist rope slack at t = 0 (0 is a rope just taut).
 pub(super) const SLACK: Bound = Bound::new(0.0, 1e4, "m", "");
 /// Each coordinate of a point or displacement.
@@ -253,8 +263,8 @@ pub(super) const ULEN: Bound = Bound::new(1e-3, 1e4, "m", "");
 pub(super) const MAX_STEEPNESS: f64 = 1.0 / 15.0;
 
 /// The most rows a time series may have: ⌈t_end_s / output_interval_s⌉ + 1
-/// ≤ 2 000 000. A row is one [`Sample`](crate::results::Sample) (248 bytes),
-/// so the series takes at most about 0.50 GB in memory and about 1 GB as
+/// ≤ 2 000 000. A row is one [`Sample`](crate::results::Sample) (272 bytes),
+/// so the series takes at most about 0.54 GB in memory and about 1 GB as
 /// CSV, which a data frame still reads whole. The reference cases have
 /// 5 001 to 15 001 rows; a 3-hour sea state fits with an output interval of
 /// 5.5 ms.
@@ -770,6 +780,13 @@ mod tests {
             ("load.hydro", "slamming_coefficient", FORCE_COEFFICIENT.doc()),
             ("load.hydro", "water_density_kg_m3", WATER_DENSITY.doc()),
             ("load.hydro", "water_level_m", COORDINATE.doc()),
+            ("hoist.compensation", "start_s", DRIVE_TIME.doc()),
+            ("hoist.compensation", "delay_s", SENSOR_DELAY.doc()),
+            ("hoist.compensation", "max_speed_m_s", COMPENSATION_SPEED.doc()),
+            ("hoist.compensation", "max_acceleration_m_s2", COMPENSATION_ACCELERATION.doc()),
+            ("hoist.compensation", "max_power_W", COMPENSATION_POWER.doc()),
+            ("hoist.compensation", "bandwidth_Hz", COMPENSATION_BANDWIDTH.doc()),
+            ("hoist.compensation", "crest_height_m", COORDINATE.doc()),
         ];
         expected.extend(drive("hoist", "hook_speed_m_s", &ROPE_SPEED));
         expected.extend(drive("slew", "rate_deg_s", &SLEW_RATE));

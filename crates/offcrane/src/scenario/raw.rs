@@ -603,6 +603,36 @@ pub(super) struct RawHoist {
     pub(super) stop_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) two_block: Option<TwoBlockKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) compensation: Option<RawCompensation>,
+}
+
+/// `[hoist.compensation]`: active heave compensation of a kinematic hoist.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawCompensation {
+    pub(super) mode: CompensationKind,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) start_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) delay_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) max_speed_m_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) max_acceleration_m_s2: Option<f64>,
+    #[serde(rename = "max_power_W", skip_serializing_if = "Option::is_none")]
+    pub(super) max_power_w: Option<f64>,
+    #[serde(rename = "bandwidth_Hz", skip_serializing_if = "Option::is_none")]
+    pub(super) bandwidth_hz: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) crest_height_m: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum CompensationKind {
+    BoomTip,
+    DeckFollowing,
 }
 
 #[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]

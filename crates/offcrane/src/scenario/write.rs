@@ -18,8 +18,9 @@ use super::convert::{amplitude_deg_to_rad, deg_to_rad, period_to_omega};
 use super::diagnostics::PERIOD;
 use super::raw::*;
 use crate::description::{
-    BoomStart, CraneDescription, Formulation, Harmonic, HoistDrive, HydroShape, IntegratorChoice, LoadCase, LoadHydro,
-    LoadStart, RaoFormat, RigidMotion, Scenario, SeaState, SpectrumKind, SpeedProfile, TwoBlockAction, VesselRaos,
+    BoomStart, CompensationMode, CraneDescription, Formulation, Harmonic, HeaveCompensation, HoistDrive, HydroShape,
+    IntegratorChoice, LoadCase, LoadHydro, LoadStart, RaoFormat, RigidMotion, Scenario, SeaState, SpectrumKind,
+    SpeedProfile, TwoBlockAction, VesselRaos,
 };
 use crate::excitation::{Discretisation, HeadingConvention, PhaseConvention};
 
@@ -281,7 +282,15 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
     let hoist = match &c.hoist {
         HoistDrive::Kinematic(p) => {
             let (speed, ramp_s, start_s, stop_s) = profile(p, p.speed);
-            RawHoist { drive: DriveKind::Kinematic, hook_speed_m_s: Some(speed), ramp_s, start_s, stop_s, two_block }
+            RawHoist {
+                drive: DriveKind::Kinematic,
+                hook_speed_m_s: Some(speed),
+                ramp_s,
+                start_s,
+                stop_s,
+                two_block,
+                compensation: c.heave_compensation.as_ref().map(raw_compensation),
+            }
         }
         HoistDrive::Force => RawHoist {
             drive: DriveKind::Force,
@@ -290,6 +299,7 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
             start_s: None,
             stop_s: None,
             two_block,
+            compensation: c.heave_compensation.as_ref().map(raw_compensation),
         },
     };
     let (rate_deg_s, ramp_s, start_s, stop_s) = profile(&c.slew, degrees(c.slew.speed));
@@ -385,6 +395,23 @@ pub fn sea_table(state: &SeaState) -> toml::Table {
 }
 
 /// `[load.hydro]` with every default filled in.
+fn raw_compensation(c: &HeaveCompensation) -> RawCompensation {
+    let (mode, crest_height_m) = match c.mode {
+        CompensationMode::BoomTip => (CompensationKind::BoomTip, None),
+        CompensationMode::DeckFollowing { crest_height } => (CompensationKind::DeckFollowing, Some(crest_height)),
+    };
+    RawCompensation {
+        mode,
+        start_s: Some(c.start),
+        delay_s: Some(c.delay),
+        max_speed_m_s: c.max_speed,
+        max_acceleration_m_s2: c.max_acceleration,
+        max_power_w: c.max_power,
+        bandwidth_hz: Some(c.bandwidth),
+        crest_height_m,
+    }
+}
+
 fn raw_hydro(h: &LoadHydro) -> RawHydro {
     let (shape, length_m, width_m, height_m, diameter_m) = match h.shape {
         HydroShape::Box { length, width, height } => (ShapeKind::Box, Some(length), Some(width), Some(height), None),

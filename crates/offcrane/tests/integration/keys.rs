@@ -42,7 +42,8 @@ fn same_keys(json: &str, table: &[&str], what: &str) {
 /// `summary.json` of LC-5, with the standards' report beside the summary,
 /// holds exactly the keys of `RunReport::keys()`: the run's own summary
 /// with the optional parts it lacks filled in (a two-block trip, a
-/// landing, events not listed, the water's events), so that every key has
+/// landing, events not listed, the water's events, a heave compensator's
+/// statistics and a deck-following lift's trigger), so that every key has
 /// a value. Without
 /// the standards, `summary.json` holds exactly `SUMMARY_KEYS`.
 #[test]
@@ -55,6 +56,10 @@ fn summary_json_holds_exactly_the_tables_keys() {
     summary.events_not_listed = 1;
     summary.water_entry_t_s = Some(4.0);
     summary.submerged_t_s = Some(4.5);
+    summary.compensation_tip_heave_std_m = Some(0.7);
+    summary.compensation_residual_heave_std_m = Some(0.01);
+    summary.compensation_efficiency = Some(0.99);
+    summary.lift_trigger_t_s = Some(3.0);
     let report = standards::report(&sc, sc.case.sea.as_ref().unwrap().state.hs).unwrap();
     let json = RunReport { summary: &summary, standards: Some(&report) }.json().unwrap();
     same_keys(&json, &names(RunReport::keys()), "summary.json with the standards");

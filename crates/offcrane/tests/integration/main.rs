@@ -6,6 +6,7 @@
 mod api;
 mod bounded_reads;
 mod capacity;
+mod compensation;
 mod design;
 mod drawing;
 mod flexible;
