@@ -84,3 +84,29 @@ fn rhs_and_events_do_not_allocate() {
         assert!(dy.iter().all(|v| v.is_finite()));
     }
 }
+
+/// The load in the splash zone's waves (the benchmark case, the still
+/// water raised so that the load starts wet): the water's fast sums and
+/// their nodes, sized once, allocate nothing either.
+#[test]
+fn the_water_s_forces_do_not_allocate() {
+    let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/cases/splash-lowering.toml");
+    for raise in [0.0, 3.0] {
+        let mut sc = load_scenario(&case).unwrap().scenario;
+        sc.case.load.hydro.as_mut().unwrap().water_level += raise;
+        let mut model = CraneModel::new(&sc).unwrap();
+        let y = model.initial_state().unwrap().y;
+        let mut dy = vec![0.0; y.len()];
+        let mut g = vec![0.0; model.event_count()];
+        model.rhs(0.0, &y, &mut dy);
+        let n = allocations(|| {
+            for i in 0..1000 {
+                let t = 0.013 * i as f64;
+                model.rhs(t, &y, &mut dy);
+                model.events(t, &y, &mut g);
+            }
+        });
+        assert_eq!(n, 0, "splash zone (water raised {raise} m): {n} allocations in 1000 evaluations");
+        assert!(dy.iter().all(|v| v.is_finite()));
+    }
+}
