@@ -96,9 +96,9 @@ pub struct WaterAt {
 /// (their velocity is below 10⁻⁹ of their surface value).
 const FADED: f64 = -20.7;
 
-/// Components per block of the fast sums: they are stored in blocks of
-/// this many (the last padded with components of zero amplitude), so that
-/// the sums run over fixed-size arrays.
+/// Lanes of the fast sums: the components' arrays are padded to a
+/// multiple of this many (with components of zero amplitude), and each
+/// sum is taken in this many partial sums, so that the loops vectorise.
 const LANES: usize = 4;
 
 /// The largest phase offset from a node in time, |ω τ| (rad): the node
@@ -193,6 +193,7 @@ pub struct WaterKinematics {
     space_step: f64,
     /// Node spacing in the stretched height h_z, m.
     depth_step: f64,
+    /// The nodes and the last point's phases.
     cache: std::cell::RefCell<Cache>,
 }
 
@@ -238,9 +239,12 @@ fn small_exp(u: f64) -> f64 {
     1.0 + u * (1.0 + u * (E2 + u * (E3 + u * (E4 + u * (E5 + u * (E6 + u * (E7 + u * (E8 + u * E9))))))))
 }
 
-/// The node spacing that keeps `rate`·|offset| ≤ `offset` for an offset
-/// of at most half a spacing times `reach`: 2·`offset`/(`reach`·`rate`),
-/// or 1 where nothing varies.
+/// The node spacing h = 2·`offset`/(`reach`·`rate`): a point at most h/2
+/// from its node along each axis is then at most `offset` (rad) from it in
+/// phase, `rate` being the phase's largest rate along an axis (ω_max in
+/// rad/s, k_max in rad/m) and `reach` the largest sum of the axes' weights
+/// (1 in time, √2 horizontally, |cos β| + |sin β| ≤ √2); 1 where nothing
+/// varies.
 fn spacing(offset: f64, reach: f64, rate: f64) -> f64 {
     if rate > 0.0 {
         2.0 * offset / (reach * rate)
@@ -272,7 +276,8 @@ impl WaterKinematics {
         Self::of_terms(level, terms)
     }
 
-    /// The water of the components `terms`, its blocks, grid and cache.
+    /// The water of the components `terms`: their padded arrays, the node
+    /// spacings from the highest frequency and wave number, the cache.
     fn of_terms(level: f64, terms: Vec<Term>) -> Self {
         let n = terms.len().div_ceil(LANES) * LANES;
         let column = |f: &dyn Fn(&Term) -> f64| {
