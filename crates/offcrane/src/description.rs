@@ -373,9 +373,18 @@ pub struct HoistRope {
     /// Anti-two-block limit: the distance between the hook (the load point)
     /// and the tip sheave at which the limit switch trips, m.
     pub two_block_distance: f64,
+    /// Mass of one fall per metre, kg/m (0: a massless rope, the paper's);
+    /// its weight and buoyancy act through the lumped rope of a case's
+    /// [`LoadCase::rope_nodes`].
+    #[serde(default)]
+    pub mass_per_length: f64,
 }
 
 impl HoistRope {
+    /// Density of a steel wire rope's metal, kg/m³: the water a rope of
+    /// mass μ per metre displaces is μ/ρ per metre.
+    pub const STEEL_DENSITY: f64 = 7850.0;
+
     /// Default anti-two-block distance, m (`two_block_distance_m`): the
     /// switch trips with the hook 2 m below the tip sheave.
     pub const DEFAULT_TWO_BLOCK_DISTANCE: f64 = 2.0;
@@ -1378,6 +1387,10 @@ pub struct LoadCase {
     /// Active heave compensation of the (kinematic) hoist, if fitted.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heave_compensation: Option<HeaveCompensation>,
+    /// Nodes of the lumped hoist rope between the tip sheave and the hook
+    /// (0: the falls are one massless spring; [`crate::model::rope_chain`]).
+    #[serde(default)]
+    pub rope_nodes: usize,
     /// What the anti-two-block limit does.
     pub two_block: TwoBlockAction,
     /// Slew angle rate profile, rad/s (kinematic slew).

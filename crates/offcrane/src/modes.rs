@@ -127,6 +127,8 @@ impl ModalAnalysis {
             None => {
                 let mut probe = scenario.clone();
                 probe.case.load.start = LoadStart::OnDeck { slack: 0.0 };
+                // The geometry alone: a lumped rope needs a hanging load.
+                probe.case.rope_nodes = 0;
                 let mut m = CraneModel::new(&probe)?;
                 let y = m.initial_state()?.y;
                 let e = *m.observe(0.0, &y);

@@ -78,6 +78,7 @@ impl Default for CraneDescription {
                 tip_sheave: Vector3::new(40.0, 0.0, 0.0),
                 falls: 4,
                 two_block_distance: HoistRope::DEFAULT_TWO_BLOCK_DISTANCE,
+                mass_per_length: 4.7,
             },
             luffing_rope: LuffingRope {
                 ea: 6.0e7,
@@ -134,6 +135,7 @@ impl Default for LoadCase {
             },
             hoist: HoistDrive::Kinematic(SpeedProfile { speed: 0.4, ramp: 0.5, start: 0.0, stop: None }),
             heave_compensation: None,
+            rope_nodes: 0,
             two_block: TwoBlockAction::default(),
             slew: SpeedProfile::STILL,
             luffing: SpeedProfile::STILL,

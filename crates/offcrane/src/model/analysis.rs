@@ -130,6 +130,8 @@ impl CraneModel {
         if self.state.mode == LoadMode::Air {
             free.extend(lay.load..lay.load + 3);
         }
+        // The lumped rope's nodes hang free.
+        free.extend(lay.rope..lay.rope + 3 * lay.rope_nodes);
         let nf = free.len();
         let names = self.state_names_for(&free);
         let pass = self.pass().frozen();
@@ -141,8 +143,9 @@ impl CraneModel {
                 m[(i, j)] = self.ws.a[(i, j)];
             }
         }
-        for slot in lay.tree..nf {
-            m[(slot, slot)] = self.given.load_mass;
+        for (slot, &i) in free.iter().enumerate().skip(lay.tree) {
+            let node = (lay.rope..lay.rope + 3 * lay.rope_nodes).contains(&i);
+            m[(slot, slot)] = if node { self.ws.node_mass } else { self.given.load_mass };
         }
         let mut k = DMatrix::zeros(nf, nf);
         let mut c = DMatrix::zeros(nf, nf);
@@ -223,8 +226,24 @@ impl CraneModel {
             let bottom = self.ws.last.load_position.z - 0.5 * body.height();
             gravity += body.buoyancy_potential(water.level() - bottom);
         }
+        // The lumped rope: its nodes' motion and weight (and their steel's
+        // buoyancy below still water), the chain's springs (f falls each).
         let mut elastic =
             self.crane.hoist_rope.energy(&self.ws.last.hoist) + self.crane.luffing_rope.energy(&self.ws.last.luffing);
+        if let Some(ch) = &self.crane.rope_chain {
+            let (m_n, g) = (self.ws.node_mass, self.crane.gravity);
+            let water = self.given.water.as_ref().map(|(body, w)| (body.density(), w.level()));
+            for s in 0..ch.nodes {
+                let i = lay.rope + 3 * s;
+                let speed2 = (0..3).map(|j| y[lay.n + i + j].powi(2)).sum::<f64>();
+                kinetic += 0.5 * m_n * speed2;
+                gravity += m_n * g * y[i + 2];
+                if let Some((rho, level)) = water {
+                    gravity -= rho * g * RopeChain::node_volume(m_n) * (y[i + 2] - level).min(0.0);
+                }
+            }
+            elastic += ch.falls * self.ws.chain.iter().map(|s| self.crane.hoist_rope.energy(s)).sum::<f64>();
+        }
         if let Some(u) = lay.stroke {
             elastic += self.crane.shock_absorber.energy(y[u]);
         }

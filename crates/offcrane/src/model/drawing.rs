@@ -208,6 +208,18 @@ impl CraneModel {
         }
     }
 
+    /// The lumped rope's nodes below the first (the path's last point) and
+    /// the hook, at the last evaluation's state (none without nodes).
+    fn rope_nodes_and_hook(&self) -> Vec<Point> {
+        let lay = self.crane.layout;
+        if lay.rope_nodes == 0 {
+            return Vec::new();
+        }
+        let y = &self.ws.last_y;
+        let at = |i: usize| point(&Vector3::new(y[i], y[i + 1], y[i + 2]));
+        (1..lay.rope_nodes).map(|s| at(lay.rope + 3 * s)).chain(std::iter::once(at(lay.load))).collect()
+    }
+
     /// The structure's points from the recursive cache and the rope
     /// buffers of the last evaluation.
     fn structure_points(&self) -> Structure {
@@ -231,7 +243,8 @@ impl CraneModel {
             boom: member(2),
             tip: at(crane.tip),
             sheave: point(&hoist[2]),
-            hoist_path: hoist.iter().map(point).collect(),
+            // With a lumped rope, its nodes and the hook after the path.
+            hoist_path: hoist.iter().map(point).chain(self.rope_nodes_and_hook()).collect(),
             luffing_path: self.ws.luffing.pos.iter().map(point).collect(),
         }
     }

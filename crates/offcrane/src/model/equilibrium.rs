@@ -12,6 +12,11 @@ impl CraneModel {
     pub fn initial_state(&mut self) -> Result<InitialState, ModelError> {
         let lay = self.crane.layout;
         let n = lay.n;
+        if lay.rope_nodes > 0 && !matches!(self.given.load_start, LoadStart::InAir { .. }) {
+            return Err(ModelError::Initial(
+                "a lumped hoist rope (hoist.rope_nodes > 0) needs the load to start in the air".into(),
+            ));
+        }
         let mut y = vec![0.0; 2 * n];
         y[lay.psi] = self.crane.psi_ref;
         let deck0 = self.given.vessel.motion(0.0);
@@ -33,14 +38,30 @@ impl CraneModel {
                 let tip = self.ws.last.tip;
                 let hook = tip - Vector3::new(0.0, 0.0, below_tip);
                 y[lay.load..lay.load + 3].copy_from_slice(hook.as_slice());
+                // A lumped rope's nodes at its cells' centres on the falls,
+                // from the tip down.
+                let chain = self.crane.rope_chain;
+                let fraction = |s: usize| chain.map_or(1.0, |ch| ch.fraction(s));
+                for s in 0..lay.rope_nodes {
+                    let p = tip + (hook - tip) * fraction(s);
+                    y[lay.rope + 3 * s..lay.rope + 3 * s + 3].copy_from_slice(p.as_slice());
+                }
                 self.evaluate_as(frozen, 0.0, &y);
-                self.state.hoist_unstretched0 = self.ws.last.hoist.length;
+                let f = self.crane.hoist_falls;
+                // The whole rope's length: the path to the first node and
+                // the falls below it.
+                let below_first = if lay.rope_nodes > 0 { below_tip * (1.0 - fraction(0)) } else { 0.0 };
+                self.state.hoist_unstretched0 = self.ws.last.hoist.length + f * below_first;
+                self.state.hoist_top0 = self.state.hoist_unstretched0 - f * below_tip;
                 self.state.hoist_engaged = true;
                 // Start from the stretch of the static hook load.
                 let c = self.crane.hoist_rope.stiffness(self.state.hoist_unstretched0);
-                let stretch = self.given.load_mass * self.crane.gravity / self.crane.hoist_falls / c;
-                y[lay.load + 2] -= stretch / self.crane.hoist_falls;
-                free.extend(lay.load..lay.load + 3);
+                let stretch = self.given.load_mass * self.crane.gravity / f / c;
+                y[lay.load + 2] -= stretch / f;
+                for s in 0..lay.rope_nodes {
+                    y[lay.rope + 3 * s + 2] -= stretch / f * fraction(s);
+                }
+                free.extend(lay.load..lay.load + 3 + 3 * lay.rope_nodes);
             }
         }
         // With the hoist rope disengaged the structure's equilibrium depends
@@ -114,12 +135,20 @@ impl CraneModel {
                 }
                 // The velocity of {A}'s rigid motion at the load's position.
                 let p = Vector3::new(y[lay.load], y[lay.load + 1], y[lay.load + 2]);
-                let mut v = apply(&(base0.velocity * rigid_inverse(&base0.pose)), &p);
+                let rigid = base0.velocity * rigid_inverse(&base0.pose);
+                let mut v = apply(&rigid, &p);
                 // Less a heave compensator's payout rate, if it works at once.
-                if let Some(c) = &self.given.compensation {
-                    v.z -= c.payout(0.0).speed;
-                }
+                let payout = self.given.compensation.as_ref().map_or(0.0, |c| c.payout(0.0).speed);
+                v.z -= payout;
                 y[n + lay.load..n + lay.load + 3].copy_from_slice(v.as_slice());
+                // The lumped rope's nodes likewise, each paying out its
+                // share of the falls.
+                for s in 0..lay.rope_nodes {
+                    let i = lay.rope + 3 * s;
+                    let mut v = apply(&rigid, &Vector3::new(y[i], y[i + 1], y[i + 2]));
+                    v.z -= payout * self.crane.rope_chain.map_or(1.0, |ch| ch.fraction(s));
+                    y[n + i..n + i + 3].copy_from_slice(v.as_slice());
+                }
             }
         }
         self.state.log = EventLog::default();

@@ -90,6 +90,11 @@ impl CraneModel {
                 qdd[l..l + 3].copy_from_slice(a.as_slice());
             }
         }
+        // The lumped rope's nodes ([`crate::model::rope_chain`]).
+        let nodes = lay.rope..lay.rope + 3 * lay.rope_nodes;
+        for (a, f) in qdd[nodes.clone()].iter_mut().zip(&self.ws.q_force[nodes]) {
+            *a = f / self.ws.node_mass;
+        }
         if let Some(d) = lay.drum {
             qdd[d] = if self.state.drum_held { 0.0 } else { self.ws.q_force[d] / self.crane.motor.drum_inertia };
         }

@@ -12,6 +12,7 @@
 //! | boom sde rotations φx, φy, φz per segment (3.25) | rad | n₄ > 0 |
 //! | u, shock absorber stroke | m | shock absorber working |
 //! | x, y, z of the load in {0} (3.34) | m | always (slaved to the deck while the load rests on it) |
+//! | x, y, z of each node of the lumped hoist rope, in {0}, from the tip down | m | `rope_nodes` > 0 ([`rope_chain`]) |
 //! | α, hoist drum angle reeled in | rad | force-driven hoist |
 //!
 //! The state is y = [q, q̇]. The tree's coordinates (the structure's) get
@@ -37,6 +38,7 @@ use forces::hydro::{HydroBody, HydroForce};
 use forces::rope::{Anchor, PathPoint, Rope, RopeState};
 use mrfem::{Member, MemberSpec, Section};
 use recursive::RecursiveCache;
+use rope_chain::RopeChain;
 use trace::TreeCache;
 
 // The structure as a tree of bodies, its flexible members, drives and
@@ -49,6 +51,7 @@ pub(crate) mod drives;
 pub mod forces;
 pub(crate) mod mrfem;
 pub(crate) mod recursive;
+pub mod rope_chain;
 pub(crate) mod statics;
 pub(crate) mod trace;
 
@@ -83,8 +86,25 @@ pub struct Layout {
     pub stroke: Option<usize>,
     /// Index of the load's x (y and z follow).
     pub load: usize,
+    /// Index of the lumped hoist rope's first node's x (its y, z and the
+    /// other nodes' x, y, z follow, from the tip down).
+    pub rope: usize,
+    /// Nodes of the lumped hoist rope (0: none).
+    pub rope_nodes: usize,
     /// Index of the drum angle, if the hoist is force-driven.
     pub drum: Option<usize>,
+}
+
+impl Layout {
+    /// Index of the x of the hoist rope's lower end from the tip: the
+    /// lumped rope's first node, or the load.
+    pub fn hoist_end(&self) -> usize {
+        if self.rope_nodes > 0 {
+            self.rope
+        } else {
+            self.load
+        }
+    }
 }
 
 /// Indices of the event functions of [`CraneModel`].
@@ -332,6 +352,10 @@ struct Workspace {
     luffing: PointBuffers,
     /// The W-method's prepared solve (`stiff.rs`).
     w: stiff::StiffSolve,
+    /// The lumped rope's segments at the last evaluation, from the tip
+    /// down (empty without one), and its nodes' mass, kg.
+    chain: Vec<RopeState>,
+    node_mass: f64,
 }
 
 /// How the hoist is driven, as far as the crane's build is concerned: a
@@ -366,6 +390,8 @@ pub struct CraneBuild {
     pub boom: crate::description::BoomStart,
     /// How the hoist is driven.
     pub hoist: HoistKind,
+    /// Nodes of the lumped hoist rope (0: none).
+    pub rope_nodes: usize,
 }
 
 impl CraneBuild {
@@ -375,12 +401,18 @@ impl CraneBuild {
             HoistDrive::Force => HoistKind::Force,
             HoistDrive::Kinematic(_) => HoistKind::Kinematic,
         };
-        CraneBuild { structure: case.structure, shock_absorber: case.shock_absorber, boom: case.boom, hoist }
+        CraneBuild {
+            structure: case.structure,
+            shock_absorber: case.shock_absorber,
+            boom: case.boom,
+            hoist,
+            rope_nodes: case.rope_nodes,
+        }
     }
 
     /// The fields compared by `==` and hashed.
-    fn key(&self) -> (Discretization, bool, (u8, u64), HoistKind) {
-        (self.structure, self.shock_absorber, self.boom_key(), self.hoist)
+    fn key(&self) -> (Discretization, bool, (u8, u64), HoistKind, usize) {
+        (self.structure, self.shock_absorber, self.boom_key(), self.hoist, self.rope_nodes)
     }
 
     /// The boom start's kind and its number's bits.
@@ -409,6 +441,8 @@ impl CraneBuild {
             say("the shock absorber", working(self.shock_absorber), working(asked.shock_absorber))
         } else if self.boom_key() != asked.boom_key() {
             say("the boom start", format!("{:?}", self.boom), format!("{:?}", asked.boom))
+        } else if self.rope_nodes != asked.rope_nodes {
+            say("hoist rope nodes", self.rope_nodes.to_string(), asked.rope_nodes.to_string())
         } else {
             format!("the crane was built for {}, the case asks for {}", kind(self.hoist), kind(asked.hoist))
         }
@@ -466,6 +500,8 @@ pub struct Crane {
     drum_radius: f64,
     hoist_falls: f64,
     hoist_rope: Rope,
+    /// The lumped hoist rope, if the case asks for nodes.
+    rope_chain: Option<RopeChain>,
     luffing_rope: Rope,
     /// Unstretched length of the luffing rope: its length at the start
     /// angle ψ₀ with the structure undeformed, m.
@@ -561,6 +597,9 @@ pub struct RunState {
     /// The hoist rope's unstretched length at t = 0, m (set by the initial
     /// equilibrium).
     pub hoist_unstretched0: f64,
+    /// With a lumped rope: the unstretched length of the rope above the
+    /// falls, U_top of [`rope_chain`], m (set by the initial equilibrium).
+    pub hoist_top0: f64,
     /// Whether the hoist rope carries load (not while the initial
     /// equilibrium of a load on the deck is found).
     pub hoist_engaged: bool,
@@ -697,13 +736,16 @@ impl Crane {
         };
         let tree_n = next;
         let force_hoist = matches!(case.hoist, HoistDrive::Force);
+        let nodes = case.rope_nodes;
         let layout = Layout {
-            n: tree_n + 3 + usize::from(force_hoist),
+            n: tree_n + 3 + 3 * nodes + usize::from(force_hoist),
             tree: tree_n,
             psi,
             stroke,
             load: tree_n,
-            drum: force_hoist.then_some(tree_n + 3),
+            rope: tree_n + 3,
+            rope_nodes: nodes,
+            drum: force_hoist.then_some(tree_n + 3 + 3 * nodes),
         };
 
         let hr = &crane.hoist_rope;
@@ -761,6 +803,11 @@ impl Crane {
             two_block_distance: hr.two_block_distance,
             drum_radius: hr.drum_radius,
             hoist_falls: f64::from(hr.falls),
+            rope_chain: (nodes > 0).then_some(RopeChain {
+                nodes,
+                falls: f64::from(hr.falls),
+                mass_per_length: hr.mass_per_length,
+            }),
             hoist_rope,
             luffing_rope,
             luffing_unstretched0: f64::INFINITY,
@@ -893,6 +940,8 @@ impl CraneModel {
             inputs: [DriveState::default()],
             hoist: PointBuffers::new(&crane.hoist_rope, layout.n),
             luffing: PointBuffers::new(&crane.luffing_rope, layout.n),
+            chain: vec![RopeState::default(); layout.rope_nodes],
+            node_mass: 0.0,
         };
         let (base, vessel) = case.motions(crane.gravity())?;
         let mode = match case.load.start {
@@ -927,6 +976,7 @@ impl CraneModel {
             drum_held: false,
             finished: false,
             hoist_unstretched0: f64::INFINITY,
+            hoist_top0: 0.0,
             hoist_engaged: false,
             log: EventLog::default(),
         };
@@ -1144,18 +1194,26 @@ impl CraneModel {
             }
             _ => (0.0, 0.0, 0.0, 0.0, 0.0),
         };
-        let hoist = if self.state.hoist_engaged {
-            self.crane.hoist_rope.state(hl, hld, self.state.hoist_unstretched0 - paid_in, -paid_in_rate)
-        } else {
-            RopeState {
-                length: hl,
-                length_rate: hld,
-                unstretched: f64::INFINITY,
-                unstretched_rate: 0.0,
-                tension: 0.0,
-                taut_indicator: -1.0,
-            }
+        let slack = |length: f64, length_rate: f64| RopeState {
+            length,
+            length_rate,
+            unstretched: f64::INFINITY,
+            unstretched_rate: 0.0,
+            tension: 0.0,
+            taut_indicator: -1.0,
         };
+        // With a lumped rope the falls' share of the unstretched length is
+        // the chain's, and the spring above it holds U_top and half a cell.
+        let (total, total_rate) = (self.state.hoist_unstretched0 - paid_in, -paid_in_rate);
+        let (top, top_rate, segment) = match &self.crane.rope_chain {
+            Some(ch) => {
+                let (u, u_rate) = ch.cell((total - self.state.hoist_top0) / f, total_rate / f);
+                (self.state.hoist_top0 + 0.5 * f * u, 0.5 * f * u_rate, Some((*ch, u, u_rate)))
+            }
+            None => (total, total_rate, None),
+        };
+        let hoist =
+            if self.state.hoist_engaged { self.crane.hoist_rope.state(hl, hld, top, top_rate) } else { slack(hl, hld) };
         let (ll, lld) =
             self.crane.luffing_rope.geometry(&self.ws.luffing.pos, &self.ws.luffing.vel, &mut self.ws.luffing.units);
         let lu = Self::drive_state(&self.given.luffing, t, frozen);
@@ -1165,13 +1223,58 @@ impl CraneModel {
         self.ws.q_force.iter_mut().for_each(|v| *v = 0.0);
         self.ws.add_rope_forces(pass.formulation, &self.crane, hoist.tension, luffing.tension);
         let qf = &mut self.ws.q_force;
-        // The falls' pull on the hook (the last path point).
+        // The falls' pull on the hook, or on the lumped rope's first node
+        // (the last path point).
         let last = self.crane.hoist_rope.points.len() - 1;
-        let rope_on_load = self.ws.hoist.point_force(&self.crane.hoist_rope, hoist.tension, last);
+        let rope_on_end = self.ws.hoist.point_force(&self.crane.hoist_rope, hoist.tension, last);
+        let end = lay.hoist_end();
         for j in 0..3 {
-            qf[lay.load + j] = rope_on_load[j];
+            qf[end + j] = rope_on_end[j];
         }
-        qf[lay.load + 2] -= self.given.load_mass * self.crane.gravity;
+        let g = self.crane.gravity;
+        let rope_on_load = match segment {
+            None => rope_on_end,
+            Some((ch, u, u_rate)) => {
+                // The chain from the first node down to the hook
+                // ([`rope_chain`]).
+                let m_n = ch.node_mass(u);
+                self.ws.node_mass = m_n;
+                let point =
+                    |i: usize| (Vector3::new(q[i], q[i + 1], q[i + 2]), Vector3::new(qd[i], qd[i + 1], qd[i + 2]));
+                let mut pull = Vector3::zeros();
+                for s in 0..ch.nodes {
+                    let upper = lay.rope + 3 * s;
+                    // Whole cells between nodes, half a cell to the hook.
+                    let (lower, share) = if s + 1 < ch.nodes { (upper + 3, 1.0) } else { (lay.load, 0.5) };
+                    let ((pu, vu), (pl, vl)) = (point(upper), point(lower));
+                    let (e, d, d_rate) = rope_chain::segment_geometry(&pu, &pl, &vu, &vl);
+                    let st = if self.state.hoist_engaged {
+                        self.crane.hoist_rope.state(d, d_rate, share * u, share * u_rate)
+                    } else {
+                        slack(d, d_rate)
+                    };
+                    self.ws.chain[s] = st;
+                    pull = e * (ch.falls * st.tension);
+                    for j in 0..3 {
+                        qf[upper + j] += pull[j];
+                        qf[lower + j] -= pull[j];
+                    }
+                }
+                // Weight and buoyancy of the nodes' steel.
+                let level = self.given.water.as_ref().map(|(_, w)| w.level());
+                let buoyancy =
+                    self.given.water.as_ref().map_or(0.0, |(body, _)| body.density()) * g * RopeChain::node_volume(m_n);
+                for s in 0..ch.nodes {
+                    let z = lay.rope + 3 * s + 2;
+                    qf[z] -= m_n * g;
+                    if level.is_some_and(|level| q[z] < level) {
+                        qf[z] += buoyancy;
+                    }
+                }
+                -pull
+            }
+        };
+        qf[lay.load + 2] -= self.given.load_mass * g;
         // The water on a load in it (free: a load on the deck is dry).
         let hydro = match (&self.given.water, self.state.mode) {
             (Some((body, water)), LoadMode::Air) => {
@@ -1262,11 +1365,16 @@ impl OdeSystem for CraneModel {
         self.accelerations(t, y, dqd);
     }
 
+    /// [`event::COUNT`], and one per segment of the lumped rope below its
+    /// first node (its taut indicator: the kink of its tension).
     fn event_count(&self) -> usize {
-        event::COUNT
+        event::COUNT + self.crane.layout.rope_nodes
     }
 
     fn event_name(&self, index: usize) -> String {
+        if index >= event::COUNT {
+            return format!("hoist rope segment {} taut/slack", index - event::COUNT + 2);
+        }
         match index {
             event::HOIST_ROPE => "hoist rope taut/slack",
             event::LUFFING_ROPE => "luffing rope taut/slack",
@@ -1319,6 +1427,9 @@ impl OdeSystem for CraneModel {
         g[event::WATER_LINE] = water;
         g[event::SLAM_DEPTH] = slam;
         g[event::SUBMERGED] = submerged;
+        for (slot, s) in g[event::COUNT..].iter_mut().zip(&self.ws.chain) {
+            *slot = s.taut_indicator;
+        }
     }
 
     fn on_event(&mut self, index: usize, direction: Direction, t: f64, y: &mut [f64]) {
@@ -1433,6 +1544,9 @@ impl OdeSystem for CraneModel {
         }
         for (j, c) in ["x", "y", "z"].iter().enumerate() {
             q[lay.load + j] = format!("load_{c}_m");
+            for s in 0..lay.rope_nodes {
+                q[lay.rope + 3 * s + j] = format!("rope_node{}_{c}_m", s + 1);
+            }
         }
         if let Some(d) = lay.drum {
             q[d] = "drum_angle_rad".into();

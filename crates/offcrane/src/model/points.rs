@@ -31,8 +31,9 @@ impl PointBuffers {
         }
     }
 
+    /// The rope's lower end (the load, or the lumped rope's first node).
     pub(super) fn load_point(&mut self, i: usize, lay: Layout, q: &[f64], qd: &[f64]) {
-        let l = lay.load;
+        let l = lay.hoist_end();
         self.pos[i] = Vector3::new(q[l], q[l + 1], q[l + 2]);
         self.vel[i] = Vector3::new(qd[l], qd[l + 1], qd[l + 2]);
     }
@@ -65,7 +66,7 @@ impl PointBuffers {
 
     /// Positions and velocities from the recursive formulation's cache.
     pub(super) fn update_recursive(&mut self, rope: &Rope, cache: &RecursiveCache, lay: Layout, q: &[f64], qd: &[f64]) {
-        let l = lay.load;
+        let l = lay.hoist_end();
         for ((p, pos), vel) in rope.points.iter().zip(&mut self.pos).zip(&mut self.vel) {
             match p.anchor {
                 Anchor::Body(b) => {

@@ -77,6 +77,30 @@ pub(super) struct StiffSolve {
     fallbacks: usize,
 }
 
+/// The masses of the coordinates outside the tree: the drum's inertia, a
+/// lumped rope node's mass, the load's.
+#[derive(Debug, Clone, Copy)]
+struct OutsideMasses {
+    layout: Layout,
+    drum: f64,
+    node: f64,
+    load: f64,
+}
+
+impl OutsideMasses {
+    /// The mass (or inertia) of coordinate `i`.
+    fn of(&self, i: usize) -> f64 {
+        let lay = self.layout;
+        if Some(i) == lay.drum {
+            self.drum
+        } else if (lay.rope..lay.rope + 3 * lay.rope_nodes).contains(&i) {
+            self.node
+        } else {
+            self.load
+        }
+    }
+}
+
 impl StiffSolve {
     /// Storage for `crane`, with the tree's cache `c`.
     pub(super) fn new(crane: &Crane, c: &RecursiveCache) -> Self {
@@ -154,11 +178,18 @@ impl CraneModel {
             let g = &mut w.g[r];
             g.fill(0.0);
             recursive::external_generalized_forces(&self.crane.tree, rc, &mut g[..nt]);
-            if free_load && rope.points.last().is_some_and(|p| p.anchor == Anchor::Load) {
+            // The rope's lower end: the load in the air, or the lumped
+            // rope's first node (always free). The chain's own springs are
+            // left out of W: a W-method keeps its order for any
+            // approximation of the Jacobian, and their steps follow their
+            // explicit stability.
+            let free_end = free_load || lay.rope_nodes > 0;
+            if free_end && rope.points.last().is_some_and(|p| p.anchor == Anchor::Load) {
                 let last = rope.points.len() - 1;
                 let on_load = buf.point_force(rope, 1.0, last);
+                let end = lay.hoist_end();
                 for j in 0..3 {
-                    g[lay.load + j] = -on_load[j];
+                    g[end + j] = -on_load[j];
                 }
             }
             // A held drum takes no part (its row of J is zero).
@@ -172,6 +203,16 @@ impl CraneModel {
         }
     }
 
+    /// The masses of the coordinates outside the tree.
+    fn outside_masses(&self) -> OutsideMasses {
+        OutsideMasses {
+            layout: self.crane.layout,
+            drum: self.crane.motor.drum_inertia,
+            node: self.ws.node_mass,
+            load: self.given.load_mass,
+        }
+    }
+
     /// Prepares the solves of W = A_D + Σᵣ αᵣ gᵣgᵣᵀ at (t, y) and γh (s):
     /// the stiff terms, the tree's articulated factorisation with D as
     /// armature, Z = A_D⁻¹G and the Woodbury matrix (1 + ΛGᵀZ)⁻¹Λ, all in
@@ -182,8 +223,7 @@ impl CraneModel {
         self.evaluate_as(self.pass().recursive(), t, y);
         self.ws.last_valid = false;
         self.stiff_terms(y);
-        let load_mass = self.given.load_mass;
-        let drum_inertia = self.crane.motor.drum_inertia;
+        let masses = self.outside_masses();
         let Workspace { recursive: rc, w, .. } = &mut self.ws;
         w.ready = false;
         w.dense = None;
@@ -192,7 +232,7 @@ impl CraneModel {
             w.armature[i] = gamma_h * w.c[i] + g2 * w.k[i];
         }
         for i in nt..n {
-            let m = if Some(i) == lay.drum { drum_inertia } else { load_mass };
+            let m = masses.of(i);
             let d = m + w.armature[i];
             if d.is_nan() || d <= 0.0 {
                 return Some(false);
@@ -239,8 +279,7 @@ impl CraneModel {
     pub(super) fn structured_solve_w(&mut self, b: &mut [f64]) {
         let lay = self.crane.layout;
         let (n, nt) = (lay.n, lay.tree);
-        let load_mass = self.given.load_mass;
-        let drum_inertia = self.crane.motor.drum_inertia;
+        let masses = self.outside_masses();
         if self.ws.w.dense.is_some() {
             return self.dense_solve_w(b);
         }
@@ -253,7 +292,7 @@ impl CraneModel {
         let (bq, bv) = b.split_at_mut(n);
         w.tree.mass_times(&bv[..nt], &mut w.r[..nt]);
         for i in nt..n {
-            let m = if Some(i) == lay.drum { drum_inertia } else { load_mass };
+            let m = masses.of(i);
             w.r[i] = m * bv[i];
         }
         for i in 0..n {
@@ -305,11 +344,8 @@ impl CraneModel {
         recursive::mass_matrix(&self.crane.tree, &mut self.ws.recursive, &mut a);
         let mut m = DMatrix::zeros(n, n);
         m.view_mut((0, 0), (nt, nt)).copy_from(&a);
-        for j in 0..3 {
-            m[(lay.load + j, lay.load + j)] = self.given.load_mass;
-        }
-        if let Some(d) = lay.drum {
-            m[(d, d)] = self.crane.motor.drum_inertia;
+        for i in nt..n {
+            m[(i, i)] = self.outside_masses().of(i);
         }
         let w = &mut self.ws.w;
         let mut k = DMatrix::from_diagonal(&DVector::from_column_slice(&w.k));

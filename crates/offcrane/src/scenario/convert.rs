@@ -141,6 +141,11 @@ pub(super) fn convert_crane(raw: RawCrane, ctx: &Ctx<'_>) -> Res<CraneDescriptio
             h.two_block_distance_m.unwrap_or(HoistRope::DEFAULT_TWO_BLOCK_DISTANCE),
             &TWO_BLOCK_DISTANCE,
         )?,
+        mass_per_length: ctx.in_range(
+            "hoist_rope.mass_per_length_kg_m",
+            h.mass_per_length_kg_m.unwrap_or(0.0),
+            &ROPE_MASS_PER_LENGTH,
+        )?,
     };
 
     let l = &raw.luffing_rope;
@@ -418,6 +423,7 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
     let hoist = convert_hoist(&raw.hoist, ctx)?;
     let heave_compensation =
         raw.hoist.compensation.as_ref().map(|c| convert_compensation(c, &hoist, &load, ctx)).transpose()?;
+    let rope_nodes = convert_rope_nodes(raw.hoist.rope_nodes, &crane, &load, ctx)?;
     let two_block = match raw.hoist.two_block.unwrap_or(TwoBlockKind::StopHoist) {
         TwoBlockKind::StopHoist => TwoBlockAction::StopHoist,
         TwoBlockKind::EndRun => TwoBlockAction::EndRun,
@@ -450,6 +456,7 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
         load,
         hoist,
         heave_compensation,
+        rope_nodes,
         two_block,
         slew,
         luffing,
@@ -1246,6 +1253,33 @@ fn convert_hydro(h: &RawHydro, waterline: Option<f64>, ctx: &Ctx<'_>) -> Res<Loa
         )?,
         water_level,
     })
+}
+
+/// `hoist.rope_nodes`: the lumped hoist rope's nodes, for a rope with mass
+/// and a load that starts in the air.
+fn convert_rope_nodes(n: Option<i64>, crane: &CraneDescription, load: &Load, ctx: &Ctx<'_>) -> Res<usize> {
+    let key = "hoist.rope_nodes";
+    let n = n.unwrap_or(0);
+    let (lo, hi) = ROPE_NODES;
+    if !(lo..=hi).contains(&n) {
+        return Err(ctx.err(key, format!("must be a whole number from {lo} to {hi}, got {n}")));
+    }
+    if n > 0 && crane.hoist_rope.mass_per_length == 0.0 {
+        return Err(ctx.err(
+            key,
+            format!(
+                "needs the crane's hoist_rope.mass_per_length_kg_m (a massless rope has no nodes to lump; {n} asked)"
+            ),
+        ));
+    }
+    if n > 0 && !matches!(load.start, LoadStart::InAir { .. }) {
+        return Err(ctx.err(
+            key,
+            "needs load.start = \"in_air\" (the lumped rope hangs taut from the tip at the start; a slack rope's \
+             nodes would have nothing to hang on)",
+        ));
+    }
+    Ok(n as usize)
 }
 
 /// `[hoist.compensation]` of a kinematic hoist.

@@ -138,6 +138,11 @@ pub(super) const ADDED_MASS_COEFFICIENT: Bound = Bound::new(0.0, 100.0, "", "");
 pub(super) const FORCE_COEFFICIENT: Bound = Bound::new(0.0, 50.0, "", "");
 /// Density of the water: fresh water's 1000 kg/m³ to brine's.
 pub(super) const WATER_DENSITY: Bound = Bound::new(900.0, 1300.0, "kg/m³", "");
+/// Mass of a hoist rope's fall per metre (a steel wire rope 10 cm thick
+/// has about 40 kg/m).
+pub(super) const ROPE_MASS_PER_LENGTH: Bound = Bound::new(0.0, 1e3, "kg/m", "");
+/// Nodes of the lumped hoist rope.
+pub(super) const ROPE_NODES: (i64, i64) = (0, 100);
 /// Delay of a heave compensator's motion measurement.
 pub(super) const SENSOR_DELAY: Bound = Bound::new(0.0, 5.0, "s", "");
 /// A heave compensator's hook speed limit (0 excluded: it would not move).
@@ -780,6 +785,8 @@ mod tests {
             ("load.hydro", "slamming_coefficient", FORCE_COEFFICIENT.doc()),
             ("load.hydro", "water_density_kg_m3", WATER_DENSITY.doc()),
             ("load.hydro", "water_level_m", COORDINATE.doc()),
+            ("hoist_rope", "mass_per_length_kg_m", ROPE_MASS_PER_LENGTH.doc()),
+            ("hoist", "rope_nodes", format!("whole number {} … {}", ROPE_NODES.0, ROPE_NODES.1)),
             ("hoist.compensation", "start_s", DRIVE_TIME.doc()),
             ("hoist.compensation", "delay_s", SENSOR_DELAY.doc()),
             ("hoist.compensation", "max_speed_m_s", COMPENSATION_SPEED.doc()),

@@ -255,6 +255,8 @@ pub(super) struct RawHoistRope {
     pub(super) falls: u32,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) two_block_distance_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) mass_per_length_kg_m: Option<f64>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -603,6 +605,8 @@ pub(super) struct RawHoist {
     pub(super) stop_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) two_block: Option<TwoBlockKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) rope_nodes: Option<i64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) compensation: Option<RawCompensation>,
 }

@@ -114,6 +114,7 @@ pub(super) fn raw_crane(c: &CraneDescription) -> RawCrane {
             tip_sheave_m: arr(&h.tip_sheave),
             falls: h.falls,
             two_block_distance_m: Some(h.two_block_distance),
+            mass_per_length_kg_m: (h.mass_per_length != 0.0).then_some(h.mass_per_length),
         },
         luffing_rope: RawLuffingRope {
             ea: l.ea,
@@ -289,6 +290,7 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
                 start_s,
                 stop_s,
                 two_block,
+                rope_nodes: (c.rope_nodes != 0).then(|| count(c.rope_nodes)).flatten(),
                 compensation: c.heave_compensation.as_ref().map(raw_compensation),
             }
         }
@@ -299,6 +301,7 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
             start_s: None,
             stop_s: None,
             two_block,
+            rope_nodes: (c.rope_nodes != 0).then(|| count(c.rope_nodes)).flatten(),
             compensation: c.heave_compensation.as_ref().map(raw_compensation),
         },
     };

@@ -16,6 +16,7 @@ mod lift_off;
 mod lifts;
 mod physics;
 mod robustness;
+mod rope_chain;
 mod scenario_files;
 mod sea;
 mod short_messages;
