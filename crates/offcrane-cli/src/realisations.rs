@@ -205,6 +205,9 @@ fn print_statistics(sc: &Scenario, s: &LiftStatistics, dir: &std::path::Path) {
     }
     println!("  {:<44} {:.3}", "probability of a re-hit", s.re_hit_probability);
     println!("  {:<44} {:.3}", "probability of a slack rope after lift-off", s.slack_after_lift_off_probability);
+    if sc.case.load.hydro.is_some() {
+        println!("  {:<44} {:.3}", "probability of a slack rope in the water", s.slack_in_water_probability);
+    }
     if let (Some(c), Some(p)) = (s.capacity_N, s.capacity_exceeded_probability) {
         let capacity = offcrane::results::keys::get(offcrane::studies::lifts::STATISTICS_KEYS, "capacity_N").shown();
         println!(

@@ -186,6 +186,12 @@ fn print_summary(dir: &std::path::Path, out: &RunOutput, case: &offcrane::descri
     if let Some(t) = s.water_entry_t_s {
         println!("  water entry                    {t:.3} s, fully submerged {}", opt(s.submerged_t_s, "s"));
     }
+    if let Some(l) = s.seabed_landing {
+        println!(
+            "  SEABED                         reached at t = {:.3} s at {:.3} m/s downward: the run ends there",
+            l.t_s, l.relative_speed_m_s
+        );
+    }
     if let (Some(e), Some(tip), Some(hook)) =
         (s.compensation_efficiency, s.compensation_tip_heave_std_m, s.compensation_residual_heave_std_m)
     {

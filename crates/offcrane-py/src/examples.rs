@@ -6,7 +6,7 @@ use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 
 /// The shipped examples, built into the module: (file name, bytes).
-const EXAMPLES: [(&str, &[u8]); 12] = [
+const EXAMPLES: [(&str, &[u8]); 15] = [
     ("reference-crane.toml", include_bytes!("../../../examples/reference-crane.toml")),
     ("lc1.toml", include_bytes!("../../../examples/lc1.toml")),
     ("lc2.toml", include_bytes!("../../../examples/lc2.toml")),
@@ -15,6 +15,9 @@ const EXAMPLES: [(&str, &[u8]); 12] = [
     ("lc3.toml", include_bytes!("../../../examples/lc3.toml")),
     ("lc4.toml", include_bytes!("../../../examples/lc4.toml")),
     ("lc5-sea.toml", include_bytes!("../../../examples/lc5-sea.toml")),
+    ("lc6-splash-zone.toml", include_bytes!("../../../examples/lc6-splash-zone.toml")),
+    ("lc6-splash-zone-compensated.toml", include_bytes!("../../../examples/lc6-splash-zone-compensated.toml")),
+    ("crane-vessel-120m-boxhull.rao.csv", include_bytes!("../../../examples/crane-vessel-120m-boxhull.rao.csv")),
     ("lc7-deck-following.toml", include_bytes!("../../../examples/lc7-deck-following.toml")),
     ("loadchart.toml", include_bytes!("../../../examples/loadchart.toml")),
     ("supply-vessel-80m.rao.csv", include_bytes!("../../../examples/supply-vessel-80m.rao.csv")),

@@ -92,6 +92,7 @@ fn in_short(stats: &Value) -> String {
         "re_hit_probability",
         "slack_after_lift_off_probability",
         "no_lift_off_probability",
+        "slack_in_water_probability",
         "capacity_N",
         "capacity_exceeded_probability",
         "capacity_exceeded_probability_gumbel",

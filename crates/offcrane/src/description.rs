@@ -1195,6 +1195,12 @@ pub struct LoadHydro {
     pub density: f64,
     /// Height of still water, m (z in {0}).
     pub water_level: f64,
+    /// Depth of the seabed below still water, m (`None`: no seabed). The
+    /// load's bottom reaching it ends the run, logged as its landing
+    /// ([`crate::model::EventLog::seabed_landing`]); the water's
+    /// kinematics stay deep-water ones.
+    #[serde(default)]
+    pub water_depth: Option<f64>,
 }
 
 impl LoadHydro {
@@ -1215,7 +1221,13 @@ impl LoadHydro {
             slamming_coefficient: d.slamming,
             density: Self::SEA_WATER_DENSITY,
             water_level: 0.0,
+            water_depth: None,
         }
+    }
+
+    /// Height of the seabed, m (z in {0}; `None`: no seabed).
+    pub fn seabed(&self) -> Option<f64> {
+        self.water_depth.map(|d| self.water_level - d)
     }
 
     /// The displaced volume fully submerged, m³.
@@ -1376,6 +1388,11 @@ pub struct LoadCase {
     /// radius moves the deck. `false`: the rest position is as given.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub vessel_under_tip: bool,
+    /// The supply vessel's deck, `[x_min, y_min, x_max, y_max]` in {D}, m:
+    /// the load lands on the deck plane only over this rectangle (`None`:
+    /// the deck plane is unbounded, the paper's §3.7).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deck_area: Option<[f64; 4]>,
     /// The sea state that moves the vessel (and a floating base) through
     /// RAOs, about the rest positions of `vessel` and `base`, whose series
     /// are then empty.

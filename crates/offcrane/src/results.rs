@@ -466,6 +466,11 @@ pub struct Summary {
     /// First time the load was fully submerged, s (absent if it was not).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub submerged_t_s: Option<f64>,
+    /// The load's landing on the seabed (`load.hydro.water_depth_m`),
+    /// which ended the run: its time, s, and downward speed, m/s (absent:
+    /// no seabed, or the load did not reach it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seabed_landing: Option<Landing>,
     /// Standard deviation of the boom tip's heave while the active heave
     /// compensator (of the boom tip) works and the load is off the deck,
     /// m (absent without one).

@@ -222,7 +222,8 @@ impl<W: Write> SampleSink for CsvSink<W> {
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RunStatus {
-    /// It reached its end time, or an anti-two-block trip ended it.
+    /// It reached its end time, or an anti-two-block trip or the load's
+    /// landing on the seabed ended it.
     Completed,
     /// It was cancelled ([`CancelToken`], or a sink asked to stop) at
     /// `t_s`; the results are those up to then.
@@ -793,6 +794,7 @@ impl Simulation {
             two_block: log.two_block,
             water_entry_t_s: log.water_entries.first().copied(),
             submerged_t_s: log.submersions.first().copied(),
+            seabed_landing: log.seabed_landing,
             compensation_tip_heave_std_m: heave.map(|h| h.0),
             compensation_residual_heave_std_m: heave.map(|h| h.1),
             compensation_efficiency: heave.map(|(tip, hook)| 1.0 - hook / tip),

@@ -126,6 +126,7 @@ impl Default for LoadCase {
             base: RigidMotion::at_rest(Vector3::zeros()),
             vessel,
             vessel_under_tip: false,
+            deck_area: None,
             sea: None,
             load: Load {
                 mass: 18_000.0,

@@ -161,6 +161,12 @@ impl CraneModel {
                 self.crane.two_block_distance
             )));
         }
+        if let Some(h) = self.seabed_clearance().filter(|h| *h <= 0.0) {
+            return Err(ModelError::Initial(format!(
+                "the load's bottom starts {:.3} m below the seabed (load.hydro.water_depth_m)",
+                -h
+            )));
+        }
         Ok(InitialState {
             y,
             newton_iterations: report.iterations,

@@ -32,6 +32,8 @@ pub(super) struct Contact {
     pub support: Vector3<f64>,
     /// Height of the load above its resting plane, m.
     pub height: f64,
+    /// Whether the load is over the deck's area.
+    pub over_deck: bool,
 }
 
 impl Crane {
@@ -55,11 +57,15 @@ impl CraneModel {
         let position = Vector3::new(q[l], q[l + 1], q[l + 2]);
         let velocity = Vector3::new(qd[l], qd[l + 1], qd[l + 2]);
         let normal = deck_normal(deck);
-        let deck_point = match self.state.mode {
-            LoadMode::Resting(at) | LoadMode::Fixed(at) => deck.point(&at),
+        let (deck_point, over_deck) = match self.state.mode {
+            LoadMode::Resting(at) | LoadMode::Fixed(at) => (deck.point(&at), true),
             LoadMode::Air => {
                 let local = apply(&rigid_inverse(&deck.pose), &position);
-                deck.point(&Vector3::new(local.x, local.y, self.given.resting_point.z))
+                let over = self
+                    .given
+                    .deck_area
+                    .is_none_or(|a| a[0] <= local.x && local.x <= a[2] && a[1] <= local.y && local.y <= a[3]);
+                (deck.point(&Vector3::new(local.x, local.y, self.given.resting_point.z)), over)
             }
         };
         let support = match self.state.mode {
@@ -67,7 +73,7 @@ impl CraneModel {
             _ => support_force(self.given.load_mass, &deck_point.2, self.crane.gravity, rope_on_load),
         };
         let height = height_above_deck(deck, &position, self.given.resting_point.z);
-        Contact { position, velocity, normal, deck_point, support, height }
+        Contact { position, velocity, normal, deck_point, support, height, over_deck }
     }
 
     /// The load's accelerations (free, or the deck's) and the drum's, after
@@ -98,6 +104,13 @@ impl CraneModel {
         if let Some(d) = lay.drum {
             qdd[d] = if self.state.drum_held { 0.0 } else { self.ws.q_force[d] / self.crane.motor.drum_inertia };
         }
+    }
+
+    /// Height of the load's bottom above the seabed at the last
+    /// evaluation, m (`None`: no seabed, or no body in water).
+    pub(super) fn seabed_clearance(&self) -> Option<f64> {
+        let (body, _) = self.given.water.as_ref()?;
+        Some(self.ws.last.load_position.z - 0.5 * body.height() - self.given.seabed?)
     }
 
     /// Lift-off at `t` from the resting point `at` of {D}: the load leaves

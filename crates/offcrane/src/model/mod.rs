@@ -133,8 +133,11 @@ pub mod event {
     /// That depth − the body's height: fully submerged, or breaking the
     /// surface.
     pub const SUBMERGED: usize = 9;
+    /// Height of the load's bottom above the seabed: it lands there (the
+    /// run ends).
+    pub const SEABED: usize = 10;
     /// Number of event functions.
-    pub const COUNT: usize = 10;
+    pub const COUNT: usize = 11;
 }
 
 /// Everything the model computes at one instant besides q̈.
@@ -169,6 +172,9 @@ pub struct Evaluation {
     pub deck_point: (Vector3<f64>, Vector3<f64>, Vector3<f64>),
     /// Height of the load above its resting plane on the deck, m.
     pub height_above_deck: f64,
+    /// Whether the load is over the deck's area (always, on an unbounded
+    /// deck, and while it rests there).
+    pub over_deck: bool,
     /// Boom tip sheave position in {0}, m.
     pub tip: Vector3<f64>,
     /// Drum speed, rad/s (force-driven hoist), else the kinematic drum speed.
@@ -259,6 +265,9 @@ pub struct EventLog {
     pub water_exits: Vec<f64>,
     /// Times at which the load became fully submerged, s.
     pub submersions: Vec<f64>,
+    /// The load's landing on the seabed ([`crate::description::LoadHydro::water_depth`]),
+    /// which ends the run: its time and downward speed.
+    pub seabed_landing: Option<Landing>,
     /// Events beyond [`EventLog::MAX_LISTED`] of their kind, counted but not
     /// listed (so that a run's memory does not grow with its length).
     pub unlisted: usize,
@@ -571,11 +580,17 @@ pub struct RunInputs {
     pub load_mass: f64,
     /// The load's resting point in {D}, m.
     pub resting_point: Vector3<f64>,
+    /// The deck's area `[x_min, y_min, x_max, y_max]` in {D}, m (`None`:
+    /// unbounded, [`LoadCase::deck_area`]).
+    pub deck_area: Option<[f64; 4]>,
     /// How the load starts.
     pub load_start: LoadStart,
     /// The load's body in water and the water it meets (`None`: no water
     /// acts on the load, [`crate::description::Load::hydro`]).
     pub water: Option<(HydroBody, WaterKinematics)>,
+    /// Height of the seabed in {0}, m (`None`: no seabed,
+    /// [`crate::description::LoadHydro::seabed`]).
+    pub seabed: Option<f64>,
     /// The active heave compensator's payout over the run (`None`: none
     /// fitted, [`LoadCase::heave_compensation`]).
     pub compensation: Option<Arc<Compensator>>,
@@ -959,6 +974,7 @@ impl CraneModel {
             two_block: case.two_block,
             load_mass: case.load.mass,
             resting_point: case.load.resting_point,
+            deck_area: case.deck_area,
             load_start: case.load.start,
             water: case.load.hydro.as_ref().map(|h| {
                 let g = crane.gravity();
@@ -968,6 +984,7 @@ impl CraneModel {
                 };
                 (HydroBody::new(h, g), water)
             }),
+            seabed: case.load.hydro.as_ref().and_then(|h| h.seabed()),
             compensation: None,
         };
         let state = RunState {
@@ -1326,6 +1343,7 @@ impl CraneModel {
             deck_normal: contact.normal,
             deck_point: contact.deck_point,
             height_above_deck: contact.height,
+            over_deck: contact.over_deck,
             tip,
             drum_speed,
             motor_torque,
@@ -1386,6 +1404,7 @@ impl OdeSystem for CraneModel {
             event::WATER_LINE => "load water entry/exit",
             event::SLAM_DEPTH => "load slamming depth",
             event::SUBMERGED => "load submerged/surfacing",
+            event::SEABED => "load landing on the seabed",
             _ => "unknown event",
         }
         .to_string()
@@ -1401,6 +1420,8 @@ impl OdeSystem for CraneModel {
             None => 1.0,
         };
         g[event::CONTACT] = match self.state.mode {
+            // Off the deck's area the deck plane is not there: no landing.
+            LoadMode::Air if !e.over_deck => 1.0,
             LoadMode::Air => e.height_above_deck,
             LoadMode::Resting(_) => e.support_force.dot(&e.deck_normal),
             LoadMode::Fixed(_) => 1.0,
@@ -1427,6 +1448,10 @@ impl OdeSystem for CraneModel {
         g[event::WATER_LINE] = water;
         g[event::SLAM_DEPTH] = slam;
         g[event::SUBMERGED] = submerged;
+        g[event::SEABED] = match (self.seabed_clearance(), self.state.mode) {
+            (Some(h), LoadMode::Air) => h,
+            _ => 1.0,
+        };
         for (slot, s) in g[event::COUNT..].iter_mut().zip(&self.ws.chain) {
             *slot = s.taut_indicator;
         }
@@ -1471,6 +1496,12 @@ impl OdeSystem for CraneModel {
             }
             (event::WATER_LINE, Direction::Falling) => {
                 EventLog::record(&mut self.state.log.water_exits, &mut self.state.log.unlisted, t)
+            }
+            (event::SEABED, Direction::Falling) if self.state.log.seabed_landing.is_none() => {
+                self.evaluate(t, y);
+                let speed = -self.ws.last.load_velocity.z;
+                self.state.log.seabed_landing = Some(Landing { t_s: t, relative_speed_m_s: speed });
+                self.state.finished = true;
             }
             (event::SUBMERGED, Direction::Rising) => {
                 EventLog::record(&mut self.state.log.submersions, &mut self.state.log.unlisted, t)

@@ -227,6 +227,17 @@ pub const SUMMARY_KEYS: &[Quantity] = &[
         description: "first time the load was fully submerged (absent: it was not)",
     },
     Quantity {
+        name: "seabed_landing.t_s",
+        unit: "s",
+        description: "time the load's bottom reached the seabed, which ended the run (absent: no seabed, or not \
+                      reached)",
+    },
+    Quantity {
+        name: "seabed_landing.relative_speed_m_s",
+        unit: "m/s",
+        description: "the load's downward speed as it reached the seabed",
+    },
+    Quantity {
         name: "compensation_tip_heave_std_m",
         unit: "m",
         description: "standard deviation of the boom tip's heave while the active heave compensator (boom_tip) works \

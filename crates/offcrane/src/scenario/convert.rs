@@ -408,6 +408,10 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
     let (mut vessel, under_tip) = convert_motion(&raw.vessel, "vessel", true, ctx)?;
     let (boom, psi0) = convert_boom_start(raw.boom.as_ref(), &crane, ctx)?;
     let load = convert_load(&raw.load, ctx)?;
+    if let Some(m) = &raw.base {
+        ctx.not_allowed("base.deck_area_m", &m.deck_area_m, "for the crane base (only for [vessel])")?;
+    }
+    let deck_area = raw.vessel.deck_area_m.map(|a| convert_deck_area(a, &load, ctx)).transpose()?;
     let tip = base.rest_position + Vector3::new(0.0, 0.0, crane.pedestal.height) + crane.tip_in_slewing_frame(psi0);
     if under_tip {
         place_under_tip(&mut vessel, &load, &tip);
@@ -452,6 +456,7 @@ pub(super) fn convert_case(raw: RawCase, ctx: &Ctx<'_>, crane: CraneDescription,
         base,
         vessel,
         vessel_under_tip: under_tip,
+        deck_area,
         sea,
         load,
         hoist,
@@ -1252,7 +1257,37 @@ fn convert_hydro(h: &RawHydro, waterline: Option<f64>, ctx: &Ctx<'_>) -> Res<Loa
             &WATER_DENSITY,
         )?,
         water_level,
+        water_depth: h.water_depth_m.map(|d| ctx.in_range("load.hydro.water_depth_m", d, &LENGTH)).transpose()?,
     })
+}
+
+/// `vessel.deck_area_m`: a rectangle `[x_min, y_min, x_max, y_max]` in
+/// {D}, each corner a coordinate, the minima below the maxima, holding a
+/// resting point the load starts on.
+fn convert_deck_area(a: [f64; 4], load: &Load, ctx: &Ctx<'_>) -> Res<[f64; 4]> {
+    let key = "vessel.deck_area_m";
+    for v in a {
+        ctx.in_range(key, v, &COORDINATE)?;
+    }
+    if !(a[0] < a[2] && a[1] < a[3]) {
+        return Err(ctx.err(
+            key,
+            format!("must be [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max, got {a:?}"),
+        ));
+    }
+    let p = load.resting_point;
+    let on_deck = !matches!(load.start, LoadStart::InAir { .. });
+    if on_deck && !(a[0] <= p.x && p.x <= a[2] && a[1] <= p.y && p.y <= a[3]) {
+        return Err(ctx.err(
+            key,
+            format!(
+                "must hold the load's resting point ({}, {}) in {{D}}, where the load starts on the deck",
+                crate::message::number(p.x),
+                crate::message::number(p.y)
+            ),
+        ));
+    }
+    Ok(a)
 }
 
 /// `hoist.rope_nodes`: the lumped hoist rope's nodes, for a rope with mass

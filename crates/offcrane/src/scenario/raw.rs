@@ -409,6 +409,8 @@ pub(super) struct RawMotion {
     pub(super) yaw: Vec<RawAngularTerm>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) raos: Option<RawRaos>,
+    #[serde(default, deserialize_with = "numbers::optional", skip_serializing_if = "Option::is_none")]
+    pub(super) deck_area_m: Option<[f64; 4]>,
 }
 
 #[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]
@@ -582,6 +584,8 @@ pub(super) struct RawHydro {
     pub(super) water_density_kg_m3: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) water_level_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) water_depth_m: Option<f64>,
 }
 
 #[derive(Serialize, Deserialize, Clone, Copy, PartialEq)]

@@ -247,6 +247,7 @@ fn raw_motion(m: &RigidMotion, raos: Option<&VesselRaos>) -> RawMotion {
         pitch: angular(4),
         yaw: angular(5),
         raos: raos.map(raw_raos),
+        deck_area_m: None,
     }
 }
 
@@ -341,6 +342,7 @@ pub(super) fn raw_case(c: &LoadCase, crane: RawCraneRef) -> RawCase {
                 v.rest_height_m = Some(c.vessel.rest_position.z);
                 v.rest_position_m = None;
             }
+            v.deck_area_m = c.deck_area;
             v
         },
         sea: c.sea.as_ref().map(|s| raw_sea(&s.state)),
@@ -435,6 +437,7 @@ fn raw_hydro(h: &LoadHydro) -> RawHydro {
         slamming_coefficient: Some(h.slamming_coefficient),
         water_density_kg_m3: Some(h.density),
         water_level_m: Some(h.water_level),
+        water_depth_m: h.water_depth,
     }
 }
 

@@ -15,6 +15,11 @@
 //!   DNV-ST-N001 §16.4 (hoist tension below 10 % of static): the hook load
 //!   falls below 10 % of the static hook load m·g while the load is in
 //!   the air after lift-off;
+//! - for a load in water (`[load.hydro]`), a **slack hoist rope in the
+//!   water**: the hook load falls below 10 % of the load's static weight
+//!   fully submerged, M·g − ρ·g·V (DNV-RP-H103 (2011) §4.7.2's slack sling
+//!   criterion: the hydrodynamic force must stay below 0.9 of that
+//!   weight), while any part of the load is under water;
 //! - the hook load's mean, standard deviation and up-crossings of the
 //!   static hook load while in the air after lift-off, from which the most
 //!   probable maximum of a long record, μ + σ·√(2 ln n) with n the number
@@ -56,6 +61,12 @@ pub struct LiftAttempt {
     /// Whether the hook load fell below [`SLACK_FRACTION`] of the static
     /// hook load in the air after lift-off.
     pub slack_after_lift_off: bool,
+    /// Least hook load while the load was (partly) in water, N (`None`:
+    /// it did not meet the water).
+    pub min_hook_load_in_water_N: Option<f64>,
+    /// Whether the hook load fell below [`SLACK_FRACTION`] of the load's
+    /// static weight fully submerged while it was in water.
+    pub slack_in_water: bool,
     /// Mean hook load in the air after lift-off, N.
     pub hook_load_air_mean_N: Option<f64>,
     /// Standard deviation of the hook load in the air after lift-off, N.
@@ -86,6 +97,17 @@ pub const ATTEMPT_KEYS: &[Quantity] = &[
         unit: "",
         description: "whether the hook load fell below the slack fraction of the static hook load in the air after \
                       lift-off",
+    },
+    Quantity {
+        name: "min_hook_load_in_water_N",
+        unit: "N",
+        description: "least hook load while the load was (partly) in water (none: it did not meet the water)",
+    },
+    Quantity {
+        name: "slack_in_water",
+        unit: "",
+        description: "whether the hook load fell below the slack fraction of the load's static weight fully \
+                      submerged while it was in water",
     },
     Quantity { name: "hook_load_air_mean_N", unit: "N", description: "mean hook load in the air after lift-off" },
     Quantity {
@@ -144,6 +166,7 @@ struct AirTracker {
     m2: f64,
     below: bool,
     upcrossings: usize,
+    water_min: Option<f64>,
 }
 
 impl SampleSink for AirTracker {
@@ -151,6 +174,9 @@ impl SampleSink for AirTracker {
         if s.load_state != 0 {
             // On the deck: before lift-off, or a re-hit.
             return ControlFlow::Continue(());
+        }
+        if s.immersion > 0.0 {
+            self.water_min = Some(self.water_min.map_or(s.hook_load, |m| m.min(s.hook_load)));
         }
         if !self.lifted {
             self.lifted = true;
@@ -218,6 +244,13 @@ pub fn attempt_into(
         None => 0,
     };
     let min = air.min;
+    // The slack sling criterion's static weight, M·g − ρ·g·V.
+    let submerged_weight = scenario
+        .case
+        .load
+        .hydro
+        .as_ref()
+        .map_or(static_load, |h| static_load - h.density * scenario.crane.gravity * h.volume());
     let std = (air.n > 1).then(|| (air.m2 / (air.n - 1) as f64).sqrt());
     let mean = (air.n > 0).then_some(air.mean);
     let mpm = match (mean, std) {
@@ -229,6 +262,8 @@ pub fn attempt_into(
         re_hits,
         min_hook_load_after_lift_off_N: min,
         slack_after_lift_off: min.is_some_and(|m| m < SLACK_FRACTION * static_load),
+        min_hook_load_in_water_N: air.water_min,
+        slack_in_water: air.water_min.is_some_and(|m| m < SLACK_FRACTION * submerged_weight),
         hook_load_air_mean_N: mean,
         hook_load_air_std_N: std,
         hook_load_air_upcrossings: air.upcrossings,
@@ -440,6 +475,9 @@ pub struct LiftStatistics {
     pub slack_after_lift_off_probability: f64,
     /// Fraction of attempts that did not lift off.
     pub no_lift_off_probability: f64,
+    /// Fraction of attempts whose hoist rope went slack in the water
+    /// ([`LiftAttempt::slack_in_water`]).
+    pub slack_in_water_probability: f64,
     /// The capacity against which the hook load peaks are compared, N.
     pub capacity_N: Option<f64>,
     /// Fraction of attempts whose peak hook load exceeds the capacity.
@@ -468,6 +506,12 @@ pub const STATISTICS_KEYS: &[Quantity] = &[
         description: "fraction of attempts whose hoist rope went slack after lift-off",
     },
     Quantity { name: "no_lift_off_probability", unit: "", description: "fraction of attempts that did not lift off" },
+    Quantity {
+        name: "slack_in_water_probability",
+        unit: "",
+        description: "fraction of attempts whose hook load fell below the slack fraction of the load's static weight \
+                      fully submerged while it was in water",
+    },
     Quantity {
         name: "capacity_N",
         unit: "N",
@@ -503,7 +547,7 @@ fn cell(v: Option<f64>) -> String {
 
 /// The columns of `realisations.csv` after its `seed`, in its order (an
 /// `error` column follows them).
-pub const REALISATION_COLUMNS: [RealisationColumn; 20] = [
+pub const REALISATION_COLUMNS: [RealisationColumn; 22] = [
     RealisationColumn {
         quantity: *summary_key("hoist_tension_max_N"),
         value: |a| cell(Some(a.summary.hoist_tension_max_N)),
@@ -552,6 +596,11 @@ pub const REALISATION_COLUMNS: [RealisationColumn; 20] = [
         value: |a| a.hook_load_air_upcrossings.to_string(),
     },
     RealisationColumn { quantity: *attempt_key("hook_load_mpm_N"), value: |a| cell(a.hook_load_mpm_N) },
+    RealisationColumn {
+        quantity: *attempt_key("min_hook_load_in_water_N"),
+        value: |a| cell(a.min_hook_load_in_water_N),
+    },
+    RealisationColumn { quantity: *attempt_key("slack_in_water"), value: |a| u8::from(a.slack_in_water).to_string() },
 ];
 
 /// `realisations.csv`: a header `seed`, [`REALISATION_COLUMNS`], `error`,
@@ -619,6 +668,7 @@ impl LiftStatistics {
             re_hit_probability: frac(&|a| a.re_hits > 0),
             slack_after_lift_off_probability: frac(&|a| a.slack_after_lift_off),
             no_lift_off_probability: frac(&|a| a.summary.lift_off_t_s.is_none()),
+            slack_in_water_probability: frac(&|a| a.slack_in_water),
             capacity_N: capacity,
             capacity_exceeded_probability: capacity.map(|c| frac(&|a| a.summary.hook_load_max_N > c)),
             capacity_exceeded_probability_gumbel: capacity.and_then(|c| gumbel.map(|g| 1.0 - g.cdf(c))),

@@ -56,6 +56,7 @@ fn summary_json_holds_exactly_the_tables_keys() {
     summary.events_not_listed = 1;
     summary.water_entry_t_s = Some(4.0);
     summary.submerged_t_s = Some(4.5);
+    summary.seabed_landing = Some(Landing { t_s: 9.0, relative_speed_m_s: 0.5 });
     summary.compensation_tip_heave_std_m = Some(0.7);
     summary.compensation_residual_heave_std_m = Some(0.01);
     summary.compensation_efficiency = Some(0.99);

@@ -247,6 +247,47 @@ fn a_lowered_load_enters_the_water_when_the_hook_gets_there() {
     assert!((last.hook_load - wet).abs() < 0.05 * wet, "{} vs {wet}", last.hook_load);
 }
 
+/// The same lowering onto a seabed 3 m below still water: the bottom
+/// lands when the hook has paid out the gap and 3 m more, at
+/// 0.25 + (gap + 3)/0.5 s (within the 0.02 s of the rope's stretch, as
+/// above), at about the hoist's 0.5 m/s (the bounce that the water's entry
+/// starts, its speed a few cm/s, rides on it), and the run ends there;
+/// without the payout reaching it the seabed changes nothing. A seabed
+/// above the load's bottom at the start is refused.
+#[test]
+fn a_lowered_load_lands_on_the_seabed_and_the_run_ends() {
+    let shape = HydroShape::Box { length: 3.0, width: 3.0, height: 2.0 };
+    let mut sc = submerged(shape, 20.0, Vector3::zeros(), -5.0);
+    sc.case.load.hydro.as_mut().unwrap().displaced_volume = Some(4.0);
+    sc.case.hoist = HoistDrive::Kinematic(SpeedProfile { speed: -0.5, ramp: 0.5, start: 0.0, stop: None });
+    sc.case.run.t_end = 30.0;
+    rope_alone(&mut sc);
+    let mut model = CraneModel::new(&sc).unwrap();
+    let init = model.initial_state().unwrap();
+    let level = sc.case.load.hydro.unwrap().water_level;
+    let gap = model.observe(0.0, &init.y).load_position.z - 1.0 - level;
+    sc.case.load.hydro.as_mut().unwrap().water_depth = Some(3.0);
+    let out = simulate::run(&sc, &mut |_| {}).unwrap();
+    let s = &out.summary;
+    let landing = s.seabed_landing.expect("it reaches the seabed");
+    let expected = 0.25 + (gap + 3.0) / 0.5;
+    assert!((landing.t_s - expected).abs() < 0.02, "{} vs {expected}", landing.t_s);
+    assert!((landing.relative_speed_m_s - 0.5).abs() < 0.05, "{}", landing.relative_speed_m_s);
+    assert!((s.t_end_s - landing.t_s).abs() < 1e-9, "the run ends at the landing: {}", s.t_end_s);
+    let bottom = out.samples.last().unwrap().load[2] - 1.0;
+    assert!((bottom - (level - 3.0)).abs() < 1e-3, "{bottom}");
+    // A seabed deeper than the payout: no landing, the whole run.
+    sc.case.load.hydro.as_mut().unwrap().water_depth = Some(50.0);
+    let s = simulate::run(&sc, &mut |_| {}).unwrap().summary;
+    assert_eq!((s.seabed_landing, s.t_end_s), (None, 30.0));
+    // Still water 6 m above the bottom and the seabed a millimetre below
+    // it: the load starts in the ground, refused naming the key.
+    let h = sc.case.load.hydro.unwrap();
+    sc.case.load.hydro = Some(LoadHydro { water_level: h.water_level + 10.0, water_depth: Some(1e-3), ..h });
+    let e = CraneModel::new(&sc).unwrap().initial_state().unwrap_err().to_string();
+    assert!(e.contains("below the seabed (load.hydro.water_depth_m)"), "{e}");
+}
+
 /// A bad `[load.hydro]` is refused with one line naming the file, the key
 /// and the rule.
 #[test]
@@ -269,5 +310,28 @@ fn a_bad_body_in_water_is_refused_by_key_and_rule() {
         let text = format!("{lc2}\n[load.hydro]\n{table}\n");
         let e = parse_case(&text, std::path::Path::new("examples/lc2.toml"), crane.clone()).unwrap_err().to_string();
         assert!(e.starts_with("examples/lc2.toml: line ") && e.contains(expect) && e.lines().count() == 1, "{e}");
+    }
+}
+
+/// The deck's area (`vessel.deck_area_m`): lowered through the deck's
+/// height beside the deck, the load does not land; over it, it lands as
+/// on the unbounded deck, once.
+#[test]
+fn a_load_lands_on_the_deck_only_over_its_area() {
+    let mut sc = example("lc1.toml");
+    sc.case.load.start = LoadStart::InAir { below_tip: 20.0, offset: Vector3::zeros() };
+    sc.case.hoist = HoistDrive::Kinematic(SpeedProfile { speed: -2.0, ramp: 0.5, start: 0.0, stop: None });
+    sc.case.run.t_end = 30.0;
+    let mut model = CraneModel::new(&sc).unwrap();
+    let init = model.initial_state().unwrap();
+    let e = *model.observe(0.0, &init.y);
+    assert!(e.height_above_deck > 5.0 && e.height_above_deck < 50.0, "{}", e.height_above_deck);
+    // The load's place over the deck, in {D} (the vessel fixed, unrotated).
+    let local = e.load_position - sc.case.vessel.rest_position;
+    let around = |dx: f64| Some([local.x + dx - 2.0, local.y - 2.0, local.x + dx + 2.0, local.y + 2.0]);
+    for (area, landings) in [(None, 1), (around(0.0), 1), (around(10.0), 0)] {
+        sc.case.deck_area = area;
+        let s = simulate::run(&sc, &mut |_| {}).unwrap().summary;
+        assert_eq!(s.landings.len(), landings, "{area:?}: {:?}", s.landings);
     }
 }

@@ -224,6 +224,8 @@ pub const RESULT_COLUMNS: &[ResultColumn] = &[
     attempt_column!("hook_load_air_std_N"),
     attempt_column!("hook_load_air_upcrossings"),
     attempt_column!("hook_load_mpm_N"),
+    attempt_column!("min_hook_load_in_water_N"),
+    attempt_column!("slack_in_water"),
 ];
 
 /// The summary keys left out of the table: the solver's wall-clock time
@@ -557,8 +559,8 @@ impl Table {
 
     /// The per-case statistics over the realisations (`statistics.csv`):
     /// one row per grid case, its grid values, the attempts run and failed,
-    /// the fractions with a re-hit, a slack hoist rope after lift-off and
-    /// no lift-off, and for each of [`STATISTIC_COLUMNS`] the count, mean,
+    /// the fractions with a re-hit, a slack hoist rope after lift-off, no
+    /// lift-off and a slack hoist rope in the water, and for each of [`STATISTIC_COLUMNS`] the count, mean,
     /// standard deviation, least and largest value, the percentiles of
     /// [`PERCENTILES`] and the maximum-likelihood Gumbel fit's location
     /// (its mode: the most probable largest peak) and scale.
@@ -568,8 +570,15 @@ impl Table {
         let mut header: Vec<String> = vec!["grid_case".into()];
         header.extend(keys.iter().cloned());
         header.extend(
-            ["attempts", "failed", "re_hit_probability", "slack_after_lift_off_probability", "no_lift_off_probability"]
-                .map(String::from),
+            [
+                "attempts",
+                "failed",
+                "re_hit_probability",
+                "slack_after_lift_off_probability",
+                "no_lift_off_probability",
+                "slack_in_water_probability",
+            ]
+            .map(String::from),
         );
         for c in STATISTIC_COLUMNS {
             for s in ["count", "mean", "std_dev", "min", "max"] {
@@ -606,6 +615,7 @@ impl Table {
             cells.push(frac("re_hits", &|v| v.parse::<u64>().is_ok_and(|n| n > 0)));
             cells.push(frac("slack_after_lift_off", &|v| v == "true"));
             cells.push(frac("lift_off_t_s", &|v| v.is_empty()));
+            cells.push(frac("slack_in_water", &|v| v == "true"));
             for name in STATISTIC_COLUMNS {
                 let x: Vec<f64> = match col(name) {
                     Some(k) => ok.iter().filter_map(|r| r.cells[k].parse::<f64>().ok()).collect(),
