@@ -249,7 +249,8 @@ impl Braking {
 pub struct EventLog {
     /// First time the hoist rope went taut, s.
     pub first_taut: Option<f64>,
-    /// Times at which the hoist rope went slack, s.
+    /// Times at which the hoist rope went slack, s (with a lumped rope:
+    /// its top spring or any segment below it).
     pub slack: Vec<f64>,
     /// Times of lift-off from the deck, s.
     pub lift_offs: Vec<f64>,
@@ -1465,7 +1466,12 @@ impl OdeSystem for CraneModel {
             (event::HOIST_ROPE, Direction::Rising) => {
                 self.state.log.first_taut.get_or_insert(t);
             }
+            // The falls' top spring, or a segment of the lumped rope below
+            // it: the hoist rope goes slack somewhere.
             (event::HOIST_ROPE, Direction::Falling) => {
+                EventLog::record(&mut self.state.log.slack, &mut self.state.log.unlisted, t)
+            }
+            (i, Direction::Falling) if i >= event::COUNT => {
                 EventLog::record(&mut self.state.log.slack, &mut self.state.log.unlisted, t)
             }
             (event::BOTTOMING, Direction::Falling) => {

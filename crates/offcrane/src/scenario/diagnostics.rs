@@ -768,7 +768,8 @@ mod tests {
             ("sea", "record_point_m", vector(&COORDINATE)),
             ("vessel.raos", "ulen_m", ULEN.doc()),
             ("vessel.raos", "origin_m", vector(&COORDINATE)),
-            ("vessel", "deck_area_m", format!("each component {}; x_min < x_max, y_min < y_max", COORDINATE.doc())),
+            // Under the heading of `[base]` and `[vessel]`, whose first is `[base]`.
+            ("base", "deck_area_m", format!("each component {}; x_min < x_max, y_min < y_max", COORDINATE.doc())),
             ("load", "mass_kg", LOAD_MASS.doc()),
             ("load", "resting_point_m", vector(&COORDINATE)),
             ("load", "slack_m", SLACK.doc()),

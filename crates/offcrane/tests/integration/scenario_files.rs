@@ -1382,6 +1382,7 @@ const FIXED_LENGTH_KEYS: &[(&str, usize)] = &[
     ("crane.luffing_rope.drum_m", 3),
     ("crane.luffing_rope.bridle_m", 3),
     ("case.base.rest_position_m", 3),
+    ("case.vessel.deck_area_m", 4),
     ("case.base.velocity_m_s", 3),
     ("case.base.raos.origin_m", 3),
     ("case.vessel.rest_position_m", 3),
