@@ -9,13 +9,16 @@
 use std::time::Instant;
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Line, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon};
+use egui_plot::{
+    Axis, FilledArea, HLine, Line, LineStyle, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon, Span,
+};
 use offcrane::model::{Drawing, Point};
 use offcrane::results::Shown;
 use offcrane::Summary;
 
 use crate::plots::ShowSteady;
 use crate::runs::{Run, Runs};
+use crate::water::{self, Water};
 
 /// Which plane a view shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,6 +60,10 @@ const SLACK: Color32 = Color32::from_rgb(220, 30, 30);
 const DECK: Color32 = Color32::from_rgb(30, 140, 90);
 const SHEAVE: Color32 = Color32::from_rgb(170, 60, 190);
 const HOOK: Color32 = Color32::from_rgb(210, 170, 0);
+/// The water: its surface, and (lighter) the water under it.
+const WATER: Color32 = Color32::from_rgb(30, 110, 200);
+/// The splash zone's band.
+const SPLASH: Color32 = Color32::from_rgb(0, 170, 190);
 
 /// Points along a rope span from `a` to `b` that is `slack` m longer than
 /// the chord: a parabola bulging by d perpendicular to the chord, down (in
@@ -103,6 +110,94 @@ pub struct Drawn {
     pub hook: Point,
     /// The hoist rope's polyline from the drum to the hook (sagging where slack).
     pub hoist: Vec<Point>,
+    /// The water and the load's body in it, for a case with `[load.hydro]`.
+    pub water: Option<DrawnWater>,
+}
+
+/// What [`draw_water`] drew (in the side elevation, x and z of {0}).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DrawnWater {
+    /// The still water level, m.
+    pub level: f64,
+    /// The splash zone's band, m (z from, to; `None` in still water).
+    pub splash_zone: Option<(f64, f64)>,
+    /// The wave surface along the view's section (y of the load), (x, z)
+    /// in m at the drawing's time (empty in still water).
+    pub surface: Vec<[f64; 2]>,
+    /// The surface's height above the load, m.
+    pub surface_at_load: f64,
+    /// The load body's immersion (depth of its bottom below that
+    /// surface, clamped to its height), m.
+    pub immersion: f64,
+    /// The body's outline, (x, z) in m.
+    pub body: Vec<[f64; 2]>,
+    /// Its submerged part, shaded, (x, z) in m (empty out of the water).
+    pub submerged: Vec<[f64; 2]>,
+}
+
+/// Draws `water` at the drawing `d`'s time into a plot in projection
+/// `proj`: in the side elevation the splash zone's band, the water under
+/// the wave surface along the section through the load (y of the hook)
+/// from `x_range.0` to `x_range.1` (m), the still level, and the load's
+/// body centred on the hook with its part below the surface above the
+/// hook shaded; in plan the body's outline. Drawn before [`draw`], so that
+/// the crane stands in front of the water.
+pub fn draw_water(plot: &mut PlotUi, d: &Drawing, water: &Water, proj: Projection, x_range: (f64, f64)) -> DrawnWater {
+    let (i, j) = proj.axes();
+    let (immersion, surface_at_load) = water.immersion(d.t, &d.hook);
+    let level = water.level();
+    let splash_zone = water.splash_zone();
+    let side = proj == Projection::Side;
+    let body = water::body_outline(&water.hydro.shape, [d.hook[i], d.hook[j]], side);
+    let submerged = if side { water::below(&body, surface_at_load) } else { Vec::new() };
+    let mut surface = Vec::new();
+    if side {
+        if let Some((lo, hi)) = splash_zone {
+            plot.span(
+                Span::new(format!("splash zone: still level ± Hs/2 = ± {:.2} m", 0.5 * water.hs), lo..=hi)
+                    .axis(Axis::Y)
+                    .fill(SPLASH.gamma_multiply(0.12))
+                    .border(Stroke::new(1.0, SPLASH))
+                    .border_style(LineStyle::Dashed { length: 6.0 }),
+            );
+        }
+        let (x0, x1) = x_range;
+        let n = 240;
+        let xs: Vec<f64> = (0..=n).map(|k| x0 + (x1 - x0) * f64::from(k) / f64::from(n)).collect();
+        let zs: Vec<f64> = if water.kinematics.is_still() {
+            vec![level; xs.len()]
+        } else {
+            xs.iter().map(|&x| water.kinematics.surface(d.t, x, d.hook[1]).0).collect()
+        };
+        let floor = zs.iter().copied().fold(level, f64::min) - (0.5 * water.hs).max(1.0) - 2.0;
+        plot.add(FilledArea::new("water", &xs, &vec![floor; xs.len()], &zs).fill_color(WATER.gamma_multiply(0.15)));
+        let name = if water.kinematics.is_still() { "still water surface" } else { "wave surface along y of the load" };
+        let profile: Vec<[f64; 2]> = xs.iter().zip(&zs).map(|(&x, &z)| [x, z]).collect();
+        plot.line(Line::new(name, PlotPoints::from(profile.clone())).color(WATER).width(2.0));
+        plot.hline(
+            HLine::new(format!("still water level z = {level:.2} m"), level)
+                .color(WATER)
+                .style(LineStyle::Dashed { length: 10.0 })
+                .width(1.0),
+        );
+        if !water.kinematics.is_still() {
+            surface = profile;
+        }
+    }
+    if !submerged.is_empty() {
+        plot.polygon(
+            Polygon::new("submerged part of the load", PlotPoints::from(submerged.clone()))
+                .fill_color(WATER.gamma_multiply(0.7))
+                .stroke(Stroke::new(1.0, WATER)),
+        );
+    }
+    let wet = if side { immersion > 0.0 } else { false };
+    plot.polygon(
+        Polygon::new(format!("load body: {}", water::shape_words(&water.hydro.shape)), PlotPoints::from(body.clone()))
+            .fill_color(if wet { Color32::TRANSPARENT } else { HOOK.gamma_multiply(0.15) })
+            .stroke(Stroke::new(2.0, HOOK)),
+    );
+    DrawnWater { level, splash_zone, surface, surface_at_load, immersion, body, submerged }
 }
 
 /// Draws `d` into a plot in projection `proj`, with the structure's
@@ -171,7 +266,7 @@ pub fn draw(plot: &mut PlotUi, d: &Drawing, scale: f64, proj: Projection, ink: C
     );
     marker(plot, "tip sheave".into(), &s.tip, MarkerShape::Circle, 3.5, ROPE);
     marker(plot, "hook and load".into(), &d.hook, MarkerShape::Square, 7.0, HOOK);
-    Drawn { hook: d.hook, hoist }
+    Drawn { hook: d.hook, hoist, water: None }
 }
 
 /// The colour key of [`draw`] (a legend inside the plots would cover the crane).
@@ -193,6 +288,112 @@ pub fn key(ui: &mut Ui) {
     });
 }
 
+/// The title of the close-up of the load in water.
+pub const CLOSE_UP: &str = "The load and the splash zone (x–z of {0}, following the load)";
+
+/// The close-up's window about the load: the load's body with `margin`
+/// m about it and the splash zone (or a metre about still water), m:
+/// (x from, x to, z from, z to), before the plot widens it to its aspect.
+pub fn close_up_window(d: &Drawing, water: &Water, margin: f64) -> [f64; 4] {
+    let body = water::body_outline(&water.hydro.shape, [d.hook[0], d.hook[2]], true);
+    let (mut x0, mut x1, mut z0, mut z1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for p in &body {
+        (x0, x1, z0, z1) = (x0.min(p[0]), x1.max(p[0]), z0.min(p[1]), z1.max(p[1]));
+    }
+    let half = (0.5 * water.hs).max(1.0);
+    [x0 - margin, x1 + margin, z0.min(water.level() - half) - margin, z1.max(water.level() + half) + margin]
+}
+
+/// The part of the polyline `pts` from its last point back while it stays
+/// at or below the height `top` (its third coordinate in {0}), cut where
+/// it crosses it: the hoist rope's end at the hook inside a close-up.
+fn end_below(pts: &[Point], top: f64) -> Vec<Point> {
+    let mut out = Vec::new();
+    for k in (0..pts.len()).rev() {
+        let p = pts[k];
+        if p[2] <= top {
+            out.push(p);
+            continue;
+        }
+        if let Some(q) = out.last().copied() {
+            let s = (top - q[2]) / (p[2] - q[2]);
+            out.push(std::array::from_fn(|i| q[i] + s * (p[i] - q[i])));
+        }
+        break;
+    }
+    out
+}
+
+/// The close-up of the load in water at the drawing `d`'s time: the
+/// side elevation about the load ([`close_up_window`], 3 m about it), with
+/// the water as [`draw_water`] draws it, the hoist rope's end and the hook.
+/// Only what lies inside the window is drawn, so that the view stays on
+/// the load.
+fn close_up(ui: &mut Ui, d: &Drawing, water: &Water, width: f32, height: f32) -> DrawnWater {
+    let [x0, x1, z0, z1] = close_up_window(d, water, 3.0);
+    let half = 0.5 * (x1 - x0).max((z1 - z0) * f64::from(width / height)) * 1.1;
+    let mid = 0.5 * (x0 + x1);
+    let ink = ui.visuals().strong_text_color();
+    let plot = Plot::new("crane-view-close-up")
+        .width(width)
+        .height(height)
+        .data_aspect(1.0)
+        .x_axis_label("x (m)")
+        .y_axis_label("z (m)")
+        .include_x(x0)
+        .include_x(x1)
+        .include_y(z0)
+        .include_y(z1);
+    let hoist = &d.structure.hoist_path;
+    let rope = if hoist.len() >= 2 {
+        let n = hoist.len();
+        let mut span = hoist[..n - 1].to_vec();
+        span.extend(sagging_span(&hoist[n - 2], &hoist[n - 1], d.hoist.slack).into_iter().skip(1));
+        end_below(&span, z1)
+    } else {
+        Vec::new()
+    };
+    plot.show_steady(ui, |p| {
+        let drawn = draw_water(p, d, water, Projection::Side, (mid - half, mid + half));
+        let colour = if d.hoist.is_taut() { ink } else { SLACK };
+        p.line(Line::new("hoist rope", line(&rope, Projection::Side)).color(colour).width(1.5));
+        p.points(
+            Points::new("hook and load", vec![[d.hook[0], d.hook[2]]])
+                .shape(MarkerShape::Square)
+                .radius(4.0)
+                .color(HOOK)
+                .filled(true),
+        );
+        drawn
+    })
+    .inner
+}
+
+/// The colour key of [`draw_water`], with the splash zone's definition.
+pub fn water_key(ui: &mut Ui, water: &Water) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(egui::RichText::new("water surface (solid) and still level (dashed)").color(WATER).strong());
+        match water.splash_zone() {
+            Some(_) => ui.label(
+                egui::RichText::new(format!(
+                    "splash zone (band): still level ± Hs/2 = {:.2} ± {:.2} m, Hs = 4σ of the waves",
+                    water.level(),
+                    0.5 * water.hs
+                ))
+                .color(SPLASH)
+                .strong(),
+            ),
+            None => ui.label(egui::RichText::new("still water: no splash zone").color(SPLASH).strong()),
+        };
+        ui.label(
+            egui::RichText::new(format!("load body: {} (outline)", water::shape_words(&water.hydro.shape)))
+                .color(HOOK)
+                .strong(),
+        );
+        ui.label(egui::RichText::new("its submerged part (shaded)").color(WATER).strong());
+    });
+}
+
 /// A view's lower-left and upper-right corners, m.
 type Extent = ([f64; 2], [f64; 2]);
 
@@ -202,16 +403,30 @@ type Extents = ((usize, usize), [Option<Extent>; 2]);
 
 /// The extent of every drawing of a run in a projection, with a margin:
 /// the view keeps it, so that the crane does not jump as it moves.
-fn extent(frames: &[Drawing], proj: Projection) -> Option<Extent> {
+/// With water, the load's body about the hook and, in the side
+/// elevation, the splash zone (or a metre about still water) too.
+fn extent(frames: &[Drawing], proj: Projection, water: Option<&Water>) -> Option<Extent> {
     let (i, j) = proj.axes();
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
+    let mut take = |p: [f64; 2]| {
+        for (k, c) in p.into_iter().enumerate() {
+            lo[k] = lo[k].min(c);
+            hi[k] = hi[k].max(c);
+        }
+    };
     for d in frames {
         let corners = d.deck_corners(8.0, 4.0);
         for p in d.points().chain(&corners) {
-            for (k, c) in [p[i], p[j]].into_iter().enumerate() {
-                lo[k] = lo[k].min(c);
-                hi[k] = hi[k].max(c);
+            take([p[i], p[j]]);
+        }
+        if let Some(w) = water {
+            let body = water::body_outline(&w.hydro.shape, [d.hook[i], d.hook[j]], proj == Projection::Side);
+            body.into_iter().for_each(&mut take);
+            if proj == Projection::Side {
+                let half = (0.5 * w.hs).max(1.0);
+                take([d.hook[i], w.level() - half]);
+                take([d.hook[i], w.level() + half]);
             }
         }
     }
@@ -234,7 +449,8 @@ pub struct Event {
 
 /// The events of a run's summary, in time order: the hoist rope going
 /// taut and slack, lift-off, landings, bottoming of the shock absorber,
-/// an anti-two-block trip.
+/// an anti-two-block trip, the load's body entering the water and being
+/// submerged, a deck-following lift's trigger.
 pub fn events(s: &Summary) -> Vec<Event> {
     let mut out = Vec::new();
     out.extend(s.first_taut_t_s.map(|t| Event { t, what: "hoist rope taut" }));
@@ -243,6 +459,9 @@ pub fn events(s: &Summary) -> Vec<Event> {
     out.extend(s.landings.iter().map(|l| Event { t: l.t_s, what: "landing" }));
     out.extend(s.sa_bottoming_t_s.iter().map(|&t| Event { t, what: "shock absorber bottoms out" }));
     out.extend(s.two_block.as_ref().map(|tb| Event { t: tb.t_s, what: "anti-two-block trip" }));
+    out.extend(s.water_entry_t_s.map(|t| Event { t, what: "water entry" }));
+    out.extend(s.submerged_t_s.map(|t| Event { t, what: "submerged" }));
+    out.extend(s.lift_trigger_t_s.map(|t| Event { t, what: "lift triggered" }));
     out.sort_by(|a, b| a.t.total_cmp(&b.t));
     out
 }
@@ -253,6 +472,8 @@ fn event_color(what: &str) -> Color32 {
         "landing" => Color32::from_rgb(220, 30, 30),
         "hoist rope slack" => Color32::from_rgb(230, 120, 0),
         "hoist rope taut" => Color32::from_rgb(40, 110, 200),
+        "water entry" | "submerged" => WATER,
+        "lift triggered" => Color32::from_rgb(0, 120, 120),
         _ => Color32::from_rgb(150, 40, 160),
     }
 }
@@ -271,11 +492,24 @@ pub struct CraneView {
     last_tick: Option<Instant>,
     /// The views' extents and the run (id, number of drawings) they are of.
     extents: Option<Extents>,
+    /// The water of the run (id) shown, if its load has a body in water.
+    water: Option<(usize, Option<Water>)>,
+    /// What the last frame's close-up of the load in water drew.
+    pub close_up: Option<DrawnWater>,
 }
 
 impl Default for CraneView {
     fn default() -> Self {
-        CraneView { playing: false, speed: 1.0, deformation_scale: 1.0, drawn: None, last_tick: None, extents: None }
+        CraneView {
+            playing: false,
+            speed: 1.0,
+            deformation_scale: 1.0,
+            drawn: None,
+            last_tick: None,
+            extents: None,
+            water: None,
+            close_up: None,
+        }
     }
 }
 
@@ -310,26 +544,68 @@ impl CraneView {
             d.hook[2],
             d.hook[2] - d.deck_point[2],
         ));
+        if self.water.as_ref().is_none_or(|(id, _)| *id != run.id) {
+            self.water = Some((run.id, Water::of(&run.scenario)));
+            self.extents = None;
+        }
+        let water = self.water.as_ref().and_then(|(_, w)| w.as_ref());
+        if let Some(w) = water {
+            let (immersion, surface) = w.immersion(d.t, &d.hook);
+            let h = w.body_height();
+            ui.label(if immersion <= 0.0 {
+                format!(
+                    "load body clear of the water: its bottom {:.2} m above the surface (z = {surface:.2} m above the \
+                     load)",
+                    d.hook[2] - 0.5 * h - surface
+                )
+            } else if immersion >= h {
+                format!(
+                    "load body submerged: its top {:.2} m below the surface (z = {surface:.2} m)",
+                    surface - d.hook[2] - 0.5 * h
+                )
+            } else {
+                format!(
+                    "load body in the splash zone: immersion {immersion:.2} of {h:.2} m ({:.0} %), surface z = \
+                     {surface:.2} m above the load",
+                    100.0 * immersion / h
+                )
+            });
+        }
         key(ui);
+        if let Some(w) = water {
+            water_key(ui, w);
+        }
         // The extents of every drawing of the run, again only when it has new ones.
         let of = (run.id, run.frames.len());
         let extents = match self.extents {
             Some((at, e)) if at == of => e,
             _ => {
-                let e = [extent(&run.frames, Projection::Side), extent(&run.frames, Projection::Plan)];
+                let e = [extent(&run.frames, Projection::Side, water), extent(&run.frames, Projection::Plan, water)];
                 self.extents = Some((of, e));
                 e
             }
         };
-        let width = ((ui.available_width() - 12.0) / 2.0).max(150.0);
+        // With water, a close-up of the load in the splash zone between
+        // the side elevation and the plan.
+        let views = if water.is_some() { 3.0 } else { 2.0 };
+        let width = ((ui.available_width() - 6.0 * views) / views).max(150.0);
+        const HEIGHT: f32 = 340.0;
         let mut hook = None;
         ui.horizontal(|ui| {
-            for (proj, extent) in [Projection::Side, Projection::Plan].into_iter().zip(extents) {
+            for (k, (proj, extent)) in [Projection::Side, Projection::Plan].into_iter().zip(extents).enumerate() {
+                if k == 1 {
+                    if let Some(w) = water {
+                        ui.vertical(|ui| {
+                            ui.strong(CLOSE_UP);
+                            self.close_up = Some(close_up(ui, d, w, width, HEIGHT));
+                        });
+                    }
+                }
                 ui.vertical(|ui| {
                     ui.strong(proj.title());
                     let mut plot = Plot::new(("crane-view", proj.title()))
                         .width(width)
-                        .height(340.0)
+                        .height(HEIGHT)
                         .data_aspect(1.0)
                         .x_axis_label("x (m)")
                         .y_axis_label(proj.y_label());
@@ -337,9 +613,22 @@ impl CraneView {
                         plot = plot.include_x(lo[0]).include_x(hi[0]).include_y(lo[1]).include_y(hi[1]);
                     }
                     let ink = ui.visuals().strong_text_color();
+                    // The water across the whole width the view shows: the
+                    // extent widened to the plot's aspect (equal scales).
+                    let x_range = extent.map(|(lo, hi)| {
+                        let (dx, dz) = (hi[0] - lo[0], hi[1] - lo[1]);
+                        let half = 0.5 * dx.max(dz * f64::from(width / HEIGHT)) * 1.1;
+                        let mid = 0.5 * (lo[0] + hi[0]);
+                        (mid - half, mid + half)
+                    });
+                    let scale = self.deformation_scale;
                     plot.show_steady(ui, |p| {
-                        let drawn = draw(p, d, self.deformation_scale, proj, ink);
+                        let wet = water.map(|w| {
+                            draw_water(p, d, w, proj, x_range.unwrap_or((d.hook[0] - 20.0, d.hook[0] + 20.0)))
+                        });
+                        let mut drawn = draw(p, d, scale, proj, ink);
                         if proj == Projection::Side {
+                            drawn.water = wet;
                             hook = Some(drawn);
                         }
                     });
@@ -347,6 +636,9 @@ impl CraneView {
             }
         });
         self.drawn = hook.map(|h| (d.t, h));
+        if water.is_none() {
+            self.close_up = None;
+        }
     }
 
     /// Play, pause, speed, deformation scale and the time line with the

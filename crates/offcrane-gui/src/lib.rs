@@ -5,6 +5,7 @@
 pub mod app;
 pub mod characteristic_view;
 pub mod colours;
+pub mod compensation_view;
 pub mod crane_view;
 pub mod design_view;
 pub mod docs;
@@ -23,5 +24,6 @@ pub mod sea_view;
 pub mod studies;
 pub mod sweep_view;
 pub mod tab;
+pub mod water;
 
 pub use app::OffcraneApp;

@@ -133,6 +133,24 @@ pub struct PlotSpec {
     pub columns: &'static [&'static str],
 }
 
+/// The plots of the heave compensator's state ([`crate::compensation_view`]).
+pub const COMPENSATION_PLOTS: &[PlotSpec] = &[
+    PlotSpec {
+        title: "Heave compensation: boom tip, hook and deck height in {0}",
+        columns: &["tip_z_m", "load_z_m", "deck_z_m"],
+    },
+    PlotSpec {
+        title: "Heave compensation: payout at the hook (+ lowers) and hoist travel (+ up)",
+        columns: &["compensation_payout_m", "hoist_travel_m"],
+    },
+];
+
+/// The plots of the load in water ([`crate::compensation_view`]).
+pub const WATER_PLOTS: &[PlotSpec] = &[
+    PlotSpec { title: "Load in water: immersion of its body", columns: &["immersion_m"] },
+    PlotSpec { title: "Load in water: the water's vertical force on it", columns: &["water_force_N"] },
+];
+
 impl PlotSpec {
     /// The unit of the y axis: its columns' (the library's table,
     /// `offcrane::COLUMNS`).
@@ -280,10 +298,41 @@ impl Plots {
             ),
         };
         runs_key_ui(ui, &shown);
-        let ids: Vec<usize> = shown.iter().map(|(r, _)| r.id).collect();
         let mut hovered_t = None;
+        for spec in self.shown_specs() {
+            self.plot_ui(ui, spec, &shown, &mut hovered_t);
+        }
+        if hovered_t.is_some() {
+            self.cursor_t = hovered_t;
+        }
+    }
+
+    /// The plots `specs` of the shown runs that `only` keeps (e.g. those
+    /// with a heave compensator), on the time axis and with the cursor of
+    /// the other plots; `None` drawn if no shown run is kept.
+    pub fn some_ui(&mut self, ui: &mut Ui, runs: &Runs, specs: &[PlotSpec], only: impl Fn(&Run) -> bool) {
+        let labels = runs.labels();
+        let shown: Vec<(&Run, String)> =
+            runs.list.iter().zip(labels).filter(|(r, _)| r.shown && !r.samples.is_empty() && only(r)).collect();
+        if shown.is_empty() {
+            return;
+        }
+        runs_key_ui(ui, &shown);
+        let mut hovered_t = None;
+        for spec in specs {
+            self.plot_ui(ui, spec, &shown, &mut hovered_t);
+        }
+        if hovered_t.is_some() {
+            self.cursor_t = hovered_t;
+        }
+    }
+
+    /// One plot of the runs `shown`, its read-outs under it; the time
+    /// under the pointer into `hovered_t` while it is over the plot.
+    fn plot_ui(&mut self, ui: &mut Ui, spec: &PlotSpec, shown: &[(&Run, String)], hovered_t: &mut Option<f64>) {
+        let ids: Vec<usize> = shown.iter().map(|(r, _)| r.id).collect();
         let link = Id::unique("offcrane-time");
-        for spec in PLOTS.iter().filter(|s| !self.hidden.contains(&s.title)) {
+        {
             let mut reset = false;
             ui.horizontal_wrapped(|ui| {
                 ui.strong(spec.title);
@@ -302,8 +351,8 @@ impl Plots {
                 let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
                 if !ui.is_rect_visible(rect) {
                     ui.allocate_space(rect.size());
-                    self.readouts_ui(ui, spec, &shown);
-                    continue;
+                    self.readouts_ui(ui, spec, shown);
+                    return;
                 }
             }
             let plot = Plot::new(spec.title)
@@ -317,7 +366,7 @@ impl Plots {
             let plot = if reset { plot.reset() } else { plot };
             // A floor on the span of the y axis, so that numerical noise
             // (a foot pin moment of 1e-9 N·m) is not magnified to fill it.
-            let plot = match data_range(spec, &shown) {
+            let plot = match data_range(spec, shown) {
                 Some((lo, hi)) => {
                     let floor = span_floor(spec);
                     let mid = 0.5 * (lo + hi);
@@ -356,12 +405,9 @@ impl Plots {
             });
             self.plot_height = Some(resp.response.rect.height());
             if let Some(t) = resp.inner {
-                hovered_t = Some(t);
+                *hovered_t = Some(t);
             }
-            self.readouts_ui(ui, spec, &shown);
-        }
-        if hovered_t.is_some() {
-            self.cursor_t = hovered_t;
+            self.readouts_ui(ui, spec, shown);
         }
     }
 
@@ -415,7 +461,7 @@ mod tests {
 
     #[test]
     fn every_plotted_column_exists() {
-        for spec in PLOTS {
+        for spec in PLOTS.iter().chain(COMPENSATION_PLOTS).chain(WATER_PLOTS) {
             for name in spec.columns {
                 let col = column(name).unwrap_or_else(|| panic!("{name} is not a column"));
                 assert_eq!(col.unit, spec.unit(), "{name}: the columns of a plot share its unit");

@@ -1,5 +1,7 @@
 //! The results tab: the runs list, the crane moving (its time is the
-//! plots' cursor), the summary table and the time series plots.
+//! plots' cursor), the heave compensator's state and the load in water
+//! (for the runs that have them), the summary table and the time series
+//! plots.
 
 use egui::Ui;
 
@@ -34,6 +36,7 @@ impl Tab for ResultsView {
             egui::CollapsingHeader::new("Crane")
                 .default_open(true)
                 .show(ui, |ui| self.crane.ui(ui, runs, &mut self.plots.cursor_t));
+            crate::compensation_view::ui(ui, runs, &mut self.plots);
             let summary = |ui: &mut Ui, runs: &Runs| {
                 egui::CollapsingHeader::new("Summary").default_open(true).show(ui, |ui| runs.summary_ui(ui));
             };

@@ -33,11 +33,13 @@ mod jobs;
 mod presets;
 #[cfg(test)]
 mod tests;
+mod water;
 mod widgets;
 
 use form::*;
 pub use jobs::*;
 pub use presets::*;
+pub use water::*;
 pub use widgets::*;
 
 /// The number of realisations offered.
@@ -85,9 +87,17 @@ struct PreviewCache {
     took: Duration,
 }
 
+/// A computed water preview and the scenario it was computed for.
+struct WaterCache {
+    scenario: Scenario,
+    result: Result<Option<WaterPreview>, String>,
+    took: Duration,
+}
+
 /// What the sea tab remembers.
 pub struct SeaView {
     preview: Option<PreviewCache>,
+    water: Option<WaterCache>,
     /// The text of the field N.
     pub n_text: String,
     /// The text of the optional capacity field, kN.
@@ -105,6 +115,7 @@ impl Default for SeaView {
     fn default() -> Self {
         SeaView {
             preview: None,
+            water: None,
             n_text: DEFAULT_REALISATIONS.to_string(),
             capacity_text: String::new(),
             job: None,
@@ -191,6 +202,25 @@ impl SeaView {
             self.preview = Some(PreviewCache { case: scenario.case.clone(), gravity, result, took: started.elapsed() });
         }
         &self.preview.as_ref().expect("just computed").result
+    }
+
+    /// The preview of the water at `scenario`'s load over its run
+    /// ([`WaterPreview::of`]), computed again when the scenario changes;
+    /// `Ok(None)` without `[load.hydro]`.
+    pub fn water_of(&mut self, scenario: &Scenario) -> &Result<Option<WaterPreview>, String> {
+        if self.water.as_ref().is_none_or(|w| w.scenario != *scenario) {
+            let started = Instant::now();
+            let t_end = scenario.case.run.t_end;
+            let result = WaterPreview::of(scenario, t_end, preview_interval(t_end));
+            self.water = Some(WaterCache { scenario: scenario.clone(), result, took: started.elapsed() });
+        }
+        &self.water.as_ref().expect("just computed").result
+    }
+
+    /// The last water preview computed, if it succeeded and the load has a
+    /// body in water.
+    pub fn water_preview(&self) -> Option<&WaterPreview> {
+        self.water.as_ref().and_then(|w| w.result.as_ref().ok()).and_then(Option::as_ref)
     }
 
     /// The standards' figures of `scenario` at its sea state's Hs, computed
@@ -283,6 +313,13 @@ impl SeaView {
                 .default_open(true)
                 .show(ui, |ui| self.preview_ui(ui, editor.scenario()));
             ui.separator();
+            if let Some(scenario) = editor.scenario().filter(|s| s.case.load.hydro.is_some()) {
+                egui::CollapsingHeader::new(RichText::new(WATER_HEADER).strong())
+                    .id_salt("sea-water")
+                    .default_open(true)
+                    .show(ui, |ui| self.water_ui(ui, scenario));
+                ui.separator();
+            }
             egui::CollapsingHeader::new(RichText::new(STANDARDS_HEADER).strong())
                 .id_salt("sea-standards")
                 .default_open(true)
@@ -390,6 +427,33 @@ impl SeaView {
                     took.as_secs_f64() * 1e3
                 ));
                 preview_plots(ui, &p, &scenario.case);
+            }
+        }
+    }
+
+    /// The water at the load ([`WaterPreview`]) of a case with `[load.hydro]`.
+    fn water_ui(&mut self, ui: &mut Ui, scenario: &Scenario) {
+        let result = self.water_of(scenario).clone();
+        let took = self.water.as_ref().map_or(Duration::ZERO, |w| w.took);
+        match result {
+            Err(e) => {
+                ui.label(
+                    RichText::new(format!("the water at the load could not be previewed: {e}")).color(Color32::RED),
+                );
+            }
+            Ok(None) => {}
+            Ok(Some(p)) => {
+                ui.label(format!(
+                    "The water the load meets ([load.hydro], docs/water.md): the sea state's components, Hs = 4σ = \
+                     {:.2} m; the splash zone drawn in the crane view is still level ± Hs/2.",
+                    p.hs
+                ))
+                .on_hover_text(format!(
+                    "the initial equilibrium and {} rows, computed on the window's thread in {:.1} ms",
+                    p.rows.len(),
+                    took.as_secs_f64() * 1e3
+                ));
+                water_plots(ui, &p);
             }
         }
     }

@@ -9,3 +9,4 @@ mod sea;
 mod snapshots;
 mod sweep;
 mod views;
+mod water;
