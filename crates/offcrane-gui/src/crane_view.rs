@@ -8,9 +8,10 @@
 
 use std::time::Instant;
 
-use egui::{Color32, Stroke, Ui};
+use egui::{Color32, RichText, Stroke, Ui};
 use egui_plot::{
-    Axis, FilledArea, HLine, Line, LineStyle, MarkerShape, Plot, PlotPoints, PlotUi, Points, Polygon, Span,
+    Axis, FilledArea, HLine, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, PlotUi, Points, Polygon, Span,
+    Text,
 };
 use offcrane::model::{Drawing, Point};
 use offcrane::results::Shown;
@@ -135,14 +136,33 @@ pub struct DrawnWater {
     pub submerged: Vec<[f64; 2]>,
 }
 
+/// The area (lower-left and upper-right corners, m) that a view of equal
+/// scales, `width` × `height` points, shows of the window `lo`–`hi`: the
+/// window widened along one axis to the view's aspect, and by a tenth, so
+/// that the water drawn across it fills the view.
+pub fn shown_area(lo: [f64; 2], hi: [f64; 2], width: f32, height: f32) -> ([f64; 2], [f64; 2]) {
+    let aspect = f64::from(width / height);
+    let half_x = 0.5 * (hi[0] - lo[0]).max((hi[1] - lo[1]) * aspect) * 1.1;
+    let half_z = half_x / aspect;
+    let mid = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+    ([mid[0] - half_x, mid[1] - half_z], [mid[0] + half_x, mid[1] + half_z])
+}
+
 /// Draws `water` at the drawing `d`'s time into a plot in projection
 /// `proj`: in the side elevation the splash zone's band, the water under
 /// the wave surface along the section through the load (y of the hook)
-/// from `x_range.0` to `x_range.1` (m), the still level, and the load's
-/// body centred on the hook with its part below the surface above the
-/// hook shaded; in plan the body's outline. Drawn before [`draw`], so that
-/// the crane stands in front of the water.
-pub fn draw_water(plot: &mut PlotUi, d: &Drawing, water: &Water, proj: Projection, x_range: (f64, f64)) -> DrawnWater {
+/// across the view's `area` (its corners, m; the water shaded down to
+/// its bottom), the still level, and the load's body centred on the hook
+/// with its part below the surface above the hook shaded; in plan the
+/// body's outline. Drawn before [`draw`], so that the crane stands in
+/// front of the water.
+pub fn draw_water(
+    plot: &mut PlotUi,
+    d: &Drawing,
+    water: &Water,
+    proj: Projection,
+    area: ([f64; 2], [f64; 2]),
+) -> DrawnWater {
     let (i, j) = proj.axes();
     let (immersion, surface_at_load) = water.immersion(d.t, &d.hook);
     let level = water.level();
@@ -153,15 +173,17 @@ pub fn draw_water(plot: &mut PlotUi, d: &Drawing, water: &Water, proj: Projectio
     let mut surface = Vec::new();
     if side {
         if let Some((lo, hi)) = splash_zone {
+            // No name: the span would write it across the band, cut to
+            // its height; the key and the close-up's label give it.
             plot.span(
-                Span::new(format!("splash zone: still level ± Hs/2 = ± {:.2} m", 0.5 * water.hs), lo..=hi)
+                Span::new("", lo..=hi)
                     .axis(Axis::Y)
                     .fill(SPLASH.gamma_multiply(0.12))
                     .border(Stroke::new(1.0, SPLASH))
                     .border_style(LineStyle::Dashed { length: 6.0 }),
             );
         }
-        let (x0, x1) = x_range;
+        let (x0, x1) = (area.0[0], area.1[0]);
         let n = 240;
         let xs: Vec<f64> = (0..=n).map(|k| x0 + (x1 - x0) * f64::from(k) / f64::from(n)).collect();
         let zs: Vec<f64> = if water.kinematics.is_still() {
@@ -169,7 +191,7 @@ pub fn draw_water(plot: &mut PlotUi, d: &Drawing, water: &Water, proj: Projectio
         } else {
             xs.iter().map(|&x| water.kinematics.surface(d.t, x, d.hook[1]).0).collect()
         };
-        let floor = zs.iter().copied().fold(level, f64::min) - (0.5 * water.hs).max(1.0) - 2.0;
+        let floor = zs.iter().copied().fold(area.0[1], f64::min);
         plot.add(FilledArea::new("water", &xs, &vec![floor; xs.len()], &zs).fill_color(WATER.gamma_multiply(0.15)));
         let name = if water.kinematics.is_still() { "still water surface" } else { "wave surface along y of the load" };
         let profile: Vec<[f64; 2]> = xs.iter().zip(&zs).map(|(&x, &z)| [x, z]).collect();
@@ -331,8 +353,7 @@ fn end_below(pts: &[Point], top: f64) -> Vec<Point> {
 /// the load.
 fn close_up(ui: &mut Ui, d: &Drawing, water: &Water, width: f32, height: f32) -> DrawnWater {
     let [x0, x1, z0, z1] = close_up_window(d, water, 3.0);
-    let half = 0.5 * (x1 - x0).max((z1 - z0) * f64::from(width / height)) * 1.1;
-    let mid = 0.5 * (x0 + x1);
+    let area = shown_area([x0, z0], [x1, z1], width, height);
     let ink = ui.visuals().strong_text_color();
     let plot = Plot::new("crane-view-close-up")
         .width(width)
@@ -354,7 +375,17 @@ fn close_up(ui: &mut Ui, d: &Drawing, water: &Water, width: f32, height: f32) ->
         Vec::new()
     };
     plot.show_steady(ui, |p| {
-        let drawn = draw_water(p, d, water, Projection::Side, (mid - half, mid + half));
+        let drawn = draw_water(p, d, water, Projection::Side, area);
+        if let Some((_, hi)) = drawn.splash_zone {
+            p.text(
+                Text::new(
+                    "splash zone label",
+                    PlotPoint::new(x0, hi),
+                    RichText::new(format!("splash zone ± {:.2} m", 0.5 * water.hs)).color(SPLASH),
+                )
+                .anchor(egui::Align2::LEFT_BOTTOM),
+            );
+        }
         let colour = if d.hoist.is_taut() { ink } else { SLACK };
         p.line(Line::new("hoist rope", line(&rope, Projection::Side)).color(colour).width(1.5));
         p.points(
@@ -615,17 +646,17 @@ impl CraneView {
                     let ink = ui.visuals().strong_text_color();
                     // The water across the whole width the view shows: the
                     // extent widened to the plot's aspect (equal scales).
-                    let x_range = extent.map(|(lo, hi)| {
-                        let (dx, dz) = (hi[0] - lo[0], hi[1] - lo[1]);
-                        let half = 0.5 * dx.max(dz * f64::from(width / HEIGHT)) * 1.1;
-                        let mid = 0.5 * (lo[0] + hi[0]);
-                        (mid - half, mid + half)
-                    });
+                    let area = extent.map_or_else(
+                        || {
+                            let (i, j) = proj.axes();
+                            let h = [d.hook[i], d.hook[j]];
+                            shown_area([h[0] - 20.0, h[1] - 20.0], [h[0] + 20.0, h[1] + 20.0], width, HEIGHT)
+                        },
+                        |(lo, hi)| shown_area(lo, hi, width, HEIGHT),
+                    );
                     let scale = self.deformation_scale;
                     plot.show_steady(ui, |p| {
-                        let wet = water.map(|w| {
-                            draw_water(p, d, w, proj, x_range.unwrap_or((d.hook[0] - 20.0, d.hook[0] + 20.0)))
-                        });
+                        let wet = water.map(|w| draw_water(p, d, w, proj, area));
                         let mut drawn = draw(p, d, scale, proj, ink);
                         if proj == Projection::Side {
                             drawn.water = wet;
@@ -744,6 +775,19 @@ impl CraneView {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The area a view shows has the view's aspect, holds the window and
+    /// is centred on it.
+    #[test]
+    fn the_shown_area_holds_the_window_at_the_views_aspect() {
+        for (lo, hi, w, h) in [([0.0, -30.0], [40.0, 60.0], 400.0, 340.0), ([10.0, -5.0], [12.0, -1.0], 600.0, 200.0)] {
+            let (a, b) = shown_area(lo, hi, w, h);
+            let aspect = (b[0] - a[0]) / (b[1] - a[1]);
+            assert!((aspect - f64::from(w / h)).abs() < 1e-9, "{aspect}");
+            assert!(a[0] < lo[0] && a[1] < lo[1] && b[0] > hi[0] && b[1] > hi[1], "{a:?} {b:?}");
+            assert!((a[0] + b[0] - lo[0] - hi[0]).abs() < 1e-9 && (a[1] + b[1] - lo[1] - hi[1]).abs() < 1e-9);
+        }
+    }
 
     /// The sagging span, inclined or vertical, is as long as the chord
     /// plus the slack, to the parabola's small-sag approximation (a

@@ -309,7 +309,7 @@ impl Plots {
 
     /// The plots `specs` of the shown runs that `only` keeps (e.g. those
     /// with a heave compensator), on the time axis and with the cursor of
-    /// the other plots; `None` drawn if no shown run is kept.
+    /// the other plots; nothing is drawn if no shown run is kept.
     pub fn some_ui(&mut self, ui: &mut Ui, runs: &Runs, specs: &[PlotSpec], only: impl Fn(&Run) -> bool) {
         let labels = runs.labels();
         let shown: Vec<(&Run, String)> =

@@ -198,11 +198,15 @@ fn the_sea_tab_previews_the_water_at_the_load() {
     assert_eq!(p, WaterPreview::of(&scenario, t_end, preview_interval(t_end)).unwrap().unwrap());
     assert_eq!(p.rows.len(), 401, "20 s every 0.05 s");
     let hook = offcrane::simulate::Simulation::new(&scenario).unwrap().drawing().hook;
-    let water = Water::of(&scenario).unwrap();
-    assert_eq!(p.point, [hook[0], hook[1], water.level()]);
+    // The library's own water of the case: the run's model's.
+    let model = CraneModel::new(&scenario).unwrap();
+    let (_, kinematics) = model.inputs().water.as_ref().expect("the model's water");
+    let level = scenario.case.load.hydro.as_ref().unwrap().water_level;
+    assert_eq!(p.point, [hook[0], hook[1], level]);
+    assert!(p.point[0] > 1.0, "the hook's x at t = 0, not the origin: {:?}", p.point);
     for r in p.rows.iter().step_by(37) {
-        let at = water.kinematics.at(r.t, &nalgebra_point(p.point));
-        assert_eq!(r.elevation, at.surface - water.level());
+        let at = kinematics.at(r.t, &nalgebra_point(p.point));
+        assert_eq!(r.elevation, at.surface - level);
         assert_eq!(r.velocity, at.velocity.z);
         assert_eq!(r.acceleration, at.acceleration.z);
     }
