@@ -10,8 +10,8 @@ use std::time::Instant;
 
 use egui::{Color32, RichText, Stroke, Ui};
 use egui_plot::{
-    Axis, FilledArea, HLine, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, PlotUi, Points, Polygon, Span,
-    Text,
+    Axis, FilledArea, HLine, Line, LineStyle, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, PlotUi, Points,
+    Polygon, Span, Text,
 };
 use offcrane::model::{Drawing, Point};
 use offcrane::results::Shown;
@@ -137,15 +137,21 @@ pub struct DrawnWater {
 }
 
 /// The area (lower-left and upper-right corners, m) that a view of equal
-/// scales, `width` × `height` points, shows of the window `lo`–`hi`: the
-/// window widened along one axis to the view's aspect, and by a tenth, so
-/// that the water drawn across it fills the view.
-pub fn shown_area(lo: [f64; 2], hi: [f64; 2], width: f32, height: f32) -> ([f64; 2], [f64; 2]) {
-    let aspect = f64::from(width / height);
+/// scales whose frame is `aspect` times as wide as high shows of the
+/// window `lo`–`hi`: the window widened along one axis to that aspect, and
+/// by a tenth, so that the water drawn across it fills the view.
+pub fn shown_area(lo: [f64; 2], hi: [f64; 2], aspect: f64) -> ([f64; 2], [f64; 2]) {
     let half_x = 0.5 * (hi[0] - lo[0]).max((hi[1] - lo[1]) * aspect) * 1.1;
     let half_z = half_x / aspect;
     let mid = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
     ([mid[0] - half_x, mid[1] - half_z], [mid[0] + half_x, mid[1] + half_z])
+}
+
+/// The width over the height of the plot's frame (its last frame's, the
+/// area inside the axes), or `fallback` before it has one.
+fn frame_aspect(plot: &PlotUi, fallback: f32) -> f64 {
+    let r = plot.transform().frame();
+    f64::from(if r.width() > 1.0 && r.height() > 1.0 { r.width() / r.height() } else { fallback })
 }
 
 /// Draws `water` at the drawing `d`'s time into a plot in projection
@@ -353,7 +359,6 @@ fn end_below(pts: &[Point], top: f64) -> Vec<Point> {
 /// the load.
 fn close_up(ui: &mut Ui, d: &Drawing, water: &Water, width: f32, height: f32) -> DrawnWater {
     let [x0, x1, z0, z1] = close_up_window(d, water, 3.0);
-    let area = shown_area([x0, z0], [x1, z1], width, height);
     let ink = ui.visuals().strong_text_color();
     let plot = Plot::new("crane-view-close-up")
         .width(width)
@@ -375,6 +380,9 @@ fn close_up(ui: &mut Ui, d: &Drawing, water: &Water, width: f32, height: f32) ->
         Vec::new()
     };
     plot.show_steady(ui, |p| {
+        // The bounds set every frame: the close-up follows the load.
+        let area = shown_area([x0, z0], [x1, z1], frame_aspect(p, width / height));
+        p.set_plot_bounds(PlotBounds::from_min_max(area.0, area.1));
         let drawn = draw_water(p, d, water, Projection::Side, area);
         if let Some((_, hi)) = drawn.splash_zone {
             p.text(
@@ -527,6 +535,10 @@ pub struct CraneView {
     water: Option<(usize, Option<Water>)>,
     /// What the last frame's close-up of the load in water drew.
     pub close_up: Option<DrawnWater>,
+    /// The side elevation's and the plan's plot frames' width over
+    /// height in the last frame (`None` before one is drawn): the area the
+    /// water is drawn across with the view's aspect.
+    frame_aspects: [Option<f64>; 2],
 }
 
 impl Default for CraneView {
@@ -540,6 +552,7 @@ impl Default for CraneView {
             extents: None,
             water: None,
             close_up: None,
+            frame_aspects: [None; 2],
         }
     }
 }
@@ -640,22 +653,26 @@ impl CraneView {
                         .data_aspect(1.0)
                         .x_axis_label("x (m)")
                         .y_axis_label(proj.y_label());
-                    if let Some((lo, hi)) = extent {
+                    // With water, the view is the extent widened to the
+                    // plot frame's aspect (equal scales, its last frame's),
+                    // with no margin, and the water is drawn across it all.
+                    let (i, j) = proj.axes();
+                    let h = [d.hook[i], d.hook[j]];
+                    let window = extent.unwrap_or(([h[0] - 20.0, h[1] - 20.0], [h[0] + 20.0, h[1] + 20.0]));
+                    let aspect = self.frame_aspects[k].unwrap_or(f64::from(width / HEIGHT));
+                    let area = shown_area(window.0, window.1, aspect);
+                    let (lo, hi) = if water.is_some() { area } else { window };
+                    if extent.is_some() || water.is_some() {
                         plot = plot.include_x(lo[0]).include_x(hi[0]).include_y(lo[1]).include_y(hi[1]);
                     }
+                    if water.is_some() {
+                        plot = plot.set_margin_fraction(egui::Vec2::ZERO);
+                    }
                     let ink = ui.visuals().strong_text_color();
-                    // The water across the whole width the view shows: the
-                    // extent widened to the plot's aspect (equal scales).
-                    let area = extent.map_or_else(
-                        || {
-                            let (i, j) = proj.axes();
-                            let h = [d.hook[i], d.hook[j]];
-                            shown_area([h[0] - 20.0, h[1] - 20.0], [h[0] + 20.0, h[1] + 20.0], width, HEIGHT)
-                        },
-                        |(lo, hi)| shown_area(lo, hi, width, HEIGHT),
-                    );
                     let scale = self.deformation_scale;
+                    let mut seen_aspect = None;
                     plot.show_steady(ui, |p| {
+                        seen_aspect = Some(frame_aspect(p, width / HEIGHT));
                         let wet = water.map(|w| draw_water(p, d, w, proj, area));
                         let mut drawn = draw(p, d, scale, proj, ink);
                         if proj == Projection::Side {
@@ -663,6 +680,7 @@ impl CraneView {
                             hook = Some(drawn);
                         }
                     });
+                    self.frame_aspects[k] = seen_aspect;
                 });
             }
         });
@@ -780,10 +798,10 @@ mod tests {
     /// is centred on it.
     #[test]
     fn the_shown_area_holds_the_window_at_the_views_aspect() {
-        for (lo, hi, w, h) in [([0.0, -30.0], [40.0, 60.0], 400.0, 340.0), ([10.0, -5.0], [12.0, -1.0], 600.0, 200.0)] {
-            let (a, b) = shown_area(lo, hi, w, h);
+        for (lo, hi, want) in [([0.0, -30.0], [40.0, 60.0], 1.2), ([10.0, -5.0], [12.0, -1.0], 3.0)] {
+            let (a, b) = shown_area(lo, hi, want);
             let aspect = (b[0] - a[0]) / (b[1] - a[1]);
-            assert!((aspect - f64::from(w / h)).abs() < 1e-9, "{aspect}");
+            assert!((aspect - want).abs() < 1e-9, "{aspect}");
             assert!(a[0] < lo[0] && a[1] < lo[1] && b[0] > hi[0] && b[1] > hi[1], "{a:?} {b:?}");
             assert!((a[0] + b[0] - lo[0] - hi[0]).abs() < 1e-9 && (a[1] + b[1] - lo[1] - hi[1]).abs() < 1e-9);
         }
