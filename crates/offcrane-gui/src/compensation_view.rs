@@ -35,9 +35,10 @@ fn at(t: Option<f64>, absent: &str) -> String {
 }
 
 /// The compensator's figures of a run in one line: its mode and, once
-/// the run is over, the summary's efficiency, the tip's and the hook's
-/// residual heave (standard deviations) and a deck-following lift's
-/// trigger.
+/// the run is over, the summary's efficiency with the tip's and the
+/// hook's residual heave (standard deviations, m; a boom-tip compensator
+/// only: the library judges a deck-following one by its lift) and a
+/// deck-following lift's trigger time (s).
 pub fn compensation_text(run: &Run) -> Option<String> {
     let c = run.scenario.case.heave_compensation.as_ref()?;
     let mode = match c.mode {
@@ -49,9 +50,11 @@ pub fn compensation_text(run: &Run) -> Option<String> {
         return Some(format!("{head}; its figures when the run ends"));
     };
     let mut parts = vec![head];
-    match s.compensation_efficiency {
-        Some(e) => parts.push(format!("efficiency {:.1} % (1 − residual σ / tip σ)", 100.0 * e)),
-        None => parts.push("efficiency – (no time compensated off the deck)".to_owned()),
+    match (&c.mode, s.compensation_efficiency) {
+        (_, Some(e)) => parts.push(format!("efficiency {:.1} % (1 − residual σ / tip σ)", 100.0 * e)),
+        // The library judges a deck-following compensator by its lift.
+        (CompensationMode::DeckFollowing { .. }, None) => {}
+        (CompensationMode::BoomTip, None) => parts.push("efficiency – (no time compensated off the deck)".to_owned()),
     }
     if let (Some(tip), Some(res)) = (s.compensation_tip_heave_std_m, s.compensation_residual_heave_std_m) {
         parts.push(format!("boom tip heave σ {tip:.3} m, hook residual heave σ {res:.3} m"));

@@ -433,6 +433,26 @@ pub fn water_key(ui: &mut Ui, water: &Water) {
     });
 }
 
+/// The heave compensator's state in the run's time series at the time
+/// `t` (s; the sample nearest to it) in words: its mode, whether it has
+/// started, its payout at the hook (m, positive lowers it), the hoist
+/// drive's travel (m, up positive) and the boom tip's height (m, z in
+/// {0}); `None` without a compensator or samples.
+pub fn compensation_state(run: &Run, t: f64) -> Option<String> {
+    let c = run.scenario.case.heave_compensation.as_ref()?;
+    let s = crate::plots::nearest_in_time(&run.samples, t, |s| s.t)?;
+    let mode = match c.mode {
+        offcrane::description::CompensationMode::BoomTip => "boom tip",
+        offcrane::description::CompensationMode::DeckFollowing { .. } => "deck following",
+    };
+    let on = if s.t >= c.start { "on".to_owned() } else { format!("off until t = {} s", c.start) };
+    Some(format!(
+        "heave compensator ({mode}) {on} at t = {:.3} s: payout {:.3} m at the hook (+ lowers), hoist travel {:.3} m \
+         (+ up), boom tip z = {:.3} m",
+        s.t, s.compensation_payout, s.hoist_travel, s.tip_z
+    ))
+}
+
 /// A view's lower-left and upper-right corners, m.
 type Extent = ([f64; 2], [f64; 2]);
 
@@ -614,6 +634,9 @@ impl CraneView {
                     100.0 * immersion / h
                 )
             });
+        }
+        if let Some(line) = compensation_state(run, d.t) {
+            ui.label(line);
         }
         key(ui);
         if let Some(w) = water {

@@ -139,6 +139,7 @@ fn the_crane_view_draws_the_water_and_the_submerged_part() {
         h.get_by_label(spec.title);
     }
     assert!(!shows(&h, COMPENSATION_HEADER), "no compensator in the splash case");
+    assert!(!shows(&h, "heave compensator ("), "nor its state in the crane view");
 }
 
 /// LC-2's load has no body in water: nothing of the water is drawn.
@@ -149,6 +150,7 @@ fn a_case_without_water_draws_none() {
     assert_eq!(drawn.water, None);
     assert!(!shows(&h, "splash zone"));
     assert!(!shows(&h, WATER_HEADER) && !shows(&h, COMPENSATION_HEADER));
+    assert!(!shows(&h, "heave compensator ("), "no compensator's state in the crane view");
 }
 
 /// The results of LC-7 show the deck-following compensator's state: the
@@ -168,15 +170,34 @@ fn the_results_show_the_compensation_of_lc7() {
     let line = compensation_text(run).unwrap();
     assert!(line.contains("deck following compensation"), "{line}");
     assert!(line.contains(&format!("lift triggered at {trigger:.3} s")), "{line}");
-    if let Some(e) = summary.compensation_efficiency {
-        assert!(line.contains(&format!("efficiency {:.1} %", 100.0 * e)), "{line}");
-    }
+    // The library gives no efficiency for a deck-following compensator
+    // (it is judged by its lift), and the line claims none.
+    assert_eq!(summary.compensation_efficiency, None);
+    assert!(!line.contains("efficiency"), "{line}");
     h.get_by_label(&line);
     h.get_by_label(&format!("lift triggered {trigger:.3} s"));
     // The payout is drawn: the run's payout moves.
     let moves = run.samples.iter().any(|s| s.compensation_payout.abs() > 1e-3);
     assert!(moves, "the compensator pays out");
     assert!(!shows(&h, WATER_HEADER), "LC-7's load has no body in water");
+    // The crane view gives the compensator's state at its time: the
+    // run's payout, hoist travel and tip height there.
+    let mut h = h;
+    for target in [1.0, 6.0] {
+        scrub(&mut h, target);
+        let (t, _) = h.state().results.crane.drawn.clone().expect("the crane is drawn");
+        let run = h.state().runs.last().unwrap();
+        let s = run.samples.iter().find(|s| s.t == t).copied().unwrap_or_else(|| panic!("a sample at {t}"));
+        let line = offcrane_gui::crane_view::compensation_state(run, t).unwrap();
+        assert!(
+            line.contains(&format!(
+                "payout {:.3} m at the hook (+ lowers), hoist travel {:.3} m (+ up), boom tip z = {:.3} m",
+                s.compensation_payout, s.hoist_travel, s.tip_z
+            )),
+            "{line}"
+        );
+        h.get_by_label(&line);
+    }
 }
 
 /// The sea tab previews the water at the splash case's load: its rows are
