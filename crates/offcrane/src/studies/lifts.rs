@@ -14,7 +14,9 @@
 //! - a **slack hoist rope after lift-off**, by the snap-load criterion of
 //!   DNV-ST-N001 §16.4 (hoist tension below 10 % of static): the hook load
 //!   falls below 10 % of the static hook load m·g while the load is in
-//!   the air after lift-off;
+//!   the air after lift-off (out of the water: the samples with the body
+//!   in water count for the next criterion alone, and for none of the
+//!   air's statistics below);
 //! - for a load in water (`[load.hydro]`), a **slack hoist rope in the
 //!   water**: the hook load falls below 10 % of the load's static weight
 //!   fully submerged, M·g − ρ·g·V (DNV-RP-H103 (2011) §4.7.2's slack sling
@@ -176,7 +178,9 @@ impl SampleSink for AirTracker {
             return ControlFlow::Continue(());
         }
         if s.immersion > 0.0 {
+            // In water: its own criterion, not the air's statistics.
             self.water_min = Some(self.water_min.map_or(s.hook_load, |m| m.min(s.hook_load)));
+            return ControlFlow::Continue(());
         }
         if !self.lifted {
             self.lifted = true;

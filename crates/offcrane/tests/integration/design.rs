@@ -248,8 +248,9 @@ fn operability_cells_pass_when_every_criterion_does() {
         assert!(hook.value >= weight && hook.limit == 30_000.0 * 9.81, "{hook:?}");
         // Every criterion is one of CRITERIA, in its order (the reference
         // crane has every limit, the shock absorber works, and the load
-        // starts on the deck: all eight).
-        let table: Vec<&str> = offcrane::studies::design::CRITERIA.iter().map(|c| c.0).collect();
+        // starts on the deck: all but the load in water's).
+        let table: Vec<&str> =
+            offcrane::studies::design::CRITERIA.iter().map(|c| c.0).filter(|c| *c != "slack_in_water").collect();
         let names: Vec<&str> = a.criteria.iter().map(|k| k.name).collect();
         assert_eq!(names, table, "the criteria are CRITERIA's, in order");
     }

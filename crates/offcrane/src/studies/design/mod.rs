@@ -21,6 +21,7 @@
 //! | `re_hit` | fraction of attempts with a landing after lift-off | the statistic's allowance |
 //! | `slack_rope` | fraction with a slack hoist rope after lift-off | the statistic's allowance |
 //! | `lift_off` | fraction that did not lift off (a load on the deck) | the statistic's allowance |
+//! | `slack_in_water` | fraction with a slack hoist rope in the water (a load in water, [`LiftAttempt::slack_in_water`]) | the statistic's allowance |
 //!
 //! The hook load criterion makes the static SWL the crane's capacity for
 //! the dynamic hook load, so that each standard's chart for comparison is
@@ -238,7 +239,7 @@ pub fn start_radius(scenario: &Scenario) -> Result<f64, DesignError> {
 /// The criteria a lift is judged by, by name in the module table's order,
 /// each with what it compares in words (the design tab's and the reports'
 /// "governs" column explains its name by it).
-pub const CRITERIA: [(&str, &str); 8] = [
+pub const CRITERIA: [(&str, &str); 9] = [
     ("hook_load", "the peak hook load against g × the static SWL at the radius"),
     ("hoist_line", "the peak tension of one hoist rope line against its MBL over the safety factor"),
     ("slew_bearing", "the slew bearing's peak tilting moment against its allowed moment"),
@@ -249,6 +250,11 @@ pub const CRITERIA: [(&str, &str); 8] = [
     (
         "lift_off",
         "the fraction of attempts that did not lift off (a load on the deck) against the statistic's allowance",
+    ),
+    (
+        "slack_in_water",
+        "the fraction of attempts with a slack hoist rope in the water (below 10 % of the load's weight fully \
+         submerged) against the statistic's allowance",
     ),
 ];
 
@@ -315,17 +321,19 @@ pub fn assess(
     let limits = limits(scenario)?;
     let outcomes = attempts(scenario, realisations, cranes, cancel)?;
     let on_deck = !matches!(scenario.case.load.start, crate::description::LoadStart::InAir { .. });
-    Ok(judge(&outcomes, &limits, statistic, on_deck))
+    Ok(judge(&outcomes, &limits, statistic, on_deck, scenario.case.load.hydro.is_some()))
 }
 
 /// The assessment of `outcomes` against `limits` by `statistic`.
 /// `on_deck`: the load starts on the deck, so that a lift without lift-off
-/// fails.
+/// fails; `in_water`: the load has a body in water (`[load.hydro]`), so
+/// that a slack rope in the water fails it too.
 pub fn judge(
     outcomes: &[lifts::Outcome],
     limits: &[(&'static str, f64)],
     statistic: Statistic,
     on_deck: bool,
+    in_water: bool,
 ) -> Assessment {
     let ok: Vec<&LiftAttempt> = outcomes.iter().filter_map(|o| o.as_ref().ok()).collect();
     let failure = outcomes.iter().find_map(|o| o.as_ref().err().cloned());
@@ -359,6 +367,9 @@ pub fn judge(
         vec![("re_hit", frac(&|a| a.re_hits > 0)), ("slack_rope", frac(&|a| a.slack_after_lift_off))];
     if on_deck {
         events.push(("lift_off", frac(&|a| a.summary.lift_off_t_s.is_none())));
+    }
+    if in_water {
+        events.push(("slack_in_water", frac(&|a| a.slack_in_water)));
     }
     for (name, value) in events {
         // A fraction of attempts against its allowance: the margin is the
