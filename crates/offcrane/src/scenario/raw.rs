@@ -20,11 +20,13 @@ mod numbers {
     use serde::de::{self, IgnoredAny, SeqAccess, Visitor};
     use serde::Deserializer;
 
-    /// `3 numbers [x, y, z]`: what a key of `n` numbers holds.
+    /// `3 numbers [x, y, z]`: what a key of `n` numbers holds (4: a
+    /// rectangle's corners, `vessel.deck_area_m`).
     fn shape(n: usize) -> String {
         let axes = ["x", "y", "z"];
         match axes.get(..n) {
             Some(a) => format!("{n} numbers [{}]", a.join(", ")),
+            None if n == 4 => "4 numbers [x_min, y_min, x_max, y_max]".to_string(),
             None => format!("{n} numbers"),
         }
     }

@@ -364,3 +364,13 @@ fn the_tables_have_one_cell_per_column_in_every_row() {
         assert_eq!(columns(line), 7, "{line}");
     }
 }
+
+/// A lift's label names its radius to the centimetre, whatever rounding
+/// the radius from the boom's angle carries (LC-6's 60° boom gives
+/// 22.000000000000004 m).
+#[test]
+fn the_lifts_label_rounds_its_radius() {
+    let sc = load_scenario(&example("lc6-splash-zone.toml")).unwrap().scenario;
+    let label = offcrane::studies::design::lift_label(&sc);
+    assert_eq!(label, "LC-6 (20.0 t at 22 m, shock absorber working)");
+}

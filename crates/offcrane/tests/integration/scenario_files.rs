@@ -1471,7 +1471,9 @@ fn a_point_key_of_the_wrong_length_is_refused_naming_it() {
         let junk: Vec<String> = ["99.0", "\"junk\"", "true", "nan"].map(String::from).to_vec();
         let too_few = own[..n - 1].to_vec();
         let one_more = [own.clone(), vec!["0.0".into()]].concat();
-        let seven = [own.clone(), vec!["1.0".into(); 3 - n], junk].concat();
+        // Padded to three numbers and filled up with junk to seven.
+        let pad = vec!["1.0".into(); 3usize.saturating_sub(n)];
+        let seven = [own.clone(), pad, junk[..7 - n.max(3)].to_vec()].concat();
         assert_eq!(seven.len(), 7);
         for (value, count) in [(list(&too_few), n - 1), (list(&one_more), n + 1), (list(&seven), 7)] {
             let plural = if count == 1 { "" } else { "s" };

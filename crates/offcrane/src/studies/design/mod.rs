@@ -217,7 +217,11 @@ pub fn check_judging(
 /// load, radius and shock absorber state, e.g. `LC-5 (18.0 t at 22 m,
 /// shock absorber working)`.
 pub fn lift_label(scenario: &Scenario) -> String {
-    let r = start_radius(scenario).map(|r| format!(" at {r} m")).unwrap_or_default();
+    // To the centimetre: a radius from the boom's angle carries rounding
+    // (22.000000000000004 m).
+    let r = start_radius(scenario)
+        .map(|r| format!(" at {} m", crate::message::number((r * 100.0).round() / 100.0)))
+        .unwrap_or_default();
     format!(
         "{} ({:.1} t{r}, shock absorber {})",
         scenario.case.name,
